@@ -1,0 +1,51 @@
+//! The geometry core of Chapter 4, "Configuration Space I".
+//!
+//! # Conventions (every module relies on them; `numbers.md` pins them)
+//! - Radians inside the code; degrees only at the display edge.
+//! - y points up. Polygons are convex and counterclockwise; edge i runs from vertex i to vertex i+1 and its
+//!   outward normal is the edge direction turned clockwise by 90°.
+//! - Closed sets: touching is collision. A link is a capsule (segment + radius r) and meets a convex obstacle iff
+//!   their distance is ≤ r.
+//! - Torus raster: cell (i, j) *is* its centre θ1 = −π + i·2π/n1, θ2 = −π + j·2π/n2; row i ↔ θ1, column j ↔ θ2.
+//! - Components are 4-connected with the periodic axes glued (row n1−1 touches row 0, column n2−1 column 0).
+//! - All transcendental functions go through `libm` ([`math`]), so native, node and the browser print one bit pattern.
+//!
+//! # Modules
+//! [`polygon`] convex polygons (App. F.1) · [`contact`] Type A/B contacts (App. F.2) · [`star`] the star algorithm
+//! (App. F.3–F.4) · [`gjk`] distance from support functions (App. F.5) · [`robot`] the arm Reach and the disc ·
+//! [`scene`] the Workbench and its JSON · [`raster`] torus rasters and components (§3.2.2) · [`jacobian`] J(q) (§3.8)
+//! · [`doorway`] the disc room (§3.2.1, figure 3.5) · [`presets`] the chapter's scenes.
+#![cfg_attr(not(feature = "std"), no_std)]
+#![forbid(unsafe_code)]
+
+extern crate alloc;
+
+pub mod contact;
+pub mod doorway;
+pub mod gjk;
+pub mod jacobian;
+pub mod math;
+pub mod polygon;
+pub mod presets;
+pub mod raster;
+pub mod raster3;
+pub mod rng;
+pub mod robot;
+pub mod scene;
+pub mod star;
+
+pub use polygon::{ConvexPolygon, PolygonError};
+
+pub use raster::{BitGrid, Components, TorusGrid};
+pub use robot::{Arm, T2};
+pub use scene::{Obstacle, Scene, SceneError};
+
+
+/// A point or a vector of the plane, in metres.
+pub type Vec2 = nalgebra::Vector2<f64>;
+
+/// The vector (x, y).
+#[inline]
+pub const fn v2(x: f64, y: f64) -> Vec2 {
+    Vec2::new(x, y)
+}
