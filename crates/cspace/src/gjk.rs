@@ -1,4 +1,4 @@
-//! Distance between convex sets given by support functions: GJK (Choset App. F.5, Algorithm 23;
+//! Distance between convex sets given by support functions: GJK (Choset App. F.5, Algorithm 23, eqs. F.10–F.14;
 //! Gilbert, Johnson & Keerthi 1988), on the Minkowski difference Z = A ⊖ B, with rounded shapes
 //! (capsule = segment + radius, disc = point + radius) and a brute-force oracle for polygons.
 use alloc::vec::Vec;
@@ -7,13 +7,13 @@ use crate::math::{cross, norm};
 use crate::polygon::ConvexPolygon;
 use crate::Vec2;
 
-/// Relative termination tolerance: stop when ‖x‖² − x·z ≤ `GAP_REL_TOL`·‖x‖² (the test of eq. F.14).
+/// Relative termination tolerance: stop when ‖x‖² − x·z ≤ `GAP_REL_TOL`·‖x‖².
 pub const GAP_REL_TOL: f64 = 1e-12;
 
 /// ‖x‖ ≤ `OVERLAP_REL`·max‖w_i‖ counts as the origin lying in Z (roundoff level).
 const OVERLAP_REL: f64 = 4.0 * f64::EPSILON;
 
-/// A convex core given by its support function s(d) = argmax_{x ∈ core} d·x (eq. F.10).
+/// A convex core given by its support function s(d) = argmax_{x ∈ core} d·x (App. F.5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Shape<'a> {
     /// The convex hull of these vertices (any order; an empty slice acts as the origin).
@@ -141,13 +141,13 @@ pub struct GjkOutput {
 pub struct GjkStep {
     /// The simplex W_k (1–3 points of Z, before the sub-simplex reduction).
     pub simplex: Vec<Vec2>,
-    /// x_k: the point of hull(W_k) nearest the origin (eqs. F.11–F.13).
+    /// x_k: the point of hull(W_k) nearest the origin.
     pub nearest: Vec2,
-    /// z_k = s_Z(−x_k) = s_A(−x_k) − s_B(x_k) (eq. F.10).
+    /// z_k = s_Z(−x_k) = s_A(−x_k) − s_B(x_k).
     pub support: Vec2,
     pub support_a: Vec2,
     pub support_b: Vec2,
-    /// ‖x_k‖² − x_k·z_k, compared with `GAP_REL_TOL`·‖x_k‖² (eq. F.14). 0 when the origin is in hull(W_k).
+    /// ‖x_k‖² − x_k·z_k, compared with `GAP_REL_TOL`·‖x_k‖². 0 when the origin is in hull(W_k).
     pub gap: f64,
 }
 
@@ -193,13 +193,13 @@ enum SegPart {
     Interior(f64),
 }
 
-/// Nearest point of the segment [w0, w1] to the origin (eqs. F.11–F.12). The interior case projects onto the
+/// Nearest point of the segment [w0, w1] to the origin. The interior case projects onto the
 /// edge normal, x = (e × w0 / ‖e‖²) e⊥, which keeps the error ~ε‖w0‖ even for short edges.
 #[inline]
 fn nearest_on_segment(w0: Vec2, w1: Vec2) -> (Vec2, SegPart) {
     let e = w1 - w0;
     let ee = e.dot(&e);
-    if !(ee > 0.0) {
+    if ee.is_nan() || ee <= 0.0 {
         return (w1, SegPart::Second);
     }
     let t = -w0.dot(&e) / ee;
@@ -229,7 +229,7 @@ impl Simplex {
     }
 
     fn contains(&self, w: Vec2) -> bool {
-        self.w[..self.n].iter().any(|&v| v == w)
+        self.w[..self.n].contains(&w)
     }
 
     fn scale_sq(&self) -> f64 {
@@ -340,7 +340,7 @@ fn run<F: FnMut(&StepView)>(a: &Rounded, b: &Rounded, mut hook: F) -> GjkOutput 
         if !overlap {
             if let Some((ps, px, pxx)) = prev {
                 // ‖x‖ must strictly decrease (it does in exact arithmetic); otherwise roundoff has taken over.
-                if !(xx < pxx) {
+                if xx.is_nan() || xx >= pxx {
                     return separated_output(&ps, px, ra, rb, iterations);
                 }
             }

@@ -1,3 +1,4 @@
+#![allow(clippy::approx_constant)]
 //! Every number of `numbers.md`, computed by the code (run in debug and in release).
 use cspace::contact::{applicable_contacts, contact_table, polygon_intersects, ContactKind};
 use cspace::jacobian::{body_point_jacobian, det, jacobian2, singular_values};

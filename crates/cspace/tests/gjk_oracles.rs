@@ -249,3 +249,42 @@ fn scale_invariance() {
         assert!((o.distance - base.distance).abs() <= 1e-8, "{o:?} vs {base:?}");
     }
 }
+
+/// Regular n-gons (up to 64 vertices, nearly parallel neighbouring edges) and almost parallel rectangles.
+#[test]
+fn many_vertices_and_near_parallel_edges() {
+    let mut rng = SplitMix64::new(99);
+    let ngon = |n: usize, c: Vec2, r: f64, phase: f64| {
+        let t = |k: usize| phase + k as f64 * TAU / n as f64;
+        ConvexPolygon::try_new((0..n).map(|k| c + v2(r * cos(t(k)), r * sin(t(k)))).collect()).unwrap()
+    };
+    let (mut max_err, mut max_iter, mut max_ratio) = (0.0f64, 0u32, 0.0f64);
+    for _ in 0..500 {
+        let (na, nb) = (rng.int(3, 64), rng.int(3, 64));
+        let a = ngon(na, v2(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0)), rng.range(0.3, 2.0), rng.range(0.0, TAU));
+        let b = ngon(nb, v2(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0)), rng.range(0.3, 2.0), rng.range(0.0, TAU));
+        let o = polygon_distance(&a, &b);
+        let err = (o.distance - polygon_distance_bruteforce(&a, &b)).abs();
+        max_err = max_err.max(err);
+        assert!(err <= 1e-12, "n-gons {na}/{nb}: err {err:e}");
+        assert_eq!(o.intersecting, polygons_intersect_sat(&a, &b));
+        assert!(o.iterations <= (na + nb) as u32);
+        max_iter = max_iter.max(o.iterations);
+        max_ratio = max_ratio.max(o.iterations as f64 / (na + nb) as f64);
+    }
+    // Rectangles whose facing edges differ in direction by 1e-12…1e-3 rad.
+    let base = ConvexPolygon::try_rect(-1.0, -0.5, 1.0, 0.5).unwrap();
+    for k in 0..200 {
+        let tilt = 10f64.powf(-3.0 - 9.0 * (k as f64 / 199.0)) * if k % 2 == 0 { 1.0 } else { -1.0 };
+        let other = base.transformed(rng.range(-0.5, 0.5), 1.0 + rng.range(1e-6, 0.5), tilt);
+        let o = polygon_distance(&base, &other);
+        let err = (o.distance - polygon_distance_bruteforce(&base, &other)).abs();
+        max_err = max_err.max(err);
+        assert!(err <= 1e-12, "tilt {tilt:e}: err {err:e}");
+        assert!(o.iterations <= 8);
+    }
+    eprintln!(
+        "n-gons and tilted rectangles: max |Δdistance| {max_err:e}, max iterations {max_iter}, \
+         max iterations/(n_A+n_B) {max_ratio:.3}"
+    );
+}
