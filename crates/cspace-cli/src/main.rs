@@ -1,1 +1,87 @@
-fn main() {}
+//! `cspace`: the chapter's readouts for any scene, as JSON on stdout (scene-format.md).
+//! Bad input: one line on stderr and exit status 2.
+use std::process::ExitCode;
+
+use serde_json::{json, Value};
+
+mod commands;
+
+const HELP: &str = "cspace: the numbers of Chapter 4's widgets, for any scene (JSON on stdout)
+
+usage:
+  cspace raster SCENE.json | --preset NAME [--engine fast|per-cell] [--thicken R]
+  cspace raster3 [--preset NAME | SCENE.json] --l3 L [--n N] [--slices K]
+  cspace star --robot '[[x,y],...]' --obstacle '[[x,y],...]' --theta-deg T | --preset star
+  cspace gjk --robot ... --obstacle ... --pose X,Y,THETA_DEG
+  cspace contacts --robot ... --obstacle ... --pose X,Y,THETA_DEG | --preset contacts_f7 [--at qa|qb]
+  cspace doorway [--radius R] [--crate-at X,Y]
+  cspace jacobian --lengths L1,L2 --q-deg A,B [--qdot A,B] [--force FX,FY] | --preset jacobian
+  cspace presets
+  cspace --help
+
+SCENE.json may be '-' for standard input. Polygons are convex, counterclockwise; angles in degrees.
+Errors go to stderr as one line, with exit status 2.";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(v) => {
+            println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+            ExitCode::SUCCESS
+        }
+        Err(e) if e == "help" => {
+            println!("{HELP}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("cspace: {}", e.replace('\n', " "));
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Parsed `--flag value` pairs and positional arguments.
+pub struct Args {
+    pub flags: Vec<(String, String)>,
+    pub positional: Vec<String>,
+}
+
+impl Args {
+    fn parse(args: &[String], known: &[&str]) -> Result<Args, String> {
+        let mut flags = Vec::new();
+        let mut positional = Vec::new();
+        let mut it = args.iter();
+        while let Some(a) = it.next() {
+            if let Some(name) = a.strip_prefix("--") {
+                if !known.contains(&name) {
+                    return Err(format!("unknown option --{name}; this command accepts {}", known.iter().map(|k| format!("--{k}")).collect::<Vec<_>>().join(", ")));
+                }
+                let v = it.next().ok_or_else(|| format!("--{name} needs a value"))?;
+                flags.push((name.to_string(), v.clone()));
+            } else {
+                positional.push(a.clone());
+            }
+        }
+        Ok(Args { flags, positional })
+    }
+    pub fn get(&self, name: &str) -> Option<&str> {
+        self.flags.iter().rev().find(|(k, _)| k == name).map(|(_, v)| v.as_str())
+    }
+}
+
+fn run(args: &[String]) -> Result<Value, String> {
+    let Some(cmd) = args.first() else { return Err("help".into()) };
+    let rest = &args[1..];
+    match cmd.as_str() {
+        "--help" | "-h" | "help" => Err("help".into()),
+        "raster" => commands::raster(&Args::parse(rest, &["preset", "engine", "thicken"])?),
+        "raster3" => commands::raster3(&Args::parse(rest, &["preset", "l3", "n", "slices"])?),
+        "star" => commands::star(&Args::parse(rest, &["robot", "obstacle", "theta-deg", "preset"])?),
+        "gjk" => commands::gjk(&Args::parse(rest, &["robot", "obstacle", "pose", "preset"])?),
+        "contacts" => commands::contacts(&Args::parse(rest, &["robot", "obstacle", "pose", "preset", "at"])?),
+        "doorway" => commands::doorway(&Args::parse(rest, &["radius", "crate-at", "preset"])?),
+        "jacobian" => commands::jacobian(&Args::parse(rest, &["lengths", "q-deg", "qdot", "force", "preset"])?),
+        "presets" => Ok(json!({ "presets": cspace::presets::ALL_PRESETS })),
+        other => Err(format!("unknown command `{other}`; commands: raster, raster3, star, gjk, contacts, doorway, jacobian, presets (see cspace --help)")),
+    }
+}

@@ -191,7 +191,6 @@ pub fn inflate_chord_area(poly: &ConvexPolygon, r: f64, chords_per_turn: usize) 
 /// Distances to the room's obstacles for one radius.
 struct Field<'a> {
     room: &'a Room,
-    r: f64,
     r2: f64,
     lo: Vec2,
     hi: Vec2,
@@ -200,7 +199,7 @@ struct Field<'a> {
 impl<'a> Field<'a> {
     fn new(room: &'a Room, r: f64) -> Self {
         let [x0, y0, x1, y1] = room.bounds;
-        Field { room, r, r2: r * r, lo: v2(x0 + r, y0 + r), hi: v2(x1 - r, y1 - r) }
+        Field { room, r2: r * r, lo: v2(x0 + r, y0 + r), hi: v2(x1 - r, y1 - r) }
     }
     fn inside(&self, p: Vec2) -> bool {
         p.x > self.lo.x && p.x < self.hi.x && p.y > self.lo.y && p.y < self.hi.y
@@ -212,9 +211,17 @@ impl<'a> Field<'a> {
         }
         d
     }
-    /// q ∈ C-free: strictly inside the shrunk room and farther than r from the crate and every wall.
+    /// q ∈ C-free: strictly inside the shrunk room and farther than r from the crate and every wall. For r = 0 the
+    /// test is exact incidence (a rounded distance of 1e-17 must not free a point lying on a zero-width wall).
     fn free(&self, p: Vec2) -> bool {
-        self.inside(p) && self.obstacle_dist_sq(p) > self.r2
+        if !self.inside(p) {
+            return false;
+        }
+        if self.r2 == 0.0 {
+            !self.room.crate_.contains(p) && !self.room.walls.iter().any(|&(a, b)| on_segment(p, a, b))
+        } else {
+            self.obstacle_dist_sq(p) > self.r2
+        }
     }
     /// Every point of [a, b] is free (exact segment–segment and segment–polygon distances).
     fn segment_free(&self, a: Vec2, b: Vec2) -> bool {
@@ -223,6 +230,15 @@ impl<'a> Field<'a> {
             && self.room.walls.iter().all(|&(p, q)| segment_segment_dist_sq(a, b, p, q) > self.r2)
             && segment_polygon_dist_sq(a, b, &self.room.crate_) > self.r2
     }
+}
+
+/// p lies on the closed segment [a, b] (exact orientation test).
+fn on_segment(p: Vec2, a: Vec2, b: Vec2) -> bool {
+    orient(a, b, p) == 0.0
+        && p.x >= a.x.min(b.x)
+        && p.x <= a.x.max(b.x)
+        && p.y >= a.y.min(b.y)
+        && p.y <= a.y.max(b.y)
 }
 
 /// Squared distance between the closed segment [a, b] and the closed convex polygon (0 when they meet).
@@ -407,7 +423,10 @@ fn boundary_prims(room: &Room, r: f64) -> Vec<Prim> {
             prims.push(Prim::Arc { c: v, rad: r, t0: atan2(n0.y, n0.x), span });
         }
     }
-    if r > 0.0 {
+    if r == 0.0 {
+        // Zero-width walls bound nothing, but they must still split the pieces they touch.
+        prims.extend(room.walls.iter().filter(|(a, b)| a != b).map(|&(a, b)| Prim::Seg(a, b)));
+    } else {
         for &(a, b) in &room.walls {
             let d = b - a;
             let l = norm(d);
@@ -861,11 +880,8 @@ pub fn free_components(room: &Room, r: f64, cell: f64) -> Components {
     for j in 0..ny {
         for i in 0..nx {
             let p = at(i, j);
-            if field.inside(p) {
-                let d2 = field.obstacle_dist_sq(p);
-                if d2 > field.r2 {
-                    clear[j * nx + i] = sqrt(d2);
-                }
+            if field.free(p) {
+                clear[j * nx + i] = sqrt(field.obstacle_dist_sq(p));
             }
         }
     }

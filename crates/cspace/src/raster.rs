@@ -113,6 +113,13 @@ impl BitGrid {
     pub fn clear(&mut self) {
         self.bits.fill(0);
     }
+    /// Row `i` ← row `i` ∪ row `k` of `other` (same width).
+    pub fn or_row_from(&mut self, i: usize, other: &BitGrid, k: usize) {
+        let w = self.wpr;
+        for (a, b) in self.bits[i * w..(i + 1) * w].iter_mut().zip(other.row_words(k)) {
+            *a |= *b;
+        }
+    }
     /// Clear row i.
     pub fn clear_row(&mut self, i: usize) {
         self.bits[i * self.wpr..(i + 1) * self.wpr].fill(0);
@@ -212,19 +219,20 @@ pub fn capsule_hits(a: Vec2, b: Vec2, r: f64, poly: &ConvexPolygon) -> bool {
 /// The exact per-cell test for one obstacle: does any link of the arm (radius r) meet it at joint angles
 /// (θ1, θ2, 0, …)? Later joints of a longer arm are held at 0 on the T² chart.
 pub fn cell_hits(arm: &Arm, r: f64, poly: &ConvexPolygon, th1: f64, th2: f64) -> bool {
+    cell_hits_q(arm, r, poly, &[th1, th2])
+}
+
+/// The exact test at joint angles q (missing angles are 0): any link capsule meets the polygon.
+pub fn cell_hits_q(arm: &Arm, r: f64, poly: &ConvexPolygon, q: &[f64]) -> bool {
     let mut p = Vec2::zeros();
     let mut heading = 0.0;
     for (k, &l) in arm.lengths().iter().enumerate() {
-        heading += match k {
-            0 => th1,
-            1 => th2,
-            _ => 0.0,
-        };
-        let q = link_end(p, l, heading);
-        if capsule_hits(p, q, r, poly) {
+        heading += q.get(k).copied().unwrap_or(0.0);
+        let e = link_end(p, l, heading);
+        if capsule_hits(p, e, r, poly) {
             return true;
         }
-        p = q;
+        p = e;
     }
     false
 }
@@ -405,7 +413,7 @@ pub(crate) fn sweep(e: Vec2, l: f64, r: f64, p: &Prepared) -> Sweep {
 
 /// Applies a sweep on one axis of n cells whose angle offset is `offset` (cell k is in the interval iff
 /// θ_k + offset ∈ [lo, hi]); `set(k)` marks a decided cell, `exact(k)` decides a cell near an end.
-fn apply_sweep(sweep: Sweep, n: usize, offset: f64, mut set: impl FnMut(usize, usize), mut exact: impl FnMut(usize)) {
+pub(crate) fn apply_sweep(sweep: Sweep, n: usize, offset: f64, mut set: impl FnMut(usize, usize), mut exact: impl FnMut(usize)) {
     match sweep {
         Sweep::Empty => {}
         Sweep::Full => set(0, n - 1),
@@ -633,6 +641,20 @@ impl Components {
     }
     /// Label the cells equal to `occupied`; `wrap1` glues row n1−1 to row 0, `wrap2` column n2−1 to column 0.
     pub fn compute(&mut self, grid: &BitGrid, occupied: bool, wrap1: bool, wrap2: bool) -> &Self {
+        let n1 = grid.n1();
+        let pairs = n1.saturating_sub(1) + usize::from(wrap1 && n1 > 1);
+        self.compute_with_neighbours(grid, occupied, wrap2, (0..pairs).map(|p| (p, (p + 1) % n1)))
+    }
+
+    /// Label runs along the columns of `grid` whose rows are adjacent as `row_pairs` says (T³ uses rows
+    /// (θ1, θ2) with four neighbours each); `wrap_cols` glues the last column to the first.
+    pub fn compute_with_neighbours(
+        &mut self,
+        grid: &BitGrid,
+        occupied: bool,
+        wrap2: bool,
+        row_pairs: impl Iterator<Item = (usize, usize)>,
+    ) -> &Self {
         let (n1, n2) = (grid.n1(), grid.n2());
         self.n1 = n1;
         self.n2 = n2;
@@ -647,10 +669,8 @@ impl Components {
         self.parent.clear();
         self.parent.extend(0..self.runs.len() as u32);
         let rs = |s: &Self, i: usize| (s.row_start[i] as usize, s.row_start[i + 1] as usize);
-        // Vertical neighbours: overlapping runs of consecutive rows (and of the last and first row).
-        let pairs = n1.saturating_sub(1) + usize::from(wrap1 && n1 > 1);
-        for p in 0..pairs {
-            let (ia, ib) = (p, (p + 1) % n1);
+        // Vertical neighbours: overlapping runs of adjacent rows.
+        for (ia, ib) in row_pairs {
             let ((a0, a1), (b0, b1)) = (rs(self, ia), rs(self, ib));
             let (mut x, mut y) = (a0, b0);
             while x < a1 && y < b1 {

@@ -1,1 +1,186 @@
-//! (in progress)
+//! A three-link arm on T³ (the chapter's Exercise 5): the fast rasterizer over a 3-D torus grid, components
+//! wrapping all three axes, and θ3-slices as 2-D grids. Storage: a [`BitGrid`] whose rows are the (θ1, θ2) cells
+//! (row i·n2 + j) and whose columns are θ3.
+use alloc::vec::Vec;
+
+use crate::raster::{apply_sweep, capsule_hits, cell_angle, cell_hits_q, sweep, BitGrid, Components, Prepared, RowTrig};
+use crate::robot::{link_end, Arm};
+use crate::scene::Scene;
+use crate::Vec2;
+
+/// The occupancy of T³ = (θ1, θ2, θ3) on an n1 × n2 × n3 grid of cell centres.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Raster3 {
+    pub n1: usize,
+    pub n2: usize,
+    pub n3: usize,
+    pub bits: BitGrid,
+}
+
+impl Raster3 {
+    pub fn new(n1: usize, n2: usize, n3: usize) -> Self {
+        Raster3 { n1, n2, n3, bits: BitGrid::new(n1 * n2, n3) }
+    }
+    pub fn get(&self, i: usize, j: usize, k: usize) -> bool {
+        self.bits.get(i * self.n2 + j, k)
+    }
+    pub fn count(&self) -> usize {
+        self.bits.count()
+    }
+    pub fn cells(&self) -> usize {
+        self.n1 * self.n2 * self.n3
+    }
+    /// The θ3 = θ3_k slice as a 2-D (θ1, θ2) grid.
+    pub fn slice(&self, k: usize) -> BitGrid {
+        let mut g = BitGrid::new(self.n1, self.n2);
+        for i in 0..self.n1 {
+            for j in 0..self.n2 {
+                if self.get(i, j, k) {
+                    g.set(i, j, true);
+                }
+            }
+        }
+        g
+    }
+    /// Components of the occupied (or free) cells, 6-connected, all three axes periodic.
+    pub fn components(&self, occupied: bool, labels: &mut Components) -> usize {
+        let (n1, n2) = (self.n1, self.n2);
+        let pairs = (0..n1 * n2).flat_map(move |r| {
+            let (i, j) = (r / n2, r % n2);
+            [(r, i * n2 + (j + 1) % n2), (r, ((i + 1) % n1) * n2 + j)]
+        });
+        labels.compute_with_neighbours(&self.bits, occupied, true, pairs).count()
+    }
+}
+
+/// The per-cell oracle on T³: one exact test per cell centre, obstacle and link.
+pub fn rasterize3_per_cell(arm: &Arm, r: f64, scene: &Scene, n: [usize; 3]) -> Raster3 {
+    let mut out = Raster3::new(n[0], n[1], n[2]);
+    for i in 0..n[0] {
+        for j in 0..n[1] {
+            for k in 0..n[2] {
+                let q = [cell_angle(n[0], i), cell_angle(n[1], j), cell_angle(n[2], k)];
+                if scene.polygons().any(|p| cell_hits_q(arm, r, p, &q)) {
+                    out.bits.set(i * n[1] + j, k, true);
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The fast rasterizer for a three-link arm: link 1 fills θ1-slabs, link 2 fills (θ1, θ2) rows, link 3's headings
+/// about the wrist form one closed-form interval per row and obstacle; interval ends are decided by the exact test,
+/// as on T², so the result equals [`rasterize3_per_cell`] bit for bit.
+///
+/// Returns `None` unless the arm has exactly three links.
+pub fn rasterize3_fast(arm: &Arm, r: f64, scene: &Scene, n: [usize; 3]) -> Option<Raster3> {
+    if arm.links() != 3 {
+        return None;
+    }
+    let [n1, n2, n3] = n;
+    let (l1, l2, l3) = (arm.lengths()[0], arm.lengths()[1], arm.lengths()[2]);
+    let trig = RowTrig::new(n1);
+    let preps: Vec<Prepared> = scene.polygons().map(Prepared::new).collect();
+    let mut out = Raster3::new(n1, n2, n3);
+    let mut exact: Vec<usize> = Vec::new();
+    // Link 1: θ1 slabs, per obstacle, united.
+    let mut slab = alloc::vec![false; n1];
+    for p in &preps {
+        let mut mine = alloc::vec![false; n1];
+        apply_sweep(sweep(Vec2::zeros(), l1, r, p), n1, 0.0, |a, b| mine[a..=b].fill(true), |i| exact.push(i));
+        for i in exact.drain(..) {
+            mine[i] = capsule_hits(Vec2::zeros(), Vec2::new(l1 * trig.cos[i], l1 * trig.sin[i]), r, p.poly);
+        }
+        slab.iter_mut().zip(&mine).for_each(|(s, m)| *s |= *m);
+    }
+    let mut full = alloc::vec![false; n2];
+    let mut mine = alloc::vec![false; n2];
+    let mut row = BitGrid::new(1, n3);
+    for i in 0..n1 {
+        if slab[i] {
+            (i * n2..(i + 1) * n2).for_each(|rw| out.bits.fill_row(rw));
+            continue;
+        }
+        let t1 = cell_angle(n1, i);
+        let e = Vec2::new(l1 * trig.cos[i], l1 * trig.sin[i]);
+        // Link 2: whole (θ1, θ2) rows.
+        full.fill(false);
+        for p in &preps {
+            mine.fill(false);
+            apply_sweep(sweep(e, l2, r, p), n2, t1, |a, b| mine[a..=b].fill(true), |j| exact.push(j));
+            for j in exact.drain(..) {
+                mine[j] = capsule_hits(e, link_end(e, l2, t1 + cell_angle(n2, j)), r, p.poly);
+            }
+            full.iter_mut().zip(&mine).for_each(|(f, m)| *f |= *m);
+        }
+        for j in 0..n2 {
+            let rw = i * n2 + j;
+            if full[j] {
+                out.bits.fill_row(rw);
+                continue;
+            }
+            let t2 = cell_angle(n2, j);
+            let w = link_end(e, l2, t1 + t2);
+            for p in &preps {
+                row.clear();
+                apply_sweep(sweep(w, l3, r, p), n3, t1 + t2, |a, b| row.set_run(0, a, b), |k| exact.push(k));
+                for k in exact.drain(..) {
+                    row.set(0, k, cell_hits_q(arm, r, p.poly, &[t1, t2, cell_angle(n3, k)]));
+                }
+                out.bits.or_row_from(rw, &row, 0);
+            }
+        }
+    }
+    Some(out)
+}
+
+/// What `cspace raster3` prints.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Readout3 {
+    pub n: usize,
+    pub l3: f64,
+    pub cells: usize,
+    pub occupied: usize,
+    pub percent: f64,
+    pub qo_components: usize,
+    pub free_components: usize,
+    /// (θ3 in degrees, occupied cells of that slice, free components of that slice on T²).
+    pub slices: Vec<(f64, usize, usize)>,
+}
+
+/// The scene's first two links plus a third of length `l3`, rasterized on an n³ grid.
+///
+/// # Errors
+/// When `l3` is not a finite length ≥ 0 or n is outside 8…360.
+pub fn readout(scene: &Scene, l3: f64, n: usize, slices: usize) -> Result<Readout3, &'static str> {
+    if !(l3.is_finite() && l3 >= 0.0 && l3 <= 1e3) {
+        return Err("--l3 must be a finite length between 0 and 1000 m");
+    }
+    if !(8..=360).contains(&n) {
+        return Err("--n must be between 8 and 360 cells per axis");
+    }
+    let ls = scene.arm.lengths();
+    let arm = Arm::try_new(alloc::vec![ls[0], ls[1], l3], scene.arm.radius()).map_err(|_| "bad arm")?;
+    let raster = rasterize3_fast(&arm, arm.radius(), scene, [n, n, n]).ok_or("bad arm")?;
+    let mut c = Components::new();
+    let qo = raster.components(true, &mut c);
+    let free = raster.components(false, &mut c);
+    let slices = (0..slices.min(n))
+        .map(|s| {
+            let k = s * n / slices.max(1);
+            let g = raster.slice(k);
+            (crate::math::deg(cell_angle(n, k)), g.count(), c.compute(&g, false, true, true).count())
+        })
+        .collect();
+    Ok(Readout3 {
+        n,
+        l3,
+        cells: raster.cells(),
+        occupied: raster.count(),
+        percent: 100.0 * raster.count() as f64 / raster.cells() as f64,
+        qo_components: qo,
+        free_components: free,
+        slices,
+    })
+}

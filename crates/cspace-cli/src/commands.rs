@@ -1,0 +1,277 @@
+//! One function per subcommand: parse the arguments, ask the core, print its readout.
+use serde_json::{json, Value};
+
+use cspace::math::{deg, rad};
+use cspace::raster::{Components, Engine, Rasterizer, TorusGrid};
+use cspace::{presets, v2, ConvexPolygon, Scene};
+
+use crate::Args;
+
+fn scene_from(a: &Args) -> Result<Scene, String> {
+    match (a.get("preset"), a.positional.first()) {
+        (Some(_), Some(_)) => Err("give either --preset NAME or a SCENE.json file, not both".into()),
+        (Some(name), None) => presets::scene(name)
+            .ok_or_else(|| format!("no scene preset `{name}`; scene presets: {}", presets::SCENE_PRESETS.join(", "))),
+        (None, Some(path)) => {
+            let text = if path == "-" {
+                let mut s = String::new();
+                std::io::Read::read_to_string(&mut std::io::stdin(), &mut s).map_err(|e| format!("reading standard input: {e}"))?;
+                s
+            } else {
+                std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))?
+            };
+            Scene::from_json(&text).map_err(|e| format!("{path}: {e}"))
+        }
+        (None, None) => Err("give a SCENE.json file (or - for stdin) or --preset NAME".into()),
+    }
+}
+
+fn number(name: &str, s: &str, lo: f64, hi: f64) -> Result<f64, String> {
+    let x: f64 = s.trim().parse().map_err(|_| format!("--{name} {s:?} is not a number"))?;
+    if !x.is_finite() || x < lo || x > hi {
+        return Err(format!("--{name} {s} is out of range; give a finite number in [{lo}, {hi}]"));
+    }
+    Ok(x)
+}
+
+fn numbers<const N: usize>(name: &str, s: &str, lo: f64, hi: f64) -> Result<[f64; N], String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != N {
+        return Err(format!("--{name} {s:?} needs {N} comma-separated numbers"));
+    }
+    let mut out = [0.0; N];
+    for (k, p) in parts.iter().enumerate() {
+        out[k] = number(name, p, lo, hi)?;
+    }
+    Ok(out)
+}
+
+fn polygon(name: &str, s: &str) -> Result<ConvexPolygon, String> {
+    let vs: Vec<[f64; 2]> = serde_json::from_str(s).map_err(|e| format!("--{name}: not a JSON list of [x, y] pairs ({e})"))?;
+    ConvexPolygon::try_new(vs.iter().map(|p| v2(p[0], p[1])).collect()).map_err(|e| format!("--{name} {e}"))
+}
+
+fn pt(p: cspace::Vec2) -> Value {
+    json!([p.x, p.y])
+}
+
+/// The readout of a scene's raster: the numbers the C-Space Morph shows.
+pub fn raster_readout(scene: &Scene, thicken: f64, engine: Engine) -> Value {
+    let mut r = Rasterizer::new(scene.n1, scene.n2);
+    let bits = r.rasterize(scene, thicken, engine).clone();
+    let mut qo = Components::new();
+    qo.compute(&bits, true, true, true);
+    let qo_count = qo.count();
+    let mut free = Components::new();
+    free.compute(&bits, false, true, true);
+    let grid = TorusGrid::new(scene.n1, scene.n2);
+    let full_rows: Vec<usize> = (0..scene.n1).filter(|&i| bits.row_count(i) == scene.n2).collect();
+    let mut bands: Vec<[f64; 2]> = Vec::new();
+    for &i in &full_rows {
+        let t = (deg(grid.theta1(i)) * 1e9).round() / 1e9;
+        match bands.last_mut() {
+            Some(b) if grid.theta1(i) - rad(b[1]) < 1.5 * std::f64::consts::TAU / scene.n1 as f64 => b[1] = t,
+            _ => bands.push([t, t]),
+        }
+    }
+    let mut v = json!({
+        "n1": scene.n1, "n2": scene.n2,
+        "engine": match engine { Engine::Fast => "fast", Engine::PerCell => "per-cell" },
+        "occupied": bits.count(),
+        "percent": bits.percent(),
+        "qo_components": qo_count,
+        "free_components": free.count(),
+        "touches_seam": bits.touches_seam(),
+        "full_row_bands_deg": bands,
+        "row_counts": bits.row_counts(),
+    });
+    if let Some(q) = scene.query {
+        let lookup = |t: cspace::T2| {
+            let (i, j) = grid.nearest_cell(t);
+            let c = free.label_at(i, j);
+            json!({ "free": c.is_some(), "component": c, "cell": [i, j], "deg": [deg(grid.theta1(i)), deg(grid.theta2(j))] })
+        };
+        let (s, g) = (lookup(q.start), lookup(q.goal));
+        let same = s["component"].is_u64() && s["component"] == g["component"];
+        v["start"] = s;
+        v["goal"] = g;
+        v["same_component"] = json!(same);
+    }
+    v
+}
+
+pub fn raster(a: &Args) -> Result<Value, String> {
+    let scene = scene_from(a)?;
+    let engine = match a.get("engine").unwrap_or("fast") {
+        "fast" => Engine::Fast,
+        "per-cell" => Engine::PerCell,
+        other => return Err(format!("--engine {other:?}: use fast or per-cell")),
+    };
+    let thicken = a.get("thicken").map(|s| number("thicken", s, 0.0, 1.0)).transpose()?.unwrap_or(0.0);
+    Ok(raster_readout(&scene, thicken, engine))
+}
+
+pub fn raster3(a: &Args) -> Result<Value, String> {
+    let scene = if a.get("preset").is_none() && a.positional.is_empty() {
+        presets::scene("workbench").ok_or("workbench preset missing")?
+    } else {
+        scene_from(a)?
+    };
+    let l3 = a.get("l3").map(|s| number("l3", s, 0.0, 1e3)).transpose()?.unwrap_or(0.5);
+    let n = a.get("n").map(|s| number("n", s, 8.0, 360.0)).transpose()?.unwrap_or(180.0) as usize;
+    let slices = a.get("slices").map(|s| number("slices", s, 0.0, 16.0)).transpose()?.unwrap_or(3.0) as usize;
+    let t = std::time::Instant::now();
+    let r = cspace::raster3::readout(&scene, l3, n, slices)?;
+    Ok(json!({
+        "n": r.n, "l3": r.l3, "cells": r.cells, "occupied": r.occupied, "percent": r.percent,
+        "qo_components": r.qo_components, "free_components": r.free_components,
+        "slices": r.slices.iter().map(|(t3, occ, free)| json!({ "theta3_deg": t3, "occupied": occ, "free_components": free })).collect::<Vec<_>>(),
+        "seconds": t.elapsed().as_secs_f64(),
+    }))
+}
+
+fn two_polygons(a: &Args, default: Option<(ConvexPolygon, ConvexPolygon)>) -> Result<(ConvexPolygon, ConvexPolygon), String> {
+    match (a.get("robot"), a.get("obstacle"), default) {
+        (Some(r), Some(o), _) => Ok((polygon("robot", r)?, polygon("obstacle", o)?)),
+        (None, None, Some(d)) => Ok(d),
+        _ => Err("give both --robot '[[x,y],...]' and --obstacle '[[x,y],...]' (or a --preset)".into()),
+    }
+}
+
+fn preset_pair(a: &Args, wanted: &str) -> Result<Option<(ConvexPolygon, ConvexPolygon)>, String> {
+    match a.get("preset") {
+        None => Ok(None),
+        Some("star") => Ok(Some({ let (r, o, _, _) = presets::star(); (r, o) })),
+        Some("contacts_f7") => Ok(Some({ let (r, o, _, _, _) = presets::contacts_f7(); (r, o) })),
+        Some(p) => Err(format!("--preset {p}: this command takes {wanted}")),
+    }
+}
+
+pub fn star(a: &Args) -> Result<Value, String> {
+    let (robot, obstacle) = two_polygons(a, preset_pair(a, "star or contacts_f7")?)?;
+    let theta = a.get("theta-deg").map(|s| number("theta-deg", s, -1e6, 1e6)).transpose()?.unwrap_or(0.0);
+    let s = cspace::star::star(&robot, rad(theta), &obstacle);
+    let brute = cspace::star::minkowski_bruteforce(&robot, rad(theta), &obstacle).map_err(|e| format!("brute-force hull {e}"))?;
+    let agrees = cspace::star::same_polygon(&s.polygon, &brute, 1e-9);
+    Ok(json!({
+        "theta_deg": theta,
+        "vertices": s.polygon.vertices().iter().map(|&p| pt(p)).collect::<Vec<_>>(),
+        "vertex_count": s.polygon.len(),
+        "area": s.polygon.area(),
+        "brute_force_agrees": agrees,
+        "merged_deg": s.merged.iter().map(|e| deg(e.angle)).collect::<Vec<_>>(),
+        "emitted": s.emitted.iter().map(|&p| pt(p)).collect::<Vec<_>>(),
+        "steps": s.steps.iter().map(|st| json!({
+            "source": match st.entry.source { cspace::star::Source::Robot => "robot", cspace::star::Source::Obstacle => "obstacle" },
+            "edge": st.entry.edge, "angle_deg": deg(st.entry.angle), "contact": st.contact.label(),
+            "from": pt(st.from), "to": pt(st.to),
+        })).collect::<Vec<_>>(),
+    }))
+}
+
+fn pose(a: &Args, default: Option<[f64; 3]>) -> Result<[f64; 3], String> {
+    match a.get("pose") {
+        Some(s) => numbers::<3>("pose", s, -1e6, 1e6),
+        None => default.ok_or_else(|| "give --pose X,Y,THETA_DEG".to_string()),
+    }
+}
+
+pub fn gjk(a: &Args) -> Result<Value, String> {
+    let (robot, obstacle) = two_polygons(a, preset_pair(a, "star or contacts_f7")?)?;
+    let [x, y, t] = pose(a, None)?;
+    let placed = robot.transformed(x, y, rad(t));
+    let mut trace = Vec::new();
+    let out = cspace::gjk::gjk_traced(&cspace::gjk::Rounded::polygon(&placed), &cspace::gjk::Rounded::polygon(&obstacle), &mut trace);
+    Ok(json!({
+        "distance": out.distance, "intersecting": out.intersecting, "iterations": out.iterations,
+        "witness_a": pt(out.witness_a), "witness_b": pt(out.witness_b),
+    }))
+}
+
+pub fn contacts(a: &Args) -> Result<Value, String> {
+    let preset = a.get("preset");
+    let (robot, obstacle) = two_polygons(a, preset_pair(a, "contacts_f7 or star")?)?;
+    let default_pose = if preset == Some("contacts_f7") {
+        let (_, _, th, qa, qb) = presets::contacts_f7();
+        let q = match a.get("at").unwrap_or("qa") {
+            "qa" => qa,
+            "qb" => qb,
+            other => return Err(format!("--at {other:?}: use qa or qb")),
+        };
+        Some([q.x, q.y, deg(th)])
+    } else {
+        None
+    };
+    let [x, y, t] = pose(a, default_pose)?;
+    let table = cspace::contact::contact_table(&robot, (x, y, rad(t)), &obstacle);
+    Ok(json!({
+        "pose": [x, y, t],
+        "contacts": table.iter().map(|c| { let (i, j) = c.kind.indices(); json!({
+            "kind": c.kind.letter(), "robot": i, "obstacle": j, "label": c.kind.label(), "value": c.value, "holds": c.value <= 0.0,
+        })}).collect::<Vec<_>>(),
+        "collision": table.iter().all(|c| c.value <= 0.0),
+    }))
+}
+
+pub fn doorway(a: &Args) -> Result<Value, String> {
+    if let Some(p) = a.get("preset") {
+        if p != "doorway" {
+            return Err(format!("--preset {p}: this command takes doorway"));
+        }
+    }
+    let r = a.get("radius").map(|s| number("radius", s, 0.0, 2.0)).transpose()?.unwrap_or(0.11);
+    let mut room = cspace::doorway::Room::preset();
+    if let Some(c) = a.get("crate-at") {
+        let [x, y] = numbers::<2>("crate-at", c, -1e3, 1e3)?;
+        room = room.with_crate_at(v2(x, y));
+    }
+    let d = cspace::doorway::try_readout(&room, r).map_err(|e| e.to_string())?;
+    Ok(json!({
+        "radius": d.radius,
+        "free_area": d.free_area,
+        "crate_cobstacle_area": d.crate_cobstacle_area,
+        "crate_chord_area": d.crate_chord_area,
+        "clearance_per_side": d.clearance_per_side,
+        "free_components": d.free_components,
+        "path_exists": d.path_exists,
+        "path_length": d.path_length,
+    }))
+}
+
+pub fn jacobian(a: &Args) -> Result<Value, String> {
+    let (pl, pq, pqd, _) = presets::jacobian();
+    let preset = match a.get("preset") {
+        None => false,
+        Some("jacobian") => true,
+        Some(p) => return Err(format!("--preset {p}: this command takes jacobian")),
+    };
+    let lengths = match a.get("lengths") {
+        Some(s) => numbers::<2>("lengths", s, 1e-9, 1e6)?,
+        None if preset => pl,
+        None => return Err("give --lengths L1,L2 and --q-deg A,B (or --preset jacobian)".into()),
+    };
+    let q = match a.get("q-deg") {
+        Some(s) => numbers::<2>("q-deg", s, -1e6, 1e6)?,
+        None if preset => pq,
+        None => return Err("give --q-deg A,B".into()),
+    };
+    let qdot = a.get("qdot").map(|s| numbers::<2>("qdot", s, -1e6, 1e6)).transpose()?.unwrap_or(pqd);
+    let force = a.get("force").map(|s| numbers::<2>("force", s, -1e6, 1e6)).transpose()?.unwrap_or([1.0, 0.0]);
+    let arm = cspace::Arm::try_new(lengths.to_vec(), 0.0).map_err(|e| e.to_string())?;
+    let j = cspace::jacobian::jacobian2(&arm, [rad(q[0]), rad(q[1])]);
+    let (s1, s2) = cspace::jacobian::singular_values(&j);
+    let det = cspace::jacobian::det(&j);
+    let v = j * nalgebra::Vector2::new(qdot[0], qdot[1]);
+    let tau = cspace::jacobian::torques(&j, nalgebra::Vector2::new(force[0], force[1]));
+    Ok(json!({
+        "j": [[j[(0, 0)], j[(0, 1)]], [j[(1, 0)], j[(1, 1)]]],
+        "det": det,
+        "l1_l2_sin_theta2": lengths[0] * lengths[1] * rad(q[1]).sin(),
+        "sigma": [s1, s2],
+        "ratio": if s2 > 0.0 { json!(s1 / s2) } else { Value::Null },
+        "manipulability": det.abs(),
+        "singular": cspace::jacobian::is_singular(&j, 1e-12 * lengths[0] * lengths[1]),
+        "qdot": qdot, "tip_velocity": [v.x, v.y],
+        "force": force, "torques": [tau.x, tau.y],
+    }))
+}
