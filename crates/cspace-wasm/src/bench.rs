@@ -1,0 +1,45 @@
+//! The frame kernels the benchmark times in wasm (under node) — the same core calls the native bench makes.
+use cspace::raster::{paint_rgba, Components, Engine, Rasterizer};
+use wasm_bindgen::prelude::*;
+
+use crate::colors::{AMBER, AMBER_HOT, FREE};
+
+/// One scene's raster, labelling and pixels, reusable between runs.
+#[wasm_bindgen]
+pub struct BenchKernel {
+    scene: cspace::Scene,
+    engine: Engine,
+    raster: Rasterizer,
+    qo: Components,
+    free: Components,
+    pixels: Vec<u32>,
+}
+
+#[wasm_bindgen]
+impl BenchKernel {
+    /// `engine`: "fast" or "per-cell".
+    #[wasm_bindgen(constructor)]
+    pub fn new(preset: &str, engine: &str) -> Result<BenchKernel, JsError> {
+        let scene = cspace::presets::scene(preset).ok_or_else(|| JsError::new("unknown preset"))?;
+        let engine = if engine == "per-cell" { Engine::PerCell } else { Engine::Fast };
+        Ok(BenchKernel { raster: Rasterizer::new(scene.n1, scene.n2), pixels: vec![0; scene.n1 * scene.n2], scene, engine, qo: Components::new(), free: Components::new() })
+    }
+    /// Rasterize the whole scene; returns the occupied count (so the work cannot be optimized away).
+    pub fn raster(&mut self) -> usize {
+        self.raster.rasterize(&self.scene, 0.0, self.engine).count()
+    }
+    /// A full frame: raster, components of QO and Qfree, RGBA pixels.
+    pub fn frame(&mut self) -> usize {
+        let bits = self.raster.rasterize(&self.scene, 0.0, self.engine);
+        let a = self.qo.compute(bits, true, true, true).count();
+        let b = self.free.compute(bits, false, true, true).count();
+        paint_rgba(bits, None, AMBER, FREE, AMBER_HOT, &mut self.pixels);
+        a + b + self.pixels[0] as usize % 2
+    }
+    /// The pixels alone (the floor a frame cannot go below).
+    pub fn pixels_only(&mut self) -> usize {
+        let bits = self.raster.combined();
+        paint_rgba(bits, None, AMBER, FREE, AMBER_HOT, &mut self.pixels);
+        self.pixels[self.pixels.len() / 2] as usize % 2
+    }
+}

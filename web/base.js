@@ -1,0 +1,199 @@
+// The element contract every widget follows: `ready`, `readout`, `readout`/`error` events, a visible error box,
+// attributes that configure, properties that reflect, and `destroy()` on removal (wasm freed, listeners removed).
+import { loadWasm, hasCrashed, onCrash, noteTrap } from './wasm.js';
+
+/** Creates an element with attributes and children (text is always text, never HTML). */
+export function h(tag, attrs = {}, ...children) {
+  const el = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (v === false || v == null) continue;
+    if (k === 'class') el.className = v;
+    else if (k === 'text') el.textContent = v;
+    else el.setAttribute(k, v === true ? '' : String(v));
+  }
+  for (const c of children) el.append(c);
+  return el;
+}
+
+/** Formats a number for readouts. */
+export function fmt(x, digits = 2) {
+  if (x == null || Number.isNaN(x)) return '—';
+  return Number(x).toFixed(digits).replace('-', '−');
+}
+
+export class CspaceElement extends HTMLElement {
+  constructor() {
+    super();
+    this._readout = null;
+    this._handle = null;
+    this._abort = null;
+    this._built = false;
+    this.ready = new Promise((resolve, reject) => {
+      this._resolveReady = resolve;
+      this._rejectReady = reject;
+    });
+    this.ready.catch(() => {});
+  }
+
+  /** The widget's numbers (a plain object, camelCase keys), or null before the first readout. */
+  get readout() {
+    return this._readout;
+  }
+
+  connectedCallback() {
+    if (this._abort) return;
+    this._abort = new AbortController();
+    const signal = this._abort.signal;
+    this.classList.add('cspace-widget');
+    if (!this._built) {
+      this.build();
+      this._built = true;
+    }
+    this._offCrash = onCrash(() => this.showCrash());
+    this._resize = new ResizeObserver(() => this.layoutAndPaint());
+    this._resize.observe(this);
+    loadWasm()
+      .then((wasm) => {
+        if (signal.aborted) return;
+        this.wasm = wasm;
+        this.guard(() => this.mount(wasm));
+        if (!this._handle) throw new Error(this._lastError || 'the widget could not start');
+        this.layoutAndPaint();
+        this._resolveReady(this);
+      })
+      .catch((e) => {
+        this.fail(e);
+        this._rejectReady(e);
+      });
+    if (hasCrashed()) this.showCrash();
+  }
+
+  disconnectedCallback() {
+    this.destroy();
+  }
+
+  /** Frees the wasm handle and removes every listener; the element can be connected again. */
+  destroy() {
+    this._abort?.abort();
+    this._abort = null;
+    this._resize?.disconnect();
+    this._resize = null;
+    this._offCrash?.();
+    if (this._raf) cancelAnimationFrame(this._raf);
+    this._raf = 0;
+    this.stopLoop?.();
+    try {
+      this._handle?.free();
+    } catch (e) {
+      noteTrap(e);
+    }
+    this._handle = null;
+  }
+
+  /** The AbortSignal that removes this mount's listeners. */
+  get signal() {
+    return this._abort?.signal;
+  }
+
+  listen(target, type, fn, opts = {}) {
+    target.addEventListener(type, fn, { ...opts, signal: this.signal });
+  }
+
+  /** Runs `fn`; a thrown error becomes the element's error (and a trap the page's crash card). Returns fn's value. */
+  guard(fn) {
+    if (hasCrashed()) return undefined;
+    try {
+      return fn();
+    } catch (e) {
+      if (noteTrap(e)) return undefined;
+      this.fail(e);
+      return undefined;
+    }
+  }
+
+  /** Shows a message in the error box and dispatches `error`; the previous valid state stays. */
+  fail(e) {
+    const message = (e && e.message) || String(e);
+    this._lastError = message;
+    if (this.errorBox) {
+      this.errorBox.textContent = message;
+      this.errorBox.hidden = false;
+    }
+    this.dispatchEvent(new CustomEvent('error', { detail: { message }, bubbles: false }));
+  }
+
+  clearError() {
+    if (this.errorBox) this.errorBox.hidden = true;
+  }
+
+  showCrash() {
+    if (this.querySelector('.cs-crash')) return;
+    this.append(h('div', { class: 'cs-crash', role: 'alert', text: 'This widget crashed — reload the page to start it again.' }));
+  }
+
+  /** Publishes a new readout: DOM text and a `readout` event. */
+  publish(readout) {
+    this._readout = readout;
+    this.renderReadout(readout);
+    this.dispatchEvent(new CustomEvent('readout', { detail: readout }));
+  }
+
+  /** Sizes canvases for the device pixel ratio and repaints. */
+  layoutAndPaint() {
+    if (!this._handle) return;
+    this.guard(() => {
+      this.layout();
+      this.repaint();
+    });
+  }
+
+  /** Sets a canvas's backing store for its CSS size × devicePixelRatio; returns [w, h] in CSS px. */
+  static fitCanvas(canvas) {
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(canvas.clientWidth));
+    const hgt = Math.max(1, Math.round(canvas.clientHeight));
+    const bw = Math.round(w * dpr);
+    const bh = Math.round(hgt * dpr);
+    if (canvas.width !== bw) canvas.width = bw;
+    if (canvas.height !== bh) canvas.height = bh;
+    return [w, hgt, dpr];
+  }
+
+  /** Saves a canvas as a PNG download. */
+  static savePng(canvas, name) {
+    const a = document.createElement('a');
+    a.download = name;
+    a.href = canvas.toDataURL('image/png');
+    a.click();
+  }
+}
+
+/** Page-level cross-highlighting: hovering a term marked term-cobstacle / term-robot / term-obstacle mutes the
+ * other roles in every widget. */
+export function installTermHighlighting() {
+  if (window.__cspaceTerms) return;
+  window.__cspaceTerms = true;
+  const roles = ['cobstacle', 'robot', 'obstacle'];
+  const roleOf = (el) => {
+    const t = el?.closest?.('.term-cobstacle, .term-robot, .term-obstacle');
+    return t ? roles.find((r) => t.classList.contains(`term-${r}`)) : null;
+  };
+  const set = (role) => {
+    document.documentElement.dataset.csFocus = role || '';
+    for (const w of document.querySelectorAll('.cspace-widget')) w.setFocusRole?.(role || '');
+  };
+  document.addEventListener('pointerover', (e) => {
+    const r = roleOf(e.target);
+    if (r) set(r);
+  });
+  document.addEventListener('pointerout', (e) => {
+    if (roleOf(e.target) && !roleOf(e.relatedTarget)) set('');
+  });
+  document.addEventListener('focusin', (e) => {
+    const r = roleOf(e.target);
+    if (r) set(r);
+  });
+  document.addEventListener('focusout', (e) => {
+    if (roleOf(e.target)) set('');
+  });
+}

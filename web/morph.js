@@ -1,0 +1,286 @@
+// <cspace-morph>: the C-Space Morph. A workspace with Reach and its obstacles beside the torus chart of joint
+// angles; drag an obstacle and its C-obstacle changes on every pointer move. All geometry runs in wasm.
+import { CspaceElement, h, fmt } from './base.js';
+
+const deg = (x) => `${fmt(x, 0)}°`;
+
+export class CspaceMorph extends CspaceElement {
+  static get observedAttributes() {
+    return ['preset', 'scene', 'resolution', 'thickness'];
+  }
+
+  build() {
+    const id = `cs-morph-${Math.random().toString(36).slice(2, 8)}`;
+    this.ws = h('canvas', { class: 'cs-canvas cs-ws', tabindex: 0, role: 'img',
+      'aria-label': 'Workspace: the arm Reach and the obstacles. Drag an obstacle, or focus here and move the selected obstacle with the arrow keys; drag the arm tip to move it by inverse kinematics.' });
+    this.chart = h('canvas', { class: 'cs-canvas cs-chart', tabindex: 0, role: 'img',
+      'aria-label': 'Torus chart of the joint angles, theta 1 across and theta 2 up, both from −180° to 180°; the C-obstacle in amber. Click to set the arm; focus here and use the arrow keys to move the configuration.' });
+    this.thick = h('input', { type: 'range', min: 0, max: 0.1, step: 0.005, id: `${id}-thick`, class: 'cs-thick' });
+    this.thickOut = h('output', { for: `${id}-thick` });
+    this.res1 = h('input', { type: 'radio', name: `${id}-res`, value: 1, id: `${id}-r1` });
+    this.res2 = h('input', { type: 'radio', name: `${id}-res`, value: 2, id: `${id}-r2` });
+    this.play = h('button', { type: 'button', class: 'cs-play', 'aria-pressed': 'false', text: 'Play' });
+    this.elbow = h('button', { type: 'button', class: 'cs-elbow', text: 'Flip elbow' });
+    this.pick = h('select', { id: `${id}-pick`, class: 'cs-pick' });
+    this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
+    this.readoutBox = h('div', { class: 'cs-readout', 'aria-live': 'polite', 'aria-atomic': 'true' });
+    this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
+    this.append(
+      h('div', { class: 'cs-figs' },
+        h('figure', { class: 'cs-fig' }, this.ws, h('figcaption', { text: 'Workspace (slate obstacles, blue arm)' })),
+        h('figure', { class: 'cs-fig' }, this.chart, h('figcaption', { text: 'Torus T² chart: θ1 across, θ2 up; arrows mark the glued edges' }))),
+      h('div', { class: 'cs-controls' },
+        h('label', { for: `${id}-thick`, text: 'Link radius ' }), this.thick, this.thickOut,
+        h('fieldset', { class: 'cs-res' }, h('legend', { text: 'Raster' }),
+          this.res1, h('label', { for: `${id}-r1`, text: '1°' }), this.res2, h('label', { for: `${id}-r2`, text: '2°' })),
+        h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.pick,
+        this.play, this.elbow, this.savePngBtn),
+      h('p', { class: 'cs-note', text: 'A raster tests cell centres only. With a thicker link, a free cell certifies that the thinner arm is free near that configuration too: conservative, resolution complete, not complete.' }),
+      this.readoutBox, this.errorBox);
+  }
+
+  mount(wasm) {
+    this.guard(() => {
+      const scene = this.getAttribute('scene');
+      this._handle = scene ? wasm.Morph.fromScene(scene) : new wasm.Morph(this.getAttribute('preset') || 'lab');
+    });
+    if (!this._handle) {
+      // Fall back to the default preset so the widget still works, and say why.
+      const why = this._lastError;
+      this._handle = new wasm.Morph('lab');
+      this.fail(why);
+    }
+    this.applyNumberAttrs();
+    this.fillPicker();
+    const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
+    if (this.hasAttribute('autoplay') && !reduced) this.setPlaying(true);
+    this.wire();
+  }
+
+  applyNumberAttrs() {
+    const r = this.getAttribute('resolution');
+    if (r != null) this.guard(() => this._handle.setResolution(Number(r)));
+    const t = this.getAttribute('thickness');
+    if (t != null) this.guard(() => this._handle.setThickness(t.trim() === '' ? NaN : Number(t)));
+  }
+
+  attributeChangedCallback(name, old, value) {
+    if (!this._handle || old === value) return;
+    this.clearError();
+    if (name === 'preset') this.guard(() => this.replace(() => new this.wasm.Morph(value || 'lab')));
+    else if (name === 'scene' && value != null) this.guard(() => this._handle.setScene(value));
+    else this.applyNumberAttrs();
+    this.fillPicker();
+    this.layoutAndPaint();
+  }
+
+  replace(make) {
+    const next = make();
+    this._handle.free();
+    this._handle = next;
+    this.applyNumberAttrs();
+  }
+
+  /** The scene as an object in the scene format; setting it validates and replaces the scene. */
+  get scene() {
+    return this._handle ? JSON.parse(this._handle.sceneJson()) : null;
+  }
+  set scene(obj) {
+    if (!this._handle) return;
+    this.clearError();
+    this.guard(() => this._handle.setScene(typeof obj === 'string' ? obj : JSON.stringify(obj)));
+    this.fillPicker();
+    this.layoutAndPaint();
+  }
+
+  get thickness() {
+    return this._readout?.thickness;
+  }
+  set thickness(v) {
+    this.setAttribute('thickness', String(v));
+  }
+  get resolution() {
+    return this._readout?.resolutionDeg;
+  }
+  set resolution(v) {
+    this.setAttribute('resolution', String(v));
+  }
+  get preset() {
+    return this.getAttribute('preset');
+  }
+  set preset(v) {
+    this.setAttribute('preset', v);
+  }
+
+  fillPicker() {
+    if (!this._handle) return;
+    this.pick.replaceChildren();
+    for (let k = 0; k < this._handle.obstacleCount(); k++) {
+      this.pick.append(h('option', { value: k, text: this._handle.obstacleName(k) }));
+    }
+  }
+
+  setFocusRole(role) {
+    this.guard(() => {
+      this._handle?.setFocus(role);
+      this.repaint();
+    });
+  }
+
+  layout() {
+    const [ww, wh, dpr] = CspaceElement.fitCanvas(this.ws);
+    const [cw, ch] = CspaceElement.fitCanvas(this.chart);
+    this._handle.resize(ww, wh, cw, ch, dpr);
+  }
+
+  repaint() {
+    if (!this._handle) return;
+    this._handle.paint(this.ws.getContext('2d'), this.chart.getContext('2d'));
+    this.publish(this._handle.readout());
+  }
+
+  /** Runs a handle call and repaints when it reports a change. */
+  act(fn) {
+    this.guard(() => {
+      if (fn(this._handle) !== false) this.repaint();
+    });
+  }
+
+  wire() {
+    const at = (e, el) => {
+      const b = el.getBoundingClientRect();
+      return [e.clientX - b.left, e.clientY - b.top];
+    };
+    // Workspace: drag obstacles or the tip; drags listen on the document so they survive leaving the canvas.
+    this.listen(this.ws, 'pointerdown', (e) => {
+      const [x, y] = at(e, this.ws);
+      const grabbed = this.guard(() => this._handle.workspaceDown(x, y));
+      if (grabbed && grabbed !== 'none') {
+        e.preventDefault();
+        this.ws.focus({ preventScroll: true });
+        this._dragging = this.ws;
+        const r = this._handle.readout();
+        const k = r.obstacles.findIndex((o) => o.name === r.hoveredObstacle);
+        if (k >= 0) this.pick.value = String(k);
+      }
+      this.repaint();
+    });
+    this.listen(this.ws, 'pointermove', (e) => {
+      if (this._dragging) return;
+      const [x, y] = at(e, this.ws);
+      this.act((m) => m.workspaceMove(x, y));
+    });
+    this.listen(this.ws, 'pointerleave', () => !this._dragging && this.act((m) => m.workspaceLeave()));
+    this.listen(this.chart, 'pointerdown', (e) => {
+      const [x, y] = at(e, this.chart);
+      this.act((m) => m.chartDown(x, y));
+      this._dragging = this.chart;
+      e.preventDefault();
+    });
+    this.listen(this.chart, 'pointermove', (e) => {
+      if (this._dragging) return;
+      const [x, y] = at(e, this.chart);
+      this.act((m) => m.chartMove(x, y));
+    });
+    this.listen(this.chart, 'pointerleave', () => !this._dragging && this.act((m) => m.chartLeave()));
+    this.listen(document, 'pointermove', (e) => {
+      if (!this._dragging) return;
+      const [x, y] = at(e, this._dragging);
+      this.act((m) => (this._dragging === this.ws ? m.workspaceMove(x, y) : m.chartMove(x, y)));
+    });
+    const up = () => {
+      if (!this._dragging) return;
+      this._dragging = null;
+      this.act((m) => m.release());
+    };
+    this.listen(document, 'pointerup', up);
+    this.listen(document, 'pointercancel', up);
+    // Keyboard.
+    const step = (e) => (e.shiftKey ? 0.1 : 0.02);
+    const dirs = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+    this.listen(this.ws, 'keydown', (e) => {
+      const d = dirs[e.key];
+      const k = Number(this.pick.value || 0);
+      if (d) {
+        e.preventDefault();
+        this.act((m) => {
+          m.focusObstacle(k);
+          return m.nudge(k, d[0] * step(e), d[1] * step(e));
+        });
+      } else if (e.key === 'n' || e.key === 'N') {
+        const n = this._handle.obstacleCount();
+        this.pick.value = String((k + (e.key === 'n' ? 1 : n - 1)) % n);
+        this.act((m) => m.focusObstacle(Number(this.pick.value)));
+      }
+    });
+    this.listen(this.ws, 'focus', () => this.act((m) => m.focusObstacle(Number(this.pick.value || 0))));
+    this.listen(this.ws, 'blur', () => this.act((m) => m.focusObstacle(-1)));
+    this.listen(this.chart, 'keydown', (e) => {
+      const d = dirs[e.key];
+      if (!d) return;
+      e.preventDefault();
+      const s = e.shiftKey ? 10 : 1;
+      this.act((m) => m.nudgeQ(d[0] * s, d[1] * s));
+    });
+    this.listen(this.pick, 'change', () => this.act((m) => m.focusObstacle(Number(this.pick.value))));
+    // Controls.
+    this.listen(this.thick, 'input', () => {
+      this.clearError();
+      this.act((m) => m.setThickness(Number(this.thick.value)));
+    });
+    for (const r of [this.res1, this.res2]) {
+      this.listen(r, 'change', () => r.checked && this.act((m) => m.setResolution(Number(r.value))));
+    }
+    this.listen(this.elbow, 'click', () => this.act((m) => m.toggleElbow()));
+    this.listen(this.play, 'click', () => this.setPlaying(!this._playing));
+    this.listen(this.savePngBtn, 'click', () => {
+      CspaceElement.savePng(this.ws, 'workspace.png');
+      CspaceElement.savePng(this.chart, 'torus.png');
+    });
+  }
+
+  setPlaying(on) {
+    this._playing = on;
+    this.play.textContent = on ? 'Pause' : 'Play';
+    this.play.setAttribute('aria-pressed', String(on));
+    this.guard(() => this._handle.setPlaying(on));
+    if (on) {
+      let last = performance.now();
+      const tick = (now) => {
+        if (!this._playing || !this._handle) return;
+        const dt = (now - last) / 1000;
+        last = now;
+        this.act((m) => m.step(dt));
+        this._raf = requestAnimationFrame(tick);
+      };
+      this._raf = requestAnimationFrame(tick);
+    } else if (this._raf) {
+      cancelAnimationFrame(this._raf);
+      this._raf = 0;
+    }
+  }
+
+  stopLoop() {
+    this._playing = false;
+  }
+
+  renderReadout(r) {
+    this.thick.value = String(r.thickness);
+    this.thickOut.textContent = `${fmt(r.thickness * 100, 1)} cm`;
+    this.res1.checked = r.resolutionDeg === 1;
+    this.res2.checked = r.resolutionDeg === 2;
+    const lines = [];
+    lines.push(`C-obstacle: ${r.occupied.toLocaleString('en')} of ${r.cells.toLocaleString('en')} cells (${fmt(r.percent, 2)} %) in ${r.qoComponents} component${r.qoComponents === 1 ? '' : 's'}; ${r.touchesSeam ? 'it touches a seam of the chart' : 'it touches no seam'}.`);
+    lines.push(`Free space: ${r.freeComponents} component${r.freeComponents === 1 ? '' : 's'} on the torus.`);
+    const contact = r.contacts.map((c) => `link ${c.link} meets ${c.obstacle}`).join(', ');
+    lines.push(`Arm at (${deg(r.q[0])}, ${deg(r.q[1])}), elbow ${r.elbowUp ? 'up' : 'down'}: ${r.collides ? `collision (${contact})` : 'free'}.`);
+    if (r.hover) {
+      lines.push(`Cursor at (${deg(r.hover.q[0])}, ${deg(r.hover.q[1])}): ${r.hover.collides ? 'in the C-obstacle' : 'free'}; its θ1 row holds ${r.hover.rowCount} occupied cells.`);
+    }
+    if (r.start && r.goal) {
+      const say = (e) => (e.free ? `free, component ${e.component + 1}` : 'in collision');
+      lines.push(`Start (${deg(r.start.q[0])}, ${deg(r.start.q[1])}) ${say(r.start)}; goal (${deg(r.goal.q[0])}, ${deg(r.goal.q[1])}) ${say(r.goal)}: ${r.sameComponent ? 'one component — a path exists on the raster' : 'not connected — no planner can join them'}.`);
+    }
+    this.readoutBox.replaceChildren(...lines.map((t) => h('p', { text: t })));
+  }
+}

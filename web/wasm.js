@@ -1,0 +1,35 @@
+// Loads the wasm once per page, however many widgets it holds, and turns a trap into a page-wide crash state.
+import init, * as bindings from './pkg/cspace_wasm.js';
+
+let loading = null;
+let crashed = false;
+const crashListeners = new Set();
+
+/** The wasm bindings, loaded once. */
+export function loadWasm() {
+  loading ??= init({ module_or_path: new URL('./pkg/cspace_wasm_bg.wasm', import.meta.url) }).then(() => bindings);
+  return loading;
+}
+
+/** Whether the shared instance has trapped (a Rust panic aborts it). */
+export function hasCrashed() {
+  return crashed;
+}
+
+/** Called with no argument when the instance traps; returns an unsubscribe function. */
+export function onCrash(fn) {
+  crashListeners.add(fn);
+  return () => crashListeners.delete(fn);
+}
+
+/** Marks the instance dead when `err` is a trap; returns true then. */
+export function noteTrap(err) {
+  if (err instanceof WebAssembly.RuntimeError) {
+    if (!crashed) {
+      crashed = true;
+      for (const fn of [...crashListeners]) fn();
+    }
+    return true;
+  }
+  return false;
+}
