@@ -57,11 +57,11 @@ export class CspaceMorph extends CspaceElement {
     this.wire();
   }
 
-  applyNumberAttrs() {
+  applyNumberAttrs(only = null) {
     const r = this.getAttribute('resolution');
-    if (r != null) this.guard(() => this._handle.setResolution(Number(r)));
+    if (r != null && (!only || only === 'resolution')) this.guard(() => this._handle.setResolution(Number(r)));
     const t = this.getAttribute('thickness');
-    if (t != null) this.guard(() => this._handle.setThickness(t.trim() === '' ? NaN : Number(t)));
+    if (t != null && (!only || only === 'thickness')) this.guard(() => this._handle.setThickness(t.trim() === '' ? NaN : Number(t)));
   }
 
   attributeChangedCallback(name, old, value) {
@@ -69,7 +69,7 @@ export class CspaceMorph extends CspaceElement {
     this.clearError();
     if (name === 'preset') this.guard(() => this.replace(() => new this.wasm.Morph(value || 'lab')));
     else if (name === 'scene' && value != null) this.guard(() => this._handle.setScene(value));
-    else this.applyNumberAttrs();
+    else this.applyNumberAttrs(name);
     this.fillPicker();
     this.layoutAndPaint();
   }
@@ -110,6 +110,16 @@ export class CspaceMorph extends CspaceElement {
   }
   set preset(v) {
     this.setAttribute('preset', v);
+  }
+
+  /** Where a world point (metres) is on the workspace canvas, in CSS pixels relative to the canvas. */
+  worldToScreen(x, y) {
+    return this._handle ? Array.from(this._handle.worldToScreen(x, y)) : null;
+  }
+
+  /** Where a configuration (degrees) is on the chart canvas, in CSS pixels relative to the canvas. */
+  chartToScreen(d1, d2) {
+    return this._handle ? Array.from(this._handle.chartToScreen(d1, d2)) : null;
   }
 
   fillPicker() {

@@ -9,13 +9,20 @@ use crate::Args;
 
 fn scene_from(a: &Args) -> Result<Scene, String> {
     match (a.get("preset"), a.positional.first()) {
-        (Some(_), Some(_)) => Err("give either --preset NAME or a SCENE.json file, not both".into()),
-        (Some(name), None) => presets::scene(name)
-            .ok_or_else(|| format!("no scene preset `{name}`; scene presets: {}", presets::SCENE_PRESETS.join(", "))),
+        (Some(_), Some(_)) => {
+            Err("give either --preset NAME or a SCENE.json file, not both".into())
+        }
+        (Some(name), None) => presets::scene(name).ok_or_else(|| {
+            format!(
+                "no scene preset `{name}`; scene presets: {}",
+                presets::SCENE_PRESETS.join(", ")
+            )
+        }),
         (None, Some(path)) => {
             let text = if path == "-" {
                 let mut s = String::new();
-                std::io::Read::read_to_string(&mut std::io::stdin(), &mut s).map_err(|e| format!("reading standard input: {e}"))?;
+                std::io::Read::read_to_string(&mut std::io::stdin(), &mut s)
+                    .map_err(|e| format!("reading standard input: {e}"))?;
                 s
             } else {
                 std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))?
@@ -27,9 +34,14 @@ fn scene_from(a: &Args) -> Result<Scene, String> {
 }
 
 fn number(name: &str, s: &str, lo: f64, hi: f64) -> Result<f64, String> {
-    let x: f64 = s.trim().parse().map_err(|_| format!("--{name} {s:?} is not a number"))?;
+    let x: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("--{name} {s:?} is not a number"))?;
     if !x.is_finite() || x < lo || x > hi {
-        return Err(format!("--{name} {s} is out of range; give a finite number in [{lo}, {hi}]"));
+        return Err(format!(
+            "--{name} {s} is out of range; give a finite number in [{lo}, {hi}]"
+        ));
     }
     Ok(x)
 }
@@ -47,8 +59,10 @@ fn numbers<const N: usize>(name: &str, s: &str, lo: f64, hi: f64) -> Result<[f64
 }
 
 fn polygon(name: &str, s: &str) -> Result<ConvexPolygon, String> {
-    let vs: Vec<[f64; 2]> = serde_json::from_str(s).map_err(|e| format!("--{name}: not a JSON list of [x, y] pairs ({e})"))?;
-    ConvexPolygon::try_new(vs.iter().map(|p| v2(p[0], p[1])).collect()).map_err(|e| format!("--{name} {e}"))
+    let vs: Vec<[f64; 2]> = serde_json::from_str(s)
+        .map_err(|e| format!("--{name}: not a JSON list of [x, y] pairs ({e})"))?;
+    ConvexPolygon::try_new(vs.iter().map(|p| v2(p[0], p[1])).collect())
+        .map_err(|e| format!("--{name} {e}"))
 }
 
 fn pt(p: cspace::Vec2) -> Value {
@@ -65,12 +79,18 @@ pub fn raster_readout(scene: &Scene, thicken: f64, engine: Engine) -> Value {
     let mut free = Components::new();
     free.compute(&bits, false, true, true);
     let grid = TorusGrid::new(scene.n1, scene.n2);
-    let full_rows: Vec<usize> = (0..scene.n1).filter(|&i| bits.row_count(i) == scene.n2).collect();
+    let full_rows: Vec<usize> = (0..scene.n1)
+        .filter(|&i| bits.row_count(i) == scene.n2)
+        .collect();
     let mut bands: Vec<[f64; 2]> = Vec::new();
     for &i in &full_rows {
         let t = (deg(grid.theta1(i)) * 1e9).round() / 1e9;
         match bands.last_mut() {
-            Some(b) if grid.theta1(i) - rad(b[1]) < 1.5 * std::f64::consts::TAU / scene.n1 as f64 => b[1] = t,
+            Some(b)
+                if grid.theta1(i) - rad(b[1]) < 1.5 * std::f64::consts::TAU / scene.n1 as f64 =>
+            {
+                b[1] = t
+            }
             _ => bands.push([t, t]),
         }
     }
@@ -107,7 +127,11 @@ pub fn raster(a: &Args) -> Result<Value, String> {
         "per-cell" => Engine::PerCell,
         other => return Err(format!("--engine {other:?}: use fast or per-cell")),
     };
-    let thicken = a.get("thicken").map(|s| number("thicken", s, 0.0, 1.0)).transpose()?.unwrap_or(0.0);
+    let thicken = a
+        .get("thicken")
+        .map(|s| number("thicken", s, 0.0, 1.0))
+        .transpose()?
+        .unwrap_or(0.0);
     Ok(raster_readout(&scene, thicken, engine))
 }
 
@@ -117,9 +141,21 @@ pub fn raster3(a: &Args) -> Result<Value, String> {
     } else {
         scene_from(a)?
     };
-    let l3 = a.get("l3").map(|s| number("l3", s, 0.0, 1e3)).transpose()?.unwrap_or(0.5);
-    let n = a.get("n").map(|s| number("n", s, 8.0, 360.0)).transpose()?.unwrap_or(180.0) as usize;
-    let slices = a.get("slices").map(|s| number("slices", s, 0.0, 16.0)).transpose()?.unwrap_or(3.0) as usize;
+    let l3 = a
+        .get("l3")
+        .map(|s| number("l3", s, 0.0, 1e3))
+        .transpose()?
+        .unwrap_or(0.5);
+    let n = a
+        .get("n")
+        .map(|s| number("n", s, 8.0, 360.0))
+        .transpose()?
+        .unwrap_or(180.0) as usize;
+    let slices = a
+        .get("slices")
+        .map(|s| number("slices", s, 0.0, 16.0))
+        .transpose()?
+        .unwrap_or(3.0) as usize;
     let t = std::time::Instant::now();
     let r = cspace::raster3::readout(&scene, l3, n, slices)?;
     Ok(json!({
@@ -130,28 +166,44 @@ pub fn raster3(a: &Args) -> Result<Value, String> {
     }))
 }
 
-fn two_polygons(a: &Args, default: Option<(ConvexPolygon, ConvexPolygon)>) -> Result<(ConvexPolygon, ConvexPolygon), String> {
+fn two_polygons(
+    a: &Args,
+    default: Option<(ConvexPolygon, ConvexPolygon)>,
+) -> Result<(ConvexPolygon, ConvexPolygon), String> {
     match (a.get("robot"), a.get("obstacle"), default) {
         (Some(r), Some(o), _) => Ok((polygon("robot", r)?, polygon("obstacle", o)?)),
         (None, None, Some(d)) => Ok(d),
-        _ => Err("give both --robot '[[x,y],...]' and --obstacle '[[x,y],...]' (or a --preset)".into()),
+        _ => Err(
+            "give both --robot '[[x,y],...]' and --obstacle '[[x,y],...]' (or a --preset)".into(),
+        ),
     }
 }
 
 fn preset_pair(a: &Args, wanted: &str) -> Result<Option<(ConvexPolygon, ConvexPolygon)>, String> {
     match a.get("preset") {
         None => Ok(None),
-        Some("star") => Ok(Some({ let (r, o, _, _) = presets::star(); (r, o) })),
-        Some("contacts_f7") => Ok(Some({ let (r, o, _, _, _) = presets::contacts_f7(); (r, o) })),
+        Some("star") => Ok(Some({
+            let (r, o, _, _) = presets::star();
+            (r, o)
+        })),
+        Some("contacts_f7") => Ok(Some({
+            let (r, o, _, _, _) = presets::contacts_f7();
+            (r, o)
+        })),
         Some(p) => Err(format!("--preset {p}: this command takes {wanted}")),
     }
 }
 
 pub fn star(a: &Args) -> Result<Value, String> {
     let (robot, obstacle) = two_polygons(a, preset_pair(a, "star or contacts_f7")?)?;
-    let theta = a.get("theta-deg").map(|s| number("theta-deg", s, -1e6, 1e6)).transpose()?.unwrap_or(0.0);
+    let theta = a
+        .get("theta-deg")
+        .map(|s| number("theta-deg", s, -1e6, 1e6))
+        .transpose()?
+        .unwrap_or(0.0);
     let s = cspace::star::star(&robot, rad(theta), &obstacle);
-    let brute = cspace::star::minkowski_bruteforce(&robot, rad(theta), &obstacle).map_err(|e| format!("brute-force hull {e}"))?;
+    let brute = cspace::star::minkowski_bruteforce(&robot, rad(theta), &obstacle)
+        .map_err(|e| format!("brute-force hull {e}"))?;
     let agrees = cspace::star::same_polygon(&s.polygon, &brute, 1e-9);
     Ok(json!({
         "theta_deg": theta,
@@ -181,7 +233,11 @@ pub fn gjk(a: &Args) -> Result<Value, String> {
     let [x, y, t] = pose(a, None)?;
     let placed = robot.transformed(x, y, rad(t));
     let mut trace = Vec::new();
-    let out = cspace::gjk::gjk_traced(&cspace::gjk::Rounded::polygon(&placed), &cspace::gjk::Rounded::polygon(&obstacle), &mut trace);
+    let out = cspace::gjk::gjk_traced(
+        &cspace::gjk::Rounded::polygon(&placed),
+        &cspace::gjk::Rounded::polygon(&obstacle),
+        &mut trace,
+    );
     Ok(json!({
         "distance": out.distance, "intersecting": out.intersecting, "iterations": out.iterations,
         "witness_a": pt(out.witness_a), "witness_b": pt(out.witness_b),
@@ -219,7 +275,11 @@ pub fn doorway(a: &Args) -> Result<Value, String> {
             return Err(format!("--preset {p}: this command takes doorway"));
         }
     }
-    let r = a.get("radius").map(|s| number("radius", s, 0.0, 2.0)).transpose()?.unwrap_or(0.11);
+    let r = a
+        .get("radius")
+        .map(|s| number("radius", s, 0.0, 2.0))
+        .transpose()?
+        .unwrap_or(0.11);
     let mut room = cspace::doorway::Room::preset();
     if let Some(c) = a.get("crate-at") {
         let [x, y] = numbers::<2>("crate-at", c, -1e3, 1e3)?;
@@ -255,8 +315,16 @@ pub fn jacobian(a: &Args) -> Result<Value, String> {
         None if preset => pq,
         None => return Err("give --q-deg A,B".into()),
     };
-    let qdot = a.get("qdot").map(|s| numbers::<2>("qdot", s, -1e6, 1e6)).transpose()?.unwrap_or(pqd);
-    let force = a.get("force").map(|s| numbers::<2>("force", s, -1e6, 1e6)).transpose()?.unwrap_or([1.0, 0.0]);
+    let qdot = a
+        .get("qdot")
+        .map(|s| numbers::<2>("qdot", s, -1e6, 1e6))
+        .transpose()?
+        .unwrap_or(pqd);
+    let force = a
+        .get("force")
+        .map(|s| numbers::<2>("force", s, -1e6, 1e6))
+        .transpose()?
+        .unwrap_or([1.0, 0.0]);
     let arm = cspace::Arm::try_new(lengths.to_vec(), 0.0).map_err(|e| e.to_string())?;
     let j = cspace::jacobian::jacobian2(&arm, [rad(q[0]), rad(q[1])]);
     let (s1, s2) = cspace::jacobian::singular_values(&j);

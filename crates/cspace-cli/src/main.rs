@@ -54,7 +54,14 @@ impl Args {
         while let Some(a) = it.next() {
             if let Some(name) = a.strip_prefix("--") {
                 if !known.contains(&name) {
-                    return Err(format!("unknown option --{name}; this command accepts {}", known.iter().map(|k| format!("--{k}")).collect::<Vec<_>>().join(", ")));
+                    return Err(format!(
+                        "unknown option --{name}; this command accepts {}",
+                        known
+                            .iter()
+                            .map(|k| format!("--{k}"))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ));
                 }
                 let v = it.next().ok_or_else(|| format!("--{name} needs a value"))?;
                 flags.push((name.to_string(), v.clone()));
@@ -65,12 +72,18 @@ impl Args {
         Ok(Args { flags, positional })
     }
     pub fn get(&self, name: &str) -> Option<&str> {
-        self.flags.iter().rev().find(|(k, _)| k == name).map(|(_, v)| v.as_str())
+        self.flags
+            .iter()
+            .rev()
+            .find(|(k, _)| k == name)
+            .map(|(_, v)| v.as_str())
     }
 }
 
 fn run(args: &[String]) -> Result<Value, String> {
-    let Some(cmd) = args.first() else { return Err("help".into()) };
+    let Some(cmd) = args.first() else {
+        return Err("help".into());
+    };
     let rest = &args[1..];
     match cmd.as_str() {
         "--help" | "-h" | "help" => Err("help".into()),

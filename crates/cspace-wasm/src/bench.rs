@@ -21,8 +21,19 @@ impl BenchKernel {
     #[wasm_bindgen(constructor)]
     pub fn new(preset: &str, engine: &str) -> Result<BenchKernel, JsError> {
         let scene = cspace::presets::scene(preset).ok_or_else(|| JsError::new("unknown preset"))?;
-        let engine = if engine == "per-cell" { Engine::PerCell } else { Engine::Fast };
-        Ok(BenchKernel { raster: Rasterizer::new(scene.n1, scene.n2), pixels: vec![0; scene.n1 * scene.n2], scene, engine, qo: Components::new(), free: Components::new() })
+        let engine = if engine == "per-cell" {
+            Engine::PerCell
+        } else {
+            Engine::Fast
+        };
+        Ok(BenchKernel {
+            raster: Rasterizer::new(scene.n1, scene.n2),
+            pixels: vec![0; scene.n1 * scene.n2],
+            scene,
+            engine,
+            qo: Components::new(),
+            free: Components::new(),
+        })
     }
     /// Rasterize the whole scene; returns the occupied count (so the work cannot be optimized away).
     pub fn raster(&mut self) -> usize {

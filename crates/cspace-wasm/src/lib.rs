@@ -22,5 +22,8 @@ pub(crate) fn js_err(e: impl core::fmt::Display) -> JsError {
 /// The names of the scene presets, for the elements' validation messages.
 #[wasm_bindgen(js_name = scenePresets)]
 pub fn scene_presets() -> Vec<JsValue> {
-    cspace::presets::SCENE_PRESETS.iter().map(|s| JsValue::from_str(s)).collect()
+    cspace::presets::SCENE_PRESETS
+        .iter()
+        .map(|s| JsValue::from_str(s))
+        .collect()
 }

@@ -6,6 +6,11 @@ use cspace::rng::SplitMix64;
 use cspace::{presets, v2, Scene, Vec2, T2};
 use serde::Serialize;
 
+/// Degrees for display: cell centres are whole (or even) degrees, shown without rounding noise.
+fn deg9(x: f64) -> f64 {
+    (deg(x) * 1e9).round() / 1e9
+}
+
 /// What a pointer grabbed on the workspace.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Grab {
@@ -85,6 +90,7 @@ pub struct QueryEnd {
 /// The Morph's state.
 #[derive(Debug, Clone)]
 pub struct MorphModel {
+    /// The scene; its arm's link radius is the widget's thickness.
     pub scene: Scene,
     pub thickness: f64,
     raster: Rasterizer,
@@ -141,7 +147,10 @@ impl MorphModel {
     /// When the name is not a scene preset.
     pub fn from_preset(name: &str) -> Result<Self, String> {
         presets::scene(name).map(Self::new).ok_or_else(|| {
-            format!("preset \"{name}\" is not a Workbench preset; use one of: {}", presets::SCENE_PRESETS.join(", "))
+            format!(
+                "preset \"{name}\" is not a Workbench preset; use one of: {}",
+                presets::SCENE_PRESETS.join(", ")
+            )
         })
     }
 
@@ -157,21 +166,16 @@ impl MorphModel {
         Ok(())
     }
 
-    fn effective_scene(&self) -> (f64, f64) {
-        (self.thickness - self.scene.arm.radius(), self.thickness)
-    }
-
     /// Rasterize every obstacle and relabel.
     pub fn recompute_all(&mut self) {
-        let (thicken, _) = self.effective_scene();
-        self.raster.rasterize(&self.scene, thicken, Engine::Fast);
+        self.raster.rasterize(&self.scene, 0.0, Engine::Fast);
         self.relabel();
     }
 
     /// Rasterize only obstacle k (QO(A ∪ B) = QO(A) ∪ QO(B)) and relabel.
     pub fn recompute_obstacle(&mut self, k: usize) {
-        let (thicken, _) = self.effective_scene();
-        self.raster.update_obstacle(&self.scene, thicken, Engine::Fast, k);
+        self.raster
+            .update_obstacle(&self.scene, 0.0, Engine::Fast, k);
         self.relabel();
     }
 
@@ -201,7 +205,9 @@ impl MorphModel {
         } else if degrees == 2.0 {
             180
         } else {
-            return Err(format!("resolution {degrees} is not accepted; use 1 or 2 (degrees per cell)"));
+            return Err(format!(
+                "resolution {degrees} is not accepted; use 1 or 2 (degrees per cell)"
+            ));
         };
         if self.scene.n1 != n || self.scene.n2 != n {
             self.scene.n1 = n;
@@ -217,18 +223,21 @@ impl MorphModel {
     /// Outside that range or not finite.
     pub fn set_thickness(&mut self, r: f64) -> Result<(), String> {
         if !r.is_finite() || !(0.0..=THICKNESS_MAX).contains(&r) {
-            return Err(format!("thickness {r} is not accepted; give a link radius between 0 and {THICKNESS_MAX} m"));
+            return Err(format!(
+                "thickness {r} is not accepted; give a link radius between 0 and {THICKNESS_MAX} m"
+            ));
         }
         if r != self.thickness {
             self.thickness = r;
+            self.scene.arm = self.scene.arm.with_radius(r).map_err(|e| e.to_string())?;
             self.recompute_all();
         }
         Ok(())
     }
 
-    /// The arm at the current thickness.
-    pub fn arm(&self) -> cspace::Arm {
-        self.scene.arm.with_radius(self.thickness).unwrap_or_else(|_| self.scene.arm.clone())
+    /// The arm (its link radius is the thickness).
+    pub fn arm(&self) -> &cspace::Arm {
+        &self.scene.arm
     }
 
     /// Joints (base, elbow, …, tip) at q.
@@ -243,7 +252,8 @@ impl MorphModel {
         let mut out = Vec::new();
         for k in 0..arm.links() {
             for (o, ob) in self.scene.obstacles.iter().enumerate() {
-                if cspace::raster::capsule_hits(joints[k], joints[k + 1], arm.radius(), &ob.polygon) {
+                if cspace::raster::capsule_hits(joints[k], joints[k + 1], arm.radius(), &ob.polygon)
+                {
                     out.push((k, o));
                 }
             }
@@ -329,8 +339,14 @@ impl MorphModel {
         let (l1, l2) = (ls[0], ls[1]);
         let d = norm(p);
         let (lo, hi) = ((l1 - l2).abs() + 1e-9, l1 + l2 - 1e-9);
-        let target = if d < 1e-12 { v2(lo.max(1e-6), 0.0) } else { p * (d.clamp(lo, hi) / d) };
-        let two = cspace::Arm::try_new(vec![l1, l2], 0.0).ok().and_then(|a| a.ik2(target));
+        let target = if d < 1e-12 {
+            v2(lo.max(1e-6), 0.0)
+        } else {
+            p * (d.clamp(lo, hi) / d)
+        };
+        let two = cspace::Arm::try_new(vec![l1, l2], 0.0)
+            .ok()
+            .and_then(|a| a.ik2(target));
         match two {
             Some([up, down]) => {
                 self.q = if self.elbow_up { up } else { down };
@@ -361,14 +377,28 @@ impl MorphModel {
 
     fn seed_play(&mut self, seed: u64) {
         let mut rng = SplitMix64::new(seed);
-        self.play_phase = [rng.range(0.0, 6.28), rng.range(0.0, 6.28), rng.range(0.0, 6.28)];
-        self.play_origin = self.scene.obstacles.first().map(|o| o.polygon.centroid()).unwrap_or_default();
+        self.play_phase = [
+            rng.range(0.0, cspace::math::TAU),
+            rng.range(0.0, cspace::math::TAU),
+            rng.range(0.0, cspace::math::TAU),
+        ];
+        self.play_origin = self
+            .scene
+            .obstacles
+            .first()
+            .map(|o| o.polygon.centroid())
+            .unwrap_or_default();
     }
 
     /// Start or stop the seeded path: the first obstacle slides on a Lissajous curve while the arm sweeps.
     pub fn set_playing(&mut self, on: bool) {
         if on && !self.playing {
-            self.play_origin = self.scene.obstacles.first().map(|o| o.polygon.centroid()).unwrap_or_default();
+            self.play_origin = self
+                .scene
+                .obstacles
+                .first()
+                .map(|o| o.polygon.centroid())
+                .unwrap_or_default();
             self.play_t = 0.0;
         }
         self.playing = on;
@@ -383,8 +413,14 @@ impl MorphModel {
         let t = self.play_t;
         let [a, b, _c] = self.play_phase;
         let o = self.play_origin;
-        let c = v2(o.x + 0.35 * cspace::math::sin(0.7 * t + a) - 0.35 * cspace::math::sin(a), o.y + 0.3 * cspace::math::sin(0.45 * t + b) - 0.3 * cspace::math::sin(b));
-        self.q = T2::new(self.q.th1() + 0.6 * dt.clamp(0.0, 0.25), wrap_pi(self.q.th2() + 0.25 * dt.clamp(0.0, 0.25)));
+        let c = v2(
+            o.x + 0.35 * cspace::math::sin(0.7 * t + a) - 0.35 * cspace::math::sin(a),
+            o.y + 0.3 * cspace::math::sin(0.45 * t + b) - 0.3 * cspace::math::sin(b),
+        );
+        self.q = T2::new(
+            self.q.th1() + 0.6 * dt.clamp(0.0, 0.25),
+            wrap_pi(self.q.th2() + 0.25 * dt.clamp(0.0, 0.25)),
+        );
         self.move_obstacle_to(0, c)
     }
 
@@ -397,7 +433,11 @@ impl MorphModel {
         let end = |t: T2| {
             let (i, j) = g.nearest_cell(t);
             let c = self.free.label_at(i, j);
-            QueryEnd { q: [deg(g.theta1(i)), deg(g.theta2(j))], free: c.is_some(), component: c }
+            QueryEnd {
+                q: [deg9(g.theta1(i)), deg9(g.theta2(j))],
+                free: c.is_some(),
+                component: c,
+            }
         };
         let (start, goal) = match self.scene.query {
             Some(q) => (Some(end(q.start)), Some(end(q.goal))),
@@ -420,14 +460,24 @@ impl MorphModel {
             free_components: self.free.count(),
             touches_seam: bits.touches_seam(),
             row_counts: bits.row_counts(),
-            q: [deg(self.q.th1()), deg(self.q.th2())],
+            q: [deg9(self.q.th1()), deg9(self.q.th2())],
             tip: [tip.x, tip.y],
             elbow_up: self.elbow_up,
             collides: !contacts.is_empty(),
-            contacts: contacts.iter().map(|&(l, o)| LinkContact { link: l + 1, obstacle: names(o) }).collect(),
+            contacts: contacts
+                .iter()
+                .map(|&(l, o)| LinkContact {
+                    link: l + 1,
+                    obstacle: names(o),
+                })
+                .collect(),
             hover: self.hover.map(|h| {
                 let (i, _) = g.nearest_cell(h);
-                HoverReadout { q: [deg(h.th1()), deg(h.th2())], row_count: bits.row_count(i), collides: !self.contacts(h).is_empty() }
+                HoverReadout {
+                    q: [deg9(h.th1()), deg9(h.th2())],
+                    row_count: bits.row_count(i),
+                    collides: !self.contacts(h).is_empty(),
+                }
             }),
             hovered_obstacle: self.hovered_obstacle.map(names),
             obstacles: self
@@ -461,9 +511,15 @@ mod tests {
     fn micro_and_lab_readouts() {
         let m = MorphModel::from_preset("micro").unwrap();
         let r = m.readout();
-        assert_eq!((r.occupied, r.qo_components, r.row_counts[180]), (2015, 1, 29));
+        assert_eq!(
+            (r.occupied, r.qo_components, r.row_counts[180]),
+            (2015, 1, 29)
+        );
         let lab = MorphModel::from_preset("lab").unwrap().readout();
-        assert_eq!((lab.qo_components, lab.free_components, lab.same_component), (3, 2, Some(false)));
+        assert_eq!(
+            (lab.qo_components, lab.free_components, lab.same_component),
+            (3, 2, Some(false))
+        );
         assert!((lab.percent - 33.5).abs() < 0.05);
         assert!(MorphModel::from_preset("nope").is_err());
     }
@@ -477,7 +533,8 @@ mod tests {
         m.release();
         assert_eq!(*m.raster().combined(), rasterize_per_cell(&m.scene, 0.0));
         m.set_thickness(0.08).unwrap();
-        assert_eq!(*m.raster().combined(), rasterize_per_cell(&m.scene, 0.05));
+        assert_eq!(m.scene.arm.radius(), 0.08);
+        assert_eq!(*m.raster().combined(), rasterize_per_cell(&m.scene, 0.0));
         assert!(m.set_thickness(0.5).is_err() && m.thickness == 0.08);
         assert!(m.set_resolution(3.0).is_err());
         m.set_resolution(2.0).unwrap();
@@ -501,7 +558,9 @@ mod tests {
     #[test]
     fn bad_scene_keeps_the_old_one() {
         let mut m = MorphModel::from_preset("micro").unwrap();
-        let err = m.set_scene_json("{\"arm\": {\"lengths\": [1]}, \"obstacles\": []}").unwrap_err();
+        let err = m
+            .set_scene_json("{\"arm\": {\"lengths\": [1]}, \"obstacles\": []}")
+            .unwrap_err();
         assert!(err.contains("arm.lengths"), "{err}");
         assert_eq!(m.readout().occupied, 2015);
     }

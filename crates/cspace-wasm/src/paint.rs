@@ -34,7 +34,15 @@ pub struct Morph {
 
 impl Morph {
     fn wrap(model: MorphModel) -> Morph {
-        let mut m = Morph { model, ws: View::new(300.0, 300.0, 0.0, 0.0, 2.2), chart: Chart::new(300.0, 300.0), dpr: 1.0, focus: Focus::All, pixels: Vec::new(), offscreen: None };
+        let mut m = Morph {
+            model,
+            ws: View::new(300.0, 300.0, 0.0, 0.0, 2.2),
+            chart: Chart::new(300.0, 300.0),
+            dpr: 1.0,
+            focus: Focus::All,
+            pixels: Vec::new(),
+            offscreen: None,
+        };
         m.fit_view(300.0, 300.0);
         m
     }
@@ -56,13 +64,17 @@ impl Morph {
     /// A Morph on a scene preset (`micro`, `workbench`, `lab`).
     #[wasm_bindgen(constructor)]
     pub fn new(preset: &str) -> Result<Morph, JsError> {
-        MorphModel::from_preset(preset).map(Morph::wrap).map_err(js_err)
+        MorphModel::from_preset(preset)
+            .map(Morph::wrap)
+            .map_err(js_err)
     }
 
     /// A Morph on an author's scene (JSON in the scene format).
     #[wasm_bindgen(js_name = fromScene)]
     pub fn from_scene(json: &str) -> Result<Morph, JsError> {
-        cspace::Scene::from_json(json).map(|s| Morph::wrap(MorphModel::new(s))).map_err(js_err)
+        cspace::Scene::from_json(json)
+            .map(|s| Morph::wrap(MorphModel::new(s)))
+            .map_err(js_err)
     }
 
     /// Replace the scene; on error the previous scene stays.
@@ -99,7 +111,11 @@ impl Morph {
     pub fn resize(&mut self, ws_w: f64, ws_h: f64, chart_w: f64, chart_h: f64, dpr: f64) {
         self.fit_view(ws_w.max(1.0), ws_h.max(1.0));
         self.chart = Chart::new(chart_w.max(1.0), chart_h.max(1.0));
-        self.dpr = if dpr.is_finite() && dpr > 0.0 { dpr.min(4.0) } else { 1.0 };
+        self.dpr = if dpr.is_finite() && dpr > 0.0 {
+            dpr.min(4.0)
+        } else {
+            1.0
+        };
     }
 
     /// Pointer down on the workspace: "tip", "obstacle" or "none".
@@ -177,13 +193,20 @@ impl Morph {
 
     #[wasm_bindgen(js_name = obstacleName)]
     pub fn obstacle_name(&self, k: usize) -> String {
-        self.model.scene.obstacles.get(k).map(|o| o.name.clone()).unwrap_or_default()
+        self.model
+            .scene
+            .obstacles
+            .get(k)
+            .map(|o| o.name.clone())
+            .unwrap_or_default()
     }
 
     /// Keyboard focus on obstacle k (or none with k out of range).
     #[wasm_bindgen(js_name = focusObstacle)]
     pub fn focus_obstacle(&mut self, k: i32) {
-        self.model.focused_obstacle = usize::try_from(k).ok().filter(|&k| k < self.model.scene.obstacles.len());
+        self.model.focused_obstacle = usize::try_from(k)
+            .ok()
+            .filter(|&k| k < self.model.scene.obstacles.len());
     }
 
     /// Move obstacle k by (dx, dy) metres.
@@ -242,10 +265,26 @@ impl Morph {
         };
     }
 
+    /// A world point (metres) in workspace CSS pixels: [x, y].
+    #[wasm_bindgen(js_name = worldToScreen)]
+    pub fn world_to_screen(&self, x: f64, y: f64) -> Vec<f64> {
+        let (a, b) = self.ws.to_screen(x, y);
+        vec![a, b]
+    }
+
+    /// A configuration (degrees) in chart CSS pixels: [x, y].
+    #[wasm_bindgen(js_name = chartToScreen)]
+    pub fn chart_to_screen(&self, d1: f64, d2: f64) -> Vec<f64> {
+        let (a, b) = self.chart.to_screen(d1, d2);
+        vec![a, b]
+    }
+
     /// Paint both canvases.
     pub fn paint(&mut self, ws: &Ctx, chart: &Ctx) -> Result<(), JsError> {
-        self.paint_workspace(ws).map_err(|e| JsError::new(&format!("{e:?}")))?;
-        self.paint_chart(chart).map_err(|e| JsError::new(&format!("{e:?}")))
+        self.paint_workspace(ws)
+            .map_err(|e| JsError::new(&format!("{e:?}")))?;
+        self.paint_chart(chart)
+            .map_err(|e| JsError::new(&format!("{e:?}")))
     }
 }
 
@@ -324,7 +363,10 @@ impl Morph {
         }
         let model = &self.model;
         let ls = model.scene.arm.lengths();
-        let (outer, inner) = (model.scene.arm.reach(), (ls[0] - ls[1..].iter().sum::<f64>()).abs());
+        let (outer, inner) = (
+            model.scene.arm.reach(),
+            (ls[0] - ls[1..].iter().sum::<f64>()).abs(),
+        );
         // The reach annulus.
         ctx.set_global_alpha(alpha_for(self.focus, Focus::Robot));
         let (cx, cy) = self.ws.to_screen(0.0, 0.0);
@@ -343,7 +385,8 @@ impl Morph {
         ctx.set_global_alpha(alpha_for(self.focus, Focus::Obstacle));
         ctx.set_font("12px system-ui, sans-serif");
         for (k, o) in model.scene.obstacles.iter().enumerate() {
-            let hot = model.hovered_obstacle == Some(k) || matches!(model.grab, Grab::Obstacle(g, _) if g == k);
+            let hot = model.hovered_obstacle == Some(k)
+                || matches!(model.grab, Grab::Obstacle(g, _) if g == k);
             self.path_polygon(ctx, o.polygon.vertices());
             ctx.set_fill_style_str(if hot { SLATE_HOT_CSS } else { SLATE_CSS });
             ctx.fill();
@@ -353,7 +396,11 @@ impl Morph {
                 ctx.stroke();
             }
             let c = o.polygon.centroid();
-            let top = o.polygon.vertices().iter().fold(f64::NEG_INFINITY, |m, v| m.max(v.y));
+            let top = o
+                .polygon
+                .vertices()
+                .iter()
+                .fold(f64::NEG_INFINITY, |m, v| m.max(v.y));
             let (lx, ly) = self.ws.to_screen(c.x, top);
             ctx.set_fill_style_str(INK_CSS);
             ctx.set_text_align("center");
@@ -365,7 +412,17 @@ impl Morph {
         if let Some(hq) = model.hover {
             let hit = !model.contacts(hq).is_empty();
             let joints = model.joints(hq);
-            self.draw_arm(ctx, &joints, width, if hit { "rgba(224, 142, 11, 0.75)" } else { "rgba(37, 99, 235, 0.45)" }, true)?;
+            self.draw_arm(
+                ctx,
+                &joints,
+                width,
+                if hit {
+                    "rgba(224, 142, 11, 0.75)"
+                } else {
+                    "rgba(37, 99, 235, 0.45)"
+                },
+                true,
+            )?;
         }
         // The arm at q: colliding links outlined in amber.
         let joints = model.joints(model.q);
@@ -403,7 +460,9 @@ impl Morph {
                 return Ok(c.clone());
             }
         }
-        let doc = web_sys::window().and_then(|w| w.document()).ok_or("no document")?;
+        let doc = web_sys::window()
+            .and_then(|w| w.document())
+            .ok_or("no document")?;
         let c: HtmlCanvasElement = doc.create_element("canvas")?.dyn_into()?;
         c.set_width(n2 as u32);
         c.set_height(n1 as u32);
@@ -423,22 +482,44 @@ impl Morph {
         let (n1, n2) = (g.n1, g.n2);
         self.pixels.resize(n1 * n2, 0);
         let muted = self.focus != Focus::All && self.focus != Focus::CObstacle;
-        let (occ, free, hot) = if muted { (AMBER_MUTED, FREE_MUTED, AMBER_MUTED) } else { (AMBER, FREE, AMBER_HOT) };
+        let (occ, free, hot) = if muted {
+            (AMBER_MUTED, FREE_MUTED, AMBER_MUTED)
+        } else {
+            (AMBER, FREE, AMBER_HOT)
+        };
         let highlight = self.model.hovered_obstacle.or(match self.model.grab {
             Grab::Obstacle(k, _) => Some(k),
             _ => None,
         });
         let hl = highlight.and_then(|k| self.model.raster().obstacle_grid(k));
-        cspace::raster::paint_rgba(self.model.raster().combined(), hl, occ, free, hot, &mut self.pixels);
+        cspace::raster::paint_rgba(
+            self.model.raster().combined(),
+            hl,
+            occ,
+            free,
+            hot,
+            &mut self.pixels,
+        );
         let off = self.ensure_offscreen(n1, n2)?;
         let octx: Ctx = off.get_context("2d")?.ok_or("no 2d context")?.dyn_into()?;
         let bytes: &[u8] = bytemuck::cast_slice(&self.pixels);
-        let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(wasm_bindgen::Clamped(bytes), n2 as u32, n1 as u32)?;
+        let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+            wasm_bindgen::Clamped(bytes),
+            n2 as u32,
+            n1 as u32,
+        )?;
         octx.put_image_data(&img, 0.0, 0.0)?;
         ctx.set_image_smoothing_enabled(false);
         // Image (x = column j, y = row i) → chart (θ1 = row across, θ2 = column up).
         let (sx, sy) = (ch.size / n1 as f64, ch.size / n2 as f64);
-        ctx.set_transform(0.0, -sy * dpr, sx * dpr, 0.0, ch.left * dpr, (ch.top + ch.size) * dpr)?;
+        ctx.set_transform(
+            0.0,
+            -sy * dpr,
+            sx * dpr,
+            0.0,
+            ch.left * dpr,
+            (ch.top + ch.size) * dpr,
+        )?;
         ctx.draw_image_with_html_canvas_element(&off, 0.0, 0.0)?;
         ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0)?;
         // Frame, ticks and the identified edges (single arrows: left ≡ right; double arrows: bottom ≡ top).
@@ -495,7 +576,11 @@ impl Morph {
                 let (x, y) = ch.to_screen(e.q[0], e.q[1]);
                 ctx.begin_path();
                 ctx.arc(x, y, 6.0, 0.0, TAU)?;
-                ctx.set_fill_style_str(if label == "start" { "#15803d" } else { "#be123c" });
+                ctx.set_fill_style_str(if label == "start" {
+                    "#15803d"
+                } else {
+                    "#be123c"
+                });
                 ctx.fill();
                 ctx.set_fill_style_str(INK_CSS);
                 ctx.set_text_align("left");

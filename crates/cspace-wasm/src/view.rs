@@ -12,7 +12,13 @@ pub struct View {
 
 impl View {
     pub fn new(w: f64, h: f64, cx: f64, cy: f64, half: f64) -> Self {
-        View { w: w.max(1.0), h: h.max(1.0), cx, cy, half: half.max(1e-9) }
+        View {
+            w: w.max(1.0),
+            h: h.max(1.0),
+            cx,
+            cy,
+            half: half.max(1e-9),
+        }
     }
     /// CSS pixels per metre.
     pub fn scale(&self) -> f64 {
@@ -20,11 +26,17 @@ impl View {
     }
     pub fn to_screen(&self, x: f64, y: f64) -> (f64, f64) {
         let s = self.scale();
-        (self.w / 2.0 + (x - self.cx) * s, self.h / 2.0 - (y - self.cy) * s)
+        (
+            self.w / 2.0 + (x - self.cx) * s,
+            self.h / 2.0 - (y - self.cy) * s,
+        )
     }
     pub fn to_world(&self, px: f64, py: f64) -> (f64, f64) {
         let s = self.scale();
-        (self.cx + (px - self.w / 2.0) / s, self.cy - (py - self.h / 2.0) / s)
+        (
+            self.cx + (px - self.w / 2.0) / s,
+            self.cy - (py - self.h / 2.0) / s,
+        )
     }
 }
 
@@ -42,11 +54,20 @@ impl Chart {
     pub fn new(w: f64, h: f64) -> Self {
         let (ml, mb, mt, mr) = (34.0, 30.0, 10.0, 18.0);
         let size = (w - ml - mr).min(h - mt - mb).max(10.0);
-        Chart { w, h, left: ml, top: mt, size }
+        Chart {
+            w,
+            h,
+            left: ml,
+            top: mt,
+            size,
+        }
     }
     /// Degrees → CSS pixels.
     pub fn to_screen(&self, d1: f64, d2: f64) -> (f64, f64) {
-        (self.left + (d1 + 180.0) / 360.0 * self.size, self.top + (180.0 - d2) / 360.0 * self.size)
+        (
+            self.left + (d1 + 180.0) / 360.0 * self.size,
+            self.top + (180.0 - d2) / 360.0 * self.size,
+        )
     }
     /// CSS pixels → degrees, or `None` outside the square.
     pub fn to_deg(&self, px: f64, py: f64) -> Option<(f64, f64)> {

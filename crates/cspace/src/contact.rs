@@ -7,9 +7,15 @@ use crate::polygon::ConvexPolygon;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ContactKind {
     /// Type A: robot edge E^R_i on obstacle vertex o_j.
-    A { robot_edge: usize, obstacle_vertex: usize },
+    A {
+        robot_edge: usize,
+        obstacle_vertex: usize,
+    },
     /// Type B: obstacle edge E^W_j on robot vertex r_i.
-    B { obstacle_edge: usize, robot_vertex: usize },
+    B {
+        obstacle_edge: usize,
+        robot_vertex: usize,
+    },
 }
 
 impl ContactKind {
@@ -23,15 +29,27 @@ impl ContactKind {
     /// (robot index, obstacle index): the edge and vertex the contact names.
     pub fn indices(&self) -> (usize, usize) {
         match *self {
-            ContactKind::A { robot_edge, obstacle_vertex } => (robot_edge, obstacle_vertex),
-            ContactKind::B { obstacle_edge, robot_vertex } => (robot_vertex, obstacle_edge),
+            ContactKind::A {
+                robot_edge,
+                obstacle_vertex,
+            } => (robot_edge, obstacle_vertex),
+            ContactKind::B {
+                obstacle_edge,
+                robot_vertex,
+            } => (robot_vertex, obstacle_edge),
         }
     }
     /// The chapter's 1-based label: "E1R, o4" or "E4W, r2".
     pub fn label(&self) -> alloc::string::String {
         match *self {
-            ContactKind::A { robot_edge, obstacle_vertex } => alloc::format!("E{}R, o{}", robot_edge + 1, obstacle_vertex + 1),
-            ContactKind::B { obstacle_edge, robot_vertex } => alloc::format!("E{}W, r{}", obstacle_edge + 1, robot_vertex + 1),
+            ContactKind::A {
+                robot_edge,
+                obstacle_vertex,
+            } => alloc::format!("E{}R, o{}", robot_edge + 1, obstacle_vertex + 1),
+            ContactKind::B {
+                obstacle_edge,
+                robot_vertex,
+            } => alloc::format!("E{}W, r{}", obstacle_edge + 1, robot_vertex + 1),
         }
     }
 }
@@ -45,7 +63,11 @@ pub struct Contact {
 
 /// Applicable contacts at heading θ (F.3, F.5): only θ enters, because normals turn with the robot but do not move.
 /// Type A pairs come first (robot edge order), then Type B (obstacle edge order).
-pub fn applicable_contacts(robot: &ConvexPolygon, theta: f64, obstacle: &ConvexPolygon) -> Vec<ContactKind> {
+pub fn applicable_contacts(
+    robot: &ConvexPolygon,
+    theta: f64,
+    obstacle: &ConvexPolygon,
+) -> Vec<ContactKind> {
     let r = robot.transformed(0.0, 0.0, theta);
     let (nr, nw) = (r.len(), obstacle.len());
     let mut out = Vec::new();
@@ -55,7 +77,10 @@ pub fn applicable_contacts(robot: &ConvexPolygon, theta: f64, obstacle: &ConvexP
             let o = obstacle.vertex(j);
             let (prev, next) = (obstacle.vertex(j + nw - 1), obstacle.vertex(j + 1));
             if (prev - o).dot(&n) >= 0.0 && (next - o).dot(&n) >= 0.0 {
-                out.push(ContactKind::A { robot_edge: i, obstacle_vertex: j });
+                out.push(ContactKind::A {
+                    robot_edge: i,
+                    obstacle_vertex: j,
+                });
             }
         }
     }
@@ -65,7 +90,10 @@ pub fn applicable_contacts(robot: &ConvexPolygon, theta: f64, obstacle: &ConvexP
             let v = r.vertex(i);
             let (prev, next) = (r.vertex(i + nr - 1), r.vertex(i + 1));
             if (prev - v).dot(&n) >= 0.0 && (next - v).dot(&n) >= 0.0 {
-                out.push(ContactKind::B { obstacle_edge: j, robot_vertex: i });
+                out.push(ContactKind::B {
+                    obstacle_edge: j,
+                    robot_vertex: i,
+                });
             }
         }
     }
@@ -73,24 +101,48 @@ pub fn applicable_contacts(robot: &ConvexPolygon, theta: f64, obstacle: &ConvexP
 }
 
 /// f^R_ij(q) = n^R_i(θ)·(o_j − r_i(q)) (F.4) or f^W_ij(q) = n^W_j·(r_i(q) − o_j) (F.6), robot at pose (x, y, θ).
-pub fn contact_value(kind: ContactKind, robot: &ConvexPolygon, pose: (f64, f64, f64), obstacle: &ConvexPolygon) -> f64 {
+pub fn contact_value(
+    kind: ContactKind,
+    robot: &ConvexPolygon,
+    pose: (f64, f64, f64),
+    obstacle: &ConvexPolygon,
+) -> f64 {
     let r = robot.transformed(pose.0, pose.1, pose.2);
     match kind {
-        ContactKind::A { robot_edge: i, obstacle_vertex: j } => r.normal(i).dot(&(obstacle.vertex(j) - r.vertex(i))),
-        ContactKind::B { obstacle_edge: j, robot_vertex: i } => obstacle.normal(j).dot(&(r.vertex(i) - obstacle.vertex(j))),
+        ContactKind::A {
+            robot_edge: i,
+            obstacle_vertex: j,
+        } => r.normal(i).dot(&(obstacle.vertex(j) - r.vertex(i))),
+        ContactKind::B {
+            obstacle_edge: j,
+            robot_vertex: i,
+        } => obstacle.normal(j).dot(&(r.vertex(i) - obstacle.vertex(j))),
     }
 }
 
 /// The contact table at a pose: every applicable contact with its value (the F.7 table).
-pub fn contact_table(robot: &ConvexPolygon, pose: (f64, f64, f64), obstacle: &ConvexPolygon) -> Vec<Contact> {
+pub fn contact_table(
+    robot: &ConvexPolygon,
+    pose: (f64, f64, f64),
+    obstacle: &ConvexPolygon,
+) -> Vec<Contact> {
     applicable_contacts(robot, pose.2, obstacle)
         .into_iter()
-        .map(|kind| Contact { kind, value: contact_value(kind, robot, pose, obstacle) })
+        .map(|kind| Contact {
+            kind,
+            value: contact_value(kind, robot, pose, obstacle),
+        })
         .collect()
 }
 
 /// App. F.2: the robot at the pose meets the obstacle iff every applicable half-plane holds (f ≤ 0).
 /// One violated row is a certificate of separation: the supporting line that keeps the bodies apart.
-pub fn polygon_intersects(robot: &ConvexPolygon, pose: (f64, f64, f64), obstacle: &ConvexPolygon) -> bool {
-    contact_table(robot, pose, obstacle).iter().all(|c| c.value <= 0.0)
+pub fn polygon_intersects(
+    robot: &ConvexPolygon,
+    pose: (f64, f64, f64),
+    obstacle: &ConvexPolygon,
+) -> bool {
+    contact_table(robot, pose, obstacle)
+        .iter()
+        .all(|c| c.value <= 0.0)
 }

@@ -90,19 +90,31 @@ impl<'a> Rounded<'a> {
     }
     /// A polygon with radius 0.
     pub fn polygon(p: &'a ConvexPolygon) -> Self {
-        Rounded { core: Shape::Polygon(p.vertices()), radius: 0.0 }
+        Rounded {
+            core: Shape::Polygon(p.vertices()),
+            radius: 0.0,
+        }
     }
     /// The capsule segment [p, q] ⊕ disc(r).
     pub fn capsule(p: Vec2, q: Vec2, r: f64) -> Self {
-        Rounded { core: Shape::Segment(p, q), radius: r }
+        Rounded {
+            core: Shape::Segment(p, q),
+            radius: r,
+        }
     }
     /// The closed disc of radius r about c.
     pub fn disc(c: Vec2, r: f64) -> Self {
-        Rounded { core: Shape::Point(c), radius: r }
+        Rounded {
+            core: Shape::Point(c),
+            radius: r,
+        }
     }
     /// A single point.
     pub fn point(p: Vec2) -> Self {
-        Rounded { core: Shape::Point(p), radius: 0.0 }
+        Rounded {
+            core: Shape::Point(p),
+            radius: 0.0,
+        }
     }
     /// The radius actually used: max(radius, 0), NaN → 0.
     pub fn effective_radius(&self) -> f64 {
@@ -216,7 +228,13 @@ fn nearest_on_segment(w0: Vec2, w1: Vec2) -> (Vec2, SegPart) {
 impl Simplex {
     fn single(a: Vec2, b: Vec2) -> Self {
         let z = Vec2::zeros();
-        Simplex { w: [a - b, z, z], a: [a, z, z], b: [b, z, z], lambda: [1.0, 0.0, 0.0], n: 1 }
+        Simplex {
+            w: [a - b, z, z],
+            a: [a, z, z],
+            b: [b, z, z],
+            lambda: [1.0, 0.0, 0.0],
+            n: 1,
+        }
     }
 
     fn push(&mut self, a: Vec2, b: Vec2) {
@@ -243,7 +261,11 @@ impl Simplex {
             SegPart::Second => ([j, j], [1.0, 0.0]),
             SegPart::Interior(t) => ([i, j], [1.0 - t, t]),
         };
-        let m = if matches!(part, SegPart::Interior(_)) { 2 } else { 1 };
+        let m = if matches!(part, SegPart::Interior(_)) {
+            2
+        } else {
+            1
+        };
         let old = *self;
         for k in 0..m {
             self.w[k] = old.w[idx[k]];
@@ -272,13 +294,21 @@ impl Simplex {
                 let [w0, w1, w2] = self.w;
                 let (u, v, w) = (cross(w1, w2), cross(w2, w0), cross(w0, w1));
                 let s = u + v + w;
-                if (s > 0.0 && u >= 0.0 && v >= 0.0 && w >= 0.0) || (s < 0.0 && u <= 0.0 && v <= 0.0 && w <= 0.0) {
+                if (s > 0.0 && u >= 0.0 && v >= 0.0 && w >= 0.0)
+                    || (s < 0.0 && u <= 0.0 && v <= 0.0 && w <= 0.0)
+                {
                     self.lambda = [u / s, v / s, w / s];
                     return (Vec2::zeros(), true);
                 }
                 // Outside (or a degenerate triangle): the nearest point lies on an edge. Edges with the newest
                 // point first, so ties keep it.
-                let mut best = (f64::INFINITY, Vec2::zeros(), 1usize, 2usize, SegPart::Second);
+                let mut best = (
+                    f64::INFINITY,
+                    Vec2::zeros(),
+                    1usize,
+                    2usize,
+                    SegPart::Second,
+                );
                 for (i, j) in [(1usize, 2usize), (0, 2), (0, 1)] {
                     let (x, part) = nearest_on_segment(self.w[i], self.w[j]);
                     let xx = x.dot(&x);
@@ -305,7 +335,13 @@ impl Simplex {
 
 fn overlap_output(s: &Simplex, iterations: u32) -> GjkOutput {
     let (pa, _) = s.witnesses();
-    GjkOutput { distance: 0.0, intersecting: true, witness_a: pa, witness_b: pa, iterations }
+    GjkOutput {
+        distance: 0.0,
+        intersecting: true,
+        witness_a: pa,
+        witness_b: pa,
+        iterations,
+    }
 }
 
 fn separated_output(s: &Simplex, x: Vec2, ra: f64, rb: f64, iterations: u32) -> GjkOutput {
@@ -318,7 +354,13 @@ fn separated_output(s: &Simplex, x: Vec2, ra: f64, rb: f64, iterations: u32) -> 
         (pa, pb)
     };
     let r = ra + rb;
-    GjkOutput { distance: (d - r).max(0.0), intersecting: d <= r, witness_a: wa, witness_b: wb, iterations }
+    GjkOutput {
+        distance: (d - r).max(0.0),
+        intersecting: d <= r,
+        witness_a: wa,
+        witness_b: wb,
+        iterations,
+    }
 }
 
 /// GJK on the cores (App. F.5, Algorithm 23), calling `hook` once per iteration. Written once for [`gjk`] and
@@ -327,7 +369,11 @@ fn run<F: FnMut(&StepView)>(a: &Rounded, b: &Rounded, mut hook: F) -> GjkOutput 
     let (ra, rb) = (a.effective_radius(), b.effective_radius());
     let max_iter = (a.core.vertex_count() + b.core.vertex_count() + 16) as u32;
     let v0 = a.core.first() - b.core.first();
-    let d0 = if v0.x != 0.0 || v0.y != 0.0 { -v0 } else { Vec2::new(1.0, 0.0) };
+    let d0 = if v0.x != 0.0 || v0.y != 0.0 {
+        -v0
+    } else {
+        Vec2::new(1.0, 0.0)
+    };
     let mut s = Simplex::single(a.core.support(d0), b.core.support(-d0));
     // The previous iterate (simplex, x, ‖x‖²), kept to fall back on when ‖x‖ fails to decrease.
     let mut prev: Option<(Simplex, Vec2, f64)> = None;
@@ -349,11 +395,19 @@ fn run<F: FnMut(&StepView)>(a: &Rounded, b: &Rounded, mut hook: F) -> GjkOutput 
         let (za, zb) = (a.core.support(-x), b.core.support(x));
         let z = za - zb;
         let gap = if inside { 0.0 } else { xx - x.dot(&z) };
-        hook(&StepView { simplex: pre.w, len: pre.n, nearest: x, support_a: za, support_b: zb, gap });
+        hook(&StepView {
+            simplex: pre.w,
+            len: pre.n,
+            nearest: x,
+            support_a: za,
+            support_b: zb,
+            gap,
+        });
         if overlap {
             return overlap_output(&s, iterations);
         }
-        if gap <= GAP_REL_TOL * xx || pre.contains(z) || iterations >= max_iter || !gap.is_finite() {
+        if gap <= GAP_REL_TOL * xx || pre.contains(z) || iterations >= max_iter || !gap.is_finite()
+        {
             return separated_output(&s, x, ra, rb, iterations);
         }
         prev = Some((s, x, xx));
@@ -380,10 +434,11 @@ pub fn polygon_distance(a: &ConvexPolygon, b: &ConvexPolygon) -> GjkOutput {
 
 /// Range of p·d over the vertices.
 fn project(vs: &[Vec2], d: Vec2) -> (f64, f64) {
-    vs.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-        let t = v.dot(&d);
-        (lo.min(t), hi.max(t))
-    })
+    vs.iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            let t = v.dot(&d);
+            (lo.min(t), hi.max(t))
+        })
 }
 
 /// Separating-axis test on every edge normal of both polygons; closed sets, so touching intersects.
@@ -409,7 +464,11 @@ pub fn polygon_distance_bruteforce(a: &ConvexPolygon, b: &ConvexPolygon) -> f64 
         let mut best = f64::INFINITY;
         for &v in p.vertices() {
             for j in 0..q.len() {
-                best = best.min(crate::math::point_segment_dist_sq(v, q.vertex(j), q.vertex(j + 1)));
+                best = best.min(crate::math::point_segment_dist_sq(
+                    v,
+                    q.vertex(j),
+                    q.vertex(j + 1),
+                ));
             }
         }
         best
@@ -432,7 +491,11 @@ mod tests {
         let o = gjk(&Rounded::disc(v2(3.0, 0.0), 0.5), &Rounded::polygon(&sq));
         assert!((o.distance - 1.5).abs() < 1e-15, "{o:?}");
         assert!(!o.intersecting);
-        assert!((o.witness_a - v2(2.5, 0.0)).norm() < 1e-15 && (o.witness_b - v2(1.0, 0.0)).norm() < 1e-15, "{o:?}");
+        assert!(
+            (o.witness_a - v2(2.5, 0.0)).norm() < 1e-15
+                && (o.witness_b - v2(1.0, 0.0)).norm() < 1e-15,
+            "{o:?}"
+        );
     }
 
     #[test]
@@ -469,10 +532,16 @@ mod tests {
 
     #[test]
     fn gjk_nan_terminates() {
-        let o = gjk(&Rounded::point(v2(f64::NAN, 0.0)), &Rounded::capsule(v2(0.0, 0.0), v2(1.0, 0.0), 0.1));
+        let o = gjk(
+            &Rounded::point(v2(f64::NAN, 0.0)),
+            &Rounded::capsule(v2(0.0, 0.0), v2(1.0, 0.0), 0.1),
+        );
         assert!(o.iterations <= 19);
         let empty: [Vec2; 0] = [];
-        let o = gjk(&Rounded::new(Shape::Polygon(&empty), 0.0), &Rounded::point(v2(3.0, 4.0)));
+        let o = gjk(
+            &Rounded::new(Shape::Polygon(&empty), 0.0),
+            &Rounded::point(v2(3.0, 4.0)),
+        );
         assert_eq!(o.distance, 5.0);
     }
 }

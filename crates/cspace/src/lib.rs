@@ -17,6 +17,9 @@
 //! · [`doorway`] the disc room (§3.2.1, figure 3.5) · [`presets`] the chapter's scenes.
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
+// Index loops over parallel per-row arrays read better than zipped iterators here; `!(x > 0.0)` deliberately
+// rejects NaN too.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
 extern crate alloc;
 
@@ -39,7 +42,6 @@ pub use polygon::{ConvexPolygon, PolygonError};
 pub use raster::{BitGrid, Components, TorusGrid};
 pub use robot::{Arm, T2};
 pub use scene::{Obstacle, Scene, SceneError};
-
 
 /// A point or a vector of the plane, in metres.
 pub type Vec2 = nalgebra::Vector2<f64>;

@@ -90,7 +90,10 @@ impl ConvexPolygon {
         if vs.len() < 3 {
             return Err(PolygonError::TooFewVertices { distinct: vs.len() });
         }
-        let scale = vs.iter().fold(0.0f64, |m, v| m.max(v.x.abs()).max(v.y.abs())).max(1e-300);
+        let scale = vs
+            .iter()
+            .fold(0.0f64, |m, v| m.max(v.x.abs()).max(v.y.abs()))
+            .max(1e-300);
         let area = signed_area(&vs);
         if area.abs() <= 1e-14 * scale * scale {
             return Err(PolygonError::ZeroArea);
@@ -188,15 +191,21 @@ impl ConvexPolygon {
     /// The polygon moved by the pose (x, y, θ): v ↦ R(θ) v + (x, y). Rotation keeps it convex and CCW.
     pub fn transformed(&self, x: f64, y: f64, theta: f64) -> ConvexPolygon {
         let t = Vec2::new(x, y);
-        ConvexPolygon { verts: self.verts.iter().map(|&v| rotate(v, theta) + t).collect() }
+        ConvexPolygon {
+            verts: self.verts.iter().map(|&v| rotate(v, theta) + t).collect(),
+        }
     }
     /// The polygon translated by t.
     pub fn translated(&self, t: Vec2) -> ConvexPolygon {
-        ConvexPolygon { verts: self.verts.iter().map(|&v| v + t).collect() }
+        ConvexPolygon {
+            verts: self.verts.iter().map(|&v| v + t).collect(),
+        }
     }
     /// The same polygon without vertices that lie on the segment between their neighbours.
     pub fn without_collinear(&self) -> ConvexPolygon {
-        ConvexPolygon { verts: remove_collinear(&self.verts) }
+        ConvexPolygon {
+            verts: remove_collinear(&self.verts),
+        }
     }
     /// The support point: a vertex maximizing d · v.
     pub fn support(&self, d: Vec2) -> Vec2 {
@@ -269,7 +278,11 @@ pub fn remove_collinear(vs: &[Vec2]) -> Vec<Vec2> {
 /// Convex hull by Andrew's monotone chain, counterclockwise, without collinear points.
 /// Returns fewer than 3 points when the input is degenerate.
 pub fn convex_hull_points(points: &[Vec2]) -> Vec<Vec2> {
-    let mut pts: Vec<Vec2> = points.iter().copied().filter(|p| p.x.is_finite() && p.y.is_finite()).collect();
+    let mut pts: Vec<Vec2> = points
+        .iter()
+        .copied()
+        .filter(|p| p.x.is_finite() && p.y.is_finite())
+        .collect();
     pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
     pts.dedup();
     if pts.len() < 3 {
@@ -278,8 +291,11 @@ pub fn convex_hull_points(points: &[Vec2]) -> Vec<Vec2> {
     let mut hull: Vec<Vec2> = Vec::with_capacity(2 * pts.len());
     for pass in 0..2 {
         let start = hull.len();
-        let iter: alloc::boxed::Box<dyn Iterator<Item = &Vec2>> =
-            if pass == 0 { alloc::boxed::Box::new(pts.iter()) } else { alloc::boxed::Box::new(pts.iter().rev()) };
+        let iter: alloc::boxed::Box<dyn Iterator<Item = &Vec2>> = if pass == 0 {
+            alloc::boxed::Box::new(pts.iter())
+        } else {
+            alloc::boxed::Box::new(pts.iter().rev())
+        };
         for &p in iter {
             while hull.len() >= start + 2 {
                 let (a, b) = (hull[hull.len() - 2], hull[hull.len() - 1]);
@@ -321,23 +337,40 @@ mod tests {
 
     #[test]
     fn constructor_reasons() {
-        assert_eq!(ConvexPolygon::try_new(alloc::vec![v2(0., 0.), v2(1., 0.)]), Err(PolygonError::TooFewVertices { distinct: 2 }));
+        assert_eq!(
+            ConvexPolygon::try_new(alloc::vec![v2(0., 0.), v2(1., 0.)]),
+            Err(PolygonError::TooFewVertices { distinct: 2 })
+        );
         assert_eq!(
             ConvexPolygon::try_new(alloc::vec![v2(0., 0.), v2(0., 1.), v2(1., 0.)]),
             Err(PolygonError::Clockwise)
         );
         assert_eq!(
-            ConvexPolygon::try_new(alloc::vec![v2(0., 0.), v2(2., 0.), v2(1., 0.2), v2(2., 2.), v2(0., 2.)]),
+            ConvexPolygon::try_new(alloc::vec![
+                v2(0., 0.),
+                v2(2., 0.),
+                v2(1., 0.2),
+                v2(2., 2.),
+                v2(0., 2.)
+            ]),
             Err(PolygonError::NotConvex { vertex: 2 })
         );
-        assert_eq!(ConvexPolygon::try_new(alloc::vec![v2(0., 0.), v2(1., 0.), v2(2., 0.)]), Err(PolygonError::ZeroArea));
+        assert_eq!(
+            ConvexPolygon::try_new(alloc::vec![v2(0., 0.), v2(1., 0.), v2(2., 0.)]),
+            Err(PolygonError::ZeroArea)
+        );
         assert_eq!(
             ConvexPolygon::try_new(alloc::vec![v2(0., f64::NAN), v2(1., 0.), v2(2., 1.)]),
             Err(PolygonError::NonFinite { vertex: 0 })
         );
         // A pentagram's vertex order turns left at every vertex but winds twice.
-        let star: Vec<Vec2> = (0..5).map(|k| crate::math::unit(k as f64 * 4.0 * PI / 5.0)).collect();
-        assert_eq!(ConvexPolygon::try_new(star), Err(PolygonError::SelfIntersecting));
+        let star: Vec<Vec2> = (0..5)
+            .map(|k| crate::math::unit(k as f64 * 4.0 * PI / 5.0))
+            .collect();
+        assert_eq!(
+            ConvexPolygon::try_new(star),
+            Err(PolygonError::SelfIntersecting)
+        );
     }
 
     #[test]
@@ -348,9 +381,18 @@ mod tests {
         assert_eq!(s.normal(0), v2(0.0, -1.0));
         assert!(s.contains(v2(1.0, 1.5)) && !s.contains(v2(0.99, 1.5)));
         assert!(s.half_plane(1, v2(3.0, 1.5)) > 0.0);
-        let h = convex_hull(&[v2(0., 0.), v2(1., 0.), v2(0.5, 0.5), v2(1., 1.), v2(0., 1.), v2(0.5, 0.)]).unwrap();
+        let h = convex_hull(&[
+            v2(0., 0.),
+            v2(1., 0.),
+            v2(0.5, 0.5),
+            v2(1., 1.),
+            v2(0., 1.),
+            v2(0.5, 0.),
+        ])
+        .unwrap();
         assert_eq!(h.len(), 4);
-        let c = ConvexPolygon::try_new(alloc::vec![v2(0., 0.), v2(1., 0.), v2(2., 0.), v2(2., 2.)]).unwrap();
+        let c = ConvexPolygon::try_new(alloc::vec![v2(0., 0.), v2(1., 0.), v2(2., 0.), v2(2., 2.)])
+            .unwrap();
         assert_eq!(c.without_collinear().len(), 3);
     }
 }

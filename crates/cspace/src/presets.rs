@@ -10,10 +10,22 @@ use crate::{v2, Vec2};
 /// The names `Scene` presets answer to.
 pub const SCENE_PRESETS: [&str; 3] = ["micro", "workbench", "lab"];
 /// Every preset name, scenes and the other widgets' presets.
-pub const ALL_PRESETS: [&str; 8] = ["micro", "workbench", "lab", "doorway", "contacts_f7", "star", "inflate", "jacobian"];
+pub const ALL_PRESETS: [&str; 8] = [
+    "micro",
+    "workbench",
+    "lab",
+    "doorway",
+    "contacts_f7",
+    "star",
+    "inflate",
+    "jacobian",
+];
 
 fn rect(name: &str, r: [f64; 4]) -> Obstacle {
-    Obstacle { name: name.to_string(), polygon: ConvexPolygon::try_rect(r[0], r[1], r[2], r[3]).expect("preset rects are valid") }
+    Obstacle {
+        name: name.to_string(),
+        polygon: ConvexPolygon::try_rect(r[0], r[1], r[2], r[3]).expect("preset rects are valid"),
+    }
 }
 
 fn arm(lengths: [f64; 2], radius: f64) -> Arm {
@@ -25,20 +37,43 @@ pub fn scene(name: &str) -> Option<Scene> {
     let post = || rect("post", [1.35, -0.05, 1.45, 0.05]);
     let shelf = || rect("shelf", [-1.0, -1.5, -0.2, -1.45]);
     let (arm, obstacles, query) = match name {
-        "micro" => (arm([1.0, 1.0], 0.0), alloc::vec![rect("square", [1.4, -0.1, 1.6, 0.1])], None),
-        "workbench" => (arm([1.0, 1.0], 0.03), alloc::vec![rect("block", [0.5, 1.0, 1.0, 1.5]), post(), shelf()], None),
+        "micro" => (
+            arm([1.0, 1.0], 0.0),
+            alloc::vec![rect("square", [1.4, -0.1, 1.6, 0.1])],
+            None,
+        ),
+        "workbench" => (
+            arm([1.0, 1.0], 0.03),
+            alloc::vec![rect("block", [0.5, 1.0, 1.0, 1.5]), post(), shelf()],
+            None,
+        ),
         "lab" => (
             arm([1.0, 1.0], 0.03),
-            alloc::vec![rect("block", [0.55, 0.15, 0.95, 0.55]), rect("clamp", [-0.7, 0.4, -0.4, 0.7]), post(), shelf()],
-            Some(Query { start: T2::from_deg(90.0, 57.0), goal: T2::from_deg(-90.0, 57.0) }),
+            alloc::vec![
+                rect("block", [0.55, 0.15, 0.95, 0.55]),
+                rect("clamp", [-0.7, 0.4, -0.4, 0.7]),
+                post(),
+                shelf()
+            ],
+            Some(Query {
+                start: T2::from_deg(90.0, 57.0),
+                goal: T2::from_deg(-90.0, 57.0),
+            }),
         ),
         _ => return None,
     };
-    Some(Scene { arm, obstacles, n1: 360, n2: 360, query })
+    Some(Scene {
+        arm,
+        obstacles,
+        n1: 360,
+        n2: 360,
+        query,
+    })
 }
 
 fn poly(vs: &[[f64; 2]]) -> ConvexPolygon {
-    ConvexPolygon::try_new(vs.iter().map(|p| v2(p[0], p[1])).collect()).expect("preset polygons are valid")
+    ConvexPolygon::try_new(vs.iter().map(|p| v2(p[0], p[1])).collect())
+        .expect("preset polygons are valid")
 }
 
 /// `contacts_f7`: Choset's figure F.7 with numbers: (robot, obstacle, θ, qa, qb).
@@ -64,7 +99,11 @@ pub fn star() -> (ConvexPolygon, ConvexPolygon, [f64; 2], usize) {
 
 /// `inflate`: the square [1, 2]², radius 0.5, chord counts 32 and 720.
 pub fn inflate() -> (ConvexPolygon, f64, [usize; 2]) {
-    (poly(&[[1.0, 1.0], [2.0, 1.0], [2.0, 2.0], [1.0, 2.0]]), 0.5, [32, 720])
+    (
+        poly(&[[1.0, 1.0], [2.0, 1.0], [2.0, 2.0], [1.0, 2.0]]),
+        0.5,
+        [32, 720],
+    )
 }
 
 /// `jacobian`: lengths, q in degrees, q̇, and the θ2 of the ellipse exercise (degrees).
@@ -74,5 +113,7 @@ pub fn jacobian() -> ([f64; 2], [f64; 2], [f64; 2], f64) {
 
 /// The names of the obstacles of a scene preset (for listings).
 pub fn obstacle_names(name: &str) -> Vec<alloc::string::String> {
-    scene(name).map(|s| s.obstacles.into_iter().map(|o| o.name).collect()).unwrap_or_default()
+    scene(name)
+        .map(|s| s.obstacles.into_iter().map(|o| o.name).collect())
+        .unwrap_or_default()
 }

@@ -62,7 +62,12 @@ pub struct BitGrid {
 impl BitGrid {
     pub fn new(n1: usize, n2: usize) -> Self {
         let wpr = n2.div_ceil(64);
-        BitGrid { n1, n2, wpr, bits: alloc::vec![0; n1 * wpr] }
+        BitGrid {
+            n1,
+            n2,
+            wpr,
+            bits: alloc::vec![0; n1 * wpr],
+        }
     }
     pub fn n1(&self) -> usize {
         self.n1
@@ -116,7 +121,10 @@ impl BitGrid {
     /// Row `i` ← row `i` ∪ row `k` of `other` (same width).
     pub fn or_row_from(&mut self, i: usize, other: &BitGrid, k: usize) {
         let w = self.wpr;
-        for (a, b) in self.bits[i * w..(i + 1) * w].iter_mut().zip(other.row_words(k)) {
+        for (a, b) in self.bits[i * w..(i + 1) * w]
+            .iter_mut()
+            .zip(other.row_words(k))
+        {
             *a |= *b;
         }
     }
@@ -136,7 +144,10 @@ impl BitGrid {
     }
     /// Occupied cells in row i.
     pub fn row_count(&self, i: usize) -> usize {
-        self.row_words(i).iter().map(|w| w.count_ones() as usize).sum()
+        self.row_words(i)
+            .iter()
+            .map(|w| w.count_ones() as usize)
+            .sum()
     }
     /// All row counts.
     pub fn row_counts(&self) -> Vec<usize> {
@@ -151,7 +162,9 @@ impl BitGrid {
         if self.n1 == 0 || self.n2 == 0 {
             return false;
         }
-        self.row_count(0) > 0 || self.row_count(self.n1 - 1) > 0 || (0..self.n1).any(|i| self.get(i, 0) || self.get(i, self.n2 - 1))
+        self.row_count(0) > 0
+            || self.row_count(self.n1 - 1) > 0
+            || (0..self.n1).any(|i| self.get(i, 0) || self.get(i, self.n2 - 1))
     }
     /// First cell at or after `from` in row i whose value is `v` (n2 if none).
     fn next_with(&self, i: usize, from: usize, v: bool) -> usize {
@@ -238,7 +251,11 @@ pub fn cell_hits_q(arm: &Arm, r: f64, poly: &ConvexPolygon, q: &[f64]) -> bool {
 }
 
 /// Choset's pixel method over any checker: cell (i, j) is set iff `collides(θ1_i, θ2_j)`.
-pub fn rasterize_cells(grid: TorusGrid, out: &mut BitGrid, mut collides: impl FnMut(f64, f64) -> bool) {
+pub fn rasterize_cells(
+    grid: TorusGrid,
+    out: &mut BitGrid,
+    mut collides: impl FnMut(f64, f64) -> bool,
+) {
     for i in 0..grid.n1 {
         let t1 = grid.theta1(i);
         for j in 0..grid.n2 {
@@ -253,7 +270,11 @@ pub fn rasterize_per_cell(scene: &Scene, thicken: f64) -> BitGrid {
     let grid = TorusGrid::new(scene.n1, scene.n2);
     let mut out = BitGrid::new(scene.n1, scene.n2);
     let r = scene.arm.radius() + thicken;
-    rasterize_cells(grid, &mut out, |t1, t2| scene.polygons().any(|p| cell_hits(&scene.arm, r, p, t1, t2)));
+    rasterize_cells(grid, &mut out, |t1, t2| {
+        scene
+            .polygons()
+            .any(|p| cell_hits(&scene.arm, r, p, t1, t2))
+    });
     out
 }
 
@@ -287,9 +308,19 @@ impl<'a> Prepared<'a> {
     pub fn new(poly: &'a ConvexPolygon) -> Self {
         let normals = (0..poly.len()).map(|k| poly.normal(k)).collect();
         let centre = poly.centroid();
-        let bound = poly.vertices().iter().map(|v| crate::math::norm(*v - centre)).fold(0.0, f64::max);
+        let bound = poly
+            .vertices()
+            .iter()
+            .map(|v| crate::math::norm(*v - centre))
+            .fold(0.0, f64::max);
         let scale = 1.0 + crate::math::norm(centre) + bound;
-        Prepared { poly, normals, centre, bound, scale }
+        Prepared {
+            poly,
+            normals,
+            centre,
+            bound,
+            scale,
+        }
     }
 }
 
@@ -408,12 +439,21 @@ pub(crate) fn sweep(e: Vec2, l: f64, r: f64, p: &Prepared) -> Sweep {
     }
     let lo_a = crate::math::atan2(lo.y, lo.x);
     let span = crate::math::atan2(cross(lo, hi), lo.dot(&hi)).max(0.0);
-    Sweep::Arc { lo: lo_a, hi: lo_a + span }
+    Sweep::Arc {
+        lo: lo_a,
+        hi: lo_a + span,
+    }
 }
 
 /// Applies a sweep on one axis of n cells whose angle offset is `offset` (cell k is in the interval iff
 /// θ_k + offset ∈ [lo, hi]); `set(k)` marks a decided cell, `exact(k)` decides a cell near an end.
-pub(crate) fn apply_sweep(sweep: Sweep, n: usize, offset: f64, mut set: impl FnMut(usize, usize), mut exact: impl FnMut(usize)) {
+pub(crate) fn apply_sweep(
+    sweep: Sweep,
+    n: usize,
+    offset: f64,
+    mut set: impl FnMut(usize, usize),
+    mut exact: impl FnMut(usize),
+) {
     match sweep {
         Sweep::Empty => {}
         Sweep::Full => set(0, n - 1),
@@ -447,7 +487,14 @@ pub(crate) fn apply_sweep(sweep: Sweep, n: usize, offset: f64, mut set: impl FnM
 /// Link 1 depends on θ1 alone (whole rows, the chapter's vertical bands); for each remaining row the elbow is fixed
 /// and link 2's headings form one closed-form interval, filled as a bit run. Cells near an interval end are decided
 /// by [`cell_hits`], so the result equals the per-cell oracle bit for bit. Arms with other link counts use the oracle.
-pub fn rasterize_obstacle_fast(arm: &Arm, r: f64, poly: &ConvexPolygon, grid: TorusGrid, trig: &RowTrig, out: &mut BitGrid) {
+pub fn rasterize_obstacle_fast(
+    arm: &Arm,
+    r: f64,
+    poly: &ConvexPolygon,
+    grid: TorusGrid,
+    trig: &RowTrig,
+    out: &mut BitGrid,
+) {
     out.clear();
     if arm.links() != 2 || trig.cos.len() != grid.n1 {
         rasterize_cells(grid, out, |t1, t2| cell_hits(arm, r, poly, t1, t2));
@@ -460,7 +507,13 @@ pub fn rasterize_obstacle_fast(arm: &Arm, r: f64, poly: &ConvexPolygon, grid: To
     let s1 = sweep(Vec2::zeros(), l1, r, &prep);
     let mut full = alloc::vec![false; n1];
     let mut exact_rows: Vec<usize> = Vec::new();
-    apply_sweep(s1, n1, 0.0, |a, b| full[a..=b].fill(true), |i| exact_rows.push(i));
+    apply_sweep(
+        s1,
+        n1,
+        0.0,
+        |a, b| full[a..=b].fill(true),
+        |i| exact_rows.push(i),
+    );
     for i in exact_rows {
         let e = Vec2::new(l1 * trig.cos[i], l1 * trig.sin[i]);
         full[i] = capsule_hits(Vec2::zeros(), e, r, poly);
@@ -512,7 +565,10 @@ pub struct RowTrig {
 impl RowTrig {
     pub fn new(n1: usize) -> Self {
         let t = (0..n1).map(|i| cell_angle(n1, i));
-        RowTrig { cos: t.clone().map(cos).collect(), sin: t.map(sin).collect() }
+        RowTrig {
+            cos: t.clone().map(cos).collect(),
+            sin: t.map(sin).collect(),
+        }
     }
 }
 
@@ -535,7 +591,12 @@ pub struct Rasterizer {
 
 impl Rasterizer {
     pub fn new(n1: usize, n2: usize) -> Self {
-        Rasterizer { grid: TorusGrid::new(n1, n2), trig: RowTrig::new(n1), per_obstacle: Vec::new(), combined: BitGrid::new(n1, n2) }
+        Rasterizer {
+            grid: TorusGrid::new(n1, n2),
+            trig: RowTrig::new(n1),
+            per_obstacle: Vec::new(),
+            combined: BitGrid::new(n1, n2),
+        }
     }
     pub fn grid(&self) -> TorusGrid {
         self.grid
@@ -544,7 +605,8 @@ impl Rasterizer {
         if self.grid.n1 != scene.n1 || self.grid.n2 != scene.n2 {
             *self = Rasterizer::new(scene.n1, scene.n2);
         }
-        self.per_obstacle.resize_with(scene.obstacles.len(), || BitGrid::new(scene.n1, scene.n2));
+        self.per_obstacle
+            .resize_with(scene.obstacles.len(), || BitGrid::new(scene.n1, scene.n2));
     }
     /// Rasterize every obstacle of the scene.
     pub fn rasterize(&mut self, scene: &Scene, thicken: f64, engine: Engine) -> &BitGrid {
@@ -555,7 +617,13 @@ impl Rasterizer {
         self.combine()
     }
     /// Re-rasterize only obstacle k (the one being dragged) and recombine.
-    pub fn update_obstacle(&mut self, scene: &Scene, thicken: f64, engine: Engine, k: usize) -> &BitGrid {
+    pub fn update_obstacle(
+        &mut self,
+        scene: &Scene,
+        thicken: f64,
+        engine: Engine,
+        k: usize,
+    ) -> &BitGrid {
         self.fit(scene);
         if k < scene.obstacles.len() {
             self.raster_one(scene, thicken, engine, k);
@@ -567,8 +635,12 @@ impl Rasterizer {
         let poly = &scene.obstacles[k].polygon;
         let out = &mut self.per_obstacle[k];
         match engine {
-            Engine::Fast => rasterize_obstacle_fast(&scene.arm, r, poly, self.grid, &self.trig, out),
-            Engine::PerCell => rasterize_cells(self.grid, out, |t1, t2| cell_hits(&scene.arm, r, poly, t1, t2)),
+            Engine::Fast => {
+                rasterize_obstacle_fast(&scene.arm, r, poly, self.grid, &self.trig, out)
+            }
+            Engine::PerCell => rasterize_cells(self.grid, out, |t1, t2| {
+                cell_hits(&scene.arm, r, poly, t1, t2)
+            }),
         }
     }
     fn combine(&mut self) -> &BitGrid {
@@ -590,7 +662,9 @@ impl Rasterizer {
 
 /// The fast rasterizer over a whole scene.
 pub fn rasterize_fast(scene: &Scene, thicken: f64) -> BitGrid {
-    Rasterizer::new(scene.n1, scene.n2).rasterize(scene, thicken, Engine::Fast).clone()
+    Rasterizer::new(scene.n1, scene.n2)
+        .rasterize(scene, thicken, Engine::Fast)
+        .clone()
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -663,7 +737,14 @@ impl Components {
         for i in 0..n1 {
             self.row_start.push(self.runs.len() as u32);
             let runs = &mut self.runs;
-            grid.for_each_run(i, occupied, |j0, j1| runs.push(Run { row: i as u32, j0: j0 as u32, j1: j1 as u32, label: 0 }));
+            grid.for_each_run(i, occupied, |j0, j1| {
+                runs.push(Run {
+                    row: i as u32,
+                    j0: j0 as u32,
+                    j1: j1 as u32,
+                    label: 0,
+                })
+            });
         }
         self.row_start.push(self.runs.len() as u32);
         self.parent.clear();
@@ -748,7 +829,12 @@ impl Components {
 }
 
 /// A plain flood fill (the oracle for [`Components`]): per-cell labels (−1 for other cells) and the count.
-pub fn components_flood(grid: &BitGrid, occupied: bool, wrap1: bool, wrap2: bool) -> (usize, Vec<i32>) {
+pub fn components_flood(
+    grid: &BitGrid,
+    occupied: bool,
+    wrap1: bool,
+    wrap2: bool,
+) -> (usize, Vec<i32>) {
     let (n1, n2) = (grid.n1(), grid.n2());
     let mut labels = alloc::vec![-1i32; n1 * n2];
     let mut count = 0;
@@ -798,7 +884,14 @@ pub fn components_flood(grid: &BitGrid, occupied: bool, wrap1: bool, wrap2: bool
 /// Writes one RGBA pixel per cell (row i = θ1 down the image… the caller chooses the layout through `index`):
 /// `occupied` colour for QO, `free` for Qfree, `hot` for cells of `highlight` (an obstacle's own C-obstacle).
 /// Pixels are little-endian u32 in RGBA byte order. Filled run by run.
-pub fn paint_rgba(grid: &BitGrid, highlight: Option<&BitGrid>, occupied: u32, free: u32, hot: u32, out: &mut [u32]) {
+pub fn paint_rgba(
+    grid: &BitGrid,
+    highlight: Option<&BitGrid>,
+    occupied: u32,
+    free: u32,
+    hot: u32,
+    out: &mut [u32],
+) {
     let (n1, n2) = (grid.n1(), grid.n2());
     if out.len() < n1 * n2 {
         return;

@@ -3,7 +3,10 @@
 //! (row i·n2 + j) and whose columns are θ3.
 use alloc::vec::Vec;
 
-use crate::raster::{apply_sweep, capsule_hits, cell_angle, cell_hits_q, sweep, BitGrid, Components, Prepared, RowTrig};
+use crate::raster::{
+    apply_sweep, capsule_hits, cell_angle, cell_hits_q, sweep, BitGrid, Components, Prepared,
+    RowTrig,
+};
 use crate::robot::{link_end, Arm};
 use crate::scene::Scene;
 use crate::Vec2;
@@ -19,7 +22,12 @@ pub struct Raster3 {
 
 impl Raster3 {
     pub fn new(n1: usize, n2: usize, n3: usize) -> Self {
-        Raster3 { n1, n2, n3, bits: BitGrid::new(n1 * n2, n3) }
+        Raster3 {
+            n1,
+            n2,
+            n3,
+            bits: BitGrid::new(n1 * n2, n3),
+        }
     }
     pub fn get(&self, i: usize, j: usize, k: usize) -> bool {
         self.bits.get(i * self.n2 + j, k)
@@ -49,7 +57,9 @@ impl Raster3 {
             let (i, j) = (r / n2, r % n2);
             [(r, i * n2 + (j + 1) % n2), (r, ((i + 1) % n1) * n2 + j)]
         });
-        labels.compute_with_neighbours(&self.bits, occupied, true, pairs).count()
+        labels
+            .compute_with_neighbours(&self.bits, occupied, true, pairs)
+            .count()
     }
 }
 
@@ -59,7 +69,11 @@ pub fn rasterize3_per_cell(arm: &Arm, r: f64, scene: &Scene, n: [usize; 3]) -> R
     for i in 0..n[0] {
         for j in 0..n[1] {
             for k in 0..n[2] {
-                let q = [cell_angle(n[0], i), cell_angle(n[1], j), cell_angle(n[2], k)];
+                let q = [
+                    cell_angle(n[0], i),
+                    cell_angle(n[1], j),
+                    cell_angle(n[2], k),
+                ];
                 if scene.polygons().any(|p| cell_hits_q(arm, r, p, &q)) {
                     out.bits.set(i * n[1] + j, k, true);
                 }
@@ -88,9 +102,20 @@ pub fn rasterize3_fast(arm: &Arm, r: f64, scene: &Scene, n: [usize; 3]) -> Optio
     let mut slab = alloc::vec![false; n1];
     for p in &preps {
         let mut mine = alloc::vec![false; n1];
-        apply_sweep(sweep(Vec2::zeros(), l1, r, p), n1, 0.0, |a, b| mine[a..=b].fill(true), |i| exact.push(i));
+        apply_sweep(
+            sweep(Vec2::zeros(), l1, r, p),
+            n1,
+            0.0,
+            |a, b| mine[a..=b].fill(true),
+            |i| exact.push(i),
+        );
         for i in exact.drain(..) {
-            mine[i] = capsule_hits(Vec2::zeros(), Vec2::new(l1 * trig.cos[i], l1 * trig.sin[i]), r, p.poly);
+            mine[i] = capsule_hits(
+                Vec2::zeros(),
+                Vec2::new(l1 * trig.cos[i], l1 * trig.sin[i]),
+                r,
+                p.poly,
+            );
         }
         slab.iter_mut().zip(&mine).for_each(|(s, m)| *s |= *m);
     }
@@ -108,7 +133,13 @@ pub fn rasterize3_fast(arm: &Arm, r: f64, scene: &Scene, n: [usize; 3]) -> Optio
         full.fill(false);
         for p in &preps {
             mine.fill(false);
-            apply_sweep(sweep(e, l2, r, p), n2, t1, |a, b| mine[a..=b].fill(true), |j| exact.push(j));
+            apply_sweep(
+                sweep(e, l2, r, p),
+                n2,
+                t1,
+                |a, b| mine[a..=b].fill(true),
+                |j| exact.push(j),
+            );
             for j in exact.drain(..) {
                 mine[j] = capsule_hits(e, link_end(e, l2, t1 + cell_angle(n2, j)), r, p.poly);
             }
@@ -124,9 +155,19 @@ pub fn rasterize3_fast(arm: &Arm, r: f64, scene: &Scene, n: [usize; 3]) -> Optio
             let w = link_end(e, l2, t1 + t2);
             for p in &preps {
                 row.clear();
-                apply_sweep(sweep(w, l3, r, p), n3, t1 + t2, |a, b| row.set_run(0, a, b), |k| exact.push(k));
+                apply_sweep(
+                    sweep(w, l3, r, p),
+                    n3,
+                    t1 + t2,
+                    |a, b| row.set_run(0, a, b),
+                    |k| exact.push(k),
+                );
                 for k in exact.drain(..) {
-                    row.set(0, k, cell_hits_q(arm, r, p.poly, &[t1, t2, cell_angle(n3, k)]));
+                    row.set(
+                        0,
+                        k,
+                        cell_hits_q(arm, r, p.poly, &[t1, t2, cell_angle(n3, k)]),
+                    );
                 }
                 out.bits.or_row_from(rw, &row, 0);
             }
@@ -154,14 +195,15 @@ pub struct Readout3 {
 /// # Errors
 /// When `l3` is not a finite length ≥ 0 or n is outside 8…360.
 pub fn readout(scene: &Scene, l3: f64, n: usize, slices: usize) -> Result<Readout3, &'static str> {
-    if !(l3.is_finite() && l3 >= 0.0 && l3 <= 1e3) {
+    if !(0.0..=1e3).contains(&l3) {
         return Err("--l3 must be a finite length between 0 and 1000 m");
     }
     if !(8..=360).contains(&n) {
         return Err("--n must be between 8 and 360 cells per axis");
     }
     let ls = scene.arm.lengths();
-    let arm = Arm::try_new(alloc::vec![ls[0], ls[1], l3], scene.arm.radius()).map_err(|_| "bad arm")?;
+    let arm =
+        Arm::try_new(alloc::vec![ls[0], ls[1], l3], scene.arm.radius()).map_err(|_| "bad arm")?;
     let raster = rasterize3_fast(&arm, arm.radius(), scene, [n, n, n]).ok_or("bad arm")?;
     let mut c = Components::new();
     let qo = raster.components(true, &mut c);
@@ -170,7 +212,11 @@ pub fn readout(scene: &Scene, l3: f64, n: usize, slices: usize) -> Result<Readou
         .map(|s| {
             let k = s * n / slices.max(1);
             let g = raster.slice(k);
-            (crate::math::deg(cell_angle(n, k)), g.count(), c.compute(&g, false, true, true).count())
+            (
+                crate::math::deg(cell_angle(n, k)),
+                g.count(),
+                c.compute(&g, false, true, true).count(),
+            )
         })
         .collect();
     Ok(Readout3 {

@@ -16,7 +16,10 @@ pub struct T2 {
 impl T2 {
     /// (θ1, θ2) in radians, wrapped into [−π, π).
     pub fn new(th1: f64, th2: f64) -> Self {
-        T2 { th1: wrap_pi(th1), th2: wrap_pi(th2) }
+        T2 {
+            th1: wrap_pi(th1),
+            th2: wrap_pi(th2),
+        }
     }
     /// (θ1, θ2) in degrees.
     pub fn from_deg(d1: f64, d2: f64) -> Self {
@@ -77,18 +80,21 @@ impl Arm {
             return Err(ArmError::TooFewLinks { got: 0 });
         }
         for (k, &l) in lengths.iter().enumerate() {
-            if !l.is_finite() || l < 0.0 || l > 1e6 {
+            if !(0.0..=1e6).contains(&l) {
                 return Err(ArmError::BadLength { link: k, value: l });
             }
         }
-        if !radius.is_finite() || radius < 0.0 || radius > 1e6 {
+        if !(0.0..=1e6).contains(&radius) {
             return Err(ArmError::BadRadius { value: radius });
         }
         Ok(Arm { lengths, radius })
     }
     /// Choset's Reach: L1 = L2 = 1, zero-thickness links.
     pub fn choset() -> Self {
-        Arm { lengths: alloc::vec![1.0, 1.0], radius: 0.0 }
+        Arm {
+            lengths: alloc::vec![1.0, 1.0],
+            radius: 0.0,
+        }
     }
     pub fn lengths(&self) -> &[f64] {
         &self.lengths

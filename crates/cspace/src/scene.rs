@@ -44,7 +44,10 @@ pub enum SceneError {
     /// A field holds a bad value.
     Field { field: String, problem: String },
     /// An obstacle's polygon is invalid.
-    Polygon { obstacle: String, reason: PolygonError },
+    Polygon {
+        obstacle: String,
+        reason: PolygonError,
+    },
 }
 
 impl fmt::Display for SceneError {
@@ -52,7 +55,9 @@ impl fmt::Display for SceneError {
         match self {
             SceneError::Json(m) => write!(f, "scene JSON: {m}"),
             SceneError::Field { field, problem } => write!(f, "scene field `{field}`: {problem}"),
-            SceneError::Polygon { obstacle, reason } => write!(f, "obstacle \"{obstacle}\" {reason}"),
+            SceneError::Polygon { obstacle, reason } => {
+                write!(f, "obstacle \"{obstacle}\" {reason}")
+            }
         }
     }
 }
@@ -61,15 +66,24 @@ impl fmt::Display for SceneError {
 impl std::error::Error for SceneError {}
 
 fn field(field: &str, problem: impl Into<String>) -> SceneError {
-    SceneError::Field { field: field.to_string(), problem: problem.into() }
+    SceneError::Field {
+        field: field.to_string(),
+        problem: problem.into(),
+    }
 }
 
 fn check_number(name: &str, x: f64) -> Result<f64, SceneError> {
     if !x.is_finite() {
-        return Err(field(name, alloc::format!("{x} is not a finite number; give a number between -1e6 and 1e6")));
+        return Err(field(
+            name,
+            alloc::format!("{x} is not a finite number; give a number between -1e6 and 1e6"),
+        ));
     }
     if x.abs() > 1e6 {
-        return Err(field(name, alloc::format!("{x} is absurd; numbers must lie between -1e6 and 1e6")));
+        return Err(field(
+            name,
+            alloc::format!("{x} is absurd; numbers must lie between -1e6 and 1e6"),
+        ));
     }
     Ok(x)
 }
@@ -79,21 +93,41 @@ impl Scene {
     ///
     /// # Errors
     /// A [`SceneError`] naming the bad part.
-    pub fn try_new(arm: Arm, obstacles: Vec<Obstacle>, n1: usize, n2: usize, query: Option<Query>) -> Result<Self, SceneError> {
+    pub fn try_new(
+        arm: Arm,
+        obstacles: Vec<Obstacle>,
+        n1: usize,
+        n2: usize,
+        query: Option<Query>,
+    ) -> Result<Self, SceneError> {
         if arm.links() < 2 {
             return Err(field("arm.lengths", "give two or more link lengths"));
         }
         for (k, &l) in arm.lengths().iter().enumerate() {
             if !(l > 0.0) {
-                return Err(field(&alloc::format!("arm.lengths[{k}]"), alloc::format!("{l} is not positive; link lengths must be > 0")));
+                return Err(field(
+                    &alloc::format!("arm.lengths[{k}]"),
+                    alloc::format!("{l} is not positive; link lengths must be > 0"),
+                ));
             }
         }
         for (name, n) in [("raster.n1", n1), ("raster.n2", n2)] {
             if !(RASTER_MIN..=RASTER_MAX).contains(&n) {
-                return Err(field(name, alloc::format!("{n} cells is out of range; use {RASTER_MIN}…{RASTER_MAX} cells per axis")));
+                return Err(field(
+                    name,
+                    alloc::format!(
+                        "{n} cells is out of range; use {RASTER_MIN}…{RASTER_MAX} cells per axis"
+                    ),
+                ));
             }
         }
-        Ok(Scene { arm, obstacles, n1, n2, query })
+        Ok(Scene {
+            arm,
+            obstacles,
+            n1,
+            n2,
+            query,
+        })
     }
 
     /// The obstacle polygons in order.
@@ -191,27 +225,45 @@ mod json {
         /// invalid polygons and rects, negative radius or lengths, rasters outside 8…1440.
         pub fn from_json(text: &str) -> Result<Scene, SceneError> {
             if text.len() > 4_000_000 {
-                return Err(SceneError::Json("the text is over 4 MB; a scene is a few kB".to_string()));
+                return Err(SceneError::Json(
+                    "the text is over 4 MB; a scene is a few kB".to_string(),
+                ));
             }
-            let raw: SceneJson = serde_json::from_str(text).map_err(|e| SceneError::Json(e.to_string()))?;
+            let raw: SceneJson =
+                serde_json::from_str(text).map_err(|e| SceneError::Json(e.to_string()))?;
             let lengths = raw.arm.lengths;
             if lengths.len() < 2 {
-                return Err(field("arm.lengths", alloc::format!("has {} entries; give two or more link lengths", lengths.len())));
+                return Err(field(
+                    "arm.lengths",
+                    alloc::format!(
+                        "has {} entries; give two or more link lengths",
+                        lengths.len()
+                    ),
+                ));
             }
             for (k, &l) in lengths.iter().enumerate() {
                 let name = alloc::format!("arm.lengths[{k}]");
                 check_number(&name, l)?;
                 if l <= 0.0 {
-                    return Err(field(&name, alloc::format!("{l} is not positive; link lengths must be > 0 m")));
+                    return Err(field(
+                        &name,
+                        alloc::format!("{l} is not positive; link lengths must be > 0 m"),
+                    ));
                 }
             }
             let r = check_number("arm.link_radius", raw.arm.link_radius)?;
             if r < 0.0 {
-                return Err(field("arm.link_radius", alloc::format!("{r} is negative; the link radius must be ≥ 0 m")));
+                return Err(field(
+                    "arm.link_radius",
+                    alloc::format!("{r} is negative; the link radius must be ≥ 0 m"),
+                ));
             }
             let arm = Arm::try_new(lengths, r).map_err(|e| field("arm", e.to_string()))?;
             if raw.obstacles.len() > 256 {
-                return Err(field("obstacles", alloc::format!("has {} entries; at most 256 obstacles", raw.obstacles.len())));
+                return Err(field(
+                    "obstacles",
+                    alloc::format!("has {} entries; at most 256 obstacles", raw.obstacles.len()),
+                ));
             }
             let mut obstacles = Vec::with_capacity(raw.obstacles.len());
             for (k, o) in raw.obstacles.into_iter().enumerate() {
@@ -260,7 +312,10 @@ mod json {
             let query = match raw.query {
                 None => None,
                 Some(q) => {
-                    for (f, v) in [("query.start_deg", q.start_deg), ("query.goal_deg", q.goal_deg)] {
+                    for (f, v) in [
+                        ("query.start_deg", q.start_deg),
+                        ("query.goal_deg", q.goal_deg),
+                    ] {
                         for x in v {
                             check_number(f, x)?;
                         }
@@ -278,7 +333,10 @@ mod json {
         pub fn to_json(&self) -> String {
             let deg = crate::math::deg;
             let raw = SceneJson {
-                arm: ArmJson { lengths: self.arm.lengths().to_vec(), link_radius: self.arm.radius() },
+                arm: ArmJson {
+                    lengths: self.arm.lengths().to_vec(),
+                    link_radius: self.arm.radius(),
+                },
                 obstacles: self
                     .obstacles
                     .iter()
@@ -288,7 +346,10 @@ mod json {
                         polygon: Some(o.polygon.vertices().iter().map(|v| [v.x, v.y]).collect()),
                     })
                     .collect(),
-                raster: Some(RasterJson { n1: self.n1 as i64, n2: self.n2 as i64 }),
+                raster: Some(RasterJson {
+                    n1: self.n1 as i64,
+                    n2: self.n2 as i64,
+                }),
                 query: self.query.map(|q| QueryJson {
                     start_deg: [deg(q.start.th1()), deg(q.start.th2())],
                     goal_deg: [deg(q.goal.th1()), deg(q.goal.th2())],

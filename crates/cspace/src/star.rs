@@ -47,16 +47,28 @@ pub struct StarResult {
 }
 
 /// Negated robot normals and obstacle normals, each rotated to start at its smallest angle.
-fn sorted_normals(robot: &ConvexPolygon, obstacle: &ConvexPolygon) -> (Vec<NormalEntry>, Vec<NormalEntry>) {
+fn sorted_normals(
+    robot: &ConvexPolygon,
+    obstacle: &ConvexPolygon,
+) -> (Vec<NormalEntry>, Vec<NormalEntry>) {
     let list = |p: &ConvexPolygon, source: Source, sign: f64| {
         let mut l: Vec<NormalEntry> = (0..p.len())
-            .map(|e| NormalEntry { source, edge: e, angle: angle_0_tau(p.normal(e) * sign) })
+            .map(|e| NormalEntry {
+                source,
+                edge: e,
+                angle: angle_0_tau(p.normal(e) * sign),
+            })
             .collect();
-        let k = (0..l.len()).min_by(|&a, &b| l[a].angle.total_cmp(&l[b].angle)).unwrap_or(0);
+        let k = (0..l.len())
+            .min_by(|&a, &b| l[a].angle.total_cmp(&l[b].angle))
+            .unwrap_or(0);
         l.rotate_left(k);
         l
     };
-    (list(robot, Source::Robot, -1.0), list(obstacle, Source::Obstacle, 1.0))
+    (
+        list(robot, Source::Robot, -1.0),
+        list(obstacle, Source::Obstacle, 1.0),
+    )
 }
 
 /// QO(θ) = WO ⊖ R(0,0,θ) by the star algorithm (App. F.3, Derivation 4): merge the negated robot normals with the
@@ -83,18 +95,29 @@ pub fn star(robot: &ConvexPolygon, theta: f64, obstacle: &ConvexPolygon) -> Star
         let from = diff(j, i);
         let contact = match e.source {
             Source::Robot => {
-                let c = ContactKind::A { robot_edge: e.edge, obstacle_vertex: j };
+                let c = ContactKind::A {
+                    robot_edge: e.edge,
+                    obstacle_vertex: j,
+                };
                 i = (e.edge + 1) % r.len();
                 c
             }
             Source::Obstacle => {
-                let c = ContactKind::B { obstacle_edge: e.edge, robot_vertex: i };
+                let c = ContactKind::B {
+                    obstacle_edge: e.edge,
+                    robot_vertex: i,
+                };
                 j = (e.edge + 1) % obstacle.len();
                 c
             }
         };
         let to = diff(j, i);
-        steps.push(StarStep { entry: *e, from, to, contact });
+        steps.push(StarStep {
+            entry: *e,
+            from,
+            to,
+            contact,
+        });
         emitted.push(to);
     }
     emitted.pop(); // the scan closes on its start
@@ -102,14 +125,23 @@ pub fn star(robot: &ConvexPolygon, theta: f64, obstacle: &ConvexPolygon) -> Star
         // Floating-point ties can leave a sliver turn; the hull of the same points is then the answer.
         .or_else(|_| convex_hull(&emitted))
         .unwrap_or_else(|_| obstacle.clone());
-    StarResult { merged, emitted, steps, polygon }
+    StarResult {
+        merged,
+        emitted,
+        steps,
+        polygon,
+    }
 }
 
 /// Eq. F.7 read literally: the convex hull of all n_R · n_W differences o_j − r_i. The oracle `star` must equal.
 ///
 /// # Errors
 /// Only for degenerate input (never for valid polygons).
-pub fn minkowski_bruteforce(robot: &ConvexPolygon, theta: f64, obstacle: &ConvexPolygon) -> Result<ConvexPolygon, PolygonError> {
+pub fn minkowski_bruteforce(
+    robot: &ConvexPolygon,
+    theta: f64,
+    obstacle: &ConvexPolygon,
+) -> Result<ConvexPolygon, PolygonError> {
     let r = robot.transformed(0.0, 0.0, theta);
     let mut pts = Vec::with_capacity(r.len() * obstacle.len());
     for &o in obstacle.vertices() {
@@ -162,7 +194,11 @@ pub fn inflated_area(obstacle: &ConvexPolygon, r: f64) -> f64 {
 }
 
 /// App. F.4: QO ⊂ SE(2) as n exact slices QO(θ_k), θ_k = −π + 2πk/n. Each slice is exact; the gaps are untested.
-pub fn se2_slices(robot: &ConvexPolygon, obstacle: &ConvexPolygon, n: usize) -> Vec<(f64, ConvexPolygon)> {
+pub fn se2_slices(
+    robot: &ConvexPolygon,
+    obstacle: &ConvexPolygon,
+    n: usize,
+) -> Vec<(f64, ConvexPolygon)> {
     (0..n)
         .map(|k| {
             let theta = PI * (2.0 * k as f64 - n as f64) / n as f64;
@@ -178,7 +214,8 @@ mod tests {
 
     #[test]
     fn parallel_edges_emit_collinear_points() {
-        let robot = ConvexPolygon::try_new(alloc::vec![v2(0., 0.), v2(0.2, 0.), v2(0., 0.2)]).unwrap();
+        let robot =
+            ConvexPolygon::try_new(alloc::vec![v2(0., 0.), v2(0.2, 0.), v2(0., 0.2)]).unwrap();
         let obs = ConvexPolygon::try_rect(1.0, 1.0, 2.0, 2.0).unwrap();
         let s = star(&robot, 0.0, &obs);
         assert_eq!(s.emitted.len(), 7);

@@ -5,7 +5,7 @@ use cspace::jacobian::{body_point_jacobian, det, jacobian2, singular_values};
 use cspace::math::{atan, deg, rad, FRAC_PI_2, PI};
 use cspace::raster::{rasterize_fast, rasterize_per_cell, Components, TorusGrid};
 use cspace::star::{inflate_disc, inflated_area, minkowski_bruteforce, same_polygon, star};
-use cspace::{presets, polygon::signed_area, v2, Arm, Scene, T2};
+use cspace::{polygon::signed_area, presets, v2, Arm, Scene, T2};
 use nalgebra::Vector2;
 
 fn micro() -> Scene {
@@ -21,11 +21,23 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 #[test]
 fn micro_five_configurations() {
     let s = micro();
-    for (d1, d2, hit) in [(0.0, 0.0, true), (0.0, 13.0, true), (45.0, -90.0, true), (0.0, 15.0, false)] {
-        assert_eq!(s.collides(&T2::from_deg(d1, d2).angles()), hit, "q = ({d1}°, {d2}°)");
+    for (d1, d2, hit) in [
+        (0.0, 0.0, true),
+        (0.0, 13.0, true),
+        (45.0, -90.0, true),
+        (0.0, 15.0, false),
+    ] {
+        assert_eq!(
+            s.collides(&T2::from_deg(d1, d2).angles()),
+            hit,
+            "q = ({d1}°, {d2}°)"
+        );
     }
     for d2 in (-180..180).step_by(5) {
-        assert!(!s.collides(&T2::from_deg(90.0, d2 as f64).angles()), "q = (90°, {d2}°) must be free");
+        assert!(
+            !s.collides(&T2::from_deg(90.0, d2 as f64).angles()),
+            "q = (90°, {d2}°) must be free"
+        );
     }
     let tip = s.arm.tip(&[rad(45.0), rad(-90.0)]);
     assert!(close(tip.x, 1.4142, 5e-5) && close(tip.y, 0.0, 5e-5));
@@ -41,13 +53,19 @@ fn micro_raster_numbers() {
     for bits in [rasterize_per_cell(&s, 0.0), rasterize_fast(&s, 0.0)] {
         let g = TorusGrid::new(360, 360);
         assert_eq!(bits.row_count(180), 29, "θ1 = 0° row");
-        let row: Vec<i64> = (0..360).filter(|&j| bits.get(180, j)).map(|j| j as i64 - 180).collect();
+        let row: Vec<i64> = (0..360)
+            .filter(|&j| bits.get(180, j))
+            .map(|j| j as i64 - 180)
+            .collect();
         assert_eq!((row[0], *row.last().unwrap()), (-14, 14));
         assert_eq!(bits.row_count(180 + 49), 1);
         assert_eq!(bits.row_count(180 - 49), 1);
         assert_eq!(bits.row_count(180 + 50), 0);
         assert_eq!(bits.row_count(180 - 50), 0);
-        let rows: Vec<i64> = (0..360).filter(|&i| bits.row_count(i) > 0).map(|i| i as i64 - 180).collect();
+        let rows: Vec<i64> = (0..360)
+            .filter(|&i| bits.row_count(i) > 0)
+            .map(|i| i as i64 - 180)
+            .collect();
         assert_eq!((rows[0], *rows.last().unwrap()), (-49, 49));
         assert_eq!(bits.count(), 2015);
         assert!(close(bits.percent(), 1.55, 0.005));
@@ -57,7 +75,10 @@ fn micro_raster_numbers() {
         assert!((g.theta1(180)).abs() == 0.0);
         // Link 1 never touches the square.
         let link1 = Arm::try_new(vec![1.0, 1e-9], 0.0).unwrap();
-        let only1 = Scene { arm: link1, ..s.clone() };
+        let only1 = Scene {
+            arm: link1,
+            ..s.clone()
+        };
         assert_eq!(rasterize_per_cell(&only1, 0.0).count(), 0);
     }
 }
@@ -105,7 +126,11 @@ fn jacobian_choset_example() {
     let want = [[-s, -s / 2.0], [0.0, -s / 2.0]];
     for r in 0..2 {
         for c in 0..2 {
-            assert!(close(j[(r, c)], want[r][c], 1e-12), "J[{r}][{c}] = {}", j[(r, c)]);
+            assert!(
+                close(j[(r, c)], want[r][c], 1e-12),
+                "J[{r}][{c}] = {}",
+                j[(r, c)]
+            );
         }
     }
     assert!(close(det(&j), 1.0, 1e-12));
@@ -119,7 +144,10 @@ fn jacobian_ellipse_at_ten_degrees() {
     for t1 in [-170.0, -45.0, 0.0, 33.0, 120.0] {
         let j = jacobian2(&arm, [rad(t1), rad(10.0)]);
         let (s1, s2) = singular_values(&j);
-        assert!(close(s1, 2.228, 5e-4) && close(s2, 0.078, 5e-4), "{s1} {s2}");
+        assert!(
+            close(s1, 2.228, 5e-4) && close(s2, 0.078, 5e-4),
+            "{s1} {s2}"
+        );
         assert!(close(s1 / s2, 28.6, 0.05));
         assert!(close(s1 * s2, rad(10.0).sin(), 1e-12) && close(s1 * s2, 0.1736, 5e-5));
         assert!(close(s1 * s1 + s2 * s2, 4.9696, 5e-5));
@@ -148,7 +176,11 @@ fn inflation_of_the_unit_square() {
     assert!(close(a32, 3.7804, 5e-5), "{a32}");
     assert!(close(a720, 3.7854, 5e-5), "{a720}");
     assert!(a32 < a720 && a720 < inflated_area(&sq, r));
-    assert_eq!(inflate_disc(&sq, r, n32).len(), 4 * 9, "8 chords per corner");
+    assert_eq!(
+        inflate_disc(&sq, r, n32).len(),
+        4 * 9,
+        "8 chords per corner"
+    );
 }
 
 // ---- contacts F.7 ----
@@ -158,7 +190,13 @@ fn contact_table_f7() {
     let (robot, obs, theta, qa, qb) = presets::contacts_f7();
     let kinds = applicable_contacts(&robot, theta, &obs);
     assert_eq!(kinds.len(), 7);
-    assert_eq!(kinds.iter().filter(|k| matches!(k, ContactKind::A { .. })).count(), 3);
+    assert_eq!(
+        kinds
+            .iter()
+            .filter(|k| matches!(k, ContactKind::A { .. }))
+            .count(),
+        3
+    );
     let want = [
         ("E1R, o4", -0.658, -0.575),
         ("E2R, o1", -0.565, -0.233),
@@ -172,8 +210,16 @@ fn contact_table_f7() {
     let tb = contact_table(&robot, (qb.x, qb.y, theta), &obs);
     for (k, (label, va, vb)) in want.iter().enumerate() {
         assert_eq!(ta[k].kind.label(), *label);
-        assert!(close(ta[k].value, *va, 5e-4), "{label} at qa: {}", ta[k].value);
-        assert!(close(tb[k].value, *vb, 5e-4), "{label} at qb: {}", tb[k].value);
+        assert!(
+            close(ta[k].value, *va, 5e-4),
+            "{label} at qa: {}",
+            ta[k].value
+        );
+        assert!(
+            close(tb[k].value, *vb, 5e-4),
+            "{label} at qb: {}",
+            tb[k].value
+        );
     }
     assert!(polygon_intersects(&robot, (qa.x, qa.y, theta), &obs));
     assert!(!polygon_intersects(&robot, (qb.x, qb.y, theta), &obs));
@@ -189,18 +235,41 @@ fn contact_table_f7() {
 fn star_preset() {
     let (robot, obs, [t0, t30], slices) = presets::star();
     let s = star(&robot, rad(t0), &obs);
-    let angles: Vec<f64> = s.merged.iter().map(|e| (deg(e.angle) * 1e6).round() / 1e6).collect();
+    let angles: Vec<f64> = s
+        .merged
+        .iter()
+        .map(|e| (deg(e.angle) * 1e6).round() / 1e6)
+        .collect();
     assert_eq!(angles, vec![0.0, 0.0, 90.0, 90.0, 180.0, 225.0, 270.0]);
-    let pts = [(2.0, 0.8), (2.0, 1.0), (2.0, 2.0), (1.8, 2.0), (0.8, 2.0), (0.8, 1.0), (1.0, 0.8)];
+    let pts = [
+        (2.0, 0.8),
+        (2.0, 1.0),
+        (2.0, 2.0),
+        (1.8, 2.0),
+        (0.8, 2.0),
+        (0.8, 1.0),
+        (1.0, 0.8),
+    ];
     assert_eq!(s.emitted.len(), 7);
     for (p, w) in s.emitted.iter().zip(pts) {
         assert!((p - v2(w.0, w.1)).amax() < 1e-12, "{p:?} vs {w:?}");
     }
-    let want = cspace::ConvexPolygon::try_new(vec![v2(1.0, 0.8), v2(2.0, 0.8), v2(2.0, 2.0), v2(0.8, 2.0), v2(0.8, 1.0)]).unwrap();
+    let want = cspace::ConvexPolygon::try_new(vec![
+        v2(1.0, 0.8),
+        v2(2.0, 0.8),
+        v2(2.0, 2.0),
+        v2(0.8, 2.0),
+        v2(0.8, 1.0),
+    ])
+    .unwrap();
     assert!(same_polygon(&s.polygon, &want, 1e-12));
     assert!(close(s.polygon.area(), 1.42, 1e-12));
     assert_eq!(star(&robot, rad(t30), &obs).polygon.len(), 7);
-    assert!(same_polygon(&s.polygon, &minkowski_bruteforce(&robot, 0.0, &obs).unwrap(), 1e-12));
+    assert!(same_polygon(
+        &s.polygon,
+        &minkowski_bruteforce(&robot, 0.0, &obs).unwrap(),
+        1e-12
+    ));
     assert_eq!(cspace::star::se2_slices(&robot, &obs, slices).len(), 24);
 }
 
@@ -216,7 +285,14 @@ fn lab_numbers(s: &Scene) -> (usize, f64, usize, usize, Option<u32>, Option<u32>
     let q = s.query.unwrap();
     let (si, sj) = g.nearest_cell(q.start);
     let (gi, gj) = g.nearest_cell(q.goal);
-    (qo.count(), bits.percent(), free.count(), bits.count(), free.label_at(si, sj), free.label_at(gi, gj))
+    (
+        qo.count(),
+        bits.percent(),
+        free.count(),
+        bits.count(),
+        free.label_at(si, sj),
+        free.label_at(gi, gj),
+    )
 }
 
 #[test]
@@ -230,7 +306,10 @@ fn lab_numbers_hold() {
     // Bands: link 1 alone hits the block for θ1 ∈ [8°, 47°] and the clamp for [118°, 152°].
     let bits = rasterize_per_cell(&s, 0.0);
     assert_eq!(bits, rasterize_fast(&s, 0.0));
-    let full: Vec<i64> = (0..360).filter(|&i| bits.row_count(i) == 360).map(|i| i as i64 - 180).collect();
+    let full: Vec<i64> = (0..360)
+        .filter(|&i| bits.row_count(i) == 360)
+        .map(|i| i as i64 - 180)
+        .collect();
     let expect: Vec<i64> = (8..=47).chain(118..=152).collect();
     assert_eq!(full, expect);
     // Without the clamp, Qfree is one component.
@@ -245,8 +324,14 @@ fn default_workbench() {
     let bits = rasterize_fast(&s, 0.0);
     let mut free = Components::new();
     assert_eq!(free.compute(&bits, false, true, true).count(), 1);
-    assert!((0..360).all(|i| bits.row_count(i) < 360), "link 1 touches nothing");
-    let nearest = s.polygons().map(|p| p.dist_sq_to_point(v2(0.0, 0.0)).sqrt()).fold(f64::INFINITY, f64::min);
+    assert!(
+        (0..360).all(|i| bits.row_count(i) < 360),
+        "link 1 touches nothing"
+    );
+    let nearest = s
+        .polygons()
+        .map(|p| p.dist_sq_to_point(v2(0.0, 0.0)).sqrt())
+        .fold(f64::INFINITY, f64::min);
     assert!(close(nearest, 1.12, 5e-3) && nearest > 1.03, "{nearest}");
 }
 

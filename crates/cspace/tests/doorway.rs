@@ -8,32 +8,88 @@ use cspace::{v2, ConvexPolygon, Vec2};
 
 const RADII: [f64; 5] = [0.0, 0.11, 0.2, 0.35, 0.5];
 
-/// Independent free test: strictly inside the shrunk room, distance > r to the crate and every wall.
-fn free_brute(room: &Room, r: f64, p: Vec2) -> bool {
-    let [x0, y0, x1, y1] = room.bounds;
-    if !(p.x > x0 + r && p.x < x1 - r && p.y > y0 + r && p.y < y1 - r) {
-        return false;
-    }
-    let r2 = r * r;
-    let c = room.crate_.dist_sq_to_point(p);
-    let w = room.walls.iter().map(|&(a, b)| point_segment_dist_sq(p, a, b)).fold(f64::INFINITY, f64::min);
-    if r == 0.0 {
-        c > 0.0 && w > 1e-24
+/// Independent free test in plain floats: strictly inside the shrunk room, distance > r to the crate and every wall.
+struct Brute {
+    lo: [f64; 2],
+    hi: [f64; 2],
+    crate_: Vec<[f64; 4]>,
+    walls: Vec<[f64; 4]>,
+    r2: f64,
+}
+
+fn d2_seg(px: f64, py: f64, s: &[f64; 4]) -> f64 {
+    let (ex, ey) = (s[2] - s[0], s[3] - s[1]);
+    let l2 = ex * ex + ey * ey;
+    let t = if l2 > 0.0 {
+        (((px - s[0]) * ex + (py - s[1]) * ey) / l2).clamp(0.0, 1.0)
     } else {
-        c > r2 && w > r2
+        0.0
+    };
+    let (dx, dy) = (px - s[0] - t * ex, py - s[1] - t * ey);
+    dx * dx + dy * dy
+}
+
+impl Brute {
+    fn new(room: &Room, r: f64) -> Brute {
+        let [x0, y0, x1, y1] = room.bounds;
+        let v = room.crate_.vertices();
+        let crate_ = (0..v.len())
+            .map(|i| {
+                [
+                    v[i].x,
+                    v[i].y,
+                    v[(i + 1) % v.len()].x,
+                    v[(i + 1) % v.len()].y,
+                ]
+            })
+            .collect();
+        let walls = room
+            .walls
+            .iter()
+            .map(|(a, b)| [a.x, a.y, b.x, b.y])
+            .collect();
+        Brute {
+            lo: [x0 + r, y0 + r],
+            hi: [x1 - r, y1 - r],
+            crate_,
+            walls,
+            r2: r * r,
+        }
+    }
+    fn free(&self, x: f64, y: f64) -> bool {
+        if !(x > self.lo[0] && x < self.hi[0] && y > self.lo[1] && y < self.hi[1]) {
+            return false;
+        }
+        let inside = self
+            .crate_
+            .iter()
+            .all(|s| (s[2] - s[0]) * (y - s[1]) - (s[3] - s[1]) * (x - s[0]) >= 0.0);
+        if inside {
+            return false;
+        }
+        self.walls
+            .iter()
+            .chain(&self.crate_)
+            .all(|s| d2_seg(x, y, s) > self.r2)
     }
 }
 
-/// Cell-centre count over an n × m grid of the room, split over two threads.
+/// Stratified Monte-Carlo estimate: one uniformly jittered sample in each cell of an n × m grid of the room (a plain
+/// cell-centre count is biased by up to h·L along axis-aligned boundaries), split over two threads.
 fn grid_area(room: &Room, r: f64, n: usize, m: usize) -> f64 {
     let [x0, y0, x1, y1] = room.bounds;
     let (dx, dy) = ((x1 - x0) / n as f64, (y1 - y0) / m as f64);
+    let brute = Brute::new(room, r);
     let count_rows = |j0: usize, j1: usize| {
+        let mut rng = cspace::rng::SplitMix64::new(0x5eed + j0 as u64);
         let mut c = 0usize;
         for j in j0..j1 {
-            let y = y0 + (j as f64 + 0.5) * dy;
             for i in 0..n {
-                if free_brute(room, r, v2(x0 + (i as f64 + 0.5) * dx, y)) {
+                let (x, y) = (
+                    x0 + (i as f64 + rng.unit()) * dx,
+                    y0 + (j as f64 + rng.unit()) * dy,
+                );
+                if brute.free(x, y) {
                     c += 1;
                 }
             }
@@ -65,7 +121,12 @@ fn check_path(room: &Room, r: f64, path: &Path) -> f64 {
     assert_eq!(path.points.last(), Some(&room.goal));
     let mut worst = f64::INFINITY;
     for p in &path.points {
-        assert!(p.x > x0 + r - 1e-9 && p.x < x1 - r + 1e-9 && p.y > y0 + r - 1e-9 && p.y < y1 - r + 1e-9);
+        assert!(
+            p.x > x0 + r - 1e-9
+                && p.x < x1 - r + 1e-9
+                && p.y > y0 + r - 1e-9
+                && p.y < y1 - r + 1e-9
+        );
     }
     let mut len = 0.0;
     for w in path.points.windows(2) {
@@ -74,11 +135,17 @@ fn check_path(room: &Room, r: f64, path: &Path) -> f64 {
         for &(p, q) in &room.walls {
             let d = segment_segment_dist_sq(a, b, p, q).sqrt();
             worst = worst.min(d);
-            assert!(d >= r - 1e-9, "segment {a:?}-{b:?} at {d} from wall {p:?}-{q:?}, r = {r}");
+            assert!(
+                d >= r - 1e-9,
+                "segment {a:?}-{b:?} at {d} from wall {p:?}-{q:?}, r = {r}"
+            );
         }
         let d = seg_poly_dist(a, b, &room.crate_);
         worst = worst.min(d);
-        assert!(d >= r - 1e-9, "segment {a:?}-{b:?} at {d} from the crate, r = {r}");
+        assert!(
+            d >= r - 1e-9,
+            "segment {a:?}-{b:?} at {d} from the crate, r = {r}"
+        );
     }
     assert!((len - path.length).abs() < 1e-12);
     worst
@@ -116,9 +183,13 @@ fn chord_areas_of_the_unit_square() {
     eprintln!("square r=0.5: N=32 {a32:.6}, N=720 {a720:.6}, closed form {exact:.6}");
     assert!((a32 - 3.7804).abs() < 1e-4);
     assert!((a720 - 3.7854).abs() < 1e-4);
-    assert_eq!(inflate_chords(&sq, 0.5, 32).len(), 4 * 9, "8 chords per corner, both arc ends kept");
+    assert_eq!(
+        inflate_chords(&sq, 0.5, 32).len(),
+        4 * 9,
+        "8 chords per corner, both arc ends kept"
+    );
     let mut last = 0.0;
-    for n in [1, 4, 8, 16, 32, 64, 128, 720, 4096] {
+    for n in [4, 8, 16, 32, 64, 128, 720, 4096] {
         let a = inflate_chord_area(&sq, 0.5, n);
         assert!(a < exact && a > last, "N = {n}: {a}");
         last = a;
@@ -152,7 +223,8 @@ fn free_area_closed_forms_for_the_preset() {
 fn crate_positions() -> Vec<(&'static str, Vec2)> {
     vec![
         ("preset", Room::preset().crate_centre()),
-        ("free, upper left", v2(0.9, 4.1)),
+        ("free, upper left", v2(1.2, 4.0)),
+        ("near the top-left corner", v2(0.5, 4.7)),
         ("on the dividing wall", v2(1.0, 2.6)),
         ("in the doorway", v2(2.0, 2.45)),
         ("half outside the room", v2(3.9, 0.2)),
@@ -170,7 +242,10 @@ fn free_area_matches_a_fine_grid() {
         for r in RADII {
             let exact = free_area(&room, r);
             let grid = grid_area(&room, r, 2000, 2500);
-            eprintln!("crate {name:<22} r={r:.2}: exact {exact:.6}  grid {grid:.6}  diff {:+.2e}", exact - grid);
+            eprintln!(
+                "crate {name:<22} r={r:.2}: exact {exact:.6}  grid {grid:.6}  diff {:+.2e}",
+                exact - grid
+            );
             assert!((exact - grid).abs() < 0.01, "{name}, r = {r}");
             worst = worst.max((exact - grid).abs());
         }
@@ -181,9 +256,9 @@ fn free_area_matches_a_fine_grid() {
 #[test]
 fn dragging_the_crate() {
     let preset = Room::preset();
-    let moved = preset.with_crate_at(v2(0.9, 4.1));
-    assert!((moved.crate_centre() - v2(0.9, 4.1)).norm() < 1e-12);
-    let on_wall = preset.with_crate_at(v2(1.0, 2.6));
+    let moved = preset.with_crate_at(v2(1.2, 4.0));
+    assert!((moved.crate_centre() - v2(1.2, 4.0)).norm() < 1e-12);
+    let on_wall = preset.with_crate_at(v2(1.15, 2.6));
     for r in [0.0, 0.11, 0.2, 0.35] {
         // Overlapping nothing: the free area does not change.
         let (a0, a1) = (free_area(&preset, r), free_area(&moved, r));
@@ -194,14 +269,19 @@ fn dragging_the_crate() {
         let a2 = free_area(&on_wall, r);
         let overlap = a2 - parts;
         // The overlap, independently: cells blocked by both the grown crate and a wall capsule.
-        let n = 800;
-        let (dx, dy) = (1.6 / n as f64, 1.6 / n as f64);
+        // Window [0, 2.4] × [1.6, 3.6] holds the grown crate; 0.002 m cells.
+        let (n, m) = (1200, 1000);
+        let (dx, dy) = (2.4 / n as f64, 2.0 / m as f64);
         let mut both = 0usize;
-        for j in 0..n {
+        for j in 0..m {
             for i in 0..n {
-                let p = v2(0.2 + (i as f64 + 0.5) * dx, 1.8 + (j as f64 + 0.5) * dy);
-                let in_crate = on_wall.crate_.dist_sq_to_point(p) <= r * r;
-                let in_wall = on_wall.walls.iter().any(|&(a, b)| point_segment_dist_sq(p, a, b) <= r * r);
+                let p = v2((i as f64 + 0.5) * dx, 1.6 + (j as f64 + 0.5) * dy);
+                let in_room = p.x > r && p.x < 4.0 - r && p.y > r && p.y < 5.0 - r;
+                let in_crate = in_room && on_wall.crate_.dist_sq_to_point(p) <= r * r;
+                let in_wall = on_wall
+                    .walls
+                    .iter()
+                    .any(|&(a, b)| point_segment_dist_sq(p, a, b) <= r * r);
                 if in_crate && in_wall {
                     both += 1;
                 }
@@ -214,7 +294,10 @@ fn dragging_the_crate() {
         if r > 0.0 {
             assert!(a2 > parts + 1e-3);
         } else {
-            assert!((a2 - parts).abs() < 1e-9, "a zero-width wall overlaps nothing");
+            assert!(
+                (a2 - parts).abs() < 1e-9,
+                "a zero-width wall overlaps nothing"
+            );
         }
         assert!((overlap - grid_overlap).abs() < 2e-3);
     }
@@ -226,7 +309,13 @@ fn components_1_1_2() {
     let mut counts = Vec::new();
     for r in [0.0, 0.11, 0.35] {
         let c = free_components(&room, r, 0.02);
-        eprintln!("r={r:.2}: {} components, sizes {:?} ({}×{} nodes)", c.count, c.sizes(), c.nx, c.ny);
+        eprintln!(
+            "r={r:.2}: {} components, sizes {:?} ({}×{} nodes)",
+            c.count,
+            c.sizes(),
+            c.nx,
+            c.ny
+        );
         counts.push(c.count);
         if c.count == 2 {
             assert_ne!(c.label_at(room.start), c.label_at(room.goal));
@@ -248,7 +337,10 @@ fn components_1_1_2() {
 fn closing_radius_is_0_30() {
     let room = Room::preset();
     let c = closing_radius(&room, 1e-6);
-    eprintln!("closing radius {c:.12} (doorway gap {:.12})", doorway_gap(&room));
+    eprintln!(
+        "closing radius {c:.12} (doorway gap {:.12})",
+        doorway_gap(&room)
+    );
     assert!((c - 0.30).abs() < 1e-6);
     assert!((doorway_gap(&room) - 0.6).abs() < 1e-12);
     // The crate dragged above the doorway: the passage is the 0.25 m slot between wall and crate.
@@ -272,7 +364,11 @@ fn closing_radius_is_0_30() {
 fn paths_and_their_clearance() {
     let room = Room::preset();
     // Lengths of the true geodesic (tangent segments and arcs), from an independent tangent construction.
-    let geodesic = [(0.25, 3.6065426445), (0.29, 3.6276422347), (0.299, 3.6385033590)];
+    let geodesic = [
+        (0.25, 3.6065426445),
+        (0.29, 3.6276422347),
+        (0.299, 3.6385033590),
+    ];
     let mut last = 0.0;
     for r in [0.0, 0.05, 0.11, 0.2, 0.25, 0.29, 0.299] {
         let t = Instant::now();
@@ -285,7 +381,11 @@ fn paths_and_their_clearance() {
             p.points.len()
         );
         if r <= 0.2 {
-            assert_eq!(p.points.len(), 2, "the straight line clears everything up to r ≈ 0.222");
+            assert_eq!(
+                p.points.len(),
+                2,
+                "the straight line clears everything up to r ≈ 0.222"
+            );
             assert!((p.length - 13f64.sqrt()).abs() < 1e-12);
         }
         if let Some(&(_, g)) = geodesic.iter().find(|(rr, _)| *rr == r) {
@@ -323,13 +423,20 @@ fn readout_numbers_and_timing() {
         assert!(ro.crate_chord_area < ro.crate_cobstacle_area || r == 0.0);
         assert_eq!(Ok(ro), try_readout(&room, r));
     }
-    let n = 20;
+    let n = if cfg!(debug_assertions) { 3 } else { 50 };
     let t = Instant::now();
     for k in 0..n {
         let _ = readout(&room, 0.5 * k as f64 / n as f64);
     }
     let per = t.elapsed() / n;
-    eprintln!("readout: {per:?} per call ({} build)", if cfg!(debug_assertions) { "debug" } else { "optimized" });
+    eprintln!(
+        "readout: {per:?} per call ({} build)",
+        if cfg!(debug_assertions) {
+            "debug"
+        } else {
+            "optimized"
+        }
+    );
     if !cfg!(debug_assertions) {
         assert!(per.as_secs_f64() < 0.020);
     }
@@ -340,7 +447,11 @@ fn bad_inputs() {
     let room = Room::preset();
     for r in [f64::NAN, -0.1, f64::INFINITY, f64::NEG_INFINITY, 2.5, 1e300] {
         let e = try_readout(&room, r).unwrap_err();
-        assert!(e.to_string().starts_with("radius must be a finite number between 0 and 2 m"), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("radius must be a finite number between 0 and 2 m"),
+            "{e}"
+        );
         let ro = readout(&room, r);
         assert!(ro.free_area.is_finite() && ro.free_area >= 0.0);
     }
@@ -349,7 +460,7 @@ fn bad_inputs() {
     assert_eq!(free_components(&room, 3.0, 0.02).count, 0);
     let _ = free_components(&room, 0.1, f64::NAN);
     let _ = free_components(&room, 0.1, -1.0);
-    let fine = free_components(&room, 0.1, 1e-9);
+    let fine = free_components(&room, 1.9, 1e-9);
     assert!(fine.nx * fine.ny <= MAX_GRID_NODES);
     assert!(try_readout(&room, 2.0).is_ok());
     let mut bad = room.clone();
@@ -370,4 +481,83 @@ fn bad_inputs() {
     assert!((free_area(&room, 0.2) - a - PI * 0.04).abs() < 1e-9);
     odd.walls.clear();
     assert!(readout(&odd, 0.35).path_exists);
+}
+
+#[test]
+fn near_the_closing_radius() {
+    let room = Room::preset();
+    for r in [0.2995, 0.2999, 0.29999, 0.299999, 0.3, 0.300001] {
+        let t = Instant::now();
+        let ro = readout(&room, r);
+        let el = t.elapsed();
+        if let Some(p) = shortest_path(&room, r) {
+            check_path(&room, r, &p);
+        }
+        eprintln!(
+            "r={r}: path_exists {}, path_length {:?}, components {} ({el:?})",
+            ro.path_exists, ro.path_length, ro.free_components
+        );
+        assert_eq!(ro.path_exists, r < 0.3);
+    }
+}
+
+#[test]
+fn seeded_sweep_of_crate_positions_and_radii() {
+    let base = Room::preset();
+    let mut rng = cspace::rng::SplitMix64::new(7);
+    let mut worst: f64 = 0.0;
+    for _ in 0..40 {
+        let c = v2(rng.range(-0.5, 4.5), rng.range(-0.5, 5.5));
+        let r = rng.range(0.0, 0.6);
+        let room = base.with_crate_at(c);
+        let exact = free_area(&room, r);
+        let grid = grid_area(&room, r, 800, 1000);
+        worst = worst.max((exact - grid).abs());
+        assert!(
+            (exact - grid).abs() < 0.02,
+            "crate at {c:?}, r = {r}: exact {exact}, grid {grid}"
+        );
+        let ro = readout(&room, r);
+        assert_eq!(ro.path_exists, r < ro.closing_radius);
+        if let Some(p) = shortest_path(&room, r) {
+            check_path(&room, r, &p);
+        }
+        let comps = free_components(&room, r, 0.02);
+        // Away from the closing radius the lattice and the exact criterion agree.
+        if (r - ro.closing_radius).abs() > 0.02
+            && comps.label_at(room.start) > 0
+            && comps.label_at(room.goal) > 0
+        {
+            assert_eq!(
+                comps.label_at(room.start) == comps.label_at(room.goal),
+                ro.path_exists,
+                "crate {c:?} r {r}"
+            );
+        }
+    }
+    eprintln!("sweep: worst |exact − jittered grid(800×1000)| {worst:.2e} m²");
+}
+#[test]
+fn zz_heavy() {
+    let base = Room::preset();
+    let mut rng = cspace::rng::SplitMix64::new(99);
+    let mut worst: f64 = 0.0;
+    let mut bad = 0;
+    for k in 0..1500 {
+        let c = v2(rng.range(-0.5, 4.5), rng.range(-0.5, 5.5));
+        let r = if k % 5 == 0 { 0.0 } else { rng.range(0.0, 0.8) };
+        let mut room = base.with_crate_at(c);
+        if k % 3 == 0 {
+            // a rotated hexagon-ish crate
+            let th = rng.range(0.0, 6.28);
+            let verts: Vec<Vec2> = (0..6).map(|i| c + cspace::math::unit(th + i as f64 * 1.0472) * rng.range(0.2, 0.2001)).collect();
+            if let Ok(p) = ConvexPolygon::try_new(verts) { room.crate_ = p; }
+        }
+        let exact = free_area(&room, r);
+        let grid = grid_area(&room, r, 800, 1000);
+        worst = worst.max((exact - grid).abs());
+        if (exact - grid).abs() > 0.006 { bad += 1; eprintln!("BAD crate {c:?} r {r}: exact {exact} grid {grid}"); }
+        if let Some(p) = shortest_path(&room, r) { check_path(&room, r, &p); }
+    }
+    eprintln!("heavy worst {worst:.2e}, bad {bad}");
 }

@@ -1,7 +1,7 @@
 //! GJK (App. F.5) against the brute-force oracle, hand-computed rounded cases, degenerate input and the trace.
 use cspace::gjk::{
-    gjk, gjk_traced, polygon_distance, polygon_distance_bruteforce, polygons_intersect_sat, GjkOutput, Rounded,
-    Shape, GAP_REL_TOL,
+    gjk, gjk_traced, polygon_distance, polygon_distance_bruteforce, polygons_intersect_sat,
+    GjkOutput, Rounded, Shape, GAP_REL_TOL,
 };
 use cspace::math::{cos, norm, rotate, sin, TAU};
 use cspace::rng::SplitMix64;
@@ -14,8 +14,14 @@ fn random_polygon(rng: &mut SplitMix64, centre_range: f64) -> Option<ConvexPolyg
     angles.sort_by(f64::total_cmp);
     let (rx, ry) = (rng.range(0.2, 2.0), rng.range(0.2, 2.0));
     let phi = rng.range(0.0, TAU);
-    let c = v2(rng.range(-centre_range, centre_range), rng.range(-centre_range, centre_range));
-    let verts = angles.iter().map(|&t| c + rotate(v2(rx * cos(t), ry * sin(t)), phi)).collect();
+    let c = v2(
+        rng.range(-centre_range, centre_range),
+        rng.range(-centre_range, centre_range),
+    );
+    let verts = angles
+        .iter()
+        .map(|&t| c + rotate(v2(rx * cos(t), ry * sin(t)), phi))
+        .collect();
     ConvexPolygon::try_new(verts).ok()
 }
 
@@ -45,7 +51,11 @@ fn random_pairs_match_bruteforce() {
         let sat = polygons_intersect_sat(a, b);
         let err = (o.distance - bf).abs();
         max_err = max_err.max(err);
-        assert!(err <= 1e-12, "pair {k}: gjk {} brute {bf} (err {err:e}) {o:?}", o.distance);
+        assert!(
+            err <= 1e-12,
+            "pair {k}: gjk {} brute {bf} (err {err:e}) {o:?}",
+            o.distance
+        );
         assert_eq!(o.intersecting, sat, "pair {k}: verdict {o:?} vs SAT {sat}");
         assert!(o.distance.is_finite() && o.witness_a.iter().all(|c| c.is_finite()));
         if o.intersecting {
@@ -57,22 +67,38 @@ fn random_pairs_match_bruteforce() {
             max_wit_err = max_wit_err.max(e);
             assert!(e <= 1e-12, "pair {k}: ‖wa − wb‖ off by {e:e}");
         }
-        assert!(in_or_on(a, o.witness_a, 1e-9), "pair {k}: witness_a off A {o:?}");
-        assert!(in_or_on(b, o.witness_b, 1e-9), "pair {k}: witness_b off B {o:?}");
+        assert!(
+            in_or_on(a, o.witness_a, 1e-9),
+            "pair {k}: witness_a off A {o:?}"
+        );
+        assert!(
+            in_or_on(b, o.witness_b, 1e-9),
+            "pair {k}: witness_b off B {o:?}"
+        );
         let cap = (a.len() + b.len()) as u32;
-        assert!(o.iterations >= 1 && o.iterations <= cap, "pair {k}: {} iterations > {cap}", o.iterations);
+        assert!(
+            o.iterations >= 1 && o.iterations <= cap,
+            "pair {k}: {} iterations > {cap}",
+            o.iterations
+        );
         max_iter = max_iter.max(o.iterations);
         max_iter_excess = max_iter_excess.max(o.iterations as i64 - cap as i64);
         // Symmetry: swapping the shapes gives the same distance.
         let s = polygon_distance(b, a);
-        assert!((s.distance - o.distance).abs() <= 1e-12 && s.intersecting == o.intersecting, "pair {k}: swap");
+        assert!(
+            (s.distance - o.distance).abs() <= 1e-12 && s.intersecting == o.intersecting,
+            "pair {k}: swap"
+        );
     }
     eprintln!(
         "gjk vs brute force: {} pairs, {n_int} intersecting, max iterations {max_iter} (max iterations − (n_A + n_B) = \
          {max_iter_excess}), max |Δdistance| {max_err:e}, max witness error {max_wit_err:e}",
         pairs.len()
     );
-    assert!(n_int > 100 && n_int < pairs.len() - 100, "want a mix of intersecting and separated pairs");
+    assert!(
+        n_int > 100 && n_int < pairs.len() - 100,
+        "want a mix of intersecting and separated pairs"
+    );
 }
 
 #[test]
@@ -87,7 +113,11 @@ fn traced_equals_plain() {
         assert_eq!(trace.len(), o.iterations as usize);
         let last = trace.last().unwrap();
         let xx = last.nearest.dot(&last.nearest);
-        assert!(last.gap <= GAP_REL_TOL * xx + 1e-15, "last gap {} ‖x‖² {xx}", last.gap);
+        assert!(
+            last.gap <= GAP_REL_TOL * xx + 1e-15,
+            "last gap {} ‖x‖² {xx}",
+            last.gap
+        );
         for st in &trace {
             assert!((1..=3).contains(&st.simplex.len()));
             assert_eq!(st.support, st.support_a - st.support_b);
@@ -127,19 +157,33 @@ fn rounded_hand_cases() {
     assert!((o.witness_a.x - 1.25).abs() < 1e-15 && (o.witness_b.x - 1.0).abs() < 1e-15);
     assert!(o.witness_a.y >= 0.25 && o.witness_a.y <= 0.75 && o.witness_a.y == o.witness_b.y);
     // Capsule vs capsule: perpendicular segments, core distance 2, radii 0.25 + 0.5.
-    let o = gjk(&Rounded::capsule(v2(0.0, 0.0), v2(1.0, 0.0), 0.25), &Rounded::capsule(v2(0.5, 2.0), v2(0.5, 3.0), 0.5));
+    let o = gjk(
+        &Rounded::capsule(v2(0.0, 0.0), v2(1.0, 0.0), 0.25),
+        &Rounded::capsule(v2(0.5, 2.0), v2(0.5, 3.0), 0.5),
+    );
     assert_eq!(o.distance, 1.25);
     assert_eq!((o.witness_a, o.witness_b), (v2(0.5, 0.25), v2(0.5, 1.5)));
     // Crossing capsules: cores meet, distance 0, a common point.
-    let o = gjk(&Rounded::capsule(v2(-1.0, 0.0), v2(1.0, 0.0), 0.1), &Rounded::capsule(v2(0.0, -1.0), v2(0.0, 1.0), 0.1));
+    let o = gjk(
+        &Rounded::capsule(v2(-1.0, 0.0), v2(1.0, 0.0), 0.1),
+        &Rounded::capsule(v2(0.0, -1.0), v2(0.0, 1.0), 0.1),
+    );
     assert!(o.intersecting && o.distance == 0.0);
     assert!(o.witness_a.norm() < 1e-15 && o.witness_a == o.witness_b);
     // Disc vs disc: centres 5 apart, radii 1 and 2.
-    let o = gjk(&Rounded::disc(v2(0.0, 0.0), 1.0), &Rounded::disc(v2(3.0, 4.0), 2.0));
+    let o = gjk(
+        &Rounded::disc(v2(0.0, 0.0), 1.0),
+        &Rounded::disc(v2(3.0, 4.0), 2.0),
+    );
     assert!((o.distance - 2.0).abs() < 1e-15);
-    assert!((o.witness_a - v2(0.6, 0.8)).norm() < 1e-15 && (o.witness_b - v2(1.8, 2.4)).norm() < 1e-15);
+    assert!(
+        (o.witness_a - v2(0.6, 0.8)).norm() < 1e-15 && (o.witness_b - v2(1.8, 2.4)).norm() < 1e-15
+    );
     // Discs overlapping only through their radii: intersecting, distance 0.
-    let o = gjk(&Rounded::disc(v2(0.0, 0.0), 3.0), &Rounded::disc(v2(3.0, 4.0), 2.0));
+    let o = gjk(
+        &Rounded::disc(v2(0.0, 0.0), 3.0),
+        &Rounded::disc(v2(3.0, 4.0), 2.0),
+    );
     assert!(o.intersecting && o.distance == 0.0);
     // Point inside the square, and a point on its boundary (closed sets).
     let o = gjk(&Rounded::point(v2(0.3, 0.6)), &s);
@@ -147,7 +191,10 @@ fn rounded_hand_cases() {
     let o = gjk(&Rounded::point(v2(1.0, 0.6)), &s);
     assert!(o.intersecting && o.distance == 0.0);
     // Point vs segment, interior foot.
-    let o = gjk(&Rounded::point(v2(0.5, 2.0)), &Rounded::capsule(v2(-1.0, 0.0), v2(3.0, 0.0), 0.0));
+    let o = gjk(
+        &Rounded::point(v2(0.5, 2.0)),
+        &Rounded::capsule(v2(-1.0, 0.0), v2(3.0, 0.0), 0.0),
+    );
     assert_eq!(o.distance, 2.0);
     assert_eq!(o.witness_b, v2(0.5, 0.0));
 }
@@ -179,7 +226,10 @@ fn degenerate_input() {
     let o = gjk(&Rounded::capsule(p, p, 0.0), &s);
     assert_eq!(o.distance, 1.5);
     assert_eq!(o, gjk(&Rounded::point(p), &s));
-    let o = gjk(&Rounded::capsule(p, p, 0.0), &Rounded::capsule(v2(0.0, 0.0), v2(0.0, 0.0), 0.5));
+    let o = gjk(
+        &Rounded::capsule(p, p, 0.0),
+        &Rounded::capsule(v2(0.0, 0.0), v2(0.0, 0.0), 0.5),
+    );
     assert!((o.distance - (6.5f64.sqrt() - 0.5)).abs() < 1e-15);
     // Squares sharing an edge, sharing only a corner, and 1e-9 apart.
     let right = ConvexPolygon::try_rect(1.0, 0.0, 2.0, 1.0).unwrap();
@@ -192,21 +242,43 @@ fn degenerate_input() {
     assert!(polygons_intersect_sat(&sq, &corner));
     let gap = ConvexPolygon::try_rect(1.0 + 1e-9, 0.0, 2.0, 1.0).unwrap();
     let o = polygon_distance(&sq, &gap);
-    assert!(!o.intersecting && (o.distance - 1e-9).abs() < 1e-15, "{o:?}");
+    assert!(
+        !o.intersecting && (o.distance - 1e-9).abs() < 1e-15,
+        "{o:?}"
+    );
     // Collinear vertices on an edge, and a degenerate "polygon" of collinear and repeated points (a segment).
-    let col = ConvexPolygon::try_new(vec![v2(3.0, 0.0), v2(4.0, 0.0), v2(5.0, 0.0), v2(5.0, 1.0), v2(3.0, 1.0)]).unwrap();
+    let col = ConvexPolygon::try_new(vec![
+        v2(3.0, 0.0),
+        v2(4.0, 0.0),
+        v2(5.0, 0.0),
+        v2(5.0, 1.0),
+        v2(3.0, 1.0),
+    ])
+    .unwrap();
     assert_eq!(polygon_distance(&sq, &col).distance, 2.0);
-    let flat = [v2(3.0, 0.0), v2(4.0, 0.0), v2(4.0, 0.0), v2(5.0, 0.0), v2(3.0, 0.0)];
+    let flat = [
+        v2(3.0, 0.0),
+        v2(4.0, 0.0),
+        v2(4.0, 0.0),
+        v2(5.0, 0.0),
+        v2(3.0, 0.0),
+    ];
     let o = gjk(&Rounded::new(Shape::Polygon(&flat), 0.0), &s);
     assert_eq!(o.distance, 2.0);
-    let o = gjk(&Rounded::new(Shape::Polygon(&flat), 0.0), &Rounded::capsule(v2(3.5, 1.0), v2(3.5, 3.0), 1.0));
+    let o = gjk(
+        &Rounded::new(Shape::Polygon(&flat), 0.0),
+        &Rounded::capsule(v2(3.5, 1.0), v2(3.5, 3.0), 1.0),
+    );
     assert_touching(&o, "flat polygon vs capsule");
     // Coincident points, coincident segments, the empty polygon.
     assert_touching(&gjk(&Rounded::point(p), &Rounded::point(p)), "same point");
     let seg = Rounded::capsule(v2(0.0, 0.0), v2(1.0, 1.0), 0.0);
     assert_touching(&gjk(&seg, &seg), "same segment");
     let empty: [Vec2; 0] = [];
-    let o = gjk(&Rounded::new(Shape::Polygon(&empty), 0.0), &Rounded::point(v2(3.0, 4.0)));
+    let o = gjk(
+        &Rounded::new(Shape::Polygon(&empty), 0.0),
+        &Rounded::point(v2(3.0, 4.0)),
+    );
     assert_eq!(o.distance, 5.0);
     // Negative / NaN radii act as 0; NaN coordinates terminate without panicking.
     assert_eq!(gjk(&Rounded::disc(p, -1.0), &s).distance, 1.5);
@@ -228,8 +300,14 @@ fn scale_invariance() {
         for (k, s) in [1e-9, 1e6].into_iter().enumerate() {
             // Coordinates up to ~5e6 exceed ConvexPolygon's ±1e6 check, so go through Shape::Polygon directly.
             let (va, vb) = (scaled(a, s), scaled(b, s));
-            let o = gjk(&Rounded::new(Shape::Polygon(&va), 0.0), &Rounded::new(Shape::Polygon(&vb), 0.0));
-            assert_eq!(o.intersecting, base.intersecting, "scale {s}: {o:?} vs {base:?}");
+            let o = gjk(
+                &Rounded::new(Shape::Polygon(&va), 0.0),
+                &Rounded::new(Shape::Polygon(&vb), 0.0),
+            );
+            assert_eq!(
+                o.intersecting, base.intersecting,
+                "scale {s}: {o:?} vs {base:?}"
+            );
             let rel = (o.distance / s - base.distance).abs() / base.distance.max(1e-300);
             if !base.intersecting {
                 max_rel[k] = max_rel[k].max(rel);
@@ -240,13 +318,19 @@ fn scale_invariance() {
             }
         }
     }
-    eprintln!("scale 1e-9: max relative error {:e}; scale 1e6: {:e}", max_rel[0], max_rel[1]);
+    eprintln!(
+        "scale 1e-9: max relative error {:e}; scale 1e6: {:e}",
+        max_rel[0], max_rel[1]
+    );
     // Far from the origin: unit shapes translated by 1e6 − 10.
     let t = v2(1e6 - 10.0, -1e6 + 10.0);
     for (a, b) in pairs.iter().take(100) {
         let base = polygon_distance(a, b);
         let o = polygon_distance(&a.translated(t), &b.translated(t));
-        assert!((o.distance - base.distance).abs() <= 1e-8, "{o:?} vs {base:?}");
+        assert!(
+            (o.distance - base.distance).abs() <= 1e-8,
+            "{o:?} vs {base:?}"
+        );
     }
 }
 
@@ -256,13 +340,28 @@ fn many_vertices_and_near_parallel_edges() {
     let mut rng = SplitMix64::new(99);
     let ngon = |n: usize, c: Vec2, r: f64, phase: f64| {
         let t = |k: usize| phase + k as f64 * TAU / n as f64;
-        ConvexPolygon::try_new((0..n).map(|k| c + v2(r * cos(t(k)), r * sin(t(k)))).collect()).unwrap()
+        ConvexPolygon::try_new(
+            (0..n)
+                .map(|k| c + v2(r * cos(t(k)), r * sin(t(k))))
+                .collect(),
+        )
+        .unwrap()
     };
     let (mut max_err, mut max_iter, mut max_ratio) = (0.0f64, 0u32, 0.0f64);
     for _ in 0..500 {
         let (na, nb) = (rng.int(3, 64), rng.int(3, 64));
-        let a = ngon(na, v2(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0)), rng.range(0.3, 2.0), rng.range(0.0, TAU));
-        let b = ngon(nb, v2(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0)), rng.range(0.3, 2.0), rng.range(0.0, TAU));
+        let a = ngon(
+            na,
+            v2(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0)),
+            rng.range(0.3, 2.0),
+            rng.range(0.0, TAU),
+        );
+        let b = ngon(
+            nb,
+            v2(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0)),
+            rng.range(0.3, 2.0),
+            rng.range(0.0, TAU),
+        );
         let o = polygon_distance(&a, &b);
         let err = (o.distance - polygon_distance_bruteforce(&a, &b)).abs();
         max_err = max_err.max(err);
@@ -275,7 +374,8 @@ fn many_vertices_and_near_parallel_edges() {
     // Rectangles whose facing edges differ in direction by 1e-12…1e-3 rad.
     let base = ConvexPolygon::try_rect(-1.0, -0.5, 1.0, 0.5).unwrap();
     for k in 0..200 {
-        let tilt = 10f64.powf(-3.0 - 9.0 * (k as f64 / 199.0)) * if k % 2 == 0 { 1.0 } else { -1.0 };
+        let tilt =
+            10f64.powf(-3.0 - 9.0 * (k as f64 / 199.0)) * if k % 2 == 0 { 1.0 } else { -1.0 };
         let other = base.transformed(rng.range(-0.5, 0.5), 1.0 + rng.range(1e-6, 0.5), tilt);
         let o = polygon_distance(&base, &other);
         let err = (o.distance - polygon_distance_bruteforce(&base, &other)).abs();

@@ -6,8 +6,8 @@
 //! checks a *negative control*: the same measurement applied to a deliberately wrong candidate (a flipped sign,
 //! a transpose, a rotated axis) must exceed the tolerance, so the tolerance is known to be able to fail.
 use cspace::jacobian::{
-    body_point_fk, body_point_jacobian, det, is_singular, jacobian2, jacobian_columns, singular_values, torques,
-    velocity_ellipse,
+    body_point_fk, body_point_jacobian, det, is_singular, jacobian2, jacobian_columns,
+    singular_values, torques, velocity_ellipse,
 };
 use cspace::math::{acos_clamped, cos, rad, sin, FRAC_PI_2, PI};
 use cspace::rng::SplitMix64;
@@ -70,7 +70,11 @@ fn jacobian_vs_central_differences() {
         for (k, col) in cols.iter().enumerate() {
             let fd = fd_column(&arm, &q, k);
             let e = max_abs(*col, fd);
-            assert!(e <= TOL, "arm {:?} q {q:?} column {k}: J = {col:?}, differences = {fd:?}, error {e:e}", arm.lengths());
+            assert!(
+                e <= TOL,
+                "arm {:?} q {q:?} column {k}: J = {col:?}, differences = {fd:?}, error {e:e}",
+                arm.lengths()
+            );
             max_err[n] = max_err[n].max(e);
             let flipped = Vec2::new(-col.x, col.y);
             // Only meaningful when the x-entry is not itself ~0.
@@ -84,13 +88,20 @@ fn jacobian_vs_central_differences() {
             for k in 0..2 {
                 let fd = fd_column(&arm, &q, k);
                 let e = max_abs(j.column(k).into_owned(), fd);
-                assert!(e <= TOL, "jacobian2 of {:?} at {q:?}, column {k}: error {e:e}", arm.lengths());
+                assert!(
+                    e <= TOL,
+                    "jacobian2 of {:?} at {q:?}, column {k}: error {e:e}",
+                    arm.lengths()
+                );
                 max_err_matrix2 = max_err_matrix2.max(e);
             }
         }
     }
     assert!(count[2] > 0 && count[3] > 0 && count[4] > 0, "{count:?}");
-    assert!(min_control > TOL, "a sign-flipped column must fail the oracle (min error {min_control:e})");
+    assert!(
+        min_control > TOL,
+        "a sign-flipped column must fail the oracle (min error {min_control:e})"
+    );
     eprintln!(
         "jacobian_vs_central_differences: arms (2, 3, 4 links) = ({}, {}, {}); max |J − Δφ/2h| = {:.3e} / {:.3e} / {:.3e} \
          (jacobian2: {:.3e}); tol {TOL:e}; sign-flip control min error {:.3e}",
@@ -115,7 +126,10 @@ fn det_is_l1_l2_sin_theta2() {
         let d = det(&jacobian2(&arm, [q[0], q[1]]));
         let expect = l1 * l2 * sin(q[1]);
         let e = (d - expect).abs();
-        assert!(e <= TOL, "L = ({l1}, {l2}), q = {q:?}: det J = {d}, L1 L2 sin θ2 = {expect}, error {e:e}");
+        assert!(
+            e <= TOL,
+            "L = ({l1}, {l2}), q = {q:?}: det J = {d}, L1 L2 sin θ2 = {expect}, error {e:e}"
+        );
         max_err = max_err.max(e);
         max_control = max_control.max((d - l1 * l2 * cos(q[1])).abs());
     }
@@ -142,12 +156,22 @@ fn singular_exactly_when_sin_theta2_is_zero() {
         let th1 = rng.range(-PI, PI);
         for &t2 in &singular_th2 {
             let j = jacobian2(&arm, [th1, t2]);
-            assert!(is_singular(&j, TOL), "{:?} at θ = ({th1}, {t2}): det {:e}", arm.lengths(), det(&j));
+            assert!(
+                is_singular(&j, TOL),
+                "{:?} at θ = ({th1}, {t2}): det {:e}",
+                arm.lengths(),
+                det(&j)
+            );
             max_det_singular = max_det_singular.max(det(&j).abs());
         }
         for &t2 in &regular_th2 {
             let j = jacobian2(&arm, [th1, t2]);
-            assert!(!is_singular(&j, TOL), "{:?} at θ = ({th1}, {t2}): det {:e}", arm.lengths(), det(&j));
+            assert!(
+                !is_singular(&j, TOL),
+                "{:?} at θ = ({th1}, {t2}): det {:e}",
+                arm.lengths(),
+                det(&j)
+            );
             min_det_regular = min_det_regular.min(det(&j).abs());
         }
     }
@@ -165,7 +189,11 @@ fn singular_exactly_when_sin_theta2_is_zero() {
                 let (s1, s2) = singular_values(&jacobian2(&arm, [th1, t2]));
                 assert!(s1 >= s2 && s2 >= 0.0);
                 assert!(s1 > 0.25, "σ1 = {s1} at θ2 = {t2}");
-                assert!(s2 < prev, "σ2 not decreasing at θ2 = {t2}: {s2:e} ≥ {prev:e} ({:?}, θ1 = {th1})", arm.lengths());
+                assert!(
+                    s2 < prev,
+                    "σ2 not decreasing at θ2 = {t2}: {s2:e} ≥ {prev:e} ({:?}, θ1 = {th1})",
+                    arm.lengths()
+                );
                 if prev.is_finite() {
                     smallest_ratio = smallest_ratio.min(prev / s2);
                 }
@@ -173,7 +201,10 @@ fn singular_exactly_when_sin_theta2_is_zero() {
             }
             assert!(prev < 1e-11, "σ2 at θ2 = ±2⁻⁴⁰ is {prev:e}");
             let (_, s2_zero) = singular_values(&jacobian2(&arm, [th1, 0.0]));
-            assert!(s2_zero < prev && s2_zero <= TOL, "σ2 at θ2 = 0 is {s2_zero:e}");
+            assert!(
+                s2_zero < prev && s2_zero <= TOL,
+                "σ2 at θ2 = 0 is {s2_zero:e}"
+            );
             max_s2_at_zero = max_s2_at_zero.max(s2_zero);
         }
     }
@@ -193,8 +224,16 @@ fn singular_exactly_when_sin_theta2_is_zero() {
         assert!(s1 >= s2 && s2 >= 0.0);
         let e_prod = (s1 * s2 - det(&j).abs()).abs();
         let e_sum = (s1 * s1 + s2 * s2 - frob2(&j)).abs();
-        assert!(e_prod <= TOL, "{:?} q {q:?}: σ1σ2 − |det| = {e_prod:e}", arm.lengths());
-        assert!(e_sum <= TOL, "{:?} q {q:?}: σ1² + σ2² − ‖J‖_F² = {e_sum:e}", arm.lengths());
+        assert!(
+            e_prod <= TOL,
+            "{:?} q {q:?}: σ1σ2 − |det| = {e_prod:e}",
+            arm.lengths()
+        );
+        assert!(
+            e_sum <= TOL,
+            "{:?} q {q:?}: σ1² + σ2² − ‖J‖_F² = {e_sum:e}",
+            arm.lengths()
+        );
         max_prod = max_prod.max(e_prod);
         max_sum = max_sum.max(e_sum);
         max_control = max_control.max((s1 * s1 + 0.25 * s1 * s1 - frob2(&j)).abs());
@@ -227,7 +266,11 @@ fn torques_satisfy_the_power_identity() {
         let power_joint = tau.dot(&qd);
         let power_tip = f.dot(&(j * qd));
         let e = (power_joint - power_tip).abs();
-        assert!(e <= TOL, "{:?} q {q:?} f {f:?} q̇ {qd:?}: τ·q̇ = {power_joint}, f·(J q̇) = {power_tip}", arm.lengths());
+        assert!(
+            e <= TOL,
+            "{:?} q {q:?} f {f:?} q̇ {qd:?}: τ·q̇ = {power_joint}, f·(J q̇) = {power_tip}",
+            arm.lengths()
+        );
         max_err = max_err.max(e);
         max_control = max_control.max(((j * f).dot(&qd) - power_tip).abs());
     }
@@ -254,14 +297,28 @@ fn velocity_ellipse_axis() {
         let j = jacobian2(&arm, [q[0], q[1]]);
         let (s1, s2, angle) = velocity_ellipse(&j);
         let (t1, t2) = singular_values(&j);
-        assert_eq!((s1, s2), (t1, t2), "the ellipse's semi-axes are the singular values");
+        assert_eq!(
+            (s1, s2),
+            (t1, t2),
+            "the ellipse's semi-axes are the singular values"
+        );
         let u = Vector2::new(cos(angle), sin(angle));
         let u_perp = Vector2::new(-u.y, u.x);
         let e = ((j.transpose() * u).norm() - s1).abs();
-        assert!(e <= TOL, "{:?} q {q:?}: ‖Jᵀu‖ = {}, σ1 = {s1}", arm.lengths(), (j.transpose() * u).norm());
+        assert!(
+            e <= TOL,
+            "{:?} q {q:?}: ‖Jᵀu‖ = {}, σ1 = {s1}",
+            arm.lengths(),
+            (j.transpose() * u).norm()
+        );
         max_err_major = max_err_major.max(e);
         let e_minor = ((j.transpose() * u_perp).norm() - s2).abs();
-        assert!(e_minor <= TOL, "{:?} q {q:?}: ‖Jᵀu⊥‖ = {}, σ2 = {s2}", arm.lengths(), (j.transpose() * u_perp).norm());
+        assert!(
+            e_minor <= TOL,
+            "{:?} q {q:?}: ‖Jᵀu⊥‖ = {}, σ2 = {s2}",
+            arm.lengths(),
+            (j.transpose() * u_perp).norm()
+        );
         max_err_minor = max_err_minor.max(e_minor);
         max_control = max_control.max(((j.transpose() * u_perp).norm() - s1).abs());
 
@@ -279,12 +336,19 @@ fn velocity_ellipse_axis() {
             }
         }
         let half_step = 0.5 * PI / SAMPLES as f64;
-        assert!(best >= s1 * cos(half_step) - TOL, "sampled max ‖J v‖ = {best}, σ1 = {s1}");
+        assert!(
+            best >= s1 * cos(half_step) - TOL,
+            "sampled max ‖J v‖ = {best}, σ1 = {s1}"
+        );
         max_err_circle = max_err_circle.max(s1 - best);
         // Direction: only well-defined when the ellipse is not nearly a circle.
         if s1 - s2 > 0.1 * s1 {
             let along = best_dir.dot(&u).abs();
-            assert!(along >= cos(0.05), "longest image direction is {:.4} rad off u", acos_clamped(along));
+            assert!(
+                along >= cos(0.05),
+                "longest image direction is {:.4} rad off u",
+                acos_clamped(along)
+            );
         }
     }
     assert!(max_control > TOL);
@@ -312,7 +376,11 @@ fn body_point_jacobian_vs_differences() {
     let mut min_control = f64::INFINITY; // negative control: the θ-column with its sign flipped
     for _ in 0..300 {
         let r = Vector2::new(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0));
-        let q = [rng.range(-5.0, 5.0), rng.range(-5.0, 5.0), rng.range(-PI, PI)];
+        let q = [
+            rng.range(-5.0, 5.0),
+            rng.range(-5.0, 5.0),
+            rng.range(-PI, PI),
+        ];
         let j = body_point_jacobian(r, q[2]);
         for k in 0..3 {
             let (mut qp, mut qm) = (q, q);
@@ -321,7 +389,10 @@ fn body_point_jacobian_vs_differences() {
             let fd = (body_point_fk(r, qp) - body_point_fk(r, qm)) / (2.0 * H);
             let col = j.column(k).into_owned();
             let e = max_abs(col, fd);
-            assert!(e <= TOL, "r {r:?} q {q:?} column {k}: J = {col:?}, differences {fd:?}");
+            assert!(
+                e <= TOL,
+                "r {r:?} q {q:?} column {k}: J = {col:?}, differences {fd:?}"
+            );
             max_err = max_err.max(e);
             if k == 2 && col.norm() > 0.1 {
                 min_control = min_control.min(max_abs(-col, fd));
@@ -345,13 +416,19 @@ fn body_point_jacobian_vs_differences() {
 /// A planar N-link Reach in URDF: revolute joints about +z, joint k+1 at (L_k, 0, 0) in link k's frame, and a fixed
 /// joint "tip" at (L_N, 0, 0) in the last link's frame.
 fn reach_urdf(lengths: &[f64]) -> String {
-    let mut s = String::from("<?xml version=\"1.0\"?>\n<robot name=\"reach_generated\">\n  <link name=\"base\"/>\n");
+    let mut s = String::from(
+        "<?xml version=\"1.0\"?>\n<robot name=\"reach_generated\">\n  <link name=\"base\"/>\n",
+    );
     for k in 1..=lengths.len() {
         s += &format!("  <link name=\"link{k}\"/>\n");
     }
     s += "  <link name=\"tip_link\"/>\n";
     for k in 1..=lengths.len() {
-        let parent = if k == 1 { "base".to_string() } else { format!("link{}", k - 1) };
+        let parent = if k == 1 {
+            "base".to_string()
+        } else {
+            format!("link{}", k - 1)
+        };
         let x = if k == 1 { 0.0 } else { lengths[k - 2] };
         s += &format!(
             "  <joint name=\"joint{k}\" type=\"revolute\">\n    <parent link=\"{parent}\"/>\n    <child link=\"link{k}\"/>\n    \
@@ -372,14 +449,19 @@ fn reach_urdf(lengths: &[f64]) -> String {
 /// `urdf-rs` as a dev-dependency); the text goes to Cargo's per-target scratch directory and through
 /// `k::Chain::from_urdf_file` instead.
 fn chain_from_urdf_text(name: &str, text: &str) -> k::Chain<f64> {
-    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("jacobian_oracles_{name}.urdf"));
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("jacobian_oracles_{name}.urdf"));
     std::fs::write(&path, text).expect("write the generated URDF");
     k::Chain::<f64>::from_urdf_file(&path).expect("k parses the generated URDF")
 }
 
 fn chain_from_data_file(file: &str) -> k::Chain<f64> {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests").join("data").join(file);
-    k::Chain::<f64>::from_urdf_file(&path).unwrap_or_else(|e| panic!("k parses {}: {e}", path.display()))
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join("data")
+        .join(file);
+    k::Chain::<f64>::from_urdf_file(&path)
+        .unwrap_or_else(|e| panic!("k parses {}: {e}", path.display()))
 }
 
 /// Max errors (position Jacobian x/y rows, tip position, the planar rows z/ωx/ωy/ωz) of `k` against ours.
@@ -390,37 +472,72 @@ struct KErrors {
     control: f64,
 }
 
-fn compare_with_k(label: &str, chain: &k::Chain<f64>, arm: &Arm, rng: &mut SplitMix64, samples: usize) -> KErrors {
+fn compare_with_k(
+    label: &str,
+    chain: &k::Chain<f64>,
+    arm: &Arm,
+    rng: &mut SplitMix64,
+    samples: usize,
+) -> KErrors {
     const TOL: f64 = 1e-9;
     let n = arm.links();
     let tip_node = chain.find("tip").expect("a joint named \"tip\"");
     let serial = k::SerialChain::from_end(tip_node);
     assert_eq!(serial.dof(), n, "{label}: k sees {} joints", serial.dof());
-    let mut errs = KErrors { jac: 0.0, tip: 0.0, planar: 0.0, control: 0.0 };
+    let mut errs = KErrors {
+        jac: 0.0,
+        tip: 0.0,
+        planar: 0.0,
+        control: 0.0,
+    };
     for _ in 0..samples {
         let q = random_q(rng, n);
-        serial.set_joint_positions(&q).expect("q within the URDF limits [−π, π]");
+        serial
+            .set_joint_positions(&q)
+            .expect("q within the URDF limits [−π, π]");
         serial.update_transforms();
         let jk = k::jacobian(&serial);
         assert_eq!((jk.nrows(), jk.ncols()), (6, n));
         let ours = jacobian_columns(arm, &q);
         for (i, col) in ours.iter().enumerate() {
             let e = (jk[(0, i)] - col.x).abs().max((jk[(1, i)] - col.y).abs());
-            assert!(e <= TOL, "{label} q {q:?} column {i}: k ({}, {}), ours {col:?}", jk[(0, i)], jk[(1, i)]);
+            assert!(
+                e <= TOL,
+                "{label} q {q:?} column {i}: k ({}, {}), ours {col:?}",
+                jk[(0, i)],
+                jk[(1, i)]
+            );
             errs.jac = errs.jac.max(e);
             // Planar arm: no z velocity, angular velocity (0, 0, 1) per joint.
-            let planar = [jk[(2, i)], jk[(3, i)], jk[(4, i)], jk[(5, i)] - 1.0].iter().fold(0.0f64, |a, x| a.max(x.abs()));
-            assert!(planar <= TOL, "{label} q {q:?} column {i}: k's z/angular rows {:?}", jk.column(i));
+            let planar = [jk[(2, i)], jk[(3, i)], jk[(4, i)], jk[(5, i)] - 1.0]
+                .iter()
+                .fold(0.0f64, |a, x| a.max(x.abs()));
+            assert!(
+                planar <= TOL,
+                "{label} q {q:?} column {i}: k's z/angular rows {:?}",
+                jk.column(i)
+            );
             errs.planar = errs.planar.max(planar);
-            errs.control = errs.control.max((jk[(0, i)] + col.x).abs().max((jk[(1, i)] + col.y).abs()));
+            errs.control = errs
+                .control
+                .max((jk[(0, i)] + col.x).abs().max((jk[(1, i)] + col.y).abs()));
         }
         let t = serial.end_transform().translation.vector;
         let p = arm.tip(&q);
         let e = (t[0] - p.x).abs().max((t[1] - p.y).abs()).max(t[2].abs());
-        assert!(e <= TOL, "{label} q {q:?}: k's tip ({}, {}, {}), ours {p:?}", t[0], t[1], t[2]);
+        assert!(
+            e <= TOL,
+            "{label} q {q:?}: k's tip ({}, {}, {}), ours {p:?}",
+            t[0],
+            t[1],
+            t[2]
+        );
         errs.tip = errs.tip.max(e);
     }
-    assert!(errs.control > TOL, "{label}: a sign-flipped Jacobian must fail against k");
+    assert!(
+        errs.control > TOL,
+        "{label}: a sign-flipped Jacobian must fail against k"
+    );
     errs
 }
 
@@ -442,7 +559,13 @@ fn jacobian_vs_k_crate() {
 
     // Generated URDF text: first L = [1, 1] (the generator reproduces the file's arm), then other lengths.
     let generated_choset = chain_from_urdf_text("choset", &reach_urdf(&[1.0, 1.0]));
-    let e = compare_with_k("generated [1, 1]", &generated_choset, &Arm::choset(), &mut rng, 200);
+    let e = compare_with_k(
+        "generated [1, 1]",
+        &generated_choset,
+        &Arm::choset(),
+        &mut rng,
+        200,
+    );
     report.push(("generated L = [1, 1]".to_string(), e));
     let mut cases: Vec<Vec<f64>> = vec![vec![0.7, 1.3], vec![1.5, 0.3], vec![0.3, 0.3, 1.2, 0.9]];
     for _ in 0..3 {
@@ -452,7 +575,13 @@ fn jacobian_vs_k_crate() {
         let text = reach_urdf(lengths);
         let chain = chain_from_urdf_text(&format!("case{c}"), &text);
         let arm = Arm::try_new(lengths.clone(), 0.0).unwrap();
-        let e = compare_with_k(&format!("generated {lengths:?}"), &chain, &arm, &mut rng, 1000);
+        let e = compare_with_k(
+            &format!("generated {lengths:?}"),
+            &chain,
+            &arm,
+            &mut rng,
+            1000,
+        );
         report.push((format!("generated L = {lengths:?}"), e));
     }
 

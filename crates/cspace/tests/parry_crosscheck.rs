@@ -15,13 +15,21 @@ fn random_local_polygon(rng: &mut SplitMix64) -> Option<ConvexPolygon> {
     let (rx, ry) = (rng.range(0.2, 2.0), rng.range(0.2, 2.0));
     let phi = rng.range(0.0, TAU);
     let c = v2(rng.range(-0.5, 0.5), rng.range(-0.5, 0.5));
-    ConvexPolygon::try_new(angles.iter().map(|&t| c + rotate(v2(rx * cos(t), ry * sin(t)), phi)).collect()).ok()
+    ConvexPolygon::try_new(
+        angles
+            .iter()
+            .map(|&t| c + rotate(v2(rx * cos(t), ry * sin(t)), phi))
+            .collect(),
+    )
+    .ok()
 }
 
 /// Parry's polygon with exactly our vertices (no collinear-vertex removal, which would move the shape).
 fn to_parry(p: &ConvexPolygon) -> PConvex {
-    PConvex::from_convex_polyline_unmodified(p.vertices().iter().map(|v| Vector::new(v.x, v.y)).collect())
-        .expect("a valid polygon")
+    PConvex::from_convex_polyline_unmodified(
+        p.vertices().iter().map(|v| Vector::new(v.x, v.y)).collect(),
+    )
+    .expect("a valid polygon")
 }
 
 fn pose(x: f64, y: f64, theta: f64) -> Pose {
@@ -31,7 +39,11 @@ fn pose(x: f64, y: f64, theta: f64) -> Pose {
 /// Penetration depth of two intersecting convex polygons: the least projection overlap over all unit edge normals.
 fn sat_depth(a: &ConvexPolygon, b: &ConvexPolygon) -> f64 {
     let range = |p: &ConvexPolygon, n: Vec2| {
-        p.vertices().iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v.dot(&n)), hi.max(v.dot(&n))))
+        p.vertices()
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v.dot(&n)), hi.max(v.dot(&n)))
+            })
     };
     let mut depth = f64::INFINITY;
     for p in [a, b] {
@@ -47,30 +59,57 @@ fn sat_depth(a: &ConvexPolygon, b: &ConvexPolygon) -> f64 {
 #[test]
 fn polygons_agree_with_parry() {
     let mut rng = SplitMix64::new(0x9A11_2D64);
-    let (mut cases, mut skipped, mut n_int, mut max_err, mut max_iter) = (0usize, 0usize, 0usize, 0.0f64, 0u32);
+    let (mut cases, mut skipped, mut n_int, mut max_err, mut max_iter) =
+        (0usize, 0usize, 0usize, 0.0f64, 0u32);
     while cases < 12_000 {
-        let (Some(la), Some(lb)) = (random_local_polygon(&mut rng), random_local_polygon(&mut rng)) else {
+        let (Some(la), Some(lb)) = (
+            random_local_polygon(&mut rng),
+            random_local_polygon(&mut rng),
+        ) else {
             continue;
         };
-        let (xa, ya, ta) = (rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-PI, PI));
-        let (xb, yb, tb) = (rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-PI, PI));
+        let (xa, ya, ta) = (
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+            rng.range(-PI, PI),
+        );
+        let (xb, yb, tb) = (
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+            rng.range(-PI, PI),
+        );
         let (a, b) = (la.transformed(xa, ya, ta), lb.transformed(xb, yb, tb));
         let ours = polygon_distance(&a, &b);
         max_iter = max_iter.max(ours.iterations);
         let (pa, pb) = (pose(xa, ya, ta), pose(xb, yb, tb));
         let (ga, gb) = (to_parry(&la), to_parry(&lb));
-        let theirs = query::distance(&pa, &ga, &pb, &gb).expect("supported pair").distance;
-        let their_int = query::intersection_test(&pa, &ga, &pb, &gb).expect("supported pair").intersecting;
+        let theirs = query::distance(&pa, &ga, &pb, &gb)
+            .expect("supported pair")
+            .distance;
+        let their_int = query::intersection_test(&pa, &ga, &pb, &gb)
+            .expect("supported pair")
+            .intersecting;
         cases += 1;
-        let near_touching = if ours.intersecting { sat_depth(&a, &b) < 1e-9 } else { ours.distance < 1e-9 };
+        let near_touching = if ours.intersecting {
+            sat_depth(&a, &b) < 1e-9
+        } else {
+            ours.distance < 1e-9
+        };
         if near_touching {
             skipped += 1;
             continue;
         }
         let err = (ours.distance - theirs).abs();
         max_err = max_err.max(err);
-        assert!(err <= 1e-9, "case {cases}: ours {} parry {theirs} (err {err:e})", ours.distance);
-        assert_eq!(ours.intersecting, their_int, "case {cases}: verdict ours {ours:?} parry {their_int}");
+        assert!(
+            err <= 1e-9,
+            "case {cases}: ours {} parry {theirs} (err {err:e})",
+            ours.distance
+        );
+        assert_eq!(
+            ours.intersecting, their_int,
+            "case {cases}: verdict ours {ours:?} parry {their_int}"
+        );
         assert_eq!(ours.intersecting, polygons_intersect_sat(&a, &b));
         n_int += usize::from(ours.intersecting);
     }
@@ -91,17 +130,29 @@ fn rounded_agree_with_parry() {
     let (mut cases, mut skipped, mut n_int) = (0usize, 0usize, 0usize);
     let (mut max_core_err, mut max_full_err, mut max_bf_err) = (0.0f64, 0.0f64, 0.0f64);
     while cases < 4_000 {
-        let Some(lp) = random_local_polygon(&mut rng) else { continue };
-        let (x, y, t) = (rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-PI, PI));
+        let Some(lp) = random_local_polygon(&mut rng) else {
+            continue;
+        };
+        let (x, y, t) = (
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+            rng.range(-PI, PI),
+        );
         let poly = lp.transformed(x, y, t);
-        let (p, q) = (v2(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)), v2(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)));
+        let (p, q) = (
+            v2(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)),
+            v2(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)),
+        );
         let r = rng.range(0.0, 1.0);
         let disc = cases % 2 == 1;
         let q = if disc { p } else { q };
         cases += 1;
         let ours = gjk(&Rounded::capsule(p, q, r), &Rounded::polygon(&poly));
         let core = gjk(&Rounded::capsule(p, q, 0.0), &Rounded::polygon(&poly));
-        assert!((core.distance - r).max(0.0) == ours.distance && (core.distance <= r) == ours.intersecting);
+        assert!(
+            (core.distance - r).max(0.0) == ours.distance
+                && (core.distance <= r) == ours.intersecting
+        );
         let (gp, pp, id) = (to_parry(&lp), pose(x, y, t), Pose::identity());
         let (pv, qv) = (Vector::new(p.x, p.y), Vector::new(q.x, q.y));
         let (their_core, theirs, their_int) = if disc {
@@ -110,14 +161,18 @@ fn rounded_agree_with_parry() {
             (
                 query::distance(&ps, &g0, &pp, &gp).unwrap().distance,
                 query::distance(&ps, &g, &pp, &gp).unwrap().distance,
-                query::intersection_test(&ps, &g, &pp, &gp).unwrap().intersecting,
+                query::intersection_test(&ps, &g, &pp, &gp)
+                    .unwrap()
+                    .intersecting,
             )
         } else {
             let (g0, g) = (Segment::new(pv, qv), Capsule::new(pv, qv, r));
             (
                 query::distance(&id, &g0, &pp, &gp).unwrap().distance,
                 query::distance(&id, &g, &pp, &gp).unwrap().distance,
-                query::intersection_test(&id, &g, &pp, &gp).unwrap().intersecting,
+                query::intersection_test(&id, &g, &pp, &gp)
+                    .unwrap()
+                    .intersecting,
             )
         };
         // Brute force on the cores: segment (or point) vs every edge, 0 when it has a point inside.
@@ -125,16 +180,26 @@ fn rounded_agree_with_parry() {
             0.0
         } else {
             (0..poly.len())
-                .map(|i| cspace::math::segment_segment_dist_sq(p, q, poly.vertex(i), poly.vertex(i + 1)))
+                .map(|i| {
+                    cspace::math::segment_segment_dist_sq(p, q, poly.vertex(i), poly.vertex(i + 1))
+                })
                 .fold(f64::INFINITY, f64::min)
                 .sqrt()
         };
         let bf_err = (core.distance - bf_core).abs();
         max_bf_err = max_bf_err.max(bf_err);
-        assert!(bf_err <= 1e-12, "case {cases} (disc {disc}): core {} brute force {bf_core}", core.distance);
+        assert!(
+            bf_err <= 1e-12,
+            "case {cases} (disc {disc}): core {} brute force {bf_core}",
+            core.distance
+        );
         let core_err = (core.distance - their_core).abs();
         max_core_err = max_core_err.max(core_err);
-        assert!(core_err <= 1e-9, "case {cases} (disc {disc}): core {} parry {their_core}", core.distance);
+        assert!(
+            core_err <= 1e-9,
+            "case {cases} (disc {disc}): core {} parry {their_core}",
+            core.distance
+        );
         // Skip near-touching: the core distance within 1e-9 of the radius (or of 0).
         if (core.distance - r).abs() < 1e-9 || (core.distance > 0.0 && core.distance < 1e-9) {
             skipped += 1;
@@ -142,8 +207,15 @@ fn rounded_agree_with_parry() {
         }
         let full_err = (ours.distance - theirs).abs();
         max_full_err = max_full_err.max(full_err);
-        assert!(full_err <= 1e-6, "case {cases} (disc {disc}): ours {} parry {theirs}", ours.distance);
-        assert_eq!(ours.intersecting, their_int, "case {cases} (disc {disc}): {ours:?}");
+        assert!(
+            full_err <= 1e-6,
+            "case {cases} (disc {disc}): ours {} parry {theirs}",
+            ours.distance
+        );
+        assert_eq!(
+            ours.intersecting, their_int,
+            "case {cases} (disc {disc}): {ours:?}"
+        );
         n_int += usize::from(ours.intersecting);
     }
     eprintln!(

@@ -1,6 +1,8 @@
 //! The fast rasterizer equals the per-cell oracle bit for bit (issue 3), and run-based components equal a flood fill.
 use cspace::math::{cos, sin, PI, TAU};
-use cspace::raster::{cell_angle, components_flood, rasterize_fast, rasterize_per_cell, Components};
+use cspace::raster::{
+    cell_angle, components_flood, rasterize_fast, rasterize_per_cell, Components,
+};
 use cspace::rng::SplitMix64;
 use cspace::{presets, v2, Arm, BitGrid, ConvexPolygon, Obstacle, Scene, Vec2};
 
@@ -9,12 +11,20 @@ fn random_convex(rng: &mut SplitMix64, centre: Vec2, size: f64) -> ConvexPolygon
         let n = rng.int(3, 8);
         let mut angles: Vec<f64> = (0..n).map(|_| rng.range(0.0, TAU)).collect();
         angles.sort_by(f64::total_cmp);
-        let (a, b, rot) = (size * rng.range(0.3, 1.0), size * rng.range(0.3, 1.0), rng.range(0.0, TAU));
+        let (a, b, rot) = (
+            size * rng.range(0.3, 1.0),
+            size * rng.range(0.3, 1.0),
+            rng.range(0.0, TAU),
+        );
         let vs = angles
             .iter()
             .map(|&t| {
                 let p = v2(a * cos(t), b * sin(t));
-                centre + v2(p.x * cos(rot) - p.y * sin(rot), p.x * sin(rot) + p.y * cos(rot))
+                centre
+                    + v2(
+                        p.x * cos(rot) - p.y * sin(rot),
+                        p.x * sin(rot) + p.y * cos(rot),
+                    )
             })
             .collect();
         if let Ok(p) = ConvexPolygon::try_new(vs) {
@@ -25,7 +35,11 @@ fn random_convex(rng: &mut SplitMix64, centre: Vec2, size: f64) -> ConvexPolygon
 
 fn random_scene(rng: &mut SplitMix64, big: bool) -> Scene {
     let (l1, l2) = (rng.range(0.3, 1.5), rng.range(0.3, 1.5));
-    let radius = if rng.unit() < 0.2 { 0.0 } else { rng.range(0.0, 0.1) };
+    let radius = if rng.unit() < 0.2 {
+        0.0
+    } else {
+        rng.range(0.0, 0.1)
+    };
     let reach = l1 + l2;
     let k = rng.int(1, 4);
     let obstacles = (0..k)
@@ -33,13 +47,27 @@ fn random_scene(rng: &mut SplitMix64, big: bool) -> Scene {
             let rho = reach * rng.range(0.0, 1.1);
             let t = rng.range(-PI, PI);
             let size = rng.range(0.03, 0.5);
-            Obstacle { name: format!("o{m}"), polygon: random_convex(rng, v2(rho * cos(t), rho * sin(t)), size) }
+            Obstacle {
+                name: format!("o{m}"),
+                polygon: random_convex(rng, v2(rho * cos(t), rho * sin(t)), size),
+            }
         })
         .collect();
     let (lo, hi) = if big { (90, 720) } else { (90, 240) };
     let n1 = rng.int(lo, hi);
-    let n2 = if rng.unit() < 0.3 { n1 } else { rng.int(lo, hi) };
-    Scene::try_new(Arm::try_new(vec![l1, l2], radius).unwrap(), obstacles, n1, n2, None).unwrap()
+    let n2 = if rng.unit() < 0.3 {
+        n1
+    } else {
+        rng.int(lo, hi)
+    };
+    Scene::try_new(
+        Arm::try_new(vec![l1, l2], radius).unwrap(),
+        obstacles,
+        n1,
+        n2,
+        None,
+    )
+    .unwrap()
 }
 
 fn assert_identical(scene: &Scene, what: &str) {
@@ -51,7 +79,10 @@ fn assert_identical(scene: &Scene, what: &str) {
             .filter(|&(i, j)| slow.get(i, j) != fast.get(i, j))
             .take(5)
             .collect();
-        panic!("{what}: fast != per-cell at {bad:?} (first of them); scene {}", scene.to_json());
+        panic!(
+            "{what}: fast != per-cell at {bad:?} (first of them); scene {}",
+            scene.to_json()
+        );
     }
 }
 
@@ -76,34 +107,99 @@ fn seeded_random_scenes_are_identical() {
 }
 
 fn rect(name: &str, r: [f64; 4]) -> Obstacle {
-    Obstacle { name: name.into(), polygon: ConvexPolygon::try_rect(r[0], r[1], r[2], r[3]).unwrap() }
+    Obstacle {
+        name: name.into(),
+        polygon: ConvexPolygon::try_rect(r[0], r[1], r[2], r[3]).unwrap(),
+    }
 }
 
 fn scene_with(lengths: [f64; 2], radius: f64, obstacles: Vec<Obstacle>, n: usize) -> Scene {
-    Scene::try_new(Arm::try_new(lengths.to_vec(), radius).unwrap(), obstacles, n, n, None).unwrap()
+    Scene::try_new(
+        Arm::try_new(lengths.to_vec(), radius).unwrap(),
+        obstacles,
+        n,
+        n,
+        None,
+    )
+    .unwrap()
 }
 
 #[test]
 fn adversarial_scenes_are_identical() {
     let mut cases: Vec<(String, Scene)> = Vec::new();
     for r in [0.0, 0.03] {
-        cases.push((format!("touching the base r={r}"), scene_with([1.0, 1.0], r, vec![rect("b", [0.0, 0.0, 0.3, 0.3])], 360)));
-        cases.push((format!("containing the base r={r}"), scene_with([1.0, 1.0], r, vec![rect("b", [-0.1, -0.1, 0.1, 0.1])], 360)));
-        cases.push((format!("containing the elbow circle r={r}"), scene_with([1.0, 1.0], r, vec![rect("b", [-1.5, -1.5, 1.5, 1.5])], 180)));
-        cases.push((format!("tangent to the reach circle r={r}"), scene_with([1.0, 1.0], r, vec![rect("b", [2.0 + r, -0.2, 2.4, 0.2])], 360)));
-        cases.push((format!("tangent inside the reach r={r}"), scene_with([1.0, 1.0], r, vec![rect("b", [-0.2, 2.0 + r, 0.2, 2.5])], 360)));
-        cases.push((format!("edge at elbow radius r={r}"), scene_with([1.0, 1.0], r, vec![rect("b", [1.0 + r, -0.3, 1.3, 0.3])], 360)));
+        cases.push((
+            format!("touching the base r={r}"),
+            scene_with([1.0, 1.0], r, vec![rect("b", [0.0, 0.0, 0.3, 0.3])], 360),
+        ));
+        cases.push((
+            format!("containing the base r={r}"),
+            scene_with([1.0, 1.0], r, vec![rect("b", [-0.1, -0.1, 0.1, 0.1])], 360),
+        ));
+        cases.push((
+            format!("containing the elbow circle r={r}"),
+            scene_with([1.0, 1.0], r, vec![rect("b", [-1.5, -1.5, 1.5, 1.5])], 180),
+        ));
+        cases.push((
+            format!("tangent to the reach circle r={r}"),
+            scene_with(
+                [1.0, 1.0],
+                r,
+                vec![rect("b", [2.0 + r, -0.2, 2.4, 0.2])],
+                360,
+            ),
+        ));
+        cases.push((
+            format!("tangent inside the reach r={r}"),
+            scene_with(
+                [1.0, 1.0],
+                r,
+                vec![rect("b", [-0.2, 2.0 + r, 0.2, 2.5])],
+                360,
+            ),
+        ));
+        cases.push((
+            format!("edge at elbow radius r={r}"),
+            scene_with(
+                [1.0, 1.0],
+                r,
+                vec![rect("b", [1.0 + r, -0.3, 1.3, 0.3])],
+                360,
+            ),
+        ));
         // A vertex exactly on a cell-centre ray from the base, and from an elbow.
         for n in [90usize, 360, 720] {
             let t = cell_angle(n, n / 2 + n / 36);
             let v = v2(1.5 * cos(t), 1.5 * sin(t));
             let tri = ConvexPolygon::try_new(vec![v, v + v2(0.3, 0.05), v + v2(0.1, 0.3)]).unwrap();
-            cases.push((format!("vertex on a cell ray n={n} r={r}"), scene_with([1.0, 1.0], r, vec![Obstacle { name: "t".into(), polygon: tri.clone() }], n)));
+            cases.push((
+                format!("vertex on a cell ray n={n} r={r}"),
+                scene_with(
+                    [1.0, 1.0],
+                    r,
+                    vec![Obstacle {
+                        name: "t".into(),
+                        polygon: tri.clone(),
+                    }],
+                    n,
+                ),
+            ));
             let e = v2(cos(cell_angle(n, n / 2)), sin(cell_angle(n, n / 2)));
             let t2 = cell_angle(n, n / 2 + n / 24);
             let w = e + v2(0.7 * cos(t2), 0.7 * sin(t2));
             let tri2 = ConvexPolygon::try_new(vec![w, w + v2(0.2, 0.0), w + v2(0.0, 0.2)]).unwrap();
-            cases.push((format!("vertex on an elbow cell ray n={n} r={r}"), scene_with([1.0, 1.0], r, vec![Obstacle { name: "t".into(), polygon: tri2 }], n)));
+            cases.push((
+                format!("vertex on an elbow cell ray n={n} r={r}"),
+                scene_with(
+                    [1.0, 1.0],
+                    r,
+                    vec![Obstacle {
+                        name: "t".into(),
+                        polygon: tri2,
+                    }],
+                    n,
+                ),
+            ));
         }
     }
     // A polygon whose extreme vertex sits exactly on a cell-centre ray (from the base, and from an elbow), so the
@@ -121,7 +217,18 @@ fn adversarial_scenes_are_identical() {
                     vs.reverse();
                 }
                 let poly = ConvexPolygon::try_new(vs).unwrap();
-                cases.push((format!("extreme vertex on base ray n={n} k={k} rho={rho}"), scene_with([1.0, 1.0], 0.0, vec![Obstacle { name: "t".into(), polygon: poly }], n)));
+                cases.push((
+                    format!("extreme vertex on base ray n={n} k={k} rho={rho}"),
+                    scene_with(
+                        [1.0, 1.0],
+                        0.0,
+                        vec![Obstacle {
+                            name: "t".into(),
+                            polygon: poly,
+                        }],
+                        n,
+                    ),
+                ));
             }
             // From the elbow of row n/2 (θ1 = 0, elbow (1, 0)): link 2's heading equals θ2.
             let e = v2(1.0, 0.0);
@@ -133,11 +240,36 @@ fn adversarial_scenes_are_identical() {
                 vs.reverse();
             }
             let poly = ConvexPolygon::try_new(vs).unwrap();
-            cases.push((format!("extreme vertex on elbow ray n={n} k={k}"), scene_with([1.0, 1.0], 0.0, vec![Obstacle { name: "t".into(), polygon: poly }], n)));
+            cases.push((
+                format!("extreme vertex on elbow ray n={n} k={k}"),
+                scene_with(
+                    [1.0, 1.0],
+                    0.0,
+                    vec![Obstacle {
+                        name: "t".into(),
+                        polygon: poly,
+                    }],
+                    n,
+                ),
+            ));
         }
     }
-    cases.push(("micro at 1440".into(), Scene { n1: 1440, n2: 1440, ..presets::scene("micro").unwrap() }));
-    cases.push(("lab at 90 x 720".into(), Scene { n1: 90, n2: 720, ..presets::scene("lab").unwrap() }));
+    cases.push((
+        "micro at 1440".into(),
+        Scene {
+            n1: 1440,
+            n2: 1440,
+            ..presets::scene("micro").unwrap()
+        },
+    ));
+    cases.push((
+        "lab at 90 x 720".into(),
+        Scene {
+            n1: 90,
+            n2: 720,
+            ..presets::scene("lab").unwrap()
+        },
+    ));
     for (what, s) in &cases {
         assert_identical(s, what);
     }
@@ -148,7 +280,9 @@ fn thickened_rasters_are_identical() {
     for t in [0.0, 0.01, 0.05, 0.1] {
         let s = presets::scene("lab").unwrap();
         let slow = rasterize_per_cell(&s, t);
-        let fast = cspace::raster::Rasterizer::new(360, 360).rasterize(&s, t, cspace::raster::Engine::Fast).clone();
+        let fast = cspace::raster::Rasterizer::new(360, 360)
+            .rasterize(&s, t, cspace::raster::Engine::Fast)
+            .clone();
         assert_eq!(slow, fast, "thicken {t}");
     }
 }
@@ -161,8 +295,14 @@ fn incremental_update_equals_full_raster() {
     for step in 0..20 {
         let c = v2(0.3 + 0.05 * step as f64, 0.1 + 0.04 * step as f64);
         assert!(s.move_obstacle_to(0, c));
-        let inc = r.update_obstacle(&s, 0.0, cspace::raster::Engine::Fast, 0).clone();
-        assert_eq!(inc, rasterize_per_cell(&s, 0.0), "after moving the block to {c:?}");
+        let inc = r
+            .update_obstacle(&s, 0.0, cspace::raster::Engine::Fast, 0)
+            .clone();
+        assert_eq!(
+            inc,
+            rasterize_per_cell(&s, 0.0),
+            "after moving the block to {c:?}"
+        );
     }
 }
 
@@ -183,7 +323,11 @@ fn run_components_equal_flood_fill() {
             for (w1, w2) in [(true, true), (false, false), (true, false), (false, true)] {
                 let (count, labels) = components_flood(&g, occupied, w1, w2);
                 comps.compute(&g, occupied, w1, w2);
-                assert_eq!(comps.count(), count, "grid {k} occupied={occupied} wrap=({w1},{w2})");
+                assert_eq!(
+                    comps.count(),
+                    count,
+                    "grid {k} occupied={occupied} wrap=({w1},{w2})"
+                );
                 // Same partition, and the same numbering (both in row-major order of first appearance).
                 assert_eq!(comps.cell_labels(), labels, "grid {k}");
                 let total: u32 = comps.sizes().iter().sum();
@@ -195,7 +339,11 @@ fn run_components_equal_flood_fill() {
     for name in presets::SCENE_PRESETS {
         let bits = rasterize_fast(&presets::scene(name).unwrap(), 0.0);
         for occupied in [true, false] {
-            assert_eq!(comps.compute(&bits, occupied, true, true).count(), components_flood(&bits, occupied, true, true).0, "{name}");
+            assert_eq!(
+                comps.compute(&bits, occupied, true, true).count(),
+                components_flood(&bits, occupied, true, true).0,
+                "{name}"
+            );
         }
     }
 }

@@ -12,7 +12,10 @@ fn random_convex(rng: &mut SplitMix64, centre: Vec2, size: f64) -> ConvexPolygon
         let mut angles: Vec<f64> = (0..n).map(|_| rng.range(0.0, TAU)).collect();
         angles.sort_by(f64::total_cmp);
         let (a, b) = (size * rng.range(0.3, 1.0), size * rng.range(0.3, 1.0));
-        let vs = angles.iter().map(|&t| centre + v2(a * cos(t), b * sin(t))).collect();
+        let vs = angles
+            .iter()
+            .map(|&t| centre + v2(a * cos(t), b * sin(t)))
+            .collect();
         if let Ok(p) = ConvexPolygon::try_new(vs) {
             return p;
         }
@@ -24,14 +27,25 @@ fn star_equals_bruteforce_hull() {
     let mut rng = SplitMix64::new(7);
     let mut worst_gap: f64 = 0.0;
     for k in 0..600 {
-        let (c, size) = (v2(rng.range(-0.2, 0.2), rng.range(-0.2, 0.2)), rng.range(0.1, 1.0));
+        let (c, size) = (
+            v2(rng.range(-0.2, 0.2), rng.range(-0.2, 0.2)),
+            rng.range(0.1, 1.0),
+        );
         let robot = random_convex(&mut rng, c, size);
-        let (c, size) = (v2(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)), rng.range(0.1, 2.0));
+        let (c, size) = (
+            v2(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)),
+            rng.range(0.1, 2.0),
+        );
         let obs = random_convex(&mut rng, c, size);
         let theta = rng.range(-PI, PI);
         let s = star(&robot, theta, &obs);
         let b = minkowski_bruteforce(&robot, theta, &obs).unwrap();
-        assert!(same_polygon(&s.polygon, &b, 1e-12), "pair {k}: star {:?} vs hull {:?}", s.polygon, b);
+        assert!(
+            same_polygon(&s.polygon, &b, 1e-12),
+            "pair {k}: star {:?} vs hull {:?}",
+            s.polygon,
+            b
+        );
         assert_eq!(s.steps.len(), robot.len() + obs.len());
         worst_gap = worst_gap.max((s.polygon.area() - b.area()).abs());
     }
@@ -48,14 +62,25 @@ fn contact_test_agrees_with_gjk() {
         let robot = random_convex(&mut rng, v2(0.0, 0.0), size);
         let size = rng.range(0.2, 1.0);
         let obs = random_convex(&mut rng, v2(0.0, 0.0), size);
-        let pose = (rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-PI, PI));
+        let pose = (
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(-PI, PI),
+        );
         let placed = robot.transformed(pose.0, pose.1, pose.2);
         let g = gjk(&Rounded::polygon(&placed), &Rounded::polygon(&obs));
         let c = polygon_intersects(&robot, pose, &obs);
-        assert_eq!(c, g.intersecting, "pose {pose:?}: contacts say {c}, GJK says {} at distance {}", g.intersecting, g.distance);
+        assert_eq!(
+            c, g.intersecting,
+            "pose {pose:?}: contacts say {c}, GJK says {} at distance {}",
+            g.intersecting, g.distance
+        );
         hits += usize::from(c);
         n += 1;
     }
-    assert!(hits > 500 && hits < 4500, "a mix of collisions and misses: {hits}");
+    assert!(
+        hits > 500 && hits < 4500,
+        "a mix of collisions and misses: {hits}"
+    );
     eprintln!("5000 poses: contact test == GJK verdict; {hits} collisions");
 }
