@@ -29,7 +29,7 @@ step "native tests (debug)" cargo test --workspace --tests -q
 step "chapter contract (release)" cargo test --release -p cspace --test chapter_contract -q
 step "no_std build (thumbv7em-none-eabihf)" cargo build -p cspace --no-default-features --target thumbv7em-none-eabihf -q
 step "release site" bash scripts/build.sh
-step "wasm tests under node" bash -c "cd crates/cspace-wasm && wasm-pack test --node --release --test node"
+step "wasm tests under node" bash -c "cd crates/cspace-wasm && wasm-pack test --node --release"
 step "wasm tests in headless Chromium" bash -c "cd crates/cspace-wasm && wasm-pack test --headless --chrome --release --test browser"
 step "cspace command" cargo build --release -p cspace-cli -q
 step "end-to-end (Chromium)" node tests/e2e/run.mjs dist

@@ -2,6 +2,9 @@
 //   <script type="module" src="cspace-widgets.js"></script>
 //   <cspace-morph preset="lab"></cspace-morph>
 import { CspaceMorph } from './morph.js';
+import { MinkowskiStudio } from './studio.js';
+import { DiscDoorway } from './doorway.js';
+import { JacobianLens } from './lens.js';
 import { installTermHighlighting } from './base.js';
 
 export { loadWasm } from './wasm.js';
@@ -16,4 +19,7 @@ if (!document.querySelector('link[data-cspace-widgets]')) {
 
 const define = (name, cls) => customElements.get(name) || customElements.define(name, cls);
 define('cspace-morph', CspaceMorph);
+define('minkowski-studio', MinkowskiStudio);
+define('disc-doorway', DiscDoorway);
+define('jacobian-lens', JacobianLens);
 installTermHighlighting();

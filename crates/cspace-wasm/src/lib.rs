@@ -2,8 +2,11 @@
 //! web-sys, and the `#[wasm_bindgen]` handles the custom elements of `web/` hold. Geometry happens here, never in JS.
 pub mod bench;
 pub mod colors;
+pub mod doorway_room;
+pub mod lens;
 pub mod morph;
 pub mod paint;
+pub mod studio;
 pub mod view;
 
 use wasm_bindgen::prelude::*;

@@ -72,6 +72,7 @@ fn field(field: &str, problem: impl Into<String>) -> SceneError {
     }
 }
 
+#[cfg(feature = "serde")]
 fn check_number(name: &str, x: f64) -> Result<f64, SceneError> {
     if !x.is_finite() {
         return Err(field(

@@ -1,0 +1,45 @@
+// Helpers shared by the end-to-end spec files.
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+
+export const shots = 'target/e2e-shots';
+fs.mkdirSync(shots, { recursive: true });
+const cli = path.resolve('target/release/cspace');
+
+export function assert(cond, msg) {
+  if (!cond) throw new Error(msg);
+}
+export function eq(a, b, msg) {
+  if (JSON.stringify(a) !== JSON.stringify(b)) throw new Error(`${msg}: got ${JSON.stringify(a)}, want ${JSON.stringify(b)}`);
+}
+export function close(a, b, tol, msg) {
+  if (!(Math.abs(a - b) <= tol)) throw new Error(`${msg}: got ${a}, want ${b} ± ${tol}`);
+}
+
+/** Runs the native `cspace` command and parses its JSON. */
+export function cspace(...args) {
+  return JSON.parse(execFileSync(cli, args, { encoding: 'utf8' }));
+}
+
+/** The native `cspace raster` readout for a scene object. */
+export function nativeRaster(scene, extra = []) {
+  const f = path.join(os.tmpdir(), `cspace-e2e-${process.pid}.json`);
+  fs.writeFileSync(f, JSON.stringify(scene));
+  return cspace('raster', f, ...extra);
+}
+
+/** Opens a page, collecting console errors and warnings, and waits until every widget has a readout. */
+export async function openPage(browser, url, { width = 1100, height = 900 } = {}) {
+  const page = await browser.newPage({ viewport: { width, height } });
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`console.${m.type()}: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`requestfailed: ${r.url()}`));
+  await page.goto(url);
+  await page.waitForFunction(() => [...document.querySelectorAll('.cspace-widget, cspace-morph, minkowski-studio, disc-doorway, jacobian-lens')].every((e) => e.readout));
+  return { page, problems };
+}
+
+export const readout = (page, sel) => page.$eval(sel, (e) => e.readout);

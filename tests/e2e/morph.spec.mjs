@@ -1,0 +1,179 @@
+// End-to-end tests of <cspace-morph> on the chapter page.
+import { assert, eq, nativeRaster, openPage, readout, shots } from './common.mjs';
+
+export const tests = [];
+const test = (name, fn) => tests.push({ name, fn });
+
+test('the chapter page loads with no console error and every preset reads its numbers', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const micro = await readout(page, '#morph-micro');
+  eq([micro.occupied, micro.rowCounts[180], micro.qoComponents, micro.touchesSeam], [2015, 29, 1, false], 'micro');
+  assert(Math.abs(micro.percent - 1.55) < 0.005, `micro percent ${micro.percent}`);
+  const lab = await readout(page, '#morph-lab');
+  eq([lab.qoComponents, lab.freeComponents, lab.sameComponent, lab.start.free, lab.goal.free], [3, 2, false, true, true], 'lab');
+  assert(Math.abs(lab.percent - 33.5) < 0.05, `lab percent ${lab.percent}`);
+  const wb = await readout(page, '#morph-top');
+  eq(wb.freeComponents, 1, 'workbench free components');
+  const text = await page.$eval('#morph-lab .cs-readout', (e) => e.textContent);
+  assert(text.includes('33.50 %') && text.includes('2 components'), `lab text: ${text}`);
+  eq(await page.$eval('#morph-lab .cs-readout', (e) => e.getAttribute('aria-live')), 'polite', 'aria-live');
+  await page.screenshot({ path: `${shots}/page.png`, fullPage: true });
+  await page.locator('#morph-lab').screenshot({ path: `${shots}/lab.png` });
+  await page.locator('#morph-micro').screenshot({ path: `${shots}/micro.png` });
+  eq(problems, [], 'console problems');
+  await page.close();
+});
+
+test('dragging the block updates the torus during the drag, to what the native core computes', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const sel = '#morph-lab';
+  await page.locator(sel).scrollIntoViewIfNeeded();
+  const before = await readout(page, sel);
+  const box = await page.locator(`${sel} .cs-ws`).boundingBox();
+  const [bx, by] = await page.$eval(sel, (e) => e.worldToScreen(0.75, 0.35));
+  const [tx, ty] = await page.$eval(sel, (e) => e.worldToScreen(1.25, -0.3));
+  await page.mouse.move(box.x + bx, box.y + by);
+  await page.mouse.down();
+  const seen = new Set();
+  for (let k = 1; k <= 10; k++) {
+    await page.mouse.move(box.x + bx + ((tx - bx) * k) / 10, box.y + by + ((ty - by) * k) / 10);
+    seen.add((await readout(page, sel)).occupied);
+  }
+  const during = await readout(page, sel);
+  const scene = await page.$eval(sel, (e) => e.scene);
+  await page.locator(sel).screenshot({ path: `${shots}/lab-dragging.png` });
+  await page.mouse.up();
+  assert(seen.size >= 5, `the readout changed during the drag (${seen.size} distinct values)`);
+  assert(during.occupied !== before.occupied, 'the drag changed the C-obstacle');
+  const centre = during.obstacles[0].centre;
+  assert(Math.abs(centre[0] - 1.25) < 0.02 && Math.abs(centre[1] + 0.3) < 0.02, `block centre ${centre}`);
+  const native = nativeRaster(scene);
+  eq([during.occupied, during.qoComponents, during.freeComponents, during.touchesSeam, during.rowCounts],
+    [native.occupied, native.qo_components, native.free_components, native.touches_seam, native.row_counts], 'wasm vs native after the drag');
+  eq(native.free_components, 1, 'with the block out of link 1 reach, free space is one piece');
+  eq(problems, [], 'console problems');
+  await page.close();
+});
+
+test('arrow keys move the focused obstacle; the chart keys move the arm', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const sel = '#morph-lab';
+  const before = await readout(page, sel);
+  await page.selectOption(`${sel} .cs-pick`, { label: 'clamp' });
+  await page.focus(`${sel} .cs-ws`);
+  for (let k = 0; k < 5; k++) await page.keyboard.press('Shift+ArrowUp');
+  const after = await readout(page, sel);
+  const c0 = before.obstacles[1].centre;
+  const c1 = after.obstacles[1].centre;
+  assert(Math.abs(c1[1] - c0[1] - 0.5) < 1e-9 && Math.abs(c1[0] - c0[0]) < 1e-9, `clamp moved ${c0} → ${c1}`);
+  const native = nativeRaster(await page.$eval(sel, (e) => e.scene));
+  eq([after.occupied, after.freeComponents], [native.occupied, native.free_components], 'wasm vs native after keys');
+  await page.focus(`${sel} .cs-chart`);
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  const moved = await readout(page, sel);
+  eq(moved.q, [after.q[0] + 2, after.q[1]], 'q after two right-arrows');
+  eq(problems, [], 'console problems');
+  await page.close();
+});
+
+test('clicking the torus sets the arm; hovering ghosts it; thickness and resolution controls work', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const sel = '#morph-micro';
+  await page.locator(sel).scrollIntoViewIfNeeded();
+  const box = await page.locator(`${sel} .cs-chart`).boundingBox();
+  const [x, y] = await page.$eval(sel, (e) => e.chartToScreen(0, 5));
+  await page.mouse.click(box.x + x, box.y + y);
+  let r = await readout(page, sel);
+  eq([r.q, r.collides, r.contacts], [[0, 5], true, [{ link: 2, obstacle: 'square' }]], 'arm set by a click');
+  const [hx, hy] = await page.$eval(sel, (e) => e.chartToScreen(90, 0));
+  await page.mouse.move(box.x + hx, box.y + hy);
+  r = await readout(page, sel);
+  eq([r.hover.q, r.hover.collides, r.hover.rowCount], [[90, 0], false, 0], 'hover ghost');
+  await page.locator(`${sel} .cs-thick`).fill('0.05');
+  r = await readout(page, sel);
+  const native = nativeRaster(await page.$eval(sel, (e) => e.scene), ['--thicken', '0']);
+  eq([r.thickness, r.occupied], [0.05, native.occupied], 'thickness 5 cm');
+  await page.check(`${sel} input[value="2"]`);
+  r = await readout(page, sel);
+  eq([r.n1, r.resolutionDeg], [180, 2], '2° raster');
+  eq(problems, [], 'console problems');
+  await page.close();
+});
+
+test('bad attributes show a clear error and keep the previous state; the rest of the page keeps working', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const sel = '#morph-micro';
+  const before = await readout(page, sel);
+  const cases = [
+    ['scene', '{"arm": {"lengths": [1, 1]}, "obstacles": [{"name": "w", "polygon": [[0,0],[0,1],[1,0]]}]}', 'clockwise'],
+    ['scene', '{"arm": ', 'line'],
+    ['thickness', '0.5', 'between 0 and 0.1'],
+    ['resolution', '3', 'use 1 or 2'],
+    ['preset', 'nope', 'use one of'],
+  ];
+  for (const [attr, value, words] of cases) {
+    const msg = await page.$eval(sel, (e, [a, v]) => new Promise((resolve) => {
+      e.addEventListener('error', (ev) => resolve(ev.detail.message), { once: true });
+      e.setAttribute(a, v);
+      setTimeout(() => resolve(null), 2000);
+    }), [attr, value]);
+    assert(msg && msg.includes(words), `${attr}=${value}: message ${JSON.stringify(msg)} should mention "${words}"`);
+    const box = await page.$eval(`${sel} .cs-error`, (e) => [e.hidden, e.textContent]);
+    assert(!box[0] && box[1] === msg, `${attr}: the error box shows the message`);
+    eq((await readout(page, sel)).occupied, before.occupied, `${attr}: previous state kept`);
+  }
+  eq((await readout(page, '#morph-lab')).freeComponents, 2, 'the other widgets are unaffected');
+  const unexpected = problems.filter((p) => !p.includes('error'));
+  eq(unexpected, [], 'no console problems beyond the reported ones');
+  await page.close();
+});
+
+test('removing an element frees it; a new one mounts', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const ok = await page.evaluate(async () => {
+    const host = document.querySelector('main');
+    for (let k = 0; k < 20; k++) {
+      const el = document.createElement('cspace-morph');
+      el.setAttribute('preset', k % 2 ? 'micro' : 'lab');
+      host.append(el);
+      await el.ready;
+      el.remove();
+      if (el._handle !== null) return false;
+    }
+    return true;
+  });
+  assert(ok, 'handles freed on removal');
+  eq(problems, [], 'console problems');
+  await page.close();
+});
+
+test('drag latency: pointer move to repainted readout at 1°, 200 moves', async ({ browser, url }) => {
+  const { page } = await openPage(browser, url + 'index.html');
+  const stats = await page.$eval('#morph-lab', async (el) => {
+    const ws = el.querySelector('.cs-ws');
+    const b = ws.getBoundingClientRect();
+    const [x0, y0] = el.worldToScreen(0.75, 0.35);
+    ws.dispatchEvent(new PointerEvent('pointerdown', { clientX: b.left + x0, clientY: b.top + y0, bubbles: true }));
+    const times = [];
+    let last = el.readout.occupied;
+    let changes = 0;
+    for (let k = 0; k < 240; k++) {
+      const t = k / 240;
+      const [x, y] = el.worldToScreen(0.75 + 0.6 * Math.sin(6.28 * t), 0.35 + 0.5 * Math.sin(12.56 * t));
+      const t0 = performance.now();
+      document.dispatchEvent(new PointerEvent('pointermove', { clientX: b.left + x, clientY: b.top + y, bubbles: true }));
+      const occ = el.readout.occupied;
+      times.push(performance.now() - t0);
+      if (occ !== last) changes++;
+      last = occ;
+    }
+    document.dispatchEvent(new PointerEvent('pointerup', { bubbles: true }));
+    const s = times.slice(20).sort((a, b) => a - b);
+    return { n: s.length, median: s[Math.floor(s.length / 2)], p95: s[Math.floor(s.length * 0.95)], changes };
+  });
+  console.log(`    latency over ${stats.n} moves at 1°: median ${stats.median.toFixed(2)} ms, p95 ${stats.p95.toFixed(2)} ms (${stats.changes} readout changes)`);
+  assert(stats.changes > 150, 'the readout changed on most moves');
+  await page.close();
+});
+

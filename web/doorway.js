@@ -1,0 +1,2 @@
+// <disc-doorway>: in progress.
+export class DiscDoorway extends HTMLElement {}

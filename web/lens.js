@@ -1,0 +1,2 @@
+// <jacobian-lens>: in progress.
+export class JacobianLens extends HTMLElement {}

@@ -1,0 +1,2 @@
+// <minkowski-studio>: in progress.
+export class MinkowskiStudio extends HTMLElement {}
