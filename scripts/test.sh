@@ -30,7 +30,7 @@ step "chapter contract (release)" cargo test --release -p cspace --test chapter_
 step "no_std build (thumbv7em-none-eabihf)" cargo build -p cspace --no-default-features --target thumbv7em-none-eabihf -q
 step "release site" bash scripts/build.sh
 step "wasm tests under node" bash -c "cd crates/cspace-wasm && wasm-pack test --node --release"
-step "wasm tests in headless Chromium" bash -c "cd crates/cspace-wasm && wasm-pack test --headless --chrome --release --test browser"
+step "wasm tests in headless Chromium" bash -c "cd crates/cspace-wasm && wasm-pack test --headless --chrome --release"
 step "cspace command" cargo build --release -p cspace-cli -q
 step "end-to-end (Chromium)" node tests/e2e/run.mjs dist
 passed=$(grep -hoE '(test result: (ok|FAILED)\. )?[0-9]+ passed' "$log" | grep -oE '[0-9]+ passed' | awk '{s+=$1} END {print s+0}')
