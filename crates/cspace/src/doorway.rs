@@ -1120,6 +1120,9 @@ pub fn shortest_path(room: &Room, r: f64) -> Option<Path> {
     if room.validate().is_err() || !connected_exact(room, &Blockers::new(room), r) {
         return None;
     }
+    if room.start == room.goal {
+        return Some(Path { points: vec![room.start, room.goal], length: 0.0 });
+    }
     tangent_graph_path(room, r, 128).or_else(|| tangent_graph_path(room, r, 1024))
 }
 
@@ -1159,7 +1162,9 @@ pub fn readout(room: &Room, r: f64) -> DoorwayReadout {
     let closing =
         if valid { half_gap.min(clearance(room, room.start)).min(clearance(room, room.goal)).max(0.0) } else { 0.0 };
     let path_exists = valid && connected_exact(room, &blockers, r);
-    let path_length = if path_exists {
+    let path_length = if path_exists && room.start == room.goal {
+        Some(0.0)
+    } else if path_exists {
         tangent_graph_path(room, r, 128).or_else(|| tangent_graph_path(room, r, 1024)).map(|p| p.length)
     } else {
         None

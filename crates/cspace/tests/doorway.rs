@@ -356,7 +356,7 @@ fn readout_numbers_and_timing() {
         let _ = readout(&room, 0.5 * k as f64 / n as f64);
     }
     let per = t.elapsed() / n;
-    eprintln!("readout: {per:?} per call ({} build)", if cfg!(debug_assertions) { "debug" } else { "optimized" });
+    eprintln!("readout: {per:?} per call (debug assertions {})", if cfg!(debug_assertions) { "on" } else { "off" });
     if !cfg!(debug_assertions) {
         assert!(per.as_secs_f64() < 0.020);
     }
