@@ -1,1 +1,69 @@
-fn main() {}
+//! The rasterizer benchmark (native): one JSON object per line, medians over repeated runs in this process.
+//! `cargo bench -p cspace --bench raster` (scripts/bench.sh runs it beside the wasm twin and adds the summary).
+use std::hint::black_box;
+use std::time::Instant;
+
+use cspace::raster::{paint_rgba, Components, Engine, Rasterizer};
+use cspace::{presets, Arm};
+
+fn median_ms(runs: usize, mut f: impl FnMut() -> usize) -> f64 {
+    black_box(f());
+    let mut t: Vec<f64> = (0..runs)
+        .map(|_| {
+            let t0 = Instant::now();
+            black_box(f());
+            t0.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    t.sort_by(f64::total_cmp);
+    t[t.len() / 2]
+}
+
+fn line(scene: &str, n: usize, engine: &str, what: &str, ms: f64, runs: usize) {
+    println!(
+        "{{\"target\":\"native\",\"scene\":\"{scene}\",\"n\":{n},\"engine\":\"{engine}\",\"what\":\"{what}\",\"median_ms\":{ms:.5},\"runs\":{runs}}}"
+    );
+}
+
+fn main() {
+    for name in ["micro", "lab"] {
+        let scene = presets::scene(name).unwrap();
+        let n = scene.n1;
+        for (engine, label, runs) in [(Engine::Fast, "fast", 400), (Engine::PerCell, "per-cell", 12)] {
+            let mut r = Rasterizer::new(n, n);
+            let ms = median_ms(runs, || r.rasterize(&scene, 0.0, engine).count());
+            line(name, n, label, "raster", ms, runs);
+            let (mut qo, mut free, mut px) = (Components::new(), Components::new(), vec![0u32; n * n]);
+            let ms = median_ms(runs, || {
+                let bits = r.rasterize(&scene, 0.0, engine);
+                let a = qo.compute(bits, true, true, true).count();
+                let b = free.compute(bits, false, true, true).count();
+                paint_rgba(bits, None, 0xff0b8ee0, 0xfff0f6f8, 0xff0953b4, &mut px);
+                a + b + px[0] as usize
+            });
+            line(name, n, label, "frame", ms, runs);
+            if engine == Engine::Fast {
+                let bits = r.combined().clone();
+                let ms = median_ms(runs, || {
+                    paint_rgba(&bits, None, 0xff0b8ee0, 0xfff0f6f8, 0xff0953b4, &mut px);
+                    px[px.len() / 2] as usize
+                });
+                line(name, n, label, "pixels", ms, runs);
+                let ms = median_ms(runs, || qo.compute(&bits, true, true, true).count() + free.compute(&bits, false, true, true).count());
+                line(name, n, label, "components", ms, runs);
+            }
+        }
+    }
+    // Exercise 5: three links on T³ (the workbench with a third 0.5 m link), 2° and 1°.
+    let scene = presets::scene("workbench").unwrap();
+    let arm = Arm::try_new(vec![1.0, 1.0, 0.5], 0.03).unwrap();
+    for n in [180usize, 360] {
+        let runs = if n == 180 { 5 } else { 3 };
+        let ms = median_ms(runs, || cspace::raster3::rasterize3_fast(&arm, 0.03, &scene, [n, n, n]).map(|r| r.count()).unwrap_or(0));
+        line("workbench-3link", n, "fast", "raster3", ms, runs);
+        let r3 = cspace::raster3::rasterize3_fast(&arm, 0.03, &scene, [n, n, n]).unwrap();
+        let mut c = Components::new();
+        let ms = median_ms(runs, || r3.components(true, &mut c) + r3.components(false, &mut c));
+        line("workbench-3link", n, "fast", "components3", ms, runs);
+    }
+}

@@ -24,17 +24,40 @@ pub fn asin(x: f64) -> f64 {
 pub fn atan(x: f64) -> f64 {
     libm::atan(x)
 }
+/// √x. IEEE 754 requires sqrt, floor and ceil to be correctly rounded, so the hardware instruction (through std,
+/// on the host and on wasm32 as `f64.sqrt`) gives the same bits as libm's software routine, only faster.
 #[inline]
 pub fn sqrt(x: f64) -> f64 {
-    libm::sqrt(x)
+    #[cfg(feature = "std")]
+    {
+        x.sqrt()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::sqrt(x)
+    }
 }
 #[inline]
 pub fn floor(x: f64) -> f64 {
-    libm::floor(x)
+    #[cfg(feature = "std")]
+    {
+        x.floor()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::floor(x)
+    }
 }
 #[inline]
 pub fn ceil(x: f64) -> f64 {
-    libm::ceil(x)
+    #[cfg(feature = "std")]
+    {
+        x.ceil()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::ceil(x)
+    }
 }
 #[inline]
 pub fn round(x: f64) -> f64 {

@@ -332,7 +332,7 @@ const TOL_ANGLE: f64 = 1e-7;
 /// are attained at tangent points of K inside D or at points of ∂K ∩ ∂D, so the span is the min/max over those
 /// candidates (any other point of C may be added without harm).
 pub(crate) fn sweep(e: Vec2, l: f64, r: f64, p: &Prepared) -> Sweep {
-    let tol_d = 1e-9 * (p.scale + crate::math::norm(e) + l + r);
+    let tol_d = 1e-9 * (p.scale + sqrt(e.dot(&e)) + l + r);
     // Quick reject by the bounding circle.
     let dc = e - p.centre;
     let reach = l + r + p.bound + tol_d;

@@ -1,0 +1,54 @@
+//! Exercise 5: the three-link arm on T³.
+use cspace::raster::{cell_angle, rasterize_per_cell, Components};
+use cspace::raster3::{rasterize3_fast, rasterize3_per_cell};
+use cspace::{presets, Arm, Scene};
+
+#[test]
+fn zero_third_link_slice_is_the_two_link_grid() {
+    for name in ["micro", "lab"] {
+        let s = presets::scene(name).unwrap();
+        let n = 120;
+        let s2 = Scene { n1: n, n2: n, ..s.clone() };
+        let arm3 = Arm::try_new(vec![s.arm.lengths()[0], s.arm.lengths()[1], 0.0], s.arm.radius()).unwrap();
+        let t3 = rasterize3_fast(&arm3, arm3.radius(), &s, [n, n, 16]).unwrap();
+        let k0 = (0..16).find(|&k| cell_angle(16, k) == 0.0).unwrap();
+        assert_eq!(t3.slice(k0), rasterize_per_cell(&s2, 0.0), "{name}: θ3 = 0 slice with L3 = 0");
+    }
+}
+
+#[test]
+fn fast_t3_equals_per_cell_t3() {
+    let s = presets::scene("lab").unwrap();
+    for (l3, r) in [(0.5, 0.03), (0.3, 0.0), (0.8, 0.05)] {
+        let arm = Arm::try_new(vec![1.0, 1.0, l3], r).unwrap();
+        for n in [[24, 30, 36], [40, 40, 40]] {
+            let fast = rasterize3_fast(&arm, r, &s, n).unwrap();
+            let slow = rasterize3_per_cell(&arm, r, &s, n);
+            assert_eq!(fast, slow, "L3 = {l3}, r = {r}, n = {n:?}");
+        }
+    }
+}
+
+#[test]
+fn t3_components_wrap_all_three_axes() {
+    let s = presets::scene("workbench").unwrap();
+    let arm = Arm::try_new(vec![1.0, 1.0, 0.5], 0.03).unwrap();
+    let t3 = rasterize3_fast(&arm, 0.03, &s, [36, 36, 36]).unwrap();
+    let mut c = Components::new();
+    let free = t3.components(false, &mut c);
+    let qo = t3.components(true, &mut c);
+    assert!(free >= 1 && qo >= 1);
+    // A single band through the θ3 seam is one component, not two.
+    let mut g = cspace::raster3::Raster3::new(8, 8, 8);
+    for i in 0..8 {
+        for j in 0..8 {
+            g.bits.set(i * 8 + j, 0, true);
+            g.bits.set(i * 8 + j, 7, true);
+        }
+    }
+    assert_eq!(g.components(true, &mut c), 1);
+    assert_eq!(g.components(false, &mut c), 1);
+    let r = cspace::raster3::readout(&s, 0.5, 36, 3).unwrap();
+    assert_eq!(r.cells, 36 * 36 * 36);
+    assert!(cspace::raster3::readout(&s, f64::NAN, 36, 3).is_err());
+}

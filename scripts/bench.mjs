@@ -1,0 +1,48 @@
+// The wasm half of the benchmark: the same kernels (crates/cspace-wasm/src/bench.rs) compiled to wasm, timed under
+// node. Reads the native lines from argv[2] and ends with the summary line of fast/per-cell ratios.
+import fs from 'node:fs';
+import { initSync, BenchKernel } from '../dist/pkg/cspace_wasm.js';
+
+initSync({ module: fs.readFileSync(new URL('../dist/pkg/cspace_wasm_bg.wasm', import.meta.url)) });
+const lines = fs.existsSync(process.argv[2] || '') ? fs.readFileSync(process.argv[2], 'utf8').trim().split('\n').map((l) => JSON.parse(l)) : [];
+
+function median(runs, f) {
+  f();
+  const t = [];
+  for (let k = 0; k < runs; k++) {
+    const t0 = performance.now();
+    f();
+    t.push(performance.now() - t0);
+  }
+  t.sort((a, b) => a - b);
+  return t[Math.floor(t.length / 2)];
+}
+
+for (const scene of ['micro', 'lab']) {
+  for (const [engine, runs] of [['fast', 400], ['per-cell', 12]]) {
+    const k = new BenchKernel(scene, engine);
+    for (const what of ['raster', 'frame', ...(engine === 'fast' ? ['pixels'] : [])]) {
+      const fn = what === 'raster' ? () => k.raster() : what === 'frame' ? () => k.frame() : () => k.pixels_only();
+      const line = { target: 'wasm', scene, n: 360, engine, what, median_ms: Number(median(runs, fn).toFixed(5)), runs };
+      console.log(JSON.stringify(line));
+      lines.push(line);
+    }
+    k.free();
+  }
+}
+const get = (target, scene, engine, what) => lines.find((l) => l.target === target && l.scene === scene && l.engine === engine && l.what === what)?.median_ms;
+const summary = {};
+for (const target of ['native', 'wasm']) {
+  for (const scene of ['micro', 'lab']) {
+    for (const what of ['raster', 'frame']) {
+      const fast = get(target, scene, 'fast', what);
+      const slow = get(target, scene, 'per-cell', what);
+      if (fast && slow) summary[`${target}/${scene}/${what}`] = { fast_ms: fast, per_cell_ms: slow, speedup: Number((slow / fast).toFixed(1)) };
+    }
+    const px = get(target, scene, 'fast', 'pixels');
+    if (px) summary[`${target}/${scene}/pixels_only_ms`] = px;
+  }
+}
+const labFrame = get('wasm', 'lab', 'fast', 'frame');
+summary.targets = { wasm_lab_frame_ms_max: 0.25, wasm_lab_frame_ms: labFrame, met: labFrame <= 0.25, speedup_min: 50 };
+console.log(JSON.stringify({ summary }));
