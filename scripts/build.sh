@@ -16,7 +16,7 @@ if [ "$mode" = --release ]; then
 fi
 rm -rf dist
 mkdir -p dist/pkg
-cp www/*.html www/*.css dist/
+cp www/*.html www/*.css www/*.svg dist/
 cp web/*.js web/*.css dist/
 cp "$out/cspace_wasm.js" "$out/cspace_wasm_bg.wasm" dist/pkg/
 raw=$(stat -c %s dist/pkg/cspace_wasm_bg.wasm)

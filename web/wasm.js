@@ -2,13 +2,22 @@
 import init, * as bindings from './pkg/cspace_wasm.js';
 
 let loading = null;
+let exports = null;
 let crashed = false;
 const crashListeners = new Set();
 
 /** The wasm bindings, loaded once. */
 export function loadWasm() {
-  loading ??= init({ module_or_path: new URL('./pkg/cspace_wasm_bg.wasm', import.meta.url) }).then(() => bindings);
+  loading ??= init({ module_or_path: new URL('./pkg/cspace_wasm_bg.wasm', import.meta.url) }).then((e) => {
+    exports = e;
+    return bindings;
+  });
   return loading;
+}
+
+/** Bytes of the shared wasm linear memory (0 before loading): for memory checks. */
+export function wasmMemoryBytes() {
+  return exports ? exports.memory.buffer.byteLength : 0;
 }
 
 /** Whether the shared instance has trapped (a Rust panic aborts it). */

@@ -21,7 +21,7 @@ let failed = 0;
 for (const t of tests.filter((t) => t.name.includes(filter))) {
   const t0 = Date.now();
   try {
-    await t.fn({ browser, url: srv.url });
+    await t.fn({ browser, url: srv.url, dir });
     passed++;
     console.log(`  ok   ${t.name} (${Date.now() - t0} ms)`);
   } catch (e) {

@@ -1155,6 +1155,22 @@ pub struct DoorwayReadout {
 
 /// The readout for radius r (NaN or negative counts as 0). An invalid room reads as empty.
 pub fn readout(room: &Room, r: f64) -> DoorwayReadout {
+    readout_full(room, r).readout
+}
+
+/// A readout with the pieces it was computed from, for a widget that draws them: the labelled lattice behind
+/// `free_components` and the path behind `path_length` (computed once, so a repaint does not pay twice).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DoorwayFull {
+    pub readout: DoorwayReadout,
+    /// [`free_components`] at [`READOUT_CELL`].
+    pub components: Components,
+    /// The polyline of [`shortest_path`] when `path_exists` (None otherwise).
+    pub path: Option<Path>,
+}
+
+/// [`readout`] together with its lattice and path (NaN or negative r counts as 0; an invalid room reads as empty).
+pub fn readout_full(room: &Room, r: f64) -> DoorwayFull {
     let r = sane_radius(r);
     let valid = room.validate().is_ok();
     let blockers = Blockers::new(room);
@@ -1162,24 +1178,26 @@ pub fn readout(room: &Room, r: f64) -> DoorwayReadout {
     let closing =
         if valid { half_gap.min(clearance(room, room.start)).min(clearance(room, room.goal)).max(0.0) } else { 0.0 };
     let path_exists = valid && connected_exact(room, &blockers, r);
-    let path_length = if path_exists && room.start == room.goal {
-        Some(0.0)
+    let path = if path_exists && room.start == room.goal {
+        Some(Path { points: vec![room.start, room.goal], length: 0.0 })
     } else if path_exists {
-        tangent_graph_path(room, r, 128).or_else(|| tangent_graph_path(room, r, 1024)).map(|p| p.length)
+        tangent_graph_path(room, r, 128).or_else(|| tangent_graph_path(room, r, 1024))
     } else {
         None
     };
-    DoorwayReadout {
+    let components = free_components(room, r, READOUT_CELL);
+    let readout = DoorwayReadout {
         radius: r,
         free_area: free_area(room, r),
         crate_cobstacle_area: inflated_area(&room.crate_, r),
         crate_chord_area: inflate_chord_area(&room.crate_, r, DRAWN_CHORDS_PER_TURN),
         clearance_per_side: half_gap - r,
-        free_components: free_components(room, r, READOUT_CELL).count,
+        free_components: components.count,
         path_exists,
-        path_length,
+        path_length: path.as_ref().map(|p| p.length),
         closing_radius: closing,
-    }
+    };
+    DoorwayFull { readout, components, path }
 }
 
 /// [`readout`] for a validated radius and room.

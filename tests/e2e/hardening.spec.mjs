@@ -1,0 +1,110 @@
+// Hardening across every element: CSP, many widgets on a page, memory under long drags and mount/unmount cycles,
+// no network beyond the widgets' own files.
+import { assert, eq, openPage, readout } from './common.mjs';
+import { serve } from './browser.mjs';
+
+export const tests = [];
+const test = (name, fn) => tests.push({ name, fn });
+
+test('the page and the bundle work under the strict Content-Security-Policy', async ({ browser, dir }) => {
+  const srv = await serve(dir, { csp: true });
+  try {
+    const { page, problems } = await openPage(browser, srv.url + 'index.html');
+    const csp = await page.evaluate(async () => (await fetch(location.href)).headers.get('content-security-policy'));
+    assert(csp && csp.includes("script-src 'self' 'wasm-unsafe-eval'"), `served with CSP: ${csp}`);
+    eq((await readout(page, '#morph-lab')).freeComponents, 2, 'lab works under CSP');
+    eq(problems, [], 'no CSP violation or other console problem');
+    await page.close();
+  } finally {
+    srv.close();
+  }
+});
+
+test('the widgets request nothing beyond their own files', async ({ browser, url }) => {
+  const page = await browser.newPage();
+  const foreign = [];
+  page.on('request', (r) => { if (!r.url().startsWith(url) && !r.url().startsWith('data:')) foreign.push(r.url()); });
+  await page.goto(url + 'index.html');
+  await page.waitForFunction(() => document.querySelector('#morph-lab')?.readout);
+  eq(foreign, [], 'foreign requests');
+  await page.close();
+});
+
+test('ten Morphs on one page load the wasm once and stay responsive; removal frees them', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  let wasmFetches = 0;
+  page.on('request', (r) => { if (r.url().endsWith('.wasm')) wasmFetches++; });
+  const res = await page.evaluate(async () => {
+    const host = document.createElement('div');
+    document.body.append(host);
+    const els = [];
+    for (let k = 0; k < 10; k++) {
+      const el = document.createElement('cspace-morph');
+      el.setAttribute('preset', ['micro', 'lab', 'workbench'][k % 3]);
+      host.append(el);
+      els.push(el);
+    }
+    await Promise.all(els.map((e) => e.ready));
+    const t0 = performance.now();
+    for (const el of els) el.setAttribute('thickness', '0.05');
+    const ms = performance.now() - t0;
+    const counts = els.map((e) => e.readout.occupied);
+    host.remove();
+    return { ms, counts, freed: els.every((e) => e._handle === null) };
+  });
+  eq(wasmFetches, 0, 'no second fetch of the wasm');
+  assert(res.freed, 'removed elements freed their handles');
+  assert(res.ms < 2000, `ten thickness changes took ${res.ms} ms`);
+  eq(problems, [], 'console problems');
+  await page.close();
+});
+
+test('10,000 scripted drag moves and 100 mount/unmount cycles leave wasm memory and the JS heap flat', async ({ browser, url }) => {
+  const { page } = await openPage(browser, url + 'index.html');
+  const cdp = await page.context().newCDPSession(page);
+  const measure = async () => {
+    await cdp.send('HeapProfiler.collectGarbage');
+    return page.evaluate(async () => {
+      const { wasmMemoryBytes } = await import('./wasm.js');
+      return { wasm: wasmMemoryBytes(), heap: performance.memory.usedJSHeapSize };
+    });
+  };
+  // n drag moves, in drags of 20 moves each (pointer down on the block, 20 moves, pointer up).
+  const drag = (n) => page.$eval('#morph-lab', (el, n) => {
+    const ws = el.querySelector('.cs-ws');
+    const b = ws.getBoundingClientRect();
+    for (let k = 0; k < n; k += 20) {
+      const [x0, y0] = el.worldToScreen(...el.readout.obstacles[0].centre);
+      ws.dispatchEvent(new PointerEvent('pointerdown', { clientX: b.left + x0, clientY: b.top + y0, bubbles: true }));
+      for (let m = k; m < k + 20; m++) {
+        const [x, y] = el.worldToScreen(0.75 + 0.3 * Math.sin(m * 0.05), 0.35 + 0.3 * Math.cos(m * 0.035));
+        document.dispatchEvent(new PointerEvent('pointermove', { clientX: b.left + x, clientY: b.top + y, bubbles: true }));
+      }
+      document.dispatchEvent(new PointerEvent('pointerup', { bubbles: true }));
+    }
+  }, n);
+  await drag(500);
+  const before = await measure();
+  await drag(10000);
+  const after = await measure();
+  const cycles = async (n) => page.evaluate(async (n) => {
+    for (let k = 0; k < n; k++) {
+      const el = document.createElement('cspace-morph');
+      el.setAttribute('preset', 'lab');
+      document.body.append(el);
+      await el.ready;
+      el.remove();
+    }
+  }, n);
+  await cycles(10);
+  const m0 = await measure();
+  await cycles(100);
+  const m1 = await measure();
+  console.log(`    10,000 drag moves (500 drags): wasm memory ${before.wasm} → ${after.wasm} bytes, JS heap ${(before.heap / 1e6).toFixed(2)} → ${(after.heap / 1e6).toFixed(2)} MB`);
+  console.log(`    100 mount/unmount cycles: wasm memory ${m0.wasm} → ${m1.wasm} bytes, JS heap ${(m0.heap / 1e6).toFixed(2)} → ${(m1.heap / 1e6).toFixed(2)} MB`);
+  eq(after.wasm, before.wasm, 'wasm memory after 10,000 drag moves');
+  assert(after.heap < before.heap * 1.25 + 2e6, 'JS heap flat after 10,000 drag moves');
+  eq(m1.wasm, m0.wasm, 'wasm memory after 100 mount/unmount cycles');
+  assert(m1.heap < m0.heap * 1.25 + 2e6, 'JS heap flat after 100 cycles');
+  await page.close();
+});
