@@ -58,6 +58,7 @@ export class CspaceElement extends HTMLElement {
         this.wasm = wasm;
         this.guard(() => this.mount(wasm));
         if (!this._handle) throw new Error(this._lastError || 'the widget could not start');
+        this.restoreFromLink();
         this.layoutAndPaint();
         this._resolveReady(this);
       })
@@ -131,11 +132,55 @@ export class CspaceElement extends HTMLElement {
     this.append(h('div', { class: 'cs-crash', role: 'alert', text: 'This widget crashed — reload the page to start it again.' }));
   }
 
-  /** Publishes a new readout: DOM text and a `readout` event. */
+  /** Publishes a new readout: DOM text and a `readout` event (and, with `permalink`, the URL fragment). */
   publish(readout) {
     this._readout = readout;
     this.renderReadout(readout);
     this.dispatchEvent(new CustomEvent('readout', { detail: readout }));
+    if (this.hasAttribute('permalink') && this.linkState) {
+      clearTimeout(this._linkTimer);
+      this._linkTimer = setTimeout(() => this.writeLink(), 250);
+    }
+  }
+
+  /** The key of this widget in the URL fragment: its id (or its tag name). */
+  get linkKey() {
+    return this.id || this.localName;
+  }
+
+  /** Permalinks (opt-in with the `permalink` attribute): `#key=<JSON>&key2=…`, written with replaceState. */
+  static readFragment() {
+    const out = new Map();
+    for (const part of location.hash.replace(/^#/, '').split('&')) {
+      const eq = part.indexOf('=');
+      if (eq > 0) out.set(decodeURIComponent(part.slice(0, eq)), part.slice(eq + 1));
+    }
+    return out;
+  }
+
+  writeLink() {
+    if (!this._handle || !this.linkState) return;
+    const parts = CspaceElement.readFragment();
+    parts.set(this.linkKey, encodeURIComponent(JSON.stringify(this.linkState())));
+    const hash = [...parts].map(([k, v]) => `${encodeURIComponent(k)}=${v}`).join('&');
+    history.replaceState(null, '', `${location.pathname}${location.search}#${hash}`);
+  }
+
+  /** Restores the state a permalink carries; a bad fragment is reported like any bad input. */
+  restoreFromLink() {
+    if (!this.hasAttribute('permalink') || !this.applyLinkState) return;
+    const raw = CspaceElement.readFragment().get(this.linkKey);
+    if (!raw) return;
+    this.guard(() => {
+      let state;
+      try {
+        state = JSON.parse(decodeURIComponent(raw));
+      } catch {
+        throw new Error(`the link's state for "${this.linkKey}" is not valid JSON; the widget kept its own state`);
+      }
+      if (!state || typeof state !== 'object') throw new Error(`the link's state for "${this.linkKey}" is not an object`);
+      this.applyLinkState(state);
+    });
   }
 
   /** Sizes canvases for the device pixel ratio and repaints. */

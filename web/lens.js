@@ -1,2 +1,295 @@
-// <jacobian-lens>: in progress.
-export class JacobianLens extends HTMLElement {}
+// <jacobian-lens>: the Jacobian Lens. Reach at q with its velocity ellipse (the unit circle of joint speeds pushed
+// through J), the columns of J at the tip, the force map τ = Jᵀ f, and a torus chart with the singular lines.
+// Every number and every drawn point comes from the wasm handle (cspace::jacobian); this file only wires events.
+//
+// <cspace-predict for="lens" theta2="10">: a prediction exercise. The reader types a guess, presses Reveal, and the
+// named Lens is set to θ2 and its readout (computed by the core) is shown beside the guess.
+import { CspaceElement, h, fmt } from './base.js';
+
+/** A number for the readout; values that round to zero print without a minus sign. */
+const num = (x, d) => (x == null || Number.isNaN(x) ? '—' : fmt(Math.abs(x) < 0.5 * 10 ** -d ? 0 : x, d));
+const deg = (x) => `${num(x, 1)}°`;
+const pair = (v, d) => `(${num(v[0], d)}, ${num(v[1], d)})`;
+
+export class JacobianLens extends CspaceElement {
+  static get observedAttributes() {
+    return ['theta1', 'theta2', 'lengths', 'transpose', 'qdot'];
+  }
+
+  build() {
+    const id = `cs-lens-${Math.random().toString(36).slice(2, 8)}`;
+    this.classList.add('cs-lens');
+    this.ws = h('canvas', { class: 'cs-canvas cs-ws', tabindex: 0, role: 'img',
+      'aria-label': 'Workspace: the arm Reach, its velocity ellipse at the tip and the two columns of the Jacobian. Drag the tip (inverse kinematics), the elbow (turns the shoulder) or the second link (turns the elbow); with Jᵀ on, drag the head of the force arrow. Focus here and use the arrow keys: left and right change θ1, up and down change θ2, by 1° (10° with Shift).' });
+    this.chart = h('canvas', { class: 'cs-canvas cs-chart', tabindex: 0, role: 'img',
+      'aria-label': 'Torus chart of the joint angles, θ1 across and θ2 up, from −180° to 180°. Red lines mark the singular configurations θ2 = 0 (straight) and θ2 = ±180° (folded); the dot is the arm. Click or drag to set the arm; arrow keys move it.' });
+    this.transposeBtn = h('button', { type: 'button', class: 'cs-lens-transpose', 'aria-pressed': 'false', text: 'Jᵀ: tip force → torques' });
+    this.elbow = h('button', { type: 'button', class: 'cs-elbow', text: 'Flip elbow' });
+    this.qd1 = h('input', { type: 'number', step: 0.1, id: `${id}-qd1`, class: 'cs-lens-qd', inputmode: 'decimal' });
+    this.qd2 = h('input', { type: 'number', step: 0.1, id: `${id}-qd2`, class: 'cs-lens-qd', inputmode: 'decimal' });
+    this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
+    this.readoutBox = h('div', { class: 'cs-readout', 'aria-live': 'polite', 'aria-atomic': 'true' });
+    this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
+    this.append(
+      h('div', { class: 'cs-figs' },
+        h('figure', { class: 'cs-fig cs-lens-wsfig' }, this.ws,
+          h('figcaption', { text: 'Workspace: teal ellipse = tip velocities for unit joint speed; arrows = columns of J' })),
+        h('figure', { class: 'cs-fig cs-lens-chartfig' }, this.chart,
+          h('figcaption', { text: 'Torus T²: red lines are where J loses rank' }))),
+      h('div', { class: 'cs-controls' },
+        this.transposeBtn, this.elbow,
+        h('fieldset', { class: 'cs-lens-qdot' }, h('legend', { text: 'Joint speed q̇ (rad/s)' }),
+          h('label', { for: `${id}-qd1`, text: 'q̇1 ' }), this.qd1,
+          h('label', { for: `${id}-qd2`, text: 'q̇2 ' }), this.qd2),
+        this.savePngBtn),
+      this.readoutBox, this.errorBox);
+  }
+
+  mount(wasm) {
+    this._handle = new wasm.Lens();
+    for (const name of ['lengths', 'theta1', 'theta2', 'transpose', 'qdot']) {
+      if (this.hasAttribute(name)) this.guard(() => this.apply(name, this.getAttribute(name)));
+    }
+    this.wire();
+  }
+
+  /** Applies one attribute to the handle; a bad value throws (and the previous state stays). */
+  apply(name, value) {
+    const m = this._handle;
+    if (name === 'theta1' && value != null) m.setTheta1(value);
+    else if (name === 'theta2' && value != null) m.setTheta2(value);
+    else if (name === 'lengths') m.setLengths(value ?? '[1, 1]');
+    else if (name === 'transpose') m.setTranspose(value ?? undefined);
+    else if (name === 'qdot') m.setQdotText(value ?? '[1, 0]');
+  }
+
+  attributeChangedCallback(name, old, value) {
+    // No `old === value` shortcut: setting theta2="10" again must move the arm back after a drag.
+    if (!this._handle) return;
+    this.clearError();
+    this.guard(() => this.apply(name, value));
+    this.layoutAndPaint();
+  }
+
+  get theta1() {
+    return this._readout?.q[0];
+  }
+  set theta1(v) {
+    this.setAttribute('theta1', String(v));
+  }
+  get theta2() {
+    return this._readout?.q[1];
+  }
+  set theta2(v) {
+    this.setAttribute('theta2', String(v));
+  }
+  get lengths() {
+    return this._readout?.lengths;
+  }
+  set lengths(v) {
+    this.setAttribute('lengths', Array.isArray(v) ? JSON.stringify(v) : String(v));
+  }
+  get transpose() {
+    return Boolean(this._readout?.transpose);
+  }
+  set transpose(on) {
+    if (on) this.setAttribute('transpose', '');
+    else this.removeAttribute('transpose');
+  }
+  get qdot() {
+    return this._readout?.qdot;
+  }
+  set qdot(v) {
+    this.setAttribute('qdot', Array.isArray(v) ? JSON.stringify(v) : String(v));
+  }
+
+  /** Where a world point (metres) is on the workspace canvas, in CSS pixels relative to the canvas. */
+  worldToScreen(x, y) {
+    return this._handle ? Array.from(this._handle.worldToScreen(x, y)) : null;
+  }
+  /** Where a configuration (degrees) is on the chart canvas, in CSS pixels relative to the canvas. */
+  chartToScreen(d1, d2) {
+    return this._handle ? Array.from(this._handle.chartToScreen(d1, d2)) : null;
+  }
+  /** Where the head of the force arrow is on the workspace canvas (CSS pixels). */
+  forceHeadScreen() {
+    return this._handle ? Array.from(this._handle.forceHeadScreen()) : null;
+  }
+
+  toggleElbow() {
+    this.act((m) => m.toggleElbow());
+  }
+
+  layout() {
+    const [ww, wh, dpr] = CspaceElement.fitCanvas(this.ws);
+    const [cw, ch] = CspaceElement.fitCanvas(this.chart);
+    this._handle.resize(ww, wh, cw, ch, dpr);
+  }
+
+  repaint() {
+    if (!this._handle) return;
+    this._handle.paint(this.ws.getContext('2d'), this.chart.getContext('2d'));
+    this.publish(this._handle.readout());
+  }
+
+  /** Runs a handle call and repaints unless it reports no change. */
+  act(fn) {
+    this.guard(() => {
+      if (fn(this._handle) !== false) this.repaint();
+    });
+  }
+
+  wire() {
+    const at = (e, el) => {
+      const b = el.getBoundingClientRect();
+      return [e.clientX - b.left, e.clientY - b.top];
+    };
+    this.listen(this.ws, 'pointerdown', (e) => {
+      const [x, y] = at(e, this.ws);
+      const grabbed = this.guard(() => this._handle.workspaceDown(x, y));
+      if (grabbed && grabbed !== 'none') {
+        e.preventDefault();
+        this.ws.focus({ preventScroll: true });
+        this._dragging = this.ws;
+        this.ws.style.cursor = 'grabbing';
+      }
+    });
+    this.listen(this.ws, 'pointermove', (e) => {
+      if (this._dragging) return;
+      const [x, y] = at(e, this.ws);
+      const hit = this.guard(() => this._handle.hitTest(x, y));
+      this.ws.style.cursor = hit && hit !== 'none' ? 'grab' : '';
+    });
+    this.listen(this.chart, 'pointerdown', (e) => {
+      const [x, y] = at(e, this.chart);
+      const inside = this.guard(() => this._handle.chartDown(x, y));
+      if (inside) {
+        e.preventDefault();
+        this.chart.focus({ preventScroll: true });
+        this._dragging = this.chart;
+        this.repaint();
+      }
+    });
+    this.listen(document, 'pointermove', (e) => {
+      if (!this._dragging) return;
+      const [x, y] = at(e, this._dragging);
+      this.act((m) => (this._dragging === this.ws ? m.workspaceMove(x, y) : m.chartMove(x, y)));
+    });
+    const up = () => {
+      if (!this._dragging) return;
+      this._dragging = null;
+      this.ws.style.cursor = '';
+      this.act((m) => m.release());
+    };
+    this.listen(document, 'pointerup', up);
+    this.listen(document, 'pointercancel', up);
+    // Keyboard: θ1 left/right, θ2 up/down, in whole degrees.
+    const dirs = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+    const keys = (e) => {
+      const d = dirs[e.key];
+      if (!d) return;
+      e.preventDefault();
+      const s = e.shiftKey ? 10 : 1;
+      this.act((m) => m.nudgeDeg(d[0] * s, d[1] * s));
+    };
+    this.listen(this.ws, 'keydown', keys);
+    this.listen(this.chart, 'keydown', keys);
+    // Controls.
+    this.listen(this.transposeBtn, 'click', () => { this.transpose = !this.transpose; });
+    this.listen(this.elbow, 'click', () => this.toggleElbow());
+    for (const input of [this.qd1, this.qd2]) {
+      this.listen(input, 'input', () => {
+        const a = this.qd1.valueAsNumber;
+        const b = this.qd2.valueAsNumber;
+        if (Number.isNaN(a) || Number.isNaN(b)) return; // still typing
+        this.clearError();
+        this.act((m) => m.setQdot(a, b));
+      });
+    }
+    this.listen(this.savePngBtn, 'click', () => {
+      CspaceElement.savePng(this.ws, 'jacobian-lens.png');
+      CspaceElement.savePng(this.chart, 'jacobian-lens-torus.png');
+    });
+  }
+
+  renderReadout(r) {
+    this.transposeBtn.setAttribute('aria-pressed', String(r.transpose));
+    for (const [input, v] of [[this.qd1, r.qdot[0]], [this.qd2, r.qdot[1]]]) {
+      if (document.activeElement !== input) input.value = String(v);
+    }
+    const matrix = h('table', { class: 'cs-lens-matrix', 'aria-label': 'the Jacobian J, two rows of two' },
+      ...r.j.map((row) => h('tr', {}, ...row.map((x) => h('td', { text: num(x, 4) })))));
+    const ratio = r.singular || r.ratio == null ? '∞' : num(r.ratio, 1);
+    const state = r.singular ? 'singular' : r.nearSingular ? 'near' : 'regular';
+    const tau = `τ = Jᵀf = ${pair(r.torques, 3)} N·m`;
+    const force = r.transpose
+      ? `Unit tip force f = ${pair(r.force, 3)} N, pointing at ${deg(r.forceAngleDeg)}: the joints must supply ${tau}. Power agrees: τ·q̇ = ${num(r.power[0], 3)} W = f·(J q̇) = ${num(r.power[1], 3)} W. The dashed force ellipse is longest (1/σ2 = ${r.forceEllipse.long == null ? '∞' : num(r.forceEllipse.long, 2)} N per N·m) where the velocity ellipse is thinnest.`
+      : `For the chosen unit force f = ${pair(r.force, 3)} N: ${tau}. Press Jᵀ to draw the force and drag its direction.`;
+    this.readoutBox.replaceChildren(
+      h('p', { text: `Arm at θ1 = ${deg(r.q[0])}, θ2 = ${deg(r.q[1])} (elbow ${r.elbowUp ? 'up' : 'down'}), lengths L1 = ${num(r.lengths[0], 2)} m, L2 = ${num(r.lengths[1], 2)} m; tip at ${pair(r.tip, 3)} m.` }),
+      h('div', { class: 'cs-lens-jline' },
+        h('span', { text: 'J(q) =' }), matrix,
+        h('span', { text: `det J = ${num(r.det, 4)}, and L1 L2 sin θ2 = ${num(r.l1l2SinTheta2, 4)}.` })),
+      h('p', { text: `Velocity ellipse: σ1 = ${num(r.sigma1, 3)}, σ2 = ${num(r.sigma2, 3)}, σ1/σ2 = ${ratio}; manipulability |det J| = σ1σ2 = ${num(r.manipulability, 4)}.` }),
+      h('p', { text: `Tip velocity for q̇ = ${pair(r.qdot, 2)} rad/s: J q̇ = ${pair(r.tipVelocity, 3)} m/s.` }),
+      h('p', { text: force }),
+      h('p', { class: 'cs-lens-status', 'data-state': state, text: r.status.charAt(0).toUpperCase() + r.status.slice(1) + '.' }));
+  }
+}
+
+/** A prediction exercise tied to a Jacobian Lens: guess, reveal, compare. */
+export class CspacePredict extends HTMLElement {
+  connectedCallback() {
+    if (this._built) return;
+    this._built = true;
+    const id = `cs-predict-${Math.random().toString(36).slice(2, 8)}`;
+    const t2 = this.getAttribute('theta2') ?? '10';
+    this.classList.add('cs-lens-predict');
+    this.input = h('input', { type: 'number', step: 'any', id: `${id}-in`, inputmode: 'decimal', class: 'cs-lens-guess' });
+    this.button = h('button', { type: 'button', class: 'cs-lens-reveal', text: 'Reveal' });
+    this.answer = h('p', { class: 'cs-lens-answer', 'aria-live': 'polite' });
+    this.append(
+      h('label', { for: `${id}-in`, text: this.getAttribute('label') || `Your prediction of σ1/σ2 at θ2 = ${t2}°: ` }),
+      this.input, this.button, this.answer);
+    this.button.addEventListener('click', () => this.reveal());
+    this.input.addEventListener('keydown', (e) => { if (e.key === 'Enter') this.reveal(); });
+  }
+
+  /** The revealed readout (null before Reveal). */
+  get result() {
+    return this._result ?? null;
+  }
+
+  async reveal() {
+    const lens = document.getElementById(this.getAttribute('for') || '');
+    if (!lens || !(lens instanceof JacobianLens)) {
+      this.answer.textContent = `No Jacobian Lens with id "${this.getAttribute('for')}" on this page.`;
+      return;
+    }
+    try {
+      await lens.ready;
+    } catch {
+      this.answer.textContent = 'The Lens could not start, so there is nothing to reveal.';
+      return;
+    }
+    const t2 = this.getAttribute('theta2') ?? '10';
+    lens.setAttribute('theta2', t2);
+    const r = lens.readout;
+    if (!r) return;
+    this._result = r;
+    const guess = this.input.valueAsNumber;
+    const ratio = r.ratio == null || r.singular ? '∞' : num(r.ratio, 1);
+    let text = `At θ2 = ${deg(r.q[1])} the Lens computes σ1 = ${num(r.sigma1, 3)} and σ2 = ${num(r.sigma2, 3)}, so σ1/σ2 = ${ratio}.`;
+    if (!Number.isNaN(guess) && r.ratio) {
+      const off = ((guess - r.ratio) / r.ratio) * 100;
+      text += Math.abs(off) < 2.5
+        ? ` Your prediction, ${guess}, is right.`
+        : ` Your prediction, ${guess}, is ${num(Math.abs(off), 0)} % ${off < 0 ? 'low' : 'high'}.`;
+    }
+    this.answer.textContent = text;
+    this.dataset.revealed = '';
+    this.dispatchEvent(new CustomEvent('reveal', { detail: r }));
+  }
+}
+
+if (!customElements.get('cspace-predict')) customElements.define('cspace-predict', CspacePredict);

@@ -112,6 +112,17 @@ export class CspaceMorph extends CspaceElement {
     this.setAttribute('preset', v);
   }
 
+  /** The state a permalink carries: the scene (with the moved obstacles and thickness) and the arm's q. */
+  linkState() {
+    return { scene: JSON.parse(this._handle.sceneJson()), q: this._readout?.q };
+  }
+
+  applyLinkState(state) {
+    if (state.scene) this._handle.setScene(JSON.stringify(state.scene));
+    if (Array.isArray(state.q) && state.q.length === 2) this._handle.setQDeg(Number(state.q[0]), Number(state.q[1]));
+    this.fillPicker();
+  }
+
   /** Where a world point (metres) is on the workspace canvas, in CSS pixels relative to the canvas. */
   worldToScreen(x, y) {
     return this._handle ? Array.from(this._handle.worldToScreen(x, y)) : null;

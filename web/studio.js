@@ -1,2 +1,424 @@
-// <minkowski-studio>: in progress.
-export class MinkowskiStudio extends HTMLElement {}
+// <minkowski-studio>: the Minkowski Studio. A convex robot and a convex obstacle; the C-obstacle QO(θ) built by the
+// star algorithm one merge step at a time, the exact SE(2) slices stacked along θ, and GJK on the Minkowski
+// difference with its certificate; a live table of the Type A / Type B contacts. All geometry runs in wasm.
+import { CspaceElement, h, fmt } from './base.js';
+
+const MODES = [
+  ['star', 'Star algorithm'],
+  ['stack', 'SE(2) stack'],
+  ['gjk', 'GJK distance'],
+];
+const CAPTIONS = {
+  star: ['Plane: slate obstacle, blue robot at its pose, amber QO(θ) growing step by step',
+    'The normal circle: negated robot normals (blue) and obstacle normals (slate), in merged order'],
+  stack: ['Plane: the exact slice QO(θ) at the current heading',
+    'SE(2): 24 exact slices stacked along a vertical θ axis; drag (or use the arrow keys) to rotate'],
+  gjk: ['Plane: the robot at its pose, the obstacle, and the nearest pair GJK finds',
+    'Z = robot ⊖ obstacle with the origin: GJK walks toward the origin one support point at a time'],
+};
+const NOTES = {
+  star: 'Both normal lists are already sorted around the circle, so merging them is one pass: n_R + n_W steps build the whole C-obstacle. No pair of vertices is ever searched.',
+  stack: 'Each slice is exact: the star algorithm run at that heading. The gaps between slices are untested. A motion that turns between two slices passes through headings that no slice checked, just as the arm\u2019s raster checks cell centres only.',
+  gjk: 'GJK never builds Z. Each iteration asks each body for one support vertex, so a step costs n_A + n_B dot products. At the end, the line through x perpendicular to x has all of Z on its far side: that line is the proof.',
+};
+const STEP_WORD = { star: 'Step', stack: 'Slice', gjk: 'Iteration' };
+
+const num = (x, d = 2) => fmt(x, d);
+const pt = (p, d = 2) => `(${num(p[0], d)}, ${num(p[1], d)})`;
+const degs = (x) => `${num(x, Number.isInteger(Math.round(x * 1e9) / 1e9) ? 0 : 1)}°`;
+const signed = (x, d = 3) => (x > 0 ? `+${num(x, d)}` : num(x, d));
+
+export class MinkowskiStudio extends CspaceElement {
+  static get observedAttributes() {
+    return ['preset', 'robot', 'obstacle', 'theta', 'mode', 'at'];
+  }
+
+  build() {
+    const id = `cs-studio-${Math.random().toString(36).slice(2, 8)}`;
+    this.classList.add('cs-studio');
+    this.modeButtons = MODES.map(([m, label]) =>
+      h('button', { type: 'button', class: 'cs-studio-mode', 'data-mode': m, 'aria-pressed': 'false', text: label }));
+    this.plane = h('canvas', { class: 'cs-canvas cs-studio-plane', tabindex: 0, role: 'img',
+      'aria-label': 'Plane: the obstacle, the robot at its pose and the C-obstacle. Drag a vertex to reshape a body, drag the robot to move it; or focus here, choose a handle in the picker and move it with the arrow keys (Shift for larger steps, N to pick the next handle).' });
+    this.aux = h('canvas', { class: 'cs-canvas cs-studio-aux', tabindex: 0, role: 'img',
+      'aria-label': 'Second view: the normal circle, the SE(2) stack or the Minkowski difference, depending on the mode. In the stack, drag or use the arrow keys to rotate the view.' });
+    this.planeCap = h('figcaption');
+    this.auxCap = h('figcaption');
+    this.prevBtn = h('button', { type: 'button', class: 'cs-prev', text: '◀ Previous' });
+    this.nextBtn = h('button', { type: 'button', class: 'cs-next', text: 'Next ▶' });
+    this.playBtn = h('button', { type: 'button', class: 'cs-play', 'aria-pressed': 'false', text: 'Play' });
+    this.stepRange = h('input', { type: 'range', min: 0, max: 7, step: 1, id: `${id}-step`, class: 'cs-step' });
+    this.stepLabel = h('label', { for: `${id}-step`, text: 'Step ' });
+    this.stepOut = h('output', { for: `${id}-step` });
+    this.theta = h('input', { type: 'range', min: -180, max: 180, step: 1, id: `${id}-theta`, class: 'cs-theta' });
+    this.thetaOut = h('output', { for: `${id}-theta` });
+    this.bruteBtn = h('button', { type: 'button', class: 'cs-brute', 'aria-pressed': 'false', text: 'Brute-force hull' });
+    this.yaw = h('input', { type: 'range', min: -180, max: 180, step: 1, id: `${id}-yaw`, class: 'cs-yaw' });
+    this.yawWrap = h('span', { class: 'cs-studio-group' }, h('label', { for: `${id}-yaw`, text: 'Rotate view ' }), this.yaw);
+    this.qaBtn = h('button', { type: 'button', class: 'cs-qa', 'aria-pressed': 'false', text: 'qa' });
+    this.qbBtn = h('button', { type: 'button', class: 'cs-qb', 'aria-pressed': 'false', text: 'qb' });
+    this.atWrap = h('span', { class: 'cs-studio-group', role: 'group', 'aria-label': 'Figure F.7 poses' },
+      h('span', { text: 'F.7 pose ' }), this.qaBtn, this.qbBtn);
+    this.pick = h('select', { id: `${id}-pick`, class: 'cs-pick' });
+    this.saveBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
+    this.note = h('p', { class: 'cs-note' });
+    this.merged = h('ol', { class: 'cs-studio-merged', 'aria-label': 'The merged normal list, one step per entry' });
+    this.tableCap = h('caption');
+    this.tbody = h('tbody');
+    this.table = h('table', { class: 'cs-studio-contacts' }, this.tableCap,
+      h('thead', {}, h('tr', {},
+        h('th', { scope: 'col', text: 'contact' }), h('th', { scope: 'col', text: 'type' }),
+        h('th', { scope: 'col', text: 'half-plane value f(q)' }), h('th', { scope: 'col', text: 'holds (f ≤ 0)?' }))),
+      this.tbody);
+    this.readoutBox = h('div', { class: 'cs-readout', 'aria-live': 'polite', 'aria-atomic': 'true' });
+    this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
+    this.append(
+      h('div', { class: 'cs-studio-modes', role: 'group', 'aria-label': 'Mode' }, ...this.modeButtons),
+      h('div', { class: 'cs-figs' },
+        h('figure', { class: 'cs-fig' }, this.plane, this.planeCap),
+        h('figure', { class: 'cs-fig' }, this.aux, this.auxCap)),
+      h('div', { class: 'cs-controls' },
+        h('span', { class: 'cs-studio-group' }, this.prevBtn, this.nextBtn, this.playBtn),
+        h('span', { class: 'cs-studio-group' }, this.stepLabel, this.stepRange, this.stepOut),
+        h('span', { class: 'cs-studio-group' }, h('label', { for: `${id}-theta`, text: 'Heading θ ' }), this.theta, this.thetaOut),
+        this.bruteBtn, this.yawWrap, this.atWrap,
+        h('span', { class: 'cs-studio-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.pick),
+        this.saveBtn),
+      this.note, this.readoutBox, this.errorBox, this.merged, this.table);
+  }
+
+  mount(wasm) {
+    this.guard(() => {
+      this._handle = new wasm.Studio(this.getAttribute('preset') || 'star');
+    });
+    if (!this._handle) {
+      // Fall back to the default preset so the widget still works, and say why.
+      const why = this._lastError;
+      this._handle = new wasm.Studio('star');
+      this.fail(why);
+    }
+    this.applyAttrs();
+    this.wire();
+  }
+
+  /** Applies the configuring attributes (all, or one); each bad one is reported and the previous state kept. */
+  applyAttrs(only = null) {
+    const want = (name) => (!only || only === name) && this.getAttribute(name) != null;
+    if (want('robot')) this.guard(() => this._handle.setRobot(this.getAttribute('robot')));
+    if (want('obstacle')) this.guard(() => this._handle.setObstacle(this.getAttribute('obstacle')));
+    if (want('theta')) {
+      const t = this.getAttribute('theta');
+      this.guard(() => this._handle.setTheta(t.trim() === '' ? NaN : Number(t)));
+    }
+    if (want('at')) this.guard(() => this._handle.setAt(this.getAttribute('at')));
+    if (want('mode')) this.guard(() => this._handle.setMode(this.getAttribute('mode')));
+  }
+
+  attributeChangedCallback(name, old, value) {
+    if (!this._handle || old === value) return;
+    this.clearError();
+    if (name === 'preset') {
+      this.guard(() => {
+        const next = new this.wasm.Studio(value || 'star');
+        this._handle.free();
+        this._handle = next;
+        this.applyAttrs();
+      });
+    } else {
+      this.applyAttrs(name);
+    }
+    this.layoutAndPaint();
+  }
+
+  // Properties reflect the current state; setting one sets its attribute (which validates).
+  get robot() {
+    return this._readout?.robot ?? null;
+  }
+  set robot(v) {
+    this.setAttribute('robot', typeof v === 'string' ? v : JSON.stringify(v));
+  }
+  get obstacle() {
+    return this._readout?.obstacle ?? null;
+  }
+  set obstacle(v) {
+    this.setAttribute('obstacle', typeof v === 'string' ? v : JSON.stringify(v));
+  }
+  get theta() {
+    return this._readout?.theta ?? null;
+  }
+  set theta(v) {
+    this.setAttribute('theta', String(v));
+  }
+  get mode() {
+    return this._readout?.mode ?? null;
+  }
+  set mode(v) {
+    this.setAttribute('mode', String(v));
+  }
+  get preset() {
+    return this._readout?.preset ?? null;
+  }
+  set preset(v) {
+    this.setAttribute('preset', String(v));
+  }
+  get at() {
+    return this._readout?.at ?? null;
+  }
+  set at(v) {
+    this.setAttribute('at', String(v));
+  }
+  /** The robot's reference point [x, y] in metres. */
+  get pose() {
+    return this._readout?.pose ?? null;
+  }
+  set pose(p) {
+    this.act((m) => m.setPose(Number(p[0]), Number(p[1])));
+  }
+
+  /** Where a world point (metres) is on the plane canvas, in CSS pixels relative to the canvas. */
+  worldToScreen(x, y) {
+    return this._handle ? Array.from(this._handle.worldToScreen(x, y)) : null;
+  }
+
+  /** Where vertex k of "robot" (at its pose) or "obstacle" is on the plane canvas, in CSS pixels. */
+  vertexToScreen(body, k) {
+    if (!this._handle) return null;
+    const [x, y] = this._handle.vertexWorld(body, k);
+    return this.worldToScreen(x, y);
+  }
+
+  layout() {
+    const [pw, ph, dpr] = CspaceElement.fitCanvas(this.plane);
+    const [aw, ah] = CspaceElement.fitCanvas(this.aux);
+    this._handle.resize(pw, ph, aw, ah, dpr);
+  }
+
+  repaint() {
+    if (!this._handle) return;
+    this._handle.paint(this.plane.getContext('2d'), this.aux.getContext('2d'));
+    this.publish(this._handle.readout());
+  }
+
+  /** Runs a handle call and repaints unless it reports no change. */
+  act(fn) {
+    this.guard(() => {
+      if (fn(this._handle) !== false) this.repaint();
+    });
+  }
+
+  /** An edit that may be refused: the refusal is shown (and the error event sent); the next accepted edit clears it. */
+  edit(fn) {
+    this.guard(() => {
+      let changed;
+      try {
+        changed = fn(this._handle);
+      } catch (e) {
+        if (e instanceof WebAssembly.RuntimeError) throw e;
+        this._refused = true;
+        this.fail(e);
+        return;
+      }
+      if (changed && this._refused) {
+        this._refused = false;
+        this.clearError();
+      }
+      if (changed !== false) this.repaint();
+    });
+  }
+
+  wire() {
+    const at = (e, el) => {
+      const b = el.getBoundingClientRect();
+      return [e.clientX - b.left, e.clientY - b.top];
+    };
+    for (const b of this.modeButtons) this.listen(b, 'click', () => this.setAttribute('mode', b.dataset.mode));
+    // The plane: drag vertices or the robot; drags listen on the document so they survive leaving the canvas.
+    this.listen(this.plane, 'pointerdown', (e) => {
+      const [x, y] = at(e, this.plane);
+      const grabbed = this.guard(() => this._handle.planeDown(x, y));
+      if (grabbed && grabbed !== 'none') {
+        e.preventDefault();
+        this.plane.focus({ preventScroll: true });
+        this._dragging = this.plane;
+      }
+      this.repaint();
+    });
+    this.listen(this.plane, 'pointermove', (e) => {
+      if (this._dragging) return;
+      const [x, y] = at(e, this.plane);
+      this.act((m) => m.planeMove(x, y));
+    });
+    this.listen(this.plane, 'pointerleave', () => !this._dragging && this.act((m) => m.planeLeave()));
+    this.listen(this.aux, 'pointerdown', (e) => {
+      const [x, y] = at(e, this.aux);
+      if (this.guard(() => this._handle.auxDown(x, y))) {
+        e.preventDefault();
+        this._dragging = this.aux;
+      }
+    });
+    this.listen(document, 'pointermove', (e) => {
+      if (!this._dragging) return;
+      const [x, y] = at(e, this._dragging);
+      if (this._dragging === this.plane) this.edit((m) => m.planeMove(x, y));
+      else this.act((m) => m.auxMove(x, y));
+    });
+    const up = () => {
+      if (!this._dragging) return;
+      this._dragging = null;
+      this.act((m) => m.release());
+    };
+    this.listen(document, 'pointerup', up);
+    this.listen(document, 'pointercancel', up);
+    // Keyboard: the picked handle moves with the arrow keys on the focused plane.
+    const dirs = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+    this.listen(this.plane, 'keydown', (e) => {
+      const d = dirs[e.key];
+      if (d) {
+        e.preventDefault();
+        const s = e.shiftKey ? 0.1 : 0.02;
+        this.edit((m) => m.nudge(d[0] * s, d[1] * s));
+      } else if (e.key === 'n' || e.key === 'N') {
+        const n = this.pick.options.length;
+        const k = Number(this.pick.value || 0);
+        this.pick.value = String((k + (e.key === 'n' ? 1 : n - 1)) % n);
+        this.act((m) => m.setPick(Number(this.pick.value)));
+      }
+    });
+    this.listen(this.plane, 'focus', () => this.act((m) => m.setPlaneFocus(true)));
+    this.listen(this.plane, 'blur', () => this.act((m) => m.setPlaneFocus(false)));
+    this.listen(this.pick, 'change', () => this.act((m) => m.setPick(Number(this.pick.value))));
+    this.listen(this.aux, 'keydown', (e) => {
+      const d = dirs[e.key];
+      if (!d || this._readout?.mode !== 'stack') return;
+      e.preventDefault();
+      const s = e.shiftKey ? 15 : 5;
+      const r = this._readout;
+      this.act((m) => (d[0] ? m.setYaw(r.yaw + d[0] * s) : m.setElevation(r.elevation + d[1] * s)));
+    });
+    // Steppers.
+    this.listen(this.prevBtn, 'click', () => this.act((m) => m.prev()));
+    this.listen(this.nextBtn, 'click', () => this.act((m) => m.next()));
+    this.listen(this.stepRange, 'input', () => this.act((m) => m.setStep(Number(this.stepRange.value))));
+    this.listen(this.playBtn, 'click', () => this.setPlaying(!this._playing));
+    this.listen(this.theta, 'input', () => {
+      this.clearError();
+      this.act((m) => m.setTheta(Number(this.theta.value)));
+    });
+    this.listen(this.bruteBtn, 'click', () => this.act((m) => m.setShowBruteForce(!this._readout?.showBruteForce)));
+    this.listen(this.yaw, 'input', () => this.act((m) => m.setYaw(Number(this.yaw.value))));
+    this.listen(this.qaBtn, 'click', () => this.setAttribute('at', 'qa'));
+    this.listen(this.qbBtn, 'click', () => this.setAttribute('at', 'qb'));
+    this.listen(this.saveBtn, 'click', () => {
+      CspaceElement.savePng(this.plane, `minkowski-${this._readout?.mode}-plane.png`);
+      CspaceElement.savePng(this.aux, `minkowski-${this._readout?.mode}-view.png`);
+    });
+  }
+
+  setPlaying(on) {
+    this._playing = on;
+    this.playBtn.textContent = on ? 'Pause' : 'Play';
+    this.playBtn.setAttribute('aria-pressed', String(on));
+    clearTimeout(this._timer);
+    if (!on) return;
+    this.guard(() => {
+      if (this._handle.atEnd()) {
+        const [, lo] = this._handle.stepper();
+        this._handle.setStep(lo);
+        this.repaint();
+      }
+    });
+    const tick = () => {
+      if (!this._playing || !this._handle) return;
+      let moved = false;
+      this.act((m) => (moved = m.next()));
+      if (moved) this._timer = setTimeout(tick, 700);
+      else this.setPlaying(false);
+    };
+    this._timer = setTimeout(tick, 700);
+  }
+
+  stopLoop() {
+    this._playing = false;
+    clearTimeout(this._timer);
+  }
+
+  renderReadout(r) {
+    const mode = r.mode;
+    for (const b of this.modeButtons) b.setAttribute('aria-pressed', String(b.dataset.mode === mode));
+    this.dataset.mode = mode;
+    const [cp, ca] = CAPTIONS[mode];
+    this.planeCap.textContent = cp;
+    this.auxCap.textContent = ca;
+    this.note.textContent = NOTES[mode];
+    // Steppers.
+    const [v, lo, hi] = Array.from(this._handle.stepper());
+    this.stepRange.min = String(lo);
+    this.stepRange.max = String(hi);
+    this.stepRange.value = String(v);
+    this.stepLabel.textContent = `${STEP_WORD[mode]} `;
+    this.stepOut.textContent = mode === 'stack' ? `${v + 1} of ${hi + 1}` : `${v} of ${hi}`;
+    this.prevBtn.disabled = mode !== 'stack' && v <= lo;
+    this.nextBtn.disabled = mode !== 'stack' && v >= hi;
+    this.theta.value = String(Math.round(r.theta));
+    this.thetaOut.textContent = degs(r.theta);
+    this.bruteBtn.hidden = mode !== 'star';
+    this.bruteBtn.setAttribute('aria-pressed', String(r.showBruteForce));
+    this.yawWrap.hidden = mode !== 'stack';
+    this.yaw.value = String(Math.round(r.yaw));
+    this.atWrap.hidden = r.preset !== 'contacts_f7';
+    this.qaBtn.setAttribute('aria-pressed', String(r.at === 'qa'));
+    this.qbBtn.setAttribute('aria-pressed', String(r.at === 'qb'));
+    this.merged.hidden = mode !== 'star';
+    this.plane.style.cursor = r.hover === 'vertex' ? 'grab' : r.hover === 'robot' ? 'move' : '';
+    this.aux.style.cursor = mode === 'stack' ? 'grab' : '';
+    // The vertex picker.
+    if (this.pick.options.length !== r.picks.length || [...this.pick.options].some((o, k) => o.text !== r.picks[k])) {
+      this.pick.replaceChildren(...r.picks.map((t, k) => h('option', { value: k, text: t })));
+    }
+    this.pick.value = String(r.pick);
+    // The merged list.
+    this.merged.replaceChildren(...r.merged.map((e, k) => {
+      const s = r.scan[k];
+      const li = h('li', { class: k < r.step ? 'cs-done' : '' },
+        `${e.label} at ${degs(e.angleDeg)} — Type ${s.kind} (${s.label}): ${s.slid}, to ${pt(s.to)}`);
+      if (k + 1 === r.step) li.setAttribute('aria-current', 'step');
+      return li;
+    }));
+    // The contacts table.
+    this.tableCap.textContent = `Applicable contacts with the robot at (${num(r.pose[0])}, ${num(r.pose[1])}), θ = ${degs(r.theta)}: ${r.collision ? 'every half-plane holds, so the bodies collide' : 'a violated row separates the bodies'}`;
+    this.tbody.replaceChildren(...r.contacts.map((c) => {
+      const sep = c.label === r.separating;
+      return h('tr', { class: c.holds ? '' : sep ? 'cs-violated cs-separating' : 'cs-violated' },
+        h('th', { scope: 'row', text: c.label }),
+        h('td', { text: c.kind }),
+        h('td', { text: signed(c.value) }),
+        h('td', { text: c.holds ? 'yes' : sep ? 'no: the separating line (drawn)' : 'no' }));
+    }));
+    // The readout in words.
+    const lines = [];
+    if (mode === 'star') {
+      if (r.current) {
+        const c = r.current;
+        lines.push(`Step ${r.step} of ${r.steps}: ${c.entry} at ${degs(c.angleDeg)}. Type ${c.kind} (${c.label}): ${c.slid}, emitting ${pt(c.to)}.`);
+      } else {
+        lines.push(`Step 0 of ${r.steps}: the scan starts at the vertex pair extreme in +x, ${pt(r.emitted[0])}.`);
+      }
+    } else if (mode === 'stack') {
+      lines.push(`${r.slices} exact slices, 15° apart. The heading ${degs(r.theta)} ${r.onSlice ? `is slice ${r.sliceIndex + 1} of ${r.slices}` : 'lies between two slices: its exact slice is drawn in place, but the stack itself never tested it'}.`);
+    } else {
+      const g = r.gjk;
+      const xn = Math.hypot(g.nearest[0], g.nearest[1]);
+      if (g.last) {
+        lines.push(g.intersecting
+          ? `GJK, ${g.iterations} iteration${g.iterations === 1 ? '' : 's'}: the origin lies inside Z, so the bodies overlap (distance 0, common point ${pt(g.witnessA)}).`
+          : `GJK, ${g.iterations} iteration${g.iterations === 1 ? '' : 's'}: distance ${num(g.distance, 3)} m, from ${pt(g.witnessA, 3)} on the robot to ${pt(g.witnessB, 3)} on the obstacle. The line through x perpendicular to x is the certificate.`);
+      } else {
+        lines.push(`GJK iteration ${g.shown} of ${g.iterations}: simplex of ${g.simplex.length} point${g.simplex.length === 1 ? '' : 's'}, nearest point x = ${pt(g.nearest, 3)} at ${num(xn, 3)} m, support point z = ${pt(g.support, 3)}.`);
+      }
+    }
+    lines.push(`QO(${degs(r.theta)}) has ${r.vertexCount} vertices and area ${num(r.area, 3)} m²; the brute-force hull of all o_j − r_i ${r.bruteForceAgrees ? 'agrees: the same polygon' : 'does not agree'}.`);
+    const sep = r.separating ? `${r.separating} is violated (${signed(r.contacts.find((c) => c.label === r.separating).value)}): no collision, and that line proves it` : 'every one holds: collision';
+    lines.push(`Robot at (${num(r.pose[0])}, ${num(r.pose[1])}), θ = ${degs(r.theta)}: ${r.contacts.length} applicable contacts; ${sep}.`);
+    this.readoutBox.replaceChildren(...lines.map((t) => h('p', { text: t })));
+  }
+}

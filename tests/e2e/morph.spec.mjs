@@ -177,3 +177,69 @@ test('drag latency: pointer move to repainted readout at 1°, 200 moves', async 
   await page.close();
 });
 
+
+test('a permalink restores "this block, here"; a bad fragment is reported and ignored', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const sel = '#morph-lab';
+  await page.$eval(sel, (e) => e.readout && e.querySelector('.cs-ws').focus());
+  for (let k = 0; k < 3; k++) await page.keyboard.press('Shift+ArrowDown');
+  const moved = await readout(page, sel);
+  await page.waitForTimeout(600); // the fragment is written 250 ms after the last change
+  assert(await page.evaluate(() => location.hash.includes('morph-lab=')), 'the fragment holds the state');
+  const link = await page.evaluate(() => location.href);
+  const other = await browser.newPage();
+  await other.goto(link);
+  await other.waitForFunction((s) => document.querySelector(s)?.readout, sel);
+  const restored = await readout(other, sel);
+  eq([restored.obstacles[0].centre, restored.occupied, restored.q], [moved.obstacles[0].centre, moved.occupied, moved.q], 'restored from the link');
+  await other.close();
+  const bad = await browser.newPage();
+  await bad.goto(url + 'index.html#morph-lab=%7Bnot-json');
+  await bad.waitForFunction((s) => document.querySelector(s)?.readout, sel);
+  const err = await bad.$eval(`${sel} .cs-error`, (e) => [e.hidden, e.textContent]);
+  assert(!err[0] && err[1].includes('not valid JSON'), `bad fragment reported: ${err}`);
+  eq((await readout(bad, sel)).freeComponents, 2, 'the preset state kept');
+  eq(problems, [], 'console problems');
+  await bad.close();
+  await page.close();
+});
+
+test('hovering a term mutes the other roles; hovering an obstacle lights its own C-obstacle', async ({ browser, url }) => {
+  const { page } = await openPage(browser, url + 'index.html');
+  const sel = '#morph-lab';
+  const pixelAt = (d1, d2) => page.$eval(sel, (el, [d1, d2]) => {
+    const c = el.querySelector('.cs-chart');
+    const [x, y] = el.chartToScreen(d1, d2);
+    const dpr = c.width / c.clientWidth;
+    return Array.from(c.getContext('2d').getImageData(Math.floor(x * dpr), Math.floor(y * dpr), 1, 1).data);
+  }, [d1, d2]);
+  const amber = await pixelAt(20, 0); // inside the block's band
+  await page.hover('.lede .term-robot');
+  const muted = await pixelAt(20, 0);
+  assert(JSON.stringify(muted) !== JSON.stringify(amber), `muted C-obstacle differs: ${amber} vs ${muted}`);
+  eq(await page.evaluate(() => document.documentElement.dataset.csFocus), 'robot', 'focus role');
+  await page.mouse.move(0, 0);
+  eq(await pixelAt(20, 0), amber, 'unmuted again');
+  await page.locator(sel).scrollIntoViewIfNeeded();
+  const box = await page.locator(`${sel} .cs-ws`).boundingBox();
+  const [cx, cy] = await page.$eval(sel, (e) => e.worldToScreen(-0.55, 0.55));
+  await page.mouse.move(box.x + cx, box.y + cy);
+  eq((await readout(page, sel)).hoveredObstacle, 'clamp', 'hovered obstacle');
+  const hot = await pixelAt(135, 0); // inside the clamp's band
+  assert(JSON.stringify(hot) !== JSON.stringify(amber), `the clamp's own C-obstacle is lit: ${hot}`);
+  await page.close();
+});
+
+test('sharp on HiDPI screens and usable at 360 px wide', async ({ browser, url }) => {
+  const ctx = await browser.newContext({ viewport: { width: 360, height: 800 }, deviceScaleFactor: 2 });
+  const page = await ctx.newPage();
+  await page.goto(url + 'index.html');
+  await page.waitForFunction(() => document.querySelector('#morph-lab')?.readout);
+  const dims = await page.$eval('#morph-lab .cs-chart', (c) => [c.width, c.clientWidth, c.height, c.clientHeight]);
+  assert(dims[0] === 2 * dims[1] && dims[2] === 2 * dims[3], `backing store is 2× the CSS size: ${dims}`);
+  assert(dims[1] <= 340 && dims[1] >= 250, `the chart fits a 360 px screen: ${dims[1]} px`);
+  const overflow = await page.evaluate(() => document.documentElement.scrollWidth);
+  assert(overflow <= 360, `no horizontal scrolling (${overflow} px)`);
+  await page.locator('#morph-lab').screenshot({ path: `${shots}/lab-360px.png` });
+  await ctx.close();
+});

@@ -256,8 +256,20 @@ impl DoorwayModel {
         if !(p.x.is_finite() && p.y.is_finite()) {
             return false;
         }
-        let [x0, y0, x1, y1] = self.room.bounds;
-        let p = v2(p.x.clamp(x0, x1), p.y.clamp(y0, y1));
+        let [bx0, by0, bx1, by1] = self.room.bounds;
+        let [mut x0, mut y0, mut x1, mut y1] = self.room.bounds;
+        if it == Item::Crate {
+            // The whole crate stays in the room.
+            let base = Room::preset().crate_;
+            let c = base.centroid();
+            for q in base.vertices() {
+                x0 = x0.max(bx0 + c.x - q.x);
+                x1 = x1.min(bx1 + c.x - q.x);
+                y0 = y0.max(by0 + c.y - q.y);
+                y1 = y1.min(by1 + c.y - q.y);
+            }
+        }
+        let p = v2(p.x.clamp(x0, x1.max(x0)), p.y.clamp(y0, y1.max(y0)));
         if p == self.position(it) {
             return false;
         }
@@ -1018,37 +1030,15 @@ mod tests {
         assert_eq!(m.item_at(v2(0.5, 4.5), 0.05), None);
         assert!(m.nudge(Item::Goal, -0.1, 0.0));
         assert_eq!(m.view().goal, [2.9, 4.0]);
+        // The crate stays inside the room.
+        assert!(m.move_to(Item::Crate, v2(-1.0, 9.0)));
+        let c = m.view().crate_centre;
+        assert!((c[0] - 0.4).abs() < 1e-12 && (c[1] - 4.75).abs() < 1e-12, "{c:?}");
+        assert_eq!(m.room.crate_, Room::preset().with_crate_at(v2(c[0], c[1])).crate_);
         m.reset_room();
         assert_eq!(m.room, Room::preset());
         assert_eq!(trim(0.11), "0.11");
         assert_eq!(trim(0.0), "0");
         assert_eq!(trim(0.305), "0.305");
-    }
-}
-#[cfg(test)]
-mod tmp_timing {
-    #[test]
-    fn doorway_tmp_timing() {
-        let mut m = super::DoorwayModel::new();
-        for r in [0.0, 0.11, 0.29, 0.35] {
-            let t = std::time::Instant::now();
-            m.set_custom_radius(r).unwrap();
-            m.set_disc(super::Disc::Custom);
-            for k in 0..20 { m.move_to(super::Item::Goal, cspace::v2(3.0, 4.0 + 0.001 * k as f64)); }
-            let a = t.elapsed().as_secs_f64() / 20.0 * 1e3;
-            let t = std::time::Instant::now();
-            for _ in 0..20 { let _ = cspace::doorway::readout(&m.room, r); }
-            let b = t.elapsed().as_secs_f64() / 20.0 * 1e3;
-            let t = std::time::Instant::now();
-            for _ in 0..20 { let _ = cspace::doorway::free_components(&m.room, r, 0.02); }
-            let c = t.elapsed().as_secs_f64() / 20.0 * 1e3;
-            let t = std::time::Instant::now();
-            for _ in 0..20 { let _ = cspace::doorway::shortest_path(&m.room, r); }
-            let d = t.elapsed().as_secs_f64() / 20.0 * 1e3;
-            let t = std::time::Instant::now();
-            for _ in 0..20 { let _ = cspace::doorway::free_area(&m.room, r); }
-            let e = t.elapsed().as_secs_f64() / 20.0 * 1e3;
-            println!("r={r}: recompute {a:.2} ms, readout {b:.2}, components {c:.2}, path {d:.2}, area {e:.2}");
-        }
     }
 }

@@ -217,6 +217,9 @@ pub struct StudioReadout {
     pub steps: usize,
     pub merged: Vec<MergedEntry>,
     pub emitted: Vec<[f64; 2]>,
+    /// Every step of the scan, in merged order.
+    pub scan: Vec<StepReadout>,
+    /// The step on display (the last one done), if any.
     pub current: Option<StepReadout>,
     pub contacts: Vec<ContactRow>,
     /// Every applicable half-plane holds.
@@ -864,8 +867,7 @@ impl StudioModel {
             .copied()
     }
 
-    fn step_readout(&self) -> Option<StepReadout> {
-        let k = self.step;
+    fn step_readout(&self, k: usize) -> Option<StepReadout> {
         let s = self.star.steps.get(k.checked_sub(1)?)?;
         let slid = match s.contact {
             ContactKind::A {
@@ -959,7 +961,8 @@ impl StudioModel {
                 })
                 .collect(),
             emitted: self.star.emitted.iter().map(|&p| pt(p)).collect(),
-            current: self.step_readout(),
+            scan: (1..=self.steps()).filter_map(|k| self.step_readout(k)).collect(),
+            current: self.step_readout(self.step),
             contacts: self
                 .contacts
                 .iter()
