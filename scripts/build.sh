@@ -17,6 +17,7 @@ fi
 rm -rf dist
 mkdir -p dist/pkg
 cp www/*.html www/*.css www/*.svg dist/
+mkdir -p dist/authors && cp www/authors/*.html dist/authors/
 cp web/*.js web/*.css dist/
 cp "$out/cspace_wasm.js" "$out/cspace_wasm_bg.wasm" dist/pkg/
 raw=$(stat -c %s dist/pkg/cspace_wasm_bg.wasm)

@@ -108,3 +108,31 @@ test('10,000 scripted drag moves and 100 mount/unmount cycles leave wasm memory 
   assert(m1.heap < m0.heap * 1.25 + 2e6, 'JS heap flat after 100 cycles');
   await page.close();
 });
+
+test('a page in another directory includes the bundle; dist/ works from a plain static server', async ({ browser, dir }) => {
+  const { spawn } = await import('node:child_process');
+  const port = 18000 + (process.pid % 1000);
+  const py = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '--directory', dir], { stdio: 'ignore' });
+  try {
+    const base = `http://127.0.0.1:${port}/`;
+    for (let k = 0; k < 50; k++) {
+      try {
+        await fetch(base);
+        break;
+      } catch {
+        await new Promise((r) => setTimeout(r, 100));
+      }
+    }
+    const { page, problems } = await openPage(browser, base + 'authors/example.html');
+    const r = await readout(page, '#author-morph');
+    assert(r.n1 === 180 && r.obstacles.map((o) => o.name).join() === 'wedge,bar', `author scene: ${r.n1} ${r.obstacles.map((o) => o.name)}`);
+    assert(r.start && r.goal, 'the author query is read');
+    const { page: chapter } = await openPage(browser, base + 'index.html');
+    eq((await readout(chapter, '#morph-micro')).occupied, 2015, 'the chapter page from python3 -m http.server');
+    eq(problems, [], 'console problems');
+    await page.close();
+    await chapter.close();
+  } finally {
+    py.kill();
+  }
+});
