@@ -16,7 +16,7 @@ if [ "$mode" = --release ]; then
 fi
 rm -rf dist
 mkdir -p dist/pkg
-cp www/*.html www/*.css www/*.svg dist/
+cp www/*.html www/*.css www/*.svg www/*.js dist/
 mkdir -p dist/authors && cp www/authors/*.html dist/authors/
 cp web/*.js web/*.css dist/
 cp "$out/cspace_wasm.js" "$out/cspace_wasm_bg.wasm" dist/pkg/
