@@ -61,17 +61,16 @@ export class DiscDoorway extends CspaceElement {
     this.wire();
   }
 
-  /** Applies `radius` then `disc`; a bad value fails with a message and leaves the previous state. */
+  /** Applies `radius` (which selects your disc) then `disc`, so at mount an explicit `disc` wins and later the
+   * attribute set last wins. A bad value fails with a message naming what is accepted and keeps the previous state. */
   applyAttrs(only = null) {
     const r = this.getAttribute('radius');
     const d = this.getAttribute('disc');
     if (r != null && (!only || only === 'radius')) {
-      const ok = this.guard(() => {
+      this.guard(() => {
         this._handle.setRadius(r.trim() === '' ? NaN : Number(r));
-        return true;
+        this._handle.setDisc('custom');
       });
-      // A radius with no disc attribute means "your disc at this radius".
-      if (ok && d == null) this.guard(() => this._handle.setDisc('custom'));
     }
     if (d != null && (!only || only === 'disc')) this.guard(() => this._handle.setDisc(d));
   }
@@ -226,12 +225,13 @@ export class DiscDoorway extends CspaceElement {
     const lines = [];
     lines.push(`${name}, r = ${rr} m. Free area of its configuration space: ${fmt(r.freeArea, 4)} m² (exact).`);
     lines.push(`The crate's C-obstacle: ${fmt(r.crateArea, 2)} + ${rr} × ${fmt(r.cratePerimeter, 2)} + π × ${rr}² = ${fmt(r.crateArea, 4)} + ${fmt(r.crateStripArea, 4)} + ${fmt(r.crateCornerArea, 4)} = ${fmt(r.crateCobstacleArea, 4)} m² (closed form: area + r·perimeter + πr²). The polygon drawn, ${r.chordsPerTurn} chords per turn, has ${fmt(r.crateChordArea, 5)} m².`);
+    const gap = `The narrowest gap between start and goal is ${m(r.doorwayGap, 3)} wide (the doorway, unless the crate makes a narrower one)`;
     if (r.doorwayLeft > 0) {
-      lines.push(`The doorway is ${m(r.doorwayGap)} wide; grown walls leave ${m(r.doorwayLeft, 3)} for the disc's centre: ${m(r.clearancePerSide, 3)} to spare on each side.`);
+      lines.push(`${gap}; the grown walls leave ${m(r.doorwayLeft, 3)} of it for the disc's centre: ${m(r.clearancePerSide, 3)} to spare on each side.`);
     } else if (r.doorwayLeft === 0) {
-      lines.push(`The doorway is ${m(r.doorwayGap)} wide and the grown walls just touch: nothing to spare.`);
+      lines.push(`${gap}; the grown walls just touch: nothing to spare.`);
     } else {
-      lines.push(`The doorway is ${m(r.doorwayGap)} wide; the grown walls overlap by ${m(-r.doorwayLeft, 3)} (${m(-r.clearancePerSide, 3)} on each side): the disc does not fit.`);
+      lines.push(`${gap}; the grown walls overlap there by ${m(-r.doorwayLeft, 3)} (${m(-r.clearancePerSide, 3)} on each side): the disc does not fit.`);
     }
     lines.push(`Free space: ${plural(r.freeComponents, 'component', 'components')} (on a ${fmt(r.latticeCell, 2)} m lattice).`);
     let path;

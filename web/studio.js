@@ -50,7 +50,7 @@ export class MinkowskiStudio extends CspaceElement {
     this.stepRange = h('input', { type: 'range', min: 0, max: 7, step: 1, id: `${id}-step`, class: 'cs-step' });
     this.stepLabel = h('label', { for: `${id}-step`, text: 'Step ' });
     this.stepOut = h('output', { for: `${id}-step` });
-    this.theta = h('input', { type: 'range', min: -180, max: 180, step: 1, id: `${id}-theta`, class: 'cs-theta' });
+    this.thetaRange = h('input', { type: 'range', min: -180, max: 180, step: 1, id: `${id}-theta`, class: 'cs-theta' });
     this.thetaOut = h('output', { for: `${id}-theta` });
     this.bruteBtn = h('button', { type: 'button', class: 'cs-brute', 'aria-pressed': 'false', text: 'Brute-force hull' });
     this.yaw = h('input', { type: 'range', min: -180, max: 180, step: 1, id: `${id}-yaw`, class: 'cs-yaw' });
@@ -80,7 +80,7 @@ export class MinkowskiStudio extends CspaceElement {
       h('div', { class: 'cs-controls' },
         h('span', { class: 'cs-studio-group' }, this.prevBtn, this.nextBtn, this.playBtn),
         h('span', { class: 'cs-studio-group' }, this.stepLabel, this.stepRange, this.stepOut),
-        h('span', { class: 'cs-studio-group' }, h('label', { for: `${id}-theta`, text: 'Heading θ ' }), this.theta, this.thetaOut),
+        h('span', { class: 'cs-studio-group' }, h('label', { for: `${id}-theta`, text: 'Heading θ ' }), this.thetaRange, this.thetaOut),
         this.bruteBtn, this.yawWrap, this.atWrap,
         h('span', { class: 'cs-studio-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.pick),
         this.saveBtn),
@@ -300,9 +300,9 @@ export class MinkowskiStudio extends CspaceElement {
     this.listen(this.nextBtn, 'click', () => this.act((m) => m.next()));
     this.listen(this.stepRange, 'input', () => this.act((m) => m.setStep(Number(this.stepRange.value))));
     this.listen(this.playBtn, 'click', () => this.setPlaying(!this._playing));
-    this.listen(this.theta, 'input', () => {
+    this.listen(this.thetaRange, 'input', () => {
       this.clearError();
-      this.act((m) => m.setTheta(Number(this.theta.value)));
+      this.act((m) => m.setTheta(Number(this.thetaRange.value)));
     });
     this.listen(this.bruteBtn, 'click', () => this.act((m) => m.setShowBruteForce(!this._readout?.showBruteForce)));
     this.listen(this.yaw, 'input', () => this.act((m) => m.setYaw(Number(this.yaw.value))));
@@ -331,7 +331,7 @@ export class MinkowskiStudio extends CspaceElement {
       if (!this._playing || !this._handle) return;
       let moved = false;
       this.act((m) => (moved = m.next()));
-      if (moved) this._timer = setTimeout(tick, 700);
+      if (moved && !this._handle.atEnd()) this._timer = setTimeout(tick, 700);
       else this.setPlaying(false);
     };
     this._timer = setTimeout(tick, 700);
@@ -359,7 +359,7 @@ export class MinkowskiStudio extends CspaceElement {
     this.stepOut.textContent = mode === 'stack' ? `${v + 1} of ${hi + 1}` : `${v} of ${hi}`;
     this.prevBtn.disabled = mode !== 'stack' && v <= lo;
     this.nextBtn.disabled = mode !== 'stack' && v >= hi;
-    this.theta.value = String(Math.round(r.theta));
+    this.thetaRange.value = String(Math.round(r.theta));
     this.thetaOut.textContent = degs(r.theta);
     this.bruteBtn.hidden = mode !== 'star';
     this.bruteBtn.setAttribute('aria-pressed', String(r.showBruteForce));

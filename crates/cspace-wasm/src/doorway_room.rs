@@ -507,9 +507,10 @@ impl Doorway {
         doorway::closing_radius(&self.model.room, tol)
     }
 
-    /// The readout as a plain object (camelCase keys).
+    /// The readout as a plain object (camelCase keys; a missing value, such as the length of no path, is null).
     pub fn readout(&self) -> Result<JsValue, JsError> {
-        serde_wasm_bindgen::to_value(&self.model.view()).map_err(js_err)
+        let ser = serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true);
+        self.model.view().serialize(&ser).map_err(js_err)
     }
 
     /// The canvas size in CSS pixels and the device pixel ratio.
@@ -710,13 +711,25 @@ impl Doorway {
     }
 
     fn label_box(&self, ctx: &Ctx, text: &str, x: f64, y: f64, ink: &str) -> R {
-        let w = ctx.measure_text(text)?.width();
+        self.label_lines(ctx, &[text], x, y, ink)
+    }
+
+    /// Lines of text centred on x on a white box, the last baseline at y (kept inside the canvas).
+    fn label_lines(&self, ctx: &Ctx, lines: &[&str], x: f64, y: f64, ink: &str) -> R {
+        let mut w: f64 = 0.0;
+        for t in lines {
+            w = w.max(ctx.measure_text(t)?.width());
+        }
+        let lh = 15.0;
+        let n = lines.len() as f64;
         let x = x.clamp(w / 2.0 + 4.0, (self.view.w - w / 2.0 - 4.0).max(w / 2.0 + 4.0));
         ctx.set_fill_style_str("rgba(255, 255, 255, 0.9)");
-        ctx.fill_rect(x - w / 2.0 - 4.0, y - 12.0, w + 8.0, 17.0);
+        ctx.fill_rect(x - w / 2.0 - 4.0, y - 12.0 - (n - 1.0) * lh, w + 8.0, 17.0 + (n - 1.0) * lh);
         ctx.set_fill_style_str(ink);
         ctx.set_text_align("center");
-        ctx.fill_text(text, x, y)?;
+        for (k, t) in lines.iter().enumerate() {
+            ctx.fill_text(t, x, y - (n - 1.0 - k as f64) * lh)?;
+        }
         Ok(())
     }
 
@@ -753,8 +766,13 @@ impl Doorway {
             ctx.move_to(a, b);
             ctx.line_to(a, c);
             ctx.stroke();
-            ctx.set_text_align("center");
-            ctx.fill_text(&format!("{gx}"), a, b + 15.0)?;
+            if gx + 1.0 > x1 + 1e-9 {
+                ctx.set_text_align("right");
+                ctx.fill_text(&format!("{gx} m"), a + 4.0, b + 15.0)?;
+            } else {
+                ctx.set_text_align("center");
+                ctx.fill_text(&format!("{gx}"), a, b + 15.0)?;
+            }
             gx += 1.0;
         }
         let mut gy = y0.ceil();
@@ -769,14 +787,13 @@ impl Doorway {
             ctx.fill_text(&format!("{gy}"), a - 6.0, b + 4.0)?;
             gy += 1.0;
         }
-        {
-            let (a, b) = self.view.to_screen(x1, y0);
-            ctx.set_text_align("right");
-            ctx.fill_text("m", a + 8.0, b + 15.0)?;
-        }
         // The grown map: the room's boundary pushed in by r, each wall a capsule 2r wide, the crate's chord polygon.
         ctx.set_global_alpha(self.alpha(Focus::CObstacle));
         if r > 0.0 {
+            ctx.save();
+            ctx.begin_path();
+            self.rect(ctx, x0, y0, x1, y1);
+            ctx.clip();
             ctx.set_fill_style_str(GROWN_CSS);
             ctx.begin_path();
             self.rect(ctx, x0, y0, x1, y1);
@@ -796,6 +813,9 @@ impl Doorway {
             ctx.set_stroke_style_str(AMBER_INK_CSS);
             ctx.set_line_width(1.0);
             ctx.stroke();
+        }
+        if r > 0.0 {
+            ctx.restore();
         }
         // The workspace: the room's sides, the walls and the crate, in slate.
         ctx.set_global_alpha(self.alpha(Focus::Obstacle));
@@ -824,20 +844,15 @@ impl Doorway {
         ctx.set_font("12px system-ui, sans-serif");
         let top = v.crate_vertices.iter().fold(f64::NEG_INFINITY, |m, q| m.max(q[1]));
         let (cx, ty) = self.view.to_screen(v.crate_centre[0], top + r);
-        let form = format!(
-            "{:.2} + {}·{:.2} + π·{}² = {:.4} m²",
-            v.crate_area,
-            trim(r),
-            v.crate_perimeter,
-            trim(r),
-            v.crate_cobstacle_area
-        );
-        let ty = if ty - 8.0 < 14.0 {
-            self.view.to_screen(0.0, v.crate_vertices.iter().fold(f64::INFINITY, |m, q| m.min(q[1])) - r).1 + 18.0
+        let terms = format!("{:.2} + {}·{:.2} + π·{}²", v.crate_area, trim(r), v.crate_perimeter, trim(r));
+        let total = format!("= {:.4} m²", v.crate_cobstacle_area);
+        // Above the grown crate, or below it when there is no room above.
+        let ty = if ty - 8.0 < 30.0 {
+            self.view.to_screen(0.0, v.crate_vertices.iter().fold(f64::INFINITY, |m, q| m.min(q[1])) - r).1 + 33.0
         } else {
             ty - 8.0
         };
-        self.label_box(ctx, &form, cx, ty, AMBER_INK_CSS)?;
+        self.label_lines(ctx, &[&terms, &total], cx, ty, AMBER_INK_CSS)?;
         // The path.
         ctx.set_global_alpha(self.alpha(Focus::Robot));
         if v.path.len() >= 2 {

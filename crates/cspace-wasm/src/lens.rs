@@ -343,10 +343,10 @@ impl LensModel {
         [j[0], j[1], j[2]]
     }
 
-    /// Metres on the canvas per m/s of tip speed: the largest σ1 any q gives (at θ2 = 0, ‖J‖_F) draws as 0.3 reach.
+    /// Metres on the canvas per m/s of tip speed: the largest σ1 any q gives (at θ2 = 0, ‖J‖_F) draws as 0.42 reach.
     pub fn velocity_scale(&self) -> f64 {
         let (s_max, _) = singular_values(&jacobian2(&self.arm, [0.0, 0.0]));
-        0.3 * self.arm.reach() / s_max
+        0.42 * self.arm.reach() / s_max
     }
 
     /// Metres on the canvas per newton: at θ2 = 90° the force ellipse's long semi-axis 1/σ2 draws as 0.45 reach.
@@ -597,7 +597,7 @@ impl Lens {
     }
     fn fit_view(&mut self, w: f64, h: f64) {
         let reach = self.model.arm().reach();
-        self.ws = View::new(w, h, 0.0, 0.0, reach * 1.42);
+        self.ws = View::new(w, h, 0.0, 0.0, reach * 1.25);
     }
     fn slack(&self) -> f64 {
         8.0 / self.ws.scale()
@@ -728,7 +728,7 @@ impl Lens {
         match self.chart.to_deg(x, y) {
             Some((a, b)) => {
                 self.model.grab = LensGrab::Chart;
-                self.model.set_q(T2::from_deg(round(a), round(b)));
+                self.model.set_q(chart_q(a, b));
                 true
             }
             None => false,
@@ -746,7 +746,7 @@ impl Lens {
         let py = y.clamp(c.top, c.top + c.size);
         match c.to_deg(px, py) {
             Some((a, b)) => {
-                self.model.set_q(T2::from_deg(round(a), round(b)));
+                self.model.set_q(chart_q(a, b));
                 true
             }
             None => false,
@@ -788,6 +788,19 @@ impl Lens {
     }
 }
 
+/// The configuration a chart point picks: whole degrees, with θ2 pulled onto a singular line within 1.5° of it
+/// (a chart pixel is more than a degree, so the lines would otherwise be hard to hit; the arrow keys reach ±1°).
+pub fn chart_q(d1: f64, d2: f64) -> T2 {
+    let b = if d2.abs() < 1.5 {
+        0.0
+    } else if d2.abs() > 178.5 {
+        -180.0
+    } else {
+        round(d2)
+    };
+    T2::from_deg(round(d1), b)
+}
+
 type R = Result<(), JsValue>;
 
 fn dash(ctx: &Ctx, on: f64, off: f64) -> R {
@@ -822,13 +835,25 @@ fn arrow(ctx: &Ctx, a: (f64, f64), b: (f64, f64), color: &str, width: f64, head:
 }
 
 /// A label with a white halo so it stays legible over the drawing.
-fn label(ctx: &Ctx, text: &str, x: f64, y: f64, color: &str) -> R {
+/// Kept inside a canvas `w` CSS pixels wide, whatever the current text alignment.
+fn label(ctx: &Ctx, text: &str, x: f64, y: f64, color: &str, w: f64) -> R {
+    let tw = ctx.measure_text(text)?.width();
+    let align = ctx.text_align();
+    let left = match align.as_str() {
+        "center" => x - tw / 2.0,
+        "right" | "end" => x - tw,
+        _ => x,
+    };
+    let left = left.clamp(3.0, (w - 3.0 - tw).max(3.0));
+    ctx.set_text_align("left");
     ctx.set_line_width(3.5);
     ctx.set_stroke_style_str("rgba(255, 255, 255, 0.9)");
     ctx.set_line_join("round");
-    ctx.stroke_text(text, x, y)?;
+    ctx.stroke_text(text, left, y)?;
     ctx.set_fill_style_str(color);
-    ctx.fill_text(text, x, y)
+    ctx.fill_text(text, left, y)?;
+    ctx.set_text_align(&align);
+    Ok(())
 }
 
 impl Lens {
@@ -882,7 +907,7 @@ impl Lens {
         let (lx, ly) = at(a0 + sweep / 2.0 + PI);
         let (lx, ly) = (cx + 1.9 * (lx - cx), cy + 1.9 * (ly - cy));
         ctx.set_text_align("center");
-        label(ctx, &format!("{name} = {tau:.3}"), lx, ly + 4.0, FORCE_CSS)
+        label(ctx, &format!("{name} = {tau:.3}"), lx, ly + 4.0, FORCE_CSS, self.ws.w)
     }
 
     fn paint_workspace(&self, ctx: &Ctx) -> R {
@@ -974,11 +999,20 @@ impl Lens {
             ctx.line_to(bx, by);
             ctx.stroke();
             no_dash(ctx)?;
-            // Label just beyond the axis end, pushed out along the axis.
-            let off = 14.0;
-            let (ox, oy) = (u.x * off, -u.y * off);
-            ctx.set_text_align("center");
-            label(ctx, &format!("{name} = {sg:.3}"), bx + ox, by + oy + 4.0, TEAL_CSS)?;
+            // Label beyond the end of the axis that points away from link 2 (so the arm never covers it),
+            // pushed out along the axis and aligned away from the ellipse.
+            let away = u.dot(&(tip - elbow)) >= 0.0;
+            let (ex, ey, dir) = if away { (bx, by, u) } else { (ax, ay, -u) };
+            ctx.set_text_align(if dir.x > 0.3 {
+                "left"
+            } else if dir.x < -0.3 {
+                "right"
+            } else {
+                "center"
+            });
+            let off = if dir.x.abs() > 0.3 { 8.0 } else { 14.0 };
+            let (ox, oy) = (dir.x * off, -dir.y * off + 4.0);
+            label(ctx, &format!("{name} = {sg:.3}"), ex + ox, ey + oy, TEAL_CSS, w)?;
         }
         // The arm.
         ctx.set_line_cap("round");
@@ -999,32 +1033,48 @@ impl Lens {
         }
         ctx.set_fill_style_str(INK_CSS);
         ctx.fill_rect(cx - 6.0, cy - 6.0, 12.0, 12.0);
-        // The columns of J at the tip: what each joint alone does at 1 rad/s.
-        let cols = [
-            (Vector2::new(j[(0, 0)], j[(1, 0)]), COL1_CSS, "J·e1 (θ1 only)"),
-            (Vector2::new(j[(0, 1)], j[(1, 1)]), COL2_CSS, "J·e2 (θ2 only)"),
-        ];
-        for (c, color, name) in cols {
-            let end = tip + c * k;
-            let (ex, ey) = self.s(end);
-            arrow(ctx, (tx, ty), (ex, ey), color, 2.5, 11.0);
-            let n = c.norm().max(1e-12);
-            ctx.set_text_align(if c.x >= 0.0 { "left" } else { "right" });
-            label(
-                ctx,
-                name,
-                ex + 6.0 * c.x / n,
-                ey - 6.0 * c.y / n + 4.0,
-                color,
-            )?;
-        }
-        // The tip velocity for the chosen q̇.
+        // The columns of J at the tip: what each joint alone does at 1 rad/s. The tip velocity J q̇ for the
+        // chosen q̇ is drawn too; when it coincides with a column, that column's label says so.
         let v = Vector2::new(r.tip_velocity[0], r.tip_velocity[1]);
+        let cols = [
+            (Vector2::new(j[(0, 0)], j[(1, 0)]), COL1_CSS, "J·e1"),
+            (Vector2::new(j[(0, 1)], j[(1, 1)]), COL2_CSS, "J·e2"),
+        ];
+        let mut v_named = false;
+        for (side, (c, color, name)) in [1.0, -1.0].into_iter().zip(cols) {
+            let (ex, ey) = self.s(tip + c * k);
+            arrow(ctx, (tx, ty), (ex, ey), color, 2.5, 11.0);
+            let same = (v - c).norm() * k * s < 1.0;
+            v_named |= same;
+            let n = c.norm();
+            if n * k * s < 2.0 {
+                continue;
+            }
+            // Beside the arrow head: column 1 on its left, column 2 on its right, so parallel columns (at a
+            // singularity) keep their labels apart. Screen offset of the world normal (−c.y, c.x)·side.
+            let (nx, ny) = (-c.y / n * side, -c.x / n * side);
+            let (ax, ay) = (c.x / n, -c.y / n);
+            ctx.set_text_align(if nx > 0.3 {
+                "left"
+            } else if nx < -0.3 {
+                "right"
+            } else {
+                "center"
+            });
+            let text = if same { format!("{name} = ẋ") } else { name.to_string() };
+            let (lx, ly) = (ex - 8.0 * ax + 12.0 * nx, ey - 8.0 * ay + 12.0 * ny + 4.0);
+            label(ctx, &text, lx, ly, color, w)?;
+        }
         if v.norm() * k * s > 2.0 {
             let (ex, ey) = self.s(tip + v * k);
+            dash(ctx, 5.0, 3.0)?;
             arrow(ctx, (tx, ty), (ex, ey), INK_CSS, 1.5, 9.0);
-            ctx.set_text_align("left");
-            label(ctx, "ẋ = J q̇", ex + 5.0, ey - 5.0, INK_CSS)?;
+            no_dash(ctx)?;
+            if !v_named {
+                let n = v.norm();
+                ctx.set_text_align(if v.x >= 0.0 { "left" } else { "right" });
+                label(ctx, "ẋ = J q̇", ex + 7.0 * v.x / n, ey - 7.0 * v.y / n + 4.0, INK_CSS, w)?;
+            }
         }
         // Jᵀ mode: the unit force and the torques that balance it.
         if m.transpose {
@@ -1040,7 +1090,7 @@ impl Lens {
             ctx.stroke();
             let f = m.force();
             ctx.set_text_align(if f.x >= 0.0 { "left" } else { "right" });
-            label(ctx, "f (1 N)", hx + 10.0 * f.x, hy - 10.0 * f.y - 8.0, FORCE_CSS)?;
+            label(ctx, "f (1 N)", hx + 10.0 * f.x, hy - 10.0 * f.y - 8.0, FORCE_CSS, w)?;
             let th = m.q();
             self.torque_arc(ctx, base, th.th1(), r.torques[0], 26.0, "τ1")?;
             self.torque_arc(ctx, elbow, th.th1() + th.th2(), r.torques[1], 20.0, "τ2")?;
@@ -1056,7 +1106,7 @@ impl Lens {
             (false, true) => ("nearly singular".to_string(), SINGULAR_CSS),
             _ => (format!("det J = {:.3}", r.det), INK_CSS),
         };
-        label(ctx, &text, 10.0, 20.0, color)?;
+        label(ctx, &text, 10.0, 20.0, color, w)?;
         ctx.set_font("12px system-ui, sans-serif");
         let mut legend = format!(
             "grid {step} m · ellipse: 1 m/s drawn as {:.2} m",
@@ -1065,7 +1115,7 @@ impl Lens {
         if m.transpose {
             legend.push_str(&format!(" · force: 1 N drawn as {:.2} m", m.force_scale()));
         }
-        label(ctx, &legend, 10.0, h - 10.0, MUTED_CSS)?;
+        label(ctx, &legend, 10.0, h - 10.0, MUTED_CSS, w)?;
         Ok(())
     }
 
@@ -1124,8 +1174,8 @@ impl Lens {
         }
         ctx.set_text_align("left");
         let (_, y0) = ch.to_screen(0.0, 0.0);
-        label(ctx, "θ2 = 0: straight", ch.left + 4.0, y0 - 5.0, SINGULAR_CSS)?;
-        label(ctx, "θ2 = ±180°: folded", ch.left + 4.0, ch.top + 14.0, SINGULAR_CSS)?;
+        label(ctx, "θ2 = 0: straight", ch.left + 4.0, y0 - 5.0, SINGULAR_CSS, w)?;
+        label(ctx, "θ2 = ±180°: folded", ch.left + 4.0, ch.top + 14.0, SINGULAR_CSS, w)?;
         // q.
         let r = m.readout();
         let (x, y) = ch.to_screen(r.q[0], r.q[1]);
@@ -1344,6 +1394,16 @@ mod tests {
         assert_eq!(m.down(head, 0.05), LensGrab::Force);
         m.drag(m.joints()[2] + v2(0.0, 1.0));
         close(m.force_angle(), FRAC_PI_2, 1e-12, "force direction");
+    }
+
+    #[test]
+    fn chart_points_snap_to_whole_degrees_and_the_singular_lines() {
+        let d = |q: T2| [deg9(q.th1()), deg9(q.th2())];
+        assert_eq!(d(chart_q(10.4, 33.6)), [10.0, 34.0]);
+        assert_eq!(d(chart_q(-60.2, 1.2)), [-60.0, 0.0]);
+        assert_eq!(d(chart_q(30.0, -179.0)), [30.0, -180.0]);
+        assert_eq!(d(chart_q(30.0, 179.9)), [30.0, -180.0]);
+        assert_eq!(d(chart_q(180.0, 2.0)), [-180.0, 2.0]);
     }
 
     #[test]

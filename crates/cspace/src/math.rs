@@ -124,29 +124,18 @@ pub fn wrap_pi(theta: f64) -> f64 {
     }
 }
 
-/// Squared distance from p to the closed segment [a, b].
-pub fn point_segment_dist_sq(p: Vec2, a: Vec2, b: Vec2) -> f64 {
-    let ab = b - a;
-    let len2 = ab.dot(&ab);
-    let t = if len2 > 0.0 {
-        ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let d = p - (a + ab * t);
-    d.dot(&d)
-}
-
 /// The closest point of the closed segment [a, b] to p.
 pub fn closest_on_segment(p: Vec2, a: Vec2, b: Vec2) -> Vec2 {
     let ab = b - a;
     let len2 = ab.dot(&ab);
-    let t = if len2 > 0.0 {
-        ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
+    let t = if len2 > 0.0 { ((p - a).dot(&ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
     a + ab * t
+}
+
+/// Squared distance from p to the closed segment [a, b].
+pub fn point_segment_dist_sq(p: Vec2, a: Vec2, b: Vec2) -> f64 {
+    let d = p - closest_on_segment(p, a, b);
+    d.dot(&d)
 }
 
 /// Orientation of (a, b, c): > 0 counterclockwise, < 0 clockwise, 0 collinear.
