@@ -42,7 +42,7 @@ export class CspaceMorph extends CspaceElement {
   mount(wasm) {
     this.guard(() => {
       const scene = this.getAttribute('scene');
-      this._handle = scene ? wasm.Morph.fromScene(scene) : new wasm.Morph(this.getAttribute('preset') || 'lab');
+      this._handle = scene != null ? wasm.Morph.fromScene(scene) : new wasm.Morph(this.getAttribute('preset') ?? 'lab');
     });
     if (!this._handle) {
       // Fall back to the default preset so the widget still works, and say why.
@@ -67,7 +67,7 @@ export class CspaceMorph extends CspaceElement {
   attributeChangedCallback(name, old, value) {
     if (!this._handle || old === value) return;
     this.clearError();
-    if (name === 'preset') this.guard(() => this.replace(() => new this.wasm.Morph(value || 'lab')));
+    if (name === 'preset') this.guard(() => this.replace(() => new this.wasm.Morph(value ?? 'lab')));
     else if (name === 'scene' && value != null) this.guard(() => this._handle.setScene(value));
     else this.applyNumberAttrs(name);
     this.fillPicker();

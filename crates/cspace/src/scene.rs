@@ -218,6 +218,27 @@ mod json {
         about: Option<String>,
     }
 
+    /// serde's message with our internal type names replaced by what an author writes.
+    fn plain_serde_message(m: &str) -> String {
+        let mut s = String::from(m);
+        for (from, to) in [
+            (
+                "struct SceneJson",
+                "a scene object {arm, obstacles, raster?, query?}",
+            ),
+            ("struct ArmJson", "an arm object {lengths, link_radius?}"),
+            (
+                "struct ObstacleJson",
+                "an obstacle object {name?, rect | polygon}",
+            ),
+            ("struct RasterJson", "a raster object {n1, n2}"),
+            ("struct QueryJson", "a query object {start_deg, goal_deg}"),
+        ] {
+            s = s.replace(from, to);
+        }
+        s
+    }
+
     impl Scene {
         /// Parse and validate a scene from its JSON text.
         ///
@@ -230,8 +251,8 @@ mod json {
                     "the text is over 4 MB; a scene is a few kB".to_string(),
                 ));
             }
-            let raw: SceneJson =
-                serde_json::from_str(text).map_err(|e| SceneError::Json(e.to_string()))?;
+            let raw: SceneJson = serde_json::from_str(text)
+                .map_err(|e| SceneError::Json(plain_serde_message(&e.to_string())))?;
             let lengths = raw.arm.lengths;
             if lengths.len() < 2 {
                 return Err(field(

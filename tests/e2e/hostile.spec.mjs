@@ -1,0 +1,71 @@
+// The hostile-input sweep: every attribute of every element fed malformed JSON, wrong types, NaN, ±Infinity, 1e300,
+// empty lists, a 10,000-vertex polygon, clockwise and non-convex polygons and out-of-range values. Each must give a
+// clear message in the element's error box and its `error` event, keep the previous valid state, leave the other
+// widgets working, and log nothing to the console.
+import { assert, eq, openPage } from './common.mjs';
+
+export const tests = [];
+const test = (name, fn) => tests.push({ name, fn });
+
+const ngon = (n, r = 1) => JSON.stringify(Array.from({ length: n }, (_, k) => [r * Math.cos((2 * Math.PI * k) / n), r * Math.sin((2 * Math.PI * k) / n)]));
+const clockwise = '[[0,0],[0,1],[1,1],[1,0]]';
+const nonConvex = '[[0,0],[2,0],[1,0.3],[2,2],[0,2]]';
+const numbers = ['NaN', 'Infinity', '-Infinity', '1e300', '-1e300', '', 'abc', '[]', '{}'];
+const polygons = ['{', '[', '42', '"square"', '{}', '[]', '[[0,0],[1,0]]', '[[0,0],[1,0],[NaN,1]]', '[[0,0],[1e300,0],[0,1]]',
+  '[["a","b"],[1,0],[0,1]]', clockwise, nonConvex, ngon(10000)];
+const scenes = ['{', 'null', '[]', '42', '{}', '{"arm":{"lengths":[1,1]}}', '{"arm":{"lengths":[1,1]},"obstacles":[],"extra":1}',
+  '{"arm":{"lengths":[1,"x"]},"obstacles":[]}', '{"arm":{"lengths":[1,1e300]},"obstacles":[]}', '{"arm":{"lengths":[1,1],"link_radius":-1},"obstacles":[]}',
+  `{"arm":{"lengths":[1,1]},"obstacles":[{"name":"cw","polygon":${clockwise}}]}`,
+  `{"arm":{"lengths":[1,1]},"obstacles":[{"name":"nc","polygon":${nonConvex}}]}`,
+  `{"arm":{"lengths":[1,1]},"obstacles":[{"name":"big","polygon":${ngon(10000)}}]}`,
+  '{"arm":{"lengths":[1,1]},"obstacles":[{"name":"r","rect":[1,0,0,1]}]}', '{"arm":{"lengths":[1,1]},"obstacles":[],"raster":{"n1":4,"n2":4}}',
+  '{"arm":{"lengths":[1,1]},"obstacles":[],"raster":{"n1":100000,"n2":360}}'];
+
+/** Per element: a valid starting markup and, per attribute, the hostile values. */
+const table = {
+  'cspace-morph': { attrs: { preset: 'micro' }, sweep: { scene: scenes, preset: ['nope', '', '<img src=x onerror=alert(1)>'], resolution: ['3', '0', ...numbers], thickness: ['0.5', '-0.01', ...numbers] } },
+  'minkowski-studio': { attrs: {}, sweep: { robot: polygons, obstacle: polygons, theta: numbers, mode: ['nope', ''] } },
+  'disc-doorway': { attrs: {}, sweep: { radius: ['-0.1', '5', ...numbers], disc: ['nope', ''] } },
+  'jacobian-lens': { attrs: {}, sweep: { theta1: numbers, theta2: numbers, lengths: ['{', '[1]', '[1,2,3]', '[1,-1]', '[0,1]', '[NaN,1]', '[1e300,1]', '"1,1"', '{}', '[]'] } },
+};
+
+for (const [tag, spec] of Object.entries(table)) {
+  test(`${tag}: every hostile attribute value is refused clearly, the previous state kept`, async ({ browser, url }) => {
+    const { page, problems } = await openPage(browser, url + 'index.html');
+    const results = await page.evaluate(async ([tag, spec]) => {
+      const host = document.createElement('div');
+      document.body.append(host);
+      const el = document.createElement(tag);
+      for (const [k, v] of Object.entries(spec.attrs)) el.setAttribute(k, v);
+      host.append(el);
+      await el.ready;
+      const out = [];
+      for (const [attr, values] of Object.entries(spec.sweep)) {
+        for (const value of values) {
+          const before = JSON.stringify(el.readout);
+          let message = null;
+          const onError = (e) => { message = e.detail.message; };
+          el.addEventListener('error', onError);
+          el.setAttribute(attr, value);
+          await new Promise((r) => setTimeout(r, 0));
+          el.removeEventListener('error', onError);
+          const box = el.querySelector('.cs-error');
+          const kept = JSON.stringify(el.readout) === before;
+          out.push({ attr, value: value.length > 60 ? `${value.slice(0, 60)}… (${value.length} chars)` : value, message,
+            shown: box && !box.hidden && box.textContent === message, kept, html: !!el.querySelector('img') });
+          el.removeAttribute(attr);
+          for (const [k, v] of Object.entries(spec.attrs)) el.setAttribute(k, v);
+        }
+      }
+      host.remove();
+      return out;
+    }, [tag, spec]);
+    const bad = results.filter((r) => !r.message || !r.shown || !r.kept || r.html || r.message.length < 12);
+    for (const r of results.slice(0, 3)) console.log(`    ${tag} ${r.attr}=${JSON.stringify(r.value)} → ${r.message}`);
+    eq(bad.map((r) => `${r.attr}=${JSON.stringify(r.value)}: message=${JSON.stringify(r.message)} shown=${r.shown} kept=${r.kept}`), [], `${tag}: refusals`);
+    eq((await page.$eval('#morph-lab', (e) => e.readout.freeComponents)), 2, 'the other widgets are unaffected');
+    eq(problems, [], 'console problems');
+    assert(results.length > 10, 'swept');
+    await page.close();
+  });
+}
