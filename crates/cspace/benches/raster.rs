@@ -29,11 +29,15 @@ fn main() {
     for name in ["micro", "lab"] {
         let scene = presets::scene(name).unwrap();
         let n = scene.n1;
-        for (engine, label, runs) in [(Engine::Fast, "fast", 400), (Engine::PerCell, "per-cell", 12)] {
+        for (engine, label, runs) in [
+            (Engine::Fast, "fast", 400),
+            (Engine::PerCell, "per-cell", 12),
+        ] {
             let mut r = Rasterizer::new(n, n);
             let ms = median_ms(runs, || r.rasterize(&scene, 0.0, engine).count());
             line(name, n, label, "raster", ms, runs);
-            let (mut qo, mut free, mut px) = (Components::new(), Components::new(), vec![0u32; n * n]);
+            let (mut qo, mut free, mut px) =
+                (Components::new(), Components::new(), vec![0u32; n * n]);
             let ms = median_ms(runs, || {
                 let bits = r.rasterize(&scene, 0.0, engine);
                 let a = qo.compute(bits, true, true, true).count();
@@ -49,7 +53,10 @@ fn main() {
                     px[px.len() / 2] as usize
                 });
                 line(name, n, label, "pixels", ms, runs);
-                let ms = median_ms(runs, || qo.compute(&bits, true, true, true).count() + free.compute(&bits, false, true, true).count());
+                let ms = median_ms(runs, || {
+                    qo.compute(&bits, true, true, true).count()
+                        + free.compute(&bits, false, true, true).count()
+                });
                 line(name, n, label, "components", ms, runs);
             }
         }
@@ -59,11 +66,17 @@ fn main() {
     let arm = Arm::try_new(vec![1.0, 1.0, 0.5], 0.03).unwrap();
     for n in [180usize, 360] {
         let runs = if n == 180 { 5 } else { 3 };
-        let ms = median_ms(runs, || cspace::raster3::rasterize3_fast(&arm, 0.03, &scene, [n, n, n]).map(|r| r.count()).unwrap_or(0));
+        let ms = median_ms(runs, || {
+            cspace::raster3::rasterize3_fast(&arm, 0.03, &scene, [n, n, n])
+                .map(|r| r.count())
+                .unwrap_or(0)
+        });
         line("workbench-3link", n, "fast", "raster3", ms, runs);
         let r3 = cspace::raster3::rasterize3_fast(&arm, 0.03, &scene, [n, n, n]).unwrap();
         let mut c = Components::new();
-        let ms = median_ms(runs, || r3.components(true, &mut c) + r3.components(false, &mut c));
+        let ms = median_ms(runs, || {
+            r3.components(true, &mut c) + r3.components(false, &mut c)
+        });
         line("workbench-3link", n, "fast", "components3", ms, runs);
     }
 }

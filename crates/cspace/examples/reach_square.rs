@@ -6,8 +6,19 @@ use cspace::{presets, T2};
 
 fn main() {
     let s = presets::scene("micro").expect("preset");
-    let verdict = |d1: f64, d2: f64| if s.collides(&T2::from_deg(d1, d2).angles()) { "collision" } else { "free" };
-    println!("q=(0°,0°) {}   q=(0°,13°) {}   q=(0°,15°) {}", verdict(0.0, 0.0), verdict(0.0, 13.0), verdict(0.0, 15.0));
+    let verdict = |d1: f64, d2: f64| {
+        if s.collides(&T2::from_deg(d1, d2).angles()) {
+            "collision"
+        } else {
+            "free"
+        }
+    };
+    println!(
+        "q=(0°,0°) {}   q=(0°,13°) {}   q=(0°,15°) {}",
+        verdict(0.0, 0.0),
+        verdict(0.0, 13.0),
+        verdict(0.0, 15.0)
+    );
     let tip = s.arm.tip(&[rad(45.0), rad(-90.0)]);
     let elbow = s.arm.joints(&[FRAC_PI_2, 0.0])[1];
     let nearest = s.obstacles[0].polygon.dist_sq_to_point(elbow).sqrt();
@@ -20,7 +31,10 @@ fn main() {
         if all_free { "free" } else { "collision" }
     );
     let bits = rasterize_fast(&s, 0.0);
-    let row: Vec<i64> = (0..360).filter(|&j| bits.get(180, j)).map(|j| j as i64 - 180).collect();
+    let row: Vec<i64> = (0..360)
+        .filter(|&j| bits.get(180, j))
+        .map(|j| j as i64 - 180)
+        .collect();
     let (mut lo, mut hi) = (rad(14.0), rad(15.0));
     for _ in 0..80 {
         let m = 0.5 * (lo + hi);
@@ -38,7 +52,10 @@ fn main() {
         deg(lo),
         atan(0.25)
     );
-    let rows: Vec<i64> = (0..360).filter(|&i| bits.row_count(i) > 0).map(|i| i as i64 - 180).collect();
+    let rows: Vec<i64> = (0..360)
+        .filter(|&i| bits.row_count(i) > 0)
+        .map(|i| i as i64 - 180)
+        .collect();
     let extent = rows[rows.len() - 1];
     println!(
         "θ1 extent: rows {}°…{}° occupied; rows ±{extent}° hold {} and {} cell; rows ±{}° hold {} and {}",

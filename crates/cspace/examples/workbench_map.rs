@@ -42,7 +42,11 @@ fn report(label: &str, s: &Scene) {
             "  start (90°, 57°): {}; goal (−90°, 57°): {}; {}",
             a.map_or("in collision".into(), |c| format!("free, component {c}")),
             b.map_or("in collision".into(), |c| format!("free, component {c}")),
-            if a.is_some() && a == b { "same component" } else { "different components: no path exists" }
+            if a.is_some() && a == b {
+                "same component"
+            } else {
+                "different components: no path exists"
+            }
         );
     }
 }
@@ -55,6 +59,9 @@ fn main() {
     report("lab without the clamp", &no_clamp);
     let wb = presets::scene("workbench").expect("preset");
     report("default workbench", &wb);
-    let nearest = wb.polygons().map(|p| p.dist_sq_to_point(cspace::v2(0.0, 0.0)).sqrt()).fold(f64::INFINITY, f64::min);
+    let nearest = wb
+        .polygons()
+        .map(|p| p.dist_sq_to_point(cspace::v2(0.0, 0.0)).sqrt())
+        .fold(f64::INFINITY, f64::min);
     println!("  nearest obstacle corner {nearest:.2} m from the base > L1 + r = 1.03 m");
 }
