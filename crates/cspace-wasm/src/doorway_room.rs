@@ -3,8 +3,8 @@
 //! (every number comes from the core); [`Doorway`] is the `#[wasm_bindgen]` handle the `<disc-doorway>` element
 //! holds: it forwards pointer and key events in CSS pixels and paints the grown map through web-sys.
 use cspace::doorway::{
-    self, inflate_chords, is_free, Components, DoorwayReadout, Path, Room,
-    DRAWN_CHORDS_PER_TURN, RUSTY_RADIUS,
+    self, inflate_chords, is_free, Components, DoorwayReadout, Path, Room, DRAWN_CHORDS_PER_TURN,
+    RUSTY_RADIUS,
 };
 use cspace::math::{norm, PI, TAU};
 use cspace::{v2, Vec2};
@@ -371,7 +371,11 @@ impl DoorwayModel {
             lattice_cell: self.components.cell,
             path_exists: c.path_exists,
             path_length: c.path_length,
-            path: self.path.as_ref().map(|p| p.points.iter().map(|&q| pt(q)).collect()).unwrap_or_default(),
+            path: self
+                .path
+                .as_ref()
+                .map(|p| p.points.iter().map(|&q| pt(q)).collect())
+                .unwrap_or_default(),
             closing_radius: c.closing_radius,
             crate_centre: pt(self.crate_at),
             crate_vertices: crate_.vertices().iter().map(|&q| pt(q)).collect(),
@@ -409,7 +413,8 @@ const TINT_OTHER: u32 = rgba(0xe7, 0xe5, 0xe4, 0xff);
 pub const TINT_START_CSS: &str = "#9fdcc3";
 pub const TINT_GOAL_CSS: &str = "#d9c2f0";
 /// The grown map (C-obstacle) over the floor.
-const GROWN_CSS: &str = "rgba(224, 142, 11, 0.78)";
+/// Opaque, so overlapping grown obstacles read as one region (amber at 78 % over the floor).
+const GROWN_CSS: &str = "#e5a53d";
 const FLOOR_CSS: &str = "#f8f6f0";
 /// Amber ink for the outline of the grown crate and the closed form.
 const AMBER_INK_CSS: &str = "#b45309";
@@ -440,7 +445,7 @@ impl Doorway {
         let [x0, y0, x1, y1] = self.model.room.bounds;
         let (rw, rh) = (x1 - x0, y1 - y0);
         // Margins for the metre labels: left and bottom.
-        let (ml, mr, mt, mb) = (30.0, 10.0, 10.0, 24.0);
+        let (ml, mr, mt, mb) = (30.0, 10.0, 34.0, 24.0);
         let s = ((w - ml - mr) / rw).min((h - mt - mb) / rh).max(1e-3);
         let left = ml + ((w - ml - mr) - rw * s) / 2.0;
         let top = mt + ((h - mt - mb) - rh * s) / 2.0;
@@ -516,14 +521,22 @@ impl Doorway {
     /// The canvas size in CSS pixels and the device pixel ratio.
     pub fn resize(&mut self, w: f64, h: f64, dpr: f64) {
         self.fit(w, h);
-        self.dpr = if dpr.is_finite() && dpr > 0.0 { dpr.min(4.0) } else { 1.0 };
+        self.dpr = if dpr.is_finite() && dpr > 0.0 {
+            dpr.min(4.0)
+        } else {
+            1.0
+        };
     }
 
     /// Pointer down at canvas CSS pixels: `crate`, `start`, `goal` or `none` (what it grabbed).
     #[wasm_bindgen(js_name = pointerDown)]
     pub fn pointer_down(&mut self, x: f64, y: f64) -> String {
         let (p, s) = (self.world(x, y), self.slack());
-        self.model.pointer_down(p, s).map(Item::name).unwrap_or("none").into()
+        self.model
+            .pointer_down(p, s)
+            .map(Item::name)
+            .unwrap_or("none")
+            .into()
     }
 
     /// Pointer moved (drag or hover). True when the widget must repaint.
@@ -536,7 +549,11 @@ impl Doorway {
     /// What is under canvas CSS pixels (for the cursor): `crate`, `start`, `goal` or `none`.
     #[wasm_bindgen(js_name = itemAt)]
     pub fn item_at(&self, x: f64, y: f64) -> String {
-        self.model.item_at(self.world(x, y), self.slack()).map(Item::name).unwrap_or("none").into()
+        self.model
+            .item_at(self.world(x, y), self.slack())
+            .map(Item::name)
+            .unwrap_or("none")
+            .into()
     }
 
     /// The pointer left the canvas.
@@ -554,8 +571,11 @@ impl Doorway {
 
     /// The item the arrow keys move: `crate`, `start` or `goal`.
     pub fn select(&mut self, item: &str) -> Result<(), JsError> {
-        self.model.selected = Item::parse(item)
-            .ok_or_else(|| JsError::new(&format!("\"{item}\" cannot be moved; use crate, start or goal")))?;
+        self.model.selected = Item::parse(item).ok_or_else(|| {
+            JsError::new(&format!(
+                "\"{item}\" cannot be moved; use crate, start or goal"
+            ))
+        })?;
         Ok(())
     }
 
@@ -611,7 +631,8 @@ impl Doorway {
 
     /// Paint the room and its grown map.
     pub fn paint(&mut self, ctx: &Ctx) -> Result<(), JsError> {
-        self.paint_room(ctx).map_err(|e| JsError::new(&format!("{e:?}")))
+        self.paint_room(ctx)
+            .map_err(|e| JsError::new(&format!("{e:?}")))
     }
 }
 
@@ -659,7 +680,9 @@ impl Doorway {
                 return Ok(c.clone());
             }
         }
-        let doc = web_sys::window().and_then(|w| w.document()).ok_or("no document")?;
+        let doc = web_sys::window()
+            .and_then(|w| w.document())
+            .ok_or("no document")?;
         let c: HtmlCanvasElement = doc.create_element("canvas")?.dyn_into()?;
         c.set_width(nx as u32);
         c.set_height(ny as u32);
@@ -675,7 +698,10 @@ impl Doorway {
             return Ok(());
         }
         let v = self.model.view();
-        let (ls, lg) = (v.start_component.unwrap_or(0), v.goal_component.unwrap_or(0));
+        let (ls, lg) = (
+            v.start_component.unwrap_or(0),
+            v.goal_component.unwrap_or(0),
+        );
         self.pixels.clear();
         self.pixels.resize(nx * ny, 0);
         for j in 0..ny {
@@ -694,7 +720,11 @@ impl Doorway {
         let off = self.ensure_offscreen(nx, ny)?;
         let octx: Ctx = off.get_context("2d")?.ok_or("no 2d context")?.dyn_into()?;
         let bytes: &[u8] = bytemuck::cast_slice(&self.pixels);
-        let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(wasm_bindgen::Clamped(bytes), nx as u32, ny as u32)?;
+        let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+            wasm_bindgen::Clamped(bytes),
+            nx as u32,
+            ny as u32,
+        )?;
         octx.put_image_data(&img, 0.0, 0.0)?;
         // Node (i, j) stands for the cell of side `cell` centred on it; clip to the room.
         let [x0, y0, x1, y1] = self.model.room.bounds;
@@ -702,8 +732,12 @@ impl Doorway {
         ctx.begin_path();
         self.rect(ctx, x0, y0, x1, y1);
         ctx.clip();
-        let (ax, ay) = self.view.to_screen(origin.x - 0.5 * cell, origin.y + (ny as f64 - 0.5) * cell);
-        let (bx, by) = self.view.to_screen(origin.x + (nx as f64 - 0.5) * cell, origin.y - 0.5 * cell);
+        let (ax, ay) = self
+            .view
+            .to_screen(origin.x - 0.5 * cell, origin.y + (ny as f64 - 0.5) * cell);
+        let (bx, by) = self
+            .view
+            .to_screen(origin.x + (nx as f64 - 0.5) * cell, origin.y - 0.5 * cell);
         ctx.set_image_smoothing_enabled(false);
         ctx.draw_image_with_html_canvas_element_and_dw_and_dh(&off, ax, ay, bx - ax, by - ay)?;
         ctx.restore();
@@ -722,9 +756,17 @@ impl Doorway {
         }
         let lh = 15.0;
         let n = lines.len() as f64;
-        let x = x.clamp(w / 2.0 + 4.0, (self.view.w - w / 2.0 - 4.0).max(w / 2.0 + 4.0));
+        let x = x.clamp(
+            w / 2.0 + 4.0,
+            (self.view.w - w / 2.0 - 4.0).max(w / 2.0 + 4.0),
+        );
         ctx.set_fill_style_str("rgba(255, 255, 255, 0.9)");
-        ctx.fill_rect(x - w / 2.0 - 4.0, y - 12.0 - (n - 1.0) * lh, w + 8.0, 17.0 + (n - 1.0) * lh);
+        ctx.fill_rect(
+            x - w / 2.0 - 4.0,
+            y - 12.0 - (n - 1.0) * lh,
+            w + 8.0,
+            17.0 + (n - 1.0) * lh,
+        );
         ctx.set_fill_style_str(ink);
         ctx.set_text_align("center");
         for (k, t) in lines.iter().enumerate() {
@@ -797,7 +839,13 @@ impl Doorway {
             ctx.set_fill_style_str(GROWN_CSS);
             ctx.begin_path();
             self.rect(ctx, x0, y0, x1, y1);
-            self.rect(ctx, x0 + r, y0 + r, (x1 - r).max(x0 + r), (y1 - r).max(y0 + r));
+            self.rect(
+                ctx,
+                x0 + r,
+                y0 + r,
+                (x1 - r).max(x0 + r),
+                (y1 - r).max(y0 + r),
+            );
             ctx.fill_with_canvas_winding_rule(web_sys::CanvasWindingRule::Evenodd);
             ctx.set_stroke_style_str(GROWN_CSS);
             ctx.set_line_cap("round");
@@ -830,7 +878,8 @@ impl Doorway {
             self.trace(ctx, &[a, b], false);
             ctx.stroke();
         }
-        let crate_hot = self.model.hovered == Some(Item::Crate) || self.model.dragging() == Some(Item::Crate);
+        let crate_hot =
+            self.model.hovered == Some(Item::Crate) || self.model.dragging() == Some(Item::Crate);
         self.trace(ctx, self.model.room.crate_.vertices(), true);
         ctx.set_fill_style_str(if crate_hot { SLATE_HOT_CSS } else { SLATE_CSS });
         ctx.fill();
@@ -842,13 +891,31 @@ impl Doorway {
         // The closed form beside the crate.
         ctx.set_global_alpha(1.0);
         ctx.set_font("12px system-ui, sans-serif");
-        let top = v.crate_vertices.iter().fold(f64::NEG_INFINITY, |m, q| m.max(q[1]));
+        let top = v
+            .crate_vertices
+            .iter()
+            .fold(f64::NEG_INFINITY, |m, q| m.max(q[1]));
         let (cx, ty) = self.view.to_screen(v.crate_centre[0], top + r);
-        let terms = format!("{:.2} + {}·{:.2} + π·{}²", v.crate_area, trim(r), v.crate_perimeter, trim(r));
+        let terms = format!(
+            "{:.2} + {}·{:.2} + π·{}²",
+            v.crate_area,
+            trim(r),
+            v.crate_perimeter,
+            trim(r)
+        );
         let total = format!("= {:.4} m²", v.crate_cobstacle_area);
         // Above the grown crate, or below it when there is no room above.
         let ty = if ty - 8.0 < 30.0 {
-            self.view.to_screen(0.0, v.crate_vertices.iter().fold(f64::INFINITY, |m, q| m.min(q[1])) - r).1 + 33.0
+            self.view
+                .to_screen(
+                    0.0,
+                    v.crate_vertices
+                        .iter()
+                        .fold(f64::INFINITY, |m, q| m.min(q[1]))
+                        - r,
+                )
+                .1
+                + 33.0
         } else {
             ty - 8.0
         };
@@ -869,13 +936,20 @@ impl Doorway {
             ctx.stroke();
         }
         // The disc at start and goal.
-        for (it, p, free) in [(Item::Start, v.start, v.start_free), (Item::Goal, v.goal, v.goal_free)] {
+        for (it, p, free) in [
+            (Item::Start, v.start, v.start_free),
+            (Item::Goal, v.goal, v.goal_free),
+        ] {
             let (x, y) = self.view.to_screen(p[0], p[1]);
             let hot = self.model.hovered == Some(it) || self.model.dragging() == Some(it);
             if r > 0.0 {
                 ctx.begin_path();
                 ctx.arc(x, y, r * s, 0.0, TAU)?;
-                ctx.set_fill_style_str(if free { "rgba(37, 99, 235, 0.30)" } else { "rgba(185, 28, 28, 0.30)" });
+                ctx.set_fill_style_str(if free {
+                    "rgba(37, 99, 235, 0.30)"
+                } else {
+                    "rgba(185, 28, 28, 0.30)"
+                });
                 ctx.fill();
                 ctx.set_stroke_style_str(if free { ROBOT_CSS } else { "#b91c1c" });
                 ctx.set_line_width(if hot { 3.0 } else { 2.0 });
@@ -894,29 +968,59 @@ impl Doorway {
                 ctx.stroke();
                 ctx.set_line_dash(&js_sys::Array::new())?;
             }
-            ctx.set_font(if hot { "bold 12px system-ui, sans-serif" } else { "12px system-ui, sans-serif" });
-            let name = it.name();
-            self.label_box(ctx, name, x, y - r * s - 8.0, INK_CSS)?;
-        }
-        // What the map says when the query has no answer.
-        ctx.set_global_alpha(1.0);
-        if !v.path_exists {
-            let why = if !v.start_free && !v.goal_free {
-                "No path: start and goal are both in collision".to_string()
-            } else if !v.start_free {
-                "No path: the start is in collision".to_string()
-            } else if !v.goal_free {
-                "No path: the goal is in collision".to_string()
+            ctx.set_font(if hot {
+                "bold 12px system-ui, sans-serif"
             } else {
-                format!(
-                    "No path: free space is in {} pieces, start and goal in different ones",
-                    v.free_components.max(2)
-                )
+                "12px system-ui, sans-serif"
+            });
+            // The name above the disc, or below it when the path leaves upward (so it does not cover the path).
+            let next = match (it, v.path.len()) {
+                (_, n) if n < 2 => None,
+                (Item::Start, _) => Some(v.path[1]),
+                _ => Some(v.path[v.path.len() - 2]),
             };
-            ctx.set_font("bold 13px system-ui, sans-serif");
-            let (_, gy) = self.view.to_screen(0.0, y1);
-            self.label_box(ctx, &why, w / 2.0, gy + 26.0, "#7f1d1d")?;
+            let below = next.is_some_and(|q| q[1] > p[1]);
+            let ly = if below {
+                y + r * s + 16.0
+            } else {
+                y - r * s - 8.0
+            };
+            self.label_box(ctx, it.name(), x, ly, INK_CSS)?;
         }
+        // The status line above the room: the path's length, or why there is none.
+        ctx.set_global_alpha(1.0);
+        let (status, ink) = if v.path_exists {
+            (
+                format!(
+                    "Path: {:.3} m, drawn in purple",
+                    v.path_length.unwrap_or(0.0)
+                ),
+                "#5b21b6",
+            )
+        } else if !v.start_free && !v.goal_free {
+            (
+                "No path: start and goal are both in collision".to_string(),
+                "#7f1d1d",
+            )
+        } else if !v.start_free {
+            ("No path: the start is in collision".to_string(), "#7f1d1d")
+        } else if !v.goal_free {
+            ("No path: the goal is in collision".to_string(), "#7f1d1d")
+        } else {
+            (
+                format!(
+                    "No path: start and goal lie in different components ({})",
+                    v.free_components
+                ),
+                "#7f1d1d",
+            )
+        };
+        ctx.set_font("bold 13px system-ui, sans-serif");
+        if ctx.measure_text(&status)?.width() > w - 12.0 {
+            ctx.set_font("bold 11px system-ui, sans-serif");
+        }
+        let (_, gy) = self.view.to_screen(0.0, y1);
+        self.label_box(ctx, &status, w / 2.0, gy - 10.0, ink)?;
         Ok(())
     }
 }
@@ -954,13 +1058,27 @@ mod tests {
         m.set_disc(Disc::Rusty);
         let r = m.view();
         assert_eq!(r.radius, 0.11);
-        assert!((r.crate_cobstacle_area - 0.7240).abs() < 5e-5, "{}", r.crate_cobstacle_area);
-        assert!(r.crate_chord_area < r.crate_cobstacle_area && r.crate_cobstacle_area - r.crate_chord_area < 1e-4);
-        assert!((r.crate_area + r.crate_strip_area + r.crate_corner_area - r.crate_cobstacle_area).abs() < 1e-12);
+        assert!(
+            (r.crate_cobstacle_area - 0.7240).abs() < 5e-5,
+            "{}",
+            r.crate_cobstacle_area
+        );
+        assert!(
+            r.crate_chord_area < r.crate_cobstacle_area
+                && r.crate_cobstacle_area - r.crate_chord_area < 1e-4
+        );
+        assert!(
+            (r.crate_area + r.crate_strip_area + r.crate_corner_area - r.crate_cobstacle_area)
+                .abs()
+                < 1e-12
+        );
         assert!((r.clearance_per_side - 0.19).abs() < 1e-9 && (r.doorway_left - 0.38).abs() < 1e-9);
         assert_eq!((r.free_components, r.path_exists), (1, true));
         let y = custom(0.35).view();
-        assert_eq!((y.free_components, y.path_exists, y.path_length), (2, false, None));
+        assert_eq!(
+            (y.free_components, y.path_exists, y.path_length),
+            (2, false, None)
+        );
         assert!(y.path.is_empty());
         assert_ne!(y.start_component, y.goal_component);
         assert!((y.closing_radius - 0.30).abs() < 1e-6);
@@ -976,14 +1094,24 @@ mod tests {
             let pts = &m.path().unwrap().points;
             assert_eq!((pts[0], *pts.last().unwrap()), (m.room.start, m.room.goal));
             for w in pts.windows(2) {
-                assert!(is_segment_free(&m.room, r, w[0], w[1]), "the path keeps > {r} from everything");
+                assert!(
+                    is_segment_free(&m.room, r, w[0], w[1]),
+                    "the path keeps > {r} from everything"
+                );
             }
             assert!(v.path_length.unwrap() >= norm(m.room.goal - m.room.start) - 1e-12);
         }
         for r in [0.31, 0.35, 0.5] {
             let v = custom(r).view();
-            assert!(!v.path_exists && v.path.is_empty() && v.path_length.is_none(), "no path at r = {r}");
-            assert!(v.free_components >= 2, "r = {r}: {} components", v.free_components);
+            assert!(
+                !v.path_exists && v.path.is_empty() && v.path_length.is_none(),
+                "no path at r = {r}"
+            );
+            assert!(
+                v.free_components >= 2,
+                "r = {r}: {} components",
+                v.free_components
+            );
         }
     }
 
@@ -1004,9 +1132,16 @@ mod tests {
         assert_eq!(m.room, moved);
         assert_eq!(v.free_area, free_area(&moved, RUSTY_RADIUS));
         assert_eq!(*m.core(), doorway::readout(&moved, RUSTY_RADIUS));
-        assert!(v.free_area > before.free_area + 0.05, "{} vs {}", v.free_area, before.free_area);
+        assert!(
+            v.free_area > before.free_area + 0.05,
+            "{} vs {}",
+            v.free_area,
+            before.free_area
+        );
         // The crate's own C-obstacle does not depend on where it is.
-        assert!((v.crate_cobstacle_area - inflated_area(&moved.crate_, RUSTY_RADIUS)).abs() < 1e-12);
+        assert!(
+            (v.crate_cobstacle_area - inflated_area(&moved.crate_, RUSTY_RADIUS)).abs() < 1e-12
+        );
         assert!(v.path_exists);
         // Dragging the start onto the crate leaves no path.
         assert_eq!(m.pointer_down(v2(1.0, 1.0), 0.05), Some(Item::Start));
@@ -1014,7 +1149,10 @@ mod tests {
         m.release();
         let v = m.view();
         assert!(!v.start_free && !v.path_exists && v.path.is_empty());
-        assert!(!m.pointer_move(v2(0.5, 0.5), 0.05), "released: hovering over nothing changes nothing");
+        assert!(
+            !m.pointer_move(v2(0.5, 0.5), 0.05),
+            "released: hovering over nothing changes nothing"
+        );
     }
 
     #[test]
@@ -1026,7 +1164,10 @@ mod tests {
             assert!(e.contains("from 0 to 0.5"), "{e}");
         }
         let e = Disc::parse("huge").unwrap_err();
-        assert!(e.contains("point") && e.contains("rusty") && e.contains("custom"), "{e}");
+        assert!(
+            e.contains("point") && e.contains("rusty") && e.contains("custom"),
+            "{e}"
+        );
         assert_eq!(Disc::parse(" Rusty "), Ok(Disc::Rusty));
         assert!(!m.move_to(Item::Crate, v2(f64::NAN, 1.0)));
         assert_eq!(m.view(), before);
@@ -1048,8 +1189,14 @@ mod tests {
         // The crate stays inside the room.
         assert!(m.move_to(Item::Crate, v2(-1.0, 9.0)));
         let c = m.view().crate_centre;
-        assert!((c[0] - 0.4).abs() < 1e-12 && (c[1] - 4.75).abs() < 1e-12, "{c:?}");
-        assert_eq!(m.room.crate_, Room::preset().with_crate_at(v2(c[0], c[1])).crate_);
+        assert!(
+            (c[0] - 0.4).abs() < 1e-12 && (c[1] - 4.75).abs() < 1e-12,
+            "{c:?}"
+        );
+        assert_eq!(
+            m.room.crate_,
+            Room::preset().with_crate_at(v2(c[0], c[1])).crate_
+        );
         m.reset_room();
         assert_eq!(m.room, Room::preset());
         assert_eq!(trim(0.11), "0.11");

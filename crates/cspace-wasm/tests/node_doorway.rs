@@ -1,6 +1,8 @@
 //! The disc doorway handle under node (wasm-pack test --node --test node_doorway): the readouts the
 //! `<disc-doorway>` element shows, through the same handle, against the core compiled to wasm.
-use cspace::doorway::{closing_radius, free_area, inflated_area, is_segment_free, readout, Room, RUSTY_RADIUS};
+use cspace::doorway::{
+    closing_radius, free_area, inflated_area, is_segment_free, readout, Room, RUSTY_RADIUS,
+};
 use cspace::{v2, Vec2};
 use cspace_wasm::doorway_room::Doorway;
 use serde::Deserialize;
@@ -45,7 +47,11 @@ fn the_chapter_numbers() {
     let mut d = Doorway::new();
     let r = read(&d);
     assert_eq!((r.disc.as_str(), r.radius), ("rusty", 0.11));
-    assert!((r.crate_cobstacle_area - 0.7240).abs() < 5e-5, "{}", r.crate_cobstacle_area);
+    assert!(
+        (r.crate_cobstacle_area - 0.7240).abs() < 5e-5,
+        "{}",
+        r.crate_cobstacle_area
+    );
     assert!(r.crate_chord_area < r.crate_cobstacle_area);
     assert!((r.clearance_per_side - 0.19).abs() < 1e-9);
     assert_eq!((r.free_components, r.path_exists), (1, true));
@@ -54,8 +60,15 @@ fn the_chapter_numbers() {
     assert!((p.free_area - 19.60).abs() < 1e-9, "{}", p.free_area);
     assert_eq!((p.radius, p.free_components), (0.0, 1));
     let y = read(&yours(0.35));
-    assert_eq!((y.free_components, y.path_exists, y.path_length), (2, false, None));
-    assert!(y.start_component.is_some() && y.goal_component.is_some() && y.start_component != y.goal_component);
+    assert_eq!(
+        (y.free_components, y.path_exists, y.path_length),
+        (2, false, None)
+    );
+    assert!(
+        y.start_component.is_some()
+            && y.goal_component.is_some()
+            && y.start_component != y.goal_component
+    );
 }
 
 #[wasm_bindgen_test]
@@ -75,7 +88,10 @@ fn a_path_up_to_029_and_none_from_031() {
         let pts: Vec<Vec2> = v.path.iter().map(|p| v2(p[0], p[1])).collect();
         assert_eq!((pts[0], *pts.last().unwrap()), (room.start, room.goal));
         for w in pts.windows(2) {
-            assert!(is_segment_free(&room, r, w[0], w[1]), "r = {r}: the path keeps more than r from everything");
+            assert!(
+                is_segment_free(&room, r, w[0], w[1]),
+                "r = {r}: the path keeps more than r from everything"
+            );
         }
         assert_eq!(v.path_length, readout(&room, r).path_length);
     }
@@ -100,7 +116,7 @@ fn components_one_one_two() {
 #[wasm_bindgen_test]
 fn a_crate_drag_changes_the_free_area_as_the_core_computes() {
     let mut d = Doorway::new();
-    d.resize(440.0, 534.0, 1.0);
+    d.resize(440.0, 558.0, 1.0);
     let before = read(&d);
     let c = before.crate_centre;
     let s = d.world_to_screen(c[0], c[1]);
@@ -114,13 +130,30 @@ fn a_crate_drag_changes_the_free_area_as_the_core_computes() {
     assert!((at - v2(0.5, 2.7)).norm() < 1e-9, "{at:?}");
     let moved = Room::preset().with_crate_at(at);
     assert_eq!(after.free_area, free_area(&moved, RUSTY_RADIUS));
-    assert!(after.free_area > before.free_area + 0.1, "{} vs {}", after.free_area, before.free_area);
+    assert!(
+        after.free_area > before.free_area + 0.1,
+        "{} vs {}",
+        after.free_area,
+        before.free_area
+    );
     let core = readout(&moved, RUSTY_RADIUS);
     assert_eq!(
-        (after.free_components, after.path_exists, after.path_length, after.clearance_per_side),
-        (core.free_components, core.path_exists, core.path_length, core.clearance_per_side)
+        (
+            after.free_components,
+            after.path_exists,
+            after.path_length,
+            after.clearance_per_side
+        ),
+        (
+            core.free_components,
+            core.path_exists,
+            core.path_length,
+            core.clearance_per_side
+        )
     );
-    assert!((after.crate_cobstacle_area - inflated_area(&moved.crate_, RUSTY_RADIUS)).abs() < 1e-12);
+    assert!(
+        (after.crate_cobstacle_area - inflated_area(&moved.crate_, RUSTY_RADIUS)).abs() < 1e-12
+    );
     // Keyboard: the start one step right.
     d.select("start").map_err(|_| "select").unwrap();
     assert!(d.nudge(0.1, 0.0));
@@ -137,5 +170,8 @@ fn bad_values_keep_the_previous_state() {
     assert!(d.set_disc("huge").is_err());
     assert!(d.select("door").is_err());
     let r = read(&d);
-    assert_eq!((r.disc.as_str(), r.radius, r.custom_radius), ("custom", 0.2, 0.2));
+    assert_eq!(
+        (r.disc.as_str(), r.radius, r.custom_radius),
+        ("custom", 0.2, 0.2)
+    );
 }

@@ -11,8 +11,8 @@ use core::cmp::Ordering;
 use core::fmt;
 
 use crate::math::{
-    atan2, ceil, closest_on_segment, cos, cross, floor, norm, orient, point_segment_dist_sq, segment_segment_dist_sq,
-    segments_meet, sin, sqrt, unit, FRAC_PI_2, PI, TAU,
+    atan2, ceil, closest_on_segment, cos, cross, floor, norm, orient, point_segment_dist_sq,
+    segment_segment_dist_sq, segments_meet, sin, sqrt, unit, FRAC_PI_2, PI, TAU,
 };
 use crate::polygon::{angle_between, signed_area, ConvexPolygon};
 use crate::{v2, Vec2};
@@ -43,7 +43,10 @@ impl fmt::Display for DoorwayError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             DoorwayError::Radius { got } => {
-                write!(f, "radius must be a finite number between 0 and {MAX_RADIUS} m (got {got})")
+                write!(
+                    f,
+                    "radius must be a finite number between 0 and {MAX_RADIUS} m (got {got})"
+                )
             }
             DoorwayError::Room(why) => write!(f, "room {why}"),
         }
@@ -71,7 +74,8 @@ impl Room {
         Room {
             bounds: [0.0, 0.0, 4.0, 5.0],
             walls: vec![(v2(0.0, 2.5), v2(1.7, 2.5)), (v2(2.3, 2.5), v2(4.0, 2.5))],
-            crate_: ConvexPolygon::try_rect(1.6, 3.5, 2.4, 4.0).expect("the preset crate is a valid rectangle"),
+            crate_: ConvexPolygon::try_rect(1.6, 3.5, 2.4, 4.0)
+                .expect("the preset crate is a valid rectangle"),
             start: v2(1.0, 1.0),
             goal: v2(3.0, 4.0),
         }
@@ -91,7 +95,10 @@ impl Room {
     }
     /// The same room with another crate.
     pub fn with_crate(&self, crate_: ConvexPolygon) -> Room {
-        Room { crate_, ..self.clone() }
+        Room {
+            crate_,
+            ..self.clone()
+        }
     }
     pub fn set_start(&mut self, p: Vec2) {
         self.start = p;
@@ -108,19 +115,29 @@ impl Room {
         let okv = |p: &Vec2| ok(p.x) && ok(p.y);
         let [x0, y0, x1, y1] = self.bounds;
         if !(ok(x0) && ok(y0) && ok(x1) && ok(y1)) {
-            return Err(DoorwayError::Room("bounds must be finite numbers within ±1e6 m"));
+            return Err(DoorwayError::Room(
+                "bounds must be finite numbers within ±1e6 m",
+            ));
         }
         if !(x0 < x1 && y0 < y1) {
-            return Err(DoorwayError::Room("bounds must satisfy xmin < xmax and ymin < ymax"));
+            return Err(DoorwayError::Room(
+                "bounds must satisfy xmin < xmax and ymin < ymax",
+            ));
         }
         if !self.walls.iter().all(|(a, b)| okv(a) && okv(b)) {
-            return Err(DoorwayError::Room("walls must have finite endpoints within ±1e6 m"));
+            return Err(DoorwayError::Room(
+                "walls must have finite endpoints within ±1e6 m",
+            ));
         }
         if !self.crate_.vertices().iter().all(okv) {
-            return Err(DoorwayError::Room("crate must have finite vertices within ±1e6 m"));
+            return Err(DoorwayError::Room(
+                "crate must have finite vertices within ±1e6 m",
+            ));
         }
         if !(okv(&self.start) && okv(&self.goal)) {
-            return Err(DoorwayError::Room("start and goal must be finite points within ±1e6 m"));
+            return Err(DoorwayError::Room(
+                "start and goal must be finite points within ±1e6 m",
+            ));
         }
         Ok(())
     }
@@ -204,7 +221,11 @@ struct Field<'a> {
 fn pt_seg_d2(px: f64, py: f64, s: &[f64; 4]) -> f64 {
     let (abx, aby) = (s[2] - s[0], s[3] - s[1]);
     let len2 = abx * abx + aby * aby;
-    let t = if len2 > 0.0 { (((px - s[0]) * abx + (py - s[1]) * aby) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if len2 > 0.0 {
+        (((px - s[0]) * abx + (py - s[1]) * aby) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let (dx, dy) = (px - (s[0] + abx * t), py - (s[1] + aby * t));
     dx * dx + dy * dy
 }
@@ -221,7 +242,14 @@ impl<'a> Field<'a> {
             .collect();
         let n_crate = segs.len();
         segs.extend(room.walls.iter().map(|&(a, b)| [a.x, a.y, b.x, b.y]));
-        Field { room, r2: r * r, lo: v2(x0 + r, y0 + r), hi: v2(x1 - r, y1 - r), segs, n_crate }
+        Field {
+            room,
+            r2: r * r,
+            lo: v2(x0 + r, y0 + r),
+            hi: v2(x1 - r, y1 - r),
+            segs,
+            n_crate,
+        }
     }
     fn inside(&self, p: Vec2) -> bool {
         p.x > self.lo.x && p.x < self.hi.x && p.y > self.lo.y && p.y < self.hi.y
@@ -229,12 +257,16 @@ impl<'a> Field<'a> {
     /// Squared distance to the nearest of crate (0 inside) and walls.
     fn obstacle_dist_sq(&self, p: Vec2) -> f64 {
         let (px, py) = (p.x, p.y);
-        let inside_crate =
-            self.segs[..self.n_crate].iter().all(|s| (s[2] - s[0]) * (py - s[1]) - (s[3] - s[1]) * (px - s[0]) >= 0.0);
+        let inside_crate = self.segs[..self.n_crate]
+            .iter()
+            .all(|s| (s[2] - s[0]) * (py - s[1]) - (s[3] - s[1]) * (px - s[0]) >= 0.0);
         if inside_crate {
             return 0.0;
         }
-        self.segs.iter().map(|s| pt_seg_d2(px, py, s)).fold(f64::INFINITY, f64::min)
+        self.segs
+            .iter()
+            .map(|s| pt_seg_d2(px, py, s))
+            .fold(f64::INFINITY, f64::min)
     }
     /// q ∈ C-free: strictly inside the shrunk room and farther than r from the crate and every wall. For r = 0 the
     /// test is exact incidence (a rounded distance of 1e-17 must not free a point lying on a zero-width wall).
@@ -243,7 +275,8 @@ impl<'a> Field<'a> {
             return false;
         }
         if self.r2 == 0.0 {
-            !self.room.crate_.contains(p) && !self.room.walls.iter().any(|&(a, b)| on_segment(p, a, b))
+            !self.room.crate_.contains(p)
+                && !self.room.walls.iter().any(|&(a, b)| on_segment(p, a, b))
         } else {
             self.obstacle_dist_sq(p) > self.r2
         }
@@ -252,14 +285,22 @@ impl<'a> Field<'a> {
     fn segment_free(&self, a: Vec2, b: Vec2) -> bool {
         self.inside(a)
             && self.inside(b)
-            && self.room.walls.iter().all(|&(p, q)| segment_segment_dist_sq(a, b, p, q) > self.r2)
+            && self
+                .room
+                .walls
+                .iter()
+                .all(|&(p, q)| segment_segment_dist_sq(a, b, p, q) > self.r2)
             && segment_polygon_dist_sq(a, b, &self.room.crate_) > self.r2
     }
 }
 
 /// p lies on the closed segment [a, b] (exact orientation test).
 fn on_segment(p: Vec2, a: Vec2, b: Vec2) -> bool {
-    orient(a, b, p) == 0.0 && p.x >= a.x.min(b.x) && p.x <= a.x.max(b.x) && p.y >= a.y.min(b.y) && p.y <= a.y.max(b.y)
+    orient(a, b, p) == 0.0
+        && p.x >= a.x.min(b.x)
+        && p.x <= a.x.max(b.x)
+        && p.y >= a.y.min(b.y)
+        && p.y <= a.y.max(b.y)
 }
 
 /// Squared distance between the closed segment [a, b] and the closed convex polygon (0 when they meet).
@@ -299,7 +340,12 @@ pub fn clearance(room: &Room, q: Vec2) -> f64 {
 #[derive(Debug, Clone, Copy)]
 enum Prim {
     Seg(Vec2, Vec2),
-    Arc { c: Vec2, rad: f64, t0: f64, span: f64 },
+    Arc {
+        c: Vec2,
+        rad: f64,
+        t0: f64,
+        span: f64,
+    },
 }
 
 fn wrap_tau(t: f64) -> f64 {
@@ -340,7 +386,8 @@ impl Prim {
             }
             Prim::Arc { c, rad, t0, span } => {
                 let (ta, tb) = (t0 + s0 * span, t0 + s1 * span);
-                c.x * rad * (sin(tb) - sin(ta)) + rad * rad * (0.5 * (tb - ta) + 0.25 * (sin(2.0 * tb) - sin(2.0 * ta)))
+                c.x * rad * (sin(tb) - sin(ta))
+                    + rad * rad * (0.5 * (tb - ta) + 0.25 * (sin(2.0 * tb) - sin(2.0 * ta)))
             }
         }
     }
@@ -390,7 +437,8 @@ fn candidate_meets(p: &Prim, q: &Prim, out: &mut Vec<Vec2>) {
                 out.push(a + e * s);
             }
         }
-        (Prim::Seg(a, b), Prim::Arc { c, rad, .. }) | (Prim::Arc { c, rad, .. }, Prim::Seg(a, b)) => {
+        (Prim::Seg(a, b), Prim::Arc { c, rad, .. })
+        | (Prim::Arc { c, rad, .. }, Prim::Seg(a, b)) => {
             let (d, f) = (b - a, a - c);
             let qa = d.dot(&d);
             if qa == 0.0 {
@@ -441,25 +489,50 @@ fn boundary_prims(room: &Room, r: f64) -> Vec<Prim> {
         prims.push(Prim::Seg(v + n1 * r, w + n1 * r));
         let span = angle_between(n0, n1);
         if r > 0.0 && span > 1e-15 {
-            prims.push(Prim::Arc { c: v, rad: r, t0: atan2(n0.y, n0.x), span });
+            prims.push(Prim::Arc {
+                c: v,
+                rad: r,
+                t0: atan2(n0.y, n0.x),
+                span,
+            });
         }
     }
     if r == 0.0 {
         // Zero-width walls bound nothing, but they must still split the pieces they touch.
-        prims.extend(room.walls.iter().filter(|(a, b)| a != b).map(|&(a, b)| Prim::Seg(a, b)));
+        prims.extend(
+            room.walls
+                .iter()
+                .filter(|(a, b)| a != b)
+                .map(|&(a, b)| Prim::Seg(a, b)),
+        );
     } else {
         for &(a, b) in &room.walls {
             let d = b - a;
             let l = norm(d);
             if l == 0.0 {
-                prims.push(Prim::Arc { c: a, rad: r, t0: 0.0, span: TAU });
+                prims.push(Prim::Arc {
+                    c: a,
+                    rad: r,
+                    t0: 0.0,
+                    span: TAU,
+                });
                 continue;
             }
             let nr = v2(d.y / l, -d.x / l);
             prims.push(Prim::Seg(a + nr * r, b + nr * r));
             prims.push(Prim::Seg(b - nr * r, a - nr * r));
-            prims.push(Prim::Arc { c: b, rad: r, t0: atan2(nr.y, nr.x), span: PI });
-            prims.push(Prim::Arc { c: a, rad: r, t0: atan2(-nr.y, -nr.x), span: PI });
+            prims.push(Prim::Arc {
+                c: b,
+                rad: r,
+                t0: atan2(nr.y, nr.x),
+                span: PI,
+            });
+            prims.push(Prim::Arc {
+                c: a,
+                rad: r,
+                t0: atan2(-nr.y, -nr.x),
+                span: PI,
+            });
         }
     }
     prims
@@ -564,7 +637,10 @@ fn meeting_point(a: Vec2, b: Vec2, c: Vec2, d: Vec2) -> Vec2 {
         cands.push(a + e * s);
     }
     let bad = |p: Vec2| point_segment_dist_sq(p, a, b).max(point_segment_dist_sq(p, c, d));
-    cands.into_iter().min_by(|p, q| bad(*p).total_cmp(&bad(*q))).unwrap_or(a)
+    cands
+        .into_iter()
+        .min_by(|p, q| bad(*p).total_cmp(&bad(*q)))
+        .unwrap_or(a)
 }
 
 /// Distance between two convex sets given as 1, 2 or ≥ 3 (counterclockwise) vertices, with a closest pair.
@@ -608,11 +684,19 @@ fn closest_pair(a: &[Vec2], b: &[Vec2]) -> (f64, Vec2, Vec2) {
 impl Blockers {
     fn new(room: &Room) -> Blockers {
         let [x0, y0, x1, y1] = room.bounds;
-        let mut shapes: Vec<Vec<Vec2>> =
-            room.walls.iter().map(|&(a, b)| if a == b { vec![a] } else { vec![a, b] }).collect();
+        let mut shapes: Vec<Vec<Vec2>> = room
+            .walls
+            .iter()
+            .map(|&(a, b)| if a == b { vec![a] } else { vec![a, b] })
+            .collect();
         shapes.push(room.crate_.vertices().to_vec());
         // Sides as half-planes {p : n·p ≥ c} with n the outward normal.
-        let sides = [(v2(-1.0, 0.0), -x0), (v2(0.0, -1.0), -y0), (v2(1.0, 0.0), x1), (v2(0.0, 1.0), y1)];
+        let sides = [
+            (v2(-1.0, 0.0), -x0),
+            (v2(0.0, -1.0), -y0),
+            (v2(1.0, 0.0), x1),
+            (v2(0.0, 1.0), y1),
+        ];
         let corners = [v2(x0, y0), v2(x1, y0), v2(x1, y1), v2(x0, y1)];
         let (xm, ym) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
         let mut links = Vec::new();
@@ -632,9 +716,17 @@ impl Blockers {
         }
         for (k, s) in shapes.iter().enumerate() {
             for (i, &(n, c)) in sides.iter().enumerate() {
-                let v = s.iter().copied().max_by(|p, q| n.dot(p).total_cmp(&n.dot(q))).unwrap_or(s[0]);
+                let v = s
+                    .iter()
+                    .copied()
+                    .max_by(|p, q| n.dot(p).total_cmp(&n.dot(q)))
+                    .unwrap_or(s[0]);
                 let gap = c - n.dot(&v);
-                let link = if gap <= 0.0 { (0.0, v, v) } else { (gap, v + n * gap, v) };
+                let link = if gap <= 0.0 {
+                    (0.0, v, v)
+                } else {
+                    (gap, v + n * gap, v)
+                };
                 links.push((i, 4 + k, link.0, link.1, link.2));
             }
             for (l, t) in shapes.iter().enumerate().skip(k + 1) {
@@ -642,7 +734,10 @@ impl Blockers {
                 links.push((4 + k, 4 + l, d, p, q));
             }
         }
-        Blockers { links, count: 4 + shapes.len() }
+        Blockers {
+            links,
+            count: 4 + shapes.len(),
+        }
     }
 
     /// Whether the grown blockers separate p from q at radius r. Blockers i, j overlap once r ≥ d_ij / 2; by the
@@ -774,7 +869,10 @@ fn bottleneck(room: &Room, blockers: &Blockers, tol: f64) -> f64 {
         iter += 1;
     }
     let slack = 1e-12 * (1.0 + hi);
-    blockers.critical_radii().filter(|&c| c >= lo - slack && c <= hi + slack && sep(c)).fold(hi, f64::min)
+    blockers
+        .critical_radii()
+        .filter(|&c| c >= lo - slack && c <= hi + slack && sep(c))
+        .fold(hi, f64::min)
 }
 
 fn sane_tol(tol: f64) -> f64 {
@@ -807,7 +905,9 @@ pub fn closing_radius(room: &Room, tol: f64) -> f64 {
         return 0.0;
     }
     let b = bottleneck(room, &Blockers::new(room), sane_tol(tol));
-    b.min(clearance(room, room.start)).min(clearance(room, room.goal)).max(0.0)
+    b.min(clearance(room, room.start))
+        .min(clearance(room, room.goal))
+        .max(0.0)
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -829,7 +929,14 @@ pub struct Components {
 
 impl Components {
     fn empty() -> Components {
-        Components { origin: v2(0.0, 0.0), cell: 0.0, nx: 0, ny: 0, labels: Vec::new(), count: 0 }
+        Components {
+            origin: v2(0.0, 0.0),
+            cell: 0.0,
+            nx: 0,
+            ny: 0,
+            labels: Vec::new(),
+            count: 0,
+        }
     }
     /// The position of node (i, j).
     pub fn node(&self, i: usize, j: usize) -> Vec2 {
@@ -879,7 +986,11 @@ pub fn free_components(room: &Room, r: f64, cell: f64) -> Components {
     }
     let [x0, y0, x1, y1] = room.bounds;
     let (w, h) = (x1 - x0, y1 - y0);
-    let mut cell = if cell.is_finite() && cell > 0.0 { cell } else { READOUT_CELL };
+    let mut cell = if cell.is_finite() && cell > 0.0 {
+        cell
+    } else {
+        READOUT_CELL
+    };
     let dims = |c: f64| (floor(w / c + 1e-9) + 1.0, floor(h / c + 1e-9) + 1.0);
     let (mut fx, mut fy) = dims(cell);
     while fx * fy > MAX_GRID_NODES as f64 {
@@ -937,7 +1048,14 @@ pub fn free_components(room: &Room, r: f64, cell: f64) -> Components {
         }
         labels[a] = root_label[root];
     }
-    Components { origin, cell, nx, ny, labels, count: count as usize }
+    Components {
+        origin,
+        cell,
+        nx,
+        ny,
+        labels,
+        count: count as usize,
+    }
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -1003,8 +1121,18 @@ fn tangent_graph_path(room: &Room, r: f64, per_turn: usize) -> Option<Path> {
         }
     }
     let mut nodes = vec![
-        Node { p: room.start, ring: None, u: v2(0.0, 0.0), tol: 1.0 },
-        Node { p: room.goal, ring: None, u: v2(0.0, 0.0), tol: 1.0 },
+        Node {
+            p: room.start,
+            ring: None,
+            u: v2(0.0, 0.0),
+            tol: 1.0,
+        },
+        Node {
+            p: room.goal,
+            ring: None,
+            u: v2(0.0, 0.0),
+            tol: 1.0,
+        },
     ];
     let step = TAU / per_turn.max(4) as f64;
     // Per ring: (k, closed) for consecutive-node edges; node index of (ring, j).
@@ -1021,7 +1149,12 @@ fn tangent_graph_path(room: &Room, r: f64, per_turn: usize) -> Option<Path> {
             let p = c + u * rho;
             if field.free(p) {
                 idx.push(Some(nodes.len()));
-                nodes.push(Node { p, ring: Some((ri, j)), u, tol });
+                nodes.push(Node {
+                    p,
+                    ring: Some((ri, j)),
+                    u,
+                    tol,
+                });
             } else {
                 idx.push(None);
             }
@@ -1121,7 +1254,10 @@ pub fn shortest_path(room: &Room, r: f64) -> Option<Path> {
         return None;
     }
     if room.start == room.goal {
-        return Some(Path { points: vec![room.start, room.goal], length: 0.0 });
+        return Some(Path {
+            points: vec![room.start, room.goal],
+            length: 0.0,
+        });
     }
     tangent_graph_path(room, r, 128).or_else(|| tangent_graph_path(room, r, 1024))
 }
@@ -1174,12 +1310,25 @@ pub fn readout_full(room: &Room, r: f64) -> DoorwayFull {
     let r = sane_radius(r);
     let valid = room.validate().is_ok();
     let blockers = Blockers::new(room);
-    let half_gap = if valid { bottleneck(room, &blockers, 1e-12) } else { 0.0 };
-    let closing =
-        if valid { half_gap.min(clearance(room, room.start)).min(clearance(room, room.goal)).max(0.0) } else { 0.0 };
+    let half_gap = if valid {
+        bottleneck(room, &blockers, 1e-12)
+    } else {
+        0.0
+    };
+    let closing = if valid {
+        half_gap
+            .min(clearance(room, room.start))
+            .min(clearance(room, room.goal))
+            .max(0.0)
+    } else {
+        0.0
+    };
     let path_exists = valid && connected_exact(room, &blockers, r);
     let path = if path_exists && room.start == room.goal {
-        Some(Path { points: vec![room.start, room.goal], length: 0.0 })
+        Some(Path {
+            points: vec![room.start, room.goal],
+            length: 0.0,
+        })
     } else if path_exists {
         tangent_graph_path(room, r, 128).or_else(|| tangent_graph_path(room, r, 1024))
     } else {
@@ -1197,7 +1346,11 @@ pub fn readout_full(room: &Room, r: f64) -> DoorwayFull {
         path_length: path.as_ref().map(|p| p.length),
         closing_radius: closing,
     };
-    DoorwayFull { readout, components, path }
+    DoorwayFull {
+        readout,
+        components,
+        path,
+    }
 }
 
 /// [`readout`] for a validated radius and room.
@@ -1224,6 +1377,18 @@ mod tests {
         assert!((closing_radius(&room, 1e-9) - 0.3).abs() < 1e-9);
         assert_eq!(free_components(&room, 0.35, 0.02).count, 2);
         assert!(shortest_path(&room, 0.29).is_some() && shortest_path(&room, 0.31).is_none());
+    }
+
+    #[test]
+    fn doorway_readout_full_is_its_pieces() {
+        let room = Room::preset().with_crate_at(v2(2.0, 3.0));
+        for r in [0.0, 0.11, 0.13, 0.35] {
+            let full = readout_full(&room, r);
+            assert_eq!(full.components, free_components(&room, r, READOUT_CELL));
+            assert_eq!(full.path, shortest_path(&room, r));
+            assert_eq!(full.readout.path_length, full.path.as_ref().map(|p| p.length));
+            assert_eq!(full.readout.free_components, full.components.count);
+        }
     }
 
     #[test]

@@ -20,7 +20,11 @@ struct Brute {
 fn d2_seg(px: f64, py: f64, s: &[f64; 4]) -> f64 {
     let (ex, ey) = (s[2] - s[0], s[3] - s[1]);
     let l2 = ex * ex + ey * ey;
-    let t = if l2 > 0.0 { (((px - s[0]) * ex + (py - s[1]) * ey) / l2).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if l2 > 0.0 {
+        (((px - s[0]) * ex + (py - s[1]) * ey) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let (dx, dy) = (px - s[0] - t * ex, py - s[1] - t * ey);
     dx * dx + dy * dy
 }
@@ -29,19 +33,44 @@ impl Brute {
     fn new(room: &Room, r: f64) -> Brute {
         let [x0, y0, x1, y1] = room.bounds;
         let v = room.crate_.vertices();
-        let crate_ = (0..v.len()).map(|i| [v[i].x, v[i].y, v[(i + 1) % v.len()].x, v[(i + 1) % v.len()].y]).collect();
-        let walls = room.walls.iter().map(|(a, b)| [a.x, a.y, b.x, b.y]).collect();
-        Brute { lo: [x0 + r, y0 + r], hi: [x1 - r, y1 - r], crate_, walls, r2: r * r }
+        let crate_ = (0..v.len())
+            .map(|i| {
+                [
+                    v[i].x,
+                    v[i].y,
+                    v[(i + 1) % v.len()].x,
+                    v[(i + 1) % v.len()].y,
+                ]
+            })
+            .collect();
+        let walls = room
+            .walls
+            .iter()
+            .map(|(a, b)| [a.x, a.y, b.x, b.y])
+            .collect();
+        Brute {
+            lo: [x0 + r, y0 + r],
+            hi: [x1 - r, y1 - r],
+            crate_,
+            walls,
+            r2: r * r,
+        }
     }
     fn free(&self, x: f64, y: f64) -> bool {
         if !(x > self.lo[0] && x < self.hi[0] && y > self.lo[1] && y < self.hi[1]) {
             return false;
         }
-        let inside = self.crate_.iter().all(|s| (s[2] - s[0]) * (y - s[1]) - (s[3] - s[1]) * (x - s[0]) >= 0.0);
+        let inside = self
+            .crate_
+            .iter()
+            .all(|s| (s[2] - s[0]) * (y - s[1]) - (s[3] - s[1]) * (x - s[0]) >= 0.0);
         if inside {
             return false;
         }
-        self.walls.iter().chain(&self.crate_).all(|s| d2_seg(x, y, s) > self.r2)
+        self.walls
+            .iter()
+            .chain(&self.crate_)
+            .all(|s| d2_seg(x, y, s) > self.r2)
     }
 }
 
@@ -56,7 +85,10 @@ fn grid_area(room: &Room, r: f64, n: usize, m: usize) -> f64 {
         let mut c = 0usize;
         for j in j0..j1 {
             for i in 0..n {
-                let (x, y) = (x0 + (i as f64 + rng.unit()) * dx, y0 + (j as f64 + rng.unit()) * dy);
+                let (x, y) = (
+                    x0 + (i as f64 + rng.unit()) * dx,
+                    y0 + (j as f64 + rng.unit()) * dy,
+                );
                 if brute.free(x, y) {
                     c += 1;
                 }
@@ -89,7 +121,12 @@ fn check_path(room: &Room, r: f64, path: &Path) -> f64 {
     assert_eq!(path.points.last(), Some(&room.goal));
     let mut worst = f64::INFINITY;
     for p in &path.points {
-        assert!(p.x > x0 + r - 1e-9 && p.x < x1 - r + 1e-9 && p.y > y0 + r - 1e-9 && p.y < y1 - r + 1e-9);
+        assert!(
+            p.x > x0 + r - 1e-9
+                && p.x < x1 - r + 1e-9
+                && p.y > y0 + r - 1e-9
+                && p.y < y1 - r + 1e-9
+        );
     }
     let mut len = 0.0;
     for w in path.points.windows(2) {
@@ -98,11 +135,17 @@ fn check_path(room: &Room, r: f64, path: &Path) -> f64 {
         for &(p, q) in &room.walls {
             let d = segment_segment_dist_sq(a, b, p, q).sqrt();
             worst = worst.min(d);
-            assert!(d >= r - 1e-9, "segment {a:?}-{b:?} at {d} from wall {p:?}-{q:?}, r = {r}");
+            assert!(
+                d >= r - 1e-9,
+                "segment {a:?}-{b:?} at {d} from wall {p:?}-{q:?}, r = {r}"
+            );
         }
         let d = seg_poly_dist(a, b, &room.crate_);
         worst = worst.min(d);
-        assert!(d >= r - 1e-9, "segment {a:?}-{b:?} at {d} from the crate, r = {r}");
+        assert!(
+            d >= r - 1e-9,
+            "segment {a:?}-{b:?} at {d} from the crate, r = {r}"
+        );
     }
     assert!((len - path.length).abs() < 1e-12);
     worst
@@ -140,7 +183,11 @@ fn chord_areas_of_the_unit_square() {
     eprintln!("square r=0.5: N=32 {a32:.6}, N=720 {a720:.6}, closed form {exact:.6}");
     assert!((a32 - 3.7804).abs() < 1e-4);
     assert!((a720 - 3.7854).abs() < 1e-4);
-    assert_eq!(inflate_chords(&sq, 0.5, 32).len(), 4 * 9, "8 chords per corner, both arc ends kept");
+    assert_eq!(
+        inflate_chords(&sq, 0.5, 32).len(),
+        4 * 9,
+        "8 chords per corner, both arc ends kept"
+    );
     let mut last = 0.0;
     for n in [4, 8, 16, 32, 64, 128, 720, 4096] {
         let a = inflate_chord_area(&sq, 0.5, n);
@@ -195,7 +242,10 @@ fn free_area_matches_a_fine_grid() {
         for r in RADII {
             let exact = free_area(&room, r);
             let grid = grid_area(&room, r, 2000, 2500);
-            eprintln!("crate {name:<22} r={r:.2}: exact {exact:.6}  grid {grid:.6}  diff {:+.2e}", exact - grid);
+            eprintln!(
+                "crate {name:<22} r={r:.2}: exact {exact:.6}  grid {grid:.6}  diff {:+.2e}",
+                exact - grid
+            );
             assert!((exact - grid).abs() < 0.01, "{name}, r = {r}");
             worst = worst.max((exact - grid).abs());
         }
@@ -228,7 +278,10 @@ fn dragging_the_crate() {
                 let p = v2((i as f64 + 0.5) * dx, 1.6 + (j as f64 + 0.5) * dy);
                 let in_room = p.x > r && p.x < 4.0 - r && p.y > r && p.y < 5.0 - r;
                 let in_crate = in_room && on_wall.crate_.dist_sq_to_point(p) <= r * r;
-                let in_wall = on_wall.walls.iter().any(|&(a, b)| point_segment_dist_sq(p, a, b) <= r * r);
+                let in_wall = on_wall
+                    .walls
+                    .iter()
+                    .any(|&(a, b)| point_segment_dist_sq(p, a, b) <= r * r);
                 if in_crate && in_wall {
                     both += 1;
                 }
@@ -241,7 +294,10 @@ fn dragging_the_crate() {
         if r > 0.0 {
             assert!(a2 > parts + 1e-3);
         } else {
-            assert!((a2 - parts).abs() < 1e-9, "a zero-width wall overlaps nothing");
+            assert!(
+                (a2 - parts).abs() < 1e-9,
+                "a zero-width wall overlaps nothing"
+            );
         }
         assert!((overlap - grid_overlap).abs() < 2e-3);
     }
@@ -253,7 +309,13 @@ fn components_1_1_2() {
     let mut counts = Vec::new();
     for r in [0.0, 0.11, 0.35] {
         let c = free_components(&room, r, 0.02);
-        eprintln!("r={r:.2}: {} components, sizes {:?} ({}×{} nodes)", c.count, c.sizes(), c.nx, c.ny);
+        eprintln!(
+            "r={r:.2}: {} components, sizes {:?} ({}×{} nodes)",
+            c.count,
+            c.sizes(),
+            c.nx,
+            c.ny
+        );
         counts.push(c.count);
         if c.count == 2 {
             assert_ne!(c.label_at(room.start), c.label_at(room.goal));
@@ -275,7 +337,10 @@ fn components_1_1_2() {
 fn closing_radius_is_0_30() {
     let room = Room::preset();
     let c = closing_radius(&room, 1e-6);
-    eprintln!("closing radius {c:.12} (doorway gap {:.12})", doorway_gap(&room));
+    eprintln!(
+        "closing radius {c:.12} (doorway gap {:.12})",
+        doorway_gap(&room)
+    );
     assert!((c - 0.30).abs() < 1e-6);
     assert!((doorway_gap(&room) - 0.6).abs() < 1e-12);
     // The crate dragged above the doorway: the passage is the 0.25 m slot between wall and crate.
@@ -299,7 +364,11 @@ fn closing_radius_is_0_30() {
 fn paths_and_their_clearance() {
     let room = Room::preset();
     // Lengths of the true geodesic (tangent segments and arcs), from an independent tangent construction.
-    let geodesic = [(0.25, 3.6065426445), (0.29, 3.6276422347), (0.299, 3.6385033590)];
+    let geodesic = [
+        (0.25, 3.6065426445),
+        (0.29, 3.6276422347),
+        (0.299, 3.6385033590),
+    ];
     let mut last = 0.0;
     for r in [0.0, 0.05, 0.11, 0.2, 0.25, 0.29, 0.299] {
         let t = Instant::now();
@@ -312,7 +381,11 @@ fn paths_and_their_clearance() {
             p.points.len()
         );
         if r <= 0.2 {
-            assert_eq!(p.points.len(), 2, "the straight line clears everything up to r ≈ 0.222");
+            assert_eq!(
+                p.points.len(),
+                2,
+                "the straight line clears everything up to r ≈ 0.222"
+            );
             assert!((p.length - 13f64.sqrt()).abs() < 1e-12);
         }
         if let Some(&(_, g)) = geodesic.iter().find(|(rr, _)| *rr == r) {
@@ -356,7 +429,10 @@ fn readout_numbers_and_timing() {
         let _ = readout(&room, 0.5 * k as f64 / n as f64);
     }
     let per = t.elapsed() / n;
-    eprintln!("readout: {per:?} per call (debug assertions {})", if cfg!(debug_assertions) { "on" } else { "off" });
+    eprintln!(
+        "readout: {per:?} per call (debug assertions {})",
+        if cfg!(debug_assertions) { "on" } else { "off" }
+    );
     if !cfg!(debug_assertions) {
         assert!(per.as_secs_f64() < 0.020);
     }
@@ -367,7 +443,11 @@ fn bad_inputs() {
     let room = Room::preset();
     for r in [f64::NAN, -0.1, f64::INFINITY, f64::NEG_INFINITY, 2.5, 1e300] {
         let e = try_readout(&room, r).unwrap_err();
-        assert!(e.to_string().starts_with("radius must be a finite number between 0 and 2 m"), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("radius must be a finite number between 0 and 2 m"),
+            "{e}"
+        );
         let ro = readout(&room, r);
         assert!(ro.free_area.is_finite() && ro.free_area >= 0.0);
     }
@@ -429,7 +509,10 @@ fn seeded_sweep_of_crate_positions_and_radii() {
         let exact = free_area(&room, r);
         let grid = grid_area(&room, r, 800, 1000);
         worst = worst.max((exact - grid).abs());
-        assert!((exact - grid).abs() < 0.02, "crate at {c:?}, r = {r}: exact {exact}, grid {grid}");
+        assert!(
+            (exact - grid).abs() < 0.02,
+            "crate at {c:?}, r = {r}: exact {exact}, grid {grid}"
+        );
         let ro = readout(&room, r);
         assert_eq!(ro.path_exists, r < ro.closing_radius);
         if let Some(p) = shortest_path(&room, r) {
@@ -437,8 +520,15 @@ fn seeded_sweep_of_crate_positions_and_radii() {
         }
         let comps = free_components(&room, r, 0.02);
         // Away from the closing radius the lattice and the exact criterion agree.
-        if (r - ro.closing_radius).abs() > 0.02 && comps.label_at(room.start) > 0 && comps.label_at(room.goal) > 0 {
-            assert_eq!(comps.label_at(room.start) == comps.label_at(room.goal), ro.path_exists, "crate {c:?} r {r}");
+        if (r - ro.closing_radius).abs() > 0.02
+            && comps.label_at(room.start) > 0
+            && comps.label_at(room.goal) > 0
+        {
+            assert_eq!(
+                comps.label_at(room.start) == comps.label_at(room.goal),
+                ro.path_exists,
+                "crate {c:?} r {r}"
+            );
         }
     }
     eprintln!("sweep: worst |exact − jittered grid(800×1000)| {worst:.2e} m²");
@@ -459,7 +549,10 @@ fn coincident_boundaries() {
         for r in [0.0, 0.1, 0.25, 0.5] {
             let exact = free_area(&room, r);
             let grid = grid_area(&room, r, 2000, 2500);
-            eprintln!("{name:<32} r={r:.2}: exact {exact:.6} grid {grid:.6} diff {:+.1e}", exact - grid);
+            eprintln!(
+                "{name:<32} r={r:.2}: exact {exact:.6} grid {grid:.6} diff {:+.1e}",
+                exact - grid
+            );
             assert!((exact - grid).abs() < 0.002, "{name}, r = {r}");
         }
     }
