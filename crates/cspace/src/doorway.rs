@@ -1386,7 +1386,10 @@ mod tests {
             let full = readout_full(&room, r);
             assert_eq!(full.components, free_components(&room, r, READOUT_CELL));
             assert_eq!(full.path, shortest_path(&room, r));
-            assert_eq!(full.readout.path_length, full.path.as_ref().map(|p| p.length));
+            assert_eq!(
+                full.readout.path_length,
+                full.path.as_ref().map(|p| p.length)
+            );
             assert_eq!(full.readout.free_components, full.components.count);
         }
     }

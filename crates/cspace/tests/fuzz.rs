@@ -10,7 +10,10 @@ use cspace::star::{minkowski_bruteforce, star};
 use cspace::{v2, Arm, ConvexPolygon, Scene, Vec2};
 
 fn budget() -> usize {
-    std::env::var("CSPACE_FUZZ_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(20_000)
+    std::env::var("CSPACE_FUZZ_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20_000)
 }
 
 /// A number that is usually ordinary and sometimes hostile.
@@ -39,12 +42,22 @@ fn finite(rng: &mut SplitMix64) -> f64 {
 
 fn maybe_polygon(rng: &mut SplitMix64, hostile: bool) -> Vec<Vec2> {
     let n = rng.int(0, 9);
-    (0..n).map(|_| if hostile { v2(wild(rng), wild(rng)) } else { v2(finite(rng), finite(rng)) }).collect()
+    (0..n)
+        .map(|_| {
+            if hostile {
+                v2(wild(rng), wild(rng))
+            } else {
+                v2(finite(rng), finite(rng))
+            }
+        })
+        .collect()
 }
 
 fn convex(rng: &mut SplitMix64) -> ConvexPolygon {
     loop {
-        let pts: Vec<Vec2> = (0..rng.int(3, 12)).map(|_| v2(finite(rng), finite(rng))).collect();
+        let pts: Vec<Vec2> = (0..rng.int(3, 12))
+            .map(|_| v2(finite(rng), finite(rng)))
+            .collect();
         if let Ok(p) = cspace::polygon::convex_hull(&pts) {
             return p;
         }
@@ -81,11 +94,18 @@ fn scene_parser_never_panics() {
         if let Ok(s) = Scene::from_json(&text) {
             ok += 1;
             // Whatever parses is valid: a raster of it must not panic either (at a small size).
-            let small = Scene { n1: 16, n2: 16, ..s };
+            let small = Scene {
+                n1: 16,
+                n2: 16,
+                ..s
+            };
             let _ = cspace::raster::rasterize_fast(&small, 0.0);
         }
     }
-    eprintln!("{} byte strings parsed without panic ({ok} valid scenes)", budget());
+    eprintln!(
+        "{} byte strings parsed without panic ({ok} valid scenes)",
+        budget()
+    );
 }
 
 #[test]
@@ -111,21 +131,49 @@ fn geometry_never_panics_and_stays_finite() {
         assert!(s.polygon.area().is_finite());
         let _ = minkowski_bruteforce(&a, theta, &b);
         let out = gjk(&Rounded::polygon(&a), &Rounded::polygon(&b));
-        assert!(out.distance.is_finite() && out.distance >= 0.0, "gjk distance {}", out.distance);
-        let seg = Rounded::new(Shape::Segment(v2(wild(&mut rng), wild(&mut rng)), v2(finite(&mut rng), finite(&mut rng))), wild(&mut rng));
+        assert!(
+            out.distance.is_finite() && out.distance >= 0.0,
+            "gjk distance {}",
+            out.distance
+        );
+        let seg = Rounded::new(
+            Shape::Segment(
+                v2(wild(&mut rng), wild(&mut rng)),
+                v2(finite(&mut rng), finite(&mut rng)),
+            ),
+            wild(&mut rng),
+        );
         let _ = gjk(&seg, &Rounded::polygon(&b));
         let _ = contact_table(&a, (finite(&mut rng), finite(&mut rng), theta), &b);
         if k % 50 == 0 {
             // Rasterizers on a small grid, both engines, any arm.
             let l1 = rng.range(0.0, 2.0);
             let l2 = rng.range(0.0, 2.0);
-            let r = if rng.unit() < 0.3 { 0.0 } else { rng.range(0.0, 0.5) };
+            let r = if rng.unit() < 0.3 {
+                0.0
+            } else {
+                rng.range(0.0, 0.5)
+            };
             if let Ok(arm) = Arm::try_new(vec![l1.max(1e-6), l2.max(1e-6)], r) {
                 let grid = TorusGrid::new(rng.int(8, 40), rng.int(8, 40));
                 let mut out = BitGrid::new(grid.n1, grid.n2);
                 rasterize_obstacle_fast(&arm, r, &b, grid, &RowTrig::new(grid.n1), &mut out);
-                let scene = Scene::try_new(arm, vec![cspace::Obstacle { name: "b".into(), polygon: b.clone() }], grid.n1, grid.n2, None).unwrap();
-                assert_eq!(out, rasterize_per_cell(&scene, 0.0), "fast == per-cell on fuzzed geometry");
+                let scene = Scene::try_new(
+                    arm,
+                    vec![cspace::Obstacle {
+                        name: "b".into(),
+                        polygon: b.clone(),
+                    }],
+                    grid.n1,
+                    grid.n2,
+                    None,
+                )
+                .unwrap();
+                assert_eq!(
+                    out,
+                    rasterize_per_cell(&scene, 0.0),
+                    "fast == per-cell on fuzzed geometry"
+                );
             }
         }
         if k % 500 == 0 {

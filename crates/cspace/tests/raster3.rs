@@ -8,11 +8,23 @@ fn zero_third_link_slice_is_the_two_link_grid() {
     for name in ["micro", "lab"] {
         let s = presets::scene(name).unwrap();
         let n = 120;
-        let s2 = Scene { n1: n, n2: n, ..s.clone() };
-        let arm3 = Arm::try_new(vec![s.arm.lengths()[0], s.arm.lengths()[1], 0.0], s.arm.radius()).unwrap();
+        let s2 = Scene {
+            n1: n,
+            n2: n,
+            ..s.clone()
+        };
+        let arm3 = Arm::try_new(
+            vec![s.arm.lengths()[0], s.arm.lengths()[1], 0.0],
+            s.arm.radius(),
+        )
+        .unwrap();
         let t3 = rasterize3_fast(&arm3, arm3.radius(), &s, [n, n, 16]).unwrap();
         let k0 = (0..16).find(|&k| cell_angle(16, k) == 0.0).unwrap();
-        assert_eq!(t3.slice(k0), rasterize_per_cell(&s2, 0.0), "{name}: θ3 = 0 slice with L3 = 0");
+        assert_eq!(
+            t3.slice(k0),
+            rasterize_per_cell(&s2, 0.0),
+            "{name}: θ3 = 0 slice with L3 = 0"
+        );
     }
 }
 
