@@ -167,7 +167,8 @@ impl LensModel {
             qdot: qd,
             grab: LensGrab::None,
         };
-        m.set_lengths(l[0], l[1]).expect("the preset's lengths are valid");
+        m.set_lengths(l[0], l[1])
+            .expect("the preset's lengths are valid");
         m
     }
 
@@ -417,9 +418,7 @@ impl LensModel {
         if norm(p - elbow) <= 1.6 * slack {
             return LensGrab::Elbow;
         }
-        let near = |a: Vec2, b: Vec2| {
-            cspace::math::point_segment_dist_sq(p, a, b) <= slack * slack
-        };
+        let near = |a: Vec2, b: Vec2| cspace::math::point_segment_dist_sq(p, a, b) <= slack * slack;
         if near(elbow, tip) {
             LensGrab::Link2
         } else if near(base, elbow) && norm(p - base) > slack {
@@ -902,12 +901,26 @@ impl Lens {
             let sg = sweep.signum();
             // Screen tangent of a counterclockwise (world) turn at angle a: (−sin a, −cos a).
             let (tx, ty) = (-sg * sin(a1), -sg * cos(a1));
-            arrow(ctx, (ex - 9.0 * tx, ey - 9.0 * ty), (ex, ey), FORCE_CSS, 3.0, 10.0);
+            arrow(
+                ctx,
+                (ex - 9.0 * tx, ey - 9.0 * ty),
+                (ex, ey),
+                FORCE_CSS,
+                3.0,
+                10.0,
+            );
         }
         let (lx, ly) = at(a0 + sweep / 2.0 + PI);
         let (lx, ly) = (cx + 1.9 * (lx - cx), cy + 1.9 * (ly - cy));
         ctx.set_text_align("center");
-        label(ctx, &format!("{name} = {tau:.3}"), lx, ly + 4.0, FORCE_CSS, self.ws.w)
+        label(
+            ctx,
+            &format!("{name} = {tau:.3}"),
+            lx,
+            ly + 4.0,
+            FORCE_CSS,
+            self.ws.w,
+        )
     }
 
     fn paint_workspace(&self, ctx: &Ctx) -> R {
@@ -987,7 +1000,33 @@ impl Lens {
         ctx.stroke();
         // Its semi-axes σ1 (solid) and σ2 (dashed), labelled.
         ctx.set_line_width(1.5);
+        // A σ2 axis too short to carry its own label (near a singularity) shares σ1's.
+        let thin = s2 * k * s < 10.0;
+        // Each σ label goes at the end of its axis farther from what else is drawn there: the column arrow heads,
+        // link 2 arriving at the tip, the force head, and the label placed before it.
+        let mut avoid: Vec<(f64, f64)> = vec![
+            self.s(tip + Vector2::new(j[(0, 0)], j[(1, 0)]) * k),
+            self.s(tip + Vector2::new(j[(0, 1)], j[(1, 1)]) * k),
+        ];
+        let l2 = elbow - tip;
+        if norm(l2) > 1e-12 {
+            avoid.push(self.s(tip + l2 * (30.0 / s / norm(l2)).min(1.0)));
+        }
+        if m.transpose {
+            avoid.push(self.s(m.force_head()));
+        }
+        let clear = |p: (f64, f64), avoid: &[(f64, f64)]| {
+            avoid
+                .iter()
+                .map(|a| (a.0 - p.0).hypot(a.1 - p.1))
+                .fold(f64::INFINITY, f64::min)
+        };
         for (u, sg, name, dashed) in [(u1, s1, "σ1", false), (u2, s2, "σ2", true)] {
+            let text = match (dashed, thin) {
+                (false, true) => format!("σ1 = {s1:.3}, σ2 = {s2:.3}"),
+                (true, true) => String::new(),
+                _ => format!("{name} = {sg:.3}"),
+            };
             let (ax, ay) = self.s(tip - u * (sg * k));
             let (bx, by) = self.s(tip + u * (sg * k));
             if dashed {
@@ -999,10 +1038,10 @@ impl Lens {
             ctx.line_to(bx, by);
             ctx.stroke();
             no_dash(ctx)?;
-            // Label beyond the end of the axis that points away from link 2 (so the arm never covers it),
-            // pushed out along the axis and aligned away from the ellipse.
-            let away = u.dot(&(tip - elbow)) >= 0.0;
-            let (ex, ey, dir) = if away { (bx, by, u) } else { (ax, ay, -u) };
+            // Pushed out along the axis and aligned away from the ellipse.
+            let plus = clear((bx, by), &avoid) >= clear((ax, ay), &avoid) - 1e-9;
+            let (ex, ey, dir) = if plus { (bx, by, u) } else { (ax, ay, -u) };
+            avoid.push((ex, ey));
             ctx.set_text_align(if dir.x > 0.3 {
                 "left"
             } else if dir.x < -0.3 {
@@ -1012,7 +1051,9 @@ impl Lens {
             });
             let off = if dir.x.abs() > 0.3 { 8.0 } else { 14.0 };
             let (ox, oy) = (dir.x * off, -dir.y * off + 4.0);
-            label(ctx, &format!("{name} = {sg:.3}"), ex + ox, ey + oy, TEAL_CSS, w)?;
+            if !text.is_empty() {
+                label(ctx, &text, ex + ox, ey + oy, TEAL_CSS, w)?;
+            }
         }
         // The arm.
         ctx.set_line_cap("round");
@@ -1041,7 +1082,10 @@ impl Lens {
             (Vector2::new(j[(0, 1)], j[(1, 1)]), COL2_CSS, "J·e2"),
         ];
         let mut v_named = false;
-        for (side, (c, color, name)) in [1.0, -1.0].into_iter().zip(cols) {
+        let (c1, c2) = (cols[0].0, cols[1].0);
+        // Nearly parallel columns (close to a singularity) would put both labels in one place.
+        let parallel = (c1.x * c2.y - c1.y * c2.x).abs() < 0.4 * c1.norm() * c2.norm();
+        for (idx, (c, color, name)) in cols.into_iter().enumerate() {
             let (ex, ey) = self.s(tip + c * k);
             arrow(ctx, (tx, ty), (ex, ey), color, 2.5, 11.0);
             let same = (v - c).norm() * k * s < 1.0;
@@ -1050,19 +1094,26 @@ impl Lens {
             if n * k * s < 2.0 {
                 continue;
             }
-            // Beside the arrow head: column 1 on its left, column 2 on its right, so parallel columns (at a
-            // singularity) keep their labels apart. Screen offset of the world normal (−c.y, c.x)·side.
-            let (nx, ny) = (-c.y / n * side, -c.x / n * side);
+            // Just beyond the arrow head, along the arrow; column 2 steps aside when the columns are parallel.
             let (ax, ay) = (c.x / n, -c.y / n);
-            ctx.set_text_align(if nx > 0.3 {
+            ctx.set_text_align(if ax > 0.3 {
                 "left"
-            } else if nx < -0.3 {
+            } else if ax < -0.3 {
                 "right"
             } else {
                 "center"
             });
-            let text = if same { format!("{name} = ẋ") } else { name.to_string() };
-            let (lx, ly) = (ex - 8.0 * ax + 12.0 * nx, ey - 8.0 * ay + 12.0 * ny + 4.0);
+            let lift = if ax.abs() <= 0.3 { 6.0 * ay } else { 0.0 };
+            let (mut lx, mut ly) = (ex + 8.0 * ax, ey + 8.0 * ay + 4.0 + lift);
+            if parallel && idx == 1 {
+                lx += 16.0 * ay;
+                ly -= 16.0 * ax;
+            }
+            let text = if same {
+                format!("{name} = ẋ")
+            } else {
+                name.to_string()
+            };
             label(ctx, &text, lx, ly, color, w)?;
         }
         if v.norm() * k * s > 2.0 {
@@ -1073,7 +1124,14 @@ impl Lens {
             if !v_named {
                 let n = v.norm();
                 ctx.set_text_align(if v.x >= 0.0 { "left" } else { "right" });
-                label(ctx, "ẋ = J q̇", ex + 7.0 * v.x / n, ey - 7.0 * v.y / n + 4.0, INK_CSS, w)?;
+                label(
+                    ctx,
+                    "ẋ = J q̇",
+                    ex + 7.0 * v.x / n,
+                    ey - 7.0 * v.y / n + 4.0,
+                    INK_CSS,
+                    w,
+                )?;
             }
         }
         // Jᵀ mode: the unit force and the torques that balance it.
@@ -1090,7 +1148,14 @@ impl Lens {
             ctx.stroke();
             let f = m.force();
             ctx.set_text_align(if f.x >= 0.0 { "left" } else { "right" });
-            label(ctx, "f (1 N)", hx + 10.0 * f.x, hy - 10.0 * f.y - 8.0, FORCE_CSS, w)?;
+            label(
+                ctx,
+                "f (1 N)",
+                hx + 10.0 * f.x,
+                hy - 10.0 * f.y - 8.0,
+                FORCE_CSS,
+                w,
+            )?;
             let th = m.q();
             self.torque_arc(ctx, base, th.th1(), r.torques[0], 26.0, "τ1")?;
             self.torque_arc(ctx, elbow, th.th1() + th.th2(), r.torques[1], 20.0, "τ2")?;
@@ -1100,7 +1165,10 @@ impl Lens {
         ctx.set_font("600 13px system-ui, sans-serif");
         let (text, color) = match (r.singular, r.near_singular) {
             (true, _) => (
-                format!("singular: the arm is {}", r.singular_kind.as_deref().unwrap_or("")),
+                format!(
+                    "singular: the arm is {}",
+                    r.singular_kind.as_deref().unwrap_or("")
+                ),
                 SINGULAR_CSS,
             ),
             (false, true) => ("nearly singular".to_string(), SINGULAR_CSS),
@@ -1108,10 +1176,7 @@ impl Lens {
         };
         label(ctx, &text, 10.0, 20.0, color, w)?;
         ctx.set_font("12px system-ui, sans-serif");
-        let mut legend = format!(
-            "grid {step} m · ellipse: 1 m/s drawn as {:.2} m",
-            k
-        );
+        let mut legend = format!("grid {step} m · ellipse: 1 m/s drawn as {:.2} m", k);
         if m.transpose {
             legend.push_str(&format!(" · force: 1 N drawn as {:.2} m", m.force_scale()));
         }
@@ -1174,8 +1239,22 @@ impl Lens {
         }
         ctx.set_text_align("left");
         let (_, y0) = ch.to_screen(0.0, 0.0);
-        label(ctx, "θ2 = 0: straight", ch.left + 4.0, y0 - 5.0, SINGULAR_CSS, w)?;
-        label(ctx, "θ2 = ±180°: folded", ch.left + 4.0, ch.top + 14.0, SINGULAR_CSS, w)?;
+        label(
+            ctx,
+            "θ2 = 0: straight",
+            ch.left + 4.0,
+            y0 - 5.0,
+            SINGULAR_CSS,
+            w,
+        )?;
+        label(
+            ctx,
+            "θ2 = ±180°: folded",
+            ch.left + 4.0,
+            ch.top + 14.0,
+            SINGULAR_CSS,
+            w,
+        )?;
         // q.
         let r = m.readout();
         let (x, y) = ch.to_screen(r.q[0], r.q[1]);
@@ -1214,9 +1293,9 @@ mod tests {
         assert_eq!(r.q, [45.0, 90.0]);
         let s = core::f64::consts::SQRT_2;
         let want = [[-s, -s / 2.0], [0.0, -s / 2.0]];
-        for i in 0..2 {
-            for k in 0..2 {
-                close(r.j[i][k], want[i][k], 1e-12, "J");
+        for (row, want_row) in r.j.iter().zip(want) {
+            for (x, w) in row.iter().zip(want_row) {
+                close(*x, w, 1e-12, "J");
             }
         }
         close(r.det, 1.0, 1e-12, "det");
@@ -1236,9 +1315,18 @@ mod tests {
             let r = m.readout();
             assert_eq!(format!("{:.3}", r.sigma1), "2.228", "σ1 at θ1 = {t1}");
             assert_eq!(format!("{:.3}", r.sigma2), "0.078", "σ2 at θ1 = {t1}");
-            assert_eq!(format!("{:.1}", r.ratio.unwrap()), "28.6", "ratio at θ1 = {t1}");
+            assert_eq!(
+                format!("{:.1}", r.ratio.unwrap()),
+                "28.6",
+                "ratio at θ1 = {t1}"
+            );
             close(r.sigma1 * r.sigma2, rad(10.0).sin(), 1e-12, "σ1σ2");
-            close(r.sigma1 * r.sigma1 + r.sigma2 * r.sigma2, 4.9696, 5e-5, "σ1²+σ2²");
+            close(
+                r.sigma1 * r.sigma1 + r.sigma2 * r.sigma2,
+                4.9696,
+                5e-5,
+                "σ1²+σ2²",
+            );
             assert!(r.near_singular && !r.singular);
         }
     }
@@ -1252,7 +1340,12 @@ mod tests {
             m.set_lengths(l1, l2).unwrap();
             m.set_q(T2::new(rng.range(-PI, PI), rng.range(-PI, PI)));
             let r = m.readout();
-            close(r.det, l1 * l2 * sin(m.q().th2()), 1e-12 * (1.0 + l1 * l2), "det");
+            close(
+                r.det,
+                l1 * l2 * sin(m.q().th2()),
+                1e-12 * (1.0 + l1 * l2),
+                "det",
+            );
             close(r.det, r.l1l2_sin_theta2, 1e-12 * (1.0 + l1 * l2), "beside");
             close(r.sigma1 * r.sigma2, r.manipulability, 1e-9, "σ1σ2 = |det|");
             assert!(r.sigma1 >= r.sigma2);
@@ -1291,9 +1384,11 @@ mod tests {
         let mut m = LensModel::new();
         m.transpose = true;
         for _ in 0..500 {
-            m.set_lengths(rng.range(0.2, 2.0), rng.range(0.2, 2.0)).unwrap();
+            m.set_lengths(rng.range(0.2, 2.0), rng.range(0.2, 2.0))
+                .unwrap();
             m.set_q(T2::new(rng.range(-PI, PI), rng.range(-PI, PI)));
-            m.set_qdot(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)).unwrap();
+            m.set_qdot(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0))
+                .unwrap();
             m.set_force_angle(rng.range(-PI, PI));
             let r = m.readout();
             let j = m.jacobian();
@@ -1315,8 +1410,18 @@ mod tests {
         let u_long = unit(rad(r.force_ellipse.angle_deg));
         let u_short = unit(rad(r.ellipse_angle_deg));
         // A force along the long axis needs the least torque: ‖Jᵀ u‖ = σ2.
-        close((j.transpose() * u_long).norm(), r.sigma2, 1e-12, "‖Jᵀ u_long‖");
-        close((j.transpose() * u_short).norm(), r.sigma1, 1e-12, "‖Jᵀ u_short‖");
+        close(
+            (j.transpose() * u_long).norm(),
+            r.sigma2,
+            1e-12,
+            "‖Jᵀ u_long‖",
+        );
+        close(
+            (j.transpose() * u_short).norm(),
+            r.sigma1,
+            1e-12,
+            "‖Jᵀ u_short‖",
+        );
         close(r.force_ellipse.long.unwrap(), 1.0 / r.sigma2, 1e-12, "1/σ2");
         assert!(r.force_ellipse.long.unwrap() > r.force_ellipse.short);
         m.set_q_deg(20.0, 0.0).unwrap();
@@ -1351,7 +1456,12 @@ mod tests {
             let p = tip + dir * (0.04 * k as f64);
             assert!(m.drag(p));
             let r = m.readout();
-            assert!(r.sigma2 <= last + 1e-12, "σ2 decreases: {} then {}", last, r.sigma2);
+            assert!(
+                r.sigma2 <= last + 1e-12,
+                "σ2 decreases: {} then {}",
+                last,
+                r.sigma2
+            );
             last = r.sigma2;
             if norm(p) < 2.0 {
                 close(norm(m.joints()[2] - p), 0.0, 1e-9, "IK reaches the pointer");
@@ -1380,14 +1490,24 @@ mod tests {
         assert_eq!(m.down(mid, 0.05), LensGrab::Link2);
         let e = m.joints()[1];
         m.drag(e + v2(1.0, 0.0));
-        close(m.q().th2(), -FRAC_PI_2, 1e-12, "link 2 points at the pointer");
+        close(
+            m.q().th2(),
+            -FRAC_PI_2,
+            1e-12,
+            "link 2 points at the pointer",
+        );
         assert!(!m.elbow_up);
         m.release();
         m.set_q_deg(45.0, 90.0).unwrap();
         let before = m.joints()[2];
         assert!((before - tip).norm() < 1e-12);
         m.toggle_elbow();
-        close(norm(m.joints()[2] - before), 0.0, 1e-12, "flip keeps the tip");
+        close(
+            norm(m.joints()[2] - before),
+            0.0,
+            1e-12,
+            "flip keeps the tip",
+        );
         close(m.q().th2(), -FRAC_PI_2, 1e-12, "flip negates θ2");
         m.transpose = true;
         let head = m.force_head();
@@ -1430,7 +1550,14 @@ mod tests {
             let e = m.set_theta_text(which, s).unwrap_err();
             assert!(e.contains("angle in degrees"), "{e}");
         }
-        for s in ["[1]", "[1, -1]", "1, 1", "[1, 1, 1]", "[0, 1]", "[\"a\", 1]"] {
+        for s in [
+            "[1]",
+            "[1, -1]",
+            "1, 1",
+            "[1, 1, 1]",
+            "[0, 1]",
+            "[\"a\", 1]",
+        ] {
             let e = m.set_lengths_text(s).unwrap_err();
             assert!(e.contains("two positive link lengths"), "{s}: {e}");
         }
@@ -1443,7 +1570,10 @@ mod tests {
         m.set_theta_text(1, " 30 ").unwrap();
         m.set_transpose_text(Some("")).unwrap();
         let r = m.readout();
-        assert_eq!((r.lengths, r.q, r.transpose), ([1.5, 0.5], [45.0, 30.0], true));
+        assert_eq!(
+            (r.lengths, r.q, r.transpose),
+            ([1.5, 0.5], [45.0, 30.0], true)
+        );
         m.set_transpose_text(None).unwrap();
         assert!(!m.readout().transpose);
     }

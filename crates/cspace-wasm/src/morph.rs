@@ -338,7 +338,8 @@ impl MorphModel {
         let ls = self.scene.arm.lengths();
         let (l1, l2) = (ls[0], ls[1]);
         let d = norm(p);
-        let (lo, hi) = ((l1 - l2).abs() + 1e-9, l1 + l2 - 1e-9);
+        let lo = (l1 - l2).abs() + 1e-9;
+        let hi = (l1 + l2 - 1e-9).max(lo);
         let target = if d < 1e-12 {
             v2(lo.max(1e-6), 0.0)
         } else {
@@ -553,6 +554,13 @@ mod tests {
         // A far point is pulled onto the reach circle.
         assert!(m.move_tip_to(v2(10.0, 0.0)));
         assert!((m.scene.arm.tip(&m.q.angles()).norm() - 2.0).abs() < 1e-6);
+        // A vanishing link never makes the annulus bounds cross (f64::clamp would panic).
+        let tiny = r#"{"arm": {"lengths": [1, 1e-12]}, "obstacles": []}"#;
+        let mut t = MorphModel::new(cspace::Scene::from_json(tiny).unwrap());
+        for p in [v2(0.0, 0.0), v2(3.0, 1.0), v2(1.0, 0.0), v2(f64::NAN, 1.0)] {
+            t.move_tip_to(p);
+            assert!(t.q.th1().is_finite() && t.q.th2().is_finite());
+        }
     }
 
     #[test]

@@ -43,17 +43,22 @@ fn close(a: f64, b: f64, tol: f64, what: &str) {
 fn choset_example() {
     let l = Lens::new();
     let r = read(&l);
-    assert_eq!((r.q, r.lengths, r.qdot), ([45.0, 90.0], [1.0, 1.0], [1.0, 0.0]));
+    assert_eq!(
+        (r.q, r.lengths, r.qdot),
+        ([45.0, 90.0], [1.0, 1.0], [1.0, 0.0])
+    );
     let s = core::f64::consts::SQRT_2;
     let want = [[-s, -s / 2.0], [0.0, -s / 2.0]];
-    for i in 0..2 {
-        for k in 0..2 {
-            close(r.j[i][k], want[i][k], 1e-12, "J");
+    for (row, want_row) in r.j.iter().zip(want) {
+        for (x, w) in row.iter().zip(want_row) {
+            close(*x, w, 1e-12, "J");
         }
     }
     close(r.det, 1.0, 1e-12, "det J");
     close(r.l1l2_sin_theta2, 1.0, 1e-12, "L1 L2 sin θ2");
-    close(r.tip_velocity[0], -1.414_213_562_373_095, 1e-12, "J·(1,0) x");
+    // J·(1, 0) = (−√2, 0) = (−1.4142, 0): the shoulder alone moves the tip straight left.
+    close(r.tip_velocity[0], -s, 1e-12, "J·(1,0) x");
+    assert_eq!(format!("{:.4}", r.tip_velocity[0]), "-1.4142");
     close(r.tip_velocity[1], 0.0, 1e-12, "J·(1,0) y");
     assert!(!r.singular && r.singular_kind.is_none());
 }
@@ -68,7 +73,12 @@ fn ten_degrees_for_several_theta1() {
         assert_eq!(format!("{:.3}", r.sigma1), "2.228", "θ1 = {t1}");
         assert_eq!(format!("{:.3}", r.sigma2), "0.078", "θ1 = {t1}");
         assert_eq!(format!("{:.1}", r.ratio.unwrap()), "28.6", "θ1 = {t1}");
-        close(r.manipulability, 0.173_648_177_666_930_3, 1e-12, "σ1σ2 = sin 10°");
+        close(
+            r.manipulability,
+            0.173_648_177_666_930_3,
+            1e-12,
+            "σ1σ2 = sin 10°",
+        );
     }
 }
 
@@ -87,9 +97,17 @@ fn det_is_l1_l2_sin_theta2_on_seeded_arms() {
         assert_eq!(r.lengths, [l1, l2]);
         let tol = 1e-12 * (1.0 + l1 * l2);
         close(r.det, l1 * l2 * sin(rad(b)), tol, "det J = L1 L2 sin θ2");
-        close(r.det, r.l1l2_sin_theta2, tol, "the two printed side by side");
+        close(
+            r.det,
+            r.l1l2_sin_theta2,
+            tol,
+            "the two printed side by side",
+        );
         // And the handle's J is the core's J.
-        let j = jacobian2(&cspace::Arm::try_new(vec![l1, l2], 0.0).unwrap(), [rad(a), rad(b)]);
+        let j = jacobian2(
+            &cspace::Arm::try_new(vec![l1, l2], 0.0).unwrap(),
+            [rad(a), rad(b)],
+        );
         close(r.j[0][0], j[(0, 0)], 1e-12, "J00");
         close(r.j[1][1], j[(1, 1)], 1e-12, "J11");
     }
@@ -133,8 +151,18 @@ fn torques_obey_the_power_identity() {
         let r = read(&l);
         assert!(r.transpose);
         // τ = Jᵀ f entry by entry, and τ·q̇ = f·(J q̇).
-        close(r.torques[0], r.j[0][0] * r.force[0] + r.j[1][0] * r.force[1], 1e-12, "τ1");
-        close(r.torques[1], r.j[0][1] * r.force[0] + r.j[1][1] * r.force[1], 1e-12, "τ2");
+        close(
+            r.torques[0],
+            r.j[0][0] * r.force[0] + r.j[1][0] * r.force[1],
+            1e-12,
+            "τ1",
+        );
+        close(
+            r.torques[1],
+            r.j[0][1] * r.force[0] + r.j[1][1] * r.force[1],
+            1e-12,
+            "τ2",
+        );
         let tq = r.torques[0] * r.qdot[0] + r.torques[1] * r.qdot[1];
         let fv = r.force[0] * r.tip_velocity[0] + r.force[1] * r.tip_velocity[1];
         close(tq, fv, 1e-12, "power");
@@ -151,5 +179,8 @@ fn bad_values_are_refused_and_the_state_kept() {
     assert!(l.set_transpose(Some("maybe".into())).is_err());
     assert!(l.set_qdot_text("fast").is_err());
     let r = read(&l);
-    assert_eq!((r.q, r.lengths, r.transpose), ([45.0, 90.0], [1.0, 1.0], false));
+    assert_eq!(
+        (r.q, r.lengths, r.transpose),
+        ([45.0, 90.0], [1.0, 1.0], false)
+    );
 }
