@@ -175,6 +175,20 @@ export class MinkowskiStudio extends CspaceElement {
     this.act((m) => m.setPose(Number(p[0]), Number(p[1])));
   }
 
+  /** The state a permalink carries (with the `permalink` attribute): both bodies, the heading, the pose, the mode. */
+  linkState() {
+    const r = this._readout;
+    return r ? { robot: r.robot, obstacle: r.obstacle, theta: r.theta, pose: r.pose, mode: r.mode } : null;
+  }
+
+  applyLinkState(state) {
+    if (Array.isArray(state.robot)) this._handle.setRobot(JSON.stringify(state.robot));
+    if (Array.isArray(state.obstacle)) this._handle.setObstacle(JSON.stringify(state.obstacle));
+    if (state.theta != null) this._handle.setTheta(Number(state.theta));
+    if (Array.isArray(state.pose) && state.pose.length === 2) this._handle.setPose(Number(state.pose[0]), Number(state.pose[1]));
+    if (typeof state.mode === 'string') this._handle.setMode(state.mode);
+  }
+
   /** Where a world point (metres) is on the plane canvas, in CSS pixels relative to the canvas. */
   worldToScreen(x, y) {
     return this._handle ? Array.from(this._handle.worldToScreen(x, y)) : null;
@@ -419,6 +433,11 @@ export class MinkowskiStudio extends CspaceElement {
     lines.push(`QO(${degs(r.theta)}) has ${r.vertexCount} vertices and area ${num(r.area, 3)} m²; the brute-force hull of all o_j − r_i ${r.bruteForceAgrees ? 'agrees: the same polygon' : 'does not agree'}.`);
     const sep = r.separating ? `${r.separating} is violated (${signed(r.contacts.find((c) => c.label === r.separating).value)}): no collision, and that line proves it` : 'every one holds: collision';
     lines.push(`Robot at (${num(r.pose[0])}, ${num(r.pose[1])}), θ = ${degs(r.theta)}: ${r.contacts.length} applicable contacts; ${sep}.`);
-    this.readoutBox.replaceChildren(...lines.map((t) => h('p', { text: t })));
+    // Rewrite the live region only when its words change, so hovering does not make a screen reader repeat itself.
+    const said = lines.join('\n');
+    if (said !== this._said) {
+      this._said = said;
+      this.readoutBox.replaceChildren(...lines.map((t) => h('p', { text: t })));
+    }
   }
 }

@@ -22,6 +22,22 @@ pub const SLICES: usize = 24;
 pub const AGREE_TOL: f64 = 1e-9;
 /// Poses and vertices are kept within ±this many metres.
 const LIMIT: f64 = 1e3;
+/// The most vertices a body may have: every merge step is listed and drawn, and the brute-force twin is n_R · n_W.
+pub const MAX_VERTICES: usize = 64;
+/// Headings are accepted in ±this many degrees (and wrapped into [−180°, 180°]).
+pub const THETA_LIMIT_DEG: f64 = 3600.0;
+
+/// A body from its vertex list, with the reason when it is not one.
+fn body_polygon(what: &str, verts: &[[f64; 2]]) -> Result<ConvexPolygon, String> {
+    if verts.len() > MAX_VERTICES {
+        return Err(format!(
+            "{what} has {} vertices; the studio takes at most {MAX_VERTICES}, so that every merge step can be shown",
+            verts.len()
+        ));
+    }
+    ConvexPolygon::try_new(verts.iter().map(|a| v2(a[0], a[1])).collect())
+        .map_err(|e| format!("{what} {e}"))
+}
 
 /// The widget's three views.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -452,8 +468,7 @@ impl StudioModel {
     /// # Errors
     /// The polygon's reason, prefixed "robot"; the previous robot stays.
     pub fn set_robot(&mut self, verts: &[[f64; 2]]) -> Result<(), String> {
-        let p = ConvexPolygon::try_new(verts.iter().map(|a| v2(a[0], a[1])).collect())
-            .map_err(|e| format!("robot {e}"))?;
+        let p = body_polygon("robot", verts)?;
         self.robot = p;
         self.recompute(true);
         Ok(())
@@ -464,8 +479,7 @@ impl StudioModel {
     /// # Errors
     /// The polygon's reason, prefixed "obstacle"; the previous obstacle stays.
     pub fn set_obstacle(&mut self, verts: &[[f64; 2]]) -> Result<(), String> {
-        let p = ConvexPolygon::try_new(verts.iter().map(|a| v2(a[0], a[1])).collect())
-            .map_err(|e| format!("obstacle {e}"))?;
+        let p = body_polygon("obstacle", verts)?;
         self.obstacle = p;
         self.recompute(true);
         Ok(())
@@ -474,11 +488,11 @@ impl StudioModel {
     /// The heading in degrees; wrapped into [−180°, 180°] when outside.
     ///
     /// # Errors
-    /// When not finite.
+    /// When not a number within ±3600°.
     pub fn set_theta_deg(&mut self, d: f64) -> Result<(), String> {
-        if !d.is_finite() {
+        if !d.is_finite() || d.abs() > THETA_LIMIT_DEG {
             return Err(format!(
-                "theta {d} is not accepted; give the heading in degrees, e.g. 30"
+                "theta {d} is not accepted; give the heading in degrees between −{THETA_LIMIT_DEG} and {THETA_LIMIT_DEG}, e.g. 30"
             ));
         }
         let d = if (-180.0..=180.0).contains(&d) {
@@ -522,7 +536,11 @@ impl StudioModel {
         let q = match at.trim() {
             "qa" => qa,
             "qb" => qb,
-            other => return Err(format!("at=\"{other}\" is not a pose of figure F.7; use qa or qb")),
+            other => {
+                return Err(format!(
+                    "at=\"{other}\" is not a pose of figure F.7; use qa or qb"
+                ))
+            }
         };
         self.set_pose(q.x, q.y);
         Ok(())
@@ -563,7 +581,7 @@ impl StudioModel {
     pub fn set_step(&mut self, k: usize) -> bool {
         let (now, lo, hi) = self.stepper();
         let k = k.clamp(lo, hi);
-        if k == now && !(self.mode == Mode::Stack && !self.on_slice()) {
+        if k == now && (self.mode != Mode::Stack || self.on_slice()) {
             return false;
         }
         match self.mode {
@@ -578,7 +596,7 @@ impl StudioModel {
     }
 
     /// One step forward (the stack wraps around θ; the others stop at their end).
-    pub fn next(&mut self) -> bool {
+    pub fn step_forward(&mut self) -> bool {
         let (now, _, hi) = self.stepper();
         match self.mode {
             Mode::Stack => {
@@ -594,7 +612,7 @@ impl StudioModel {
     }
 
     /// One step back.
-    pub fn prev(&mut self) -> bool {
+    pub fn step_back(&mut self) -> bool {
         let (now, lo, _) = self.stepper();
         match self.mode {
             Mode::Stack => {
@@ -961,7 +979,9 @@ impl StudioModel {
                 })
                 .collect(),
             emitted: self.star.emitted.iter().map(|&p| pt(p)).collect(),
-            scan: (1..=self.steps()).filter_map(|k| self.step_readout(k)).collect(),
+            scan: (1..=self.steps())
+                .filter_map(|k| self.step_readout(k))
+                .collect(),
             current: self.step_readout(self.step),
             contacts: self
                 .contacts
@@ -999,7 +1019,10 @@ impl StudioModel {
     /// A world window holding the obstacle, every SE(2) slice and the robot at its pose at any heading:
     /// (centre, half-size).
     pub fn fit(&self) -> (Vec2, f64) {
-        let (mut lo, mut hi) = (v2(f64::INFINITY, f64::INFINITY), v2(-f64::INFINITY, -f64::INFINITY));
+        let (mut lo, mut hi) = (
+            v2(f64::INFINITY, f64::INFINITY),
+            v2(-f64::INFINITY, -f64::INFINITY),
+        );
         let mut take = |p: Vec2| {
             lo = v2(lo.x.min(p.x), lo.y.min(p.y));
             hi = v2(hi.x.max(p.x), hi.y.max(p.y));
@@ -1016,7 +1039,7 @@ impl StudioModel {
         take(self.pose + v2(reach, reach));
         take(self.pose - v2(reach, reach));
         let c = (lo + hi) * 0.5;
-        let half = ((hi.x - lo.x).max(hi.y - lo.y) * 0.5 * 1.1 + 0.08).max(0.2);
+        let half = ((hi.x - lo.x).max(hi.y - lo.y) * 0.5 * 1.12 + 0.18).max(0.2);
         (c, half)
     }
 }
@@ -1049,7 +1072,10 @@ struct Oblique {
 
 impl Oblique {
     fn new(model: &StudioModel, w: f64, h: f64) -> Oblique {
-        let (mut lo, mut hi) = (v2(f64::INFINITY, f64::INFINITY), v2(-f64::INFINITY, -f64::INFINITY));
+        let (mut lo, mut hi) = (
+            v2(f64::INFINITY, f64::INFINITY),
+            v2(-f64::INFINITY, -f64::INFINITY),
+        );
         for (_, s) in model.slices() {
             for &p in s.vertices() {
                 lo = v2(lo.x.min(p.x), lo.y.min(p.y));
@@ -1071,7 +1097,9 @@ impl Oblique {
         let (se, ce) = (sin(el), cos(el));
         let half_w = r * 1.06;
         let half_h = r * se + PI * k * ce;
-        let scale = ((w * 0.5 - 6.0) / half_w).min((h * 0.5 - 22.0) / half_h).max(1e-6);
+        let scale = ((w * 0.5 - 6.0) / half_w)
+            .min((h * 0.5 - 22.0) / half_h)
+            .max(1e-6);
         Oblique {
             c,
             k,
@@ -1126,6 +1154,20 @@ impl Studio {
         let (c, half) = self.model.fit();
         self.plane = View::new(self.plane.w, self.plane.h, c.x, c.y, half);
     }
+    /// Refit the plane when the bodies or the C-obstacle have grown past the visible window (after a reshape).
+    fn refit_if_outside(&mut self) {
+        let (c, half) = self.model.fit();
+        let v = self.plane;
+        let m = v.w.min(v.h);
+        let (hw, hh) = (v.half * v.w / m, v.half * v.h / m);
+        let outside = c.x - half < v.cx - hw
+            || c.x + half > v.cx + hw
+            || c.y - half < v.cy - hh
+            || c.y + half > v.cy + hh;
+        if outside {
+            self.refit();
+        }
+    }
     /// The model (native tests use it).
     pub fn model(&self) -> &StudioModel {
         &self.model
@@ -1139,7 +1181,8 @@ impl Studio {
         let (cx, cy, h) = (self.plane.cx, self.plane.cy, self.plane.half);
         let hw = h * (self.plane.w / self.plane.w.min(self.plane.h));
         let hh = h * (self.plane.h / self.plane.w.min(self.plane.h));
-        v2(wx.clamp(cx - hw, cx + hw), wy.clamp(cy - hh, cy + hh))
+        // max/min rather than clamp: never a panic, whatever the sizes.
+        v2(wx.max(cx - hw).min(cx + hw), wy.max(cy - hh).min(cy + hh))
     }
 }
 
@@ -1197,12 +1240,14 @@ impl Studio {
     }
 
     /// One step forward in the current mode's stepper.
-    pub fn next(&mut self) -> bool {
-        self.model.next()
+    #[wasm_bindgen(js_name = next)]
+    pub fn step_forward(&mut self) -> bool {
+        self.model.step_forward()
     }
     /// One step back.
-    pub fn prev(&mut self) -> bool {
-        self.model.prev()
+    #[wasm_bindgen(js_name = prev)]
+    pub fn step_back(&mut self) -> bool {
+        self.model.step_back()
     }
     /// Set the current mode's stepper.
     #[wasm_bindgen(js_name = setStep)]
@@ -1295,8 +1340,12 @@ impl Studio {
 
     /// Pointer released (anywhere).
     pub fn release(&mut self) {
+        let reshaped = matches!(self.model.grab, Grab::Vertex(..));
         self.model.release();
         self.rotating = None;
+        if reshaped {
+            self.refit_if_outside();
+        }
     }
 
     /// Pointer down on the second canvas: in stack mode it starts rotating the view. True when grabbed.
@@ -1316,7 +1365,9 @@ impl Studio {
         match self.rotating {
             Some((x0, y0)) => {
                 self.rotating = Some((x, y));
-                let a = self.model.set_yaw_deg(self.model.yaw_deg() + 0.5 * (x - x0));
+                let a = self
+                    .model
+                    .set_yaw_deg(self.model.yaw_deg() + 0.5 * (x - x0));
                 let b = self
                     .model
                     .set_elevation_deg(self.model.elevation_deg() + 0.4 * (y - y0));
@@ -1334,7 +1385,11 @@ impl Studio {
 
     /// Move the picked vertex or the pose by (dx, dy) metres. A refused edit is an error.
     pub fn nudge(&mut self, dx: f64, dy: f64) -> Result<bool, JsError> {
-        self.model.nudge(dx, dy).map_err(js_err)
+        let moved = self.model.nudge(dx, dy).map_err(js_err)?;
+        if moved {
+            self.refit_if_outside();
+        }
+        Ok(moved)
     }
 
     /// Move vertex k of "robot" or "obstacle" to the world point (x, y). A refused edit is an error.
@@ -1469,10 +1524,10 @@ impl Pen<'_> {
         self.dot(p, if big { 6.0 } else { 4.0 }, "#ffffff")?;
         self.ring(p, if big { 6.0 } else { 4.0 }, color, 1.6)
     }
+    /// A label at p + (dx, dy) pixels, kept inside the canvas, on a white halo so it reads over any fill.
     fn text(&self, p: Vec2, s: &str, dx: f64, dy: f64, color: &str) -> R {
         let (x, y) = self.s(p);
-        self.ctx.set_fill_style_str(color);
-        self.ctx.fill_text(s, x + dx, y + dy)
+        halo_text(self.ctx, s, x + dx, y + dy, self.view.w, self.view.h, color)
     }
     /// The whole line through p along d, clipped by the canvas.
     fn line(&self, p: Vec2, d: Vec2, color: &str, width: f64) {
@@ -1491,6 +1546,33 @@ impl Pen<'_> {
             self.ctx.set_line_dash(&js_sys::Array::new())
         }
     }
+}
+
+/// Left-aligned text at (x, y) moved inside a w × h canvas, over a white halo.
+fn halo_text(ctx: &Ctx, s: &str, x: f64, y: f64, w: f64, h: f64, color: &str) -> R {
+    ctx.set_text_align("left");
+    let tw = ctx.measure_text(s)?.width();
+    let x = x.min(w - tw - 4.0).max(4.0);
+    // Not `clamp`: a canvas shorter than 16 px would make its bounds cross, and clamp panics then.
+    let y = y.min(h - 4.0).max(12.0);
+    ctx.set_line_dash(&js_sys::Array::new())?;
+    ctx.set_stroke_style_str("rgba(255, 255, 255, 0.92)");
+    ctx.set_line_width(3.5);
+    ctx.stroke_text(s, x, y)?;
+    ctx.set_fill_style_str(color);
+    ctx.fill_text(s, x, y)
+}
+
+/// [`halo_text`] with the anchor at the left, centre or right of the text.
+#[allow(clippy::too_many_arguments)]
+fn aligned_text(ctx: &Ctx, s: &str, x: f64, y: f64, align: &str, w: f64, h: f64, color: &str) -> R {
+    let tw = ctx.measure_text(s)?.width();
+    let x = match align {
+        "center" => x - tw / 2.0,
+        "right" => x - tw,
+        _ => x,
+    };
+    halo_text(ctx, s, x, y, w, h, color)
 }
 
 fn clear(ctx: &Ctx, w: f64, h: f64, dpr: f64) -> R {
@@ -1528,12 +1610,22 @@ impl Studio {
         pen.ctx.set_stroke_style_str(GRID_CSS);
         let mut g = (x0 / step).floor() * step;
         while g <= x1 {
-            pen.seg(v2(g, y0), v2(g, y1), GRID_CSS, if g == 0.0 { 1.6 } else { 1.0 });
+            pen.seg(
+                v2(g, y0),
+                v2(g, y1),
+                GRID_CSS,
+                if g == 0.0 { 1.6 } else { 1.0 },
+            );
             g += step;
         }
         let mut g = (y0 / step).floor() * step;
         while g <= y1 {
-            pen.seg(v2(x0, g), v2(x1, g), GRID_CSS, if g == 0.0 { 1.6 } else { 1.0 });
+            pen.seg(
+                v2(x0, g),
+                v2(x1, g),
+                GRID_CSS,
+                if g == 0.0 { 1.6 } else { 1.0 },
+            );
             g += step;
         }
     }
@@ -1559,9 +1651,12 @@ impl Studio {
         pen.ctx.stroke();
         if labels {
             pen.ctx.set_font("11px system-ui, sans-serif");
+            // Obstacle vertices are named inside the obstacle, so that the C-obstacle's points keep the outside.
             for k in 0..ob.len() {
-                let (dx, dy) = label_offset(ob, k, 12.0);
-                pen.text(ob.vertex(k), &format!("o{}", k + 1), dx, dy, INK_CSS)?;
+                let (dx, dy) = label_offset(ob, k, -13.0);
+                let (x, y) = pen.s(ob.vertex(k));
+                pen.ctx.set_fill_style_str("#ffffff");
+                pen.ctx.fill_text(&format!("o{}", k + 1), x + dx, y + dy)?;
             }
             for k in 0..rb.len() {
                 let (dx, dy) = label_offset(rb, k, 11.0);
@@ -1631,10 +1726,19 @@ impl Studio {
                 pen.fill_poly(m.star_result().polygon.vertices(), QO_FILL);
                 pen.stroke_poly(m.star_result().polygon.vertices(), true, AMBER_CSS, 2.0);
                 self.paint_bodies(&pen, true)?;
-                let c = m.star_result().polygon.centroid();
-                pen.ctx.set_text_align("center");
-                pen.text(c, &format!("QO({}°)", fmt_num(m.theta_deg(), 1)), 0.0, 4.0, INK_CSS)?;
-                pen.ctx.set_text_align("left");
+                let poly = &m.star_result().polygon;
+                let top = (0..poly.len())
+                    .max_by(|&a, &b| poly.vertex(a).y.total_cmp(&poly.vertex(b).y))
+                    .unwrap_or(0);
+                pen.ctx.set_font("600 12px system-ui, sans-serif");
+                pen.text(
+                    poly.vertex(top),
+                    &format!("QO({}°), exact", fmt_num(m.theta_deg(), 1)),
+                    -40.0,
+                    -10.0,
+                    HOT_CSS,
+                )?;
+                pen.ctx.set_font("12px system-ui, sans-serif");
             }
             Mode::Gjk => self.paint_gjk_plane(&pen)?,
         }
@@ -1658,12 +1762,6 @@ impl Studio {
         let s = m.star_result();
         let k = m.step();
         let n = s.steps.len();
-        // The brute-force hull and its candidate points, under everything else.
-        if m.show_brute {
-            for p in m.brute_points() {
-                pen.ring(p, 2.5, Z_STROKE, 1.0)?;
-            }
-        }
         // The final QO(θ), faint, and the part built so far.
         pen.dash(true)?;
         pen.stroke_poly(s.polygon.vertices(), true, "rgba(224, 142, 11, 0.55)", 1.0);
@@ -1676,12 +1774,26 @@ impl Studio {
         for st in &s.steps[..k] {
             pen.seg(st.from, st.to, AMBER_CSS, 3.0);
         }
+        // The brute-force hull of all n_R · n_W differences, and the differences themselves.
         if m.show_brute {
             if let Some(b) = m.brute() {
                 pen.dash(true)?;
-                pen.stroke_poly(b.vertices(), true, Z_STROKE, 1.6);
+                pen.stroke_poly(b.vertices(), true, Z_STROKE, 2.2);
                 pen.dash(false)?;
             }
+            let pts = m.brute_points();
+            for &p in &pts {
+                pen.ring(p, 3.5, Z_STROKE, 1.4)?;
+            }
+            halo_text(
+                pen.ctx,
+                &format!("violet: hull of all {} differences o_j − r_i", pts.len()),
+                8.0,
+                18.0,
+                self.plane.w,
+                self.plane.h,
+                Z_STROKE,
+            )?;
         }
         // The current step: the edge slid, the ghost robot half way along it, the emitted vertex.
         if let Some(st) = k.checked_sub(1).and_then(|i| s.steps.get(i)) {
@@ -1729,10 +1841,19 @@ impl Studio {
         }
         // Emitted points so far, numbered in scan order.
         pen.ctx.set_font("10px system-ui, sans-serif");
+        let c = s.polygon.centroid();
         for (i, &p) in s.emitted[..upto].iter().enumerate() {
             pen.dot(p, 3.2, INK_CSS)?;
+            let d = p - c;
+            let l = d.norm().max(1e-12);
             if n > 0 {
-                pen.text(p, &format!("{}", i + 1), 5.0, 12.0, INK_CSS)?;
+                pen.text(
+                    p,
+                    &format!("{}", i + 1),
+                    d.x / l * 11.0 - 3.0,
+                    -d.y / l * 11.0 + 4.0,
+                    HOT_CSS,
+                )?;
             }
         }
         pen.ctx.set_font("12px system-ui, sans-serif");
@@ -1767,8 +1888,8 @@ impl Studio {
                 pen.text(
                     mid,
                     &format!("d = {} m", fmt_num(o.distance, 3)),
-                    8.0,
-                    -8.0,
+                    -30.0,
+                    -12.0,
                     CERT_CSS,
                 )?;
             }
@@ -1784,31 +1905,44 @@ impl Studio {
         let m = &self.model;
         let s = m.star_result();
         let k = m.step();
-        let (cx, cy) = (w * 0.5, h * 0.5 + 6.0);
-        let r = (w.min(h) * 0.34).max(10.0);
+        let (cx, cy) = (w * 0.5, h * 0.5 + 4.0);
+        let r = (w.min(h) * 0.33).max(10.0);
         let at = |a: f64, rr: f64| (cx + rr * cos(a), cy - rr * sin(a));
         ctx.set_stroke_style_str(GRID_CSS);
         ctx.set_line_width(1.2);
         ctx.begin_path();
         ctx.arc(cx, cy, r, 0.0, TAU)?;
         ctx.stroke();
-        ctx.set_fill_style_str(MUTED);
         ctx.set_font("11px system-ui, sans-serif");
-        ctx.set_text_align("center");
-        for d in [0.0, 90.0, 180.0, 270.0] {
+        // Ticks, labelled just inside the rim on the side of the axis that no arrow label uses.
+        for (d, dx, dy, align) in [
+            (0.0, -8.0, 16.0, "right"),
+            (90.0, 8.0, 16.0, "left"),
+            (180.0, 8.0, -8.0, "left"),
+            (270.0, -8.0, -8.0, "right"),
+        ] {
             let a = rad(d);
             let (x0, y0) = at(a, r - 4.0);
             let (x1, y1) = at(a, r + 4.0);
+            ctx.set_stroke_style_str(GRID_CSS);
             ctx.begin_path();
             ctx.move_to(x0, y0);
             ctx.line_to(x1, y1);
             ctx.stroke();
-            let (tx, ty) = at(a, r + 46.0);
-            ctx.fill_text(&format!("{d}°"), tx, ty + 4.0)?;
+            let (tx, ty) = at(a, r);
+            aligned_text(ctx, &format!("{d}°"), tx + dx, ty + dy, align, w, h, MUTED)?;
         }
-        ctx.set_fill_style_str(INK_CSS);
         ctx.set_font("600 12px system-ui, sans-serif");
-        ctx.fill_text("normal circle, merged by angle", cx, 16.0)?;
+        aligned_text(
+            ctx,
+            "the normal circle, merged by angle",
+            cx,
+            16.0,
+            "center",
+            w,
+            h,
+            INK_CSS,
+        )?;
         // One arrow per merged entry; robot entries reach the circle, obstacle entries stop short of it.
         let arrow = |a: f64, len: f64, color: &str, width: f64| -> R {
             let (x, y) = at(a, len);
@@ -1829,42 +1963,84 @@ impl Studio {
             ctx.fill();
             Ok(())
         };
-        ctx.set_font("11px system-ui, sans-serif");
-        for (t, e) in s.merged.iter().enumerate() {
+        let draw = |t: usize, e: &cspace::star::NormalEntry, labels: bool| -> R {
             let robot = e.source == Source::Robot;
-            let len = if robot { r } else { r * 0.74 };
+            let len = if robot { r } else { r * 0.72 };
             let current = t + 1 == k;
             let done = t < k;
             let base = if robot { ROBOT_CSS } else { SLATE_CSS };
+            let color = if current { HOT_CSS } else { base };
             ctx.set_global_alpha(if done || current { 1.0 } else { 0.35 });
-            arrow(
-                e.angle,
-                len,
-                if current { HOT_CSS } else { base },
-                if current { 3.5 } else { 1.8 },
-            )?;
-            let (tx, ty) = if robot {
-                at(e.angle, r + 22.0)
+            if !labels {
+                return arrow(e.angle, len, color, if current { 3.5 } else { 1.8 });
+            }
+            let (c, sn) = (cos(e.angle), sin(e.angle));
+            let text = format!("{}·{}", t + 1, label_entry(e.source, e.edge));
+            ctx.set_font(if current {
+                "600 12px system-ui, sans-serif"
             } else {
-                let (x, y) = at(e.angle, r * 0.74);
-                let (ux, uy) = (cos(e.angle), -sin(e.angle));
+                "11px system-ui, sans-serif"
+            });
+            if robot {
+                let (x, y) = at(e.angle, r + 9.0);
+                let align = if c > 0.35 {
+                    "left"
+                } else if c < -0.35 {
+                    "right"
+                } else {
+                    "center"
+                };
+                let dy = if sn > 0.35 {
+                    -2.0
+                } else if sn < -0.35 {
+                    12.0
+                } else {
+                    4.0
+                };
+                aligned_text(ctx, &text, x, y + dy, align, w, h, color)?;
+            } else {
                 // Beside the obstacle arrow's tip, on its counterclockwise side.
-                (x + 14.0 * uy + 4.0 * ux, y - 14.0 * ux + 4.0 * uy)
-            };
-            ctx.set_fill_style_str(if current { HOT_CSS } else { base });
-            ctx.fill_text(
-                &format!("{}·{}", t + 1, label_entry(e.source, e.edge)),
-                tx,
-                ty + 4.0,
-            )?;
+                let (x, y) = at(e.angle, r * 0.72);
+                let (px, py) = (-sn, -c);
+                let align = if px > 0.35 {
+                    "left"
+                } else if px < -0.35 {
+                    "right"
+                } else {
+                    "center"
+                };
+                aligned_text(
+                    ctx,
+                    &text,
+                    x + 9.0 * px,
+                    y + 9.0 * py + 4.0,
+                    align,
+                    w,
+                    h,
+                    color,
+                )?;
+            }
+            Ok(())
+        };
+        for pass in [false, true] {
+            for (t, e) in s.merged.iter().enumerate() {
+                draw(t, e, pass)?;
+            }
         }
         ctx.set_global_alpha(1.0);
-        ctx.set_text_align("left");
-        ctx.set_fill_style_str(MUTED);
-        ctx.fill_text(
-            &format!("blue: −n_iR (robot, negated) · slate: n_jW (obstacle) · step {k} of {}", s.steps.len()),
+        ctx.set_font("11px system-ui, sans-serif");
+        aligned_text(
+            ctx,
+            &format!(
+                "blue −n_iR (robot) · slate n_jW (obstacle) · step {k}/{}",
+                s.steps.len()
+            ),
             8.0,
             h - 8.0,
+            "left",
+            w,
+            h,
+            MUTED,
         )?;
         Ok(())
     }
@@ -2094,7 +2270,10 @@ impl StudioModel {
 /// A number with `d` decimals, without "-0".
 fn fmt_num(x: f64, d: usize) -> String {
     let s = format!("{x:.d$}");
-    if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+    if s.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
         s.trim_start_matches('-').to_string()
     } else {
         s.replace('-', "−")
@@ -2139,7 +2318,11 @@ mod tests {
         }
         assert_eq!((r.vertex_count, r.steps, r.step), (5, 7, 7));
         let want_v = [[1.0, 0.8], [2.0, 0.8], [2.0, 2.0], [0.8, 2.0], [0.8, 1.0]];
-        let k0 = r.vertices.iter().position(|v| close(*v, want_v[0])).unwrap();
+        let k0 = r
+            .vertices
+            .iter()
+            .position(|v| close(*v, want_v[0]))
+            .unwrap();
         for (t, w) in want_v.iter().enumerate() {
             assert!(close(r.vertices[(k0 + t) % 5], *w), "{:?}", r.vertices);
         }
@@ -2158,22 +2341,25 @@ mod tests {
         let mut m = StudioModel::from_preset("star").unwrap();
         assert!(m.set_step(0));
         assert!(m.readout().current.is_none());
-        assert!(!m.prev());
-        assert!(m.next());
+        assert!(!m.step_back());
+        assert!(m.step_forward());
         let c = m.readout().current.unwrap();
         assert_eq!((c.index, c.kind, c.label.as_str()), (1, "A", "E3R, o1"));
         assert!(close(c.from, [2.0, 0.8]) && close(c.to, [2.0, 1.0]));
-        assert!(m.next());
+        assert!(m.step_forward());
         let c = m.readout().current.unwrap();
-        assert_eq!((c.kind, c.label.as_str(), c.entry.as_str()), ("B", "E1W, r1", "n1W"));
-        while m.next() {}
+        assert_eq!(
+            (c.kind, c.label.as_str(), c.entry.as_str()),
+            ("B", "E1W, r1", "n1W")
+        );
+        while m.step_forward() {}
         assert_eq!(m.step(), 7);
         assert!(m.at_end());
         // Stack mode steps through the slices, setting θ.
         m.set_mode("stack").unwrap();
         m.set_theta_deg(30.0).unwrap();
         assert_eq!(m.slice_index(), 14);
-        assert!(m.next());
+        assert!(m.step_forward());
         assert_eq!(m.theta_deg(), 45.0);
         assert_eq!(m.readout().slices, 24);
         // GJK mode steps through the iterations.
@@ -2202,7 +2388,12 @@ mod tests {
         assert_eq!((r.at, r.contacts.len()), (Some("qa"), 7));
         for (row, w) in r.contacts.iter().zip(want) {
             assert_eq!(row.label, w.0);
-            assert!((row.value - w.1).abs() < 5e-4, "{} {}", row.label, row.value);
+            assert!(
+                (row.value - w.1).abs() < 5e-4,
+                "{} {}",
+                row.label,
+                row.value
+            );
         }
         assert!(r.collision && r.separating.is_none() && r.gjk.intersecting);
         assert_eq!(r.contacts.iter().filter(|c| c.kind == "A").count(), 3);
@@ -2210,7 +2401,12 @@ mod tests {
         let r = m.readout();
         assert_eq!(r.at, Some("qb"));
         for (row, w) in r.contacts.iter().zip(want) {
-            assert!((row.value - w.2).abs() < 5e-4, "{} {}", row.label, row.value);
+            assert!(
+                (row.value - w.2).abs() < 5e-4,
+                "{} {}",
+                row.label,
+                row.value
+            );
             assert_eq!(row.holds, w.2 <= 0.0);
         }
         assert!(!r.collision);
@@ -2248,7 +2444,11 @@ mod tests {
             let robot = random_convex(&mut rng, v2(0.0, 0.0), size);
             let centre = v2(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
             let obstacle = random_convex(&mut rng, centre, 0.7);
-            let (x, y, th) = (rng.range(-1.5, 1.5), rng.range(-1.5, 1.5), rng.range(-180.0, 180.0));
+            let (x, y, th) = (
+                rng.range(-1.5, 1.5),
+                rng.range(-1.5, 1.5),
+                rng.range(-180.0, 180.0),
+            );
             let vs = |p: &ConvexPolygon| p.vertices().iter().map(|&v| pt(v)).collect::<Vec<_>>();
             m.set_robot(&vs(&robot)).unwrap();
             m.set_obstacle(&vs(&obstacle)).unwrap();
@@ -2260,7 +2460,10 @@ mod tests {
             assert_eq!(g.distance, core.distance);
             assert_eq!(g.iterations, core.iterations);
             assert_eq!(g.intersecting, core.intersecting);
-            assert_eq!((g.witness_a, g.witness_b), (pt(core.witness_a), pt(core.witness_b)));
+            assert_eq!(
+                (g.witness_a, g.witness_b),
+                (pt(core.witness_a), pt(core.witness_b))
+            );
             overlaps += g.intersecting as usize;
             let table = contact_table(&robot, (x, y, rad(th)), &obstacle);
             let r = m.readout();
@@ -2277,7 +2480,10 @@ mod tests {
         let before = m.obstacle().clone();
         // Pull o1 = (2, 1) into the square: a right turn at o1.
         let err = m.move_vertex(Body::Obstacle, 0, v2(1.3, 1.6)).unwrap_err();
-        assert!(err.contains("refused") && err.contains("not be convex"), "{err}");
+        assert!(
+            err.contains("refused") && err.contains("not be convex"),
+            "{err}"
+        );
         assert_eq!(*m.obstacle(), before);
         // Drag the robot's r2 = (0.2, 0) across the edge r3 → r1: the triangle turns clockwise.
         let robot = m.robot().clone();
@@ -2290,7 +2496,9 @@ mod tests {
         assert!(m.move_vertex(Body::Obstacle, 0, v2(2.3, 0.9)).unwrap());
         let r = m.readout();
         assert!(close(r.obstacle[0], [2.3, 0.9]) && r.brute_force_agrees);
-        assert!(m.set_obstacle(&[[0.0, 0.0], [0.0, 1.0], [1.0, 0.0]]).is_err());
+        assert!(m
+            .set_obstacle(&[[0.0, 0.0], [0.0, 1.0], [1.0, 0.0]])
+            .is_err());
         assert!(close(m.readout().obstacle[0], [2.3, 0.9]));
     }
 
@@ -2298,7 +2506,10 @@ mod tests {
     fn drags_and_keys() {
         let mut m = StudioModel::from_preset("star").unwrap();
         // Grab the obstacle's o3 = (1, 2) and drag it.
-        assert_eq!(m.plane_down(v2(1.01, 2.0), 0.05), Grab::Vertex(Body::Obstacle, 2));
+        assert_eq!(
+            m.plane_down(v2(1.01, 2.0), 0.05),
+            Grab::Vertex(Body::Obstacle, 2)
+        );
         assert!(m.plane_move(v2(0.9, 2.2), 0.05).unwrap());
         m.release();
         assert!(close(pt(m.obstacle().vertex(2)), [0.9, 2.2]));
