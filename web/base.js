@@ -183,6 +183,39 @@ export class CspaceElement extends HTMLElement {
     });
   }
 
+  /** The widget's canvases, in the order its handle's `resize()` and `paint()` take them. */
+  get canvases() {
+    return [];
+  }
+
+  /** Sizes every canvas for the device pixel ratio and tells the handle (CSS sizes, then the ratio). */
+  layout() {
+    const fits = this.canvases.map((c) => CspaceElement.fitCanvas(c));
+    this._handle.resize(...fits.flatMap(([w, hgt]) => [w, hgt]), fits[0]?.[2] ?? 1);
+  }
+
+  /** Paints every canvas through the handle and publishes its readout. */
+  repaint() {
+    if (!this._handle) return;
+    this.guard(() => {
+      this._handle.paint(...this.canvases.map((c) => c.getContext('2d')));
+      this.publish(this._handle.readout());
+    });
+  }
+
+  /** Runs a handle call and repaints unless it reports no change (returns false). */
+  act(fn) {
+    this.guard(() => {
+      if (fn(this._handle) !== false) this.repaint();
+    });
+  }
+
+  /** A pointer event's position in CSS pixels relative to an element. */
+  static pointerAt(e, el) {
+    const b = el.getBoundingClientRect();
+    return [e.clientX - b.left, e.clientY - b.top];
+  }
+
   /** Sizes canvases for the device pixel ratio and repaints. */
   layoutAndPaint() {
     if (!this._handle) return;

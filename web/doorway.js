@@ -107,26 +107,6 @@ export class DiscDoorway extends CspaceElement {
     });
   }
 
-  layout() {
-    const [w, hgt, dpr] = CspaceElement.fitCanvas(this.canvas);
-    this._handle.resize(w, hgt, dpr);
-  }
-
-  repaint() {
-    if (!this._handle) return;
-    this.guard(() => {
-      this._handle.paint(this.canvas.getContext('2d'));
-      this.publish(this._handle.readout());
-    });
-  }
-
-  /** Runs a handle call and repaints unless it reports no change. */
-  act(fn) {
-    this.guard(() => {
-      if (fn(this._handle) !== false) this.repaint();
-    });
-  }
-
   /** Sets your radius from a control; out-of-range input shows the error and keeps the state. */
   setRadiusFromControl(value) {
     this.clearError();
@@ -136,11 +116,12 @@ export class DiscDoorway extends CspaceElement {
     });
   }
 
+  get canvases() {
+    return [this.canvas];
+  }
+
   wire() {
-    const at = (e) => {
-      const b = this.canvas.getBoundingClientRect();
-      return [e.clientX - b.left, e.clientY - b.top];
-    };
+    const at = (e) => CspaceElement.pointerAt(e, this.canvas);
     this.listen(this.canvas, 'pointerdown', (e) => {
       const [x, y] = at(e);
       const grabbed = this.guard(() => this._handle.pointerDown(x, y));

@@ -128,30 +128,12 @@ export class JacobianLens extends CspaceElement {
     this.act((m) => m.toggleElbow());
   }
 
-  layout() {
-    const [ww, wh, dpr] = CspaceElement.fitCanvas(this.ws);
-    const [cw, ch] = CspaceElement.fitCanvas(this.chart);
-    this._handle.resize(ww, wh, cw, ch, dpr);
-  }
-
-  repaint() {
-    if (!this._handle) return;
-    this._handle.paint(this.ws.getContext('2d'), this.chart.getContext('2d'));
-    this.publish(this._handle.readout());
-  }
-
-  /** Runs a handle call and repaints unless it reports no change. */
-  act(fn) {
-    this.guard(() => {
-      if (fn(this._handle) !== false) this.repaint();
-    });
+  get canvases() {
+    return [this.ws, this.chart];
   }
 
   wire() {
-    const at = (e, el) => {
-      const b = el.getBoundingClientRect();
-      return [e.clientX - b.left, e.clientY - b.top];
-    };
+    const at = CspaceElement.pointerAt;
     this.listen(this.ws, 'pointerdown', (e) => {
       const [x, y] = at(e, this.ws);
       const grabbed = this.guard(() => this._handle.workspaceDown(x, y));

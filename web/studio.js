@@ -201,25 +201,6 @@ export class MinkowskiStudio extends CspaceElement {
     return this.worldToScreen(x, y);
   }
 
-  layout() {
-    const [pw, ph, dpr] = CspaceElement.fitCanvas(this.plane);
-    const [aw, ah] = CspaceElement.fitCanvas(this.aux);
-    this._handle.resize(pw, ph, aw, ah, dpr);
-  }
-
-  repaint() {
-    if (!this._handle) return;
-    this._handle.paint(this.plane.getContext('2d'), this.aux.getContext('2d'));
-    this.publish(this._handle.readout());
-  }
-
-  /** Runs a handle call and repaints unless it reports no change. */
-  act(fn) {
-    this.guard(() => {
-      if (fn(this._handle) !== false) this.repaint();
-    });
-  }
-
   /** An edit that may be refused: the refusal is shown (and the error event sent); the next accepted edit clears it. */
   edit(fn) {
     this.guard(() => {
@@ -240,11 +221,12 @@ export class MinkowskiStudio extends CspaceElement {
     });
   }
 
+  get canvases() {
+    return [this.plane, this.aux];
+  }
+
   wire() {
-    const at = (e, el) => {
-      const b = el.getBoundingClientRect();
-      return [e.clientX - b.left, e.clientY - b.top];
-    };
+    const at = CspaceElement.pointerAt;
     for (const b of this.modeButtons) this.listen(b, 'click', () => this.setAttribute('mode', b.dataset.mode));
     // The plane: drag vertices or the robot; drags listen on the document so they survive leaving the canvas.
     this.listen(this.plane, 'pointerdown', (e) => {

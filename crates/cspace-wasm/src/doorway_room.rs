@@ -10,7 +10,7 @@ use cspace::math::{norm, PI, TAU};
 use cspace::{v2, Vec2};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
-use web_sys::{CanvasRenderingContext2d as Ctx, HtmlCanvasElement};
+use web_sys::CanvasRenderingContext2d as Ctx;
 
 use crate::colors::*;
 use crate::js_err;
@@ -429,7 +429,7 @@ pub struct Doorway {
     /// Whether the canvas has keyboard focus (the selected item is outlined then).
     keyboard: bool,
     pixels: Vec<u32>,
-    offscreen: Option<HtmlCanvasElement>,
+    offscreen: crate::canvas::Offscreen,
 }
 
 impl Doorway {
@@ -470,7 +470,7 @@ impl Doorway {
             focus: Focus::All,
             keyboard: false,
             pixels: Vec::new(),
-            offscreen: None,
+            offscreen: Default::default(),
         };
         d.fit(400.0, 500.0);
         d
@@ -521,11 +521,7 @@ impl Doorway {
     /// The canvas size in CSS pixels and the device pixel ratio.
     pub fn resize(&mut self, w: f64, h: f64, dpr: f64) {
         self.fit(w, h);
-        self.dpr = if dpr.is_finite() && dpr > 0.0 {
-            dpr.min(4.0)
-        } else {
-            1.0
-        };
+        self.dpr = crate::canvas::sane_dpr(dpr);
     }
 
     /// Pointer down at canvas CSS pixels: `crate`, `start`, `goal` or `none` (what it grabbed).
@@ -674,22 +670,6 @@ impl Doorway {
         ctx.rect(ax, ay, bx - ax, by - ay);
     }
 
-    fn ensure_offscreen(&mut self, nx: usize, ny: usize) -> Result<HtmlCanvasElement, JsValue> {
-        if let Some(c) = &self.offscreen {
-            if c.width() as usize == nx && c.height() as usize == ny {
-                return Ok(c.clone());
-            }
-        }
-        let doc = web_sys::window()
-            .and_then(|w| w.document())
-            .ok_or("no document")?;
-        let c: HtmlCanvasElement = doc.create_element("canvas")?.dyn_into()?;
-        c.set_width(nx as u32);
-        c.set_height(ny as u32);
-        self.offscreen = Some(c.clone());
-        Ok(c)
-    }
-
     /// The free lattice's components as tinted cells (start's, goal's, others), under the grown map.
     fn paint_components(&mut self, ctx: &Ctx) -> R {
         let comp = self.model.components();
@@ -717,15 +697,7 @@ impl Doorway {
             }
         }
         let origin = comp.origin;
-        let off = self.ensure_offscreen(nx, ny)?;
-        let octx: Ctx = off.get_context("2d")?.ok_or("no 2d context")?.dyn_into()?;
-        let bytes: &[u8] = bytemuck::cast_slice(&self.pixels);
-        let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
-            wasm_bindgen::Clamped(bytes),
-            nx as u32,
-            ny as u32,
-        )?;
-        octx.put_image_data(&img, 0.0, 0.0)?;
+        let off = self.offscreen.upload(&self.pixels, nx, ny)?;
         // Node (i, j) stands for the cell of side `cell` centred on it; clip to the room.
         let [x0, y0, x1, y1] = self.model.room.bounds;
         ctx.save();

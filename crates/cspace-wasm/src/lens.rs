@@ -692,11 +692,7 @@ impl Lens {
     pub fn resize(&mut self, ws_w: f64, ws_h: f64, chart_w: f64, chart_h: f64, dpr: f64) {
         self.fit_view(ws_w.max(1.0), ws_h.max(1.0));
         self.chart = Chart::new(chart_w.max(1.0), chart_h.max(1.0));
-        self.dpr = if dpr.is_finite() && dpr > 0.0 {
-            dpr.min(4.0)
-        } else {
-            1.0
-        };
+        self.dpr = crate::canvas::sane_dpr(dpr);
     }
 
     /// What a workspace point (CSS px) would grab: "tip", "elbow", "link2", "force" or "none" (for the cursor).

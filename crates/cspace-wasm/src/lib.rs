@@ -1,6 +1,7 @@
 //! The chapter's widgets over the `cspace` core: plain-Rust models (testable natively), their painting through
 //! web-sys, and the `#[wasm_bindgen]` handles the custom elements of `web/` hold. Geometry happens here, never in JS.
 pub mod bench;
+pub mod canvas;
 pub mod colors;
 pub mod doorway_room;
 pub mod lens;

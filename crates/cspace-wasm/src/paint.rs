@@ -3,7 +3,7 @@
 use cspace::math::{deg, PI, TAU};
 use cspace::{v2, Vec2};
 use wasm_bindgen::prelude::*;
-use web_sys::{CanvasRenderingContext2d as Ctx, HtmlCanvasElement};
+use web_sys::CanvasRenderingContext2d as Ctx;
 
 use crate::colors::*;
 use crate::js_err;
@@ -29,7 +29,7 @@ pub struct Morph {
     dpr: f64,
     focus: Focus,
     pixels: Vec<u32>,
-    offscreen: Option<HtmlCanvasElement>,
+    offscreen: crate::canvas::Offscreen,
 }
 
 impl Morph {
@@ -41,7 +41,7 @@ impl Morph {
             dpr: 1.0,
             focus: Focus::All,
             pixels: Vec::new(),
-            offscreen: None,
+            offscreen: Default::default(),
         };
         m.fit_view(300.0, 300.0);
         m
@@ -111,11 +111,7 @@ impl Morph {
     pub fn resize(&mut self, ws_w: f64, ws_h: f64, chart_w: f64, chart_h: f64, dpr: f64) {
         self.fit_view(ws_w.max(1.0), ws_h.max(1.0));
         self.chart = Chart::new(chart_w.max(1.0), chart_h.max(1.0));
-        self.dpr = if dpr.is_finite() && dpr > 0.0 {
-            dpr.min(4.0)
-        } else {
-            1.0
-        };
+        self.dpr = crate::canvas::sane_dpr(dpr);
     }
 
     /// Pointer down on the workspace: "tip", "obstacle" or "none".
@@ -454,22 +450,6 @@ impl Morph {
         Ok(())
     }
 
-    fn ensure_offscreen(&mut self, n1: usize, n2: usize) -> Result<HtmlCanvasElement, JsValue> {
-        if let Some(c) = &self.offscreen {
-            if c.width() as usize == n2 && c.height() as usize == n1 {
-                return Ok(c.clone());
-            }
-        }
-        let doc = web_sys::window()
-            .and_then(|w| w.document())
-            .ok_or("no document")?;
-        let c: HtmlCanvasElement = doc.create_element("canvas")?.dyn_into()?;
-        c.set_width(n2 as u32);
-        c.set_height(n1 as u32);
-        self.offscreen = Some(c.clone());
-        Ok(c)
-    }
-
     fn paint_chart(&mut self, ctx: &Ctx) -> R {
         let (w, h, dpr) = (self.chart.w, self.chart.h, self.dpr);
         let ch = self.chart;
@@ -500,15 +480,7 @@ impl Morph {
             hot,
             &mut self.pixels,
         );
-        let off = self.ensure_offscreen(n1, n2)?;
-        let octx: Ctx = off.get_context("2d")?.ok_or("no 2d context")?.dyn_into()?;
-        let bytes: &[u8] = bytemuck::cast_slice(&self.pixels);
-        let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
-            wasm_bindgen::Clamped(bytes),
-            n2 as u32,
-            n1 as u32,
-        )?;
-        octx.put_image_data(&img, 0.0, 0.0)?;
+        let off = self.offscreen.upload(&self.pixels, n2, n1)?;
         ctx.set_image_smoothing_enabled(false);
         // Image (x = column j, y = row i) → chart (θ1 = row across, θ2 = column up).
         let (sx, sy) = (ch.size / n1 as f64, ch.size / n2 as f64);

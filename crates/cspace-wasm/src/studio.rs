@@ -1301,11 +1301,7 @@ impl Studio {
         );
         self.aux_w = aux_w.max(1.0);
         self.aux_h = aux_h.max(1.0);
-        self.dpr = if dpr.is_finite() && dpr > 0.0 {
-            dpr.min(4.0)
-        } else {
-            1.0
-        };
+        self.dpr = crate::canvas::sane_dpr(dpr);
     }
 
     /// Pointer down on the plane: "vertex", "robot" or "none".
