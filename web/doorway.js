@@ -116,6 +116,22 @@ export class DiscDoorway extends CspaceElement {
     });
   }
 
+  /** The state a permalink carries: the disc, the custom radius, and where the crate, start and goal are. */
+  linkState() {
+    const r = this._readout;
+    return { disc: r.disc, radius: r.customRadius, crate: r.crate, start: r.start, goal: r.goal };
+  }
+
+  applyLinkState(state) {
+    const hd = this._handle;
+    const pair = (v) => Array.isArray(v) && v.length === 2 && v.every(Number.isFinite);
+    if (Number.isFinite(state.radius)) hd.setRadius(state.radius);
+    if (typeof state.disc === 'string') hd.setDisc(state.disc);
+    if (pair(state.crate)) hd.moveCrate(state.crate[0], state.crate[1]);
+    if (pair(state.start)) hd.moveStart(state.start[0], state.start[1]);
+    if (pair(state.goal)) hd.moveGoal(state.goal[0], state.goal[1]);
+  }
+
   get canvases() {
     return [this.canvas];
   }

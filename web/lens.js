@@ -128,6 +128,22 @@ export class JacobianLens extends CspaceElement {
     this.act((m) => m.toggleElbow());
   }
 
+  /** The state a permalink carries: q, the lengths, the Jᵀ view and the force direction. */
+  linkState() {
+    const r = this._readout;
+    return { q: r.q, lengths: r.lengths, transpose: r.transpose, forceAngleDeg: r.forceAngleDeg, qdot: r.qdot };
+  }
+
+  applyLinkState(state) {
+    const hd = this._handle;
+    const pair = (v) => Array.isArray(v) && v.length === 2 && v.every(Number.isFinite);
+    if (pair(state.lengths)) hd.setLengths(JSON.stringify(state.lengths));
+    if (pair(state.q)) hd.setQDeg(state.q[0], state.q[1]);
+    if (pair(state.qdot)) hd.setQdot(state.qdot[0], state.qdot[1]);
+    if (typeof state.transpose === 'boolean') hd.setTranspose(state.transpose ? '' : undefined);
+    if (Number.isFinite(state.forceAngleDeg)) hd.setForceAngleDeg(state.forceAngleDeg);
+  }
+
   get canvases() {
     return [this.ws, this.chart];
   }

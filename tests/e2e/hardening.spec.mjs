@@ -136,3 +136,107 @@ test('a page in another directory includes the bundle; dist/ works from a plain 
     py.kill();
   }
 });
+
+const TAGS = ['cspace-morph', 'minkowski-studio', 'disc-doorway', 'jacobian-lens'];
+
+test('ten of each widget on one page load the wasm once; 100 mount/unmount cycles of each free everything', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  let wasmFetches = 0;
+  page.on('request', (r) => { if (r.url().endsWith('.wasm')) wasmFetches++; });
+  const cdp = await page.context().newCDPSession(page);
+  const res = await page.evaluate(async (tags) => {
+    const { wasmMemoryBytes } = await import('./wasm.js');
+    const host = document.createElement('div');
+    document.body.append(host);
+    const els = [];
+    for (const tag of tags) for (let k = 0; k < 10; k++) { const el = document.createElement(tag); host.append(el); els.push(el); }
+    const t0 = performance.now();
+    await Promise.all(els.map((e) => e.ready));
+    const mountMs = performance.now() - t0;
+    const ok = els.every((e) => e.readout);
+    host.remove();
+    const freed = els.every((e) => e._handle === null);
+    const cycle = async (n) => {
+      for (let k = 0; k < n; k++) for (const tag of tags) { const el = document.createElement(tag); document.body.append(el); await el.ready; el.remove(); }
+    };
+    await cycle(5);
+    const m0 = wasmMemoryBytes();
+    await cycle(100);
+    return { mountMs, ok, freed, m0, m1: wasmMemoryBytes() };
+  }, TAGS);
+  await cdp.send('HeapProfiler.collectGarbage');
+  console.log(`    40 widgets mounted in ${res.mountMs.toFixed(0)} ms; wasm memory over 400 mount/unmount cycles ${res.m0} → ${res.m1} bytes`);
+  assert(res.ok && res.freed, 'every widget read out, and every removed one freed its handle');
+  eq(wasmFetches, 0, 'no second fetch of the wasm');
+  eq(res.m1, res.m0, 'wasm memory after 100 cycles of each widget');
+  eq(problems, [], 'console problems');
+  await page.close();
+});
+
+test('a panic shows "this widget crashed" on every widget instead of freezing the page', async ({ browser, url }) => {
+  const { page } = await openPage(browser, url + 'index.html');
+  const cards = await page.evaluate(async () => {
+    const el = document.querySelector('#morph-micro');
+    el.guard(() => el.wasm.debugPanic());
+    const widgets = [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens')];
+    return { widgets: widgets.length, cards: widgets.filter((w) => w.querySelector('.cs-crash')?.textContent.includes('crashed')).length };
+  });
+  assert(cards.widgets >= 5, `widgets on the page: ${cards.widgets}`);
+  eq(cards.cards, cards.widgets, 'every widget shows the crash card');
+  await page.close();
+});
+
+test('touch targets are at least 24 px and every control has a label', async ({ browser, url }) => {
+  const { page } = await openPage(browser, url + 'index.html');
+  const small = await page.evaluate(() => {
+    const out = [];
+    for (const el of document.querySelectorAll('.cspace-widget button, .cspace-widget input, .cspace-widget select, .cspace-widget canvas')) {
+      const r = el.getBoundingClientRect();
+      if (r.width === 0 && r.height === 0) continue;
+      if (r.width < 24 || r.height < 24) out.push(`${el.tagName.toLowerCase()}.${el.className} ${r.width.toFixed(0)}×${r.height.toFixed(0)}`);
+      const named = el.labels?.length || el.getAttribute('aria-label') || el.textContent.trim() || el.getAttribute('title');
+      if (!named) out.push(`${el.tagName.toLowerCase()}.${el.className} has no label`);
+    }
+    return out;
+  });
+  eq(small, [], 'controls smaller than 24 px or unlabelled');
+  await page.close();
+});
+
+test('every widget restores its state from a permalink', async ({ browser, url }) => {
+  const page = await browser.newPage();
+  await page.goto(url + 'index.html');
+  await page.waitForFunction(() => [...document.querySelectorAll('.cspace-widget')].every((e) => e.readout));
+  const states = await page.evaluate(() => [...document.querySelectorAll('.cspace-widget')].filter((e) => e.linkState && e.id)
+    .map((e) => [e.id, e.localName, JSON.stringify(e.linkState())]));
+  assert(states.length >= 5 && new Set(states.map((s) => s[1])).size === 4, `widgets with link state: ${states.map((s) => s[1])}`);
+  for (const [id, tag] of states) {
+    // Change the widget, link it, and load the link in a fresh page with the permalink attribute added.
+    const changed = await page.evaluate(([id, tag]) => {
+      const el = document.getElementById(id);
+      const m = el._handle;
+      if (tag === 'cspace-morph') m.nudge(0, 0.1, -0.05);
+      if (tag === 'minkowski-studio') m.setTheta(40);
+      if (tag === 'disc-doorway') { m.moveCrate(2.6, 3.9); m.setRadius(0.2); }
+      if (tag === 'jacobian-lens') m.setQDeg(-30, 50);
+      el.repaint();
+      return JSON.stringify(el.linkState());
+    }, [id, tag]);
+    const fresh = await browser.newPage();
+    await fresh.goto(`${url}index.html#${id}=${encodeURIComponent(changed)}`);
+    await fresh.waitForFunction((id) => document.getElementById(id)?.readout, id);
+    const restored = await fresh.evaluate(async (id) => {
+      const el = document.getElementById(id);
+      el.setAttribute('permalink', '');
+      el.remove();
+      document.body.append(el);
+      await new Promise((r) => setTimeout(r, 50));
+      await el.ready;
+      await new Promise((r) => requestAnimationFrame(r));
+      return JSON.stringify(el.linkState());
+    }, id);
+    eq(restored, changed, `${tag}#${id} restored from its permalink`);
+    await fresh.close();
+  }
+  await page.close();
+});

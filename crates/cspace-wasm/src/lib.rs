@@ -31,3 +31,10 @@ pub fn scene_presets() -> Vec<JsValue> {
         .map(|s| JsValue::from_str(s))
         .collect()
 }
+
+/// Test hook: panics on purpose, so that the page's "this widget crashed" card can be tested end to end.
+/// No widget calls it; every reachable input is handled without a panic.
+#[wasm_bindgen(js_name = debugPanic)]
+pub fn debug_panic() {
+    panic!("debugPanic: a deliberate panic to test the crash card");
+}
