@@ -246,7 +246,7 @@ export class CspaceMorph extends CspaceElement {
     this._playing = on;
     this.play.textContent = on ? 'Pause' : 'Play';
     this.play.setAttribute('aria-pressed', String(on));
-    this.guard(() => this._handle.setPlaying(on));
+    this.act((m) => m.setPlaying(on));
     if (on) {
       let last = performance.now();
       const tick = (now) => {

@@ -243,3 +243,33 @@ test('sharp on HiDPI screens and usable at 360 px wide', async ({ browser, url }
   await page.locator('#morph-lab').screenshot({ path: `${shots}/lab-360px.png` });
   await ctx.close();
 });
+
+test('autoplay plays the seeded path, but never under prefers-reduced-motion; Play and Pause work', async ({ browser, url }) => {
+  for (const reduced of [false, true]) {
+    const ctx = await browser.newContext({ reducedMotion: reduced ? 'reduce' : 'no-preference' });
+    const page = await ctx.newPage();
+    await page.goto(url + 'index.html');
+    const r = await page.evaluate(async () => {
+      const el = document.createElement('cspace-morph');
+      el.setAttribute('preset', 'lab');
+      el.setAttribute('autoplay', '');
+      document.body.append(el);
+      await el.ready;
+      const c0 = el.readout.obstacles[0].centre;
+      await new Promise((res) => setTimeout(res, 400));
+      return { playing: el.readout.playing, moved: JSON.stringify(el.readout.obstacles[0].centre) !== JSON.stringify(c0) };
+    });
+    eq([r.playing, r.moved], [!reduced, !reduced], `autoplay with reduced motion ${reduced}`);
+    await ctx.close();
+  }
+  const { page } = await openPage(browser, url + 'index.html');
+  await page.click('#morph-lab .cs-play');
+  await page.waitForTimeout(300);
+  const moving = await readout(page, '#morph-lab');
+  eq([moving.playing, await page.$eval('#morph-lab .cs-play', (b) => b.getAttribute('aria-pressed'))], [true, 'true'], 'Play');
+  await page.click('#morph-lab .cs-play');
+  const stopped = await readout(page, '#morph-lab');
+  await page.waitForTimeout(200);
+  eq([stopped.playing, (await readout(page, '#morph-lab')).obstacles[0].centre], [false, stopped.obstacles[0].centre], 'Pause stops the path');
+  await page.close();
+});

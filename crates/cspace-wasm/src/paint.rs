@@ -413,7 +413,7 @@ impl Morph {
                 &joints,
                 width,
                 if hit {
-                    "rgba(224, 142, 11, 0.75)"
+                    "rgba(207, 122, 0, 0.75)"
                 } else {
                     "rgba(37, 99, 235, 0.45)"
                 },

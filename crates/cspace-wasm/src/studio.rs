@@ -1052,7 +1052,7 @@ const CERT_CSS: &str = "#15803d";
 const SEP_CSS: &str = "#be123c";
 const Z_FILL: &str = "rgba(124, 58, 237, 0.13)";
 const Z_STROKE: &str = "#7c3aed";
-const QO_FILL: &str = "rgba(224, 142, 11, 0.30)";
+const QO_FILL: &str = "rgba(207, 122, 0, 0.30)";
 const ROBOT_FILL: &str = "rgba(37, 99, 235, 0.22)";
 const MUTED: &str = "#6b7280";
 
@@ -1760,7 +1760,7 @@ impl Studio {
         let n = s.steps.len();
         // The final QO(θ), faint, and the part built so far.
         pen.dash(true)?;
-        pen.stroke_poly(s.polygon.vertices(), true, "rgba(224, 142, 11, 0.55)", 1.0);
+        pen.stroke_poly(s.polygon.vertices(), true, "rgba(207, 122, 0, 0.55)", 1.0);
         pen.dash(false)?;
         let upto = (k + 1).min(s.emitted.len());
         if upto >= 3 {
@@ -2093,7 +2093,7 @@ impl Studio {
                 continue;
             }
             path(s.vertices(), *t);
-            ctx.set_fill_style_str("rgba(224, 142, 11, 0.16)");
+            ctx.set_fill_style_str("rgba(207, 122, 0, 0.16)");
             ctx.fill();
             ctx.set_stroke_style_str("rgba(180, 83, 9, 0.55)");
             ctx.set_line_width(1.0);
@@ -2140,7 +2140,7 @@ impl Studio {
     fn stack_current(&self, ctx: &Ctx, path: &dyn Fn(&[Vec2], f64)) -> R {
         let m = &self.model;
         path(m.star_result().polygon.vertices(), m.theta());
-        ctx.set_fill_style_str("rgba(224, 142, 11, 0.62)");
+        ctx.set_fill_style_str("rgba(207, 122, 0, 0.62)");
         ctx.fill();
         ctx.set_stroke_style_str(HOT_CSS);
         ctx.set_line_width(2.6);
