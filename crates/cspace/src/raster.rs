@@ -1,6 +1,7 @@
 //! Torus rasters of C-obstacles (Choset §3.2.2, the pixel method): the grid of cell centres, a bit grid, the
 //! per-cell rasterizer (the exact oracle), the fast row-by-row rasterizer held bit-identical to it, and
 //! 4-connected components on the torus.
+use alloc::borrow::Cow;
 use alloc::vec::Vec;
 
 use crate::math::{ceil, cos, cross, floor, round, sin, sqrt, wrap_pi, PI, TAU};
@@ -298,15 +299,27 @@ pub(crate) enum Sweep {
 #[derive(Debug, Clone)]
 pub(crate) struct Prepared<'a> {
     pub poly: &'a ConvexPolygon,
-    normals: Vec<Vec2>,
+    normals: Cow<'a, [Vec2]>,
     centre: Vec2,
     bound: f64,
     scale: f64,
 }
 
 impl<'a> Prepared<'a> {
+    /// With its own normals (for one-off rasters such as T³).
     pub fn new(poly: &'a ConvexPolygon) -> Self {
-        let normals = (0..poly.len()).map(|k| poly.normal(k)).collect();
+        Self::with_normals(
+            poly,
+            Cow::Owned((0..poly.len()).map(|k| poly.normal(k)).collect()),
+        )
+    }
+    /// With its normals written into a caller-owned buffer (the per-frame path allocates nothing).
+    pub fn reusing(poly: &'a ConvexPolygon, buf: &'a mut Vec<Vec2>) -> Self {
+        buf.clear();
+        buf.extend((0..poly.len()).map(|k| poly.normal(k)));
+        Self::with_normals(poly, Cow::Borrowed(buf.as_slice()))
+    }
+    fn with_normals(poly: &'a ConvexPolygon, normals: Cow<'a, [Vec2]>) -> Self {
         let centre = poly.centroid();
         let bound = poly
             .vertices()
@@ -492,29 +505,36 @@ pub fn rasterize_obstacle_fast(
     r: f64,
     poly: &ConvexPolygon,
     grid: TorusGrid,
-    trig: &RowTrig,
+    scratch: &mut Scratch,
     out: &mut BitGrid,
 ) {
     out.clear();
-    if arm.links() != 2 || trig.cos.len() != grid.n1 {
+    if arm.links() != 2 || scratch.trig.cos.len() != grid.n1 {
         rasterize_cells(grid, out, |t1, t2| cell_hits(arm, r, poly, t1, t2));
         return;
     }
-    let prep = Prepared::new(poly);
+    let Scratch {
+        trig,
+        full,
+        exact,
+        normals,
+    } = scratch;
+    let prep = Prepared::reusing(poly, normals);
     let (l1, l2) = (arm.lengths()[0], arm.lengths()[1]);
     let (n1, n2) = (grid.n1, grid.n2);
     // Link 1, from the base: which rows are full.
     let s1 = sweep(Vec2::zeros(), l1, r, &prep);
-    let mut full = alloc::vec![false; n1];
-    let mut exact_rows: Vec<usize> = Vec::new();
+    full.clear();
+    full.resize(n1, false);
+    exact.clear();
     apply_sweep(
         s1,
         n1,
         0.0,
         |a, b| full[a..=b].fill(true),
-        |i| exact_rows.push(i),
+        |i| exact.push(i),
     );
-    for i in exact_rows {
+    for &i in exact.iter() {
         let e = Vec2::new(l1 * trig.cos[i], l1 * trig.sin[i]);
         full[i] = capsule_hits(Vec2::zeros(), e, r, poly);
     }
@@ -572,6 +592,25 @@ impl RowTrig {
     }
 }
 
+/// Buffers the fast rasterizer reuses from frame to frame, so a drag allocates nothing (design.md, convention 5).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Scratch {
+    trig: RowTrig,
+    full: Vec<bool>,
+    exact: Vec<usize>,
+    normals: Vec<Vec2>,
+}
+
+impl Scratch {
+    /// Buffers for a raster with n1 rows.
+    pub fn new(n1: usize) -> Self {
+        Scratch {
+            trig: RowTrig::new(n1),
+            ..Default::default()
+        }
+    }
+}
+
 /// Which rasterizer to run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Engine {
@@ -584,7 +623,7 @@ pub enum Engine {
 #[derive(Debug, Clone)]
 pub struct Rasterizer {
     grid: TorusGrid,
-    trig: RowTrig,
+    scratch: Scratch,
     per_obstacle: Vec<BitGrid>,
     combined: BitGrid,
 }
@@ -593,7 +632,7 @@ impl Rasterizer {
     pub fn new(n1: usize, n2: usize) -> Self {
         Rasterizer {
             grid: TorusGrid::new(n1, n2),
-            trig: RowTrig::new(n1),
+            scratch: Scratch::new(n1),
             per_obstacle: Vec::new(),
             combined: BitGrid::new(n1, n2),
         }
@@ -636,7 +675,7 @@ impl Rasterizer {
         let out = &mut self.per_obstacle[k];
         match engine {
             Engine::Fast => {
-                rasterize_obstacle_fast(&scene.arm, r, poly, self.grid, &self.trig, out)
+                rasterize_obstacle_fast(&scene.arm, r, poly, self.grid, &mut self.scratch, out)
             }
             Engine::PerCell => rasterize_cells(self.grid, out, |t1, t2| {
                 cell_hits(&scene.arm, r, poly, t1, t2)

@@ -4,7 +4,7 @@
 use cspace::contact::contact_table;
 use cspace::doorway::{try_readout, Room};
 use cspace::gjk::{gjk, Rounded, Shape};
-use cspace::raster::{rasterize_obstacle_fast, rasterize_per_cell, BitGrid, RowTrig, TorusGrid};
+use cspace::raster::{rasterize_obstacle_fast, rasterize_per_cell, BitGrid, Scratch, TorusGrid};
 use cspace::rng::SplitMix64;
 use cspace::star::{minkowski_bruteforce, star};
 use cspace::{v2, Arm, ConvexPolygon, Scene, Vec2};
@@ -157,7 +157,7 @@ fn geometry_never_panics_and_stays_finite() {
             if let Ok(arm) = Arm::try_new(vec![l1.max(1e-6), l2.max(1e-6)], r) {
                 let grid = TorusGrid::new(rng.int(8, 40), rng.int(8, 40));
                 let mut out = BitGrid::new(grid.n1, grid.n2);
-                rasterize_obstacle_fast(&arm, r, &b, grid, &RowTrig::new(grid.n1), &mut out);
+                rasterize_obstacle_fast(&arm, r, &b, grid, &mut Scratch::new(grid.n1), &mut out);
                 let scene = Scene::try_new(
                     arm,
                     vec![cspace::Obstacle {
