@@ -3,6 +3,38 @@
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
+/// Which role a hovered term on the page (`term-cobstacle`, `term-robot`, `term-obstacle`) keeps at full strength;
+/// the other roles are muted in every figure.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Focus {
+    #[default]
+    All,
+    CObstacle,
+    Robot,
+    Obstacle,
+}
+
+impl Focus {
+    /// "cobstacle", "robot" or "obstacle"; anything else means no muting.
+    pub fn from_role(role: &str) -> Focus {
+        match role {
+            "cobstacle" => Focus::CObstacle,
+            "robot" => Focus::Robot,
+            "obstacle" => Focus::Obstacle,
+            _ => Focus::All,
+        }
+    }
+
+    /// The global alpha for drawing `role` while `self` is focused.
+    pub fn alpha(self, role: Focus) -> f64 {
+        if self == Focus::All || self == role {
+            1.0
+        } else {
+            0.18
+        }
+    }
+}
+
 /// A finite, positive device pixel ratio, at most 4 (anything else counts as 1).
 pub fn sane_dpr(dpr: f64) -> f64 {
     if dpr.is_finite() && dpr > 0.0 {

@@ -12,6 +12,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use web_sys::CanvasRenderingContext2d as Ctx;
 
+use crate::canvas::Focus;
 use crate::colors::*;
 use crate::js_err;
 use crate::view::View;
@@ -396,15 +397,6 @@ impl DoorwayModel {
 // The wasm handle
 // ---------------------------------------------------------------------------------------------------------------
 
-/// Which roles a hovered term on the page leaves at full strength.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Focus {
-    All,
-    CObstacle,
-    Robot,
-    Obstacle,
-}
-
 /// The component tints (start's, goal's, any other), RGBA packed for ImageData: they differ in lightness as well
 /// as hue, and from amber, slate, the robot's blue and the path's purple.
 const TINT_START: u32 = rgba(0x9f, 0xdc, 0xc3, 0xff);
@@ -610,12 +602,7 @@ impl Doorway {
     /// Mute all roles but one: `cobstacle`, `robot`, `obstacle`, or "" for none.
     #[wasm_bindgen(js_name = setFocus)]
     pub fn set_focus(&mut self, role: &str) {
-        self.focus = match role {
-            "cobstacle" => Focus::CObstacle,
-            "robot" => Focus::Robot,
-            "obstacle" => Focus::Obstacle,
-            _ => Focus::All,
-        };
+        self.focus = Focus::from_role(role);
     }
 
     /// A world point (m) in canvas CSS pixels: [x, y].
@@ -641,14 +628,6 @@ impl Default for Doorway {
 type R = Result<(), JsValue>;
 
 impl Doorway {
-    fn alpha(&self, role: Focus) -> f64 {
-        if self.focus == Focus::All || self.focus == role {
-            1.0
-        } else {
-            0.2
-        }
-    }
-
     fn trace(&self, ctx: &Ctx, vs: &[Vec2], close: bool) {
         ctx.begin_path();
         for (k, v) in vs.iter().enumerate() {
@@ -763,7 +742,7 @@ impl Doorway {
         ctx.set_fill_style_str(FLOOR_CSS);
         ctx.fill();
         if v.free_components >= 2 {
-            ctx.set_global_alpha(self.alpha(Focus::CObstacle));
+            ctx.set_global_alpha(self.focus.alpha(Focus::CObstacle));
             self.paint_components(ctx)?;
             ctx.set_global_alpha(1.0);
         }
@@ -802,7 +781,7 @@ impl Doorway {
             gy += 1.0;
         }
         // The grown map: the room's boundary pushed in by r, each wall a capsule 2r wide, the crate's chord polygon.
-        ctx.set_global_alpha(self.alpha(Focus::CObstacle));
+        ctx.set_global_alpha(self.focus.alpha(Focus::CObstacle));
         if r > 0.0 {
             ctx.save();
             ctx.begin_path();
@@ -838,7 +817,7 @@ impl Doorway {
             ctx.restore();
         }
         // The workspace: the room's sides, the walls and the crate, in slate.
-        ctx.set_global_alpha(self.alpha(Focus::Obstacle));
+        ctx.set_global_alpha(self.focus.alpha(Focus::Obstacle));
         ctx.set_stroke_style_str(SLATE_CSS);
         ctx.set_line_width(3.0);
         ctx.set_line_cap("butt");
@@ -893,7 +872,7 @@ impl Doorway {
         };
         self.label_lines(ctx, &[&terms, &total], cx, ty, AMBER_INK_CSS)?;
         // The path.
-        ctx.set_global_alpha(self.alpha(Focus::Robot));
+        ctx.set_global_alpha(self.focus.alpha(Focus::Robot));
         if v.path.len() >= 2 {
             let pts: Vec<Vec2> = v.path.iter().map(|p| v2(p[0], p[1])).collect();
             ctx.set_stroke_style_str("#ffffff");

@@ -5,20 +5,11 @@ use cspace::{v2, Vec2};
 use wasm_bindgen::prelude::*;
 use web_sys::CanvasRenderingContext2d as Ctx;
 
+use crate::canvas::Focus;
 use crate::colors::*;
 use crate::js_err;
 use crate::morph::{Grab, MorphModel};
 use crate::view::{Chart, View};
-
-/// Which roles are muted by a hovered term on the page.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Focus {
-    #[default]
-    All,
-    CObstacle,
-    Robot,
-    Obstacle,
-}
 
 /// The C-Space Morph handle.
 #[wasm_bindgen]
@@ -253,12 +244,7 @@ impl Morph {
     /// Mute all roles but one: "cobstacle", "robot", "obstacle", or "" for none.
     #[wasm_bindgen(js_name = setFocus)]
     pub fn set_focus(&mut self, role: &str) {
-        self.focus = match role {
-            "cobstacle" => Focus::CObstacle,
-            "robot" => Focus::Robot,
-            "obstacle" => Focus::Obstacle,
-            _ => Focus::All,
-        };
+        self.focus = Focus::from_role(role);
     }
 
     /// A world point (metres) in workspace CSS pixels: [x, y].
@@ -285,14 +271,6 @@ impl Morph {
 }
 
 type R = Result<(), JsValue>;
-
-fn alpha_for(focus: Focus, role: Focus) -> f64 {
-    if focus == Focus::All || focus == role {
-        1.0
-    } else {
-        0.18
-    }
-}
 
 impl Morph {
     fn path_polygon(&self, ctx: &Ctx, vs: &[Vec2]) {
@@ -364,7 +342,7 @@ impl Morph {
             (ls[0] - ls[1..].iter().sum::<f64>()).abs(),
         );
         // The reach annulus.
-        ctx.set_global_alpha(alpha_for(self.focus, Focus::Robot));
+        ctx.set_global_alpha(self.focus.alpha(Focus::Robot));
         let (cx, cy) = self.ws.to_screen(0.0, 0.0);
         ctx.begin_path();
         ctx.arc(cx, cy, outer * s, 0.0, TAU)?;
@@ -378,7 +356,7 @@ impl Morph {
         ctx.stroke();
         ctx.set_line_dash(&js_sys::Array::new())?;
         // Obstacles.
-        ctx.set_global_alpha(alpha_for(self.focus, Focus::Obstacle));
+        ctx.set_global_alpha(self.focus.alpha(Focus::Obstacle));
         ctx.set_font("12px system-ui, sans-serif");
         for (k, o) in model.scene.obstacles.iter().enumerate() {
             let hot = model.hovered_obstacle == Some(k)
@@ -403,7 +381,7 @@ impl Morph {
             ctx.fill_text(&o.name, lx, ly - 5.0)?;
         }
         // The ghost arm at the hovered configuration.
-        ctx.set_global_alpha(alpha_for(self.focus, Focus::Robot));
+        ctx.set_global_alpha(self.focus.alpha(Focus::Robot));
         let width = (2.0 * model.thickness * s).max(3.0);
         if let Some(hq) = model.hover {
             let hit = !model.contacts(hq).is_empty();
@@ -541,7 +519,7 @@ impl Morph {
             arrow(midx + off, ch.top + ch.size, 1.0, 0.0);
         }
         // Start and goal.
-        ctx.set_global_alpha(alpha_for(self.focus, Focus::Robot));
+        ctx.set_global_alpha(self.focus.alpha(Focus::Robot));
         let r = self.model.readout();
         for (end, label) in [(&r.start, "start"), (&r.goal, "goal")] {
             if let Some(e) = end {
