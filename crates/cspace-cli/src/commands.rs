@@ -96,7 +96,6 @@ pub fn raster_readout(scene: &Scene, thicken: f64, engine: Engine) -> Value {
     }
     let mut v = json!({
         "n1": scene.n1, "n2": scene.n2,
-        "engine": match engine { Engine::Fast => "fast", Engine::PerCell => "per-cell" },
         "occupied": bits.count(),
         "percent": bits.percent(),
         "qo_components": qo_count,

@@ -51,11 +51,10 @@ fn raster_micro_and_lab() {
 #[test]
 fn both_engines_print_identical_output() {
     for p in ["micro", "workbench", "lab"] {
-        let mut a = json(&["raster", "--preset", p, "--engine", "fast"]);
-        let mut b = json(&["raster", "--preset", p, "--engine", "per-cell"]);
-        a["engine"] = Value::Null;
-        b["engine"] = Value::Null;
-        assert_eq!(a, b, "{p}");
+        let (_, a, _) = run(&["raster", "--preset", p, "--engine", "fast"]);
+        let (_, b, _) = run(&["raster", "--preset", p, "--engine", "per-cell"]);
+        assert!(a.contains("\"occupied\""), "{p}: {a}");
+        assert_eq!(a, b, "{p}: the two engines print the same bytes");
     }
 }
 
