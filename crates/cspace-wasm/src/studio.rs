@@ -2280,7 +2280,6 @@ fn fmt_num(x: f64, d: usize) -> String {
 mod tests {
     use super::*;
     use cspace::gjk::gjk;
-    use cspace::polygon::convex_hull;
     use cspace::rng::SplitMix64;
 
     fn close(a: [f64; 2], b: [f64; 2]) -> bool {
@@ -2415,19 +2414,7 @@ mod tests {
     }
 
     fn random_convex(rng: &mut SplitMix64, centre: Vec2, size: f64) -> ConvexPolygon {
-        loop {
-            let n = rng.int(3, 9);
-            let pts: Vec<Vec2> = (0..n)
-                .map(|_| {
-                    let a = rng.range(0.0, TAU);
-                    let r = size * rng.range(0.3, 1.0);
-                    centre + v2(r * cos(a), r * sin(a))
-                })
-                .collect();
-            if let Ok(p) = convex_hull(&pts) {
-                return p;
-            }
-        }
+        rng.convex_polygon(centre, size)
     }
 
     #[test]

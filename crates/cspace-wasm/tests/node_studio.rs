@@ -1,8 +1,7 @@
 //! The Minkowski Studio handle under node (wasm-pack test --node): the readouts the element shows, through the same
 //! handle, held to the chapter's numbers and to the core.
 use cspace::gjk::{gjk, Rounded};
-use cspace::math::{cos, rad, sin, TAU};
-use cspace::polygon::convex_hull;
+use cspace::math::rad;
 use cspace::rng::SplitMix64;
 use cspace::{v2, ConvexPolygon, Vec2};
 use cspace_wasm::studio::Studio;
@@ -179,19 +178,7 @@ fn f7_values_at_qa_and_qb() {
 }
 
 fn random_convex(rng: &mut SplitMix64, centre: Vec2, size: f64) -> ConvexPolygon {
-    loop {
-        let n = rng.int(3, 9);
-        let pts: Vec<Vec2> = (0..n)
-            .map(|_| {
-                let a = rng.range(0.0, TAU);
-                let r = size * rng.range(0.3, 1.0);
-                centre + v2(r * cos(a), r * sin(a))
-            })
-            .collect();
-        if let Ok(p) = convex_hull(&pts) {
-            return p;
-        }
-    }
+    rng.convex_polygon(centre, size)
 }
 
 #[wasm_bindgen_test]

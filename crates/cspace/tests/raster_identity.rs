@@ -1,5 +1,5 @@
 //! The fast rasterizer equals the per-cell oracle bit for bit (issue 3), and run-based components equal a flood fill.
-use cspace::math::{cos, sin, PI, TAU};
+use cspace::math::{cos, sin, PI};
 use cspace::raster::{
     cell_angle, components_flood, rasterize_fast, rasterize_per_cell, Components,
 };
@@ -7,30 +7,7 @@ use cspace::rng::SplitMix64;
 use cspace::{presets, v2, Arm, BitGrid, ConvexPolygon, Obstacle, Scene, Vec2};
 
 fn random_convex(rng: &mut SplitMix64, centre: Vec2, size: f64) -> ConvexPolygon {
-    loop {
-        let n = rng.int(3, 8);
-        let mut angles: Vec<f64> = (0..n).map(|_| rng.range(0.0, TAU)).collect();
-        angles.sort_by(f64::total_cmp);
-        let (a, b, rot) = (
-            size * rng.range(0.3, 1.0),
-            size * rng.range(0.3, 1.0),
-            rng.range(0.0, TAU),
-        );
-        let vs = angles
-            .iter()
-            .map(|&t| {
-                let p = v2(a * cos(t), b * sin(t));
-                centre
-                    + v2(
-                        p.x * cos(rot) - p.y * sin(rot),
-                        p.x * sin(rot) + p.y * cos(rot),
-                    )
-            })
-            .collect();
-        if let Ok(p) = ConvexPolygon::try_new(vs) {
-            return p;
-        }
-    }
+    rng.convex_polygon(centre, size)
 }
 
 fn random_scene(rng: &mut SplitMix64, big: bool) -> Scene {

@@ -1,25 +1,13 @@
 //! The star algorithm against the brute-force hull, and the contact test against GJK (numbers.md, star and GJK).
 use cspace::contact::polygon_intersects;
 use cspace::gjk::{gjk, Rounded};
-use cspace::math::{cos, sin, PI, TAU};
+use cspace::math::PI;
 use cspace::rng::SplitMix64;
 use cspace::star::{minkowski_bruteforce, same_polygon, star};
 use cspace::{v2, ConvexPolygon, Vec2};
 
 fn random_convex(rng: &mut SplitMix64, centre: Vec2, size: f64) -> ConvexPolygon {
-    loop {
-        let n = rng.int(3, 8);
-        let mut angles: Vec<f64> = (0..n).map(|_| rng.range(0.0, TAU)).collect();
-        angles.sort_by(f64::total_cmp);
-        let (a, b) = (size * rng.range(0.3, 1.0), size * rng.range(0.3, 1.0));
-        let vs = angles
-            .iter()
-            .map(|&t| centre + v2(a * cos(t), b * sin(t)))
-            .collect();
-        if let Ok(p) = ConvexPolygon::try_new(vs) {
-            return p;
-        }
-    }
+    rng.convex_polygon(centre, size)
 }
 
 #[test]
