@@ -21,7 +21,19 @@ export function fmt(x, digits = 2) {
   return Number(x).toFixed(digits).replace('-', '−');
 }
 
+/** The keys a focused canvas hands to its widget (the widget says whether it used one). */
+export const KEYS = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Home', 'End', 'PageUp', 'PageDown', 'n', 'N']);
+
 export class CspaceElement extends HTMLElement {
+  /** Attribute name → apply(handle, value, element); `observedAttributes` are its keys (subclasses override). */
+  static get attrs() {
+    return {};
+  }
+
+  static get observedAttributes() {
+    return Object.keys(this.attrs);
+  }
+
   constructor() {
     super();
     this._readout = null;
@@ -67,6 +79,29 @@ export class CspaceElement extends HTMLElement {
         this._rejectReady(e);
       });
     if (hasCrashed()) this.showCrash();
+  }
+
+  /** The attribute policy, one place for every widget: a changed attribute is applied to the handle (a bad value
+   * shows its message and keeps the previous state), then the widget repaints. Setting a value again re-applies it. */
+  attributeChangedCallback(name, old, value) {
+    if (!this._handle) return;
+    this.clearError();
+    this.applyAttr(name, value);
+    this.afterAttr?.(name);
+    this.layoutAndPaint();
+  }
+
+  /** Applies one attribute (absent: `null`); a refusal is reported. */
+  applyAttr(name, value) {
+    const apply = this.constructor.attrs[name];
+    if (apply) this.guard(() => apply(this._handle, value, this));
+  }
+
+  /** Applies every attribute present, in the order of `attrs`. */
+  applyAttrs() {
+    for (const name of Object.keys(this.constructor.attrs)) {
+      if (this.hasAttribute(name)) this.applyAttr(name, this.getAttribute(name));
+    }
   }
 
   disconnectedCallback() {
@@ -191,23 +226,99 @@ export class CspaceElement extends HTMLElement {
   /** Sizes every canvas for the device pixel ratio and tells the handle (CSS sizes, then the ratio). */
   layout() {
     const fits = this.canvases.map((c) => CspaceElement.fitCanvas(c));
-    this._handle.resize(...fits.flatMap(([w, hgt]) => [w, hgt]), fits[0]?.[2] ?? 1);
+    this._handle.resize(new Float64Array(fits.flatMap(([w, hgt]) => [w, hgt])), fits[0]?.[2] ?? 1);
   }
 
   /** Paints every canvas through the handle and publishes its readout. */
   repaint() {
     if (!this._handle) return;
     this.guard(() => {
-      this._handle.paint(...this.canvases.map((c) => c.getContext('2d')));
+      this.canvases.forEach((c, k) => this._handle.paintCanvas(k, c.getContext('2d')));
       this.publish(this._handle.readout());
     });
   }
 
-  /** Runs a handle call and repaints unless it reports no change (returns false). */
+  /** Runs a handle call and repaints unless it reports no change (returns false). A refused edit shows its message
+   * and keeps the last valid state; the next accepted change clears it. */
   act(fn) {
     this.guard(() => {
-      if (fn(this._handle) !== false) this.repaint();
+      let changed;
+      try {
+        changed = fn(this._handle);
+      } catch (e) {
+        if (e instanceof WebAssembly.RuntimeError) throw e;
+        this._refused = true;
+        this.fail(e);
+        return;
+      }
+      if (changed !== false && this._refused) {
+        this._refused = false;
+        this.clearError();
+      }
+      if (changed !== false) this.repaint();
     });
+  }
+
+  /** One drag controller and one key map for every canvas of every widget: a pointer that goes down on something
+   * draggable drags it (listening on the document, so the drag survives leaving the canvas); elsewhere it hovers;
+   * keys on a focused canvas go to the widget. `onGrab(k, what)` lets an element react to a grab. */
+  wireCanvases() {
+    this.canvases.forEach((canvas, k) => {
+      const at = (e) => CspaceElement.pointerAt(e, canvas);
+      this.listen(canvas, 'pointerdown', (e) => {
+        const [x, y] = at(e);
+        const grabbed = this.guard(() => this._handle.pointerDown(k, x, y));
+        if (grabbed && grabbed !== 'none') {
+          e.preventDefault();
+          canvas.focus({ preventScroll: true });
+          this._drag = { k, canvas };
+          this.onGrab?.(k, grabbed);
+        }
+        this.repaint();
+      });
+      this.listen(canvas, 'pointermove', (e) => {
+        if (this._drag) return;
+        const [x, y] = at(e);
+        this.act((m) => m.pointerMove(k, x, y));
+      });
+      this.listen(canvas, 'pointerleave', () => !this._drag && this.act((m) => m.pointerLeave(k)));
+      this.listen(canvas, 'keydown', (e) => {
+        if (!KEYS.has(e.key) || e.ctrlKey || e.metaKey || e.altKey) return;
+        let used = false;
+        this.act((m) => (used = m.key(k, e.key, e.shiftKey)));
+        if (used) e.preventDefault();
+      });
+      this.listen(canvas, 'focus', () => this.act((m) => m.setKeyboardFocus(k, true)));
+      this.listen(canvas, 'blur', () => this.act((m) => m.setKeyboardFocus(k, false)));
+    });
+    this.listen(document, 'pointermove', (e) => {
+      if (!this._drag) return;
+      const [x, y] = CspaceElement.pointerAt(e, this._drag.canvas);
+      this.act((m) => m.pointerMove(this._drag.k, x, y));
+    });
+    const up = () => {
+      if (!this._drag) return;
+      this._drag = null;
+      this.act((m) => m.release());
+    };
+    this.listen(document, 'pointerup', up);
+    this.listen(document, 'pointercancel', up);
+  }
+
+  /** Sets the term focus ("cobstacle", "robot", "obstacle" or "") and repaints: page-level cross-highlighting. */
+  setFocusRole(role) {
+    this.guard(() => {
+      this._handle?.setTermFocus(role);
+      this.repaint();
+    });
+  }
+
+  /** Fills a picker `<select>` with names (only when they changed) and selects entry k. */
+  static syncPicker(select, names, k) {
+    if (select.options.length !== names.length || [...select.options].some((o, i) => o.text !== names[i])) {
+      select.replaceChildren(...names.map((t, i) => h('option', { value: i, text: t })));
+    }
+    if (!select.matches(':focus')) select.value = String(k);
   }
 
   /** A pointer event's position in CSS pixels relative to an element. */

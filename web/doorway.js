@@ -9,8 +9,17 @@ const m = (x, d = 2) => `${fmt(x, d)} m`;
 const plural = (n, one, many) => `${n} ${n === 1 ? one : many}`;
 
 export class DiscDoorway extends CspaceElement {
-  static get observedAttributes() {
-    return ['radius', 'disc'];
+  /** `radius` selects your disc; `disc` picks one. At mount an explicit `disc` wins (it is applied second); later
+   * the attribute set last wins. The attribute policy lives in base.js. */
+  static get attrs() {
+    return {
+      radius: (d, v) => {
+        if (v == null) return;
+        d.setRadius(v.trim() === '' ? NaN : Number(v));
+        d.setDisc('custom');
+      },
+      disc: (d, v) => v != null && d.setDisc(v),
+    };
   }
 
   build() {
@@ -61,27 +70,6 @@ export class DiscDoorway extends CspaceElement {
     this.wire();
   }
 
-  /** Applies `radius` (which selects your disc) then `disc`, so at mount an explicit `disc` wins and later the
-   * attribute set last wins. A bad value fails with a message naming what is accepted and keeps the previous state. */
-  applyAttrs(only = null) {
-    const r = this.getAttribute('radius');
-    const d = this.getAttribute('disc');
-    if (r != null && (!only || only === 'radius')) {
-      this.guard(() => {
-        this._handle.setRadius(r.trim() === '' ? NaN : Number(r));
-        this._handle.setDisc('custom');
-      });
-    }
-    if (d != null && (!only || only === 'disc')) this.guard(() => this._handle.setDisc(d));
-  }
-
-  attributeChangedCallback(name, old, value) {
-    if (!this._handle || old === value || value == null) return;
-    this.clearError();
-    this.applyAttrs(name);
-    this.repaint();
-  }
-
   get radius() {
     return this._readout?.radius;
   }
@@ -98,13 +86,6 @@ export class DiscDoorway extends CspaceElement {
   /** Where a room point (metres) is on the canvas, in CSS pixels relative to the canvas. */
   worldToScreen(x, y) {
     return this._handle ? Array.from(this._handle.worldToScreen(x, y)) : null;
-  }
-
-  setFocusRole(role) {
-    this.guard(() => {
-      this._handle?.setFocus(role);
-      this.repaint();
-    });
   }
 
   /** Sets your radius from a control; out-of-range input shows the error and keeps the state. */
@@ -137,67 +118,8 @@ export class DiscDoorway extends CspaceElement {
   }
 
   wire() {
-    const at = (e) => CspaceElement.pointerAt(e, this.canvas);
-    this.listen(this.canvas, 'pointerdown', (e) => {
-      const [x, y] = at(e);
-      const grabbed = this.guard(() => this._handle.pointerDown(x, y));
-      if (grabbed && grabbed !== 'none') {
-        e.preventDefault();
-        this.canvas.focus({ preventScroll: true });
-        this.pick.value = grabbed;
-        this._dragging = true;
-        this.canvas.style.cursor = 'grabbing';
-      }
-      this.repaint();
-    });
-    this.listen(this.canvas, 'pointermove', (e) => {
-      if (this._dragging) return;
-      const [x, y] = at(e);
-      this.act((hd) => {
-        const changed = hd.pointerMove(x, y);
-        this.canvas.style.cursor = hd.itemAt(x, y) === 'none' ? '' : 'grab';
-        return changed;
-      });
-    });
-    this.listen(this.canvas, 'pointerleave', () => !this._dragging && this.act((hd) => hd.pointerLeave()));
-    // Drags listen on the document, so they survive leaving the canvas.
-    this.listen(document, 'pointermove', (e) => {
-      if (!this._dragging) return;
-      const [x, y] = at(e);
-      this.act((hd) => hd.pointerMove(x, y));
-    });
-    const up = () => {
-      if (!this._dragging) return;
-      this._dragging = false;
-      this.canvas.style.cursor = '';
-      this.act((hd) => hd.release());
-    };
-    this.listen(document, 'pointerup', up);
-    this.listen(document, 'pointercancel', up);
-    // Keyboard: the picker chooses, arrows move it (2 cm, Shift 10 cm); n cycles the picker.
-    const dirs = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
-    this.listen(this.canvas, 'keydown', (e) => {
-      const d = dirs[e.key];
-      if (d) {
-        e.preventDefault();
-        const s = e.shiftKey ? 0.1 : 0.02;
-        this.act((hd) => {
-          hd.select(this.pick.value);
-          return hd.nudge(d[0] * s, d[1] * s);
-        });
-      } else if (e.key === 'n' || e.key === 'N') {
-        const k = ITEMS.indexOf(this.pick.value);
-        this.pick.value = ITEMS[(k + (e.key === 'n' ? 1 : ITEMS.length - 1)) % ITEMS.length];
-        this.act((hd) => hd.select(this.pick.value));
-      }
-    });
-    this.listen(this.canvas, 'focus', () => this.act((hd) => {
-      hd.select(this.pick.value);
-      hd.setKeyboardFocus(true);
-    }));
-    this.listen(this.canvas, 'blur', () => this.act((hd) => hd.setKeyboardFocus(false)));
+    this.wireCanvases();
     this.listen(this.pick, 'change', () => this.act((hd) => hd.select(this.pick.value)));
-    // Disc and radius.
     for (const d of DISCS) {
       this.listen(this.radios[d], 'change', () => {
         if (!this.radios[d].checked) return;
@@ -216,12 +138,13 @@ export class DiscDoorway extends CspaceElement {
     const custom = String(r.customRadius);
     if (this.slider.value !== custom) this.slider.value = custom;
     if (document.activeElement !== this.number) this.number.value = custom;
-    if (this.pick.value !== r.selected && !this._dragging) this.pick.value = r.selected;
+    if (this.pick.value !== r.selected) this.pick.value = r.selected;
+    this.canvas.style.cursor = r.dragging ? 'grabbing' : r.hovered ? 'grab' : '';
     const name = { point: 'The point', rusty: 'Rusty', custom: 'Your disc' }[r.disc];
     const rr = fmt(r.radius, 3);
     const lines = [];
     lines.push(`${name}, r = ${rr} m. Free area of its configuration space: ${fmt(r.freeArea, 4)} m² (exact).`);
-    lines.push(`The crate's C-obstacle: ${fmt(r.crateArea, 2)} + ${rr} × ${fmt(r.cratePerimeter, 2)} + π × ${rr}² = ${fmt(r.crateArea, 4)} + ${fmt(r.crateStripArea, 4)} + ${fmt(r.crateCornerArea, 4)} = ${fmt(r.crateCobstacleArea, 4)} m² (closed form: area + r·perimeter + πr²). The polygon drawn, ${r.chordsPerTurn} chords per turn, has ${fmt(r.crateChordArea, 5)} m².`);
+    lines.push(`The crate's C-obstacle: ${fmt(r.crateArea, 2)} + ${rr} × ${fmt(r.cratePerimeter, 2)} + π × ${rr}² = ${fmt(r.crateArea, 4)} + ${fmt(r.crateStripArea, 4)} + ${fmt(r.crateCornerArea, 4)} = ${fmt(r.crateCobstacleArea, 4)} m² (closed form: area + r·perimeter + πr²). A polygon of ${r.chordsPerTurn} chords per turn would cover ${fmt(r.crateChordArea, 5)} m², a little less.`);
     const gap = `The narrowest gap between start and goal is ${m(r.doorwayGap, 3)} wide (the doorway, unless the crate makes a narrower one)`;
     if (r.doorwayLeft > 0) {
       lines.push(`${gap}; the grown walls leave ${m(r.doorwayLeft, 3)} of it for the disc's centre: ${m(r.clearancePerSide, 3)} to spare on each side.`);

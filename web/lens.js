@@ -12,8 +12,15 @@ const deg = (x) => `${num(x, 1)}°`;
 const pair = (v, d) => `(${num(v[0], d)}, ${num(v[1], d)})`;
 
 export class JacobianLens extends CspaceElement {
-  static get observedAttributes() {
-    return ['theta1', 'theta2', 'lengths', 'transpose', 'qdot'];
+  /** The attributes and how each configures the handle (the attribute policy lives in base.js). */
+  static get attrs() {
+    return {
+      lengths: (m, v) => m.setLengths(v ?? '[1, 1]'),
+      theta1: (m, v) => v != null && m.setTheta1(v),
+      theta2: (m, v) => v != null && m.setTheta2(v),
+      transpose: (m, v) => m.setTranspose(v ?? undefined),
+      qdot: (m, v) => m.setQdotText(v ?? '[1, 0]'),
+    };
   }
 
   build() {
@@ -55,28 +62,8 @@ export class JacobianLens extends CspaceElement {
 
   mount(wasm) {
     this._handle = new wasm.Lens();
-    for (const name of ['lengths', 'theta1', 'theta2', 'transpose', 'qdot']) {
-      if (this.hasAttribute(name)) this.guard(() => this.apply(name, this.getAttribute(name)));
-    }
+    this.applyAttrs();
     this.wire();
-  }
-
-  /** Applies one attribute to the handle; a bad value throws (and the previous state stays). */
-  apply(name, value) {
-    const m = this._handle;
-    if (name === 'theta1' && value != null) m.setTheta1(value);
-    else if (name === 'theta2' && value != null) m.setTheta2(value);
-    else if (name === 'lengths') m.setLengths(value ?? '[1, 1]');
-    else if (name === 'transpose') m.setTranspose(value ?? undefined);
-    else if (name === 'qdot') m.setQdotText(value ?? '[1, 0]');
-  }
-
-  attributeChangedCallback(name, old, value) {
-    // No `old === value` shortcut: setting theta2="10" again must move the arm back after a drag.
-    if (!this._handle) return;
-    this.clearError();
-    this.guard(() => this.apply(name, value));
-    this.layoutAndPaint();
   }
 
   get theta1() {
@@ -149,58 +136,7 @@ export class JacobianLens extends CspaceElement {
   }
 
   wire() {
-    const at = CspaceElement.pointerAt;
-    this.listen(this.ws, 'pointerdown', (e) => {
-      const [x, y] = at(e, this.ws);
-      const grabbed = this.guard(() => this._handle.workspaceDown(x, y));
-      if (grabbed && grabbed !== 'none') {
-        e.preventDefault();
-        this.ws.focus({ preventScroll: true });
-        this._dragging = this.ws;
-        this.ws.style.cursor = 'grabbing';
-      }
-    });
-    this.listen(this.ws, 'pointermove', (e) => {
-      if (this._dragging) return;
-      const [x, y] = at(e, this.ws);
-      const hit = this.guard(() => this._handle.hitTest(x, y));
-      this.ws.style.cursor = hit && hit !== 'none' ? 'grab' : '';
-    });
-    this.listen(this.chart, 'pointerdown', (e) => {
-      const [x, y] = at(e, this.chart);
-      const inside = this.guard(() => this._handle.chartDown(x, y));
-      if (inside) {
-        e.preventDefault();
-        this.chart.focus({ preventScroll: true });
-        this._dragging = this.chart;
-        this.repaint();
-      }
-    });
-    this.listen(document, 'pointermove', (e) => {
-      if (!this._dragging) return;
-      const [x, y] = at(e, this._dragging);
-      this.act((m) => (this._dragging === this.ws ? m.workspaceMove(x, y) : m.chartMove(x, y)));
-    });
-    const up = () => {
-      if (!this._dragging) return;
-      this._dragging = null;
-      this.ws.style.cursor = '';
-      this.act((m) => m.release());
-    };
-    this.listen(document, 'pointerup', up);
-    this.listen(document, 'pointercancel', up);
-    // Keyboard: θ1 left/right, θ2 up/down, in whole degrees.
-    const dirs = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
-    const keys = (e) => {
-      const d = dirs[e.key];
-      if (!d) return;
-      e.preventDefault();
-      const s = e.shiftKey ? 10 : 1;
-      this.act((m) => m.nudgeDeg(d[0] * s, d[1] * s));
-    };
-    this.listen(this.ws, 'keydown', keys);
-    this.listen(this.chart, 'keydown', keys);
-    // Controls.
+    this.wireCanvases();
     this.listen(this.transposeBtn, 'click', () => { this.transpose = !this.transpose; });
     this.listen(this.elbow, 'click', () => this.toggleElbow());
     for (const input of [this.qd1, this.qd2]) {
@@ -219,6 +155,7 @@ export class JacobianLens extends CspaceElement {
   }
 
   renderReadout(r) {
+    this.ws.style.cursor = this._drag ? 'grabbing' : r.hover !== 'none' ? 'grab' : '';
     this.transposeBtn.setAttribute('aria-pressed', String(r.transpose));
     for (const [input, v] of [[this.qd1, r.qdot[0]], [this.qd2, r.qdot[1]]]) {
       if (document.activeElement !== input) input.value = String(v);

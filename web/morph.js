@@ -5,8 +5,14 @@ import { CspaceElement, h, fmt } from './base.js';
 const deg = (x) => `${fmt(x, 0)}°`;
 
 export class CspaceMorph extends CspaceElement {
-  static get observedAttributes() {
-    return ['preset', 'scene', 'resolution', 'thickness'];
+  /** The attributes and how each configures the handle (the attribute policy lives in base.js). */
+  static get attrs() {
+    return {
+      preset: (m, v, el) => el.replaceHandle(() => new el.wasm.Morph(v ?? 'lab')),
+      scene: (m, v) => v != null && m.setScene(v),
+      resolution: (m, v) => v != null && m.setResolution(Number(v)),
+      thickness: (m, v) => v != null && m.setThickness(v.trim() === '' ? NaN : Number(v)),
+    };
   }
 
   build() {
@@ -50,35 +56,18 @@ export class CspaceMorph extends CspaceElement {
       this._handle = new wasm.Morph('lab');
       this.fail(why);
     }
-    this.applyNumberAttrs();
-    this.fillPicker();
+    for (const name of ['resolution', 'thickness']) if (this.hasAttribute(name)) this.applyAttr(name, this.getAttribute(name));
     const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
     if (this.hasAttribute('autoplay') && !reduced) this.setPlaying(true);
     this.wire();
   }
 
-  applyNumberAttrs(only = null) {
-    const r = this.getAttribute('resolution');
-    if (r != null && (!only || only === 'resolution')) this.guard(() => this._handle.setResolution(Number(r)));
-    const t = this.getAttribute('thickness');
-    if (t != null && (!only || only === 'thickness')) this.guard(() => this._handle.setThickness(t.trim() === '' ? NaN : Number(t)));
-  }
-
-  attributeChangedCallback(name, old, value) {
-    if (!this._handle || old === value) return;
-    this.clearError();
-    if (name === 'preset') this.guard(() => this.replace(() => new this.wasm.Morph(value ?? 'lab')));
-    else if (name === 'scene' && value != null) this.guard(() => this._handle.setScene(value));
-    else this.applyNumberAttrs(name);
-    this.fillPicker();
-    this.layoutAndPaint();
-  }
-
-  replace(make) {
+  /** A new handle from `make` (the old one is freed), with the number attributes applied again. */
+  replaceHandle(make) {
     const next = make();
     this._handle.free();
     this._handle = next;
-    this.applyNumberAttrs();
+    for (const name of ['resolution', 'thickness']) if (this.hasAttribute(name)) this.applyAttr(name, this.getAttribute(name));
   }
 
   /** The scene as an object in the scene format; setting it validates and replaces the scene. */
@@ -89,7 +78,6 @@ export class CspaceMorph extends CspaceElement {
     if (!this._handle) return;
     this.clearError();
     this.guard(() => this._handle.setScene(typeof obj === 'string' ? obj : JSON.stringify(obj)));
-    this.fillPicker();
     this.layoutAndPaint();
   }
 
@@ -120,7 +108,6 @@ export class CspaceMorph extends CspaceElement {
   applyLinkState(state) {
     if (state.scene) this._handle.setScene(JSON.stringify(state.scene));
     if (Array.isArray(state.q) && state.q.length === 2) this._handle.setQDeg(Number(state.q[0]), Number(state.q[1]));
-    this.fillPicker();
   }
 
   /** Where a world point (metres) is on the workspace canvas, in CSS pixels relative to the canvas. */
@@ -133,100 +120,13 @@ export class CspaceMorph extends CspaceElement {
     return this._handle ? Array.from(this._handle.chartToScreen(d1, d2)) : null;
   }
 
-  fillPicker() {
-    if (!this._handle) return;
-    this.pick.replaceChildren();
-    for (let k = 0; k < this._handle.obstacleCount(); k++) {
-      this.pick.append(h('option', { value: k, text: this._handle.obstacleName(k) }));
-    }
-  }
-
-  setFocusRole(role) {
-    this.guard(() => {
-      this._handle?.setFocus(role);
-      this.repaint();
-    });
-  }
-
   get canvases() {
     return [this.ws, this.chart];
   }
 
   wire() {
-    const at = CspaceElement.pointerAt;
-    // Workspace: drag obstacles or the tip; drags listen on the document so they survive leaving the canvas.
-    this.listen(this.ws, 'pointerdown', (e) => {
-      const [x, y] = at(e, this.ws);
-      const grabbed = this.guard(() => this._handle.workspaceDown(x, y));
-      if (grabbed && grabbed !== 'none') {
-        e.preventDefault();
-        this.ws.focus({ preventScroll: true });
-        this._dragging = this.ws;
-        const r = this._handle.readout();
-        const k = r.obstacles.findIndex((o) => o.name === r.hoveredObstacle);
-        if (k >= 0) this.pick.value = String(k);
-      }
-      this.repaint();
-    });
-    this.listen(this.ws, 'pointermove', (e) => {
-      if (this._dragging) return;
-      const [x, y] = at(e, this.ws);
-      this.act((m) => m.workspaceMove(x, y));
-    });
-    this.listen(this.ws, 'pointerleave', () => !this._dragging && this.act((m) => m.workspaceLeave()));
-    this.listen(this.chart, 'pointerdown', (e) => {
-      const [x, y] = at(e, this.chart);
-      this.act((m) => m.chartDown(x, y));
-      this._dragging = this.chart;
-      e.preventDefault();
-    });
-    this.listen(this.chart, 'pointermove', (e) => {
-      if (this._dragging) return;
-      const [x, y] = at(e, this.chart);
-      this.act((m) => m.chartMove(x, y));
-    });
-    this.listen(this.chart, 'pointerleave', () => !this._dragging && this.act((m) => m.chartLeave()));
-    this.listen(document, 'pointermove', (e) => {
-      if (!this._dragging) return;
-      const [x, y] = at(e, this._dragging);
-      this.act((m) => (this._dragging === this.ws ? m.workspaceMove(x, y) : m.chartMove(x, y)));
-    });
-    const up = () => {
-      if (!this._dragging) return;
-      this._dragging = null;
-      this.act((m) => m.release());
-    };
-    this.listen(document, 'pointerup', up);
-    this.listen(document, 'pointercancel', up);
-    // Keyboard.
-    const step = (e) => (e.shiftKey ? 0.1 : 0.02);
-    const dirs = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
-    this.listen(this.ws, 'keydown', (e) => {
-      const d = dirs[e.key];
-      const k = Number(this.pick.value || 0);
-      if (d) {
-        e.preventDefault();
-        this.act((m) => {
-          m.focusObstacle(k);
-          return m.nudge(k, d[0] * step(e), d[1] * step(e));
-        });
-      } else if (e.key === 'n' || e.key === 'N') {
-        const n = this._handle.obstacleCount();
-        this.pick.value = String((k + (e.key === 'n' ? 1 : n - 1)) % n);
-        this.act((m) => m.focusObstacle(Number(this.pick.value)));
-      }
-    });
-    this.listen(this.ws, 'focus', () => this.act((m) => m.focusObstacle(Number(this.pick.value || 0))));
-    this.listen(this.ws, 'blur', () => this.act((m) => m.focusObstacle(-1)));
-    this.listen(this.chart, 'keydown', (e) => {
-      const d = dirs[e.key];
-      if (!d) return;
-      e.preventDefault();
-      const s = e.shiftKey ? 10 : 1;
-      this.act((m) => m.nudgeQ(d[0] * s, d[1] * s));
-    });
-    this.listen(this.pick, 'change', () => this.act((m) => m.focusObstacle(Number(this.pick.value))));
-    // Controls.
+    this.wireCanvases();
+    this.listen(this.pick, 'change', () => this.act((m) => m.setPick(Number(this.pick.value))));
     this.listen(this.thick, 'input', () => {
       this.clearError();
       this.act((m) => m.setThickness(Number(this.thick.value)));
@@ -268,6 +168,8 @@ export class CspaceMorph extends CspaceElement {
   }
 
   renderReadout(r) {
+    CspaceElement.syncPicker(this.pick, r.obstacles.map((o) => o.name), r.pick);
+    this.ws.style.cursor = r.hoveredObstacle ? 'grab' : '';
     this.thick.value = String(r.thickness);
     this.thickOut.textContent = `${fmt(r.thickness * 100, 1)} cm`;
     this.res1.checked = r.resolutionDeg === 1;

@@ -29,8 +29,16 @@ const degs = (x) => `${num(x, Number.isInteger(Math.round(x * 1e9) / 1e9) ? 0 : 
 const signed = (x, d = 3) => (x > 0 ? `+${num(x, d)}` : num(x, d));
 
 export class MinkowskiStudio extends CspaceElement {
-  static get observedAttributes() {
-    return ['preset', 'robot', 'obstacle', 'theta', 'mode', 'at'];
+  /** The attributes and how each configures the handle (the attribute policy lives in base.js). */
+  static get attrs() {
+    return {
+      preset: (m, v, el) => el.replaceHandle(v || 'star'),
+      robot: (m, v) => v != null && m.setRobot(v),
+      obstacle: (m, v) => v != null && m.setObstacle(v),
+      theta: (m, v) => v != null && m.setTheta(v.trim() === '' ? NaN : Number(v)),
+      at: (m, v) => v != null && m.setAt(v),
+      mode: (m, v) => v != null && m.setMode(v),
+    };
   }
 
   build() {
@@ -97,37 +105,23 @@ export class MinkowskiStudio extends CspaceElement {
       this._handle = new wasm.Studio('star');
       this.fail(why);
     }
-    this.applyAttrs();
+    this.applyBodyAttrs();
     this.wire();
   }
 
-  /** Applies the configuring attributes (all, or one); each bad one is reported and the previous state kept. */
-  applyAttrs(only = null) {
-    const want = (name) => (!only || only === name) && this.getAttribute(name) != null;
-    if (want('robot')) this.guard(() => this._handle.setRobot(this.getAttribute('robot')));
-    if (want('obstacle')) this.guard(() => this._handle.setObstacle(this.getAttribute('obstacle')));
-    if (want('theta')) {
-      const t = this.getAttribute('theta');
-      this.guard(() => this._handle.setTheta(t.trim() === '' ? NaN : Number(t)));
+  /** Every attribute but the preset, in order. */
+  applyBodyAttrs() {
+    for (const name of ['robot', 'obstacle', 'theta', 'at', 'mode']) {
+      if (this.hasAttribute(name)) this.applyAttr(name, this.getAttribute(name));
     }
-    if (want('at')) this.guard(() => this._handle.setAt(this.getAttribute('at')));
-    if (want('mode')) this.guard(() => this._handle.setMode(this.getAttribute('mode')));
   }
 
-  attributeChangedCallback(name, old, value) {
-    if (!this._handle || old === value) return;
-    this.clearError();
-    if (name === 'preset') {
-      this.guard(() => {
-        const next = new this.wasm.Studio(value || 'star');
-        this._handle.free();
-        this._handle = next;
-        this.applyAttrs();
-      });
-    } else {
-      this.applyAttrs(name);
-    }
-    this.layoutAndPaint();
+  /** A studio on another preset (the old handle freed), with the other attributes applied again. */
+  replaceHandle(preset) {
+    const next = new this.wasm.Studio(preset);
+    this._handle.free();
+    this._handle = next;
+    this.applyBodyAttrs();
   }
 
   // Properties reflect the current state; setting one sets its attribute (which validates).
@@ -201,96 +195,14 @@ export class MinkowskiStudio extends CspaceElement {
     return this.worldToScreen(x, y);
   }
 
-  /** An edit that may be refused: the refusal is shown (and the error event sent); the next accepted edit clears it. */
-  edit(fn) {
-    this.guard(() => {
-      let changed;
-      try {
-        changed = fn(this._handle);
-      } catch (e) {
-        if (e instanceof WebAssembly.RuntimeError) throw e;
-        this._refused = true;
-        this.fail(e);
-        return;
-      }
-      if (changed && this._refused) {
-        this._refused = false;
-        this.clearError();
-      }
-      if (changed !== false) this.repaint();
-    });
-  }
-
   get canvases() {
     return [this.plane, this.aux];
   }
 
   wire() {
-    const at = CspaceElement.pointerAt;
+    this.wireCanvases();
     for (const b of this.modeButtons) this.listen(b, 'click', () => this.setAttribute('mode', b.dataset.mode));
-    // The plane: drag vertices or the robot; drags listen on the document so they survive leaving the canvas.
-    this.listen(this.plane, 'pointerdown', (e) => {
-      const [x, y] = at(e, this.plane);
-      const grabbed = this.guard(() => this._handle.planeDown(x, y));
-      if (grabbed && grabbed !== 'none') {
-        e.preventDefault();
-        this.plane.focus({ preventScroll: true });
-        this._dragging = this.plane;
-      }
-      this.repaint();
-    });
-    this.listen(this.plane, 'pointermove', (e) => {
-      if (this._dragging) return;
-      const [x, y] = at(e, this.plane);
-      this.act((m) => m.planeMove(x, y));
-    });
-    this.listen(this.plane, 'pointerleave', () => !this._dragging && this.act((m) => m.planeLeave()));
-    this.listen(this.aux, 'pointerdown', (e) => {
-      const [x, y] = at(e, this.aux);
-      if (this.guard(() => this._handle.auxDown(x, y))) {
-        e.preventDefault();
-        this._dragging = this.aux;
-      }
-    });
-    this.listen(document, 'pointermove', (e) => {
-      if (!this._dragging) return;
-      const [x, y] = at(e, this._dragging);
-      if (this._dragging === this.plane) this.edit((m) => m.planeMove(x, y));
-      else this.act((m) => m.auxMove(x, y));
-    });
-    const up = () => {
-      if (!this._dragging) return;
-      this._dragging = null;
-      this.act((m) => m.release());
-    };
-    this.listen(document, 'pointerup', up);
-    this.listen(document, 'pointercancel', up);
-    // Keyboard: the picked handle moves with the arrow keys on the focused plane.
-    const dirs = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
-    this.listen(this.plane, 'keydown', (e) => {
-      const d = dirs[e.key];
-      if (d) {
-        e.preventDefault();
-        const s = e.shiftKey ? 0.1 : 0.02;
-        this.edit((m) => m.nudge(d[0] * s, d[1] * s));
-      } else if (e.key === 'n' || e.key === 'N') {
-        const n = this.pick.options.length;
-        const k = Number(this.pick.value || 0);
-        this.pick.value = String((k + (e.key === 'n' ? 1 : n - 1)) % n);
-        this.act((m) => m.setPick(Number(this.pick.value)));
-      }
-    });
-    this.listen(this.plane, 'focus', () => this.act((m) => m.setPlaneFocus(true)));
-    this.listen(this.plane, 'blur', () => this.act((m) => m.setPlaneFocus(false)));
     this.listen(this.pick, 'change', () => this.act((m) => m.setPick(Number(this.pick.value))));
-    this.listen(this.aux, 'keydown', (e) => {
-      const d = dirs[e.key];
-      if (!d || this._readout?.mode !== 'stack') return;
-      e.preventDefault();
-      const s = e.shiftKey ? 15 : 5;
-      const r = this._readout;
-      this.act((m) => (d[0] ? m.setYaw(r.yaw + d[0] * s) : m.setElevation(r.elevation + d[1] * s)));
-    });
     // Steppers.
     this.listen(this.prevBtn, 'click', () => this.act((m) => m.prev()));
     this.listen(this.nextBtn, 'click', () => this.act((m) => m.next()));
@@ -367,11 +279,7 @@ export class MinkowskiStudio extends CspaceElement {
     this.merged.hidden = mode !== 'star';
     this.plane.style.cursor = r.hover === 'vertex' ? 'grab' : r.hover === 'robot' ? 'move' : '';
     this.aux.style.cursor = mode === 'stack' ? 'grab' : '';
-    // The vertex picker.
-    if (this.pick.options.length !== r.picks.length || [...this.pick.options].some((o, k) => o.text !== r.picks[k])) {
-      this.pick.replaceChildren(...r.picks.map((t, k) => h('option', { value: k, text: t })));
-    }
-    this.pick.value = String(r.pick);
+    CspaceElement.syncPicker(this.pick, r.picks, r.pick);
     // The merged list.
     this.merged.replaceChildren(...r.merged.map((e, k) => {
       const s = r.scan[k];

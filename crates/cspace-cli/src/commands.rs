@@ -2,7 +2,7 @@
 use serde_json::{json, Value};
 
 use cspace::math::{deg, rad};
-use cspace::raster::{Components, Engine, Rasterizer, TorusGrid};
+use cspace::raster::{Components, Engine, Rasterizer};
 use cspace::{presets, v2, ConvexPolygon, Scene};
 
 use crate::Args;
@@ -69,54 +69,14 @@ fn pt(p: cspace::Vec2) -> Value {
     json!([p.x, p.y])
 }
 
-/// The readout of a scene's raster: the numbers the C-Space Morph shows.
+/// The readout of a scene's raster: the numbers the C-Space Morph shows (`cspace::raster::readout`).
 pub fn raster_readout(scene: &Scene, thicken: f64, engine: Engine) -> Value {
     let mut r = Rasterizer::new(scene.n1, scene.n2);
-    let bits = r.rasterize(scene, thicken, engine).clone();
-    let mut qo = Components::new();
-    qo.compute(&bits, true, true, true);
-    let qo_count = qo.count();
-    let mut free = Components::new();
-    free.compute(&bits, false, true, true);
-    let grid = TorusGrid::new(scene.n1, scene.n2);
-    let full_rows: Vec<usize> = (0..scene.n1)
-        .filter(|&i| bits.row_count(i) == scene.n2)
-        .collect();
-    let mut bands: Vec<[f64; 2]> = Vec::new();
-    for &i in &full_rows {
-        let t = (deg(grid.theta1(i)) * 1e9).round() / 1e9;
-        match bands.last_mut() {
-            Some(b)
-                if grid.theta1(i) - rad(b[1]) < 1.5 * std::f64::consts::TAU / scene.n1 as f64 =>
-            {
-                b[1] = t
-            }
-            _ => bands.push([t, t]),
-        }
-    }
-    let mut v = json!({
-        "n1": scene.n1, "n2": scene.n2,
-        "occupied": bits.count(),
-        "percent": bits.percent(),
-        "qo_components": qo_count,
-        "free_components": free.count(),
-        "touches_seam": bits.touches_seam(),
-        "full_row_bands_deg": bands,
-        "row_counts": bits.row_counts(),
-    });
-    if let Some(q) = scene.query {
-        let lookup = |t: cspace::T2| {
-            let (i, j) = grid.nearest_cell(t);
-            let c = free.label_at(i, j);
-            json!({ "free": c.is_some(), "component": c, "cell": [i, j], "deg": [deg(grid.theta1(i)), deg(grid.theta2(j))] })
-        };
-        let (s, g) = (lookup(q.start), lookup(q.goal));
-        let same = s["component"].is_u64() && s["component"] == g["component"];
-        v["start"] = s;
-        v["goal"] = g;
-        v["same_component"] = json!(same);
-    }
-    v
+    let bits = r.rasterize(scene, thicken, engine);
+    let (mut qo, mut free) = (Components::new(), Components::new());
+    qo.compute(bits, true, true, true);
+    free.compute(bits, false, true, true);
+    serde_json::to_value(cspace::raster::readout::readout(bits, &qo, &free, scene.query)).unwrap_or_default()
 }
 
 pub fn raster(a: &Args) -> Result<Value, String> {
@@ -264,7 +224,7 @@ pub fn contacts(a: &Args) -> Result<Value, String> {
         "contacts": table.iter().map(|c| { let (i, j) = c.kind.indices(); json!({
             "kind": c.kind.letter(), "robot": i, "obstacle": j, "label": c.kind.label(), "value": c.value, "holds": c.value <= 0.0,
         })}).collect::<Vec<_>>(),
-        "collision": table.iter().all(|c| c.value <= 0.0),
+        "collision": cspace::contact::collides(&table),
     }))
 }
 
@@ -325,20 +285,11 @@ pub fn jacobian(a: &Args) -> Result<Value, String> {
         .transpose()?
         .unwrap_or([1.0, 0.0]);
     let arm = cspace::Arm::try_new(lengths.to_vec(), 0.0).map_err(|e| e.to_string())?;
-    let j = cspace::jacobian::jacobian2(&arm, [rad(q[0]), rad(q[1])]);
-    let (s1, s2) = cspace::jacobian::singular_values(&j);
-    let det = cspace::jacobian::det(&j);
-    let v = j * nalgebra::Vector2::new(qdot[0], qdot[1]);
-    let tau = cspace::jacobian::torques(&j, nalgebra::Vector2::new(force[0], force[1]));
+    let r = cspace::jacobian::readout(&arm, [rad(q[0]), rad(q[1])], qdot, force);
     Ok(json!({
-        "j": [[j[(0, 0)], j[(0, 1)]], [j[(1, 0)], j[(1, 1)]]],
-        "det": det,
-        "l1_l2_sin_theta2": lengths[0] * lengths[1] * rad(q[1]).sin(),
-        "sigma": [s1, s2],
-        "ratio": if s2 > 0.0 { json!(s1 / s2) } else { Value::Null },
-        "manipulability": det.abs(),
-        "singular": cspace::jacobian::is_singular(&j, 1e-12 * lengths[0] * lengths[1]),
-        "qdot": qdot, "tip_velocity": [v.x, v.y],
-        "force": force, "torques": [tau.x, tau.y],
+        "j": r.j, "det": r.det, "l1_l2_sin_theta2": r.l1_l2_sin_theta2,
+        "sigma": r.sigma, "ratio": r.ratio, "manipulability": r.manipulability, "singular": r.singular,
+        "qdot": r.qdot, "tip_velocity": r.tip_velocity, "force": r.force, "torques": r.torques,
     }))
+}))
 }

@@ -1,4 +1,4 @@
-//! `cspace`: the chapter's readouts for any scene, as JSON on stdout (scene-format.md).
+//! `cspace`: the chapter's readouts for any scene, as JSON on stdout (docs/scene-format.md).
 //! Bad input: one line on stderr and exit status 2.
 use std::process::ExitCode;
 

@@ -1,4 +1,4 @@
-//! The `cspace` command's contract (scene-format.md): JSON on stdout, one line on stderr and status 2 on bad input.
+//! The `cspace` command's contract (docs/scene-format.md): JSON on stdout, one line on stderr and status 2 on bad input.
 use std::process::Command;
 
 use serde_json::Value;

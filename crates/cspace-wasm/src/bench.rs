@@ -1,8 +1,9 @@
 //! The frame kernels the benchmark times in wasm (under node) — the same core calls the native bench makes.
-use cspace::raster::{paint_rgba, Components, Engine, Rasterizer};
+use cspace::raster::{Components, Engine, Rasterizer};
 use wasm_bindgen::prelude::*;
 
-use crate::colors::{AMBER, AMBER_HOT, FREE};
+use crate::draw::cells::{paint_cells, CellColours};
+use crate::draw::Palette;
 
 /// One scene's raster, labelling and pixels, reusable between runs.
 #[wasm_bindgen]
@@ -44,13 +45,23 @@ impl BenchKernel {
         let bits = self.raster.rasterize(&self.scene, 0.0, self.engine);
         let a = self.qo.compute(bits, true, true, true).count();
         let b = self.free.compute(bits, false, true, true).count();
-        paint_rgba(bits, None, AMBER, FREE, AMBER_HOT, &mut self.pixels);
+        paint_cells(bits, None, colours(), &mut self.pixels);
         a + b + self.pixels[0] as usize % 2
     }
     /// The pixels alone (the floor a frame cannot go below).
     pub fn pixels_only(&mut self) -> usize {
         let bits = self.raster.combined();
-        paint_rgba(bits, None, AMBER, FREE, AMBER_HOT, &mut self.pixels);
+        paint_cells(bits, None, colours(), &mut self.pixels);
         self.pixels[self.pixels.len() / 2] as usize % 2
+    }
+}
+
+/// The light palette's raster colours.
+fn colours() -> CellColours {
+    let p = Palette::light();
+    CellColours {
+        occupied: p.amber,
+        free: p.free,
+        hot: p.amber_hot,
     }
 }

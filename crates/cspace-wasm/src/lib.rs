@@ -1,14 +1,15 @@
-//! The chapter's widgets over the `cspace` core: plain-Rust models (testable natively), their painting through
-//! web-sys, and the `#[wasm_bindgen]` handles the custom elements of `web/` hold. Geometry happens here, never in JS.
+//! The chapter's widgets over the `cspace` core. Every widget has the same shape, a folder with its `model`
+//! (plain Rust, tested natively), its `readout` (the serde types the element receives), its painting over the
+//! [`draw`] kit, and its `handle` (the `#[wasm_bindgen]` type, forwarding in a few lines). [`widget`] writes the
+//! handle contract down once; [`input`] parses attribute text. Geometry happens in the core, never here or in JS.
 pub mod bench;
-pub mod canvas;
-pub mod colors;
-pub mod doorway_room;
+pub mod doorway;
+pub mod draw;
+pub mod input;
 pub mod lens;
 pub mod morph;
-pub mod paint;
 pub mod studio;
-pub mod view;
+pub mod widget;
 
 use wasm_bindgen::prelude::*;
 
@@ -26,10 +27,13 @@ pub(crate) fn js_err(e: impl core::fmt::Display) -> JsError {
 /// The names of the scene presets, for the elements' validation messages.
 #[wasm_bindgen(js_name = scenePresets)]
 pub fn scene_presets() -> Vec<JsValue> {
-    cspace::presets::SCENE_PRESETS
-        .iter()
-        .map(|s| JsValue::from_str(s))
-        .collect()
+    cspace::presets::SCENE_PRESETS.iter().map(|s| JsValue::from_str(s)).collect()
+}
+
+/// The palette's custom properties (`--cs-amber`, …), for the element that reads them from CSS.
+#[wasm_bindgen(js_name = colourProperties)]
+pub fn colour_properties() -> Vec<JsValue> {
+    draw::Palette::PROPERTIES.iter().map(|s| JsValue::from_str(s)).collect()
 }
 
 /// Test hook: panics on purpose, so that the page's "this widget crashed" card can be tested end to end.

@@ -1,40 +1,24 @@
 //! A mounted Morph really paints (wasm-pack test --headless --chrome): amber where QO is, none where it is not.
-use cspace_wasm::colors::AMBER;
-use cspace_wasm::paint::Morph;
-use cspace_wasm::view::Chart;
-use wasm_bindgen::JsCast;
+use cspace_wasm::draw::{Chart, Palette};
+use cspace_wasm::morph::Morph;
 use wasm_bindgen_test::*;
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+
+mod common;
+use common::{canvas, pixel};
 
 wasm_bindgen_test_configure!(run_in_browser);
-
-fn canvas(w: u32) -> (HtmlCanvasElement, CanvasRenderingContext2d) {
-    let doc = web_sys::window().unwrap().document().unwrap();
-    let c: HtmlCanvasElement = doc.create_element("canvas").unwrap().dyn_into().unwrap();
-    c.set_width(w);
-    c.set_height(w);
-    doc.body().unwrap().append_child(&c).unwrap();
-    let ctx: CanvasRenderingContext2d = c.get_context("2d").unwrap().unwrap().dyn_into().unwrap();
-    (c, ctx)
-}
-
-fn pixel(ctx: &CanvasRenderingContext2d, x: f64, y: f64) -> [u8; 4] {
-    let d = ctx
-        .get_image_data(x.floor(), y.floor(), 1.0, 1.0)
-        .unwrap()
-        .data();
-    [d[0], d[1], d[2], d[3]]
-}
 
 #[wasm_bindgen_test]
 fn the_chart_is_amber_exactly_where_qo_is() {
     let (_ws, ws_ctx) = canvas(420);
     let (_ch, ch_ctx) = canvas(420);
     let mut m = Morph::new("micro").map_err(|_| "micro").unwrap();
-    m.resize(420.0, 420.0, 420.0, 420.0, 1.0);
-    m.paint(&ws_ctx, &ch_ctx).map_err(|_| "paint").unwrap();
+    m.resize(&[420.0, 420.0, 420.0, 420.0], 1.0);
+    m.paint_canvas(0, &ws_ctx).map_err(|_| "paint").unwrap();
+    m.paint_canvas(1, &ch_ctx).map_err(|_| "paint").unwrap();
     let chart = Chart::new(420.0, 420.0);
-    let amber = AMBER.to_le_bytes();
+    let amber = Palette::light().amber.packed().to_le_bytes();
     // (0°, 0°) is in the C-obstacle (29 cells in that row); (0°, 60°) and (120°, −100°) are free.
     let (x, y) = chart.to_screen(0.3, 0.3);
     assert_eq!(pixel(&ch_ctx, x, y), amber, "amber at (0°, 0°)");

@@ -1,40 +1,20 @@
 //! A mounted Minkowski Studio really paints (wasm-pack test --headless --chrome): amber where QO(θ) is, slate where
 //! the obstacle is, white where neither is; and each mode's second canvas is painted.
 use cspace_wasm::studio::Studio;
-use wasm_bindgen::JsCast;
 use wasm_bindgen_test::*;
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+use web_sys::CanvasRenderingContext2d;
+
+mod common;
+use common::{canvas, inked, pixel};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-fn canvas(w: u32) -> (HtmlCanvasElement, CanvasRenderingContext2d) {
-    let doc = web_sys::window().unwrap().document().unwrap();
-    let c: HtmlCanvasElement = doc.create_element("canvas").unwrap().dyn_into().unwrap();
-    c.set_width(w);
-    c.set_height(w);
-    doc.body().unwrap().append_child(&c).unwrap();
-    let ctx: CanvasRenderingContext2d = c.get_context("2d").unwrap().unwrap().dyn_into().unwrap();
-    (c, ctx)
-}
 
-fn pixel(ctx: &CanvasRenderingContext2d, x: f64, y: f64) -> [u8; 4] {
-    let d = ctx
-        .get_image_data(x.floor(), y.floor(), 1.0, 1.0)
-        .unwrap()
-        .data();
-    [d[0], d[1], d[2], d[3]]
-}
 
-fn inked(ctx: &CanvasRenderingContext2d, w: u32) -> f64 {
-    let d = ctx
-        .get_image_data(0.0, 0.0, w as f64, w as f64)
-        .unwrap()
-        .data();
-    let n = d
-        .chunks(4)
-        .filter(|p| p[0] < 240 || p[1] < 240 || p[2] < 240)
-        .count();
-    n as f64 / (w * w) as f64
+
+fn paint(s: &mut Studio, plane: &CanvasRenderingContext2d, aux: &CanvasRenderingContext2d) {
+    s.paint_canvas(0, plane).map_err(|_| "paint").unwrap();
+    s.paint_canvas(1, aux).map_err(|_| "paint").unwrap();
 }
 
 #[wasm_bindgen_test]
@@ -42,8 +22,8 @@ fn the_plane_is_amber_exactly_where_qo_is() {
     let (_p, plane) = canvas(400);
     let (_a, aux) = canvas(400);
     let mut s = Studio::new("star").map_err(|_| "star").unwrap();
-    s.resize(400.0, 400.0, 400.0, 400.0, 1.0);
-    s.paint(&plane, &aux).map_err(|_| "paint").unwrap();
+    s.resize(&[400.0, 400.0, 400.0, 400.0], 1.0);
+    paint(&mut s, &plane, &aux);
     let at = |x: f64, y: f64| {
         let v = s.world_to_screen(x, y);
         pixel(&plane, v[0], v[1])
@@ -62,7 +42,7 @@ fn the_plane_is_amber_exactly_where_qo_is() {
     assert!(inked(&aux, 400) > 0.01, "the normal circle is painted");
     for mode in ["stack", "gjk"] {
         s.set_mode(mode).map_err(|_| "mode").unwrap();
-        s.paint(&plane, &aux).map_err(|_| "paint").unwrap();
+        paint(&mut s, &plane, &aux);
         assert!(
             inked(&aux, 400) > 0.02,
             "{mode}: the second canvas is painted"
@@ -84,10 +64,10 @@ fn tiny_and_odd_canvas_sizes_paint_without_a_panic() {
             (f64::NAN, 5.0),
             (900.0, 6.0),
         ] {
-            s.resize(w, h, h, w, 2.0);
+            s.resize(&[w, h, h, w], 2.0);
             for mode in ["star", "stack", "gjk"] {
                 s.set_mode(mode).map_err(|_| "mode").unwrap();
-                s.paint(&plane, &aux).map_err(|_| "paint").unwrap();
+                paint(&mut s, &plane, &aux);
             }
         }
     }

@@ -1,6 +1,6 @@
 //! The Morph handle under node (wasm-pack test --node): the readouts the element shows, through the same handle.
 use cspace::raster::{rasterize_per_cell, Components};
-use cspace_wasm::paint::Morph;
+use cspace_wasm::morph::Morph;
 use serde::Deserialize;
 use wasm_bindgen_test::*;
 

@@ -4,7 +4,7 @@ use cspace::doorway::{
     closing_radius, free_area, inflated_area, is_segment_free, readout, Room, RUSTY_RADIUS,
 };
 use cspace::{v2, Vec2};
-use cspace_wasm::doorway_room::Doorway;
+use cspace_wasm::doorway::Doorway;
 use serde::Deserialize;
 use wasm_bindgen_test::*;
 
@@ -116,14 +116,14 @@ fn components_one_one_two() {
 #[wasm_bindgen_test]
 fn a_crate_drag_changes_the_free_area_as_the_core_computes() {
     let mut d = Doorway::new();
-    d.resize(440.0, 558.0, 1.0);
+    d.resize(&[440.0, 558.0], 1.0);
     let before = read(&d);
     let c = before.crate_centre;
     let s = d.world_to_screen(c[0], c[1]);
-    assert_eq!(d.pointer_down(s[0], s[1]), "crate");
+    assert_eq!(d.pointer_down(0, s[0], s[1]), "crate");
     let t = d.world_to_screen(0.5, 2.7);
-    assert!(d.pointer_move((s[0] + t[0]) / 2.0, (s[1] + t[1]) / 2.0));
-    assert!(d.pointer_move(t[0], t[1]));
+    assert!(d.pointer_move(0, (s[0] + t[0]) / 2.0, (s[1] + t[1]) / 2.0).map_err(|_| "move").unwrap());
+    assert!(d.pointer_move(0, t[0], t[1]).map_err(|_| "move").unwrap());
     d.release();
     let after = read(&d);
     let at = v2(after.crate_centre[0], after.crate_centre[1]);
@@ -156,7 +156,7 @@ fn a_crate_drag_changes_the_free_area_as_the_core_computes() {
     );
     // Keyboard: the start one step right.
     d.select("start").map_err(|_| "select").unwrap();
-    assert!(d.nudge(0.1, 0.0));
+    assert!(d.key(0, "ArrowRight", true).map_err(|_| "key").unwrap());
     assert_eq!(read(&d).start, [1.1, 1.0]);
     assert_eq!(read(&d).goal, [3.0, 4.0]);
 }

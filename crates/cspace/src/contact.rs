@@ -135,6 +135,20 @@ pub fn contact_table(
         .collect()
 }
 
+/// App. F.2: the bodies meet iff every applicable half-plane holds (f ≤ 0).
+pub fn collides(table: &[Contact]) -> bool {
+    table.iter().all(|c| c.value <= 0.0)
+}
+
+/// The most violated row, if any: its supporting line is a certificate that the bodies are apart.
+pub fn most_violated(table: &[Contact]) -> Option<Contact> {
+    table
+        .iter()
+        .filter(|c| c.value > 0.0)
+        .max_by(|a, b| a.value.total_cmp(&b.value))
+        .copied()
+}
+
 /// App. F.2: the robot at the pose meets the obstacle iff every applicable half-plane holds (f ≤ 0).
 /// One violated row is a certificate of separation: the supporting line that keeps the bodies apart.
 pub fn polygon_intersects(
@@ -142,7 +156,5 @@ pub fn polygon_intersects(
     pose: (f64, f64, f64),
     obstacle: &ConvexPolygon,
 ) -> bool {
-    contact_table(robot, pose, obstacle)
-        .iter()
-        .all(|c| c.value <= 0.0)
+    collides(&contact_table(robot, pose, obstacle))
 }

@@ -82,3 +82,109 @@ pub fn body_point_fk(r: Vector2<f64>, q: [f64; 3]) -> Vector2<f64> {
     let (s, c) = (sin(q[2]), cos(q[2]));
     Vector2::new(q[0] + c * r.x - s * r.y, q[1] + s * r.x + c * r.y)
 }
+
+/// The singular test's tolerance relative to L1 L2: singular iff |det J| ≤ 1e−12 L1 L2, sin θ2 = 0 up to rounding.
+pub const SINGULAR_REL: f64 = 1e-12;
+/// Above this σ1/σ2 the arm is called nearly singular (for L1 = L2 = 1: |θ2| below about 11.5°).
+pub const NEAR_RATIO: f64 = 20.0;
+
+/// Which way a two-link arm is singular (sin θ2 = 0).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize), serde(rename_all = "lowercase"))]
+pub enum SingularKind {
+    /// θ2 = 0.
+    Straight,
+    /// θ2 = ±180°.
+    Folded,
+}
+
+/// The force ellipse {f : ‖Jᵀ f‖ = 1}: semi-axes 1/σ2 (long, along the velocity ellipse's short axis) and 1/σ1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct ForceEllipse {
+    /// 1/σ2; `None` at a singular configuration, where it is unbounded.
+    pub long: Option<f64>,
+    pub short: f64,
+    /// Direction of the long axis, radians.
+    pub angle: f64,
+}
+
+/// The force ellipse of J (the dual of the velocity ellipse, §3.8).
+pub fn force_ellipse(j: &Matrix2<f64>) -> ForceEllipse {
+    let (s1, s2, angle) = velocity_ellipse(j);
+    ForceEllipse {
+        long: (s2 > 0.0).then(|| 1.0 / s2),
+        short: 1.0 / s1,
+        angle: angle + crate::math::FRAC_PI_2,
+    }
+}
+
+/// Everything the Lens and `cspace jacobian` print about J at one configuration of the first two links.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct JacobianReadout {
+    /// J(q), row-major: [[∂x/∂θ1, ∂x/∂θ2], [∂y/∂θ1, ∂y/∂θ2]].
+    pub j: [[f64; 2]; 2],
+    pub det: f64,
+    /// L1 L2 sin θ2, printed beside det J (they must agree).
+    pub l1_l2_sin_theta2: f64,
+    /// σ1 ≥ σ2.
+    pub sigma: [f64; 2],
+    /// σ1/σ2; `None` when σ2 = 0.
+    pub ratio: Option<f64>,
+    /// Yoshikawa's manipulability |det J| = σ1 σ2.
+    pub manipulability: f64,
+    /// Direction of the velocity ellipse's long axis, radians.
+    pub ellipse_angle: f64,
+    /// |det J| ≤ [`SINGULAR_REL`] · L1 L2.
+    pub singular: bool,
+    pub singular_kind: Option<SingularKind>,
+    /// Not singular, but σ1/σ2 above [`NEAR_RATIO`].
+    pub near_singular: bool,
+    /// The joint velocity (rad/s) and the tip velocity J q̇ (m/s).
+    pub qdot: [f64; 2],
+    pub tip_velocity: [f64; 2],
+    /// The tip force f (N) and the torques τ = Jᵀ f that balance it (N·m).
+    pub force: [f64; 2],
+    pub torques: [f64; 2],
+    /// τ·q̇ and f·(J q̇): equal, by the power identity.
+    pub power: [f64; 2],
+    pub force_ellipse: ForceEllipse,
+}
+
+/// The readout at joint angles q (radians) for joint speeds q̇ and a tip force f.
+pub fn readout(arm: &Arm, q: [f64; 2], qdot: [f64; 2], force: [f64; 2]) -> JacobianReadout {
+    let j = jacobian2(arm, q);
+    let l = arm.lengths();
+    let (l1, l2) = (l.first().copied().unwrap_or(0.0), l.get(1).copied().unwrap_or(0.0));
+    let d = det(&j);
+    let (s1, s2, angle) = velocity_ellipse(&j);
+    let singular = is_singular(&j, SINGULAR_REL * l1 * l2);
+    let ratio = (s2 > 0.0).then(|| s1 / s2);
+    let (qd, f) = (Vector2::new(qdot[0], qdot[1]), Vector2::new(force[0], force[1]));
+    let (v, tau) = (j * qd, torques(&j, f));
+    JacobianReadout {
+        j: [[j[(0, 0)], j[(0, 1)]], [j[(1, 0)], j[(1, 1)]]],
+        det: d,
+        l1_l2_sin_theta2: l1 * l2 * sin(q[1]),
+        sigma: [s1, s2],
+        ratio,
+        manipulability: d.abs(),
+        ellipse_angle: angle,
+        singular,
+        singular_kind: singular.then(|| {
+            if cos(q[1]) > 0.0 {
+                SingularKind::Straight
+            } else {
+                SingularKind::Folded
+            }
+        }),
+        near_singular: !singular && ratio.is_none_or(|r| r > NEAR_RATIO),
+        qdot,
+        tip_velocity: [v.x, v.y],
+        force,
+        torques: [tau.x, tau.y],
+        power: [tau.dot(&qd), f.dot(&v)],
+        force_ellipse: force_ellipse(&j),
+    }
+}

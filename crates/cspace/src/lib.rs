@@ -1,6 +1,6 @@
 //! The geometry core of Chapter 4, "Configuration Space I".
 //!
-//! # Conventions (every module relies on them; `numbers.md` pins them)
+//! # Conventions (every module relies on them; `docs/conventions.md` states them, `docs/numbers.md` pins them)
 //! - Radians inside the code; degrees only at the display edge.
 //! - y points up. Polygons are convex and counterclockwise; edge i runs from vertex i to vertex i+1 and its
 //!   outward normal is the edge direction turned clockwise by 90°.
@@ -12,9 +12,10 @@
 //!
 //! # Modules
 //! [`polygon`] convex polygons (App. F.1) · [`contact`] Type A/B contacts (App. F.2) · [`star`] the star algorithm
-//! (App. F.3–F.4) · [`gjk`] distance from support functions (App. F.5) · [`robot`] the arm Reach and the disc ·
-//! [`scene`] the Workbench and its JSON · [`raster`] torus rasters and components (§3.2.2) · [`jacobian`] J(q) (§3.8)
-//! · [`doorway`] the disc room (§3.2.1, figure 3.5) · [`presets`] the chapter's scenes.
+//! (App. F.3–F.4) · [`gjk`] distance from support functions (App. F.5) · [`inflate`] growing by a disc (§3.2.1) ·
+//! [`robot`] the arm Reach and the disc · [`scene`] the Workbench and its JSON · [`raster`] torus rasters and
+//! components (§3.2.2) · [`raster3`] the three-link arm on T³ · [`jacobian`] J(q) (§3.8) · [`doorway`] the disc room
+//! (§3.2.1, figure 3.5) · [`presets`] the chapter's scenes · [`math`], [`rng`], [`unionfind`] the shared plumbing.
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 // Index loops over parallel per-row arrays read better than zipped iterators here; `!(x > 0.0)` deliberately
@@ -26,6 +27,7 @@ extern crate alloc;
 pub mod contact;
 pub mod doorway;
 pub mod gjk;
+pub mod inflate;
 pub mod jacobian;
 pub mod math;
 pub mod polygon;
@@ -36,6 +38,7 @@ pub mod rng;
 pub mod robot;
 pub mod scene;
 pub mod star;
+pub mod unionfind;
 
 pub use polygon::{ConvexPolygon, PolygonError};
 

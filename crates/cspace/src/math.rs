@@ -1,5 +1,5 @@
 //! One arithmetic path: every transcendental function through `libm`, natively and in wasm alike, so "29 cells"
-//! is the same bit pattern in `cargo test`, in node and in Chromium (design.md, convention 3).
+//! is the same bit pattern in `cargo test`, in node and in Chromium (docs/conventions.md, "One arithmetic path").
 use crate::Vec2;
 
 pub use core::f64::consts::{FRAC_PI_2, PI, TAU};
@@ -77,6 +77,12 @@ pub fn rad(deg: f64) -> f64 {
 #[inline]
 pub fn deg(rad: f64) -> f64 {
     rad * (180.0 / PI)
+}
+
+/// Radians to degrees without rounding noise: to 1e−9°, so cell centres print as whole (or even) degrees.
+#[inline]
+pub fn deg_clean(rad: f64) -> f64 {
+    round(deg(rad) * 1e9) / 1e9
 }
 
 /// The z-component of a × b.

@@ -54,7 +54,7 @@ impl fmt::Display for PolygonError {
     }
 }
 
-/// Coordinates beyond this are rejected as absurd (scene-format.md).
+/// Coordinates beyond this are rejected as absurd (docs/scene-format.md).
 pub const MAX_COORD: f64 = 1e6;
 
 /// A convex polygon stored as its counterclockwise vertices. Edge i runs v_i → v_{i+1}; normals are derived.
@@ -229,6 +229,27 @@ impl ConvexPolygon {
             .map(|i| crate::math::point_segment_dist_sq(p, self.vertex(i), self.vertex(i + 1)))
             .fold(f64::INFINITY, f64::min)
     }
+    /// Squared distance between the closed segment [a, b] and the closed polygon (0 when they meet).
+    pub fn segment_dist_sq(&self, a: Vec2, b: Vec2) -> f64 {
+        if self.contains(a) || self.contains(b) {
+            return 0.0;
+        }
+        let mut best = f64::INFINITY;
+        for k in 0..self.len() {
+            let d = crate::math::segment_segment_dist_sq(a, b, self.vertex(k), self.vertex(k + 1));
+            if d < best {
+                best = d;
+                if d == 0.0 {
+                    break;
+                }
+            }
+        }
+        best
+    }
+    /// The axis-aligned bounding box of the vertices: (min corner, max corner).
+    pub fn aabb(&self) -> (Vec2, Vec2) {
+        aabb(&self.verts).unwrap_or((Vec2::zeros(), Vec2::zeros()))
+    }
     /// The polygon rotated so that its lexicographically smallest (y, then x) vertex comes first:
     /// a canonical form for comparing polygons vertex by vertex.
     pub fn canonical(&self) -> ConvexPolygon {
@@ -242,6 +263,20 @@ impl ConvexPolygon {
         v.rotate_left(k);
         ConvexPolygon { verts: v }
     }
+}
+
+/// A capsule (axis [a, b], radius r) meets a convex polygon iff distance(segment, polygon) ≤ r (closed sets).
+#[inline]
+pub fn capsule_hits(a: Vec2, b: Vec2, r: f64, poly: &ConvexPolygon) -> bool {
+    poly.segment_dist_sq(a, b) <= r * r
+}
+
+/// The axis-aligned bounding box of some points: (min corner, max corner), or `None` for none.
+pub fn aabb(points: &[Vec2]) -> Option<(Vec2, Vec2)> {
+    let first = *points.first()?;
+    Some(points.iter().fold((first, first), |(lo, hi), p| {
+        (Vec2::new(lo.x.min(p.x), lo.y.min(p.y)), Vec2::new(hi.x.max(p.x), hi.y.max(p.y)))
+    }))
 }
 
 /// Twice-signed area / 2 of a closed vertex loop (positive when counterclockwise).

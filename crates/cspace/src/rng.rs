@@ -1,5 +1,5 @@
 //! A portable seeded PRNG (SplitMix64): the same stream on x86_64 and wasm32, unlike `SmallRng`
-//! (design.md, convention 9). For tests, benchmarks and the Morph's seeded "play" path.
+//! (docs/conventions.md, "Tests"). For tests, benchmarks and the Morph's seeded "play" path.
 
 /// SplitMix64 (Steele, Lea, Flood 2014).
 #[derive(Debug, Clone)]

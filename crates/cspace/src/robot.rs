@@ -155,6 +155,32 @@ impl Arm {
         };
         Some([branch(th2), branch(-th2)])
     }
+
+    /// The configuration of the first two links that brings the tip to p on the elbow-up (θ2 ≥ 0) or elbow-down
+    /// branch: the one clamped inverse kinematics of every widget. Beyond the reach the arm points straight at p
+    /// (θ2 = 0); inside the inner radius |L1 − L2| it folds (θ2 = π) with the tip toward p, keeping `th1` when p is
+    /// at the base. `None` for a non-finite p or an arm without two links.
+    pub fn reach_toward(&self, p: Vec2, elbow_up: bool, th1: f64) -> Option<T2> {
+        if self.links() < 2 || !(p.x.is_finite() && p.y.is_finite()) {
+            return None;
+        }
+        let (l1, l2) = (self.lengths[0], self.lengths[1]);
+        let d = norm(p);
+        if d >= l1 + l2 {
+            return Some(T2::new(atan2(p.y, p.x), 0.0));
+        }
+        if d <= (l1 - l2).abs() {
+            let t1 = if d < 1e-12 {
+                th1
+            } else if l1 >= l2 {
+                atan2(p.y, p.x)
+            } else {
+                atan2(p.y, p.x) + crate::math::PI
+            };
+            return Some(T2::new(t1, crate::math::PI));
+        }
+        self.ik2(p).map(|[up, down]| if elbow_up { up } else { down })
+    }
 }
 
 /// p + L (cos h, sin h), the one formula every rasterizer uses for a link's far end.

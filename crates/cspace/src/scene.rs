@@ -1,5 +1,5 @@
 //! The Workbench: an arm, named convex obstacles, a raster and an optional query, and its one JSON format
-//! (`scene-format.md`). Every rejection names the field or obstacle, says what is wrong and what is accepted.
+//! (`docs/scene-format.md`). Every rejection names the field or obstacle, says what is wrong and what is accepted.
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
 use core::fmt;
@@ -143,7 +143,7 @@ impl Scene {
         let mut out = Vec::new();
         for k in 0..self.arm.links() {
             for (o, ob) in self.obstacles.iter().enumerate() {
-                if crate::raster::capsule_hits(joints[k], joints[k + 1], r, &ob.polygon) {
+                if crate::polygon::capsule_hits(joints[k], joints[k + 1], r, &ob.polygon) {
                     out.push((k, o));
                 }
             }

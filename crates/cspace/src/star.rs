@@ -1,9 +1,9 @@
 //! The star algorithm QO(θ) = WO ⊖ R(0,0,θ) as a merge of two sorted normal lists (Choset App. F.3–F.4),
-//! its brute-force twin, disc inflation (§3.2.1) and SE(2) slices.
+//! its brute-force twin and SE(2) slices.
 use alloc::vec::Vec;
 
 use crate::contact::ContactKind;
-use crate::math::{angle_0_tau, cos, sin, PI, TAU};
+use crate::math::{angle_0_tau, PI};
 use crate::polygon::{convex_hull, remove_collinear, ConvexPolygon, PolygonError};
 use crate::Vec2;
 
@@ -133,6 +133,18 @@ pub fn star(robot: &ConvexPolygon, theta: f64, obstacle: &ConvexPolygon) -> Star
     }
 }
 
+/// All n_R · n_W differences o_j − r_i(θ) (eq. F.7's points), obstacle vertex by obstacle vertex.
+pub fn differences(robot: &ConvexPolygon, theta: f64, obstacle: &ConvexPolygon) -> Vec<Vec2> {
+    let r = robot.transformed(0.0, 0.0, theta);
+    let mut pts = Vec::with_capacity(r.len() * obstacle.len());
+    for &o in obstacle.vertices() {
+        for &v in r.vertices() {
+            pts.push(o - v);
+        }
+    }
+    pts
+}
+
 /// Eq. F.7 read literally: the convex hull of all n_R · n_W differences o_j − r_i. The oracle `star` must equal.
 ///
 /// # Errors
@@ -142,14 +154,7 @@ pub fn minkowski_bruteforce(
     theta: f64,
     obstacle: &ConvexPolygon,
 ) -> Result<ConvexPolygon, PolygonError> {
-    let r = robot.transformed(0.0, 0.0, theta);
-    let mut pts = Vec::with_capacity(r.len() * obstacle.len());
-    for &o in obstacle.vertices() {
-        for &v in r.vertices() {
-            pts.push(o - v);
-        }
-    }
-    convex_hull(&pts)
+    convex_hull(&differences(robot, theta, obstacle))
 }
 
 /// Whether two polygons have the same vertices in the same cyclic order, to `tol` per coordinate.
@@ -159,38 +164,6 @@ pub fn same_polygon(a: &ConvexPolygon, b: &ConvexPolygon, tol: f64) -> bool {
     }
     let n = a.len();
     (0..n).any(|shift| (0..n).all(|k| (a.vertex(k) - b.vertex(k + shift)).amax() <= tol))
-}
-
-/// The chord polygon of WO ⊕ B_r (§3.2.1, Derivation 1): edges pushed out by r, each corner's arc from the incoming
-/// to the outgoing normal split into ⌈turn / (2π/N)⌉ equal chords with both ends on the arc.
-/// It lies inside the true inflation, so its area climbs to area + r·p + πr² from below.
-pub fn inflate_disc(obstacle: &ConvexPolygon, r: f64, chords_per_turn: usize) -> Vec<Vec2> {
-    let p = obstacle.without_collinear();
-    if !(r > 0.0) || chords_per_turn == 0 {
-        return p.vertices().to_vec();
-    }
-    let n = p.len();
-    let step = TAU / chords_per_turn as f64;
-    let mut out = Vec::new();
-    for k in 0..n {
-        let v = p.vertex(k);
-        let a0 = angle_0_tau(p.normal(k + n - 1));
-        let mut turn = angle_0_tau(p.normal(k)) - a0;
-        if turn < 0.0 {
-            turn += TAU;
-        }
-        let chords = libm::ceil(turn / step - 1e-9).max(1.0) as usize;
-        for c in 0..=chords {
-            let t = a0 + turn * c as f64 / chords as f64;
-            out.push(Vec2::new(v.x + r * cos(t), v.y + r * sin(t)));
-        }
-    }
-    out
-}
-
-/// The closed form |WO| + r·p + πr² (Derivation 1, step 3).
-pub fn inflated_area(obstacle: &ConvexPolygon, r: f64) -> f64 {
-    obstacle.area() + r * obstacle.perimeter() + PI * r * r
 }
 
 /// App. F.4: QO ⊂ SE(2) as n exact slices QO(θ_k), θ_k = −π + 2πk/n. Each slice is exact; the gaps are untested.

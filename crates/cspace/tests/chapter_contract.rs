@@ -1,5 +1,5 @@
 #![allow(clippy::approx_constant)]
-//! Every number of `numbers.md`, computed by the code (run in debug and in release).
+//! Every number of `docs/numbers.md`, computed by the code (run in debug and in release).
 use cspace::contact::{applicable_contacts, contact_table, polygon_intersects, ContactKind};
 use cspace::jacobian::{body_point_jacobian, det, jacobian2, singular_values};
 use cspace::math::{atan, deg, rad, FRAC_PI_2, PI};

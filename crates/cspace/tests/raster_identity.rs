@@ -1,4 +1,4 @@
-//! The fast rasterizer equals the per-cell oracle bit for bit (issue 3), and run-based components equal a flood fill.
+//! The fast rasterizer equals the per-cell oracle bit for bit (docs/numbers.md, "The fast rasterizer"), and run-based components equal a flood fill.
 use cspace::math::{cos, sin, PI};
 use cspace::raster::{
     cell_angle, components_flood, rasterize_fast, rasterize_per_cell, Components,

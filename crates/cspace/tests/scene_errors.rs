@@ -1,4 +1,4 @@
-//! Every rejection of scene-format.md, with the message checked: it names the field or obstacle, says what is wrong
+//! Every rejection of docs/scene-format.md, with the message checked: it names the field or obstacle, says what is wrong
 //! and what is accepted.
 use cspace::Scene;
 

@@ -1,4 +1,4 @@
-//! The star algorithm against the brute-force hull, and the contact test against GJK (numbers.md, star and GJK).
+//! The star algorithm against the brute-force hull, and the contact test against GJK (docs/numbers.md, star and GJK).
 use cspace::contact::polygon_intersects;
 use cspace::gjk::{gjk, Rounded};
 use cspace::math::PI;

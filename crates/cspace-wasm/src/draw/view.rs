@@ -1,4 +1,7 @@
-//! Screen ↔ world maps for the canvases (pure arithmetic, so the element never does geometry).
+//! Screen ↔ world maps for the canvases (pure arithmetic, so the element never does geometry): the workspace
+//! window, the torus chart, and the oblique projection of the SE(2) stack.
+use cspace::math::{cos, sin, PI};
+use cspace::{v2, Vec2};
 
 /// A square world window [cx − half, cx + half]² shown in a w × h CSS-pixel canvas, y up, letterboxed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,6 +80,59 @@ impl Chart {
             return None;
         }
         Some((u * 360.0 - 180.0, 180.0 - v * 360.0))
+    }
+}
+
+/// The stack's oblique projection: world (x, y, θ) → canvas CSS pixels, θ up a vertical axis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Oblique {
+    /// The centre of the stack's footprint.
+    pub c: Vec2,
+    k: f64,
+    /// CSS pixels per metre.
+    pub scale: f64,
+    ox: f64,
+    oy: f64,
+    sy: f64,
+    cy: f64,
+    se: f64,
+    ce: f64,
+}
+
+impl Oblique {
+    /// A projection fitting the points of every slice into a w × h canvas, turned by `yaw` about the θ axis and
+    /// seen from `elevation` (radians).
+    pub fn fit(points: impl Iterator<Item = Vec2> + Clone, yaw: f64, elevation: f64, w: f64, h: f64) -> Oblique {
+        let (lo, hi) = match cspace::polygon::aabb(&points.clone().collect::<Vec<_>>()) {
+            Some(b) => b,
+            None => (Vec2::zeros(), v2(1.0, 1.0)),
+        };
+        let c = (lo + hi) * 0.5;
+        let r = points.fold(1e-3f64, |m, p| m.max((p - c).norm()));
+        let k = 1.15 * r / PI;
+        let (se, ce) = (sin(elevation), cos(elevation));
+        let half_w = r * 1.06;
+        let half_h = r * se + PI * k * ce;
+        let scale = ((w * 0.5 - 6.0) / half_w).min((h * 0.5 - 22.0) / half_h).max(1e-6);
+        Oblique {
+            c,
+            k,
+            scale,
+            ox: w * 0.5,
+            oy: h * 0.5 + 4.0,
+            sy: sin(yaw),
+            cy: cos(yaw),
+            se,
+            ce,
+        }
+    }
+    /// The configuration (p, θ) on the canvas.
+    pub fn project(&self, p: Vec2, theta: f64) -> (f64, f64) {
+        let (u, v) = (p.x - self.c.x, p.y - self.c.y);
+        let u2 = self.cy * u - self.sy * v;
+        let v2_ = self.sy * u + self.cy * v;
+        let w = theta * self.k;
+        (self.ox + u2 * self.scale, self.oy - (w * self.ce + v2_ * self.se) * self.scale)
     }
 }
 

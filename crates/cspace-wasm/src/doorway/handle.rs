@@ -1,0 +1,183 @@
+//! The doorway's `#[wasm_bindgen]` handle: the model, the room's window on the canvas and the look. One canvas;
+//! the shared methods come from [`crate::export_widget!`].
+use cspace::doorway;
+use cspace::{v2, Vec2};
+use wasm_bindgen::prelude::*;
+
+use super::model::{Disc, DoorwayModel, Item, RADIUS_MAX};
+use super::paint;
+use super::readout::RoomReadout;
+use crate::draw::{Pen, Surface, View};
+use crate::js_err;
+use crate::widget::{arrow, cycle, Look, Widget};
+
+/// The doorway handle.
+#[wasm_bindgen]
+pub struct Doorway {
+    model: DoorwayModel,
+    view: View,
+    look: Look,
+    pixels: Vec<u32>,
+}
+
+impl Default for Doorway {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Doorway {
+    /// The model (native tests use it).
+    pub fn model(&self) -> &DoorwayModel {
+        &self.model
+    }
+    fn slack(&self) -> f64 {
+        6.0 / self.view.scale()
+    }
+    /// The room letterboxed with margins for the metre labels (left and bottom) and the status line (top).
+    fn fit(&mut self, w: f64, h: f64) {
+        let (w, h) = (w.max(1.0), h.max(1.0));
+        let [x0, y0, x1, y1] = self.model.room.bounds;
+        let (rw, rh) = (x1 - x0, y1 - y0);
+        let (ml, mr, mt, mb) = (30.0, 10.0, 34.0, 24.0);
+        let s = ((w - ml - mr) / rw).min((h - mt - mb) / rh).max(1e-3);
+        let left = ml + ((w - ml - mr) - rw * s) / 2.0;
+        let top = mt + ((h - mt - mb) - rh * s) / 2.0;
+        let (cx, cy) = (x0 + (w / 2.0 - left) / s, y1 - (h / 2.0 - top) / s);
+        self.view = View::new(w, h, cx, cy, w.min(h) / (2.0 * s));
+    }
+    fn world(&self, x: f64, y: f64) -> Vec2 {
+        let (a, b) = self.view.to_world(x, y);
+        v2(a, b)
+    }
+}
+
+impl Widget for Doorway {
+    type Readout = RoomReadout;
+    fn readout(&self) -> RoomReadout {
+        self.model.readout()
+    }
+    fn resize(&mut self, sizes: &[(f64, f64)]) {
+        let (w, h) = sizes.first().copied().unwrap_or((400.0, 500.0));
+        self.fit(w, h);
+    }
+    fn paint(&mut self, _k: usize, s: &mut dyn Surface, look: &Look) {
+        let mut pen = Pen::begin(s, self.view, &look.palette, look.focus);
+        paint::room(&self.model, &mut pen, &mut self.pixels);
+    }
+    fn pointer_down(&mut self, _k: usize, x: f64, y: f64) -> &'static str {
+        let (p, s) = (self.world(x, y), self.slack());
+        self.model.pointer_down(p, s).map(Item::name).unwrap_or("none")
+    }
+    fn pointer_move(&mut self, _k: usize, x: f64, y: f64) -> Result<bool, String> {
+        let (p, s) = (self.world(x, y), self.slack());
+        Ok(self.model.pointer_move(p, s))
+    }
+    fn pointer_leave(&mut self, _k: usize) -> bool {
+        self.model.hovered.take().is_some()
+    }
+    fn release(&mut self) -> bool {
+        self.model.release();
+        true
+    }
+    fn key(&mut self, _k: usize, key: &str, shift: bool) -> Result<bool, String> {
+        if let Some((dx, dy)) = arrow(key) {
+            let s = if shift { 0.1 } else { 0.02 };
+            let it = self.model.selected;
+            return Ok(self.model.nudge(it, dx * s, dy * s));
+        }
+        let k = Item::ALL.iter().position(|&it| it == self.model.selected).unwrap_or(0);
+        Ok(match cycle(key, k, Item::ALL.len()) {
+            Some(n) => {
+                self.model.selected = Item::ALL[n];
+                true
+            }
+            None => false,
+        })
+    }
+    fn set_keyboard_focus(&mut self, _k: usize, on: bool) -> bool {
+        self.model.keyboard = on;
+        true
+    }
+    fn look(&mut self) -> &mut Look {
+        &mut self.look
+    }
+}
+
+crate::export_widget!(Doorway);
+
+#[wasm_bindgen]
+impl Doorway {
+    /// The preset room (`doorway` in presets.json) with Rusty selected.
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Doorway {
+        let mut d = Doorway {
+            model: DoorwayModel::new(),
+            view: View::new(400.0, 500.0, 2.0, 2.5, 2.5),
+            look: Look::new(1),
+            pixels: Vec::new(),
+        };
+        d.fit(400.0, 500.0);
+        d
+    }
+
+    /// Select a disc: `point`, `rusty` or `custom`. On error nothing changes.
+    #[wasm_bindgen(js_name = setDisc)]
+    pub fn set_disc(&mut self, name: &str) -> Result<(), JsError> {
+        let d = Disc::parse(name).map_err(js_err)?;
+        self.model.set_disc(d);
+        Ok(())
+    }
+
+    /// The reader's disc's radius, 0…0.5 m (it does not select that disc). On error nothing changes.
+    #[wasm_bindgen(js_name = setRadius)]
+    pub fn set_radius(&mut self, metres: f64) -> Result<(), JsError> {
+        self.model.set_custom_radius(metres).map_err(js_err)
+    }
+
+    /// The largest radius `setRadius` accepts, m.
+    #[wasm_bindgen(js_name = radiusMax)]
+    pub fn radius_max() -> f64 {
+        RADIUS_MAX
+    }
+
+    /// The radius at which start and goal separate, by the core's bisection to `tol` metres.
+    #[wasm_bindgen(js_name = closingRadius)]
+    pub fn closing_radius(&self, tol: f64) -> f64 {
+        doorway::closing_radius(&self.model.room, tol)
+    }
+
+    /// The item the arrow keys move: `crate`, `start` or `goal`.
+    pub fn select(&mut self, item: &str) -> Result<(), JsError> {
+        self.model.selected = Item::parse(item)
+            .ok_or_else(|| JsError::new(&format!("\"{item}\" cannot be moved; use crate, start or goal")))?;
+        Ok(())
+    }
+
+    /// Move the crate's centroid to (x, y) m. True when it moved.
+    #[wasm_bindgen(js_name = moveCrate)]
+    pub fn move_crate(&mut self, x: f64, y: f64) -> bool {
+        self.model.move_to(Item::Crate, v2(x, y))
+    }
+    #[wasm_bindgen(js_name = moveStart)]
+    pub fn move_start(&mut self, x: f64, y: f64) -> bool {
+        self.model.move_to(Item::Start, v2(x, y))
+    }
+    #[wasm_bindgen(js_name = moveGoal)]
+    pub fn move_goal(&mut self, x: f64, y: f64) -> bool {
+        self.model.move_to(Item::Goal, v2(x, y))
+    }
+
+    /// The preset's crate, start and goal again.
+    #[wasm_bindgen(js_name = resetRoom)]
+    pub fn reset_room(&mut self) {
+        self.model.reset_room();
+    }
+
+    /// A world point (m) in canvas CSS pixels: [x, y].
+    #[wasm_bindgen(js_name = worldToScreen)]
+    pub fn world_to_screen(&self, x: f64, y: f64) -> Vec<f64> {
+        let (a, b) = self.view.to_screen(x, y);
+        vec![a, b]
+    }
+}

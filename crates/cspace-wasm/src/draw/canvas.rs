@@ -1,0 +1,213 @@
+//! The browser's surface: a `CanvasRenderingContext2d` scaled for the device pixel ratio, with an offscreen canvas
+//! for images. A failed canvas call is kept and reported once, by [`CanvasSurface::finish`].
+use wasm_bindgen::prelude::*;
+use web_sys::{CanvasRenderingContext2d as Ctx, HtmlCanvasElement};
+
+use super::palette::Rgba;
+use super::surface::{Align, Cap, Font, Stroke, Surface, TextStyle};
+
+/// A finite, positive device pixel ratio, at most 4 (anything else counts as 1).
+pub fn sane_dpr(dpr: f64) -> f64 {
+    if dpr.is_finite() && dpr > 0.0 {
+        dpr.min(4.0)
+    } else {
+        1.0
+    }
+}
+
+/// An offscreen canvas holding the last uploaded RGBA image, created on first use and resized as needed.
+#[derive(Debug, Default)]
+pub struct Offscreen {
+    canvas: Option<HtmlCanvasElement>,
+}
+
+impl Offscreen {
+    /// Uploads `w × h` pixels (row-major, packed RGBA) and returns the canvas to draw from.
+    ///
+    /// # Errors
+    /// When there is no document or the buffer is shorter than `w × h`.
+    pub fn upload(&mut self, pixels: &[u32], w: usize, h: usize) -> Result<HtmlCanvasElement, JsValue> {
+        if pixels.len() < w * h || w == 0 || h == 0 {
+            return Err("image buffer smaller than its size".into());
+        }
+        let canvas = match &self.canvas {
+            Some(c) if c.width() as usize == w && c.height() as usize == h => c.clone(),
+            _ => {
+                let doc = web_sys::window().and_then(|win| win.document()).ok_or("no document")?;
+                let c: HtmlCanvasElement = doc.create_element("canvas")?.dyn_into()?;
+                c.set_width(w as u32);
+                c.set_height(h as u32);
+                self.canvas = Some(c.clone());
+                c
+            }
+        };
+        let ctx: Ctx = canvas.get_context("2d")?.ok_or("no 2d context")?.dyn_into()?;
+        let bytes: &[u8] = bytemuck::cast_slice(&pixels[..w * h]);
+        let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(wasm_bindgen::Clamped(bytes), w as u32, h as u32)?;
+        ctx.put_image_data(&img, 0.0, 0.0)?;
+        Ok(canvas)
+    }
+}
+
+/// A canvas 2-D context as a [`Surface`], in CSS pixels.
+pub struct CanvasSurface<'a> {
+    ctx: &'a Ctx,
+    dpr: f64,
+    offscreen: &'a mut Offscreen,
+    font: String,
+    error: Option<JsValue>,
+}
+
+impl<'a> CanvasSurface<'a> {
+    pub fn new(ctx: &'a Ctx, dpr: f64, offscreen: &'a mut Offscreen) -> Self {
+        CanvasSurface {
+            ctx,
+            dpr: sane_dpr(dpr),
+            offscreen,
+            font: String::new(),
+            error: None,
+        }
+    }
+    /// The first canvas call that failed, if any.
+    ///
+    /// # Errors
+    /// That call's error.
+    pub fn finish(self) -> Result<(), JsError> {
+        match self.error {
+            None => Ok(()),
+            Some(e) => Err(JsError::new(&format!("canvas: {e:?}"))),
+        }
+    }
+    fn keep(&mut self, r: Result<(), JsValue>) {
+        if let (Err(e), None) = (r, &self.error) {
+            self.error = Some(e);
+        }
+    }
+    fn set_font(&mut self, f: Font) {
+        let css = f.css();
+        if css != self.font {
+            self.ctx.set_font(&css);
+            self.font = css;
+        }
+    }
+    fn dash(&mut self, d: Option<(f64, f64)>) {
+        let r = match d {
+            Some((on, off)) => self.ctx.set_line_dash(&js_sys::Array::of2(&on.into(), &off.into())),
+            None => self.ctx.set_line_dash(&js_sys::Array::new()),
+        };
+        self.keep(r);
+    }
+}
+
+impl Surface for CanvasSurface<'_> {
+    fn begin_frame(&mut self, w: f64, h: f64, bg: Rgba) {
+        let d = self.dpr;
+        let r = self.ctx.set_transform(d, 0.0, 0.0, d, 0.0, 0.0);
+        self.keep(r);
+        self.ctx.set_global_alpha(1.0);
+        self.dash(None);
+        self.ctx.set_line_join("round");
+        self.ctx.set_fill_style_str(&bg.css());
+        self.ctx.fill_rect(0.0, 0.0, w, h);
+    }
+    fn set_alpha(&mut self, a: f64) {
+        self.ctx.set_global_alpha(a);
+    }
+    fn begin_path(&mut self) {
+        self.ctx.begin_path();
+    }
+    fn move_to(&mut self, x: f64, y: f64) {
+        self.ctx.move_to(x, y);
+    }
+    fn line_to(&mut self, x: f64, y: f64) {
+        self.ctx.line_to(x, y);
+    }
+    fn arc(&mut self, x: f64, y: f64, r: f64, a0: f64, a1: f64, ccw: bool) {
+        let res = self.ctx.arc_with_anticlockwise(x, y, r.max(0.0), a0, a1, ccw);
+        self.keep(res);
+    }
+    fn close_path(&mut self) {
+        self.ctx.close_path();
+    }
+    fn fill(&mut self, color: Rgba, even_odd: bool) {
+        self.ctx.set_fill_style_str(&color.css());
+        if even_odd {
+            self.ctx.fill_with_canvas_winding_rule(web_sys::CanvasWindingRule::Evenodd);
+        } else {
+            self.ctx.fill();
+        }
+    }
+    fn stroke(&mut self, s: &Stroke) {
+        self.ctx.set_stroke_style_str(&s.color.css());
+        self.ctx.set_line_width(s.width);
+        self.ctx.set_line_cap(match s.cap {
+            Cap::Round => "round",
+            Cap::Butt => "butt",
+        });
+        self.dash(s.dash);
+        self.ctx.stroke();
+        if s.dash.is_some() {
+            self.dash(None);
+        }
+    }
+    fn clip(&mut self) {
+        self.ctx.clip();
+    }
+    fn save(&mut self) {
+        self.ctx.save();
+    }
+    fn restore(&mut self) {
+        self.ctx.restore();
+    }
+    fn text(&mut self, t: &str, x: f64, y: f64, st: &TextStyle) {
+        self.set_font(st.font);
+        self.ctx.set_text_align(match st.align {
+            Align::Left => "left",
+            Align::Center => "center",
+            Align::Right => "right",
+        });
+        let rotated = st.rotate != 0.0;
+        let (mut x, mut y) = (x, y);
+        let mut r = Ok(());
+        if rotated {
+            self.ctx.save();
+            r = self.ctx.translate(x, y).and_then(|_| self.ctx.rotate(st.rotate));
+            (x, y) = (0.0, 0.0);
+        }
+        if let Some(h) = st.halo {
+            self.ctx.set_stroke_style_str(&h.css());
+            self.ctx.set_line_width(3.5);
+            self.dash(None);
+            r = r.and_then(|_| self.ctx.stroke_text(t, x, y));
+        }
+        self.ctx.set_fill_style_str(&st.color.css());
+        r = r.and_then(|_| self.ctx.fill_text(t, x, y));
+        if rotated {
+            self.ctx.restore();
+        }
+        self.keep(r);
+    }
+    fn measure(&mut self, t: &str, font: Font) -> f64 {
+        self.set_font(font);
+        match self.ctx.measure_text(t) {
+            Ok(m) => m.width(),
+            Err(e) => {
+                self.keep(Err(e));
+                0.0
+            }
+        }
+    }
+    fn image(&mut self, pixels: &[u32], w: usize, h: usize, m: [f64; 6]) {
+        let off = match self.offscreen.upload(pixels, w, h) {
+            Ok(c) => c,
+            Err(e) => return self.keep(Err(e)),
+        };
+        let d = self.dpr;
+        self.ctx.save();
+        self.ctx.set_image_smoothing_enabled(false);
+        let mut r = self.ctx.set_transform(m[0] * d, m[1] * d, m[2] * d, m[3] * d, m[4] * d, m[5] * d);
+        r = r.and_then(|_| self.ctx.draw_image_with_html_canvas_element(&off, 0.0, 0.0));
+        self.ctx.restore();
+        self.keep(r);
+    }
+}

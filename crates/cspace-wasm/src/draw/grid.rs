@@ -1,0 +1,74 @@
+//! Grids and frames: the metre grid of a workspace, and the frame of a torus chart with its ticks, axis names and
+//! the arrows that say which edges are glued.
+use cspace::math::FRAC_PI_2;
+use cspace::v2;
+
+use super::pen::Pen;
+use super::surface::{Align, Font, Stroke};
+use super::view::Chart;
+
+/// Grid lines every `step` metres across the whole canvas; the axes through the origin slightly heavier if asked.
+pub fn metre_grid(pen: &mut Pen, step: f64, heavy_axes: bool) {
+    let v = pen.view;
+    let (x0, y1) = v.to_world(0.0, 0.0);
+    let (x1, y0) = v.to_world(v.w, v.h);
+    let st = Stroke::new(pen.pal.grid, 1.0).butt();
+    let width = |g: f64| if heavy_axes && g == 0.0 { 1.6 } else { 1.0 };
+    let mut g = (x0 / step).floor() * step;
+    while g <= x1 + 1e-9 {
+        pen.seg(v2(g, y0), v2(g, y1), Stroke { width: width(g), ..st });
+        g += step;
+    }
+    let mut g = (y0 / step).floor() * step;
+    while g <= y1 + 1e-9 {
+        pen.seg(v2(x0, g), v2(x1, g), Stroke { width: width(g), ..st });
+        g += step;
+    }
+}
+
+/// The chart's frame, ticks every 90° with their degrees, the axis names, and the glued edges: single arrows mark
+/// left ≡ right (θ1 wraps), double arrows bottom ≡ top (θ2 wraps).
+pub fn chart_frame(pen: &mut Pen, ch: &Chart) {
+    let (ink, seam) = (pen.pal.ink, pen.pal.seam);
+    pen.trace_px(
+        &[
+            (ch.left, ch.top),
+            (ch.left + ch.size, ch.top),
+            (ch.left + ch.size, ch.top + ch.size),
+            (ch.left, ch.top + ch.size),
+        ],
+        true,
+    );
+    pen.s.stroke(&Stroke::new(ink, 1.0).butt());
+    let font = Font::new(11.0);
+    let bottom = ch.top + ch.size;
+    for d in [-180.0, -90.0, 0.0, 90.0, 180.0] {
+        let (x, _) = ch.to_screen(d, 0.0);
+        pen.seg_px((x, bottom), (x, bottom + 4.0), Stroke::new(ink, 1.0).butt());
+        pen.text_px(&format!("{d}°"), x, bottom + 15.0, font, ink, Align::Center);
+        let (_, y) = ch.to_screen(0.0, d);
+        pen.seg_px((ch.left - 4.0, y), (ch.left, y), Stroke::new(ink, 1.0).butt());
+        pen.text_px(&format!("{d}"), ch.left - 6.0, y + 4.0, font, ink, Align::Right);
+    }
+    pen.text_px("θ1 →", ch.left + ch.size / 2.0, bottom + 26.0, font, ink, Align::Center);
+    let st = super::surface::TextStyle::new(font, ink).align(Align::Center).rotated(-FRAC_PI_2);
+    pen.s.text("θ2 →", 10.0, ch.top + ch.size / 2.0, &st);
+    glue_arrows(pen, ch, seam);
+}
+
+/// The glue marks on the chart's edges.
+fn glue_arrows(pen: &mut Pen, ch: &Chart, c: super::palette::Rgba) {
+    let st = Stroke::new(c, 1.6);
+    let mut chevron = |pen: &mut Pen, x: f64, y: f64, dx: f64, dy: f64| {
+        pen.trace_px(&[(x - 5.0 * dx + 4.0 * dy, y - 5.0 * dy - 4.0 * dx), (x, y), (x - 5.0 * dx - 4.0 * dy, y - 5.0 * dy + 4.0 * dx)], false);
+        pen.s.stroke(&st);
+    };
+    let mid = ch.top + ch.size / 2.0;
+    chevron(pen, ch.left, mid - 4.0, 0.0, -1.0);
+    chevron(pen, ch.left + ch.size, mid - 4.0, 0.0, -1.0);
+    let midx = ch.left + ch.size / 2.0;
+    for off in [0.0, 7.0] {
+        chevron(pen, midx + off, ch.top, 1.0, 0.0);
+        chevron(pen, midx + off, ch.top + ch.size, 1.0, 0.0);
+    }
+}

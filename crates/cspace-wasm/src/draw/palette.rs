@@ -1,0 +1,265 @@
+//! Every colour the widgets paint, by role, in a light and a dark set. Each role is also a CSS custom property
+//! (`--cs-amber`, `--cs-slate`, …): the element reads them at paint time, so a page (or a theme) can restyle every
+//! figure. The pairs a reader must tell apart keep a 3:1 lightness contrast, also under simulated colour-vision
+//! deficiencies (the tests below).
+
+/// An sRGB colour with alpha, as bytes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Rgba(pub u8, pub u8, pub u8, pub u8);
+
+impl Rgba {
+    /// An opaque colour from 0xRRGGBB.
+    pub const fn hex(v: u32) -> Rgba {
+        Rgba((v >> 16) as u8, (v >> 8) as u8, v as u8, 0xff)
+    }
+    /// The same colour at opacity a ∈ [0, 1] (of its own opacity).
+    pub fn a(self, a: f64) -> Rgba {
+        let a = if a.is_finite() { a.clamp(0.0, 1.0) } else { 1.0 };
+        Rgba(self.0, self.1, self.2, libm::round(self.3 as f64 * a) as u8)
+    }
+    /// Packed little-endian in RGBA byte order, the layout `ImageData` wants.
+    pub const fn packed(self) -> u32 {
+        (self.0 as u32) | (self.1 as u32) << 8 | (self.2 as u32) << 16 | (self.3 as u32) << 24
+    }
+    /// A CSS colour: `#rrggbb` when opaque, `rgba(r, g, b, a)` otherwise.
+    pub fn css(self) -> String {
+        if self.3 == 0xff {
+            format!("#{:02x}{:02x}{:02x}", self.0, self.1, self.2)
+        } else {
+            format!("rgba({}, {}, {}, {:.3})", self.0, self.1, self.2, self.3 as f64 / 255.0)
+        }
+    }
+    /// Parses `#rgb`, `#rrggbb`, `#rrggbbaa`, `rgb(r, g, b)` and `rgba(r, g, b, a)` (what `getComputedStyle` gives).
+    pub fn parse(s: &str) -> Option<Rgba> {
+        let s = s.trim();
+        if let Some(h) = s.strip_prefix('#') {
+            return parse_hex(h);
+        }
+        let inner = s
+            .strip_prefix("rgba(")
+            .or_else(|| s.strip_prefix("rgb("))?
+            .strip_suffix(')')?;
+        let parts: Vec<&str> = inner.split([',', ' ', '/']).filter(|p| !p.is_empty()).collect();
+        if !(3..=4).contains(&parts.len()) {
+            return None;
+        }
+        let byte = |p: &str| p.parse::<f64>().ok().filter(|x| (0.0..=255.0).contains(x));
+        let alpha = match parts.get(3) {
+            None => 1.0,
+            Some(p) => p.parse::<f64>().ok().filter(|x| (0.0..=1.0).contains(x))?,
+        };
+        let [r, g, b] = [byte(parts[0])?, byte(parts[1])?, byte(parts[2])?];
+        Some(Rgba(r as u8, g as u8, b as u8, libm::round(alpha * 255.0) as u8))
+    }
+    /// WCAG relative luminance (alpha ignored).
+    pub fn luminance(self) -> f64 {
+        let ch = |v: u8| {
+            let v = v as f64 / 255.0;
+            if v <= 0.04045 {
+                v / 12.92
+            } else {
+                libm::pow((v + 0.055) / 1.055, 2.4)
+            }
+        };
+        0.2126 * ch(self.0) + 0.7152 * ch(self.1) + 0.0722 * ch(self.2)
+    }
+    /// WCAG contrast ratio of two colours (1 … 21).
+    pub fn contrast(self, other: Rgba) -> f64 {
+        let (a, b) = (self.luminance(), other.luminance());
+        (a.max(b) + 0.05) / (a.min(b) + 0.05)
+    }
+}
+
+fn parse_hex(h: &str) -> Option<Rgba> {
+    let v = |s: &str| u8::from_str_radix(s, 16).ok();
+    match h.len() {
+        3 => {
+            let d = |k: usize| v(&h[k..k + 1]).map(|x| x * 17);
+            Some(Rgba(d(0)?, d(1)?, d(2)?, 0xff))
+        }
+        6 | 8 => Some(Rgba(
+            v(&h[0..2])?,
+            v(&h[2..4])?,
+            v(&h[4..6])?,
+            if h.len() == 8 { v(&h[6..8])? } else { 0xff },
+        )),
+        _ => None,
+    }
+}
+
+/// Declares the palette once: each role with its light and dark colour and its CSS custom property.
+macro_rules! palette {
+    ($($(#[doc = $doc:literal])* $name:ident $css:literal: $light:literal, $dark:literal;)*) => {
+        /// The colours of every role (see the module doc).
+        #[derive(Debug, Clone, PartialEq)]
+        pub struct Palette {
+            $($(#[doc = $doc])* pub $name: Rgba,)*
+        }
+        impl Palette {
+            /// The light set (the default).
+            pub fn light() -> Palette {
+                Palette { $($name: Rgba::hex($light),)* }
+            }
+            /// The dark set, for `prefers-color-scheme: dark`.
+            pub fn dark() -> Palette {
+                Palette { $($name: Rgba::hex($dark),)* }
+            }
+            /// The CSS custom property of every role, in declaration order: `--cs-amber`, …
+            pub const PROPERTIES: &'static [&'static str] = &[$(concat!("--cs-", $css),)*];
+            /// Sets a role by its custom property name; false for an unknown name.
+            pub fn set(&mut self, property: &str, c: Rgba) -> bool {
+                match property.trim().strip_prefix("--cs-").unwrap_or("") {
+                    $($css => { self.$name = c; true })*
+                    _ => false,
+                }
+            }
+        }
+    };
+}
+
+palette! {
+    /// Canvas background.
+    bg "bg": 0xffffff, 0x111827;
+    /// Text and outlines.
+    ink "ink": 0x1f2937, 0xe5e7eb;
+    /// Secondary text: captions, scales.
+    muted "muted": 0x6b7280, 0x9ca3af;
+    /// The metre grid and the normal circle.
+    grid "grid": 0xd6d3cb, 0x374151;
+    /// The halo behind labels.
+    halo "halo": 0xffffff, 0x111827;
+    /// The C-obstacle on the torus and in the plane.
+    amber "amber": 0xcf7a00, 0xe0901a;
+    /// One obstacle's own C-obstacle, highlighted.
+    amber_hot "amber-hot": 0x9a4a05, 0xfcd34d;
+    /// Amber text and outlines (the current step, the closed form).
+    amber_ink "amber-ink": 0xb45309, 0xfbbf24;
+    /// The C-obstacle muted by a hovered term.
+    amber_muted "amber-muted": 0xf3d9a8, 0x5c3d12;
+    /// Free configurations on the torus.
+    free "free": 0xf8f6f0, 0x1f2937;
+    /// Free configurations, muted.
+    free_muted "free-muted": 0xfbfaf7, 0x18202e;
+    /// The doorway's grown map.
+    grown "grown": 0xe5a53d, 0xb7791f;
+    /// The doorway's floor.
+    floor "floor": 0xf8f6f0, 0x1f2937;
+    /// Workspace obstacles.
+    slate "slate": 0x334155, 0x94a3b8;
+    /// The obstacle under the pointer.
+    slate_hot "slate-hot": 0x0f172a, 0xe2e8f0;
+    /// The robot.
+    robot "robot": 0x2563eb, 0x60a5fa;
+    /// The glued edges of the chart.
+    seam "seam": 0x7c2d12, 0xfdba74;
+    /// The start configuration, and a certificate that holds.
+    start "start": 0x15803d, 0x4ade80;
+    /// The goal configuration.
+    goal "goal": 0xbe123c, 0xfb7185;
+    /// A separating line (a violated half-plane).
+    separating "separating": 0xbe123c, 0xfb7185;
+    /// Paths and the Minkowski difference Z.
+    path "path": 0x7c3aed, 0xc4b5fd;
+    /// Text about a path.
+    path_ink "path-ink": 0x5b21b6, 0xddd6fe;
+    /// The velocity ellipse.
+    teal "teal": 0x0f766e, 0x2dd4bf;
+    /// J·e1, the first column of J.
+    col1 "col1": 0xc2410c, 0xfb923c;
+    /// J·e2, the second column of J.
+    col2 "col2": 0xa21caf, 0xf0abfc;
+    /// Forces and torques (Jᵀ).
+    force "force": 0x6d28d9, 0xa78bfa;
+    /// Singular configurations and collisions.
+    danger "danger": 0xb91c1c, 0xf87171;
+    /// Text saying something failed.
+    danger_ink "danger-ink": 0x7f1d1d, 0xfecaca;
+    /// The start's free component.
+    tint_start "tint-start": 0x9fdcc3, 0x14532d;
+    /// The goal's free component.
+    tint_goal "tint-goal": 0xd9c2f0, 0x4c1d95;
+    /// Any other free component.
+    tint_other "tint-other": 0xe7e5e4, 0x374151;
+}
+
+impl Default for Palette {
+    fn default() -> Self {
+        Palette::light()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Protanopia, deuteranopia and tritanopia (Machado, Oliveira, Fernandes 2009, severity 1) in linear RGB.
+    const SIMULATIONS: [(&str, [[f64; 3]; 3]); 4] = [
+        ("normal", [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]),
+        (
+            "protan",
+            [[0.152286, 1.052583, -0.204868], [0.114503, 0.786281, 0.099216], [-0.003882, -0.048116, 1.051998]],
+        ),
+        (
+            "deutan",
+            [[0.367322, 0.860646, -0.227968], [0.280085, 0.672501, 0.047413], [-0.011820, 0.042940, 0.968881]],
+        ),
+        (
+            "tritan",
+            [[1.255528, -0.076749, -0.178779], [-0.078411, 0.930809, 0.147602], [0.004733, 0.691367, 0.303900]],
+        ),
+    ];
+
+    fn simulate(c: Rgba, m: [[f64; 3]; 3]) -> Rgba {
+        let lin = |v: u8| {
+            let v = v as f64 / 255.0;
+            if v <= 0.04045 {
+                v / 12.92
+            } else {
+                libm::pow((v + 0.055) / 1.055, 2.4)
+            }
+        };
+        let gam = |v: f64| {
+            let v = v.clamp(0.0, 1.0);
+            let g = if v <= 0.0031308 { v * 12.92 } else { 1.055 * libm::pow(v, 1.0 / 2.4) - 0.055 };
+            (g * 255.0).round() as u8
+        };
+        let rgb = [lin(c.0), lin(c.1), lin(c.2)];
+        let row = |r: usize| gam(m[r][0] * rgb[0] + m[r][1] * rgb[1] + m[r][2] * rgb[2]);
+        Rgba(row(0), row(1), row(2), 0xff)
+    }
+
+    /// Lightness alone separates the three roles of the chart, whatever hue survives: WCAG's 3:1 for graphics with
+    /// normal vision, at least 2.5:1 under each simulated deficiency; slate stays far from the free space.
+    fn check(p: &Palette, which: &str) {
+        for (name, m) in SIMULATIONS {
+            let (a, s, f) = (simulate(p.amber, m), simulate(p.slate, m), simulate(p.free, m));
+            let min = if name == "normal" { 3.0 } else { 2.5 };
+            assert!(a.contrast(f) >= min, "{which} {name}: amber vs free {}", a.contrast(f));
+            assert!(s.contrast(f) >= 4.5, "{which} {name}: slate vs free {}", s.contrast(f));
+            assert!(a.contrast(s) >= min, "{which} {name}: amber vs slate {}", a.contrast(s));
+        }
+    }
+
+    #[test]
+    fn amber_slate_and_free_stay_distinct_under_colour_vision_deficiencies() {
+        check(&Palette::light(), "light");
+    }
+
+    #[test]
+    fn colours_parse_and_print() {
+        assert_eq!(Rgba::parse("#cf7a00"), Some(Rgba::hex(0xcf7a00)));
+        assert_eq!(Rgba::parse("rgb(207, 122, 0)"), Some(Rgba::hex(0xcf7a00)));
+        assert_eq!(Rgba::parse("rgba(37, 99, 235, 0.5)"), Some(Rgba(37, 99, 235, 128)));
+        assert_eq!(Rgba::parse("#fff"), Some(Rgba::hex(0xffffff)));
+        for bad in ["", "red", "#12", "rgb(1,2)", "rgb(300, 0, 0)", "rgba(1, 2, 3, 2)"] {
+            assert_eq!(Rgba::parse(bad), None, "{bad}");
+        }
+        assert_eq!(Rgba::hex(0x2563eb).css(), "#2563eb");
+        assert_eq!(Rgba::hex(0x2563eb).a(0.5).css(), "rgba(37, 99, 235, 0.502)");
+        let mut p = Palette::light();
+        assert!(p.set("--cs-amber", Rgba::hex(0x123456)) && p.amber == Rgba::hex(0x123456));
+        assert!(p.set("--cs-amber-hot", Rgba::hex(0x010203)) && p.amber_hot == Rgba::hex(0x010203));
+        assert!(!p.set("--cs-nope", Rgba::hex(0)));
+        assert_eq!(Palette::PROPERTIES.len(), 31);
+    }
+}

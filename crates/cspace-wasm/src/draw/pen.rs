@@ -1,0 +1,225 @@
+//! The pen every painter draws with: a surface, the world window it draws into, the palette, the term focus and
+//! the labels set so far. Painting functions are short named layers over it (egui's `Painter`: one pen, many
+//! small layers).
+use cspace::math::{norm, TAU};
+use cspace::{v2, Vec2};
+
+use super::palette::{Palette, Rgba};
+use super::surface::{Align, Font, Stroke, Surface, TextStyle};
+use super::text::{Label, Labels};
+use super::view::View;
+
+/// Which role a hovered term on the page (`term-cobstacle`, `term-robot`, `term-obstacle`) keeps at full strength;
+/// the other roles are muted in every figure.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Focus {
+    #[default]
+    All,
+    CObstacle,
+    Robot,
+    Obstacle,
+}
+
+impl Focus {
+    /// "cobstacle", "robot" or "obstacle"; anything else means no muting.
+    pub fn from_role(role: &str) -> Focus {
+        match role {
+            "cobstacle" => Focus::CObstacle,
+            "robot" => Focus::Robot,
+            "obstacle" => Focus::Obstacle,
+            _ => Focus::All,
+        }
+    }
+    /// The opacity for drawing `role` while `self` is focused.
+    pub fn alpha(self, role: Focus) -> f64 {
+        if self == Focus::All || self == role {
+            1.0
+        } else {
+            0.18
+        }
+    }
+}
+
+/// A surface with a world window, a palette and the labels of this frame.
+pub struct Pen<'a> {
+    pub s: &'a mut dyn Surface,
+    pub view: View,
+    pub pal: &'a Palette,
+    pub focus: Focus,
+    pub labels: Labels,
+}
+
+impl<'a> Pen<'a> {
+    /// Starts a frame of the view's size on the palette's background.
+    pub fn begin(s: &'a mut dyn Surface, view: View, pal: &'a Palette, focus: Focus) -> Pen<'a> {
+        s.begin_frame(view.w, view.h, pal.bg);
+        Pen {
+            s,
+            view,
+            pal,
+            focus,
+            labels: Labels::new(view.w, view.h),
+        }
+    }
+    /// Draws what follows as `role` (muted unless the page focuses it); `Focus::All` draws at full strength.
+    pub fn role(&mut self, role: Focus) {
+        let a = if role == Focus::All { 1.0 } else { self.focus.alpha(role) };
+        self.s.set_alpha(a);
+    }
+    /// A world point in CSS pixels.
+    pub fn px(&self, p: Vec2) -> (f64, f64) {
+        self.view.to_screen(p.x, p.y)
+    }
+    /// Pixels per metre.
+    pub fn scale(&self) -> f64 {
+        self.view.scale()
+    }
+    /// A path through world points.
+    pub fn trace(&mut self, pts: &[Vec2], close: bool) {
+        let px: Vec<(f64, f64)> = pts.iter().map(|&p| self.px(p)).collect();
+        self.trace_px(&px, close);
+    }
+    /// A path through CSS-pixel points.
+    pub fn trace_px(&mut self, pts: &[(f64, f64)], close: bool) {
+        self.s.begin_path();
+        self.extend_px(pts, close);
+    }
+    /// Another subpath of the current path, through world points.
+    pub fn extend(&mut self, pts: &[Vec2], close: bool) {
+        let px: Vec<(f64, f64)> = pts.iter().map(|&p| self.px(p)).collect();
+        self.extend_px(&px, close);
+    }
+    /// Another subpath of the current path, through CSS-pixel points.
+    pub fn extend_px(&mut self, pts: &[(f64, f64)], close: bool) {
+        for (k, &(x, y)) in pts.iter().enumerate() {
+            if k == 0 {
+                self.s.move_to(x, y);
+            } else {
+                self.s.line_to(x, y);
+            }
+        }
+        if close {
+            self.s.close_path();
+        }
+    }
+    pub fn fill_poly(&mut self, pts: &[Vec2], c: Rgba) {
+        self.trace(pts, true);
+        self.s.fill(c, false);
+    }
+    pub fn stroke_poly(&mut self, pts: &[Vec2], close: bool, st: Stroke) {
+        self.trace(pts, close);
+        self.s.stroke(&st);
+    }
+    pub fn seg(&mut self, a: Vec2, b: Vec2, st: Stroke) {
+        self.stroke_poly(&[a, b], false, st);
+    }
+    pub fn seg_px(&mut self, a: (f64, f64), b: (f64, f64), st: Stroke) {
+        self.trace_px(&[a, b], false);
+        self.s.stroke(&st);
+    }
+    /// The whole line through p along d, well past the canvas.
+    pub fn line(&mut self, p: Vec2, d: Vec2, st: Stroke) {
+        let l = norm(d);
+        if l.is_nan() || l <= 0.0 {
+            return;
+        }
+        let u = d * (8.0 * self.view.half / l);
+        self.seg(p - u, p + u, st);
+    }
+    /// A circle of r CSS pixels about a world point, as the current path.
+    pub fn circle(&mut self, p: Vec2, r: f64) {
+        let (x, y) = self.px(p);
+        self.circle_px(x, y, r);
+    }
+    pub fn circle_px(&mut self, x: f64, y: f64, r: f64) {
+        self.s.begin_path();
+        self.s.arc(x, y, r, 0.0, TAU, false);
+    }
+    pub fn dot(&mut self, p: Vec2, r: f64, c: Rgba) {
+        self.circle(p, r);
+        self.s.fill(c, false);
+    }
+    pub fn ring(&mut self, p: Vec2, r: f64, st: Stroke) {
+        self.circle(p, r);
+        self.s.stroke(&st);
+    }
+    /// A draggable vertex: a white disc with a coloured rim, larger when hot.
+    pub fn handle(&mut self, p: Vec2, c: Rgba, big: bool) {
+        let r = if big { 6.0 } else { 4.0 };
+        self.dot(p, r, self.pal.bg);
+        self.ring(p, r, Stroke::new(c, 1.6));
+        let (x, y) = self.px(p);
+        self.labels.keep_clear(x, y, r + 1.0);
+    }
+    /// A cross of half-size r pixels at a CSS-pixel point.
+    pub fn cross_px(&mut self, x: f64, y: f64, r: f64, st: Stroke) {
+        self.s.begin_path();
+        self.s.move_to(x - r, y);
+        self.s.line_to(x + r, y);
+        self.s.move_to(x, y - r);
+        self.s.line_to(x, y + r);
+        self.s.stroke(&st);
+    }
+    /// An arrow between CSS-pixel points with a filled head of `head` pixels.
+    pub fn arrow_px(&mut self, a: (f64, f64), b: (f64, f64), c: Rgba, width: f64, head: f64) {
+        self.seg_px(a, b, Stroke::new(c, width));
+        self.arrow_head_px(a, b, c, head);
+    }
+    /// A filled arrow head of `head` pixels at b, pointing away from a.
+    pub fn arrow_head_px(&mut self, a: (f64, f64), b: (f64, f64), c: Rgba, head: f64) {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let len = (dx * dx + dy * dy).sqrt();
+        if len < 1.0 {
+            return;
+        }
+        let (ux, uy) = (dx / len, dy / len);
+        let h = head.min(len * 0.6);
+        self.trace_px(
+            &[
+                b,
+                (b.0 - h * ux + 0.45 * h * uy, b.1 - h * uy - 0.45 * h * ux),
+                (b.0 - h * ux - 0.45 * h * uy, b.1 - h * uy + 0.45 * h * ux),
+            ],
+            true,
+        );
+        self.s.fill(c, false);
+        self.labels.keep_clear(b.0, b.1, h * 0.5);
+    }
+    /// A text at a CSS-pixel anchor, set where it is (for captions whose place is fixed).
+    pub fn text_px(&mut self, t: &str, x: f64, y: f64, font: Font, c: Rgba, align: Align) {
+        self.s.text(t, x, y, &TextStyle::new(font, c).align(align));
+    }
+    /// A haloed label tried at each anchor in turn (CSS pixels), placed clear of earlier labels and marks.
+    pub fn label(&mut self, t: &str, font: Font, c: Rgba, at: &[(f64, f64, Align)]) -> [f64; 4] {
+        let l = Label {
+            text: t,
+            font,
+            color: c,
+            halo: Some(self.pal.halo.a(0.92)),
+            at,
+        };
+        self.labels.set(&mut *self.s, &l)
+    }
+    /// A label beside a world point: to its upper right, else lower right, upper left, lower left.
+    pub fn label_near(&mut self, p: Vec2, t: &str, font: Font, c: Rgba) -> [f64; 4] {
+        let (x, y) = self.px(p);
+        self.label(
+            t,
+            font,
+            c,
+            &[
+                (x + 8.0, y - 8.0, Align::Left),
+                (x + 8.0, y + 16.0, Align::Left),
+                (x - 8.0, y - 8.0, Align::Right),
+                (x - 8.0, y + 16.0, Align::Right),
+                (x, y - 12.0, Align::Center),
+                (x, y + 20.0, Align::Center),
+            ],
+        )
+    }
+    /// A world point offset from p by (dx, dy) pixels, back in world coordinates.
+    pub fn offset(&self, p: Vec2, dx: f64, dy: f64) -> Vec2 {
+        let s = self.scale();
+        p + v2(dx / s, -dy / s)
+    }
+}

@@ -1,0 +1,177 @@
+//! A surface that writes SVG: the print figures of `cspace figure` and the widgets' "Save SVG". Text is set in
+//! the page's font stack and measured at 0.56 em per character; images are embedded as PNG data URLs.
+use std::fmt::Write;
+
+use super::palette::Rgba;
+use super::surface::{Align, Cap, Font, Stroke, Surface, TextStyle};
+
+/// An SVG document being written.
+#[derive(Debug, Default)]
+pub struct SvgSurface {
+    body: String,
+    path: String,
+    w: f64,
+    h: f64,
+    alpha: f64,
+    clips: usize,
+    /// Clip groups opened since each unmatched save, and before any.
+    open: Vec<usize>,
+    base: usize,
+}
+
+fn colour(c: Rgba, alpha: f64) -> String {
+    let a = c.3 as f64 / 255.0 * alpha;
+    if a >= 0.999 {
+        format!("fill=\"{}\"", Rgba(c.0, c.1, c.2, 255).css())
+    } else {
+        format!("fill=\"{}\" fill-opacity=\"{a:.3}\"", Rgba(c.0, c.1, c.2, 255).css())
+    }
+}
+
+fn esc(t: &str) -> String {
+    t.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+impl SvgSurface {
+    pub fn new() -> SvgSurface {
+        SvgSurface {
+            alpha: 1.0,
+            ..Default::default()
+        }
+    }
+    /// The document: an `<svg>` of the frame's size in CSS pixels.
+    pub fn finish(mut self) -> String {
+        let groups = self.open.iter().sum::<usize>() + self.base;
+        self.body.push_str(&"</g>".repeat(groups));
+        format!(
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" \
+             font-family=\"system-ui, -apple-system, 'Segoe UI', sans-serif\">{}</svg>\n",
+            self.body,
+            w = self.w,
+            h = self.h
+        )
+    }
+    /// The document of an image at an x offset, for combining several panels side by side.
+    pub fn group(svg: &str, dx: f64) -> String {
+        let inner = svg.split_once('>').map(|x| x.1).unwrap_or("");
+        let inner = inner.trim_end().strip_suffix("</svg>").unwrap_or(inner);
+        format!("<g transform=\"translate({dx} 0)\">{inner}</g>")
+    }
+}
+
+impl Surface for SvgSurface {
+    fn begin_frame(&mut self, w: f64, h: f64, bg: Rgba) {
+        *self = SvgSurface::new();
+        (self.w, self.h) = (w, h);
+        let _ = write!(self.body, "<rect width=\"{w}\" height=\"{h}\" {}/>", colour(bg, 1.0));
+    }
+    fn set_alpha(&mut self, a: f64) {
+        self.alpha = a;
+    }
+    fn begin_path(&mut self) {
+        self.path.clear();
+    }
+    fn move_to(&mut self, x: f64, y: f64) {
+        let _ = write!(self.path, "M{x:.2} {y:.2}");
+    }
+    fn line_to(&mut self, x: f64, y: f64) {
+        let _ = write!(self.path, "L{x:.2} {y:.2}");
+    }
+    fn arc(&mut self, x: f64, y: f64, r: f64, a0: f64, a1: f64, ccw: bool) {
+        let sweep = if ccw { a0 - a1 } else { a1 - a0 };
+        let full = sweep.abs() >= std::f64::consts::TAU - 1e-9;
+        let at = |a: f64| (x + r * a.cos(), y + r * a.sin());
+        let (sx, sy) = at(a0);
+        let cmd = if self.path.is_empty() { 'M' } else { 'L' };
+        let _ = write!(self.path, "{cmd}{sx:.2} {sy:.2}");
+        let flag = u8::from(!ccw);
+        if full {
+            let (mx, my) = at(a0 + if ccw { -std::f64::consts::PI } else { std::f64::consts::PI });
+            let _ = write!(self.path, "A{r:.2} {r:.2} 0 1 {flag} {mx:.2} {my:.2}A{r:.2} {r:.2} 0 1 {flag} {sx:.2} {sy:.2}");
+        } else {
+            let (ex, ey) = at(a1);
+            let large = u8::from(sweep.rem_euclid(std::f64::consts::TAU) > std::f64::consts::PI);
+            let _ = write!(self.path, "A{r:.2} {r:.2} 0 {large} {flag} {ex:.2} {ey:.2}");
+        }
+    }
+    fn close_path(&mut self) {
+        self.path.push('Z');
+    }
+    fn fill(&mut self, c: Rgba, even_odd: bool) {
+        let rule = if even_odd { " fill-rule=\"evenodd\"" } else { "" };
+        let _ = write!(self.body, "<path d=\"{}\" {}{rule}/>", self.path, colour(c, self.alpha));
+    }
+    fn stroke(&mut self, s: &Stroke) {
+        let a = s.color.3 as f64 / 255.0 * self.alpha;
+        let cap = match s.cap {
+            Cap::Round => "round",
+            Cap::Butt => "butt",
+        };
+        let dash = s.dash.map(|(on, off)| format!(" stroke-dasharray=\"{on} {off}\"")).unwrap_or_default();
+        let _ = write!(
+            self.body,
+            "<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-opacity=\"{a:.3}\" stroke-width=\"{}\" \
+             stroke-linecap=\"{cap}\" stroke-linejoin=\"round\"{dash}/>",
+            self.path,
+            Rgba(s.color.0, s.color.1, s.color.2, 255).css(),
+            s.width
+        );
+    }
+    fn clip(&mut self) {
+        self.clips += 1;
+        let id = self.clips;
+        let _ = write!(
+            self.body,
+            "<clipPath id=\"c{id}\"><path d=\"{}\"/></clipPath><g clip-path=\"url(#c{id})\">",
+            self.path
+        );
+        *self.open.last_mut().unwrap_or(&mut self.base) += 1;
+    }
+    fn save(&mut self) {
+        self.open.push(0);
+    }
+    fn restore(&mut self) {
+        for _ in 0..self.open.pop().unwrap_or(0) {
+            self.body.push_str("</g>");
+        }
+    }
+    fn text(&mut self, t: &str, x: f64, y: f64, st: &TextStyle) {
+        let anchor = match st.align {
+            Align::Left => "start",
+            Align::Center => "middle",
+            Align::Right => "end",
+        };
+        let weight = if st.font.bold { " font-weight=\"600\"" } else { "" };
+        let rot = if st.rotate != 0.0 {
+            format!(" transform=\"rotate({:.2} {x:.2} {y:.2})\"", st.rotate.to_degrees())
+        } else {
+            String::new()
+        };
+        let halo = st
+            .halo
+            .map(|h| format!(" stroke=\"{}\" stroke-width=\"3.5\" paint-order=\"stroke\" stroke-linejoin=\"round\"", Rgba(h.0, h.1, h.2, 255).css()))
+            .unwrap_or_default();
+        let _ = write!(
+            self.body,
+            "<text x=\"{x:.2}\" y=\"{y:.2}\" font-size=\"{}\"{weight} text-anchor=\"{anchor}\" {}{halo}{rot}>{}</text>",
+            st.font.size,
+            colour(st.color, self.alpha),
+            esc(t)
+        );
+    }
+    fn measure(&mut self, t: &str, font: Font) -> f64 {
+        0.56 * font.size * t.chars().count() as f64
+    }
+    fn image(&mut self, pixels: &[u32], w: usize, h: usize, m: [f64; 6]) {
+        if pixels.len() < w * h || w == 0 || h == 0 {
+            return;
+        }
+        let png = super::png::base64(&super::png::encode(pixels, w, h));
+        let _ = write!(
+            self.body,
+            "<image width=\"{w}\" height=\"{h}\" transform=\"matrix({} {} {} {} {} {})\" style=\"image-rendering:pixelated\" \
+             preserveAspectRatio=\"none\" href=\"data:image/png;base64,{png}\"/>",
+            m[0], m[1], m[2], m[3], m[4], m[5]
+        );
+    }
+}

@@ -1,0 +1,251 @@
+//! The Morph's `#[wasm_bindgen]` handle: the model, the two screen maps and the look. It forwards pointer and key
+//! events in CSS pixels to the model and paints through [`super::paint`]; the shared methods come from
+//! [`crate::export_widget!`]. Canvas 0 is the workspace, canvas 1 the chart.
+use cspace::math::deg;
+use cspace::v2;
+use wasm_bindgen::prelude::*;
+
+use super::model::{Grab, MorphModel};
+use super::paint;
+use super::readout::MorphReadout;
+use crate::draw::{Chart, Pen, Surface, View};
+use crate::js_err;
+use crate::widget::{arrow, cycle, Look, Widget};
+
+/// The C-Space Morph handle.
+#[wasm_bindgen]
+pub struct Morph {
+    model: MorphModel,
+    ws: View,
+    chart: Chart,
+    look: Look,
+    pixels: Vec<u32>,
+}
+
+const WORKSPACE: usize = 0;
+const CHART: usize = 1;
+
+impl Morph {
+    fn wrap(model: MorphModel) -> Morph {
+        let mut m = Morph {
+            model,
+            ws: View::new(300.0, 300.0, 0.0, 0.0, 1.0),
+            chart: Chart::new(300.0, 300.0),
+            look: Look::new(2),
+            pixels: Vec::new(),
+        };
+        m.fit_view(300.0, 300.0);
+        m
+    }
+    fn fit_view(&mut self, w: f64, h: f64) {
+        let reach = self.model.scene.arm.reach();
+        self.ws = View::new(w, h, 0.0, 0.0, reach * 1.12 + 0.05);
+    }
+    /// The model (native tests and the bench use it).
+    pub fn model(&self) -> &MorphModel {
+        &self.model
+    }
+    /// A few pixels, in metres.
+    fn slack(&self) -> f64 {
+        6.0 / self.ws.scale()
+    }
+    /// Set q from a chart point (degrees), snapped to the nearest cell centre.
+    fn chart_q(&mut self, a: f64, b: f64) {
+        let q = self.model.snap(a.to_radians(), b.to_radians());
+        self.model.set_q(q);
+    }
+}
+
+impl Widget for Morph {
+    type Readout = MorphReadout;
+    fn readout(&self) -> MorphReadout {
+        self.model.readout()
+    }
+    fn resize(&mut self, sizes: &[(f64, f64)]) {
+        let ws = sizes.first().copied().unwrap_or((300.0, 300.0));
+        let ch = sizes.get(1).copied().unwrap_or(ws);
+        self.fit_view(ws.0.max(1.0), ws.1.max(1.0));
+        self.chart = Chart::new(ch.0.max(1.0), ch.1.max(1.0));
+    }
+    fn paint(&mut self, k: usize, s: &mut dyn Surface, look: &Look) {
+        if k == WORKSPACE {
+            let mut pen = Pen::begin(s, self.ws, &look.palette, look.focus);
+            paint::workspace(&self.model, &mut pen);
+        } else {
+            let view = View::new(self.chart.w, self.chart.h, 0.0, 0.0, 1.0);
+            let mut pen = Pen::begin(s, view, &look.palette, look.focus);
+            paint::chart(&self.model, &self.chart, &mut pen, &mut self.pixels);
+        }
+    }
+    fn pointer_down(&mut self, k: usize, x: f64, y: f64) -> &'static str {
+        if k == WORKSPACE {
+            let (wx, wy) = self.ws.to_world(x, y);
+            let slack = self.slack();
+            return match self.model.workspace_down(v2(wx, wy), slack) {
+                Grab::Tip => "tip",
+                Grab::Obstacle(..) => "obstacle",
+                _ => "none",
+            };
+        }
+        match self.chart.to_deg(x, y) {
+            Some((a, b)) => {
+                self.chart_q(a, b);
+                self.model.grab = Grab::Chart;
+                self.model.hover_chart(Some((a, b)));
+                "configuration"
+            }
+            None => "none",
+        }
+    }
+    fn pointer_move(&mut self, k: usize, x: f64, y: f64) -> Result<bool, String> {
+        if k == WORKSPACE {
+            let (wx, wy) = self.ws.to_world(x, y);
+            let slack = self.slack();
+            return Ok(self.model.workspace_move(v2(wx, wy), slack));
+        }
+        let d = self.chart.to_deg(x, y);
+        if let (Grab::Chart, Some((a, b))) = (self.model.grab, d) {
+            self.chart_q(a, b);
+        }
+        self.model.hover_chart(d);
+        Ok(true)
+    }
+    fn pointer_leave(&mut self, k: usize) -> bool {
+        if k == WORKSPACE {
+            self.model.hovered_obstacle.take().is_some()
+        } else {
+            self.model.hover.take().is_some()
+        }
+    }
+    fn release(&mut self) -> bool {
+        self.model.release();
+        true
+    }
+    fn key(&mut self, k: usize, key: &str, shift: bool) -> Result<bool, String> {
+        if k == WORKSPACE {
+            if let Some((dx, dy)) = arrow(key) {
+                let s = if shift { 0.1 } else { 0.02 };
+                let pick = self.model.pick;
+                return Ok(self.model.nudge_obstacle(pick, dx * s, dy * s));
+            }
+            return Ok(match cycle(key, self.model.pick, self.model.scene.obstacles.len()) {
+                Some(p) => {
+                    self.model.pick = p;
+                    true
+                }
+                None => false,
+            });
+        }
+        let Some((dx, dy)) = arrow(key) else { return Ok(false) };
+        let step = if shift { 10.0 } else { 1.0 } * 360.0 / self.model.grid().n1 as f64;
+        let q = self.model.q;
+        self.chart_q(deg(q.th1()) + dx * step, deg(q.th2()) + dy * step);
+        Ok(true)
+    }
+    fn set_keyboard_focus(&mut self, k: usize, on: bool) -> bool {
+        if k == WORKSPACE {
+            self.model.keyboard = on;
+        }
+        true
+    }
+    fn look(&mut self) -> &mut Look {
+        &mut self.look
+    }
+}
+
+crate::export_widget!(Morph);
+
+#[wasm_bindgen]
+impl Morph {
+    /// A Morph on a scene preset (`micro`, `workbench`, `lab`).
+    #[wasm_bindgen(constructor)]
+    pub fn new(preset: &str) -> Result<Morph, JsError> {
+        MorphModel::from_preset(preset).map(Morph::wrap).map_err(js_err)
+    }
+
+    /// A Morph on an author's scene (JSON in the scene format).
+    #[wasm_bindgen(js_name = fromScene)]
+    pub fn from_scene(json: &str) -> Result<Morph, JsError> {
+        cspace::Scene::from_json(json)
+            .map(|s| Morph::wrap(MorphModel::new(s)))
+            .map_err(js_err)
+    }
+
+    /// Replace the scene; on error the previous scene stays.
+    #[wasm_bindgen(js_name = setScene)]
+    pub fn set_scene(&mut self, json: &str) -> Result<(), JsError> {
+        self.model.set_scene_json(json).map_err(js_err)?;
+        let (w, h) = (self.ws.w, self.ws.h);
+        self.fit_view(w, h);
+        Ok(())
+    }
+
+    /// The current scene as JSON (obstacles as polygons).
+    #[wasm_bindgen(js_name = sceneJson)]
+    pub fn scene_json(&self) -> String {
+        self.model.scene.to_json()
+    }
+
+    #[wasm_bindgen(js_name = setResolution)]
+    pub fn set_resolution(&mut self, degrees: f64) -> Result<(), JsError> {
+        self.model.set_resolution(degrees).map_err(js_err)
+    }
+
+    #[wasm_bindgen(js_name = setThickness)]
+    pub fn set_thickness(&mut self, metres: f64) -> Result<(), JsError> {
+        self.model.set_thickness(metres).map_err(js_err)
+    }
+
+    /// The obstacle the arrow keys move (out of range: unchanged).
+    #[wasm_bindgen(js_name = setPick)]
+    pub fn set_pick(&mut self, k: usize) {
+        if k < self.model.scene.obstacles.len() {
+            self.model.pick = k;
+        }
+    }
+
+    /// Move obstacle k's centroid to (x, y) metres.
+    #[wasm_bindgen(js_name = moveObstacle)]
+    pub fn move_obstacle(&mut self, k: usize, x: f64, y: f64) -> bool {
+        self.model.move_obstacle_to(k, v2(x, y))
+    }
+
+    /// Set q in degrees (snapped to the nearest cell centre).
+    #[wasm_bindgen(js_name = setQDeg)]
+    pub fn set_q_deg(&mut self, a: f64, b: f64) -> bool {
+        if !(a.is_finite() && b.is_finite()) {
+            return false;
+        }
+        self.chart_q(a, b);
+        true
+    }
+
+    #[wasm_bindgen(js_name = toggleElbow)]
+    pub fn toggle_elbow(&mut self) {
+        self.model.toggle_elbow();
+    }
+
+    #[wasm_bindgen(js_name = setPlaying)]
+    pub fn set_playing(&mut self, on: bool) {
+        self.model.set_playing(on);
+    }
+
+    /// Advance the play motion by dt seconds; true when something moved.
+    pub fn step(&mut self, dt: f64) -> bool {
+        self.model.step_play(dt)
+    }
+
+    /// A world point (metres) in workspace CSS pixels: [x, y].
+    #[wasm_bindgen(js_name = worldToScreen)]
+    pub fn world_to_screen(&self, x: f64, y: f64) -> Vec<f64> {
+        let (a, b) = self.ws.to_screen(x, y);
+        vec![a, b]
+    }
+
+    /// A configuration (degrees) in chart CSS pixels: [x, y].
+    #[wasm_bindgen(js_name = chartToScreen)]
+    pub fn chart_to_screen(&self, d1: f64, d2: f64) -> Vec<f64> {
+        let (a, b) = self.chart.to_screen(d1, d2);
+        vec![a, b]
+    }
+}

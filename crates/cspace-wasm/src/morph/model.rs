@@ -1,0 +1,320 @@
+//! The C-Space Morph's state: a Workbench scene, its torus raster kept live while the reader drags (one cached grid
+//! per obstacle, QO(A ∪ B) = QO(A) ∪ QO(B)), the components of QO and Qfree, the arm's configuration and what the
+//! pointer and the keyboard hold. Plain Rust over the core, tested natively.
+use cspace::math::{norm, rad, wrap_pi, TAU};
+use cspace::raster::{Components, Engine, Rasterizer, TorusGrid};
+use cspace::rng::SplitMix64;
+use cspace::{presets, v2, Scene, Vec2, T2};
+
+/// What a pointer grabbed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Grab {
+    None,
+    /// Obstacle k, grabbed at this offset from its centroid.
+    Obstacle(usize, Vec2),
+    /// The arm's tip (moved by inverse kinematics).
+    Tip,
+    /// The torus chart (sets q).
+    Chart,
+}
+
+/// Link radii the thickness control accepts (metres).
+pub const THICKNESS_MAX: f64 = 0.1;
+
+/// The seeded "play" motion: the first obstacle slides on a Lissajous curve while the arm sweeps.
+#[derive(Debug, Clone)]
+struct Play {
+    t: f64,
+    phase: [f64; 2],
+    origin: Vec2,
+    on: bool,
+}
+
+/// The Morph's state.
+#[derive(Debug, Clone)]
+pub struct MorphModel {
+    /// The scene; its arm's link radius is the widget's thickness.
+    pub scene: Scene,
+    pub thickness: f64,
+    raster: Rasterizer,
+    qo: Components,
+    free: Components,
+    pub q: T2,
+    pub elbow_up: bool,
+    /// The configuration under the pointer on the chart.
+    pub hover: Option<T2>,
+    pub hovered_obstacle: Option<usize>,
+    /// The obstacle the arrow keys move.
+    pub pick: usize,
+    /// Whether the workspace canvas has keyboard focus (the picked obstacle is ringed then).
+    pub keyboard: bool,
+    pub grab: Grab,
+    play: Play,
+}
+
+impl MorphModel {
+    /// A model of a validated scene.
+    pub fn new(scene: Scene) -> Self {
+        let thickness = scene.arm.radius();
+        let q = scene.query.map(|q| q.start).unwrap_or(T2::from_deg(90.0, -60.0));
+        let mut m = MorphModel {
+            raster: Rasterizer::new(scene.n1, scene.n2),
+            scene,
+            thickness,
+            qo: Components::new(),
+            free: Components::new(),
+            q,
+            elbow_up: true,
+            hover: None,
+            hovered_obstacle: None,
+            pick: 0,
+            keyboard: false,
+            grab: Grab::None,
+            play: Play {
+                t: 0.0,
+                phase: [0.0; 2],
+                origin: Vec2::zeros(),
+                on: false,
+            },
+        };
+        let mut rng = SplitMix64::new(2026);
+        m.play.phase = [rng.range(0.0, TAU), rng.range(0.0, TAU)];
+        m.recompute_all();
+        m
+    }
+
+    /// A scene preset by name.
+    ///
+    /// # Errors
+    /// When the name is not a scene preset.
+    pub fn from_preset(name: &str) -> Result<Self, String> {
+        presets::scene(name).map(Self::new).ok_or_else(|| {
+            format!(
+                "preset \"{name}\" is not a Workbench preset; use one of: {}",
+                presets::SCENE_PRESETS.join(", ")
+            )
+        })
+    }
+
+    /// Replace the scene, keeping q; the previous state is untouched on error.
+    ///
+    /// # Errors
+    /// The scene parser's message.
+    pub fn set_scene_json(&mut self, json: &str) -> Result<(), String> {
+        let scene = Scene::from_json(json).map_err(|e| e.to_string())?;
+        let q = self.q;
+        *self = MorphModel::new(scene);
+        self.q = q;
+        Ok(())
+    }
+
+    /// Rasterize every obstacle and relabel.
+    pub fn recompute_all(&mut self) {
+        self.raster.rasterize(&self.scene, 0.0, Engine::Fast);
+        self.relabel();
+    }
+
+    /// Rasterize only obstacle k and relabel.
+    pub fn recompute_obstacle(&mut self, k: usize) {
+        self.raster.update_obstacle(&self.scene, 0.0, Engine::Fast, k);
+        self.relabel();
+    }
+
+    fn relabel(&mut self) {
+        let bits = self.raster.combined();
+        self.qo.compute(bits, true, true, true);
+        self.free.compute(bits, false, true, true);
+    }
+
+    pub fn raster(&self) -> &Rasterizer {
+        &self.raster
+    }
+    pub fn qo_components(&self) -> &Components {
+        &self.qo
+    }
+    pub fn free_components(&self) -> &Components {
+        &self.free
+    }
+    pub fn grid(&self) -> TorusGrid {
+        self.raster.grid()
+    }
+    pub fn playing(&self) -> bool {
+        self.play.on
+    }
+
+    /// 1 or 2 degrees per cell.
+    ///
+    /// # Errors
+    /// Any other value.
+    pub fn set_resolution(&mut self, degrees: f64) -> Result<(), String> {
+        let n = if degrees == 1.0 {
+            360
+        } else if degrees == 2.0 {
+            180
+        } else {
+            return Err(format!("resolution {degrees} is not accepted; use 1 or 2 (degrees per cell)"));
+        };
+        if self.scene.n1 != n || self.scene.n2 != n {
+            self.scene.n1 = n;
+            self.scene.n2 = n;
+            self.recompute_all();
+        }
+        Ok(())
+    }
+
+    /// The link radius in metres, 0…0.1.
+    ///
+    /// # Errors
+    /// Outside that range or not finite.
+    pub fn set_thickness(&mut self, r: f64) -> Result<(), String> {
+        if !r.is_finite() || !(0.0..=THICKNESS_MAX).contains(&r) {
+            return Err(format!(
+                "thickness {r} is not accepted; give a link radius between 0 and {THICKNESS_MAX} m"
+            ));
+        }
+        if r != self.thickness {
+            self.thickness = r;
+            self.scene.arm = self.scene.arm.with_radius(r).map_err(|e| e.to_string())?;
+            self.recompute_all();
+        }
+        Ok(())
+    }
+
+    /// Joints (base, elbow, …, tip) at q.
+    pub fn joints(&self, q: T2) -> Vec<Vec2> {
+        self.scene.arm.joints(&q.angles())
+    }
+
+    /// Which (link, obstacle) meet at q, with the current thickness (0-based).
+    pub fn contacts(&self, q: T2) -> Vec<(usize, usize)> {
+        self.scene.contacts_at(&q.angles())
+    }
+
+    /// Set q (radians), as a click on the torus does.
+    pub fn set_q(&mut self, q: T2) {
+        self.q = q;
+        self.elbow_up = q.th2() >= 0.0;
+    }
+
+    /// The obstacle under a world point (topmost last), if any.
+    pub fn obstacle_at(&self, p: Vec2, slack: f64) -> Option<usize> {
+        (0..self.scene.obstacles.len())
+            .rev()
+            .find(|&k| self.scene.obstacles[k].polygon.dist_sq_to_point(p) <= slack * slack)
+    }
+
+    /// A pointer went down on the workspace at world point p; `slack` is a few pixels in metres.
+    pub fn workspace_down(&mut self, p: Vec2, slack: f64) -> Grab {
+        let tip = self.scene.arm.tip(&self.q.angles());
+        self.grab = if norm(p - tip) <= 2.0 * slack {
+            Grab::Tip
+        } else if let Some(k) = self.obstacle_at(p, slack) {
+            self.pick = k;
+            Grab::Obstacle(k, p - self.scene.obstacles[k].polygon.centroid())
+        } else {
+            Grab::None
+        };
+        self.grab
+    }
+
+    /// The pointer moved on the workspace (dragging or hovering). Returns true when something changed.
+    pub fn workspace_move(&mut self, p: Vec2, slack: f64) -> bool {
+        match self.grab {
+            Grab::Obstacle(k, off) => self.move_obstacle_to(k, p - off),
+            Grab::Tip => self.move_tip_to(p),
+            Grab::Chart => false,
+            Grab::None => {
+                let h = self.obstacle_at(p, slack);
+                let changed = h != self.hovered_obstacle;
+                self.hovered_obstacle = h;
+                changed
+            }
+        }
+    }
+
+    pub fn release(&mut self) {
+        self.grab = Grab::None;
+    }
+
+    /// Move obstacle k so its centroid is at c (clamped to a window of three reaches), re-rasterizing only it.
+    pub fn move_obstacle_to(&mut self, k: usize, c: Vec2) -> bool {
+        if !(c.x.is_finite() && c.y.is_finite()) {
+            return false;
+        }
+        let lim = 3.0 * self.scene.arm.reach().max(0.5);
+        let c = v2(c.x.clamp(-lim, lim), c.y.clamp(-lim, lim));
+        if self.scene.move_obstacle_to(k, c) {
+            self.recompute_obstacle(k);
+            true
+        } else {
+            false
+        }
+    }
+
+    /// Move obstacle k by (dx, dy) metres (arrow keys).
+    pub fn nudge_obstacle(&mut self, k: usize, dx: f64, dy: f64) -> bool {
+        match self.scene.obstacles.get(k) {
+            Some(o) => {
+                let c = o.polygon.centroid() + v2(dx, dy);
+                self.move_obstacle_to(k, c)
+            }
+            None => false,
+        }
+    }
+
+    /// Move the tip toward p by the core's clamped inverse kinematics on the current elbow branch.
+    pub fn move_tip_to(&mut self, p: Vec2) -> bool {
+        match self.scene.arm.reach_toward(p, self.elbow_up, self.q.th1()) {
+            Some(q) => {
+                self.q = q;
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Switch between the two inverse-kinematics branches, keeping the tip.
+    pub fn toggle_elbow(&mut self) {
+        let tip = self.scene.arm.tip(&self.q.angles());
+        self.elbow_up = !self.elbow_up;
+        self.move_tip_to(tip);
+    }
+
+    /// Hover on the torus at (degrees), or leave it (`None`).
+    pub fn hover_chart(&mut self, d: Option<(f64, f64)>) {
+        self.hover = d.map(|(a, b)| self.snap(rad(a), rad(b)));
+    }
+
+    /// The cell-centre configuration nearest to (θ1, θ2).
+    pub fn snap(&self, t1: f64, t2: f64) -> T2 {
+        let g = self.grid();
+        let (i, j) = g.nearest_cell(T2::new(t1, t2));
+        g.point(i, j)
+    }
+
+    /// Start or stop the seeded motion.
+    pub fn set_playing(&mut self, on: bool) {
+        if on && !self.play.on {
+            self.play.origin = self.scene.obstacles.first().map(|o| o.polygon.centroid()).unwrap_or_default();
+            self.play.t = 0.0;
+        }
+        self.play.on = on;
+    }
+
+    /// Advance the motion by dt seconds.
+    pub fn step_play(&mut self, dt: f64) -> bool {
+        if !self.play.on || self.scene.obstacles.is_empty() || !dt.is_finite() {
+            return false;
+        }
+        let dt = dt.clamp(0.0, 0.25);
+        self.play.t += dt;
+        let (t, [a, b], o) = (self.play.t, self.play.phase, self.play.origin);
+        let sin = cspace::math::sin;
+        let c = v2(
+            o.x + 0.35 * sin(0.7 * t + a) - 0.35 * sin(a),
+            o.y + 0.3 * sin(0.45 * t + b) - 0.3 * sin(b),
+        );
+        self.q = T2::new(self.q.th1() + 0.6 * dt, wrap_pi(self.q.th2() + 0.25 * dt));
+        self.move_obstacle_to(0, c)
+    }
+}

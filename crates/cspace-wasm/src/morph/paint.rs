@@ -1,0 +1,155 @@
+//! The Morph's two canvases as short layers over a [`Pen`]: the workspace (grid, reach, obstacles, arm) and the
+//! torus chart (cells, frame, query ends, q). Painters read the model; they never build a readout.
+use cspace::math::TAU;
+use cspace::v2;
+
+use super::model::{Grab, MorphModel};
+use crate::draw::cells::{chart_image_map, paint_cells, CellColours};
+use crate::draw::grid::{chart_frame, metre_grid};
+use crate::draw::{Align, Chart, Focus, Font, Pen, Stroke};
+
+/// The workspace: grid, reach annulus, obstacles, the ghost arm at the hovered configuration, the arm.
+pub fn workspace(m: &MorphModel, pen: &mut Pen) {
+    metre_grid(pen, 0.5, false);
+    reach(m, pen);
+    obstacles(m, pen);
+    arm(m, pen);
+    pen.role(Focus::All);
+    let (muted, h) = (pen.pal.muted, pen.view.h);
+    pen.text_px("grid: 0.5 m", 8.0, h - 8.0, Font::new(12.0), muted, Align::Left);
+}
+
+/// The annulus the tip can reach, lightly filled, its outer circle dashed.
+fn reach(m: &MorphModel, pen: &mut Pen) {
+    let ls = m.scene.arm.lengths();
+    let (outer, inner) = (m.scene.arm.reach(), (ls[0] - ls[1..].iter().sum::<f64>()).abs());
+    pen.role(Focus::Robot);
+    let s = pen.scale();
+    let (cx, cy) = pen.px(v2(0.0, 0.0));
+    pen.s.begin_path();
+    pen.s.arc(cx, cy, outer * s, 0.0, TAU, false);
+    pen.s.move_to(cx + inner * s, cy);
+    pen.s.arc(cx, cy, inner * s, 0.0, TAU, false);
+    pen.s.fill(pen.pal.robot.a(0.06), true);
+    pen.circle_px(cx, cy, outer * s);
+    pen.s.stroke(&Stroke::new(pen.pal.robot.a(0.35), 1.0).dashed(3.0, 4.0));
+}
+
+/// The obstacles in slate (darker under the pointer), the picked one ringed while the keyboard has the canvas,
+/// each named above itself.
+fn obstacles(m: &MorphModel, pen: &mut Pen) {
+    pen.role(Focus::Obstacle);
+    for (k, o) in m.scene.obstacles.iter().enumerate() {
+        let hot = m.hovered_obstacle == Some(k) || matches!(m.grab, Grab::Obstacle(g, _) if g == k);
+        let c = if hot { pen.pal.slate_hot } else { pen.pal.slate };
+        pen.fill_poly(o.polygon.vertices(), c);
+        if m.keyboard && m.pick == k {
+            pen.stroke_poly(o.polygon.vertices(), true, Stroke::new(pen.pal.amber, 2.5));
+        }
+    }
+    for o in &m.scene.obstacles {
+        let (lo, hi) = o.polygon.aabb();
+        let c = o.polygon.centroid();
+        let (x, top) = pen.px(v2(c.x, hi.y));
+        let (_, bottom) = pen.px(v2(c.x, lo.y));
+        let ink = pen.pal.ink;
+        pen.label(
+            &o.name,
+            Font::new(12.0),
+            ink,
+            &[(x, top - 5.0, Align::Center), (x, bottom + 15.0, Align::Center)],
+        );
+    }
+}
+
+/// The ghost arm at the hovered configuration (amber when it collides), the arm at q with colliding links
+/// outlined in amber, its joints, tip and base.
+fn arm(m: &MorphModel, pen: &mut Pen) {
+    pen.role(Focus::Robot);
+    let width = (2.0 * m.thickness * pen.scale()).max(3.0);
+    if let Some(hq) = m.hover {
+        let c = if m.contacts(hq).is_empty() { pen.pal.robot.a(0.45) } else { pen.pal.amber.a(0.75) };
+        pen.stroke_poly(&m.joints(hq), false, Stroke::new(c, width).dashed(6.0, 5.0));
+    }
+    let joints = m.joints(m.q);
+    let robot = pen.pal.robot;
+    pen.stroke_poly(&joints, false, Stroke::new(robot, width));
+    for (link, _) in m.contacts(m.q) {
+        pen.stroke_poly(&joints[link..=link + 1], false, Stroke::new(pen.pal.amber, width + 3.0));
+        pen.stroke_poly(&joints[link..=link + 1], false, Stroke::new(robot, width));
+    }
+    for (k, &p) in joints.iter().enumerate() {
+        if k + 1 == joints.len() {
+            pen.dot(p, 7.0, pen.pal.bg);
+            pen.ring(p, 7.0, Stroke::new(robot, 2.5));
+        } else {
+            pen.dot(p, 4.0, pen.pal.ink);
+        }
+        let (x, y) = pen.px(p);
+        pen.labels.keep_clear(x, y, 7.0);
+    }
+    let (cx, cy) = pen.px(v2(0.0, 0.0));
+    pen.trace_px(&[(cx - 6.0, cy - 6.0), (cx + 6.0, cy - 6.0), (cx + 6.0, cy + 6.0), (cx - 6.0, cy + 6.0)], true);
+    pen.s.fill(pen.pal.ink, false);
+}
+
+/// The chart: the raster (one pixel per cell), its frame and glued edges, start and goal, q and the hover.
+pub fn chart(m: &MorphModel, ch: &Chart, pen: &mut Pen, pixels: &mut Vec<u32>) {
+    cells(m, ch, pen, pixels);
+    chart_frame(pen, ch);
+    pen.role(Focus::Robot);
+    query_ends(m, ch, pen);
+    marker(m, ch, pen);
+    pen.role(Focus::All);
+}
+
+/// The raster's cells: amber where QO is (the hovered or dragged obstacle's own cells darker), muted when a term
+/// focuses another role.
+fn cells(m: &MorphModel, ch: &Chart, pen: &mut Pen, pixels: &mut Vec<u32>) {
+    let g = m.grid();
+    pixels.resize(g.n1 * g.n2, 0);
+    let p = pen.pal;
+    let muted = pen.focus != Focus::All && pen.focus != Focus::CObstacle;
+    let colours = if muted {
+        CellColours { occupied: p.amber_muted, free: p.free_muted, hot: p.amber_muted }
+    } else {
+        CellColours { occupied: p.amber, free: p.free, hot: p.amber_hot }
+    };
+    let highlight = m.hovered_obstacle.or(match m.grab {
+        Grab::Obstacle(k, _) => Some(k),
+        _ => None,
+    });
+    let hl = highlight.and_then(|k| m.raster().obstacle_grid(k));
+    paint_cells(m.raster().combined(), hl, colours, pixels);
+    pen.s.image(pixels, g.n2, g.n1, chart_image_map(ch, g.n1, g.n2));
+}
+
+/// The query's start and goal cells, named.
+fn query_ends(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
+    let Some(q) = m.scene.query else { return };
+    let g = m.grid();
+    for (t, name, c) in [(q.start, "start", pen.pal.start), (q.goal, "goal", pen.pal.goal)] {
+        let (i, j) = g.nearest_cell(t);
+        let (x, y) = ch.to_screen(cspace::math::deg_clean(g.theta1(i)), cspace::math::deg_clean(g.theta2(j)));
+        pen.circle_px(x, y, 6.0);
+        pen.s.fill(c, false);
+        pen.labels.keep_clear(x, y, 6.0);
+        let ink = pen.pal.ink;
+        pen.label(name, Font::new(11.0), ink, &[(x + 8.0, y - 6.0, Align::Left), (x - 8.0, y - 6.0, Align::Right), (x + 8.0, y + 14.0, Align::Left)]);
+    }
+}
+
+/// q as a cross and a dot; the hovered cell as a ring.
+fn marker(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
+    let deg = cspace::math::deg_clean;
+    let (x, y) = ch.to_screen(deg(m.q.th1()), deg(m.q.th2()));
+    let robot = pen.pal.robot;
+    pen.cross_px(x, y, 9.0, Stroke::new(robot, 1.0).butt());
+    pen.circle_px(x, y, 4.5);
+    pen.s.fill(robot, false);
+    if let Some(h) = m.hover {
+        let (hx, hy) = ch.to_screen(deg(h.th1()), deg(h.th2()));
+        pen.circle_px(hx, hy, 5.0);
+        pen.s.stroke(&Stroke::new(pen.pal.ink, 1.0));
+    }
+}

@@ -1,0 +1,150 @@
+//! The Morph's readout: the core's raster numbers (`cspace::raster::readout`, the same function `cspace raster`
+//! prints) and the arm, the pointer and the obstacles around them. camelCase on the JS side.
+use cspace::math::deg_clean;
+use cspace::raster::readout as raster;
+use cspace::T2;
+use serde::Serialize;
+
+use super::model::MorphModel;
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct MorphReadout {
+    pub n1: usize,
+    pub n2: usize,
+    pub resolution_deg: f64,
+    pub thickness: f64,
+    pub occupied: usize,
+    pub cells: usize,
+    pub percent: f64,
+    pub qo_components: usize,
+    pub free_components: usize,
+    pub touches_seam: bool,
+    pub row_counts: Vec<usize>,
+    /// The θ1 bands link 1 fills, [first, last] in degrees.
+    pub full_row_bands_deg: Vec<[f64; 2]>,
+    /// Current configuration in degrees.
+    pub q: [f64; 2],
+    pub tip: [f64; 2],
+    pub elbow_up: bool,
+    pub collides: bool,
+    /// Which link (1-based) meets which obstacle at q.
+    pub contacts: Vec<LinkContact>,
+    /// The configuration under the cursor on the torus, if any.
+    pub hover: Option<HoverReadout>,
+    pub hovered_obstacle: Option<String>,
+    pub obstacles: Vec<ObstacleReadout>,
+    /// The obstacle the arrow keys move (0-based).
+    pub pick: usize,
+    pub start: Option<QueryEnd>,
+    pub goal: Option<QueryEnd>,
+    pub same_component: Option<bool>,
+    pub playing: bool,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct LinkContact {
+    pub link: usize,
+    pub obstacle: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct HoverReadout {
+    pub q: [f64; 2],
+    pub row_count: usize,
+    pub collides: bool,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct ObstacleReadout {
+    pub name: String,
+    pub centre: [f64; 2],
+    /// Cells of this obstacle's own C-obstacle.
+    pub occupied: usize,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct QueryEnd {
+    pub q: [f64; 2],
+    pub free: bool,
+    pub component: Option<u32>,
+}
+
+fn degrees(q: T2) -> [f64; 2] {
+    [deg_clean(q.th1()), deg_clean(q.th2())]
+}
+
+impl MorphModel {
+    /// The readout.
+    pub fn readout(&self) -> MorphReadout {
+        let bits = self.raster().combined();
+        let core = raster::readout(bits, self.qo_components(), self.free_components(), self.scene.query);
+        let g = self.grid();
+        let names = |k: usize| self.scene.obstacles[k].name.clone();
+        let contacts = self.contacts(self.q);
+        let end = |e: raster::QueryEnd| QueryEnd {
+            q: [deg_clean(g.theta1(e.cell[0])), deg_clean(g.theta2(e.cell[1]))],
+            free: e.free,
+            component: e.component,
+        };
+        let tip = self.scene.arm.tip(&self.q.angles());
+        MorphReadout {
+            n1: core.n1,
+            n2: core.n2,
+            resolution_deg: 360.0 / g.n1 as f64,
+            thickness: self.thickness,
+            occupied: core.occupied,
+            cells: g.n1 * g.n2,
+            percent: core.percent,
+            qo_components: core.qo_components,
+            free_components: core.free_components,
+            touches_seam: core.touches_seam,
+            row_counts: core.row_counts,
+            full_row_bands_deg: core.full_row_bands_deg,
+            q: degrees(self.q),
+            tip: [tip.x, tip.y],
+            elbow_up: self.elbow_up,
+            collides: !contacts.is_empty(),
+            contacts: contacts
+                .iter()
+                .map(|&(l, o)| LinkContact {
+                    link: l + 1,
+                    obstacle: names(o),
+                })
+                .collect(),
+            hover: self.hover.map(|h| HoverReadout {
+                q: degrees(h),
+                row_count: bits.row_count(g.nearest_cell(h).0),
+                collides: !self.contacts(h).is_empty(),
+            }),
+            hovered_obstacle: self.hovered_obstacle.map(names),
+            obstacles: self.obstacle_readouts(),
+            pick: self.pick,
+            start: core.start.map(end),
+            goal: core.goal.map(end),
+            same_component: core.same_component,
+            playing: self.playing(),
+        }
+    }
+
+    fn obstacle_readouts(&self) -> Vec<ObstacleReadout> {
+        let r = self.raster();
+        self.scene
+            .obstacles
+            .iter()
+            .enumerate()
+            .map(|(k, o)| {
+                let c = o.polygon.centroid();
+                ObstacleReadout {
+                    name: o.name.clone(),
+                    centre: [c.x, c.y],
+                    occupied: r.obstacle_grid(k).map(|b| b.count()).unwrap_or(0),
+                }
+            })
+            .collect()
+    }
+}

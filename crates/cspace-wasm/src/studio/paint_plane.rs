@@ -1,0 +1,228 @@
+//! The Studio's plane: the bodies at their pose and, by mode, the star construction so far, the exact slice, or
+//! GJK's support points and answer; the separating line of the contact table and the handles.
+use cspace::contact::{most_violated, ContactKind};
+use cspace::star::differences;
+use cspace::{ConvexPolygon, Vec2};
+
+use super::model::{Body, Mode, Pick, StudioModel};
+use crate::draw::grid::metre_grid;
+use crate::draw::{fmt_num, Align, Focus, Font, Pen, Stroke};
+
+/// The whole plane.
+pub fn plane(m: &StudioModel, pen: &mut Pen) {
+    let big = pen.view.half > 3.0;
+    metre_grid(pen, if big { 1.0 } else { 0.5 }, true);
+    for &p in m.obstacle().vertices().iter().chain(m.placed().vertices()) {
+        let (x, y) = pen.px(p);
+        pen.labels.keep_clear(x, y, 6.0);
+    }
+    match m.mode {
+        Mode::Star => star(m, pen),
+        Mode::Stack => slice(m, pen),
+        Mode::Gjk => gjk(m, pen),
+    }
+    separating(m, pen);
+    handles(m, pen);
+    pen.role(Focus::All);
+    let text = format!("grid {} m · robot heading θ = {}°", if big { "1" } else { "0.5" }, fmt_num(m.theta_deg(), 1));
+    let (muted, h) = (pen.pal.muted, pen.view.h);
+    pen.label(&text, Font::new(12.0), muted, &[(8.0, h - 8.0, Align::Left)]);
+}
+
+/// The obstacle in slate, the robot at its pose with its reference point, and the vertex names: obstacle vertices
+/// inside the obstacle, robot vertices outside the robot.
+fn bodies(m: &StudioModel, pen: &mut Pen) {
+    pen.role(Focus::Obstacle);
+    let ob = m.obstacle();
+    pen.fill_poly(ob.vertices(), pen.pal.slate);
+    pen.role(Focus::Robot);
+    let rb = m.placed();
+    let robot = pen.pal.robot;
+    pen.fill_poly(rb.vertices(), robot.a(0.22));
+    pen.stroke_poly(rb.vertices(), true, Stroke::new(robot, 2.0));
+    pen.dot(m.pose(), 3.0, robot);
+    let (x, y) = pen.px(m.pose());
+    pen.cross_px(x, y, 7.0, Stroke::new(robot, 1.2).butt());
+    pen.labels.keep_clear(x, y, 4.0);
+    pen.role(Focus::Obstacle);
+    let on_slate = pen.pal.bg;
+    vertex_names(pen, ob, 'o', -13.0, on_slate);
+    pen.role(Focus::Robot);
+    vertex_names(pen, rb, 'r', 11.0, robot);
+}
+
+/// Names v1… of a polygon's vertices, `out` pixels outward from its centroid (negative: inward).
+fn vertex_names(pen: &mut Pen, poly: &ConvexPolygon, letter: char, out: f64, c: crate::draw::Rgba) {
+    let centre = poly.centroid();
+    for k in 0..poly.len() {
+        let d = poly.vertex(k) - centre;
+        let l = d.norm().max(1e-12);
+        let (x, y) = pen.px(poly.vertex(k));
+        let (ux, uy) = (d.x / l, -d.y / l);
+        let at = [
+            (x + ux * out, y + uy * out + 4.0, Align::Center),
+            (x + ux * out * 1.6, y + uy * out * 1.6 + 4.0, Align::Center),
+        ];
+        let name = format!("{letter}{}", k + 1);
+        if out < 0.0 {
+            pen.text_px(&name, at[0].0, at[0].1, Font::new(11.0), c, Align::Center);
+        } else {
+            pen.label(&name, Font::new(11.0), c, &at);
+        }
+    }
+}
+
+/// Star mode: the final QO(θ) faint, the part built so far, the steps done, the current step (the robot copy half
+/// way along the slid edge, the edge and the vertex that slide), the emitted points numbered, and optionally the
+/// brute-force hull of all n_R · n_W differences.
+fn star(m: &StudioModel, pen: &mut Pen) {
+    let s = m.star_result();
+    let k = m.step();
+    pen.role(Focus::CObstacle);
+    pen.stroke_poly(s.polygon.vertices(), true, Stroke::new(pen.pal.amber.a(0.55), 1.0).dashed(6.0, 4.0));
+    let upto = (k + 1).min(s.emitted.len());
+    if upto >= 3 {
+        pen.fill_poly(&s.emitted[..upto], pen.pal.amber.a(0.30));
+    }
+    bodies(m, pen);
+    pen.role(Focus::CObstacle);
+    for st in &s.steps[..k] {
+        pen.seg(st.from, st.to, Stroke::new(pen.pal.amber, 3.0));
+    }
+    if m.show_brute {
+        brute_force(m, pen);
+    }
+    current_step(m, pen);
+    pen.role(Focus::CObstacle);
+    let c = s.polygon.centroid();
+    for (i, &p) in s.emitted[..upto].iter().enumerate() {
+        pen.dot(p, 3.2, pen.pal.ink);
+        let d = p - c;
+        let l = d.norm().max(1e-12);
+        let (x, y) = pen.px(p);
+        let (ux, uy) = (d.x / l, -d.y / l);
+        let ink = pen.pal.amber_ink;
+        pen.label(&format!("{}", i + 1), Font::new(10.0), ink, &[(x + ux * 11.0, y + uy * 11.0 + 4.0, Align::Center), (x + ux * 18.0, y + uy * 18.0 + 4.0, Align::Center)]);
+    }
+}
+
+/// The brute-force hull of all the differences, dashed in violet, and the differences themselves.
+fn brute_force(m: &StudioModel, pen: &mut Pen) {
+    let v = pen.pal.path;
+    if let Some(b) = m.brute() {
+        pen.stroke_poly(b.vertices(), true, Stroke::new(v, 2.2).dashed(6.0, 4.0));
+    }
+    let pts = differences(m.robot(), m.theta(), m.obstacle());
+    for &p in &pts {
+        pen.ring(p, 3.5, Stroke::new(v, 1.4));
+    }
+    let text = format!("violet: hull of all {} differences o_j − r_i", pts.len());
+    pen.label(&text, Font::new(12.0), v, &[(8.0, 18.0, Align::Left)]);
+}
+
+/// The step on display: the robot copy half way along the edge it slides, the sliding edge and vertex, the emitted
+/// edge, and its label.
+fn current_step(m: &StudioModel, pen: &mut Pen) {
+    let s = m.star_result();
+    let k = m.step();
+    let Some(st) = k.checked_sub(1).and_then(|i| s.steps.get(i)) else { return };
+    let hot = pen.pal.amber_ink;
+    let mid = (st.from + st.to) * 0.5;
+    let ghost = m.robot().transformed(mid.x, mid.y, m.theta());
+    pen.role(Focus::Robot);
+    pen.stroke_poly(ghost.vertices(), true, Stroke::new(pen.pal.robot, 1.4).dashed(6.0, 4.0));
+    pen.role(Focus::CObstacle);
+    let (a, b, dot) = match st.contact {
+        ContactKind::A { robot_edge, obstacle_vertex } => {
+            (ghost.vertex(robot_edge), ghost.vertex(robot_edge + 1), m.obstacle().vertex(obstacle_vertex))
+        }
+        ContactKind::B { obstacle_edge, robot_vertex } => {
+            (m.obstacle().vertex(obstacle_edge), m.obstacle().vertex(obstacle_edge + 1), ghost.vertex(robot_vertex))
+        }
+    };
+    pen.seg(a, b, Stroke::new(hot, 4.0));
+    pen.dot(dot, 4.5, hot);
+    pen.seg(st.from, st.to, Stroke::new(hot, 4.0));
+    let text = format!("step {k}: {}", st.contact.label());
+    pen.label_near(st.to, &text, Font::bold(12.0), hot);
+}
+
+/// Stack mode: the exact slice at the current heading, named at its top vertex.
+fn slice(m: &StudioModel, pen: &mut Pen) {
+    let poly = &m.star_result().polygon;
+    pen.role(Focus::CObstacle);
+    pen.fill_poly(poly.vertices(), pen.pal.amber.a(0.30));
+    pen.stroke_poly(poly.vertices(), true, Stroke::new(pen.pal.amber, 2.0));
+    bodies(m, pen);
+    pen.role(Focus::CObstacle);
+    let top = (0..poly.len()).max_by(|&a, &b| poly.vertex(a).y.total_cmp(&poly.vertex(b).y)).unwrap_or(0);
+    let text = format!("QO({}°), exact", fmt_num(m.theta_deg(), 1));
+    pen.label_near(poly.vertex(top), &text, Font::bold(12.0), pen.pal.amber_ink);
+}
+
+/// GJK mode: the support points of the iteration on display, or the answer: the nearest pair and its distance, or
+/// a common point.
+fn gjk(m: &StudioModel, pen: &mut Pen) {
+    bodies(m, pen);
+    pen.role(Focus::All);
+    let o = m.gjk_output();
+    let shown = m.gjk_shown();
+    let last = shown == m.gjk_trace().len();
+    let violet = pen.pal.path;
+    if let (false, Some(st)) = (last, shown.checked_sub(1).and_then(|k| m.gjk_trace().get(k))) {
+        for (p, name) in [(st.support_a, "s_A(−x_k)"), (st.support_b, "s_B(x_k)")] {
+            pen.ring(p, 7.0, Stroke::new(violet, 2.0));
+            pen.label_near(p, name, Font::new(12.0), violet);
+        }
+    }
+    if !last {
+        return;
+    }
+    if o.intersecting {
+        let c = pen.pal.separating;
+        pen.dot(o.witness_a, 5.0, c);
+        pen.label_near(o.witness_a, "overlap: a common point", Font::bold(12.0), c);
+        return;
+    }
+    let c = pen.pal.start;
+    pen.seg(o.witness_a, o.witness_b, Stroke::new(c, 2.5));
+    pen.dot(o.witness_a, 4.5, c);
+    pen.dot(o.witness_b, 4.5, c);
+    let mid: Vec2 = (o.witness_a + o.witness_b) * 0.5;
+    pen.label_near(mid, &format!("d = {} m", fmt_num(o.distance, 3)), Font::bold(12.0), c);
+}
+
+/// The most violated contact's supporting line, dashed, and what it proves.
+fn separating(m: &StudioModel, pen: &mut Pen) {
+    let Some(c) = most_violated(m.contacts()) else { return };
+    let (p, d) = match c.kind {
+        ContactKind::A { robot_edge, .. } => (m.placed().vertex(robot_edge), m.placed().edge(robot_edge)),
+        ContactKind::B { obstacle_edge, .. } => (m.obstacle().vertex(obstacle_edge), m.obstacle().edge(obstacle_edge)),
+    };
+    pen.role(Focus::All);
+    let sep = pen.pal.separating;
+    pen.line(p, d, Stroke::new(sep, 1.6).dashed(6.0, 4.0));
+    let text = format!("separating line: {} violated", c.kind.label());
+    let h = pen.view.h;
+    pen.label(&text, Font::new(12.0), sep, &[(8.0, h - 24.0, Align::Left), (8.0, h - 40.0, Align::Left)]);
+}
+
+/// Every vertex as a handle (larger under the pointer, or picked while the keyboard has the plane), and a ring
+/// around what the arrow keys move.
+fn handles(m: &StudioModel, pen: &mut Pen) {
+    pen.role(Focus::All);
+    let hot = |p: Pick| m.hover == Some(p) || (m.pick == p && m.keyboard);
+    for k in 0..m.obstacle().len() {
+        pen.handle(m.obstacle().vertex(k), pen.pal.slate_hot, hot(Pick::Vertex(Body::Obstacle, k)));
+    }
+    for k in 0..m.placed().len() {
+        pen.handle(m.placed().vertex(k), pen.pal.robot, hot(Pick::Vertex(Body::Robot, k)));
+    }
+    if m.keyboard {
+        let at = match m.pick {
+            Pick::Pose => m.pose(),
+            Pick::Vertex(b, k) => m.vertex_world(b, k),
+        };
+        pen.ring(at, 10.0, Stroke::new(pen.pal.amber, 2.5));
+    }
+}

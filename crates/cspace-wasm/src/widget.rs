@@ -1,0 +1,187 @@
+//! The one handle contract every widget follows, written down once (docs/handle-contract.md says the same for
+//! authors of new widgets).
+//!
+//! A widget is a plain-Rust value that implements [`Widget`]; [`export_widget!`] gives its `#[wasm_bindgen]`
+//! handle the shared methods below, so every element in `web/` drives every widget the same way. Coordinates are
+//! CSS pixels relative to the canvas; canvases are numbered in the order the element lists them.
+//!
+//! | method | does |
+//! |---|---|
+//! | `readout()` | the widget's numbers as a plain object, camelCase keys; a missing value is `null` |
+//! | `resize(sizes, dpr)` | `[w0, h0, w1, h1, …]` CSS pixels of every canvas, and the device pixel ratio |
+//! | `paintCanvas(k, ctx)` | paints canvas k through its 2-D context (painters never build a readout) |
+//! | `pointerDown(k, x, y)` | what the pointer grabbed (`"none"` when nothing: the page may scroll then) |
+//! | `pointerMove(k, x, y)` | a drag step or a hover; `true` when the widget must repaint; a refused edit throws |
+//! | `pointerLeave(k)` | the pointer left canvas k (hover ends); `true` when it must repaint |
+//! | `release()` | the pointer was released, or the drag cancelled; `true` when it must repaint |
+//! | `key(k, key, shift)` | a key on canvas k (`ArrowLeft`… `Home`, `End`, `PageUp`, `PageDown`, `n`, `N`); `true` when used |
+//! | `setKeyboardFocus(k, on)` | canvas k gained or lost keyboard focus (its picked handle is ringed) |
+//! | `setTermFocus(role)` | mute every role but `cobstacle`, `robot` or `obstacle` (`""`: none) |
+//! | `setColour(property, css)` | one `--cs-…` colour of the palette; `false` for an unknown property or colour |
+//! | `free()` | frees the handle (wasm-bindgen) |
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use crate::draw::canvas::Offscreen;
+use crate::draw::{Focus, Palette, Surface};
+
+/// The look every widget shares: palette, term focus, device pixel ratio, and one offscreen image per canvas.
+#[derive(Debug, Default)]
+pub struct Look {
+    pub palette: Palette,
+    pub focus: Focus,
+    pub dpr: f64,
+    pub offscreen: Vec<Offscreen>,
+}
+
+impl Look {
+    pub fn new(canvases: usize) -> Look {
+        Look {
+            dpr: 1.0,
+            offscreen: (0..canvases).map(|_| Offscreen::default()).collect(),
+            ..Default::default()
+        }
+    }
+}
+
+/// What every widget does; [`export_widget!`] turns it into the shared `#[wasm_bindgen]` methods.
+pub trait Widget {
+    type Readout: Serialize;
+    /// The readout of the current state.
+    fn readout(&self) -> Self::Readout;
+    /// CSS sizes of the canvases, in order.
+    fn resize(&mut self, sizes: &[(f64, f64)]);
+    /// Paints canvas k.
+    fn paint(&mut self, k: usize, s: &mut dyn Surface, look: &Look);
+    /// The pointer went down on canvas k: what it grabbed, or "none".
+    fn pointer_down(&mut self, k: usize, x: f64, y: f64) -> &'static str;
+    /// A drag step or hover on canvas k; true when something changed.
+    ///
+    /// # Errors
+    /// A refused edit, in words (the previous valid state stays).
+    fn pointer_move(&mut self, k: usize, x: f64, y: f64) -> Result<bool, String>;
+    /// The pointer left canvas k.
+    fn pointer_leave(&mut self, k: usize) -> bool;
+    /// The drag ended (released or cancelled).
+    fn release(&mut self) -> bool;
+    /// A key on canvas k; true when it was used.
+    ///
+    /// # Errors
+    /// A refused edit.
+    fn key(&mut self, k: usize, key: &str, shift: bool) -> Result<bool, String>;
+    /// Canvas k gained or lost keyboard focus.
+    fn set_keyboard_focus(&mut self, k: usize, on: bool) -> bool;
+    /// The widget's look (palette, focus, dpr).
+    fn look(&mut self) -> &mut Look;
+}
+
+/// A readout as a plain JS object; missing values are `null`.
+///
+/// # Errors
+/// Never for the widgets' readouts (they hold only numbers, strings, booleans and lists).
+pub fn to_js<T: Serialize>(r: &T) -> Result<JsValue, JsError> {
+    let ser = serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true);
+    r.serialize(&ser).map_err(crate::js_err)
+}
+
+/// The direction of an arrow key: (dx, dy) with y up; `None` for any other key.
+pub fn arrow(key: &str) -> Option<(f64, f64)> {
+    match key {
+        "ArrowLeft" => Some((-1.0, 0.0)),
+        "ArrowRight" => Some((1.0, 0.0)),
+        "ArrowUp" => Some((0.0, 1.0)),
+        "ArrowDown" => Some((0.0, -1.0)),
+        _ => None,
+    }
+}
+
+/// The next (`n`) or previous (`N`) of `count` entries after `k`; `None` for any other key.
+pub fn cycle(key: &str, k: usize, count: usize) -> Option<usize> {
+    let count = count.max(1);
+    match key {
+        "n" => Some((k + 1) % count),
+        "N" => Some((k + count - 1) % count),
+        _ => None,
+    }
+}
+
+/// Gives a handle type that implements [`Widget`] the shared `#[wasm_bindgen]` methods of the contract.
+#[macro_export]
+macro_rules! export_widget {
+    ($t:ty) => {
+        #[wasm_bindgen::prelude::wasm_bindgen]
+        impl $t {
+            /// The readout as a plain object (camelCase keys; missing values are null).
+            pub fn readout(&self) -> Result<wasm_bindgen::JsValue, wasm_bindgen::JsError> {
+                $crate::widget::to_js(&$crate::widget::Widget::readout(self))
+            }
+            /// CSS sizes `[w0, h0, w1, h1, …]` of the canvases and the device pixel ratio.
+            pub fn resize(&mut self, sizes: &[f64], dpr: f64) {
+                let pairs: Vec<(f64, f64)> = sizes.chunks(2).map(|c| (c[0], *c.get(1).unwrap_or(&c[0]))).collect();
+                $crate::widget::Widget::look(self).dpr = $crate::draw::canvas::sane_dpr(dpr);
+                $crate::widget::Widget::resize(self, &pairs);
+            }
+            /// Paints canvas k.
+            #[wasm_bindgen(js_name = paintCanvas)]
+            pub fn paint_canvas(
+                &mut self,
+                k: usize,
+                ctx: &web_sys::CanvasRenderingContext2d,
+            ) -> Result<(), wasm_bindgen::JsError> {
+                let mut look = core::mem::take($crate::widget::Widget::look(self));
+                if look.offscreen.len() <= k {
+                    look.offscreen.resize_with(k + 1, Default::default);
+                }
+                let dpr = look.dpr;
+                let mut off = core::mem::take(&mut look.offscreen[k]);
+                let mut s = $crate::draw::canvas::CanvasSurface::new(ctx, dpr, &mut off);
+                $crate::widget::Widget::paint(self, k, &mut s, &look);
+                let done = s.finish();
+                look.offscreen[k] = off;
+                *$crate::widget::Widget::look(self) = look;
+                done
+            }
+            /// The pointer went down on canvas k: what it grabbed, or "none".
+            #[wasm_bindgen(js_name = pointerDown)]
+            pub fn pointer_down(&mut self, k: usize, x: f64, y: f64) -> String {
+                $crate::widget::Widget::pointer_down(self, k, x, y).into()
+            }
+            /// A drag step or hover on canvas k: true when the widget must repaint; a refused edit throws.
+            #[wasm_bindgen(js_name = pointerMove)]
+            pub fn pointer_move(&mut self, k: usize, x: f64, y: f64) -> Result<bool, wasm_bindgen::JsError> {
+                $crate::widget::Widget::pointer_move(self, k, x, y).map_err($crate::js_err)
+            }
+            /// The pointer left canvas k.
+            #[wasm_bindgen(js_name = pointerLeave)]
+            pub fn pointer_leave(&mut self, k: usize) -> bool {
+                $crate::widget::Widget::pointer_leave(self, k)
+            }
+            /// The drag ended (released or cancelled).
+            pub fn release(&mut self) -> bool {
+                $crate::widget::Widget::release(self)
+            }
+            /// A key on canvas k; true when it was used. A refused edit throws.
+            pub fn key(&mut self, k: usize, key: &str, shift: bool) -> Result<bool, wasm_bindgen::JsError> {
+                $crate::widget::Widget::key(self, k, key, shift).map_err($crate::js_err)
+            }
+            /// Canvas k gained or lost keyboard focus.
+            #[wasm_bindgen(js_name = setKeyboardFocus)]
+            pub fn set_keyboard_focus(&mut self, k: usize, on: bool) -> bool {
+                $crate::widget::Widget::set_keyboard_focus(self, k, on)
+            }
+            /// Mute every role but one: "cobstacle", "robot", "obstacle", or "" for none.
+            #[wasm_bindgen(js_name = setTermFocus)]
+            pub fn set_term_focus(&mut self, role: &str) {
+                $crate::widget::Widget::look(self).focus = $crate::draw::Focus::from_role(role);
+            }
+            /// One colour of the palette by its custom property (`--cs-amber`) and a CSS colour.
+            #[wasm_bindgen(js_name = setColour)]
+            pub fn set_colour(&mut self, property: &str, css: &str) -> bool {
+                match $crate::draw::Rgba::parse(css) {
+                    Some(c) => $crate::widget::Widget::look(self).palette.set(property, c),
+                    None => false,
+                }
+            }
+        }
+    };
+}

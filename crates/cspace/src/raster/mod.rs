@@ -1,0 +1,18 @@
+//! Torus rasters of C-obstacles (Choset §3.2.2, the pixel method).
+//!
+//! [`grid`] the cells and one bit per cell · [`oracle`] the exact per-cell test · [`fast`] the row-by-row
+//! rasterizer held bit-identical to it · [`components`] 4-connected components on the torus · [`readout`] the
+//! numbers the Morph and `cspace raster` print.
+pub mod components;
+pub mod fast;
+pub mod grid;
+pub mod oracle;
+pub mod readout;
+
+pub use components::{components_flood, Components, Run};
+pub(crate) use fast::{apply_sweep, sweep, Prepared};
+pub use fast::{rasterize_fast, rasterize_obstacle_fast, Engine, Rasterizer, RowTrig, Scratch};
+pub use grid::{cell_angle, BitGrid, TorusGrid};
+pub use crate::polygon::capsule_hits;
+pub use oracle::{cell_hits, cell_hits_q, rasterize_cells, rasterize_per_cell};
+pub use readout::{QueryEnd, RasterReadout};
