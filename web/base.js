@@ -238,9 +238,16 @@ export class CspaceElement extends HTMLElement {
     });
   }
 
-  /** Runs a handle call and repaints unless it reports no change (returns false). A refused edit shows its message
-   * and keeps the last valid state; the next accepted change clears it. */
+  /** Runs a handle call and repaints unless it reports no change (returns false). */
   act(fn) {
+    this.guard(() => {
+      if (fn(this._handle) !== false) this.repaint();
+    });
+  }
+
+  /** An edit that may be refused (a drag step, a key): the refusal shows its message and the last valid state
+   * stays; the next accepted edit clears it. */
+  edit(fn) {
     this.guard(() => {
       let changed;
       try {
@@ -251,7 +258,7 @@ export class CspaceElement extends HTMLElement {
         this.fail(e);
         return;
       }
-      if (changed !== false && this._refused) {
+      if (changed && this._refused) {
         this._refused = false;
         this.clearError();
       }
@@ -285,7 +292,7 @@ export class CspaceElement extends HTMLElement {
       this.listen(canvas, 'keydown', (e) => {
         if (!KEYS.has(e.key) || e.ctrlKey || e.metaKey || e.altKey) return;
         let used = false;
-        this.act((m) => (used = m.key(k, e.key, e.shiftKey)));
+        this.edit((m) => (used = m.key(k, e.key, e.shiftKey)));
         if (used) e.preventDefault();
       });
       this.listen(canvas, 'focus', () => this.act((m) => m.setKeyboardFocus(k, true)));
@@ -294,7 +301,7 @@ export class CspaceElement extends HTMLElement {
     this.listen(document, 'pointermove', (e) => {
       if (!this._drag) return;
       const [x, y] = CspaceElement.pointerAt(e, this._drag.canvas);
-      this.act((m) => m.pointerMove(this._drag.k, x, y));
+      this.edit((m) => m.pointerMove(this._drag.k, x, y));
     });
     const up = () => {
       if (!this._drag) return;

@@ -76,7 +76,13 @@ pub fn raster_readout(scene: &Scene, thicken: f64, engine: Engine) -> Value {
     let (mut qo, mut free) = (Components::new(), Components::new());
     qo.compute(bits, true, true, true);
     free.compute(bits, false, true, true);
-    serde_json::to_value(cspace::raster::readout::readout(bits, &qo, &free, scene.query)).unwrap_or_default()
+    serde_json::to_value(cspace::raster::readout::readout(
+        bits,
+        &qo,
+        &free,
+        scene.query,
+    ))
+    .unwrap_or_default()
 }
 
 pub fn raster(a: &Args) -> Result<Value, String> {
@@ -291,5 +297,4 @@ pub fn jacobian(a: &Args) -> Result<Value, String> {
         "sigma": r.sigma, "ratio": r.ratio, "manipulability": r.manipulability, "singular": r.singular,
         "qdot": r.qdot, "tip_velocity": r.tip_velocity, "force": r.force, "torques": r.torques,
     }))
-}))
 }

@@ -2,7 +2,7 @@
 use cspace::raster::{Components, Engine, Rasterizer};
 use wasm_bindgen::prelude::*;
 
-use crate::draw::cells::{paint_cells, CellColours};
+use crate::draw::cells::{CellColours, Cells};
 use crate::draw::Palette;
 
 /// One scene's raster, labelling and pixels, reusable between runs.
@@ -13,7 +13,7 @@ pub struct BenchKernel {
     raster: Rasterizer,
     qo: Components,
     free: Components,
-    pixels: Vec<u32>,
+    cells: Cells,
 }
 
 #[wasm_bindgen]
@@ -29,7 +29,7 @@ impl BenchKernel {
         };
         Ok(BenchKernel {
             raster: Rasterizer::new(scene.n1, scene.n2),
-            pixels: vec![0; scene.n1 * scene.n2],
+            cells: Cells::default(),
             scene,
             engine,
             qo: Components::new(),
@@ -45,14 +45,14 @@ impl BenchKernel {
         let bits = self.raster.rasterize(&self.scene, 0.0, self.engine);
         let a = self.qo.compute(bits, true, true, true).count();
         let b = self.free.compute(bits, false, true, true).count();
-        paint_cells(bits, None, colours(), &mut self.pixels);
-        a + b + self.pixels[0] as usize % 2
+        let px = self.cells.paint(bits, None, colours());
+        a + b + px[0] as usize % 2
     }
     /// The pixels alone (the floor a frame cannot go below).
     pub fn pixels_only(&mut self) -> usize {
         let bits = self.raster.combined();
-        paint_cells(bits, None, colours(), &mut self.pixels);
-        self.pixels[self.pixels.len() / 2] as usize % 2
+        let px = self.cells.paint(bits, None, colours());
+        px[px.len() / 2] as usize % 2
     }
 }
 

@@ -1,6 +1,5 @@
 //! The one family of parsers for attribute text: numbers, pairs, vertex lists and boolean attributes. Each says
 //! what is wrong and what is accepted.
-use serde::Deserialize;
 
 /// A finite number, or `None` (empty text counts as no number).
 pub fn number(s: &str) -> Option<f64> {
@@ -11,22 +10,60 @@ pub fn number(s: &str) -> Option<f64> {
     t.parse::<f64>().ok().filter(|x| x.is_finite())
 }
 
-/// A JSON pair of finite numbers, `[a, b]`.
+/// A JSON pair of finite numbers, `[a, b]`, each read exactly as Rust (and JavaScript) read a number.
 pub fn pair(s: &str) -> Option<[f64; 2]> {
-    let [a, b]: [f64; 2] = serde_json::from_str(s.trim()).ok()?;
-    (a.is_finite() && b.is_finite()).then_some([a, b])
+    pair_items(s.trim().strip_prefix('[')?.strip_suffix(']')?)
 }
 
-/// A JSON list of `[x, y]` vertices.
+/// A JSON list of `[x, y]` vertices, every number read exactly as Rust (and JavaScript) read it.
 ///
 /// # Errors
 /// Invalid JSON or another shape, with an example of the accepted one.
 pub fn vertices(what: &str, s: &str) -> Result<Vec<[f64; 2]>, String> {
-    let v: serde_json::Value = serde_json::from_str(s).map_err(|e| {
-        format!("{what} is not valid JSON ({e}); give a list of [x, y] vertices, e.g. [[0,0],[0.2,0],[0,0.2]]")
-    })?;
-    Vec::<[f64; 2]>::deserialize(v)
-        .map_err(|_| format!("{what} must be a list of [x, y] number pairs, e.g. [[0,0],[0.2,0],[0,0.2]]"))
+    if let Some(v) = exact_pairs(s) {
+        return Ok(v);
+    }
+    match serde_json::from_str::<serde::de::IgnoredAny>(s) {
+        Ok(_) => Err(format!("{what} must be a list of [x, y] number pairs, e.g. [[0,0],[0.2,0],[0,0.2]]")),
+        Err(e) => Err(format!(
+            "{what} is not valid JSON ({e}); give a list of [x, y] vertices, e.g. [[0,0],[0.2,0],[0,0.2]]"
+        )),
+    }
+}
+
+/// `[[x, y], …]` with finite numbers (JSON's number syntax is a subset of Rust's float syntax), or `None`.
+fn exact_pairs(s: &str) -> Option<Vec<[f64; 2]>> {
+    let inner = s.trim().strip_prefix('[')?.strip_suffix(']')?.trim();
+    if inner.is_empty() {
+        return Some(Vec::new());
+    }
+    let mut out = Vec::new();
+    let mut rest = inner;
+    loop {
+        let open = rest.strip_prefix('[')?;
+        let close = open.find(']')?;
+        let p = pair_items(&open[..close])?;
+        out.push(p);
+        rest = open[close + 1..].trim_start();
+        if rest.is_empty() {
+            return Some(out);
+        }
+        rest = rest.strip_prefix(',')?.trim_start();
+    }
+}
+
+/// "a, b" as two JSON numbers.
+fn pair_items(s: &str) -> Option<[f64; 2]> {
+    let (a, b) = s.split_once(',')?;
+    let json_number = |t: &str| {
+        let t = t.trim();
+        let ok = t
+            .bytes()
+            .all(|c| c.is_ascii_digit() || b"+-.eE".contains(&c))
+            && !t.starts_with('+');
+        ok.then(|| number(t)).flatten()
+    };
+    Some([json_number(a)?, json_number(b)?])
 }
 
 /// A boolean attribute: absent or "false" is off; present (empty), "true" or the attribute's own name is on.
@@ -58,8 +95,26 @@ mod tests {
         assert_eq!(pair("[1]"), None);
         assert_eq!(pair("[1,2,3]"), None);
         assert!(vertices("robot", "[[0,0],[1,0],[0,1]]").unwrap().len() == 3);
-        assert!(vertices("robot", "{").unwrap_err().contains("not valid JSON"));
-        assert!(vertices("robot", "[1,2]").unwrap_err().contains("number pairs"));
+        assert!(vertices("robot", "{")
+            .unwrap_err()
+            .contains("not valid JSON"));
+        assert!(vertices("robot", "[1,2]")
+            .unwrap_err()
+            .contains("number pairs"));
+        assert!(vertices("robot", "[[0,0],[1,0],[NaN,1]]")
+            .unwrap_err()
+            .contains("not valid JSON"));
+        assert!(vertices("robot", "[[\"a\",\"b\"],[1,0],[0,1]]")
+            .unwrap_err()
+            .contains("number pairs"));
+        assert_eq!(
+            vertices("robot", " [ [0.1, -2e-3] , [1e2,0] ] ").unwrap(),
+            vec![[0.1, -0.002], [100.0, 0.0]]
+        );
+        assert_eq!(vertices("robot", "[]").unwrap(), Vec::<[f64; 2]>::new());
+        assert!(vertices("robot", "[[1,2,3]]")
+            .unwrap_err()
+            .contains("number pairs"));
         assert_eq!(flag("transpose", Some("")), Ok(true));
         assert_eq!(flag("transpose", Some("False")), Ok(false));
         assert!(flag("transpose", Some("yes")).is_err());

@@ -27,13 +27,19 @@ pub(crate) fn js_err(e: impl core::fmt::Display) -> JsError {
 /// The names of the scene presets, for the elements' validation messages.
 #[wasm_bindgen(js_name = scenePresets)]
 pub fn scene_presets() -> Vec<JsValue> {
-    cspace::presets::SCENE_PRESETS.iter().map(|s| JsValue::from_str(s)).collect()
+    cspace::presets::SCENE_PRESETS
+        .iter()
+        .map(|s| JsValue::from_str(s))
+        .collect()
 }
 
 /// The palette's custom properties (`--cs-amber`, …), for the element that reads them from CSS.
 #[wasm_bindgen(js_name = colourProperties)]
 pub fn colour_properties() -> Vec<JsValue> {
-    draw::Palette::PROPERTIES.iter().map(|s| JsValue::from_str(s)).collect()
+    draw::Palette::PROPERTIES
+        .iter()
+        .map(|s| JsValue::from_str(s))
+        .collect()
 }
 
 /// Test hook: panics on purpose, so that the page's "this widget crashed" card can be tested end to end.

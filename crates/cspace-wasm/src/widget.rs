@@ -117,7 +117,10 @@ macro_rules! export_widget {
             }
             /// CSS sizes `[w0, h0, w1, h1, …]` of the canvases and the device pixel ratio.
             pub fn resize(&mut self, sizes: &[f64], dpr: f64) {
-                let pairs: Vec<(f64, f64)> = sizes.chunks(2).map(|c| (c[0], *c.get(1).unwrap_or(&c[0]))).collect();
+                let pairs: Vec<(f64, f64)> = sizes
+                    .chunks(2)
+                    .map(|c| (c[0], *c.get(1).unwrap_or(&c[0])))
+                    .collect();
                 $crate::widget::Widget::look(self).dpr = $crate::draw::canvas::sane_dpr(dpr);
                 $crate::widget::Widget::resize(self, &pairs);
             }
@@ -148,7 +151,12 @@ macro_rules! export_widget {
             }
             /// A drag step or hover on canvas k: true when the widget must repaint; a refused edit throws.
             #[wasm_bindgen(js_name = pointerMove)]
-            pub fn pointer_move(&mut self, k: usize, x: f64, y: f64) -> Result<bool, wasm_bindgen::JsError> {
+            pub fn pointer_move(
+                &mut self,
+                k: usize,
+                x: f64,
+                y: f64,
+            ) -> Result<bool, wasm_bindgen::JsError> {
                 $crate::widget::Widget::pointer_move(self, k, x, y).map_err($crate::js_err)
             }
             /// The pointer left canvas k.
@@ -161,7 +169,12 @@ macro_rules! export_widget {
                 $crate::widget::Widget::release(self)
             }
             /// A key on canvas k; true when it was used. A refused edit throws.
-            pub fn key(&mut self, k: usize, key: &str, shift: bool) -> Result<bool, wasm_bindgen::JsError> {
+            pub fn key(
+                &mut self,
+                k: usize,
+                key: &str,
+                shift: bool,
+            ) -> Result<bool, wasm_bindgen::JsError> {
                 $crate::widget::Widget::key(self, k, key, shift).map_err($crate::js_err)
             }
             /// Canvas k gained or lost keyboard focus.

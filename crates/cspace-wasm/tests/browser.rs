@@ -3,7 +3,6 @@ use cspace_wasm::draw::{Chart, Palette};
 use cspace_wasm::morph::Morph;
 use wasm_bindgen_test::*;
 
-
 mod common;
 use common::{canvas, pixel};
 

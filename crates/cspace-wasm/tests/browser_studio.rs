@@ -9,9 +9,6 @@ use common::{canvas, inked, pixel};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-
-
-
 fn paint(s: &mut Studio, plane: &CanvasRenderingContext2d, aux: &CanvasRenderingContext2d) {
     s.paint_canvas(0, plane).map_err(|_| "paint").unwrap();
     s.paint_canvas(1, aux).map_err(|_| "paint").unwrap();

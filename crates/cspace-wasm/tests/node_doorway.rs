@@ -122,7 +122,10 @@ fn a_crate_drag_changes_the_free_area_as_the_core_computes() {
     let s = d.world_to_screen(c[0], c[1]);
     assert_eq!(d.pointer_down(0, s[0], s[1]), "crate");
     let t = d.world_to_screen(0.5, 2.7);
-    assert!(d.pointer_move(0, (s[0] + t[0]) / 2.0, (s[1] + t[1]) / 2.0).map_err(|_| "move").unwrap());
+    assert!(d
+        .pointer_move(0, (s[0] + t[0]) / 2.0, (s[1] + t[1]) / 2.0)
+        .map_err(|_| "move")
+        .unwrap());
     assert!(d.pointer_move(0, t[0], t[1]).map_err(|_| "move").unwrap());
     d.release();
     let after = read(&d);

@@ -90,7 +90,11 @@ pub const NEAR_RATIO: f64 = 20.0;
 
 /// Which way a two-link arm is singular (sin θ2 = 0).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize), serde(rename_all = "lowercase"))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(rename_all = "lowercase")
+)]
 pub enum SingularKind {
     /// θ2 = 0.
     Straight,
@@ -156,12 +160,18 @@ pub struct JacobianReadout {
 pub fn readout(arm: &Arm, q: [f64; 2], qdot: [f64; 2], force: [f64; 2]) -> JacobianReadout {
     let j = jacobian2(arm, q);
     let l = arm.lengths();
-    let (l1, l2) = (l.first().copied().unwrap_or(0.0), l.get(1).copied().unwrap_or(0.0));
+    let (l1, l2) = (
+        l.first().copied().unwrap_or(0.0),
+        l.get(1).copied().unwrap_or(0.0),
+    );
     let d = det(&j);
     let (s1, s2, angle) = velocity_ellipse(&j);
     let singular = is_singular(&j, SINGULAR_REL * l1 * l2);
     let ratio = (s2 > 0.0).then(|| s1 / s2);
-    let (qd, f) = (Vector2::new(qdot[0], qdot[1]), Vector2::new(force[0], force[1]));
+    let (qd, f) = (
+        Vector2::new(qdot[0], qdot[1]),
+        Vector2::new(force[0], force[1]),
+    );
     let (v, tau) = (j * qd, torques(&j, f));
     JacobianReadout {
         j: [[j[(0, 0)], j[(0, 1)]], [j[(1, 0)], j[(1, 1)]]],

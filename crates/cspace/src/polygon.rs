@@ -275,7 +275,10 @@ pub fn capsule_hits(a: Vec2, b: Vec2, r: f64, poly: &ConvexPolygon) -> bool {
 pub fn aabb(points: &[Vec2]) -> Option<(Vec2, Vec2)> {
     let first = *points.first()?;
     Some(points.iter().fold((first, first), |(lo, hi), p| {
-        (Vec2::new(lo.x.min(p.x), lo.y.min(p.y)), Vec2::new(hi.x.max(p.x), hi.y.max(p.y)))
+        (
+            Vec2::new(lo.x.min(p.x), lo.y.min(p.y)),
+            Vec2::new(hi.x.max(p.x), hi.y.max(p.y)),
+        )
     }))
 }
 

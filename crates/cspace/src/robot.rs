@@ -179,7 +179,8 @@ impl Arm {
             };
             return Some(T2::new(t1, crate::math::PI));
         }
-        self.ik2(p).map(|[up, down]| if elbow_up { up } else { down })
+        self.ik2(p)
+            .map(|[up, down]| if elbow_up { up } else { down })
     }
 }
 

@@ -183,7 +183,7 @@ mod json {
     }
     #[derive(Deserialize, Serialize)]
     #[serde(deny_unknown_fields)]
-    struct ObstacleJson {
+    pub(crate) struct ObstacleJson {
         #[serde(default, skip_serializing_if = "Option::is_none")]
         name: Option<String>,
         #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -253,101 +253,10 @@ mod json {
             }
             let raw: SceneJson = serde_json::from_str(text)
                 .map_err(|e| SceneError::Json(plain_serde_message(&e.to_string())))?;
-            let lengths = raw.arm.lengths;
-            if lengths.len() < 2 {
-                return Err(field(
-                    "arm.lengths",
-                    alloc::format!(
-                        "has {} entries; give two or more link lengths",
-                        lengths.len()
-                    ),
-                ));
-            }
-            for (k, &l) in lengths.iter().enumerate() {
-                let name = alloc::format!("arm.lengths[{k}]");
-                check_number(&name, l)?;
-                if l <= 0.0 {
-                    return Err(field(
-                        &name,
-                        alloc::format!("{l} is not positive; link lengths must be > 0 m"),
-                    ));
-                }
-            }
-            let r = check_number("arm.link_radius", raw.arm.link_radius)?;
-            if r < 0.0 {
-                return Err(field(
-                    "arm.link_radius",
-                    alloc::format!("{r} is negative; the link radius must be ≥ 0 m"),
-                ));
-            }
-            let arm = Arm::try_new(lengths, r).map_err(|e| field("arm", e.to_string()))?;
-            if raw.obstacles.len() > 256 {
-                return Err(field(
-                    "obstacles",
-                    alloc::format!("has {} entries; at most 256 obstacles", raw.obstacles.len()),
-                ));
-            }
-            let mut obstacles = Vec::with_capacity(raw.obstacles.len());
-            for (k, o) in raw.obstacles.into_iter().enumerate() {
-                let name = o.name.unwrap_or_else(|| alloc::format!("#{}", k + 1));
-                let at = |what: &str| alloc::format!("obstacles[{k}] (\"{name}\").{what}");
-                let polygon = match (o.rect, o.polygon) {
-                    (Some(_), Some(_)) => return Err(field(&at("rect"), "an obstacle has either `rect` or `polygon`, not both")),
-                    (None, None) => return Err(field(&at("rect"), "missing: give `rect` [xmin, ymin, xmax, ymax] or a convex counterclockwise `polygon`")),
-                    (Some([x0, y0, x1, y1]), None) => {
-                        for (c, v) in ["xmin", "ymin", "xmax", "ymax"].iter().zip([x0, y0, x1, y1]) {
-                            check_number(&at(&alloc::format!("rect {c}")), v)?;
-                        }
-                        if x0 >= x1 {
-                            return Err(field(&at("rect"), alloc::format!("xmin {x0} ≥ xmax {x1}; a rect is [xmin, ymin, xmax, ymax] with xmin < xmax")));
-                        }
-                        if y0 >= y1 {
-                            return Err(field(&at("rect"), alloc::format!("ymin {y0} ≥ ymax {y1}; a rect is [xmin, ymin, xmax, ymax] with ymin < ymax")));
-                        }
-                        ConvexPolygon::try_rect(x0, y0, x1, y1).map_err(|reason| SceneError::Polygon { obstacle: name.clone(), reason })?
-                    }
-                    (None, Some(vs)) => {
-                        if vs.len() > 1000 {
-                            return Err(field(&at("polygon"), alloc::format!("has {} vertices; at most 1000", vs.len())));
-                        }
-                        for (v, p) in vs.iter().enumerate() {
-                            check_number(&at(&alloc::format!("polygon[{v}]")), p[0])?;
-                            check_number(&at(&alloc::format!("polygon[{v}]")), p[1])?;
-                        }
-                        ConvexPolygon::try_new(vs.iter().map(|p| Vec2::new(p[0], p[1])).collect())
-                            .map_err(|reason| SceneError::Polygon { obstacle: name.clone(), reason })?
-                    }
-                };
-                obstacles.push(Obstacle { name, polygon });
-            }
-            let (n1, n2) = match raw.raster {
-                None => (360, 360),
-                Some(RasterJson { n1, n2 }) => {
-                    for (f, n) in [("raster.n1", n1), ("raster.n2", n2)] {
-                        if !(RASTER_MIN as i64..=RASTER_MAX as i64).contains(&n) {
-                            return Err(field(f, alloc::format!("{n} cells is out of range; use {RASTER_MIN}…{RASTER_MAX} cells per axis")));
-                        }
-                    }
-                    (n1 as usize, n2 as usize)
-                }
-            };
-            let query = match raw.query {
-                None => None,
-                Some(q) => {
-                    for (f, v) in [
-                        ("query.start_deg", q.start_deg),
-                        ("query.goal_deg", q.goal_deg),
-                    ] {
-                        for x in v {
-                            check_number(f, x)?;
-                        }
-                    }
-                    Some(Query {
-                        start: T2::from_deg(q.start_deg[0], q.start_deg[1]),
-                        goal: T2::from_deg(q.goal_deg[0], q.goal_deg[1]),
-                    })
-                }
-            };
+            let arm = arm_from(raw.arm)?;
+            let obstacles = obstacles_from(raw.obstacles)?;
+            let (n1, n2) = raster_from(raw.raster)?;
+            let query = query_from(raw.query)?;
             Scene::try_new(arm, obstacles, n1, n2, query)
         }
 
@@ -380,5 +289,148 @@ mod json {
             };
             serde_json::to_string(&raw).unwrap_or_default()
         }
+    }
+
+    /// The arm: two or more positive lengths and a radius ≥ 0.
+    fn arm_from(raw: ArmJson) -> Result<Arm, SceneError> {
+        let lengths = raw.lengths;
+        if lengths.len() < 2 {
+            return Err(field(
+                "arm.lengths",
+                alloc::format!(
+                    "has {} entries; give two or more link lengths",
+                    lengths.len()
+                ),
+            ));
+        }
+        for (k, &l) in lengths.iter().enumerate() {
+            let name = alloc::format!("arm.lengths[{k}]");
+            check_number(&name, l)?;
+            if l <= 0.0 {
+                return Err(field(
+                    &name,
+                    alloc::format!("{l} is not positive; link lengths must be > 0 m"),
+                ));
+            }
+        }
+        let r = check_number("arm.link_radius", raw.link_radius)?;
+        if r < 0.0 {
+            return Err(field(
+                "arm.link_radius",
+                alloc::format!("{r} is negative; the link radius must be ≥ 0 m"),
+            ));
+        }
+        Arm::try_new(lengths, r).map_err(|e| field("arm", e.to_string()))
+    }
+
+    /// At most 256 named obstacles, each a valid rect or convex counterclockwise polygon.
+    pub(crate) fn obstacles_from(raw: Vec<ObstacleJson>) -> Result<Vec<Obstacle>, SceneError> {
+        if raw.len() > 256 {
+            return Err(field(
+                "obstacles",
+                alloc::format!("has {} entries; at most 256 obstacles", raw.len()),
+            ));
+        }
+        raw.into_iter()
+            .enumerate()
+            .map(|(k, o)| obstacle_from(k, o))
+            .collect()
+    }
+
+    /// Obstacle k, named `#k+1` when it has no name.
+    fn obstacle_from(k: usize, o: ObstacleJson) -> Result<Obstacle, SceneError> {
+        let name = o.name.unwrap_or_else(|| alloc::format!("#{}", k + 1));
+        let at = |what: &str| alloc::format!("obstacles[{k}] (\"{name}\").{what}");
+        let polygon = match (o.rect, o.polygon) {
+            (Some(_), Some(_)) => return Err(field(&at("rect"), "an obstacle has either `rect` or `polygon`, not both")),
+            (None, None) => return Err(field(&at("rect"), "missing: give `rect` [xmin, ymin, xmax, ymax] or a convex counterclockwise `polygon`")),
+            (Some(r), None) => rect_from(&at, r)?,
+            (None, Some(vs)) => polygon_from(&at, &vs)?,
+        };
+        let polygon = polygon.map_err(|reason| SceneError::Polygon {
+            obstacle: name.clone(),
+            reason,
+        })?;
+        Ok(Obstacle { name, polygon })
+    }
+
+    type Built = Result<ConvexPolygon, PolygonError>;
+
+    fn rect_from(
+        at: &dyn Fn(&str) -> String,
+        [x0, y0, x1, y1]: [f64; 4],
+    ) -> Result<Built, SceneError> {
+        for (c, v) in ["xmin", "ymin", "xmax", "ymax"]
+            .iter()
+            .zip([x0, y0, x1, y1])
+        {
+            check_number(&at(&alloc::format!("rect {c}")), v)?;
+        }
+        if x0 >= x1 {
+            return Err(field(
+                &at("rect"),
+                alloc::format!(
+                    "xmin {x0} ≥ xmax {x1}; a rect is [xmin, ymin, xmax, ymax] with xmin < xmax"
+                ),
+            ));
+        }
+        if y0 >= y1 {
+            return Err(field(
+                &at("rect"),
+                alloc::format!(
+                    "ymin {y0} ≥ ymax {y1}; a rect is [xmin, ymin, xmax, ymax] with ymin < ymax"
+                ),
+            ));
+        }
+        Ok(ConvexPolygon::try_rect(x0, y0, x1, y1))
+    }
+
+    fn polygon_from(at: &dyn Fn(&str) -> String, vs: &[[f64; 2]]) -> Result<Built, SceneError> {
+        if vs.len() > 1000 {
+            return Err(field(
+                &at("polygon"),
+                alloc::format!("has {} vertices; at most 1000", vs.len()),
+            ));
+        }
+        for (v, p) in vs.iter().enumerate() {
+            check_number(&at(&alloc::format!("polygon[{v}]")), p[0])?;
+            check_number(&at(&alloc::format!("polygon[{v}]")), p[1])?;
+        }
+        Ok(ConvexPolygon::try_new(
+            vs.iter().map(|p| Vec2::new(p[0], p[1])).collect(),
+        ))
+    }
+
+    fn raster_from(raw: Option<RasterJson>) -> Result<(usize, usize), SceneError> {
+        let Some(RasterJson { n1, n2 }) = raw else {
+            return Ok((360, 360));
+        };
+        for (f, n) in [("raster.n1", n1), ("raster.n2", n2)] {
+            if !(RASTER_MIN as i64..=RASTER_MAX as i64).contains(&n) {
+                return Err(field(
+                    f,
+                    alloc::format!(
+                        "{n} cells is out of range; use {RASTER_MIN}…{RASTER_MAX} cells per axis"
+                    ),
+                ));
+            }
+        }
+        Ok((n1 as usize, n2 as usize))
+    }
+
+    fn query_from(raw: Option<QueryJson>) -> Result<Option<Query>, SceneError> {
+        let Some(q) = raw else { return Ok(None) };
+        for (f, v) in [
+            ("query.start_deg", q.start_deg),
+            ("query.goal_deg", q.goal_deg),
+        ] {
+            for x in v {
+                check_number(f, x)?;
+            }
+        }
+        Ok(Some(Query {
+            start: T2::from_deg(q.start_deg[0], q.start_deg[1]),
+            goal: T2::from_deg(q.goal_deg[0], q.goal_deg[1]),
+        }))
     }
 }

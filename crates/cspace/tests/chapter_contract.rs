@@ -1,10 +1,11 @@
 #![allow(clippy::approx_constant)]
 //! Every number of `docs/numbers.md`, computed by the code (run in debug and in release).
 use cspace::contact::{applicable_contacts, contact_table, polygon_intersects, ContactKind};
+use cspace::inflate::{inflate_chords, inflated_area};
 use cspace::jacobian::{body_point_jacobian, det, jacobian2, singular_values};
 use cspace::math::{atan, deg, rad, FRAC_PI_2, PI};
 use cspace::raster::{rasterize_fast, rasterize_per_cell, Components, TorusGrid};
-use cspace::star::{inflate_disc, inflated_area, minkowski_bruteforce, same_polygon, star};
+use cspace::star::{minkowski_bruteforce, same_polygon, star};
 use cspace::{polygon::signed_area, presets, v2, Arm, Scene, T2};
 use nalgebra::Vector2;
 
@@ -171,13 +172,13 @@ fn inflation_of_the_unit_square() {
     let (sq, r, [n32, n720]) = presets::inflate();
     assert!(close(inflated_area(&sq, r), 3.7854, 5e-5));
     assert!(close(inflated_area(&sq, r), 1.0 + 2.0 + PI * 0.25, 1e-12));
-    let a32 = signed_area(&inflate_disc(&sq, r, n32));
-    let a720 = signed_area(&inflate_disc(&sq, r, n720));
+    let a32 = signed_area(&inflate_chords(&sq, r, n32));
+    let a720 = signed_area(&inflate_chords(&sq, r, n720));
     assert!(close(a32, 3.7804, 5e-5), "{a32}");
     assert!(close(a720, 3.7854, 5e-5), "{a720}");
     assert!(a32 < a720 && a720 < inflated_area(&sq, r));
     assert_eq!(
-        inflate_disc(&sq, r, n32).len(),
+        inflate_chords(&sq, r, n32).len(),
         4 * 9,
         "8 chords per corner"
     );

@@ -67,7 +67,10 @@ impl Widget for Doorway {
     }
     fn pointer_down(&mut self, _k: usize, x: f64, y: f64) -> &'static str {
         let (p, s) = (self.world(x, y), self.slack());
-        self.model.pointer_down(p, s).map(Item::name).unwrap_or("none")
+        self.model
+            .pointer_down(p, s)
+            .map(Item::name)
+            .unwrap_or("none")
     }
     fn pointer_move(&mut self, _k: usize, x: f64, y: f64) -> Result<bool, String> {
         let (p, s) = (self.world(x, y), self.slack());
@@ -86,7 +89,10 @@ impl Widget for Doorway {
             let it = self.model.selected;
             return Ok(self.model.nudge(it, dx * s, dy * s));
         }
-        let k = Item::ALL.iter().position(|&it| it == self.model.selected).unwrap_or(0);
+        let k = Item::ALL
+            .iter()
+            .position(|&it| it == self.model.selected)
+            .unwrap_or(0);
         Ok(match cycle(key, k, Item::ALL.len()) {
             Some(n) => {
                 self.model.selected = Item::ALL[n];
@@ -149,8 +155,11 @@ impl Doorway {
 
     /// The item the arrow keys move: `crate`, `start` or `goal`.
     pub fn select(&mut self, item: &str) -> Result<(), JsError> {
-        self.model.selected = Item::parse(item)
-            .ok_or_else(|| JsError::new(&format!("\"{item}\" cannot be moved; use crate, start or goal")))?;
+        self.model.selected = Item::parse(item).ok_or_else(|| {
+            JsError::new(&format!(
+                "\"{item}\" cannot be moved; use crate, start or goal"
+            ))
+        })?;
         Ok(())
     }
 

@@ -39,9 +39,16 @@ fn floor(m: &DoorwayModel, pen: &mut Pen, pixels: &mut Vec<u32>) {
         return;
     }
     pen.role(Focus::CObstacle);
-    let (ls, lg) = (m.component_at(m.room.start).unwrap_or(0), m.component_at(m.room.goal).unwrap_or(0));
+    let (ls, lg) = (
+        m.component_at(m.room.start).unwrap_or(0),
+        m.component_at(m.room.goal).unwrap_or(0),
+    );
     let (nx, ny, cell) = (comp.nx, comp.ny, comp.cell);
-    let (ts, tg, to) = (pen.pal.tint_start.packed(), pen.pal.tint_goal.packed(), pen.pal.tint_other.packed());
+    let (ts, tg, to) = (
+        pen.pal.tint_start.packed(),
+        pen.pal.tint_goal.packed(),
+        pen.pal.tint_other.packed(),
+    );
     pixels.clear();
     pixels.resize(nx * ny, 0);
     for j in 0..ny {
@@ -61,7 +68,19 @@ fn floor(m: &DoorwayModel, pen: &mut Pen, pixels: &mut Vec<u32>) {
     let o = comp.origin;
     let (ax, ay) = pen.px(v2(o.x - 0.5 * cell, o.y + (ny as f64 - 0.5) * cell));
     let (bx, by) = pen.px(v2(o.x + (nx as f64 - 0.5) * cell, o.y - 0.5 * cell));
-    pen.s.image(pixels, nx, ny, [(bx - ax) / nx as f64, 0.0, 0.0, (by - ay) / ny as f64, ax, ay]);
+    pen.s.image(
+        pixels,
+        nx,
+        ny,
+        [
+            (bx - ax) / nx as f64,
+            0.0,
+            0.0,
+            (by - ay) / ny as f64,
+            ax,
+            ay,
+        ],
+    );
     pen.s.restore();
     pen.role(Focus::All);
 }
@@ -76,7 +95,14 @@ fn grid(m: &DoorwayModel, pen: &mut Pen) {
         pen.seg(v2(gx, y0), v2(gx, y1), g);
         let (a, b) = pen.px(v2(gx, y0));
         if gx + 1.0 > x1 + 1e-9 {
-            pen.text_px(&format!("{gx} m"), a + 4.0, b + 15.0, font, muted, Align::Right);
+            pen.text_px(
+                &format!("{gx} m"),
+                a + 4.0,
+                b + 15.0,
+                font,
+                muted,
+                Align::Right,
+            );
         } else {
             pen.text_px(&format!("{gx}"), a, b + 15.0, font, muted, Align::Center);
         }
@@ -86,7 +112,14 @@ fn grid(m: &DoorwayModel, pen: &mut Pen) {
     while gy <= y1 + 1e-9 {
         pen.seg(v2(x0, gy), v2(x1, gy), g);
         let (a, b) = pen.px(v2(x0, gy));
-        pen.text_px(&format!("{gy}"), a - 6.0, b + 4.0, font, muted, Align::Right);
+        pen.text_px(
+            &format!("{gy}"),
+            a - 6.0,
+            b + 4.0,
+            font,
+            muted,
+            Align::Right,
+        );
         gy += 1.0;
     }
 }
@@ -127,7 +160,10 @@ fn grown(m: &DoorwayModel, pen: &mut Pen) {
     rect(pen, m.room.bounds);
     pen.s.clip();
     let [x0, y0, x1, y1] = m.room.bounds;
-    let (lo, hi) = (v2(x0 + r, y0 + r), v2((x1 - r).max(x0 + r), (y1 - r).max(y0 + r)));
+    let (lo, hi) = (
+        v2(x0 + r, y0 + r),
+        v2((x1 - r).max(x0 + r), (y1 - r).max(y0 + r)),
+    );
     rect(pen, m.room.bounds);
     pen.extend(&[lo, v2(hi.x, lo.y), hi, v2(lo.x, hi.y)], true);
     pen.s.fill(c, true);
@@ -152,7 +188,8 @@ fn walls_and_crate(m: &DoorwayModel, pen: &mut Pen) {
     }
     let hot = m.hovered == Some(Item::Crate) || m.dragging() == Some(Item::Crate);
     pen.trace(m.room.crate_.vertices(), true);
-    pen.s.fill(if hot { pen.pal.slate_hot } else { slate }, false);
+    pen.s
+        .fill(if hot { pen.pal.slate_hot } else { slate }, false);
     if m.keyboard && m.selected == Item::Crate {
         pen.s.stroke(&Stroke::new(pen.pal.robot, 2.5));
     }
@@ -164,13 +201,27 @@ fn closed_form(m: &DoorwayModel, pen: &mut Pen) {
     let r = c.radius;
     let (lo, hi) = m.room.crate_.aabb();
     let centre = m.position(Item::Crate);
-    let terms = format!("{:.2} + {}·{:.2} + π·{}²", c.crate_area, trim_num(r, 3), c.crate_perimeter, trim_num(r, 3));
+    let terms = format!(
+        "{:.2} + {}·{:.2} + π·{}²",
+        c.crate_area,
+        trim_num(r, 3),
+        c.crate_perimeter,
+        trim_num(r, 3)
+    );
     let total = format!("= {:.4} m²", c.crate_cobstacle_area);
     let (x, above) = pen.px(v2(centre.x, hi.y + r));
     let (_, below) = pen.px(v2(centre.x, lo.y - r));
     let ink = pen.pal.amber_ink;
     let font = Font::new(12.0);
-    let first = pen.label(&terms, font, ink, &[(x, above - 23.0, Align::Center), (x, below + 18.0, Align::Center)]);
+    let first = pen.label(
+        &terms,
+        font,
+        ink,
+        &[
+            (x, above - 23.0, Align::Center),
+            (x, below + 18.0, Align::Center),
+        ],
+    );
     let y = first[1] + 0.8 * 12.0 + 15.0;
     pen.label(&total, font, ink, &[(x, y, Align::Center)]);
 }
@@ -190,7 +241,10 @@ fn path(m: &DoorwayModel, pen: &mut Pen) {
 fn discs(m: &DoorwayModel, pen: &mut Pen) {
     let c = m.core();
     let (r, s) = (c.radius, pen.scale());
-    for (it, p, free) in [(Item::Start, m.room.start, c.start_free), (Item::Goal, m.room.goal, c.goal_free)] {
+    for (it, p, free) in [
+        (Item::Start, m.room.start, c.start_free),
+        (Item::Goal, m.room.goal, c.goal_free),
+    ] {
         let (x, y) = pen.px(p);
         let hot = m.hovered == Some(it) || m.dragging() == Some(it);
         let ink: Rgba = if free { pen.pal.robot } else { pen.pal.danger };
@@ -203,16 +257,28 @@ fn discs(m: &DoorwayModel, pen: &mut Pen) {
         pen.s.fill(ink, false);
         if m.keyboard && m.selected == it {
             pen.circle_px(x, y, r * s + 5.0);
-            pen.s.stroke(&Stroke::new(pen.pal.ink, 1.5).dashed(4.0, 3.0));
+            pen.s
+                .stroke(&Stroke::new(pen.pal.ink, 1.5).dashed(4.0, 3.0));
         }
         pen.labels.keep_clear(x, y, r * s + 2.0);
         let next = m.path().and_then(|pa| match it {
             Item::Start => pa.points.get(1).copied(),
             _ => pa.points.iter().rev().nth(1).copied(),
         });
-        let (above, below) = ((x, y - r * s - 8.0, Align::Center), (x, y + r * s + 16.0, Align::Center));
-        let at = if next.is_some_and(|q| q.y > p.y) { [below, above] } else { [above, below] };
-        let font = if hot { Font::bold(12.0) } else { Font::new(12.0) };
+        let (above, below) = (
+            (x, y - r * s - 8.0, Align::Center),
+            (x, y + r * s + 16.0, Align::Center),
+        );
+        let at = if next.is_some_and(|q| q.y > p.y) {
+            [below, above]
+        } else {
+            [above, below]
+        };
+        let font = if hot {
+            Font::bold(12.0)
+        } else {
+            Font::new(12.0)
+        };
         let ink = pen.pal.ink;
         pen.label(it.name(), font, ink, &at);
     }
@@ -222,19 +288,44 @@ fn discs(m: &DoorwayModel, pen: &mut Pen) {
 fn status(m: &DoorwayModel, pen: &mut Pen) {
     let c = m.core();
     let (text, ink) = if c.path_exists {
-        (format!("Path: {:.3} m, drawn in purple", c.path_length.unwrap_or(0.0)), pen.pal.path_ink)
+        (
+            format!(
+                "Path: {:.3} m, drawn in purple",
+                c.path_length.unwrap_or(0.0)
+            ),
+            pen.pal.path_ink,
+        )
     } else if !c.start_free && !c.goal_free {
-        ("No path: start and goal are both in collision".to_string(), pen.pal.danger_ink)
+        (
+            "No path: start and goal are both in collision".to_string(),
+            pen.pal.danger_ink,
+        )
     } else if !c.start_free {
-        ("No path: the start is in collision".to_string(), pen.pal.danger_ink)
+        (
+            "No path: the start is in collision".to_string(),
+            pen.pal.danger_ink,
+        )
     } else if !c.goal_free {
-        ("No path: the goal is in collision".to_string(), pen.pal.danger_ink)
+        (
+            "No path: the goal is in collision".to_string(),
+            pen.pal.danger_ink,
+        )
     } else {
-        (format!("No path: start and goal lie in different components ({})", c.free_components), pen.pal.danger_ink)
+        (
+            format!(
+                "No path: start and goal lie in different components ({})",
+                c.free_components
+            ),
+            pen.pal.danger_ink,
+        )
     };
     let w = pen.view.w;
     let big = Font::bold(13.0);
-    let font = if pen.s.measure(&text, big) > w - 12.0 { Font::bold(11.0) } else { big };
+    let font = if pen.s.measure(&text, big) > w - 12.0 {
+        Font::bold(11.0)
+    } else {
+        big
+    };
     let (_, top) = pen.px(v2(0.0, m.room.bounds[3]));
     pen.label(&text, font, ink, &[(w / 2.0, top - 10.0, Align::Center)]);
 }

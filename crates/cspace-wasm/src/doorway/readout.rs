@@ -92,7 +92,10 @@ impl DoorwayModel {
             lattice_cell: self.components().cell,
             path_exists: c.path_exists,
             path_length: c.path_length,
-            path: self.path().map(|p| p.points.iter().map(|&q| pt(q)).collect()).unwrap_or_default(),
+            path: self
+                .path()
+                .map(|p| p.points.iter().map(|&q| pt(q)).collect())
+                .unwrap_or_default(),
             closing_radius: c.closing_radius,
             crate_centre: pt(self.position(Item::Crate)),
             crate_vertices: room.crate_.vertices().iter().map(|&q| pt(q)).collect(),

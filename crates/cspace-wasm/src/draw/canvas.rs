@@ -26,14 +26,21 @@ impl Offscreen {
     ///
     /// # Errors
     /// When there is no document or the buffer is shorter than `w × h`.
-    pub fn upload(&mut self, pixels: &[u32], w: usize, h: usize) -> Result<HtmlCanvasElement, JsValue> {
+    pub fn upload(
+        &mut self,
+        pixels: &[u32],
+        w: usize,
+        h: usize,
+    ) -> Result<HtmlCanvasElement, JsValue> {
         if pixels.len() < w * h || w == 0 || h == 0 {
             return Err("image buffer smaller than its size".into());
         }
         let canvas = match &self.canvas {
             Some(c) if c.width() as usize == w && c.height() as usize == h => c.clone(),
             _ => {
-                let doc = web_sys::window().and_then(|win| win.document()).ok_or("no document")?;
+                let doc = web_sys::window()
+                    .and_then(|win| win.document())
+                    .ok_or("no document")?;
                 let c: HtmlCanvasElement = doc.create_element("canvas")?.dyn_into()?;
                 c.set_width(w as u32);
                 c.set_height(h as u32);
@@ -41,9 +48,16 @@ impl Offscreen {
                 c
             }
         };
-        let ctx: Ctx = canvas.get_context("2d")?.ok_or("no 2d context")?.dyn_into()?;
+        let ctx: Ctx = canvas
+            .get_context("2d")?
+            .ok_or("no 2d context")?
+            .dyn_into()?;
         let bytes: &[u8] = bytemuck::cast_slice(&pixels[..w * h]);
-        let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(wasm_bindgen::Clamped(bytes), w as u32, h as u32)?;
+        let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+            wasm_bindgen::Clamped(bytes),
+            w as u32,
+            h as u32,
+        )?;
         ctx.put_image_data(&img, 0.0, 0.0)?;
         Ok(canvas)
     }
@@ -92,7 +106,9 @@ impl<'a> CanvasSurface<'a> {
     }
     fn dash(&mut self, d: Option<(f64, f64)>) {
         let r = match d {
-            Some((on, off)) => self.ctx.set_line_dash(&js_sys::Array::of2(&on.into(), &off.into())),
+            Some((on, off)) => self
+                .ctx
+                .set_line_dash(&js_sys::Array::of2(&on.into(), &off.into())),
             None => self.ctx.set_line_dash(&js_sys::Array::new()),
         };
         self.keep(r);
@@ -123,7 +139,9 @@ impl Surface for CanvasSurface<'_> {
         self.ctx.line_to(x, y);
     }
     fn arc(&mut self, x: f64, y: f64, r: f64, a0: f64, a1: f64, ccw: bool) {
-        let res = self.ctx.arc_with_anticlockwise(x, y, r.max(0.0), a0, a1, ccw);
+        let res = self
+            .ctx
+            .arc_with_anticlockwise(x, y, r.max(0.0), a0, a1, ccw);
         self.keep(res);
     }
     fn close_path(&mut self) {
@@ -132,7 +150,8 @@ impl Surface for CanvasSurface<'_> {
     fn fill(&mut self, color: Rgba, even_odd: bool) {
         self.ctx.set_fill_style_str(&color.css());
         if even_odd {
-            self.ctx.fill_with_canvas_winding_rule(web_sys::CanvasWindingRule::Evenodd);
+            self.ctx
+                .fill_with_canvas_winding_rule(web_sys::CanvasWindingRule::Evenodd);
         } else {
             self.ctx.fill();
         }
@@ -171,7 +190,10 @@ impl Surface for CanvasSurface<'_> {
         let mut r = Ok(());
         if rotated {
             self.ctx.save();
-            r = self.ctx.translate(x, y).and_then(|_| self.ctx.rotate(st.rotate));
+            r = self
+                .ctx
+                .translate(x, y)
+                .and_then(|_| self.ctx.rotate(st.rotate));
             (x, y) = (0.0, 0.0);
         }
         if let Some(h) = st.halo {
@@ -205,7 +227,9 @@ impl Surface for CanvasSurface<'_> {
         let d = self.dpr;
         self.ctx.save();
         self.ctx.set_image_smoothing_enabled(false);
-        let mut r = self.ctx.set_transform(m[0] * d, m[1] * d, m[2] * d, m[3] * d, m[4] * d, m[5] * d);
+        let mut r =
+            self.ctx
+                .set_transform(m[0] * d, m[1] * d, m[2] * d, m[3] * d, m[4] * d, m[5] * d);
         r = r.and_then(|_| self.ctx.draw_image_with_html_canvas_element(&off, 0.0, 0.0));
         self.ctx.restore();
         self.keep(r);

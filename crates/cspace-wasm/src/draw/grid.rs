@@ -16,12 +16,26 @@ pub fn metre_grid(pen: &mut Pen, step: f64, heavy_axes: bool) {
     let width = |g: f64| if heavy_axes && g == 0.0 { 1.6 } else { 1.0 };
     let mut g = (x0 / step).floor() * step;
     while g <= x1 + 1e-9 {
-        pen.seg(v2(g, y0), v2(g, y1), Stroke { width: width(g), ..st });
+        pen.seg(
+            v2(g, y0),
+            v2(g, y1),
+            Stroke {
+                width: width(g),
+                ..st
+            },
+        );
         g += step;
     }
     let mut g = (y0 / step).floor() * step;
     while g <= y1 + 1e-9 {
-        pen.seg(v2(x0, g), v2(x1, g), Stroke { width: width(g), ..st });
+        pen.seg(
+            v2(x0, g),
+            v2(x1, g),
+            Stroke {
+                width: width(g),
+                ..st
+            },
+        );
         g += step;
     }
 }
@@ -47,11 +61,31 @@ pub fn chart_frame(pen: &mut Pen, ch: &Chart) {
         pen.seg_px((x, bottom), (x, bottom + 4.0), Stroke::new(ink, 1.0).butt());
         pen.text_px(&format!("{d}°"), x, bottom + 15.0, font, ink, Align::Center);
         let (_, y) = ch.to_screen(0.0, d);
-        pen.seg_px((ch.left - 4.0, y), (ch.left, y), Stroke::new(ink, 1.0).butt());
-        pen.text_px(&format!("{d}"), ch.left - 6.0, y + 4.0, font, ink, Align::Right);
+        pen.seg_px(
+            (ch.left - 4.0, y),
+            (ch.left, y),
+            Stroke::new(ink, 1.0).butt(),
+        );
+        pen.text_px(
+            &format!("{d}"),
+            ch.left - 6.0,
+            y + 4.0,
+            font,
+            ink,
+            Align::Right,
+        );
     }
-    pen.text_px("θ1 →", ch.left + ch.size / 2.0, bottom + 26.0, font, ink, Align::Center);
-    let st = super::surface::TextStyle::new(font, ink).align(Align::Center).rotated(-FRAC_PI_2);
+    pen.text_px(
+        "θ1 →",
+        ch.left + ch.size / 2.0,
+        bottom + 26.0,
+        font,
+        ink,
+        Align::Center,
+    );
+    let st = super::surface::TextStyle::new(font, ink)
+        .align(Align::Center)
+        .rotated(-FRAC_PI_2);
     pen.s.text("θ2 →", 10.0, ch.top + ch.size / 2.0, &st);
     glue_arrows(pen, ch, seam);
 }
@@ -59,8 +93,15 @@ pub fn chart_frame(pen: &mut Pen, ch: &Chart) {
 /// The glue marks on the chart's edges.
 fn glue_arrows(pen: &mut Pen, ch: &Chart, c: super::palette::Rgba) {
     let st = Stroke::new(c, 1.6);
-    let mut chevron = |pen: &mut Pen, x: f64, y: f64, dx: f64, dy: f64| {
-        pen.trace_px(&[(x - 5.0 * dx + 4.0 * dy, y - 5.0 * dy - 4.0 * dx), (x, y), (x - 5.0 * dx - 4.0 * dy, y - 5.0 * dy + 4.0 * dx)], false);
+    let chevron = |pen: &mut Pen, x: f64, y: f64, dx: f64, dy: f64| {
+        pen.trace_px(
+            &[
+                (x - 5.0 * dx + 4.0 * dy, y - 5.0 * dy - 4.0 * dx),
+                (x, y),
+                (x - 5.0 * dx - 4.0 * dy, y - 5.0 * dy + 4.0 * dx),
+            ],
+            false,
+        );
         pen.s.stroke(&st);
     };
     let mid = ch.top + ch.size / 2.0;

@@ -14,7 +14,11 @@ impl Rgba {
     }
     /// The same colour at opacity a ∈ [0, 1] (of its own opacity).
     pub fn a(self, a: f64) -> Rgba {
-        let a = if a.is_finite() { a.clamp(0.0, 1.0) } else { 1.0 };
+        let a = if a.is_finite() {
+            a.clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
         Rgba(self.0, self.1, self.2, libm::round(self.3 as f64 * a) as u8)
     }
     /// Packed little-endian in RGBA byte order, the layout `ImageData` wants.
@@ -26,7 +30,13 @@ impl Rgba {
         if self.3 == 0xff {
             format!("#{:02x}{:02x}{:02x}", self.0, self.1, self.2)
         } else {
-            format!("rgba({}, {}, {}, {:.3})", self.0, self.1, self.2, self.3 as f64 / 255.0)
+            format!(
+                "rgba({}, {}, {}, {:.3})",
+                self.0,
+                self.1,
+                self.2,
+                self.3 as f64 / 255.0
+            )
         }
     }
     /// Parses `#rgb`, `#rrggbb`, `#rrggbbaa`, `rgb(r, g, b)` and `rgba(r, g, b, a)` (what `getComputedStyle` gives).
@@ -39,7 +49,10 @@ impl Rgba {
             .strip_prefix("rgba(")
             .or_else(|| s.strip_prefix("rgb("))?
             .strip_suffix(')')?;
-        let parts: Vec<&str> = inner.split([',', ' ', '/']).filter(|p| !p.is_empty()).collect();
+        let parts: Vec<&str> = inner
+            .split([',', ' ', '/'])
+            .filter(|p| !p.is_empty())
+            .collect();
         if !(3..=4).contains(&parts.len()) {
             return None;
         }
@@ -49,7 +62,12 @@ impl Rgba {
             Some(p) => p.parse::<f64>().ok().filter(|x| (0.0..=1.0).contains(x))?,
         };
         let [r, g, b] = [byte(parts[0])?, byte(parts[1])?, byte(parts[2])?];
-        Some(Rgba(r as u8, g as u8, b as u8, libm::round(alpha * 255.0) as u8))
+        Some(Rgba(
+            r as u8,
+            g as u8,
+            b as u8,
+            libm::round(alpha * 255.0) as u8,
+        ))
     }
     /// WCAG relative luminance (alpha ignored).
     pub fn luminance(self) -> f64 {
@@ -194,18 +212,33 @@ mod tests {
 
     /// Protanopia, deuteranopia and tritanopia (Machado, Oliveira, Fernandes 2009, severity 1) in linear RGB.
     const SIMULATIONS: [(&str, [[f64; 3]; 3]); 4] = [
-        ("normal", [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]),
+        (
+            "normal",
+            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        ),
         (
             "protan",
-            [[0.152286, 1.052583, -0.204868], [0.114503, 0.786281, 0.099216], [-0.003882, -0.048116, 1.051998]],
+            [
+                [0.152286, 1.052583, -0.204868],
+                [0.114503, 0.786281, 0.099216],
+                [-0.003882, -0.048116, 1.051998],
+            ],
         ),
         (
             "deutan",
-            [[0.367322, 0.860646, -0.227968], [0.280085, 0.672501, 0.047413], [-0.011820, 0.042940, 0.968881]],
+            [
+                [0.367322, 0.860646, -0.227968],
+                [0.280085, 0.672501, 0.047413],
+                [-0.011820, 0.042940, 0.968881],
+            ],
         ),
         (
             "tritan",
-            [[1.255528, -0.076749, -0.178779], [-0.078411, 0.930809, 0.147602], [0.004733, 0.691367, 0.303900]],
+            [
+                [1.255528, -0.076749, -0.178779],
+                [-0.078411, 0.930809, 0.147602],
+                [0.004733, 0.691367, 0.303900],
+            ],
         ),
     ];
 
@@ -220,7 +253,11 @@ mod tests {
         };
         let gam = |v: f64| {
             let v = v.clamp(0.0, 1.0);
-            let g = if v <= 0.0031308 { v * 12.92 } else { 1.055 * libm::pow(v, 1.0 / 2.4) - 0.055 };
+            let g = if v <= 0.0031308 {
+                v * 12.92
+            } else {
+                1.055 * libm::pow(v, 1.0 / 2.4) - 0.055
+            };
             (g * 255.0).round() as u8
         };
         let rgb = [lin(c.0), lin(c.1), lin(c.2)];
@@ -232,11 +269,27 @@ mod tests {
     /// normal vision, at least 2.5:1 under each simulated deficiency; slate stays far from the free space.
     fn check(p: &Palette, which: &str) {
         for (name, m) in SIMULATIONS {
-            let (a, s, f) = (simulate(p.amber, m), simulate(p.slate, m), simulate(p.free, m));
+            let (a, s, f) = (
+                simulate(p.amber, m),
+                simulate(p.slate, m),
+                simulate(p.free, m),
+            );
             let min = if name == "normal" { 3.0 } else { 2.5 };
-            assert!(a.contrast(f) >= min, "{which} {name}: amber vs free {}", a.contrast(f));
-            assert!(s.contrast(f) >= 4.5, "{which} {name}: slate vs free {}", s.contrast(f));
-            assert!(a.contrast(s) >= min, "{which} {name}: amber vs slate {}", a.contrast(s));
+            assert!(
+                a.contrast(f) >= min,
+                "{which} {name}: amber vs free {}",
+                a.contrast(f)
+            );
+            assert!(
+                s.contrast(f) >= 4.5,
+                "{which} {name}: slate vs free {}",
+                s.contrast(f)
+            );
+            assert!(
+                a.contrast(s) >= min,
+                "{which} {name}: amber vs slate {}",
+                a.contrast(s)
+            );
         }
     }
 
@@ -249,9 +302,19 @@ mod tests {
     fn colours_parse_and_print() {
         assert_eq!(Rgba::parse("#cf7a00"), Some(Rgba::hex(0xcf7a00)));
         assert_eq!(Rgba::parse("rgb(207, 122, 0)"), Some(Rgba::hex(0xcf7a00)));
-        assert_eq!(Rgba::parse("rgba(37, 99, 235, 0.5)"), Some(Rgba(37, 99, 235, 128)));
+        assert_eq!(
+            Rgba::parse("rgba(37, 99, 235, 0.5)"),
+            Some(Rgba(37, 99, 235, 128))
+        );
         assert_eq!(Rgba::parse("#fff"), Some(Rgba::hex(0xffffff)));
-        for bad in ["", "red", "#12", "rgb(1,2)", "rgb(300, 0, 0)", "rgba(1, 2, 3, 2)"] {
+        for bad in [
+            "",
+            "red",
+            "#12",
+            "rgb(1,2)",
+            "rgb(300, 0, 0)",
+            "rgba(1, 2, 3, 2)",
+        ] {
             assert_eq!(Rgba::parse(bad), None, "{bad}");
         }
         assert_eq!(Rgba::hex(0x2563eb).css(), "#2563eb");

@@ -63,7 +63,11 @@ impl<'a> Pen<'a> {
     }
     /// Draws what follows as `role` (muted unless the page focuses it); `Focus::All` draws at full strength.
     pub fn role(&mut self, role: Focus) {
-        let a = if role == Focus::All { 1.0 } else { self.focus.alpha(role) };
+        let a = if role == Focus::All {
+            1.0
+        } else {
+            self.focus.alpha(role)
+        };
         self.s.set_alpha(a);
     }
     /// A world point in CSS pixels.

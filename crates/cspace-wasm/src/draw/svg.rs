@@ -24,12 +24,18 @@ fn colour(c: Rgba, alpha: f64) -> String {
     if a >= 0.999 {
         format!("fill=\"{}\"", Rgba(c.0, c.1, c.2, 255).css())
     } else {
-        format!("fill=\"{}\" fill-opacity=\"{a:.3}\"", Rgba(c.0, c.1, c.2, 255).css())
+        format!(
+            "fill=\"{}\" fill-opacity=\"{a:.3}\"",
+            Rgba(c.0, c.1, c.2, 255).css()
+        )
     }
 }
 
 fn esc(t: &str) -> String {
-    t.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    t.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 impl SvgSurface {
@@ -63,7 +69,11 @@ impl Surface for SvgSurface {
     fn begin_frame(&mut self, w: f64, h: f64, bg: Rgba) {
         *self = SvgSurface::new();
         (self.w, self.h) = (w, h);
-        let _ = write!(self.body, "<rect width=\"{w}\" height=\"{h}\" {}/>", colour(bg, 1.0));
+        let _ = write!(
+            self.body,
+            "<rect width=\"{w}\" height=\"{h}\" {}/>",
+            colour(bg, 1.0)
+        );
     }
     fn set_alpha(&mut self, a: f64) {
         self.alpha = a;
@@ -86,7 +96,12 @@ impl Surface for SvgSurface {
         let _ = write!(self.path, "{cmd}{sx:.2} {sy:.2}");
         let flag = u8::from(!ccw);
         if full {
-            let (mx, my) = at(a0 + if ccw { -std::f64::consts::PI } else { std::f64::consts::PI });
+            let (mx, my) = at(a0
+                + if ccw {
+                    -std::f64::consts::PI
+                } else {
+                    std::f64::consts::PI
+                });
             let _ = write!(self.path, "A{r:.2} {r:.2} 0 1 {flag} {mx:.2} {my:.2}A{r:.2} {r:.2} 0 1 {flag} {sx:.2} {sy:.2}");
         } else {
             let (ex, ey) = at(a1);
@@ -98,8 +113,17 @@ impl Surface for SvgSurface {
         self.path.push('Z');
     }
     fn fill(&mut self, c: Rgba, even_odd: bool) {
-        let rule = if even_odd { " fill-rule=\"evenodd\"" } else { "" };
-        let _ = write!(self.body, "<path d=\"{}\" {}{rule}/>", self.path, colour(c, self.alpha));
+        let rule = if even_odd {
+            " fill-rule=\"evenodd\""
+        } else {
+            ""
+        };
+        let _ = write!(
+            self.body,
+            "<path d=\"{}\" {}{rule}/>",
+            self.path,
+            colour(c, self.alpha)
+        );
     }
     fn stroke(&mut self, s: &Stroke) {
         let a = s.color.3 as f64 / 255.0 * self.alpha;
@@ -107,7 +131,10 @@ impl Surface for SvgSurface {
             Cap::Round => "round",
             Cap::Butt => "butt",
         };
-        let dash = s.dash.map(|(on, off)| format!(" stroke-dasharray=\"{on} {off}\"")).unwrap_or_default();
+        let dash = s
+            .dash
+            .map(|(on, off)| format!(" stroke-dasharray=\"{on} {off}\""))
+            .unwrap_or_default();
         let _ = write!(
             self.body,
             "<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-opacity=\"{a:.3}\" stroke-width=\"{}\" \
@@ -141,9 +168,16 @@ impl Surface for SvgSurface {
             Align::Center => "middle",
             Align::Right => "end",
         };
-        let weight = if st.font.bold { " font-weight=\"600\"" } else { "" };
+        let weight = if st.font.bold {
+            " font-weight=\"600\""
+        } else {
+            ""
+        };
         let rot = if st.rotate != 0.0 {
-            format!(" transform=\"rotate({:.2} {x:.2} {y:.2})\"", st.rotate.to_degrees())
+            format!(
+                " transform=\"rotate({:.2} {x:.2} {y:.2})\"",
+                st.rotate.to_degrees()
+            )
         } else {
             String::new()
         };

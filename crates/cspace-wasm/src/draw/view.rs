@@ -102,7 +102,13 @@ pub struct Oblique {
 impl Oblique {
     /// A projection fitting the points of every slice into a w × h canvas, turned by `yaw` about the θ axis and
     /// seen from `elevation` (radians).
-    pub fn fit(points: impl Iterator<Item = Vec2> + Clone, yaw: f64, elevation: f64, w: f64, h: f64) -> Oblique {
+    pub fn fit(
+        points: impl Iterator<Item = Vec2> + Clone,
+        yaw: f64,
+        elevation: f64,
+        w: f64,
+        h: f64,
+    ) -> Oblique {
         let (lo, hi) = match cspace::polygon::aabb(&points.clone().collect::<Vec<_>>()) {
             Some(b) => b,
             None => (Vec2::zeros(), v2(1.0, 1.0)),
@@ -113,7 +119,9 @@ impl Oblique {
         let (se, ce) = (sin(elevation), cos(elevation));
         let half_w = r * 1.06;
         let half_h = r * se + PI * k * ce;
-        let scale = ((w * 0.5 - 6.0) / half_w).min((h * 0.5 - 22.0) / half_h).max(1e-6);
+        let scale = ((w * 0.5 - 6.0) / half_w)
+            .min((h * 0.5 - 22.0) / half_h)
+            .max(1e-6);
         Oblique {
             c,
             k,
@@ -132,7 +140,10 @@ impl Oblique {
         let u2 = self.cy * u - self.sy * v;
         let v2_ = self.sy * u + self.cy * v;
         let w = theta * self.k;
-        (self.ox + u2 * self.scale, self.oy - (w * self.ce + v2_ * self.se) * self.scale)
+        (
+            self.ox + u2 * self.scale,
+            self.oy - (w * self.ce + v2_ * self.se) * self.scale,
+        )
     }
 }
 

@@ -85,7 +85,11 @@ impl Widget for Lens {
     fn pointer_move(&mut self, k: usize, x: f64, y: f64) -> Result<bool, String> {
         match self.model.grab {
             LensGrab::None => {
-                let over = if k == WORKSPACE { self.model.hit(self.world(x, y), self.slack()) } else { LensGrab::None };
+                let over = if k == WORKSPACE {
+                    self.model.hit(self.world(x, y), self.slack())
+                } else {
+                    LensGrab::None
+                };
                 let changed = over != self.model.hover;
                 self.model.hover = over;
                 Ok(changed)
@@ -115,7 +119,9 @@ impl Widget for Lens {
         true
     }
     fn key(&mut self, _k: usize, key: &str, shift: bool) -> Result<bool, String> {
-        let Some((dx, dy)) = arrow(key) else { return Ok(false) };
+        let Some((dx, dy)) = arrow(key) else {
+            return Ok(false);
+        };
         let s = if shift { 10.0 } else { 1.0 };
         self.model.nudge_deg(dx * s, dy * s);
         Ok(true)
@@ -175,7 +181,9 @@ impl Lens {
     /// The `transpose` attribute's value (`undefined`/`null` when absent).
     #[wasm_bindgen(js_name = setTranspose)]
     pub fn set_transpose(&mut self, value: Option<String>) -> Result<(), JsError> {
-        self.model.set_transpose_text(value.as_deref()).map_err(js_err)
+        self.model
+            .set_transpose_text(value.as_deref())
+            .map_err(js_err)
     }
 
     /// The `qdot` attribute (a JSON pair, rad/s).

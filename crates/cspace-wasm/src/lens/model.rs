@@ -81,7 +81,8 @@ impl LensModel {
             grab: LensGrab::None,
             hover: LensGrab::None,
         };
-        m.set_lengths(l[0], l[1]).expect("the preset's lengths are valid");
+        m.set_lengths(l[0], l[1])
+            .expect("the preset's lengths are valid");
         m
     }
 
@@ -161,7 +162,11 @@ impl LensModel {
         let v = input::number(s).filter(|x| x.abs() <= ANGLE_MAX).ok_or_else(|| {
             format!("{name} \"{s}\" is not accepted; give an angle in degrees, a finite number such as 45")
         })?;
-        let q = if which == 0 { T2::new(rad(v), self.q.th2()) } else { T2::new(self.q.th1(), rad(v)) };
+        let q = if which == 0 {
+            T2::new(rad(v), self.q.th2())
+        } else {
+            T2::new(self.q.th1(), rad(v))
+        };
         self.set_q(q);
         Ok(())
     }
@@ -205,7 +210,9 @@ impl LensModel {
     /// # Errors
     /// Anything else.
     pub fn set_qdot_text(&mut self, s: &str) -> Result<(), String> {
-        let msg = || format!("qdot \"{s}\" is not accepted; give a JSON pair of joint speeds in rad/s, such as [1, 0]");
+        let msg = || {
+            format!("qdot \"{s}\" is not accepted; give a JSON pair of joint speeds in rad/s, such as [1, 0]")
+        };
         let [a, b] = input::pair(s).ok_or_else(msg)?;
         self.set_qdot(a, b).map_err(|_| msg())
     }
@@ -329,8 +336,12 @@ impl LensModel {
         };
         match self.grab {
             LensGrab::Tip => self.move_tip_to(p),
-            LensGrab::Elbow => toward(base).map(|a| self.set_q(T2::new(a, self.q.th2()))).is_some(),
-            LensGrab::Link2 => toward(elbow).map(|a| self.set_q(T2::new(self.q.th1(), a - self.q.th1()))).is_some(),
+            LensGrab::Elbow => toward(base)
+                .map(|a| self.set_q(T2::new(a, self.q.th2())))
+                .is_some(),
+            LensGrab::Link2 => toward(elbow)
+                .map(|a| self.set_q(T2::new(self.q.th1(), a - self.q.th1())))
+                .is_some(),
             LensGrab::Force => toward(tip).is_some_and(|a| self.set_force_angle(a)),
             LensGrab::Chart | LensGrab::None => false,
         }
@@ -450,7 +461,7 @@ mod tests {
             m.set_q_deg(37.0, t2).unwrap();
             let r = m.readout();
             assert!(r.singular, "θ2 = {t2}");
-            assert_eq!(r.singular_kind.as_deref(), Some(kind));
+            assert_eq!(r.singular_kind, Some(kind));
             assert_eq!(
                 r.status,
                 format!("singular: the arm is {kind}, motion along the arm is impossible")
@@ -560,12 +571,12 @@ mod tests {
         }
         let r = m.readout();
         assert!(r.singular && r.sigma2 == 0.0 && r.q[1] == 0.0);
-        assert_eq!(r.singular_kind.as_deref(), Some("straight"));
+        assert_eq!(r.singular_kind, Some("straight"));
         m.release();
         // Pulled to the base the equal-length arm folds.
         m.grab = LensGrab::Tip;
         m.drag(v2(0.0, 0.0));
-        assert_eq!(m.readout().singular_kind.as_deref(), Some("folded"));
+        assert_eq!(m.readout().singular_kind, Some("folded"));
     }
 
     #[test]
@@ -609,7 +620,12 @@ mod tests {
 
     #[test]
     fn chart_points_snap_to_whole_degrees_and_the_singular_lines() {
-        let d = |q: T2| [cspace::math::deg_clean(q.th1()), cspace::math::deg_clean(q.th2())];
+        let d = |q: T2| {
+            [
+                cspace::math::deg_clean(q.th1()),
+                cspace::math::deg_clean(q.th2()),
+            ]
+        };
         assert_eq!(d(chart_q(10.4, 33.6)), [10.0, 34.0]);
         assert_eq!(d(chart_q(-60.2, 1.2)), [-60.0, 0.0]);
         assert_eq!(d(chart_q(30.0, -179.0)), [30.0, -180.0]);

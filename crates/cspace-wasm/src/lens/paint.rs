@@ -1,7 +1,7 @@
 //! The Lens's two canvases as layers: the workspace (grid, reach, the force and velocity ellipses, the arm, the
 //! columns of J, ẋ, the force and its torques, the status) and the torus chart with the singular lines.
 use cspace::jacobian::{det, jacobian2, velocity_ellipse, SingularKind};
-use cspace::math::{cos, norm, rad, sin, unit, FRAC_PI_2, PI, TAU};
+use cspace::math::{cos, rad, sin, unit, FRAC_PI_2, PI, TAU};
 use cspace::{v2, Vec2};
 use nalgebra::Vector2;
 
@@ -63,7 +63,8 @@ fn force_ellipse(m: &LensModel, pen: &mut Pen) {
         .collect();
     pen.trace(&pts, true);
     pen.s.fill(pen.pal.force.a(0.06), false);
-    pen.s.stroke(&Stroke::new(pen.pal.force, 1.5).dashed(7.0, 5.0));
+    pen.s
+        .stroke(&Stroke::new(pen.pal.force, 1.5).dashed(7.0, 5.0));
 }
 
 /// The velocity ellipse, the image of the unit circle of joint speeds under J, with its semi-axes σ1 (solid) and
@@ -78,7 +79,10 @@ fn velocity_ellipse_layer(m: &LensModel, pen: &mut Pen) {
     let (k, s, tip) = (m.velocity_scale(), pen.scale(), m.joints()[2]);
     // A σ2 axis too short to carry its own label (near a singularity) shares σ1's.
     let thin = s2 * k * s < 10.0;
-    for (u, sg, name, dashed) in [(unit(ang), s1, "σ1", false), (unit(ang + FRAC_PI_2), s2, "σ2", true)] {
+    for (u, sg, name, dashed) in [
+        (unit(ang), s1, "σ1", false),
+        (unit(ang + FRAC_PI_2), s2, "σ2", true),
+    ] {
         let st = Stroke::new(teal, 1.5);
         let st = if dashed { st.dashed(4.0, 3.0) } else { st };
         let (a, b) = (tip - u * (sg * k), tip + u * (sg * k));
@@ -88,7 +92,10 @@ fn velocity_ellipse_layer(m: &LensModel, pen: &mut Pen) {
             (true, true) => continue,
             _ => format!("{name} = {sg:.3}"),
         };
-        let at: Vec<(f64, f64, Align)> = [(b, u), (a, -u)].iter().map(|&(e, d)| axis_anchor(pen, e, d)).collect();
+        let at: Vec<(f64, f64, Align)> = [(b, u), (a, -u)]
+            .iter()
+            .map(|&(e, d)| axis_anchor(pen, e, d))
+            .collect();
         pen.label(&text, Font::new(12.0), teal, &at);
     }
 }
@@ -110,7 +117,11 @@ fn axis_anchor(pen: &Pen, e: Vec2, d: Vec2) -> (f64, f64, Align) {
 /// The arm (red when singular), its elbow and tip, and the base.
 fn arm(m: &LensModel, pen: &mut Pen) {
     let [base, elbow, tip] = m.joints();
-    let c = if m.singular() { pen.pal.danger } else { pen.pal.robot };
+    let c = if m.singular() {
+        pen.pal.danger
+    } else {
+        pen.pal.robot
+    };
     pen.stroke_poly(&[base, elbow, tip], false, Stroke::new(c, 6.0));
     for (p, r) in [(elbow, 6.0), (tip, 7.0)] {
         pen.dot(p, r, pen.pal.bg);
@@ -119,7 +130,15 @@ fn arm(m: &LensModel, pen: &mut Pen) {
         pen.labels.keep_clear(x, y, r + 1.0);
     }
     let (cx, cy) = pen.px(base);
-    pen.trace_px(&[(cx - 6.0, cy - 6.0), (cx + 6.0, cy - 6.0), (cx + 6.0, cy + 6.0), (cx - 6.0, cy + 6.0)], true);
+    pen.trace_px(
+        &[
+            (cx - 6.0, cy - 6.0),
+            (cx + 6.0, cy - 6.0),
+            (cx + 6.0, cy + 6.0),
+            (cx - 6.0, cy + 6.0),
+        ],
+        true,
+    );
     pen.s.fill(pen.pal.ink, false);
 }
 
@@ -131,7 +150,10 @@ fn columns(m: &LensModel, pen: &mut Pen) {
     let qd = m.qdot();
     let v = j * Vector2::new(qd[0], qd[1]);
     let t = pen.px(tip);
-    let cols = [(j.column(0).into_owned(), pen.pal.col1, "J·e1"), (j.column(1).into_owned(), pen.pal.col2, "J·e2")];
+    let cols = [
+        (j.column(0).into_owned(), pen.pal.col1, "J·e1"),
+        (j.column(1).into_owned(), pen.pal.col2, "J·e2"),
+    ];
     let mut v_named = false;
     for (c, colour, name) in cols {
         let e = pen.px(tip + c * k);
@@ -139,7 +161,11 @@ fn columns(m: &LensModel, pen: &mut Pen) {
         let same = (v - c).norm() * k * s < 1.0;
         v_named |= same;
         if c.norm() * k * s >= 2.0 {
-            let text = if same { format!("{name} = ẋ") } else { name.to_string() };
+            let text = if same {
+                format!("{name} = ẋ")
+            } else {
+                name.to_string()
+            };
             let at = arrow_anchors(e, c);
             pen.label(&text, Font::new(12.0), colour, &at);
         }
@@ -168,7 +194,12 @@ fn arrow_anchors(e: (f64, f64), d: Vector2<f64>) -> [(f64, f64, Align); 4] {
     };
     let lift = if ax.abs() <= 0.3 { 6.0 * ay } else { 0.0 };
     let (x, y) = (e.0 + 8.0 * ax, e.1 + 8.0 * ay + 4.0 + lift);
-    [(x, y, align), (x + 16.0 * ay, y - 16.0 * ax, align), (x - 16.0 * ay, y + 16.0 * ax, align), (x, y + 16.0, align)]
+    [
+        (x, y, align),
+        (x + 16.0 * ay, y - 16.0 * ax, align),
+        (x - 16.0 * ay, y + 16.0 * ax, align),
+        (x, y + 16.0, align),
+    ]
 }
 
 /// Jᵀ mode: the unit force at the tip (its head is a handle) and the torques that balance it, as arcs.
@@ -182,8 +213,20 @@ fn force(m: &LensModel, pen: &mut Pen) {
     pen.s.stroke(&Stroke::new(fc, 2.0));
     pen.labels.keep_clear(h.0, h.1, 8.0);
     let f = m.force();
-    let align = if f.x >= 0.0 { Align::Left } else { Align::Right };
-    pen.label("f (1 N)", Font::new(12.0), fc, &[(h.0 + 10.0 * f.x, h.1 - 10.0 * f.y - 8.0, align), (h.0 + 10.0 * f.x, h.1 - 10.0 * f.y + 20.0, align)]);
+    let align = if f.x >= 0.0 {
+        Align::Left
+    } else {
+        Align::Right
+    };
+    pen.label(
+        "f (1 N)",
+        Font::new(12.0),
+        fc,
+        &[
+            (h.0 + 10.0 * f.x, h.1 - 10.0 * f.y - 8.0, align),
+            (h.0 + 10.0 * f.x, h.1 - 10.0 * f.y + 20.0, align),
+        ],
+    );
     let q = m.q();
     let tau = cspace::jacobian::torques(&m.jacobian(), f);
     torque_arc(m, pen, base, q.th1(), tau.x, 26.0, "τ1");
@@ -211,25 +254,46 @@ fn torque_arc(m: &LensModel, pen: &mut Pen, c: Vec2, a0: f64, tau: f64, r: f64, 
     let (lx, ly) = at(a0 + sweep / 2.0 + PI);
     let (lx, ly) = (cx + 1.9 * (lx - cx), cy + 1.9 * (ly - cy));
     let text = format!("{name} = {}", fmt_num(tau, 3));
-    pen.label(&text, Font::new(12.0), fc, &[(lx, ly + 4.0, Align::Center), (lx, ly + 20.0, Align::Center), (lx, ly - 12.0, Align::Center)]);
+    pen.label(
+        &text,
+        Font::new(12.0),
+        fc,
+        &[
+            (lx, ly + 4.0, Align::Center),
+            (lx, ly + 20.0, Align::Center),
+            (lx, ly - 12.0, Align::Center),
+        ],
+    );
 }
 
 /// The status line (singular, nearly singular or det J) and the scales.
 fn status(m: &LensModel, pen: &mut Pen, step: f64) {
     let j = m.numbers();
     let (text, c) = match (j.singular_kind, j.near_singular) {
-        (Some(SingularKind::Straight), _) => ("singular: the arm is straight".to_string(), pen.pal.danger),
-        (Some(SingularKind::Folded), _) => ("singular: the arm is folded".to_string(), pen.pal.danger),
+        (Some(SingularKind::Straight), _) => {
+            ("singular: the arm is straight".to_string(), pen.pal.danger)
+        }
+        (Some(SingularKind::Folded), _) => {
+            ("singular: the arm is folded".to_string(), pen.pal.danger)
+        }
         (None, true) => ("nearly singular".to_string(), pen.pal.danger),
         _ => (format!("det J = {}", fmt_num(j.det, 3)), pen.pal.ink),
     };
     pen.label(&text, Font::bold(13.0), c, &[(10.0, 20.0, Align::Left)]);
-    let mut legend = format!("grid {step} m · ellipse: 1 m/s drawn as {:.2} m", m.velocity_scale());
+    let mut legend = format!(
+        "grid {step} m · ellipse: 1 m/s drawn as {:.2} m",
+        m.velocity_scale()
+    );
     if m.transpose {
         legend.push_str(&format!(" · force: 1 N drawn as {:.2} m", m.force_scale()));
     }
     let (muted, h) = (pen.pal.muted, pen.view.h);
-    pen.label(&legend, Font::new(12.0), muted, &[(10.0, h - 10.0, Align::Left)]);
+    pen.label(
+        &legend,
+        Font::new(12.0),
+        muted,
+        &[(10.0, h - 10.0, Align::Left)],
+    );
 }
 
 /// The chart: bands shaded by how near each θ2 is to singular, the frame, the singular lines and q.
@@ -238,10 +302,20 @@ pub fn chart(m: &LensModel, ch: &Chart, pen: &mut Pen) {
     chart_frame(pen, ch);
     singular_lines(ch, pen);
     let q = m.q();
-    let (x, y) = ch.to_screen(cspace::math::deg_clean(q.th1()), cspace::math::deg_clean(q.th2()));
+    let (x, y) = ch.to_screen(
+        cspace::math::deg_clean(q.th1()),
+        cspace::math::deg_clean(q.th2()),
+    );
     pen.cross_px(x, y, 9.0, Stroke::new(pen.pal.robot, 1.0).butt());
     pen.circle_px(x, y, 5.0);
-    pen.s.fill(if m.singular() { pen.pal.danger } else { pen.pal.robot }, false);
+    pen.s.fill(
+        if m.singular() {
+            pen.pal.danger
+        } else {
+            pen.pal.robot
+        },
+        false,
+    );
     pen.s.stroke(&Stroke::new(pen.pal.bg, 1.5));
 }
 
@@ -256,7 +330,15 @@ fn bands(m: &LensModel, ch: &Chart, pen: &mut Pen) {
         let a = 0.4 * (1.0 - man).powi(3);
         let (_, y0) = ch.to_screen(0.0, d1);
         let (_, y1) = ch.to_screen(0.0, d0);
-        pen.trace_px(&[(ch.left, y0), (ch.left + ch.size, y0), (ch.left + ch.size, y1), (ch.left, y1)], true);
+        pen.trace_px(
+            &[
+                (ch.left, y0),
+                (ch.left + ch.size, y0),
+                (ch.left + ch.size, y1),
+                (ch.left, y1),
+            ],
+            true,
+        );
         pen.s.fill(pen.pal.danger.a(a), false);
     }
 }
@@ -266,9 +348,23 @@ fn singular_lines(ch: &Chart, pen: &mut Pen) {
     let c = pen.pal.danger;
     for d in [0.0, 180.0, -180.0] {
         let (_, y) = ch.to_screen(0.0, d);
-        pen.seg_px((ch.left, y), (ch.left + ch.size, y), Stroke::new(c, 2.5).butt());
+        pen.seg_px(
+            (ch.left, y),
+            (ch.left + ch.size, y),
+            Stroke::new(c, 2.5).butt(),
+        );
     }
     let (_, y0) = ch.to_screen(0.0, 0.0);
-    pen.label("θ2 = 0: straight", Font::new(11.0), c, &[(ch.left + 4.0, y0 - 5.0, Align::Left)]);
-    pen.label("θ2 = ±180°: folded", Font::new(11.0), c, &[(ch.left + 4.0, ch.top + 14.0, Align::Left)]);
+    pen.label(
+        "θ2 = 0: straight",
+        Font::new(11.0),
+        c,
+        &[(ch.left + 4.0, y0 - 5.0, Align::Left)],
+    );
+    pen.label(
+        "θ2 = ±180°: folded",
+        Font::new(11.0),
+        c,
+        &[(ch.left + 4.0, ch.top + 14.0, Align::Left)],
+    );
 }

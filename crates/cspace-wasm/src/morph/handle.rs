@@ -19,11 +19,11 @@ pub struct Morph {
     ws: View,
     chart: Chart,
     look: Look,
-    pixels: Vec<u32>,
+    cells: crate::draw::cells::Cells,
 }
 
+/// Canvas 0 is the workspace (canvas 1, the chart, is everything else).
 const WORKSPACE: usize = 0;
-const CHART: usize = 1;
 
 impl Morph {
     fn wrap(model: MorphModel) -> Morph {
@@ -32,7 +32,7 @@ impl Morph {
             ws: View::new(300.0, 300.0, 0.0, 0.0, 1.0),
             chart: Chart::new(300.0, 300.0),
             look: Look::new(2),
-            pixels: Vec::new(),
+            cells: Default::default(),
         };
         m.fit_view(300.0, 300.0);
         m
@@ -74,7 +74,7 @@ impl Widget for Morph {
         } else {
             let view = View::new(self.chart.w, self.chart.h, 0.0, 0.0, 1.0);
             let mut pen = Pen::begin(s, view, &look.palette, look.focus);
-            paint::chart(&self.model, &self.chart, &mut pen, &mut self.pixels);
+            paint::chart(&self.model, &self.chart, &mut pen, &mut self.cells);
         }
     }
     fn pointer_down(&mut self, k: usize, x: f64, y: f64) -> &'static str {
@@ -128,15 +128,19 @@ impl Widget for Morph {
                 let pick = self.model.pick;
                 return Ok(self.model.nudge_obstacle(pick, dx * s, dy * s));
             }
-            return Ok(match cycle(key, self.model.pick, self.model.scene.obstacles.len()) {
-                Some(p) => {
-                    self.model.pick = p;
-                    true
-                }
-                None => false,
-            });
+            return Ok(
+                match cycle(key, self.model.pick, self.model.scene.obstacles.len()) {
+                    Some(p) => {
+                        self.model.pick = p;
+                        true
+                    }
+                    None => false,
+                },
+            );
         }
-        let Some((dx, dy)) = arrow(key) else { return Ok(false) };
+        let Some((dx, dy)) = arrow(key) else {
+            return Ok(false);
+        };
         let step = if shift { 10.0 } else { 1.0 } * 360.0 / self.model.grid().n1 as f64;
         let q = self.model.q;
         self.chart_q(deg(q.th1()) + dx * step, deg(q.th2()) + dy * step);
@@ -160,7 +164,9 @@ impl Morph {
     /// A Morph on a scene preset (`micro`, `workbench`, `lab`).
     #[wasm_bindgen(constructor)]
     pub fn new(preset: &str) -> Result<Morph, JsError> {
-        MorphModel::from_preset(preset).map(Morph::wrap).map_err(js_err)
+        MorphModel::from_preset(preset)
+            .map(Morph::wrap)
+            .map_err(js_err)
     }
 
     /// A Morph on an author's scene (JSON in the scene format).

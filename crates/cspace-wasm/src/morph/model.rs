@@ -56,7 +56,10 @@ impl MorphModel {
     /// A model of a validated scene.
     pub fn new(scene: Scene) -> Self {
         let thickness = scene.arm.radius();
-        let q = scene.query.map(|q| q.start).unwrap_or(T2::from_deg(90.0, -60.0));
+        let q = scene
+            .query
+            .map(|q| q.start)
+            .unwrap_or(T2::from_deg(90.0, -60.0));
         let mut m = MorphModel {
             raster: Rasterizer::new(scene.n1, scene.n2),
             scene,
@@ -116,7 +119,8 @@ impl MorphModel {
 
     /// Rasterize only obstacle k and relabel.
     pub fn recompute_obstacle(&mut self, k: usize) {
-        self.raster.update_obstacle(&self.scene, 0.0, Engine::Fast, k);
+        self.raster
+            .update_obstacle(&self.scene, 0.0, Engine::Fast, k);
         self.relabel();
     }
 
@@ -152,7 +156,9 @@ impl MorphModel {
         } else if degrees == 2.0 {
             180
         } else {
-            return Err(format!("resolution {degrees} is not accepted; use 1 or 2 (degrees per cell)"));
+            return Err(format!(
+                "resolution {degrees} is not accepted; use 1 or 2 (degrees per cell)"
+            ));
         };
         if self.scene.n1 != n || self.scene.n2 != n {
             self.scene.n1 = n;
@@ -295,7 +301,12 @@ impl MorphModel {
     /// Start or stop the seeded motion.
     pub fn set_playing(&mut self, on: bool) {
         if on && !self.play.on {
-            self.play.origin = self.scene.obstacles.first().map(|o| o.polygon.centroid()).unwrap_or_default();
+            self.play.origin = self
+                .scene
+                .obstacles
+                .first()
+                .map(|o| o.polygon.centroid())
+                .unwrap_or_default();
             self.play.t = 0.0;
         }
         self.play.on = on;

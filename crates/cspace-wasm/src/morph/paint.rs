@@ -4,7 +4,7 @@ use cspace::math::TAU;
 use cspace::v2;
 
 use super::model::{Grab, MorphModel};
-use crate::draw::cells::{chart_image_map, paint_cells, CellColours};
+use crate::draw::cells::{chart_image_map, CellColours, Cells};
 use crate::draw::grid::{chart_frame, metre_grid};
 use crate::draw::{Align, Chart, Focus, Font, Pen, Stroke};
 
@@ -16,13 +16,23 @@ pub fn workspace(m: &MorphModel, pen: &mut Pen) {
     arm(m, pen);
     pen.role(Focus::All);
     let (muted, h) = (pen.pal.muted, pen.view.h);
-    pen.text_px("grid: 0.5 m", 8.0, h - 8.0, Font::new(12.0), muted, Align::Left);
+    pen.text_px(
+        "grid: 0.5 m",
+        8.0,
+        h - 8.0,
+        Font::new(12.0),
+        muted,
+        Align::Left,
+    );
 }
 
 /// The annulus the tip can reach, lightly filled, its outer circle dashed.
 fn reach(m: &MorphModel, pen: &mut Pen) {
     let ls = m.scene.arm.lengths();
-    let (outer, inner) = (m.scene.arm.reach(), (ls[0] - ls[1..].iter().sum::<f64>()).abs());
+    let (outer, inner) = (
+        m.scene.arm.reach(),
+        (ls[0] - ls[1..].iter().sum::<f64>()).abs(),
+    );
     pen.role(Focus::Robot);
     let s = pen.scale();
     let (cx, cy) = pen.px(v2(0.0, 0.0));
@@ -32,7 +42,8 @@ fn reach(m: &MorphModel, pen: &mut Pen) {
     pen.s.arc(cx, cy, inner * s, 0.0, TAU, false);
     pen.s.fill(pen.pal.robot.a(0.06), true);
     pen.circle_px(cx, cy, outer * s);
-    pen.s.stroke(&Stroke::new(pen.pal.robot.a(0.35), 1.0).dashed(3.0, 4.0));
+    pen.s
+        .stroke(&Stroke::new(pen.pal.robot.a(0.35), 1.0).dashed(3.0, 4.0));
 }
 
 /// The obstacles in slate (darker under the pointer), the picked one ringed while the keyboard has the canvas,
@@ -41,7 +52,11 @@ fn obstacles(m: &MorphModel, pen: &mut Pen) {
     pen.role(Focus::Obstacle);
     for (k, o) in m.scene.obstacles.iter().enumerate() {
         let hot = m.hovered_obstacle == Some(k) || matches!(m.grab, Grab::Obstacle(g, _) if g == k);
-        let c = if hot { pen.pal.slate_hot } else { pen.pal.slate };
+        let c = if hot {
+            pen.pal.slate_hot
+        } else {
+            pen.pal.slate
+        };
         pen.fill_poly(o.polygon.vertices(), c);
         if m.keyboard && m.pick == k {
             pen.stroke_poly(o.polygon.vertices(), true, Stroke::new(pen.pal.amber, 2.5));
@@ -57,7 +72,10 @@ fn obstacles(m: &MorphModel, pen: &mut Pen) {
             &o.name,
             Font::new(12.0),
             ink,
-            &[(x, top - 5.0, Align::Center), (x, bottom + 15.0, Align::Center)],
+            &[
+                (x, top - 5.0, Align::Center),
+                (x, bottom + 15.0, Align::Center),
+            ],
         );
     }
 }
@@ -68,14 +86,22 @@ fn arm(m: &MorphModel, pen: &mut Pen) {
     pen.role(Focus::Robot);
     let width = (2.0 * m.thickness * pen.scale()).max(3.0);
     if let Some(hq) = m.hover {
-        let c = if m.contacts(hq).is_empty() { pen.pal.robot.a(0.45) } else { pen.pal.amber.a(0.75) };
+        let c = if m.contacts(hq).is_empty() {
+            pen.pal.robot.a(0.45)
+        } else {
+            pen.pal.amber.a(0.75)
+        };
         pen.stroke_poly(&m.joints(hq), false, Stroke::new(c, width).dashed(6.0, 5.0));
     }
     let joints = m.joints(m.q);
     let robot = pen.pal.robot;
     pen.stroke_poly(&joints, false, Stroke::new(robot, width));
     for (link, _) in m.contacts(m.q) {
-        pen.stroke_poly(&joints[link..=link + 1], false, Stroke::new(pen.pal.amber, width + 3.0));
+        pen.stroke_poly(
+            &joints[link..=link + 1],
+            false,
+            Stroke::new(pen.pal.amber, width + 3.0),
+        );
         pen.stroke_poly(&joints[link..=link + 1], false, Stroke::new(robot, width));
     }
     for (k, &p) in joints.iter().enumerate() {
@@ -89,12 +115,20 @@ fn arm(m: &MorphModel, pen: &mut Pen) {
         pen.labels.keep_clear(x, y, 7.0);
     }
     let (cx, cy) = pen.px(v2(0.0, 0.0));
-    pen.trace_px(&[(cx - 6.0, cy - 6.0), (cx + 6.0, cy - 6.0), (cx + 6.0, cy + 6.0), (cx - 6.0, cy + 6.0)], true);
+    pen.trace_px(
+        &[
+            (cx - 6.0, cy - 6.0),
+            (cx + 6.0, cy - 6.0),
+            (cx + 6.0, cy + 6.0),
+            (cx - 6.0, cy + 6.0),
+        ],
+        true,
+    );
     pen.s.fill(pen.pal.ink, false);
 }
 
 /// The chart: the raster (one pixel per cell), its frame and glued edges, start and goal, q and the hover.
-pub fn chart(m: &MorphModel, ch: &Chart, pen: &mut Pen, pixels: &mut Vec<u32>) {
+pub fn chart(m: &MorphModel, ch: &Chart, pen: &mut Pen, pixels: &mut Cells) {
     cells(m, ch, pen, pixels);
     chart_frame(pen, ch);
     pen.role(Focus::Robot);
@@ -105,37 +139,59 @@ pub fn chart(m: &MorphModel, ch: &Chart, pen: &mut Pen, pixels: &mut Vec<u32>) {
 
 /// The raster's cells: amber where QO is (the hovered or dragged obstacle's own cells darker), muted when a term
 /// focuses another role.
-fn cells(m: &MorphModel, ch: &Chart, pen: &mut Pen, pixels: &mut Vec<u32>) {
+fn cells(m: &MorphModel, ch: &Chart, pen: &mut Pen, cells: &mut Cells) {
     let g = m.grid();
-    pixels.resize(g.n1 * g.n2, 0);
     let p = pen.pal;
     let muted = pen.focus != Focus::All && pen.focus != Focus::CObstacle;
     let colours = if muted {
-        CellColours { occupied: p.amber_muted, free: p.free_muted, hot: p.amber_muted }
+        CellColours {
+            occupied: p.amber_muted,
+            free: p.free_muted,
+            hot: p.amber_muted,
+        }
     } else {
-        CellColours { occupied: p.amber, free: p.free, hot: p.amber_hot }
+        CellColours {
+            occupied: p.amber,
+            free: p.free,
+            hot: p.amber_hot,
+        }
     };
     let highlight = m.hovered_obstacle.or(match m.grab {
         Grab::Obstacle(k, _) => Some(k),
         _ => None,
     });
     let hl = highlight.and_then(|k| m.raster().obstacle_grid(k));
-    paint_cells(m.raster().combined(), hl, colours, pixels);
-    pen.s.image(pixels, g.n2, g.n1, chart_image_map(ch, g.n1, g.n2));
+    let px = cells.paint(m.raster().combined(), hl, colours);
+    pen.s.image(px, g.n2, g.n1, chart_image_map(ch, g.n1, g.n2));
 }
 
 /// The query's start and goal cells, named.
 fn query_ends(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
     let Some(q) = m.scene.query else { return };
     let g = m.grid();
-    for (t, name, c) in [(q.start, "start", pen.pal.start), (q.goal, "goal", pen.pal.goal)] {
+    for (t, name, c) in [
+        (q.start, "start", pen.pal.start),
+        (q.goal, "goal", pen.pal.goal),
+    ] {
         let (i, j) = g.nearest_cell(t);
-        let (x, y) = ch.to_screen(cspace::math::deg_clean(g.theta1(i)), cspace::math::deg_clean(g.theta2(j)));
+        let (x, y) = ch.to_screen(
+            cspace::math::deg_clean(g.theta1(i)),
+            cspace::math::deg_clean(g.theta2(j)),
+        );
         pen.circle_px(x, y, 6.0);
         pen.s.fill(c, false);
         pen.labels.keep_clear(x, y, 6.0);
         let ink = pen.pal.ink;
-        pen.label(name, Font::new(11.0), ink, &[(x + 8.0, y - 6.0, Align::Left), (x - 8.0, y - 6.0, Align::Right), (x + 8.0, y + 14.0, Align::Left)]);
+        pen.label(
+            name,
+            Font::new(11.0),
+            ink,
+            &[
+                (x + 8.0, y - 6.0, Align::Left),
+                (x - 8.0, y - 6.0, Align::Right),
+                (x + 8.0, y + 14.0, Align::Left),
+            ],
+        );
     }
 }
 

@@ -82,12 +82,20 @@ impl MorphModel {
     /// The readout.
     pub fn readout(&self) -> MorphReadout {
         let bits = self.raster().combined();
-        let core = raster::readout(bits, self.qo_components(), self.free_components(), self.scene.query);
+        let core = raster::readout(
+            bits,
+            self.qo_components(),
+            self.free_components(),
+            self.scene.query,
+        );
         let g = self.grid();
         let names = |k: usize| self.scene.obstacles[k].name.clone();
         let contacts = self.contacts(self.q);
         let end = |e: raster::QueryEnd| QueryEnd {
-            q: [deg_clean(g.theta1(e.cell[0])), deg_clean(g.theta2(e.cell[1]))],
+            q: [
+                deg_clean(g.theta1(e.cell[0])),
+                deg_clean(g.theta2(e.cell[1])),
+            ],
             free: e.free,
             component: e.component,
         };

@@ -46,8 +46,10 @@ impl Studio {
         let v = self.plane;
         let m = v.w.min(v.h);
         let (hw, hh) = (v.half * v.w / m, v.half * v.h / m);
-        let outside =
-            c.x - half < v.cx - hw || c.x + half > v.cx + hw || c.y - half < v.cy - hh || c.y + half > v.cy + hh;
+        let outside = c.x - half < v.cx - hw
+            || c.x + half > v.cx + hw
+            || c.y - half < v.cy - hh
+            || c.y + half > v.cy + hh;
         if outside {
             self.refit();
         }
@@ -66,7 +68,10 @@ impl Studio {
         let m = v.w.min(v.h);
         let (hw, hh) = (v.half * (v.w / m), v.half * (v.h / m));
         // max/min rather than clamp: never a panic, whatever the sizes.
-        v2(wx.max(v.cx - hw).min(v.cx + hw), wy.max(v.cy - hh).min(v.cy + hh))
+        v2(
+            wx.max(v.cx - hw).min(v.cx + hw),
+            wy.max(v.cy - hh).min(v.cy + hh),
+        )
     }
 }
 
@@ -115,10 +120,16 @@ impl Widget for Studio {
             let (p, slack) = (self.world(x, y), self.slack());
             return self.model.plane_move(p, slack);
         }
-        let Some((x0, y0)) = self.rotating else { return Ok(false) };
+        let Some((x0, y0)) = self.rotating else {
+            return Ok(false);
+        };
         self.rotating = Some((x, y));
-        let a = self.model.set_yaw_deg(self.model.yaw_deg() + 0.5 * (x - x0));
-        let b = self.model.set_elevation_deg(self.model.elevation_deg() + 0.4 * (y - y0));
+        let a = self
+            .model
+            .set_yaw_deg(self.model.yaw_deg() + 0.5 * (x - x0));
+        let b = self
+            .model
+            .set_elevation_deg(self.model.elevation_deg() + 0.4 * (y - y0));
         Ok(a || b)
     }
     fn pointer_leave(&mut self, k: usize) -> bool {
@@ -135,12 +146,15 @@ impl Widget for Studio {
     }
     fn key(&mut self, k: usize, key: &str, shift: bool) -> Result<bool, String> {
         if k != PLANE {
-            let (Some((dx, dy)), Mode::Stack) = (arrow(key), self.model.mode) else { return Ok(false) };
+            let (Some((dx, dy)), Mode::Stack) = (arrow(key), self.model.mode) else {
+                return Ok(false);
+            };
             let s = if shift { 15.0 } else { 5.0 };
             return Ok(if dx != 0.0 {
                 self.model.set_yaw_deg(self.model.yaw_deg() + dx * s)
             } else {
-                self.model.set_elevation_deg(self.model.elevation_deg() + dy * s)
+                self.model
+                    .set_elevation_deg(self.model.elevation_deg() + dy * s)
             });
         }
         if let Some((dx, dy)) = arrow(key) {
@@ -151,13 +165,15 @@ impl Widget for Studio {
             }
             return Ok(moved);
         }
-        Ok(match cycle(key, self.model.pick_index(), self.model.picks().len()) {
-            Some(n) => {
-                self.model.set_pick_index(n);
-                true
-            }
-            None => false,
-        })
+        Ok(
+            match cycle(key, self.model.pick_index(), self.model.picks().len()) {
+                Some(n) => {
+                    self.model.set_pick_index(n);
+                    true
+                }
+                None => false,
+            },
+        )
     }
     fn set_keyboard_focus(&mut self, k: usize, on: bool) -> bool {
         if k == PLANE {
@@ -176,7 +192,9 @@ fn body(name: &str) -> Result<Body, JsError> {
     match name {
         "robot" => Ok(Body::Robot),
         "obstacle" => Ok(Body::Obstacle),
-        other => Err(JsError::new(&format!("body \"{other}\": use robot or obstacle"))),
+        other => Err(JsError::new(&format!(
+            "body \"{other}\": use robot or obstacle"
+        ))),
     }
 }
 
@@ -185,7 +203,9 @@ impl Studio {
     /// A studio on a preset: `star` (the default) or `contacts_f7`.
     #[wasm_bindgen(constructor)]
     pub fn new(preset: &str) -> Result<Studio, JsError> {
-        StudioModel::from_preset(preset).map(Studio::wrap).map_err(js_err)
+        StudioModel::from_preset(preset)
+            .map(Studio::wrap)
+            .map_err(js_err)
     }
 
     /// The robot's vertices as JSON `[[x, y], …]` in its own frame, convex and counterclockwise.
@@ -283,7 +303,9 @@ impl Studio {
     /// Move vertex k of "robot" or "obstacle" to the world point (x, y). A refused edit is an error.
     #[wasm_bindgen(js_name = moveVertex)]
     pub fn move_vertex(&mut self, which: &str, k: usize, x: f64, y: f64) -> Result<bool, JsError> {
-        self.model.move_vertex(body(which)?, k, v2(x, y)).map_err(js_err)
+        self.model
+            .move_vertex(body(which)?, k, v2(x, y))
+            .map_err(js_err)
     }
 
     /// A world point (metres) in plane-canvas CSS pixels: [x, y].
@@ -296,7 +318,14 @@ impl Studio {
     /// The world position of vertex k of "robot" (at its pose) or "obstacle": [x, y].
     #[wasm_bindgen(js_name = vertexWorld)]
     pub fn vertex_world(&self, which: &str, k: usize) -> Vec<f64> {
-        let p = self.model.vertex_world(if which == "robot" { Body::Robot } else { Body::Obstacle }, k);
+        let p = self.model.vertex_world(
+            if which == "robot" {
+                Body::Robot
+            } else {
+                Body::Obstacle
+            },
+            k,
+        );
         vec![p.x, p.y]
     }
 }

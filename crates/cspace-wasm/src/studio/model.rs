@@ -129,8 +129,6 @@ pub enum Grab {
     Pose(Vec2),
 }
 
-
-
 /// The Minkowski Studio's state; every number comes from the `cspace` core.
 #[derive(Debug, Clone)]
 pub struct StudioModel {
@@ -434,14 +432,20 @@ impl StudioModel {
         Ok(())
     }
 
-
-impl StudioModel {
     /// A world window holding the obstacle, every SE(2) slice and the robot at its pose at any heading:
     /// (centre, half-size).
     pub fn fit(&self) -> (Vec2, f64) {
-        let reach = self.robot.vertices().iter().fold(0.0f64, |m, v| m.max(v.norm()));
+        let reach = self
+            .robot
+            .vertices()
+            .iter()
+            .fold(0.0f64, |m, v| m.max(v.norm()));
         let mut pts: Vec<Vec2> = self.obstacle.vertices().to_vec();
-        pts.extend(self.slices.iter().flat_map(|(_, s)| s.vertices().iter().copied()));
+        pts.extend(
+            self.slices
+                .iter()
+                .flat_map(|(_, s)| s.vertices().iter().copied()),
+        );
         pts.push(self.pose + v2(reach, reach));
         pts.push(self.pose - v2(reach, reach));
         let (lo, hi) = cspace::polygon::aabb(&pts).unwrap_or((Vec2::zeros(), Vec2::zeros()));
@@ -449,6 +453,4 @@ impl StudioModel {
         let half = ((hi.x - lo.x).max(hi.y - lo.y) * 0.5 * 1.12 + 0.18).max(0.2);
         (c, half)
     }
-}
-
 }

@@ -18,7 +18,12 @@ pub fn normal_circle(m: &StudioModel, pen: &mut Pen) {
     pen.s.stroke(&Stroke::new(pen.pal.grid, 1.2));
     circle_ticks(pen, (cx, cy), r);
     let ink = pen.pal.ink;
-    pen.label("the normal circle, merged by angle", Font::bold(12.0), ink, &[(cx, 16.0, Align::Center)]);
+    pen.label(
+        "the normal circle, merged by angle",
+        Font::bold(12.0),
+        ink,
+        &[(cx, 16.0, Align::Center)],
+    );
     let s = m.star_result();
     for labels in [false, true] {
         for (t, e) in s.merged.iter().enumerate() {
@@ -26,9 +31,18 @@ pub fn normal_circle(m: &StudioModel, pen: &mut Pen) {
         }
     }
     pen.s.set_alpha(1.0);
-    let text = format!("blue −n_iR (robot) · slate n_jW (obstacle) · step {}/{}", m.step(), s.steps.len());
+    let text = format!(
+        "blue −n_iR (robot) · slate n_jW (obstacle) · step {}/{}",
+        m.step(),
+        s.steps.len()
+    );
     let muted = pen.pal.muted;
-    pen.label(&text, Font::new(11.0), muted, &[(8.0, h - 8.0, Align::Left)]);
+    pen.label(
+        &text,
+        Font::new(11.0),
+        muted,
+        &[(8.0, h - 8.0, Align::Left)],
+    );
 }
 
 /// Ticks at 0°, 90°, 180° and 270°, labelled just inside the rim on the side no arrow label uses.
@@ -41,20 +55,43 @@ fn circle_ticks(pen: &mut Pen, (cx, cy): (f64, f64), r: f64) {
         (270.0, -8.0, -8.0, Align::Right),
     ] {
         let a = rad(d);
-        pen.seg_px(at(a, r - 4.0), at(a, r + 4.0), Stroke::new(pen.pal.grid, 1.2));
+        pen.seg_px(
+            at(a, r - 4.0),
+            at(a, r + 4.0),
+            Stroke::new(pen.pal.grid, 1.2),
+        );
         let (tx, ty) = at(a, r);
         let muted = pen.pal.muted;
-        pen.label(&format!("{d}°"), Font::new(11.0), muted, &[(tx + dx, ty + dy, align)]);
+        pen.label(
+            &format!("{d}°"),
+            Font::new(11.0),
+            muted,
+            &[(tx + dx, ty + dy, align)],
+        );
     }
 }
 
 /// Entry t of the merged list: its arrow (first pass) or its label (second pass).
-fn normal_arrow(m: &StudioModel, pen: &mut Pen, c: (f64, f64), r: f64, t: usize, e: &NormalEntry, labels: bool) {
+fn normal_arrow(
+    m: &StudioModel,
+    pen: &mut Pen,
+    c: (f64, f64),
+    r: f64,
+    t: usize,
+    e: &NormalEntry,
+    labels: bool,
+) {
     let k = m.step();
     let robot = e.source == Source::Robot;
     let len = if robot { r } else { r * 0.72 };
     let (current, done) = (t + 1 == k, t < k);
-    let colour = if current { pen.pal.amber_ink } else if robot { pen.pal.robot } else { pen.pal.slate };
+    let colour = if current {
+        pen.pal.amber_ink
+    } else if robot {
+        pen.pal.robot
+    } else {
+        pen.pal.slate
+    };
     pen.s.set_alpha(if done || current { 1.0 } else { 0.35 });
     let at = |rr: f64| (c.0 + rr * cos(e.angle), c.1 - rr * sin(e.angle));
     if !labels {
@@ -64,11 +101,29 @@ fn normal_arrow(m: &StudioModel, pen: &mut Pen, c: (f64, f64), r: f64, t: usize,
     }
     let (ca, sa) = (cos(e.angle), sin(e.angle));
     let text = format!("{}·{}", t + 1, label_entry(e.source, e.edge));
-    let font = if current { Font::bold(12.0) } else { Font::new(11.0) };
-    let side = |v: f64| if v > 0.35 { Align::Left } else if v < -0.35 { Align::Right } else { Align::Center };
+    let font = if current {
+        Font::bold(12.0)
+    } else {
+        Font::new(11.0)
+    };
+    let side = |v: f64| {
+        if v > 0.35 {
+            Align::Left
+        } else if v < -0.35 {
+            Align::Right
+        } else {
+            Align::Center
+        }
+    };
     let anchor = if robot {
         let (x, y) = at(r + 9.0);
-        let dy = if sa > 0.35 { -2.0 } else if sa < -0.35 { 12.0 } else { 4.0 };
+        let dy = if sa > 0.35 {
+            -2.0
+        } else if sa < -0.35 {
+            12.0
+        } else {
+            4.0
+        };
         (x, y + dy, side(ca))
     } else {
         // Beside the obstacle arrow's tip, on its counterclockwise side.
@@ -76,14 +131,26 @@ fn normal_arrow(m: &StudioModel, pen: &mut Pen, c: (f64, f64), r: f64, t: usize,
         let (px, py) = (-sa, -ca);
         (x + 9.0 * px, y + 9.0 * py + 4.0, side(px))
     };
-    pen.label(&text, font, colour, &[anchor, (anchor.0, anchor.1 + 13.0, anchor.2), (anchor.0, anchor.1 - 13.0, anchor.2)]);
+    pen.label(
+        &text,
+        font,
+        colour,
+        &[
+            anchor,
+            (anchor.0, anchor.1 + 13.0, anchor.2),
+            (anchor.0, anchor.1 - 13.0, anchor.2),
+        ],
+    );
 }
 
 /// Stack mode: the 24 exact slices along a vertical θ axis, the current heading's exact slice in its place, the
 /// robot's configuration as a point of SE(2), and the θ ticks.
 pub fn stack(m: &StudioModel, pen: &mut Pen) {
     let (w, h) = (pen.view.w, pen.view.h);
-    let pts = m.slices().iter().flat_map(|(_, s)| s.vertices().iter().copied());
+    let pts = m
+        .slices()
+        .iter()
+        .flat_map(|(_, s)| s.vertices().iter().copied());
     let ob = Oblique::fit(pts, m.yaw(), m.elevation(), w, h);
     stack_axes(pen, &ob);
     let cur = m.theta();
@@ -106,7 +173,15 @@ pub fn stack(m: &StudioModel, pen: &mut Pen) {
     pen.circle_px(qx, qy, 4.5);
     pen.s.fill(robot, false);
     pen.labels.keep_clear(qx, qy, 5.0);
-    pen.label("q", Font::new(11.0), robot, &[(qx + 6.0, qy - 4.0, Align::Left), (qx - 6.0, qy - 4.0, Align::Right)]);
+    pen.label(
+        "q",
+        Font::new(11.0),
+        robot,
+        &[
+            (qx + 6.0, qy - 4.0, Align::Left),
+            (qx - 6.0, qy - 4.0, Align::Right),
+        ],
+    );
     let text = format!(
         "{} exact slices, 15° apart · drag to rotate ({}°, {}°)",
         m.slices().len(),
@@ -114,28 +189,58 @@ pub fn stack(m: &StudioModel, pen: &mut Pen) {
         fmt_num(m.elevation_deg(), 0)
     );
     let muted = pen.pal.muted;
-    pen.label(&text, Font::new(11.0), muted, &[(8.0, h - 8.0, Align::Left)]);
+    pen.label(
+        &text,
+        Font::new(11.0),
+        muted,
+        &[(8.0, h - 8.0, Align::Left)],
+    );
 }
 
 /// The θ axis through the stack's centre with its ticks, and the base directions x and y (to see the rotation).
 fn stack_axes(pen: &mut Pen, ob: &Oblique) {
     let ink = pen.pal.ink;
     let (a0, a1) = (ob.project(ob.c, -PI), ob.project(ob.c, PI));
-    pen.seg_px((a0.0, a0.1 + 10.0), (a1.0, a1.1 - 10.0), Stroke::new(ink, 1.2));
+    pen.seg_px(
+        (a0.0, a0.1 + 10.0),
+        (a1.0, a1.1 - 10.0),
+        Stroke::new(ink, 1.2),
+    );
     let span = 40.0 / ob.scale;
     for (d, name) in [(v2(span, 0.0), "x"), (v2(0.0, span), "y")] {
         let e = ob.project(ob.c + d, -PI);
         let muted = pen.pal.muted;
         pen.seg_px(a0, e, Stroke::new(muted, 1.2));
-        pen.text_px(name, e.0 + 3.0, e.1 + 4.0, Font::new(11.0), muted, Align::Left);
+        pen.text_px(
+            name,
+            e.0 + 3.0,
+            e.1 + 4.0,
+            Font::new(11.0),
+            muted,
+            Align::Left,
+        );
     }
     for d in [-180.0, -90.0, 0.0, 90.0, 180.0] {
         let (x, y) = ob.project(ob.c, rad(d));
         pen.seg_px((x - 4.0, y), (x + 4.0, y), Stroke::new(ink, 1.2));
-        pen.text_px(&format!("{d}°"), x - 6.0, y + 4.0, Font::new(11.0), ink, Align::Right);
+        pen.text_px(
+            &format!("{d}°"),
+            x - 6.0,
+            y + 4.0,
+            Font::new(11.0),
+            ink,
+            Align::Right,
+        );
         pen.labels.keep_clear(x - 20.0, y, 12.0);
     }
-    pen.text_px("θ", a1.0 + 6.0, a1.1 - 6.0, Font::new(11.0), ink, Align::Left);
+    pen.text_px(
+        "θ",
+        a1.0 + 6.0,
+        a1.1 - 6.0,
+        Font::new(11.0),
+        ink,
+        Align::Left,
+    );
 }
 
 /// One slice of the stack at height θ: faint, or strong for the current heading.
@@ -155,9 +260,14 @@ fn stack_slice(pen: &mut Pen, ob: &Oblique, vs: &[Vec2], theta: f64, current: bo
 /// GJK mode: Z = A ⊖ B with the origin, the simplex, the nearest point x_k and the support point z_k of the
 /// iteration on display; at the end, the certificate line (or the overlap).
 pub fn difference(m: &StudioModel, pen: &mut Pen) {
-    let Some(z) = m.minkowski_difference() else { return };
+    let Some(z) = m.minkowski_difference() else {
+        return;
+    };
     let (w, h) = (pen.view.w, pen.view.h);
-    let extent = z.vertices().iter().fold(0.1f64, |e, p| e.max(p.x.abs()).max(p.y.abs()));
+    let extent = z
+        .vertices()
+        .iter()
+        .fold(0.1f64, |e, p| e.max(p.x.abs()).max(p.y.abs()));
     // Half-size in steps of 0.25 m, so the view does not breathe on every drag.
     pen.view = View::new(w, h, 0.0, 0.0, (extent * 1.12 / 0.25).ceil() * 0.25);
     let half = pen.view.half;
@@ -174,37 +284,72 @@ pub fn difference(m: &StudioModel, pen: &mut Pen) {
     let ink = pen.pal.ink;
     let (ox, oy) = pen.px(v2(0.0, 0.0));
     pen.cross_px(ox, oy, 7.0, Stroke::new(ink, 1.8).butt());
-    pen.label("origin", Font::new(12.0), ink, &[(ox + 6.0, oy + 14.0, Align::Left), (ox - 6.0, oy + 14.0, Align::Right)]);
-    pen.label("Z = robot ⊖ obstacle", Font::bold(12.0), ink, &[(8.0, 16.0, Align::Left)]);
+    pen.label(
+        "origin",
+        Font::new(12.0),
+        ink,
+        &[
+            (ox + 6.0, oy + 14.0, Align::Left),
+            (ox - 6.0, oy + 14.0, Align::Right),
+        ],
+    );
+    pen.label(
+        "Z = robot ⊖ obstacle",
+        Font::bold(12.0),
+        ink,
+        &[(8.0, 16.0, Align::Left)],
+    );
     let (shown, o) = (m.gjk_shown(), m.gjk_output());
     let note = if shown != m.gjk_trace().len() {
-        format!("iteration {shown} of {}: simplex, nearest point x{shown}, support z{shown}", o.iterations)
+        format!(
+            "iteration {shown} of {}: simplex, nearest point x{shown}, support z{shown}",
+            o.iterations
+        )
     } else if o.intersecting {
         "the origin lies in Z: the bodies overlap".to_string()
     } else {
-        format!("green line: certificate · ‖x{shown}‖ = {} m", fmt_num(o.distance, 3))
+        format!(
+            "green line: certificate · ‖x{shown}‖ = {} m",
+            fmt_num(o.distance, 3)
+        )
     };
     let muted = pen.pal.muted;
-    pen.label(&note, Font::new(12.0), muted, &[(8.0, h - 8.0, Align::Left)]);
+    pen.label(
+        &note,
+        Font::new(12.0),
+        muted,
+        &[(8.0, h - 8.0, Align::Left)],
+    );
 }
 
 /// The iteration on display: the certificate (last, separated) or the bound through z_k, the simplex, x_k, z_k.
 fn iteration(m: &StudioModel, pen: &mut Pen) {
     let (o, shown) = (m.gjk_output(), m.gjk_shown());
     let last = shown == m.gjk_trace().len();
-    let Some(st) = shown.checked_sub(1).and_then(|k| m.gjk_trace().get(k)) else { return };
+    let Some(st) = shown.checked_sub(1).and_then(|k| m.gjk_trace().get(k)) else {
+        return;
+    };
     let x = st.nearest;
     let xl = x.norm();
     let perp = v2(-x.y, x.x);
     if last && !o.intersecting && xl > 0.0 {
         // The certificate: the supporting line through x ⟂ x; no point of Z lies on the origin's side.
         let (d, u, far) = (perp / xl, x / xl, 4.0 * pen.view.half);
-        let band = [x - d * far, x + d * far, x + d * far - u * far, x - d * far - u * far];
+        let band = [
+            x - d * far,
+            x + d * far,
+            x + d * far - u * far,
+            x - d * far - u * far,
+        ];
         pen.fill_poly(&band, pen.pal.start.a(0.08));
         pen.line(x, perp, Stroke::new(pen.pal.start, 2.5));
     } else if xl > 0.0 {
         // The line through z_k ⟂ x_k bounds how far Z reaches toward the origin.
-        pen.line(st.support, perp, Stroke::new(pen.pal.amber_ink, 1.2).dashed(6.0, 4.0));
+        pen.line(
+            st.support,
+            perp,
+            Stroke::new(pen.pal.amber_ink, 1.2).dashed(6.0, 4.0),
+        );
         pen.line(x, perp, Stroke::new(pen.pal.muted, 1.0).dashed(6.0, 4.0));
     }
     simplex(pen, &st.simplex);

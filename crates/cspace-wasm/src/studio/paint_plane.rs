@@ -24,9 +24,18 @@ pub fn plane(m: &StudioModel, pen: &mut Pen) {
     separating(m, pen);
     handles(m, pen);
     pen.role(Focus::All);
-    let text = format!("grid {} m · robot heading θ = {}°", if big { "1" } else { "0.5" }, fmt_num(m.theta_deg(), 1));
+    let text = format!(
+        "grid {} m · robot heading θ = {}°",
+        if big { "1" } else { "0.5" },
+        fmt_num(m.theta_deg(), 1)
+    );
     let (muted, h) = (pen.pal.muted, pen.view.h);
-    pen.label(&text, Font::new(12.0), muted, &[(8.0, h - 8.0, Align::Left)]);
+    pen.label(
+        &text,
+        Font::new(12.0),
+        muted,
+        &[(8.0, h - 8.0, Align::Left)],
+    );
 }
 
 /// The obstacle in slate, the robot at its pose with its reference point, and the vertex names: obstacle vertices
@@ -79,7 +88,11 @@ fn star(m: &StudioModel, pen: &mut Pen) {
     let s = m.star_result();
     let k = m.step();
     pen.role(Focus::CObstacle);
-    pen.stroke_poly(s.polygon.vertices(), true, Stroke::new(pen.pal.amber.a(0.55), 1.0).dashed(6.0, 4.0));
+    pen.stroke_poly(
+        s.polygon.vertices(),
+        true,
+        Stroke::new(pen.pal.amber.a(0.55), 1.0).dashed(6.0, 4.0),
+    );
     let upto = (k + 1).min(s.emitted.len());
     if upto >= 3 {
         pen.fill_poly(&s.emitted[..upto], pen.pal.amber.a(0.30));
@@ -102,7 +115,15 @@ fn star(m: &StudioModel, pen: &mut Pen) {
         let (x, y) = pen.px(p);
         let (ux, uy) = (d.x / l, -d.y / l);
         let ink = pen.pal.amber_ink;
-        pen.label(&format!("{}", i + 1), Font::new(10.0), ink, &[(x + ux * 11.0, y + uy * 11.0 + 4.0, Align::Center), (x + ux * 18.0, y + uy * 18.0 + 4.0, Align::Center)]);
+        pen.label(
+            &format!("{}", i + 1),
+            Font::new(10.0),
+            ink,
+            &[
+                (x + ux * 11.0, y + uy * 11.0 + 4.0, Align::Center),
+                (x + ux * 18.0, y + uy * 18.0 + 4.0, Align::Center),
+            ],
+        );
     }
 }
 
@@ -125,20 +146,36 @@ fn brute_force(m: &StudioModel, pen: &mut Pen) {
 fn current_step(m: &StudioModel, pen: &mut Pen) {
     let s = m.star_result();
     let k = m.step();
-    let Some(st) = k.checked_sub(1).and_then(|i| s.steps.get(i)) else { return };
+    let Some(st) = k.checked_sub(1).and_then(|i| s.steps.get(i)) else {
+        return;
+    };
     let hot = pen.pal.amber_ink;
     let mid = (st.from + st.to) * 0.5;
     let ghost = m.robot().transformed(mid.x, mid.y, m.theta());
     pen.role(Focus::Robot);
-    pen.stroke_poly(ghost.vertices(), true, Stroke::new(pen.pal.robot, 1.4).dashed(6.0, 4.0));
+    pen.stroke_poly(
+        ghost.vertices(),
+        true,
+        Stroke::new(pen.pal.robot, 1.4).dashed(6.0, 4.0),
+    );
     pen.role(Focus::CObstacle);
     let (a, b, dot) = match st.contact {
-        ContactKind::A { robot_edge, obstacle_vertex } => {
-            (ghost.vertex(robot_edge), ghost.vertex(robot_edge + 1), m.obstacle().vertex(obstacle_vertex))
-        }
-        ContactKind::B { obstacle_edge, robot_vertex } => {
-            (m.obstacle().vertex(obstacle_edge), m.obstacle().vertex(obstacle_edge + 1), ghost.vertex(robot_vertex))
-        }
+        ContactKind::A {
+            robot_edge,
+            obstacle_vertex,
+        } => (
+            ghost.vertex(robot_edge),
+            ghost.vertex(robot_edge + 1),
+            m.obstacle().vertex(obstacle_vertex),
+        ),
+        ContactKind::B {
+            obstacle_edge,
+            robot_vertex,
+        } => (
+            m.obstacle().vertex(obstacle_edge),
+            m.obstacle().vertex(obstacle_edge + 1),
+            ghost.vertex(robot_vertex),
+        ),
     };
     pen.seg(a, b, Stroke::new(hot, 4.0));
     pen.dot(dot, 4.5, hot);
@@ -155,7 +192,9 @@ fn slice(m: &StudioModel, pen: &mut Pen) {
     pen.stroke_poly(poly.vertices(), true, Stroke::new(pen.pal.amber, 2.0));
     bodies(m, pen);
     pen.role(Focus::CObstacle);
-    let top = (0..poly.len()).max_by(|&a, &b| poly.vertex(a).y.total_cmp(&poly.vertex(b).y)).unwrap_or(0);
+    let top = (0..poly.len())
+        .max_by(|&a, &b| poly.vertex(a).y.total_cmp(&poly.vertex(b).y))
+        .unwrap_or(0);
     let text = format!("QO({}°), exact", fmt_num(m.theta_deg(), 1));
     pen.label_near(poly.vertex(top), &text, Font::bold(12.0), pen.pal.amber_ink);
 }
@@ -169,7 +208,10 @@ fn gjk(m: &StudioModel, pen: &mut Pen) {
     let shown = m.gjk_shown();
     let last = shown == m.gjk_trace().len();
     let violet = pen.pal.path;
-    if let (false, Some(st)) = (last, shown.checked_sub(1).and_then(|k| m.gjk_trace().get(k))) {
+    if let (false, Some(st)) = (
+        last,
+        shown.checked_sub(1).and_then(|k| m.gjk_trace().get(k)),
+    ) {
         for (p, name) in [(st.support_a, "s_A(−x_k)"), (st.support_b, "s_B(x_k)")] {
             pen.ring(p, 7.0, Stroke::new(violet, 2.0));
             pen.label_near(p, name, Font::new(12.0), violet);
@@ -189,22 +231,39 @@ fn gjk(m: &StudioModel, pen: &mut Pen) {
     pen.dot(o.witness_a, 4.5, c);
     pen.dot(o.witness_b, 4.5, c);
     let mid: Vec2 = (o.witness_a + o.witness_b) * 0.5;
-    pen.label_near(mid, &format!("d = {} m", fmt_num(o.distance, 3)), Font::bold(12.0), c);
+    pen.label_near(
+        mid,
+        &format!("d = {} m", fmt_num(o.distance, 3)),
+        Font::bold(12.0),
+        c,
+    );
 }
 
 /// The most violated contact's supporting line, dashed, and what it proves.
 fn separating(m: &StudioModel, pen: &mut Pen) {
-    let Some(c) = most_violated(m.contacts()) else { return };
+    let Some(c) = most_violated(m.contacts()) else {
+        return;
+    };
     let (p, d) = match c.kind {
-        ContactKind::A { robot_edge, .. } => (m.placed().vertex(robot_edge), m.placed().edge(robot_edge)),
-        ContactKind::B { obstacle_edge, .. } => (m.obstacle().vertex(obstacle_edge), m.obstacle().edge(obstacle_edge)),
+        ContactKind::A { robot_edge, .. } => {
+            (m.placed().vertex(robot_edge), m.placed().edge(robot_edge))
+        }
+        ContactKind::B { obstacle_edge, .. } => (
+            m.obstacle().vertex(obstacle_edge),
+            m.obstacle().edge(obstacle_edge),
+        ),
     };
     pen.role(Focus::All);
     let sep = pen.pal.separating;
     pen.line(p, d, Stroke::new(sep, 1.6).dashed(6.0, 4.0));
     let text = format!("separating line: {} violated", c.kind.label());
     let h = pen.view.h;
-    pen.label(&text, Font::new(12.0), sep, &[(8.0, h - 24.0, Align::Left), (8.0, h - 40.0, Align::Left)]);
+    pen.label(
+        &text,
+        Font::new(12.0),
+        sep,
+        &[(8.0, h - 24.0, Align::Left), (8.0, h - 40.0, Align::Left)],
+    );
 }
 
 /// Every vertex as a handle (larger under the pointer, or picked while the keyboard has the plane), and a ring
@@ -213,10 +272,18 @@ fn handles(m: &StudioModel, pen: &mut Pen) {
     pen.role(Focus::All);
     let hot = |p: Pick| m.hover == Some(p) || (m.pick == p && m.keyboard);
     for k in 0..m.obstacle().len() {
-        pen.handle(m.obstacle().vertex(k), pen.pal.slate_hot, hot(Pick::Vertex(Body::Obstacle, k)));
+        pen.handle(
+            m.obstacle().vertex(k),
+            pen.pal.slate_hot,
+            hot(Pick::Vertex(Body::Obstacle, k)),
+        );
     }
     for k in 0..m.placed().len() {
-        pen.handle(m.placed().vertex(k), pen.pal.robot, hot(Pick::Vertex(Body::Robot, k)));
+        pen.handle(
+            m.placed().vertex(k),
+            pen.pal.robot,
+            hot(Pick::Vertex(Body::Robot, k)),
+        );
     }
     if m.keyboard {
         let at = match m.pick {

@@ -5,7 +5,7 @@ use cspace::{v2, ConvexPolygon, Vec2};
 
 use super::model::{Body, Grab, Mode, Pick, StudioModel};
 
-use cspace::gjk::gjk;
+use cspace::gjk::{gjk, Rounded};
 use cspace::rng::SplitMix64;
 
 fn pt(p: Vec2) -> [f64; 2] {

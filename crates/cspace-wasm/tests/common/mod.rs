@@ -16,13 +16,22 @@ pub fn canvas(w: u32) -> (HtmlCanvasElement, CanvasRenderingContext2d) {
 
 /// The RGBA pixel at (x, y) CSS pixels (with a device pixel ratio of 1).
 pub fn pixel(ctx: &CanvasRenderingContext2d, x: f64, y: f64) -> [u8; 4] {
-    let d = ctx.get_image_data(x.floor(), y.floor(), 1.0, 1.0).unwrap().data();
+    let d = ctx
+        .get_image_data(x.floor(), y.floor(), 1.0, 1.0)
+        .unwrap()
+        .data();
     [d[0], d[1], d[2], d[3]]
 }
 
 /// The share of a w × w canvas's pixels that are not (nearly) white.
 pub fn inked(ctx: &CanvasRenderingContext2d, w: u32) -> f64 {
-    let d = ctx.get_image_data(0.0, 0.0, w as f64, w as f64).unwrap().data();
-    let n = d.chunks(4).filter(|p| p[0] < 240 || p[1] < 240 || p[2] < 240).count();
+    let d = ctx
+        .get_image_data(0.0, 0.0, w as f64, w as f64)
+        .unwrap()
+        .data();
+    let n = d
+        .chunks(4)
+        .filter(|p| p[0] < 240 || p[1] < 240 || p[2] < 240)
+        .count();
     n as f64 / (w * w) as f64
 }

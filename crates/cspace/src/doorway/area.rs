@@ -10,7 +10,6 @@ use crate::math::{atan2, cos, cross, floor, norm, sin, sqrt, unit, PI, TAU};
 use crate::polygon::{angle_between, ConvexPolygon};
 use crate::{v2, Vec2};
 
-
 /// A boundary primitive of F: a segment a → b or a counterclockwise arc t0 → t0 + span.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Prim {
@@ -322,4 +321,3 @@ pub fn free_area(room: &Room, r: f64) -> f64 {
     }
     area.max(0.0)
 }
-

@@ -9,7 +9,6 @@ use super::Room;
 use crate::math::{closest_on_segment, cross, norm, orient, point_segment_dist_sq, segments_meet};
 use crate::{v2, Vec2};
 
-
 /// The convex blockers: the four room sides as half-planes (left, bottom, right, top), each wall, the crate; and for
 /// every pair its distance with a closest pair of points (a common point when they meet).
 pub(crate) struct Blockers {
@@ -309,4 +308,3 @@ pub fn closing_radius(room: &Room, tol: f64) -> f64 {
         .min(clearance(room, room.goal))
         .max(0.0)
 }
-

@@ -10,7 +10,6 @@ use crate::math::{floor, sqrt};
 use crate::unionfind::{find, union};
 use crate::{v2, Vec2};
 
-
 /// Free lattice nodes labelled by 4-connected component. Node (i, j) sits at origin + (i, j)·cell and stands for the
 /// cell of side `cell` centred on it; labels are row-major (index j·nx + i), 0 = not free, 1..=count otherwise,
 /// numbered in scan order from the bottom-left.
@@ -143,4 +142,3 @@ pub fn free_components(room: &Room, r: f64, cell: f64) -> LatticeComponents {
         count: count as usize,
     }
 }
-

@@ -177,7 +177,6 @@ impl Room {
     }
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -12,7 +12,6 @@ use crate::math::{atan2, ceil, cos, norm, sin, unit, FRAC_PI_2, PI, TAU};
 use crate::polygon::angle_between;
 use crate::{v2, Vec2};
 
-
 /// A collision-free polyline from start to goal and its Euclidean length, m.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Path {
@@ -239,4 +238,3 @@ pub fn shortest_path(room: &Room, r: f64) -> Option<Path> {
     }
     tangent_graph_path(room, r, 128).or_else(|| tangent_graph_path(room, r, 1024))
 }
-

@@ -7,7 +7,6 @@ use super::{area::free_area, DoorwayError, Room, DRAWN_CHORDS_PER_TURN, MAX_RADI
 use crate::inflate::{inflate_chord_area, inflated_area, sane_radius};
 use crate::math::PI;
 
-
 /// The numbers the doorway widget shows for one radius.
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -127,4 +126,3 @@ pub fn try_readout(room: &Room, r: f64) -> Result<DoorwayReadout, DoorwayError> 
     room.validate()?;
     Ok(readout(room, r))
 }
-

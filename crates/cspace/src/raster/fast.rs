@@ -5,8 +5,10 @@ use alloc::vec::Vec;
 
 use super::grid::{cell_angle, BitGrid, TorusGrid};
 use super::oracle::{cell_hits, rasterize_cells};
+use crate::math::{
+    ceil, closest_on_segment, cos, cross, floor, round, sin, sqrt, wrap_pi, PI, TAU,
+};
 use crate::polygon::capsule_hits;
-use crate::math::{ceil, closest_on_segment, cos, cross, floor, round, sin, sqrt, wrap_pi, PI, TAU};
 use crate::polygon::ConvexPolygon;
 use crate::robot::Arm;
 use crate::scene::Scene;
@@ -456,4 +458,3 @@ pub fn rasterize_fast(scene: &Scene, thicken: f64) -> BitGrid {
         .rasterize(scene, thicken, Engine::Fast)
         .clone()
 }
-

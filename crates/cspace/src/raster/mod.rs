@@ -9,10 +9,10 @@ pub mod grid;
 pub mod oracle;
 pub mod readout;
 
+pub use crate::polygon::capsule_hits;
 pub use components::{components_flood, Components, Run};
 pub(crate) use fast::{apply_sweep, sweep, Prepared};
 pub use fast::{rasterize_fast, rasterize_obstacle_fast, Engine, Rasterizer, RowTrig, Scratch};
 pub use grid::{cell_angle, BitGrid, TorusGrid};
-pub use crate::polygon::capsule_hits;
 pub use oracle::{cell_hits, cell_hits_q, rasterize_cells, rasterize_per_cell};
 pub use readout::{QueryEnd, RasterReadout};

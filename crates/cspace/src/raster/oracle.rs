@@ -54,4 +54,3 @@ pub fn rasterize_per_cell(scene: &Scene, thicken: f64) -> BitGrid {
     });
     out
 }
-

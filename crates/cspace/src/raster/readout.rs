@@ -65,7 +65,11 @@ pub fn full_row_bands_deg(bits: &BitGrid) -> Vec<[f64; 2]> {
     for i in (0..bits.n1()).filter(|&i| bits.row_count(i) == bits.n2()) {
         let t = deg_clean(grid.theta1(i));
         match bands.last_mut() {
-            Some(b) if last_row.is_some_and(|k| grid.theta1(i) - grid.theta1(k) < 1.5 * TAU / bits.n1() as f64) => {
+            Some(b)
+                if last_row.is_some_and(|k| {
+                    grid.theta1(i) - grid.theta1(k) < 1.5 * TAU / bits.n1() as f64
+                }) =>
+            {
                 b[1] = t
             }
             _ => bands.push([t, t]),
@@ -76,9 +80,19 @@ pub fn full_row_bands_deg(bits: &BitGrid) -> Vec<[f64; 2]> {
 }
 
 /// The readout of a raster `bits` whose occupied and free components are `qo` and `free`.
-pub fn readout(bits: &BitGrid, qo: &Components, free: &Components, query: Option<Query>) -> RasterReadout {
+pub fn readout(
+    bits: &BitGrid,
+    qo: &Components,
+    free: &Components,
+    query: Option<Query>,
+) -> RasterReadout {
     let grid = TorusGrid::new(bits.n1(), bits.n2());
-    let ends = query.map(|q| (query_end(grid, free, q.start), query_end(grid, free, q.goal)));
+    let ends = query.map(|q| {
+        (
+            query_end(grid, free, q.start),
+            query_end(grid, free, q.goal),
+        )
+    });
     RasterReadout {
         n1: bits.n1(),
         n2: bits.n2(),

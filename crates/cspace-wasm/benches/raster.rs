@@ -1,10 +1,12 @@
-//! The rasterizer benchmark (native): one JSON object per line, medians over repeated runs in this process.
-//! `cargo bench -p cspace --bench raster` (scripts/bench.sh runs it beside the wasm twin and adds the summary).
+//! The rasterizer benchmark (native): one JSON object per line, medians over repeated runs in this process. The
+//! frame kernels are the widget crate's `BenchKernel`, the same code the wasm half times under node.
+//! `cargo bench -p cspace-wasm --bench raster` (scripts/bench.sh runs it beside the wasm twin and adds the summary).
 use std::hint::black_box;
 use std::time::Instant;
 
-use cspace::raster::{paint_rgba, Components, Engine, Rasterizer};
+use cspace::raster::{Components, Engine, Rasterizer};
 use cspace::{presets, Arm};
+use cspace_wasm::bench::BenchKernel;
 
 fn median_ms(runs: usize, mut f: impl FnMut() -> usize) -> f64 {
     black_box(f());
@@ -33,26 +35,28 @@ fn main() {
             (Engine::Fast, "fast", 400),
             (Engine::PerCell, "per-cell", 12),
         ] {
-            let mut r = Rasterizer::new(n, n);
-            let ms = median_ms(runs, || r.rasterize(&scene, 0.0, engine).count());
-            line(name, n, label, "raster", ms, runs);
-            let (mut qo, mut free, mut px) =
-                (Components::new(), Components::new(), vec![0u32; n * n]);
-            let ms = median_ms(runs, || {
-                let bits = r.rasterize(&scene, 0.0, engine);
-                let a = qo.compute(bits, true, true, true).count();
-                let b = free.compute(bits, false, true, true).count();
-                paint_rgba(bits, None, 0xff0b8ee0, 0xfff0f6f8, 0xff0953b4, &mut px);
-                a + b + px[0] as usize
-            });
-            line(name, n, label, "frame", ms, runs);
+            let mut k = BenchKernel::new(name, label).unwrap();
+            line(
+                name,
+                n,
+                label,
+                "raster",
+                median_ms(runs, || k.raster()),
+                runs,
+            );
+            line(name, n, label, "frame", median_ms(runs, || k.frame()), runs);
             if engine == Engine::Fast {
-                let bits = r.combined().clone();
-                let ms = median_ms(runs, || {
-                    paint_rgba(&bits, None, 0xff0b8ee0, 0xfff0f6f8, 0xff0953b4, &mut px);
-                    px[px.len() / 2] as usize
-                });
-                line(name, n, label, "pixels", ms, runs);
+                line(
+                    name,
+                    n,
+                    label,
+                    "pixels",
+                    median_ms(runs, || k.pixels_only()),
+                    runs,
+                );
+                let mut r = Rasterizer::new(n, n);
+                let bits = r.rasterize(&scene, 0.0, engine).clone();
+                let (mut qo, mut free) = (Components::new(), Components::new());
                 let ms = median_ms(runs, || {
                     qo.compute(&bits, true, true, true).count()
                         + free.compute(&bits, false, true, true).count()
