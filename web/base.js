@@ -25,13 +25,14 @@ export function fmt(x, digits = 2) {
 export const KEYS = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Home', 'End', 'PageUp', 'PageDown', 'n', 'N']);
 
 export class CspaceElement extends HTMLElement {
-  /** Attribute name → apply(handle, value, element); `observedAttributes` are its keys (subclasses override). */
+  /** The attributes an element observes, in the order they are applied; each sets the handle's property of the
+   * same name (`handle.set(name, text)`), which validates it. Subclasses override. */
   static get attrs() {
-    return {};
+    return [];
   }
 
   static get observedAttributes() {
-    return Object.keys(this.attrs);
+    return this.attrs;
   }
 
   constructor() {
@@ -81,27 +82,54 @@ export class CspaceElement extends HTMLElement {
     if (hasCrashed()) this.showCrash();
   }
 
-  /** The attribute policy, one place for every widget: a changed attribute is applied to the handle (a bad value
-   * shows its message and keeps the previous state), then the widget repaints. Setting a value again re-applies it. */
+  /** The attribute policy, one place for every widget: a changed attribute is set on the handle (a bad value
+   * shows its message and keeps the previous state), then the widget repaints. Setting a value again re-applies it;
+   * removing it restores the property's default. */
   attributeChangedCallback(name, old, value) {
     if (!this._handle) return;
     this.clearError();
-    this.applyAttr(name, value);
-    this.afterAttr?.(name);
+    if (this.applyAttr(name, value)) this.afterAttr?.(name);
     this.layoutAndPaint();
   }
 
-  /** Applies one attribute (absent: `null`); a refusal is reported. */
+  /** Sets one property from attribute text (absent: `null`); a refusal is reported. True when it was accepted. */
   applyAttr(name, value) {
-    const apply = this.constructor.attrs[name];
-    if (apply) this.guard(() => apply(this._handle, value, this));
+    return this.guard(() => {
+      this._handle.set(name, value ?? undefined);
+      return true;
+    }) === true;
   }
 
-  /** Applies every attribute present, in the order of `attrs`. */
-  applyAttrs() {
-    for (const name of Object.keys(this.constructor.attrs)) {
+  /** Applies every attribute present (of `names`, by default all), in order. */
+  applyAttrs(names = this.constructor.attrs) {
+    for (const name of names) {
       if (this.hasAttribute(name)) this.applyAttr(name, this.getAttribute(name));
     }
+  }
+
+  /** Sets a property from code (a control, a permalink, `el.state`): strings as they are, anything else as JSON. */
+  setProperty(name, value) {
+    this._handle.set(name, typeof value === 'string' ? value : JSON.stringify(value));
+  }
+
+  /** The state a permalink carries: the handle's properties and their values. */
+  linkState() {
+    return JSON.parse(this._handle.state());
+  }
+
+  /** Restores a permalink's state, property by property (a bad one stops with its message). */
+  applyLinkState(state) {
+    for (const [name, value] of Object.entries(state)) this.setProperty(name, value);
+  }
+
+  /** Where a world point (metres) is on the first canvas, in CSS pixels relative to the canvas. */
+  worldToScreen(x, y) {
+    return this._handle ? Array.from(this._handle.toScreen(0, x, y)) : null;
+  }
+
+  /** Where a configuration (degrees) is on the chart (the second canvas), in CSS pixels relative to it. */
+  chartToScreen(d1, d2) {
+    return this._handle ? Array.from(this._handle.toScreen(1, d1, d2)) : null;
   }
 
   disconnectedCallback() {

@@ -9,17 +9,10 @@ const m = (x, d = 2) => `${fmt(x, d)} m`;
 const plural = (n, one, many) => `${n} ${n === 1 ? one : many}`;
 
 export class DiscDoorway extends CspaceElement {
-  /** `radius` selects your disc; `disc` picks one. At mount an explicit `disc` wins (it is applied second); later
-   * the attribute set last wins. The attribute policy lives in base.js. */
+  /** `radius` selects your disc; `disc` picks one: at mount an explicit `disc` wins (it is applied second); later
+   * the attribute set last wins. */
   static get attrs() {
-    return {
-      radius: (d, v) => {
-        if (v == null) return;
-        d.setRadius(v.trim() === '' ? NaN : Number(v));
-        d.setDisc('custom');
-      },
-      disc: (d, v) => v != null && d.setDisc(v),
-    };
+    return ['radius', 'disc'];
   }
 
   build() {
@@ -83,34 +76,10 @@ export class DiscDoorway extends CspaceElement {
     this.setAttribute('disc', String(v));
   }
 
-  /** Where a room point (metres) is on the canvas, in CSS pixels relative to the canvas. */
-  worldToScreen(x, y) {
-    return this._handle ? Array.from(this._handle.worldToScreen(x, y)) : null;
-  }
-
   /** Sets your radius from a control; out-of-range input shows the error and keeps the state. */
   setRadiusFromControl(value) {
     this.clearError();
-    this.act((hd) => {
-      hd.setRadius(value.trim() === '' ? NaN : Number(value));
-      hd.setDisc('custom');
-    });
-  }
-
-  /** The state a permalink carries: the disc, the custom radius, and where the crate, start and goal are. */
-  linkState() {
-    const r = this._readout;
-    return { disc: r.disc, radius: r.customRadius, crate: r.crate, start: r.start, goal: r.goal };
-  }
-
-  applyLinkState(state) {
-    const hd = this._handle;
-    const pair = (v) => Array.isArray(v) && v.length === 2 && v.every(Number.isFinite);
-    if (Number.isFinite(state.radius)) hd.setRadius(state.radius);
-    if (typeof state.disc === 'string') hd.setDisc(state.disc);
-    if (pair(state.crate)) hd.moveCrate(state.crate[0], state.crate[1]);
-    if (pair(state.start)) hd.moveStart(state.start[0], state.start[1]);
-    if (pair(state.goal)) hd.moveGoal(state.goal[0], state.goal[1]);
+    this.act((hd) => hd.set('radius', value));
   }
 
   get canvases() {
@@ -119,17 +88,17 @@ export class DiscDoorway extends CspaceElement {
 
   wire() {
     this.wireCanvases();
-    this.listen(this.pick, 'change', () => this.act((hd) => hd.select(this.pick.value)));
+    this.listen(this.pick, 'change', () => this.act((hd) => hd.act('pick', [ITEMS.indexOf(this.pick.value)])));
     for (const d of DISCS) {
       this.listen(this.radios[d], 'change', () => {
         if (!this.radios[d].checked) return;
         this.clearError();
-        this.act((hd) => hd.setDisc(d));
+        this.act((hd) => hd.set('disc', d));
       });
     }
     this.listen(this.slider, 'input', () => this.setRadiusFromControl(this.slider.value));
     this.listen(this.number, 'change', () => this.setRadiusFromControl(this.number.value));
-    this.listen(this.resetBtn, 'click', () => this.act((hd) => hd.resetRoom()));
+    this.listen(this.resetBtn, 'click', () => this.act((hd) => hd.act('reset-room', [])));
     this.listen(this.savePngBtn, 'click', () => CspaceElement.savePng(this.canvas, 'doorway.png'));
   }
 

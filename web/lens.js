@@ -12,15 +12,8 @@ const deg = (x) => `${num(x, 1)}°`;
 const pair = (v, d) => `(${num(v[0], d)}, ${num(v[1], d)})`;
 
 export class JacobianLens extends CspaceElement {
-  /** The attributes and how each configures the handle (the attribute policy lives in base.js). */
   static get attrs() {
-    return {
-      lengths: (m, v) => m.setLengths(v ?? '[1, 1]'),
-      theta1: (m, v) => v != null && m.setTheta1(v),
-      theta2: (m, v) => v != null && m.setTheta2(v),
-      transpose: (m, v) => m.setTranspose(v ?? undefined),
-      qdot: (m, v) => m.setQdotText(v ?? '[1, 0]'),
-    };
+    return ['lengths', 'theta1', 'theta2', 'transpose', 'qdot'];
   }
 
   build() {
@@ -98,37 +91,14 @@ export class JacobianLens extends CspaceElement {
     this.setAttribute('qdot', Array.isArray(v) ? JSON.stringify(v) : String(v));
   }
 
-  /** Where a world point (metres) is on the workspace canvas, in CSS pixels relative to the canvas. */
-  worldToScreen(x, y) {
-    return this._handle ? Array.from(this._handle.worldToScreen(x, y)) : null;
-  }
-  /** Where a configuration (degrees) is on the chart canvas, in CSS pixels relative to the canvas. */
-  chartToScreen(d1, d2) {
-    return this._handle ? Array.from(this._handle.chartToScreen(d1, d2)) : null;
-  }
   /** Where the head of the force arrow is on the workspace canvas (CSS pixels). */
   forceHeadScreen() {
-    return this._handle ? Array.from(this._handle.forceHeadScreen()) : null;
+    const p = this._readout?.forceHead;
+    return p ? this.worldToScreen(p[0], p[1]) : null;
   }
 
   toggleElbow() {
-    this.act((m) => m.toggleElbow());
-  }
-
-  /** The state a permalink carries: q, the lengths, the Jᵀ view and the force direction. */
-  linkState() {
-    const r = this._readout;
-    return { q: r.q, lengths: r.lengths, transpose: r.transpose, forceAngleDeg: r.forceAngleDeg, qdot: r.qdot };
-  }
-
-  applyLinkState(state) {
-    const hd = this._handle;
-    const pair = (v) => Array.isArray(v) && v.length === 2 && v.every(Number.isFinite);
-    if (pair(state.lengths)) hd.setLengths(JSON.stringify(state.lengths));
-    if (pair(state.q)) hd.setQDeg(state.q[0], state.q[1]);
-    if (pair(state.qdot)) hd.setQdot(state.qdot[0], state.qdot[1]);
-    if (typeof state.transpose === 'boolean') hd.setTranspose(state.transpose ? '' : undefined);
-    if (Number.isFinite(state.forceAngleDeg)) hd.setForceAngleDeg(state.forceAngleDeg);
+    this.act((m) => m.act('toggle-elbow', []));
   }
 
   get canvases() {
@@ -145,7 +115,7 @@ export class JacobianLens extends CspaceElement {
         const b = this.qd2.valueAsNumber;
         if (Number.isNaN(a) || Number.isNaN(b)) return; // still typing
         this.clearError();
-        this.act((m) => m.setQdot(a, b));
+        this.act((m) => m.act('qdot', [a, b]));
       });
     }
     this.listen(this.savePngBtn, 'click', () => {

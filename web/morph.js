@@ -5,14 +5,8 @@ import { CspaceElement, h, fmt } from './base.js';
 const deg = (x) => `${fmt(x, 0)}°`;
 
 export class CspaceMorph extends CspaceElement {
-  /** The attributes and how each configures the handle (the attribute policy lives in base.js). */
   static get attrs() {
-    return {
-      preset: (m, v, el) => el.replaceHandle(() => new el.wasm.Morph(v ?? 'lab')),
-      scene: (m, v) => v != null && m.setScene(v),
-      resolution: (m, v) => v != null && m.setResolution(Number(v)),
-      thickness: (m, v) => v != null && m.setThickness(v.trim() === '' ? NaN : Number(v)),
-    };
+    return ['preset', 'scene', 'resolution', 'thickness'];
   }
 
   build() {
@@ -46,38 +40,27 @@ export class CspaceMorph extends CspaceElement {
   }
 
   mount(wasm) {
-    this.guard(() => {
-      const scene = this.getAttribute('scene');
-      this._handle = scene != null ? wasm.Morph.fromScene(scene) : new wasm.Morph(this.getAttribute('preset') ?? 'lab');
-    });
-    if (!this._handle) {
-      // Fall back to the default preset so the widget still works, and say why.
-      const why = this._lastError;
-      this._handle = new wasm.Morph('lab');
-      this.fail(why);
-    }
-    for (const name of ['resolution', 'thickness']) if (this.hasAttribute(name)) this.applyAttr(name, this.getAttribute(name));
+    // The lab until the attributes say otherwise: a bad preset or scene shows its message over a working widget.
+    this._handle = new wasm.Morph('lab');
+    this.applyAttrs();
     const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
     if (this.hasAttribute('autoplay') && !reduced) this.setPlaying(true);
     this.wire();
   }
 
-  /** A new handle from `make` (the old one is freed), with the number attributes applied again. */
-  replaceHandle(make) {
-    const next = make();
-    this._handle.free();
-    this._handle = next;
-    for (const name of ['resolution', 'thickness']) if (this.hasAttribute(name)) this.applyAttr(name, this.getAttribute(name));
+  /** A new preset keeps the resolution and thickness the attributes ask for. */
+  afterAttr(name) {
+    if (name === 'preset') this.applyAttrs(['resolution', 'thickness']);
   }
 
   /** The scene as an object in the scene format; setting it validates and replaces the scene. */
   get scene() {
-    return this._handle ? JSON.parse(this._handle.sceneJson()) : null;
+    return this._handle ? this.linkState().scene : null;
   }
   set scene(obj) {
     if (!this._handle) return;
     this.clearError();
-    this.guard(() => this._handle.setScene(typeof obj === 'string' ? obj : JSON.stringify(obj)));
+    this.guard(() => this.setProperty('scene', obj));
     this.layoutAndPaint();
   }
 
@@ -100,41 +83,21 @@ export class CspaceMorph extends CspaceElement {
     this.setAttribute('preset', v);
   }
 
-  /** The state a permalink carries: the scene (with the moved obstacles and thickness) and the arm's q. */
-  linkState() {
-    return { scene: JSON.parse(this._handle.sceneJson()), q: this._readout?.q };
-  }
-
-  applyLinkState(state) {
-    if (state.scene) this._handle.setScene(JSON.stringify(state.scene));
-    if (Array.isArray(state.q) && state.q.length === 2) this._handle.setQDeg(Number(state.q[0]), Number(state.q[1]));
-  }
-
-  /** Where a world point (metres) is on the workspace canvas, in CSS pixels relative to the canvas. */
-  worldToScreen(x, y) {
-    return this._handle ? Array.from(this._handle.worldToScreen(x, y)) : null;
-  }
-
-  /** Where a configuration (degrees) is on the chart canvas, in CSS pixels relative to the canvas. */
-  chartToScreen(d1, d2) {
-    return this._handle ? Array.from(this._handle.chartToScreen(d1, d2)) : null;
-  }
-
   get canvases() {
     return [this.ws, this.chart];
   }
 
   wire() {
     this.wireCanvases();
-    this.listen(this.pick, 'change', () => this.act((m) => m.setPick(Number(this.pick.value))));
+    this.listen(this.pick, 'change', () => this.act((m) => m.act('pick', [Number(this.pick.value)])));
     this.listen(this.thick, 'input', () => {
       this.clearError();
-      this.act((m) => m.setThickness(Number(this.thick.value)));
+      this.act((m) => m.set('thickness', this.thick.value));
     });
     for (const r of [this.res1, this.res2]) {
-      this.listen(r, 'change', () => r.checked && this.act((m) => m.setResolution(Number(r.value))));
+      this.listen(r, 'change', () => r.checked && this.act((m) => m.set('resolution', r.value)));
     }
-    this.listen(this.elbow, 'click', () => this.act((m) => m.toggleElbow()));
+    this.listen(this.elbow, 'click', () => this.act((m) => m.act('toggle-elbow', [])));
     this.listen(this.play, 'click', () => this.setPlaying(!this._playing));
     this.listen(this.savePngBtn, 'click', () => {
       CspaceElement.savePng(this.ws, 'workspace.png');
@@ -146,14 +109,14 @@ export class CspaceMorph extends CspaceElement {
     this._playing = on;
     this.play.textContent = on ? 'Pause' : 'Play';
     this.play.setAttribute('aria-pressed', String(on));
-    this.act((m) => m.setPlaying(on));
+    this.act((m) => m.act('play', [on ? 1 : 0]));
     if (on) {
       let last = performance.now();
       const tick = (now) => {
         if (!this._playing || !this._handle) return;
         const dt = (now - last) / 1000;
         last = now;
-        this.act((m) => m.step(dt));
+        this.act((m) => m.act('step', [dt]));
         this._raf = requestAnimationFrame(tick);
       };
       this._raf = requestAnimationFrame(tick);

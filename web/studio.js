@@ -29,16 +29,8 @@ const degs = (x) => `${num(x, Number.isInteger(Math.round(x * 1e9) / 1e9) ? 0 : 
 const signed = (x, d = 3) => (x > 0 ? `+${num(x, d)}` : num(x, d));
 
 export class MinkowskiStudio extends CspaceElement {
-  /** The attributes and how each configures the handle (the attribute policy lives in base.js). */
   static get attrs() {
-    return {
-      preset: (m, v, el) => el.replaceHandle(v || 'star'),
-      robot: (m, v) => v != null && m.setRobot(v),
-      obstacle: (m, v) => v != null && m.setObstacle(v),
-      theta: (m, v) => v != null && m.setTheta(v.trim() === '' ? NaN : Number(v)),
-      at: (m, v) => v != null && m.setAt(v),
-      mode: (m, v) => v != null && m.setMode(v),
-    };
+    return ['preset', 'robot', 'obstacle', 'theta', 'at', 'mode'];
   }
 
   build() {
@@ -96,32 +88,15 @@ export class MinkowskiStudio extends CspaceElement {
   }
 
   mount(wasm) {
-    this.guard(() => {
-      this._handle = new wasm.Studio(this.getAttribute('preset') || 'star');
-    });
-    if (!this._handle) {
-      // Fall back to the default preset so the widget still works, and say why.
-      const why = this._lastError;
-      this._handle = new wasm.Studio('star');
-      this.fail(why);
-    }
-    this.applyBodyAttrs();
+    // The star preset until the attributes say otherwise: a bad preset shows its message over a working studio.
+    this._handle = new wasm.Studio('star');
+    this.applyAttrs();
     this.wire();
   }
 
-  /** Every attribute but the preset, in order. */
-  applyBodyAttrs() {
-    for (const name of ['robot', 'obstacle', 'theta', 'at', 'mode']) {
-      if (this.hasAttribute(name)) this.applyAttr(name, this.getAttribute(name));
-    }
-  }
-
-  /** A studio on another preset (the old handle freed), with the other attributes applied again. */
-  replaceHandle(preset) {
-    const next = new this.wasm.Studio(preset);
-    this._handle.free();
-    this._handle = next;
-    this.applyBodyAttrs();
+  /** A new preset keeps the bodies, heading, pose and mode the other attributes ask for. */
+  afterAttr(name) {
+    if (name === 'preset') this.applyAttrs(['robot', 'obstacle', 'theta', 'at', 'mode']);
   }
 
   // Properties reflect the current state; setting one sets its attribute (which validates).
@@ -166,33 +141,14 @@ export class MinkowskiStudio extends CspaceElement {
     return this._readout?.pose ?? null;
   }
   set pose(p) {
-    this.act((m) => m.setPose(Number(p[0]), Number(p[1])));
-  }
-
-  /** The state a permalink carries (with the `permalink` attribute): both bodies, the heading, the pose, the mode. */
-  linkState() {
-    const r = this._readout;
-    return r ? { robot: r.robot, obstacle: r.obstacle, theta: r.theta, pose: r.pose, mode: r.mode } : null;
-  }
-
-  applyLinkState(state) {
-    if (Array.isArray(state.robot)) this._handle.setRobot(JSON.stringify(state.robot));
-    if (Array.isArray(state.obstacle)) this._handle.setObstacle(JSON.stringify(state.obstacle));
-    if (state.theta != null) this._handle.setTheta(Number(state.theta));
-    if (Array.isArray(state.pose) && state.pose.length === 2) this._handle.setPose(Number(state.pose[0]), Number(state.pose[1]));
-    if (typeof state.mode === 'string') this._handle.setMode(state.mode);
-  }
-
-  /** Where a world point (metres) is on the plane canvas, in CSS pixels relative to the canvas. */
-  worldToScreen(x, y) {
-    return this._handle ? Array.from(this._handle.worldToScreen(x, y)) : null;
+    this.act((m) => this.setProperty('pose', [Number(p[0]), Number(p[1])]));
   }
 
   /** Where vertex k of "robot" (at its pose) or "obstacle" is on the plane canvas, in CSS pixels. */
   vertexToScreen(body, k) {
-    if (!this._handle) return null;
-    const [x, y] = this._handle.vertexWorld(body, k);
-    return this.worldToScreen(x, y);
+    const r = this._readout;
+    const p = r && (body === 'robot' ? r.placed : r.obstacle)[k];
+    return p ? this.worldToScreen(p[0], p[1]) : null;
   }
 
   get canvases() {
@@ -202,18 +158,18 @@ export class MinkowskiStudio extends CspaceElement {
   wire() {
     this.wireCanvases();
     for (const b of this.modeButtons) this.listen(b, 'click', () => this.setAttribute('mode', b.dataset.mode));
-    this.listen(this.pick, 'change', () => this.act((m) => m.setPick(Number(this.pick.value))));
+    this.listen(this.pick, 'change', () => this.act((m) => m.act('pick', [Number(this.pick.value)])));
     // Steppers.
-    this.listen(this.prevBtn, 'click', () => this.act((m) => m.prev()));
-    this.listen(this.nextBtn, 'click', () => this.act((m) => m.next()));
-    this.listen(this.stepRange, 'input', () => this.act((m) => m.setStep(Number(this.stepRange.value))));
+    this.listen(this.prevBtn, 'click', () => this.act((m) => m.act('prev', [])));
+    this.listen(this.nextBtn, 'click', () => this.act((m) => m.act('next', [])));
+    this.listen(this.stepRange, 'input', () => this.act((m) => m.act('step', [Number(this.stepRange.value)])));
     this.listen(this.playBtn, 'click', () => this.setPlaying(!this._playing));
     this.listen(this.thetaRange, 'input', () => {
       this.clearError();
-      this.act((m) => m.setTheta(Number(this.thetaRange.value)));
+      this.act((m) => m.set('theta', this.thetaRange.value));
     });
-    this.listen(this.bruteBtn, 'click', () => this.act((m) => m.setShowBruteForce(!this._readout?.showBruteForce)));
-    this.listen(this.yaw, 'input', () => this.act((m) => m.setYaw(Number(this.yaw.value))));
+    this.listen(this.bruteBtn, 'click', () => this.act((m) => m.act('brute', [this._readout?.showBruteForce ? 0 : 1])));
+    this.listen(this.yaw, 'input', () => this.act((m) => m.act('yaw', [Number(this.yaw.value)])));
     this.listen(this.qaBtn, 'click', () => this.setAttribute('at', 'qa'));
     this.listen(this.qbBtn, 'click', () => this.setAttribute('at', 'qb'));
     this.listen(this.saveBtn, 'click', () => {
@@ -228,18 +184,12 @@ export class MinkowskiStudio extends CspaceElement {
     this.playBtn.setAttribute('aria-pressed', String(on));
     clearTimeout(this._timer);
     if (!on) return;
-    this.guard(() => {
-      if (this._handle.atEnd()) {
-        const [, lo] = this._handle.stepper();
-        this._handle.setStep(lo);
-        this.repaint();
-      }
-    });
+    if (this._readout?.atEnd) this.act((m) => m.act('step', [this._readout.stepper[1]]));
     const tick = () => {
       if (!this._playing || !this._handle) return;
       let moved = false;
-      this.act((m) => (moved = m.next()));
-      if (moved && !this._handle.atEnd()) this._timer = setTimeout(tick, 700);
+      this.act((m) => (moved = m.act('next', [])));
+      if (moved && !this._readout?.atEnd) this._timer = setTimeout(tick, 700);
       else this.setPlaying(false);
     };
     this._timer = setTimeout(tick, 700);
@@ -259,7 +209,7 @@ export class MinkowskiStudio extends CspaceElement {
     this.auxCap.textContent = ca;
     this.note.textContent = NOTES[mode];
     // Steppers.
-    const [v, lo, hi] = Array.from(this._handle.stepper());
+    const [v, lo, hi] = r.stepper;
     this.stepRange.min = String(lo);
     this.stepRange.max = String(hi);
     this.stepRange.value = String(v);

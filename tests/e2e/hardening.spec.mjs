@@ -215,10 +215,10 @@ test('every widget restores its state from a permalink', async ({ browser, url }
     const changed = await page.evaluate(([id, tag]) => {
       const el = document.getElementById(id);
       const m = el._handle;
-      if (tag === 'cspace-morph') { const c = el.readout.obstacles[0].centre; m.moveObstacle(0, c[0] + 0.1, c[1] - 0.05); }
-      if (tag === 'minkowski-studio') m.setTheta(40);
-      if (tag === 'disc-doorway') { m.moveCrate(2.6, 3.9); m.setRadius(0.2); }
-      if (tag === 'jacobian-lens') m.setQDeg(-30, 50);
+      if (tag === 'cspace-morph') { const c = el.readout.obstacles[0].centre; m.act('move-obstacle', [0, c[0] + 0.1, c[1] - 0.05]); }
+      if (tag === 'minkowski-studio') m.set('theta', '40');
+      if (tag === 'disc-doorway') { m.set('crate', '[2.6, 3.9]'); m.set('radius', '0.2'); }
+      if (tag === 'jacobian-lens') m.set('q', '[-30, 50]');
       el.repaint();
       return JSON.stringify(el.linkState());
     }, [id, tag]);

@@ -18,6 +18,10 @@
 //! | `setKeyboardFocus(k, on)` | canvas k gained or lost keyboard focus (its picked handle is ringed) |
 //! | `setTermFocus(role)` | mute every role but `cobstacle`, `robot` or `obstacle` (`""`: none) |
 //! | `setColour(property, css)` | one `--cs-…` colour of the palette; `false` for an unknown property or colour |
+//! | `set(name, text)` | one property from its attribute text (`undefined`: back to its default); a bad value throws why |
+//! | `act(name, args)` | one action (a button, a control, a step of play) with numeric arguments; `true` when it changed something |
+//! | `state()` | the state a permalink carries: JSON of property names and values that `set` takes back |
+//! | `toScreen(k, x, y)` | where a point of canvas k's world (metres, or degrees on a chart) is, in CSS pixels |
 //! | `free()` | frees the handle (wasm-bindgen) |
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -71,8 +75,47 @@ pub trait Widget {
     fn key(&mut self, k: usize, key: &str, shift: bool) -> Result<bool, String>;
     /// Canvas k gained or lost keyboard focus.
     fn set_keyboard_focus(&mut self, k: usize, on: bool) -> bool;
+    /// Sets one property from its attribute text; `None` restores its default.
+    ///
+    /// # Errors
+    /// An unknown name, or a value that is refused (with what is accepted); the previous state stays.
+    fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String>;
+    /// Runs one named action with numeric arguments; true when something changed.
+    ///
+    /// # Errors
+    /// An unknown action or a refused value.
+    fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, String>;
+    /// A point of canvas k's world (metres, or degrees on a chart) in CSS pixels.
+    fn to_screen(&self, k: usize, x: f64, y: f64) -> (f64, f64);
+    /// The state a permalink carries: a JSON object of property names and values that [`Widget::set`] takes back.
+    fn state(&self) -> String;
     /// The widget's look (palette, focus, dpr).
     fn look(&mut self) -> &mut Look;
+}
+
+/// The error for a property or action a widget does not have.
+pub fn unknown(what: &str, name: &str, known: &[&str]) -> String {
+    format!(
+        "{what} \"{name}\" is not known; use one of: {}",
+        known.join(", ")
+    )
+}
+
+/// The i-th argument of an action, or an error naming the action.
+///
+/// # Errors
+/// When it is missing or not finite.
+pub fn arg(name: &str, args: &[f64], i: usize) -> Result<f64, String> {
+    args.get(i)
+        .copied()
+        .filter(|x| x.is_finite())
+        .ok_or_else(|| {
+            format!(
+                "{name} needs {} finite number{}",
+                i + 1,
+                if i == 0 { "" } else { "s" }
+            )
+        })
 }
 
 /// A readout as a plain JS object; missing values are `null`.
@@ -186,6 +229,28 @@ macro_rules! export_widget {
             #[wasm_bindgen(js_name = setTermFocus)]
             pub fn set_term_focus(&mut self, role: &str) {
                 $crate::widget::Widget::look(self).focus = $crate::draw::Focus::from_role(role);
+            }
+            /// One property from its attribute text (`undefined`: its default); a bad value throws why.
+            pub fn set(
+                &mut self,
+                name: &str,
+                value: Option<String>,
+            ) -> Result<(), wasm_bindgen::JsError> {
+                $crate::widget::Widget::set(self, name, value.as_deref()).map_err($crate::js_err)
+            }
+            /// One named action with numeric arguments: true when it changed something.
+            pub fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, wasm_bindgen::JsError> {
+                $crate::widget::Widget::act(self, name, args).map_err($crate::js_err)
+            }
+            /// The state a permalink carries (JSON: property name → value, each accepted by `set`).
+            pub fn state(&self) -> String {
+                $crate::widget::Widget::state(self)
+            }
+            /// A point of canvas k's world (metres, or degrees on a chart) in CSS pixels: [x, y].
+            #[wasm_bindgen(js_name = toScreen)]
+            pub fn to_screen(&self, k: usize, x: f64, y: f64) -> Vec<f64> {
+                let (a, b) = $crate::widget::Widget::to_screen(self, k, x, y);
+                vec![a, b]
             }
             /// One colour of the palette by its custom property (`--cs-amber`) and a CSS colour.
             #[wasm_bindgen(js_name = setColour)]

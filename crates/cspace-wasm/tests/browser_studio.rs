@@ -5,7 +5,7 @@ use wasm_bindgen_test::*;
 use web_sys::CanvasRenderingContext2d;
 
 mod common;
-use common::{canvas, inked, pixel};
+use common::{canvas, inked, pixel, screen, set};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
@@ -22,7 +22,7 @@ fn the_plane_is_amber_exactly_where_qo_is() {
     s.resize(&[400.0, 400.0, 400.0, 400.0], 1.0);
     paint(&mut s, &plane, &aux);
     let at = |x: f64, y: f64| {
-        let v = s.world_to_screen(x, y);
+        let v = screen(&s, 0, x, y);
         pixel(&plane, v[0], v[1])
     };
     // (0.9, 1.3) lies in QO(0°) but not in the obstacle: amber over white.
@@ -38,7 +38,7 @@ fn the_plane_is_amber_exactly_where_qo_is() {
     assert_eq!(at(0.4, 0.6), [255, 255, 255, 255], "free space is white");
     assert!(inked(&aux, 400) > 0.01, "the normal circle is painted");
     for mode in ["stack", "gjk"] {
-        s.set_mode(mode).map_err(|_| "mode").unwrap();
+        set(&mut s, "mode", mode).unwrap();
         paint(&mut s, &plane, &aux);
         assert!(
             inked(&aux, 400) > 0.02,
@@ -63,7 +63,7 @@ fn tiny_and_odd_canvas_sizes_paint_without_a_panic() {
         ] {
             s.resize(&[w, h, h, w], 2.0);
             for mode in ["star", "stack", "gjk"] {
-                s.set_mode(mode).map_err(|_| "mode").unwrap();
+                set(&mut s, "mode", mode).unwrap();
                 paint(&mut s, &plane, &aux);
             }
         }

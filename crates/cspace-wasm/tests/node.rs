@@ -4,6 +4,9 @@ use cspace_wasm::morph::Morph;
 use serde::Deserialize;
 use wasm_bindgen_test::*;
 
+mod common;
+use common::{act, set};
+
 #[derive(Deserialize, Debug)]
 #[serde(rename_all = "camelCase")]
 struct End {
@@ -68,14 +71,14 @@ fn expected(scene: &cspace::Scene, thicken: f64) -> (usize, usize, usize) {
 #[wasm_bindgen_test]
 fn thickness_and_moves_follow_the_core() {
     let mut m = Morph::new("lab").map_err(|_| "lab").unwrap();
-    m.set_thickness(0.07).map_err(|_| "thickness").unwrap();
+    set(&mut m, "thickness", "0.07").unwrap();
     let r = read(&m);
     assert_eq!(r.thickness, 0.07);
     assert_eq!(
         (r.occupied, r.qo_components, r.free_components),
         expected(&m.model().scene, 0.0)
     );
-    assert!(m.move_obstacle(1, -0.9, 0.9));
+    assert!(act(&mut m, "move-obstacle", &[1.0, -0.9, 0.9]).unwrap());
     let r2 = read(&m);
     assert_ne!(r2.occupied, r.occupied);
     assert_eq!(
@@ -83,7 +86,7 @@ fn thickness_and_moves_follow_the_core() {
         expected(&m.model().scene, 0.0)
     );
     // Bad input leaves the state as it was.
-    assert!(m.set_thickness(f64::NAN).is_err());
-    assert!(m.set_scene("{").is_err());
+    assert!(set(&mut m, "thickness", "NaN").is_err());
+    assert!(set(&mut m, "scene", "{").is_err());
     assert_eq!(read(&m).occupied, r2.occupied);
 }

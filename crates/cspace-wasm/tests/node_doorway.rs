@@ -8,6 +8,9 @@ use cspace_wasm::doorway::Doorway;
 use serde::Deserialize;
 use wasm_bindgen_test::*;
 
+mod common;
+use common::{act, screen, set};
+
 #[derive(Deserialize, Debug)]
 #[serde(rename_all = "camelCase")]
 struct Readout {
@@ -37,8 +40,8 @@ fn read(d: &Doorway) -> Readout {
 
 fn yours(r: f64) -> Doorway {
     let mut d = Doorway::new();
-    d.set_radius(r).map_err(|_| "radius").unwrap();
-    d.set_disc("custom").map_err(|_| "disc").unwrap();
+    set(&mut d, "radius", &r.to_string()).unwrap();
+    set(&mut d, "disc", "custom").unwrap();
     d
 }
 
@@ -55,7 +58,7 @@ fn the_chapter_numbers() {
     assert!(r.crate_chord_area < r.crate_cobstacle_area);
     assert!((r.clearance_per_side - 0.19).abs() < 1e-9);
     assert_eq!((r.free_components, r.path_exists), (1, true));
-    d.set_disc("point").map_err(|_| "point").unwrap();
+    set(&mut d, "disc", "point").unwrap();
     let p = read(&d);
     assert!((p.free_area - 19.60).abs() < 1e-9, "{}", p.free_area);
     assert_eq!((p.radius, p.free_components), (0.0, 1));
@@ -74,7 +77,6 @@ fn the_chapter_numbers() {
 #[wasm_bindgen_test]
 fn the_doorway_closes_at_030() {
     let d = Doorway::new();
-    assert!((d.closing_radius(1e-7) - 0.30).abs() < 1e-6);
     assert!((closing_radius(&Room::preset(), 1e-7) - 0.30).abs() < 1e-6);
     assert!((read(&d).closing_radius - 0.30).abs() < 1e-6);
 }
@@ -106,7 +108,7 @@ fn components_one_one_two() {
     let mut counts = Vec::new();
     for disc in ["point", "rusty"] {
         let mut d = Doorway::new();
-        d.set_disc(disc).map_err(|_| "disc").unwrap();
+        set(&mut d, "disc", disc).unwrap();
         counts.push(read(&d).free_components);
     }
     counts.push(read(&yours(0.35)).free_components);
@@ -119,9 +121,9 @@ fn a_crate_drag_changes_the_free_area_as_the_core_computes() {
     d.resize(&[440.0, 558.0], 1.0);
     let before = read(&d);
     let c = before.crate_centre;
-    let s = d.world_to_screen(c[0], c[1]);
+    let s = screen(&d, 0, c[0], c[1]);
     assert_eq!(d.pointer_down(0, s[0], s[1]), "crate");
-    let t = d.world_to_screen(0.5, 2.7);
+    let t = screen(&d, 0, 0.5, 2.7);
     assert!(d
         .pointer_move(0, (s[0] + t[0]) / 2.0, (s[1] + t[1]) / 2.0)
         .map_err(|_| "move")
@@ -158,7 +160,7 @@ fn a_crate_drag_changes_the_free_area_as_the_core_computes() {
         (after.crate_cobstacle_area - inflated_area(&moved.crate_, RUSTY_RADIUS)).abs() < 1e-12
     );
     // Keyboard: the start one step right.
-    d.select("start").map_err(|_| "select").unwrap();
+    act(&mut d, "pick", &[1.0]).unwrap();
     assert!(d.key(0, "ArrowRight", true).map_err(|_| "key").unwrap());
     assert_eq!(read(&d).start, [1.1, 1.0]);
     assert_eq!(read(&d).goal, [3.0, 4.0]);
@@ -168,10 +170,13 @@ fn a_crate_drag_changes_the_free_area_as_the_core_computes() {
 fn bad_values_keep_the_previous_state() {
     let mut d = yours(0.2);
     for r in [f64::NAN, -0.1, 0.6, f64::INFINITY] {
-        assert!(d.set_radius(r).is_err(), "radius {r} refused");
+        assert!(
+            set(&mut d, "radius", &r.to_string()).is_err(),
+            "radius {r} refused"
+        );
     }
-    assert!(d.set_disc("huge").is_err());
-    assert!(d.select("door").is_err());
+    assert!(set(&mut d, "disc", "huge").is_err());
+    assert!(act(&mut d, "door", &[]).is_err());
     let r = read(&d);
     assert_eq!(
         (r.disc.as_str(), r.radius, r.custom_radius),

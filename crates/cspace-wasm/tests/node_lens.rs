@@ -7,6 +7,9 @@ use cspace_wasm::lens::Lens;
 use serde::Deserialize;
 use wasm_bindgen_test::*;
 
+mod common;
+use common::{act, set};
+
 #[derive(Deserialize, Debug)]
 #[serde(rename_all = "camelCase")]
 struct Readout {
@@ -67,8 +70,8 @@ fn choset_example() {
 fn ten_degrees_for_several_theta1() {
     let mut l = Lens::new();
     for t1 in ["-150", "-45", "0", "45", "90", "170"] {
-        l.set_theta1(t1).map_err(|_| "theta1").unwrap();
-        l.set_theta2("10").map_err(|_| "theta2").unwrap();
+        set(&mut l, "theta1", t1).unwrap();
+        set(&mut l, "theta2", "10").unwrap();
         let r = read(&l);
         assert_eq!(format!("{:.3}", r.sigma1), "2.228", "θ1 = {t1}");
         assert_eq!(format!("{:.3}", r.sigma2), "0.078", "θ1 = {t1}");
@@ -88,11 +91,9 @@ fn det_is_l1_l2_sin_theta2_on_seeded_arms() {
     let mut l = Lens::new();
     for _ in 0..300 {
         let (l1, l2) = (rng.range(0.1, 3.0), rng.range(0.1, 3.0));
-        l.set_lengths(&format!("[{l1}, {l2}]"))
-            .map_err(|_| "lengths")
-            .unwrap();
+        set(&mut l, "lengths", &format!("[{l1}, {l2}]")).unwrap();
         let (a, b) = (rng.range(-180.0, 180.0), rng.range(-180.0, 180.0));
-        l.set_q_deg(a, b).map_err(|_| "q").unwrap();
+        set(&mut l, "q", &format!("[{a}, {b}]")).unwrap();
         let r = read(&l);
         assert_eq!(r.lengths, [l1, l2]);
         let tol = 1e-12 * (1.0 + l1 * l2);
@@ -117,7 +118,7 @@ fn det_is_l1_l2_sin_theta2_on_seeded_arms() {
 fn singular_exactly_when_sin_theta2_is_zero() {
     let mut l = Lens::new();
     for (t2, kind) in [("0", "straight"), ("180", "folded"), ("-180", "folded")] {
-        l.set_theta2(t2).map_err(|_| "theta2").unwrap();
+        set(&mut l, "theta2", t2).unwrap();
         let r = read(&l);
         assert!(r.singular, "θ2 = {t2}");
         assert_eq!(r.singular_kind.as_deref(), Some(kind));
@@ -126,10 +127,10 @@ fn singular_exactly_when_sin_theta2_is_zero() {
     let mut rng = SplitMix64::new(99);
     for _ in 0..1000 {
         let b = rng.range(-180.0, 180.0);
-        l.set_q_deg(10.0, b).map_err(|_| "q").unwrap();
+        set(&mut l, "q", &format!("[10, {b}]")).unwrap();
         assert_eq!(read(&l).singular, sin(rad(b)).abs() <= 1e-12, "θ2 = {b}°");
     }
-    l.set_q_deg(10.0, 0.001).map_err(|_| "q").unwrap();
+    set(&mut l, "q", "[10, 0.001]").unwrap();
     assert!(!read(&l).singular);
 }
 
@@ -137,17 +138,21 @@ fn singular_exactly_when_sin_theta2_is_zero() {
 fn torques_obey_the_power_identity() {
     let mut rng = SplitMix64::new(5);
     let mut l = Lens::new();
-    l.set_transpose(Some(String::new()))
-        .map_err(|_| "transpose")
-        .unwrap();
+    set(&mut l, "transpose", "").unwrap();
     for _ in 0..300 {
-        l.set_q_deg(rng.range(-180.0, 180.0), rng.range(-180.0, 180.0))
-            .map_err(|_| "q")
-            .unwrap();
-        l.set_qdot(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0))
-            .map_err(|_| "qdot")
-            .unwrap();
-        assert!(l.set_force_angle_deg(rng.range(-180.0, 180.0)));
+        let q = format!(
+            "[{}, {}]",
+            rng.range(-180.0, 180.0),
+            rng.range(-180.0, 180.0)
+        );
+        set(&mut l, "q", &q).unwrap();
+        act(
+            &mut l,
+            "qdot",
+            &[rng.range(-2.0, 2.0), rng.range(-2.0, 2.0)],
+        )
+        .unwrap();
+        set(&mut l, "force-angle", &rng.range(-180.0, 180.0).to_string()).unwrap();
         let r = read(&l);
         assert!(r.transpose);
         // τ = Jᵀ f entry by entry, and τ·q̇ = f·(J q̇).
@@ -173,11 +178,11 @@ fn torques_obey_the_power_identity() {
 #[wasm_bindgen_test]
 fn bad_values_are_refused_and_the_state_kept() {
     let mut l = Lens::new();
-    assert!(l.set_theta1("north").is_err());
-    assert!(l.set_lengths("[1]").is_err());
-    assert!(l.set_lengths("[1, 0]").is_err());
-    assert!(l.set_transpose(Some("maybe".into())).is_err());
-    assert!(l.set_qdot_text("fast").is_err());
+    assert!(set(&mut l, "theta1", "north").is_err());
+    assert!(set(&mut l, "lengths", "[1]").is_err());
+    assert!(set(&mut l, "lengths", "[1, 0]").is_err());
+    assert!(set(&mut l, "transpose", "maybe").is_err());
+    assert!(set(&mut l, "qdot", "fast").is_err());
     let r = read(&l);
     assert_eq!(
         (r.q, r.lengths, r.transpose),

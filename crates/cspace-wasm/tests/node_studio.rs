@@ -8,6 +8,9 @@ use cspace_wasm::studio::Studio;
 use serde::Deserialize;
 use wasm_bindgen_test::*;
 
+mod common;
+use common::{act, set};
+
 #[derive(Deserialize, Debug)]
 #[serde(rename_all = "camelCase")]
 struct Merged {
@@ -122,25 +125,25 @@ fn star_preset_merge_points_and_counts() {
     assert!((r.area - 1.42).abs() < 1e-12, "{}", r.area);
     assert!(r.brute_force_agrees);
     // Stepping from the start: the first two steps are Type A then Type B.
-    assert!(s.set_step(0.0));
+    assert!(act(&mut s, "step", &[0.0]).unwrap());
     assert!(read(&s).current.is_none());
-    assert!(s.step_forward());
+    assert!(act(&mut s, "next", &[]).unwrap());
     let c = read(&s).current.unwrap();
     assert_eq!(
         (c.index, c.kind.as_str(), c.label.as_str()),
         (1, "A", "E3R, o1")
     );
     assert!(near(c.from, [2.0, 0.8]) && near(c.to, [2.0, 1.0]));
-    assert!(s.step_forward());
+    assert!(act(&mut s, "next", &[]).unwrap());
     assert_eq!(read(&s).current.unwrap().label, "E1W, r1");
     // 30°: seven vertices, still the brute-force hull.
-    s.set_theta(30.0).map_err(|_| "theta").unwrap();
+    set(&mut s, "theta", "30").unwrap();
     let r = read(&s);
     assert_eq!((r.vertex_count, r.theta), (7, 30.0));
     assert!(r.brute_force_agrees);
-    s.set_mode("stack").map_err(|_| "mode").unwrap();
+    set(&mut s, "mode", "stack").unwrap();
     assert_eq!(read(&s).slices, 24);
-    assert!(s.set_mode("cube").is_err());
+    assert!(set(&mut s, "mode", "cube").is_err());
 }
 
 #[wasm_bindgen_test]
@@ -165,7 +168,7 @@ fn f7_values_at_qa_and_qb() {
         assert!(c.holds);
     }
     assert!(r.collision && r.gjk.intersecting && r.separating.is_none());
-    s.set_at("qb").map_err(|_| "qb").unwrap();
+    set(&mut s, "at", "qb").unwrap();
     let r = read(&s);
     for (c, w) in r.contacts.iter().zip(want) {
         assert!((c.value - w.2).abs() < 5e-4, "{} {}", c.label, c.value);
@@ -174,7 +177,7 @@ fn f7_values_at_qa_and_qb() {
     assert!(!r.collision);
     assert_eq!(r.separating.as_deref(), Some("E4W, r2"));
     assert!(!r.gjk.intersecting && (r.gjk.distance - 0.1).abs() < 1e-12);
-    assert!(s.set_at("qz").is_err());
+    assert!(set(&mut s, "at", "qz").is_err());
 }
 
 fn random_convex(rng: &mut SplitMix64, centre: Vec2, size: f64) -> ConvexPolygon {
@@ -196,12 +199,10 @@ fn gjk_equals_the_core_on_50_seeded_pairs() {
             rng.range(-1.5, 1.5),
             rng.range(-180.0, 180.0),
         );
-        s.set_robot(&json(&robot)).map_err(|_| "robot").unwrap();
-        s.set_obstacle(&json(&obstacle))
-            .map_err(|_| "obstacle")
-            .unwrap();
-        s.set_theta(th).map_err(|_| "theta").unwrap();
-        s.set_pose(x, y);
+        set(&mut s, "robot", &json(&robot)).unwrap();
+        set(&mut s, "obstacle", &json(&obstacle)).unwrap();
+        set(&mut s, "theta", &th.to_string()).unwrap();
+        set(&mut s, "pose", &format!("[{x}, {y}]")).unwrap();
         let placed = robot.transformed(x, y, rad(th));
         let core = gjk(&Rounded::polygon(&placed), &Rounded::polygon(&obstacle));
         let g = read(&s).gjk;
@@ -230,22 +231,19 @@ fn refused_edits_keep_the_previous_polygon() {
     let mut s = Studio::new("star").map_err(|_| "star").unwrap();
     let before = read(&s);
     // o1 = (2, 1) pulled across the diagonal: a right turn.
-    let err = s.move_vertex("obstacle", 0, 1.3, 1.6);
+    let err = act(&mut s, "move-vertex", &[1.0, 0.0, 1.3, 1.6]);
     assert!(err.is_err());
     let r = read(&s);
     assert_eq!(r.obstacle, before.obstacle);
     assert_eq!((r.vertex_count, r.area), (before.vertex_count, before.area));
     // Attributes too: a clockwise robot, broken JSON, a non-convex obstacle.
-    assert!(s.set_robot("[[0,0],[0,0.2],[0.2,0]]").is_err());
-    assert!(s.set_obstacle("[[0,0],[1,0]").is_err());
-    assert!(s.set_obstacle("[[0,0],[2,0],[1,0.2],[2,2],[0,2]]").is_err());
-    assert!(s.set_obstacle("{\"x\": 1}").is_err());
+    assert!(set(&mut s, "robot", "[[0,0],[0,0.2],[0.2,0]]").is_err());
+    assert!(set(&mut s, "obstacle", "[[0,0],[1,0]").is_err());
+    assert!(set(&mut s, "obstacle", "[[0,0],[2,0],[1,0.2],[2,2],[0,2]]").is_err());
+    assert!(set(&mut s, "obstacle", "{\"x\": 1}").is_err());
     let r = read(&s);
     assert_eq!((r.robot, r.obstacle), (before.robot, before.obstacle));
     // A valid edit goes through.
-    assert!(s
-        .move_vertex("obstacle", 0, 2.3, 0.9)
-        .map_err(|_| "edit")
-        .unwrap());
+    assert!(act(&mut s, "move-vertex", &[1.0, 0.0, 2.3, 0.9]).unwrap());
     assert!(near(read(&s).obstacle[0], [2.3, 0.9]));
 }

@@ -1,15 +1,14 @@
 //! The doorway's `#[wasm_bindgen]` handle: the model, the room's window on the canvas and the look. One canvas;
 //! the shared methods come from [`crate::export_widget!`].
-use cspace::doorway;
 use cspace::{v2, Vec2};
 use wasm_bindgen::prelude::*;
 
-use super::model::{Disc, DoorwayModel, Item, RADIUS_MAX};
+use super::model::{Disc, DoorwayModel, Item};
 use super::paint;
 use super::readout::RoomReadout;
 use crate::draw::{Pen, Surface, View};
-use crate::js_err;
-use crate::widget::{arrow, cycle, Look, Widget};
+use crate::input;
+use crate::widget::{arg, arrow, cycle, unknown, Look, Widget};
 
 /// The doorway handle.
 #[wasm_bindgen]
@@ -105,12 +104,71 @@ impl Widget for Doorway {
         self.model.keyboard = on;
         true
     }
+    fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String> {
+        let Some(v) = value else {
+            return if PROPERTIES.contains(&name) {
+                Ok(())
+            } else {
+                Err(unknown("property", name, PROPERTIES))
+            };
+        };
+        let m = &mut self.model;
+        match name {
+            "radius" => {
+                m.set_custom_radius(input::number(v).unwrap_or(f64::NAN))?;
+                m.set_disc(Disc::Custom);
+            }
+            "disc" => m.set_disc(Disc::parse(v)?),
+            "crate" | "start" | "goal" => {
+                let [x, y] = input::pair(v).ok_or_else(|| {
+                    format!("{name} \"{v}\" is not accepted; give [x, y] in metres")
+                })?;
+                let it = Item::parse(name).unwrap_or(Item::Crate);
+                m.move_to(it, v2(x, y));
+            }
+            _ => return Err(unknown("property", name, PROPERTIES)),
+        }
+        Ok(())
+    }
+    fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, String> {
+        match name {
+            "reset-room" => self.model.reset_room(),
+            "pick" => {
+                let k = arg(name, args, 0)?;
+                self.model.selected = *Item::ALL.get(k.max(0.0) as usize).unwrap_or(&Item::Crate);
+            }
+            _ => return Err(unknown("action", name, &["reset-room", "pick"])),
+        }
+        Ok(true)
+    }
+    fn to_screen(&self, _k: usize, x: f64, y: f64) -> (f64, f64) {
+        self.view.to_screen(x, y)
+    }
+    fn state(&self) -> String {
+        let m = &self.model;
+        let p = |it: Item| {
+            let q = m.position(it);
+            format!("[{},{}]", q.x, q.y)
+        };
+        format!(
+            "{{\"radius\":{},\"disc\":\"{}\",\"crate\":{},\"start\":{},\"goal\":{}}}",
+            m.custom_radius(),
+            m.disc().name(),
+            p(Item::Crate),
+            p(Item::Start),
+            p(Item::Goal)
+        )
+    }
     fn look(&mut self) -> &mut Look {
         &mut self.look
     }
 }
 
 crate::export_widget!(Doorway);
+
+/// The properties `set` takes, in the order an element applies them (`radius` selects your disc; a `disc` after it
+/// wins).
+pub const PROPERTIES: &[&str] = &["radius", "disc", "crate", "start", "goal"];
 
 #[wasm_bindgen]
 impl Doorway {
@@ -125,68 +183,5 @@ impl Doorway {
         };
         d.fit(400.0, 500.0);
         d
-    }
-
-    /// Select a disc: `point`, `rusty` or `custom`. On error nothing changes.
-    #[wasm_bindgen(js_name = setDisc)]
-    pub fn set_disc(&mut self, name: &str) -> Result<(), JsError> {
-        let d = Disc::parse(name).map_err(js_err)?;
-        self.model.set_disc(d);
-        Ok(())
-    }
-
-    /// The reader's disc's radius, 0…0.5 m (it does not select that disc). On error nothing changes.
-    #[wasm_bindgen(js_name = setRadius)]
-    pub fn set_radius(&mut self, metres: f64) -> Result<(), JsError> {
-        self.model.set_custom_radius(metres).map_err(js_err)
-    }
-
-    /// The largest radius `setRadius` accepts, m.
-    #[wasm_bindgen(js_name = radiusMax)]
-    pub fn radius_max() -> f64 {
-        RADIUS_MAX
-    }
-
-    /// The radius at which start and goal separate, by the core's bisection to `tol` metres.
-    #[wasm_bindgen(js_name = closingRadius)]
-    pub fn closing_radius(&self, tol: f64) -> f64 {
-        doorway::closing_radius(&self.model.room, tol)
-    }
-
-    /// The item the arrow keys move: `crate`, `start` or `goal`.
-    pub fn select(&mut self, item: &str) -> Result<(), JsError> {
-        self.model.selected = Item::parse(item).ok_or_else(|| {
-            JsError::new(&format!(
-                "\"{item}\" cannot be moved; use crate, start or goal"
-            ))
-        })?;
-        Ok(())
-    }
-
-    /// Move the crate's centroid to (x, y) m. True when it moved.
-    #[wasm_bindgen(js_name = moveCrate)]
-    pub fn move_crate(&mut self, x: f64, y: f64) -> bool {
-        self.model.move_to(Item::Crate, v2(x, y))
-    }
-    #[wasm_bindgen(js_name = moveStart)]
-    pub fn move_start(&mut self, x: f64, y: f64) -> bool {
-        self.model.move_to(Item::Start, v2(x, y))
-    }
-    #[wasm_bindgen(js_name = moveGoal)]
-    pub fn move_goal(&mut self, x: f64, y: f64) -> bool {
-        self.model.move_to(Item::Goal, v2(x, y))
-    }
-
-    /// The preset's crate, start and goal again.
-    #[wasm_bindgen(js_name = resetRoom)]
-    pub fn reset_room(&mut self) {
-        self.model.reset_room();
-    }
-
-    /// A world point (m) in canvas CSS pixels: [x, y].
-    #[wasm_bindgen(js_name = worldToScreen)]
-    pub fn world_to_screen(&self, x: f64, y: f64) -> Vec<f64> {
-        let (a, b) = self.view.to_screen(x, y);
-        vec![a, b]
     }
 }

@@ -8,8 +8,8 @@ use super::model::{chart_q, LensGrab, LensModel};
 use super::paint;
 use super::readout::LensReadout;
 use crate::draw::{Chart, Pen, Surface, View};
-use crate::js_err;
-use crate::widget::{arrow, Look, Widget};
+use crate::input;
+use crate::widget::{arg, arrow, unknown, Look, Widget};
 
 /// The Jacobian Lens handle.
 #[wasm_bindgen]
@@ -129,12 +129,76 @@ impl Widget for Lens {
     fn set_keyboard_focus(&mut self, _k: usize, _on: bool) -> bool {
         false
     }
+    fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String> {
+        let m = &mut self.model;
+        match (name, value) {
+            ("lengths", v) => {
+                m.set_lengths_text(v.unwrap_or("[1, 1]"))?;
+                let (w, h) = (self.ws.w, self.ws.h);
+                self.fit_view(w, h);
+            }
+            ("theta1", Some(v)) => m.set_theta_text(0, v)?,
+            ("theta2", Some(v)) => m.set_theta_text(1, v)?,
+            ("theta1" | "theta2", None) => {}
+            ("transpose", v) => m.set_transpose_text(v)?,
+            ("qdot", v) => m.set_qdot_text(v.unwrap_or("[1, 0]"))?,
+            ("q", v) => {
+                let t = v.unwrap_or("[45, 90]");
+                let [a, b] = input::pair(t).ok_or_else(|| {
+                    format!("q \"{t}\" is not accepted; give [θ1, θ2] in degrees, such as [45, 90]")
+                })?;
+                m.set_q_deg(a, b)?;
+            }
+            ("force-angle", v) => {
+                let t = v.unwrap_or("0");
+                let a = input::number(t).ok_or_else(|| format!("force-angle \"{t}\" is not accepted; give the force's direction in degrees"))?;
+                m.set_force_angle(rad(a));
+            }
+            _ => return Err(unknown("property", name, PROPERTIES)),
+        }
+        Ok(())
+    }
+    fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, String> {
+        match name {
+            "toggle-elbow" => self.model.toggle_elbow(),
+            "qdot" => self
+                .model
+                .set_qdot(arg(name, args, 0)?, arg(name, args, 1)?)?,
+            _ => return Err(unknown("action", name, &["toggle-elbow", "qdot"])),
+        }
+        Ok(true)
+    }
+    fn to_screen(&self, k: usize, x: f64, y: f64) -> (f64, f64) {
+        if k == WORKSPACE {
+            self.ws.to_screen(x, y)
+        } else {
+            self.chart.to_screen(x, y)
+        }
+    }
+    fn state(&self) -> String {
+        let r = self.model.readout();
+        format!(
+            "{{\"lengths\":[{},{}],\"q\":[{},{}],\"transpose\":{},\"force-angle\":{},\"qdot\":[{},{}]}}",
+            r.lengths[0], r.lengths[1], r.q[0], r.q[1], r.transpose, r.force_angle_deg, r.qdot[0], r.qdot[1]
+        )
+    }
     fn look(&mut self) -> &mut Look {
         &mut self.look
     }
 }
 
 crate::export_widget!(Lens);
+
+/// The properties `set` takes, in the order an element applies them.
+pub const PROPERTIES: &[&str] = &[
+    "lengths",
+    "theta1",
+    "theta2",
+    "transpose",
+    "qdot",
+    "q",
+    "force-angle",
+];
 
 #[wasm_bindgen]
 impl Lens {
@@ -149,84 +213,5 @@ impl Lens {
         };
         l.fit_view(300.0, 300.0);
         l
-    }
-
-    /// The `lengths` attribute (a JSON pair); on error the previous arm stays.
-    #[wasm_bindgen(js_name = setLengths)]
-    pub fn set_lengths(&mut self, text: &str) -> Result<(), JsError> {
-        self.model.set_lengths_text(text).map_err(js_err)?;
-        let (w, h) = (self.ws.w, self.ws.h);
-        self.fit_view(w, h);
-        Ok(())
-    }
-
-    /// The `theta1` attribute (degrees, as text).
-    #[wasm_bindgen(js_name = setTheta1)]
-    pub fn set_theta1(&mut self, text: &str) -> Result<(), JsError> {
-        self.model.set_theta_text(0, text).map_err(js_err)
-    }
-
-    /// The `theta2` attribute (degrees, as text).
-    #[wasm_bindgen(js_name = setTheta2)]
-    pub fn set_theta2(&mut self, text: &str) -> Result<(), JsError> {
-        self.model.set_theta_text(1, text).map_err(js_err)
-    }
-
-    /// Set q in degrees.
-    #[wasm_bindgen(js_name = setQDeg)]
-    pub fn set_q_deg(&mut self, a: f64, b: f64) -> Result<(), JsError> {
-        self.model.set_q_deg(a, b).map_err(js_err)
-    }
-
-    /// The `transpose` attribute's value (`undefined`/`null` when absent).
-    #[wasm_bindgen(js_name = setTranspose)]
-    pub fn set_transpose(&mut self, value: Option<String>) -> Result<(), JsError> {
-        self.model
-            .set_transpose_text(value.as_deref())
-            .map_err(js_err)
-    }
-
-    /// The `qdot` attribute (a JSON pair, rad/s).
-    #[wasm_bindgen(js_name = setQdotText)]
-    pub fn set_qdot_text(&mut self, text: &str) -> Result<(), JsError> {
-        self.model.set_qdot_text(text).map_err(js_err)
-    }
-
-    /// q̇ from the two number inputs (rad/s).
-    #[wasm_bindgen(js_name = setQdot)]
-    pub fn set_qdot(&mut self, a: f64, b: f64) -> Result<(), JsError> {
-        self.model.set_qdot(a, b).map_err(js_err)
-    }
-
-    /// The direction of the unit tip force, degrees.
-    #[wasm_bindgen(js_name = setForceAngleDeg)]
-    pub fn set_force_angle_deg(&mut self, d: f64) -> bool {
-        self.model.set_force_angle(rad(d))
-    }
-
-    #[wasm_bindgen(js_name = toggleElbow)]
-    pub fn toggle_elbow(&mut self) {
-        self.model.toggle_elbow();
-    }
-
-    /// A world point (metres) in workspace CSS pixels: [x, y].
-    #[wasm_bindgen(js_name = worldToScreen)]
-    pub fn world_to_screen(&self, x: f64, y: f64) -> Vec<f64> {
-        let (a, b) = self.ws.to_screen(x, y);
-        vec![a, b]
-    }
-
-    /// A configuration (degrees) in chart CSS pixels: [x, y].
-    #[wasm_bindgen(js_name = chartToScreen)]
-    pub fn chart_to_screen(&self, d1: f64, d2: f64) -> Vec<f64> {
-        let (a, b) = self.chart.to_screen(d1, d2);
-        vec![a, b]
-    }
-
-    /// Where the head of the force arrow is, in workspace CSS pixels.
-    #[wasm_bindgen(js_name = forceHeadScreen)]
-    pub fn force_head_screen(&self) -> Vec<f64> {
-        let p = self.model.force_head();
-        self.world_to_screen(p.x, p.y)
     }
 }

@@ -65,6 +65,8 @@ pub struct LensReadout {
     pub force_scale: f64,
     /// What lies under the pointer on the workspace (for the cursor): "tip", "elbow", "link2", "force" or "none".
     pub hover: &'static str,
+    /// Where the head of the force arrow is drawn (and grabbed), m.
+    pub force_head: [f64; 2],
 }
 
 fn kind_name(k: SingularKind) -> &'static str {
@@ -137,6 +139,7 @@ impl LensModel {
             velocity_scale: self.velocity_scale(),
             force_scale: self.force_scale(),
             hover: self.hover.name(),
+            force_head: [self.force_head().x, self.force_head().y],
         }
     }
 }

@@ -1,7 +1,7 @@
 //! The Morph's `#[wasm_bindgen]` handle: the model, the two screen maps and the look. It forwards pointer and key
 //! events in CSS pixels to the model and paints through [`super::paint`]; the shared methods come from
 //! [`crate::export_widget!`]. Canvas 0 is the workspace, canvas 1 the chart.
-use cspace::math::deg;
+use cspace::math::{deg, deg_clean};
 use cspace::v2;
 use wasm_bindgen::prelude::*;
 
@@ -9,8 +9,8 @@ use super::model::{Grab, MorphModel};
 use super::paint;
 use super::readout::MorphReadout;
 use crate::draw::{Chart, Pen, Surface, View};
-use crate::js_err;
-use crate::widget::{arrow, cycle, Look, Widget};
+use crate::widget::{arg, arrow, cycle, unknown, Look, Widget};
+use crate::{input, js_err};
 
 /// The C-Space Morph handle.
 #[wasm_bindgen]
@@ -48,6 +48,12 @@ impl Morph {
     /// A few pixels, in metres.
     fn slack(&self) -> f64 {
         6.0 / self.ws.scale()
+    }
+    /// Another model in the same window and look.
+    fn replace(&mut self, model: MorphModel) {
+        self.model = model;
+        let (w, h) = (self.ws.w, self.ws.h);
+        self.fit_view(w, h);
     }
     /// Set q from a chart point (degrees), snapped to the nearest cell centre.
     fn chart_q(&mut self, a: f64, b: f64) {
@@ -152,12 +158,91 @@ impl Widget for Morph {
         }
         true
     }
+    fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String> {
+        let text = value.map(str::trim);
+        match name {
+            "preset" => {
+                let model = MorphModel::from_preset(text.unwrap_or("lab"))?;
+                self.replace(model);
+            }
+            "scene" => match value {
+                Some(json) => {
+                    self.model.set_scene_json(json)?;
+                    let (w, h) = (self.ws.w, self.ws.h);
+                    self.fit_view(w, h);
+                }
+                None => return Ok(()),
+            },
+            "resolution" | "thickness" => {
+                let Some(t) = text else { return Ok(()) };
+                let x = input::number(t).unwrap_or(f64::NAN);
+                if name == "resolution" {
+                    self.model.set_resolution(x)?
+                } else {
+                    self.model.set_thickness(x)?
+                }
+            }
+            "q" => {
+                let [a, b] = input::pair(text.unwrap_or("[90, -60]")).ok_or_else(|| {
+                    format!(
+                        "q \"{}\" is not accepted; give [θ1, θ2] in degrees, such as [90, 57]",
+                        text.unwrap_or("")
+                    )
+                })?;
+                self.chart_q(a, b);
+            }
+            _ => return Err(unknown("property", name, PROPERTIES)),
+        }
+        Ok(())
+    }
+    fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, String> {
+        match name {
+            "toggle-elbow" => self.model.toggle_elbow(),
+            "play" => self.model.set_playing(arg(name, args, 0)? != 0.0),
+            "step" => return Ok(self.model.step_play(arg(name, args, 0)?)),
+            "pick" => {
+                let k = arg(name, args, 0)?;
+                if k >= 0.0 && (k as usize) < self.model.scene.obstacles.len() {
+                    self.model.pick = k as usize;
+                }
+            }
+            "move-obstacle" => {
+                let (k, x, y) = (
+                    arg(name, args, 0)?,
+                    arg(name, args, 1)?,
+                    arg(name, args, 2)?,
+                );
+                return Ok(k >= 0.0 && self.model.move_obstacle_to(k as usize, v2(x, y)));
+            }
+            _ => return Err(unknown("action", name, ACTIONS)),
+        }
+        Ok(true)
+    }
+    fn to_screen(&self, k: usize, x: f64, y: f64) -> (f64, f64) {
+        if k == WORKSPACE {
+            self.ws.to_screen(x, y)
+        } else {
+            self.chart.to_screen(x, y)
+        }
+    }
+    fn state(&self) -> String {
+        let (a, b) = (deg_clean(self.model.q.th1()), deg_clean(self.model.q.th2()));
+        format!(
+            "{{\"scene\":{},\"q\":[{a},{b}]}}",
+            self.model.scene.to_json()
+        )
+    }
     fn look(&mut self) -> &mut Look {
         &mut self.look
     }
 }
 
 crate::export_widget!(Morph);
+
+/// The properties `set` takes, in the order an element applies them.
+pub const PROPERTIES: &[&str] = &["preset", "scene", "resolution", "thickness", "q"];
+/// The actions `act` runs.
+pub const ACTIONS: &[&str] = &["toggle-elbow", "play", "step", "pick", "move-obstacle"];
 
 #[wasm_bindgen]
 impl Morph {
@@ -167,91 +252,5 @@ impl Morph {
         MorphModel::from_preset(preset)
             .map(Morph::wrap)
             .map_err(js_err)
-    }
-
-    /// A Morph on an author's scene (JSON in the scene format).
-    #[wasm_bindgen(js_name = fromScene)]
-    pub fn from_scene(json: &str) -> Result<Morph, JsError> {
-        cspace::Scene::from_json(json)
-            .map(|s| Morph::wrap(MorphModel::new(s)))
-            .map_err(js_err)
-    }
-
-    /// Replace the scene; on error the previous scene stays.
-    #[wasm_bindgen(js_name = setScene)]
-    pub fn set_scene(&mut self, json: &str) -> Result<(), JsError> {
-        self.model.set_scene_json(json).map_err(js_err)?;
-        let (w, h) = (self.ws.w, self.ws.h);
-        self.fit_view(w, h);
-        Ok(())
-    }
-
-    /// The current scene as JSON (obstacles as polygons).
-    #[wasm_bindgen(js_name = sceneJson)]
-    pub fn scene_json(&self) -> String {
-        self.model.scene.to_json()
-    }
-
-    #[wasm_bindgen(js_name = setResolution)]
-    pub fn set_resolution(&mut self, degrees: f64) -> Result<(), JsError> {
-        self.model.set_resolution(degrees).map_err(js_err)
-    }
-
-    #[wasm_bindgen(js_name = setThickness)]
-    pub fn set_thickness(&mut self, metres: f64) -> Result<(), JsError> {
-        self.model.set_thickness(metres).map_err(js_err)
-    }
-
-    /// The obstacle the arrow keys move (out of range: unchanged).
-    #[wasm_bindgen(js_name = setPick)]
-    pub fn set_pick(&mut self, k: usize) {
-        if k < self.model.scene.obstacles.len() {
-            self.model.pick = k;
-        }
-    }
-
-    /// Move obstacle k's centroid to (x, y) metres.
-    #[wasm_bindgen(js_name = moveObstacle)]
-    pub fn move_obstacle(&mut self, k: usize, x: f64, y: f64) -> bool {
-        self.model.move_obstacle_to(k, v2(x, y))
-    }
-
-    /// Set q in degrees (snapped to the nearest cell centre).
-    #[wasm_bindgen(js_name = setQDeg)]
-    pub fn set_q_deg(&mut self, a: f64, b: f64) -> bool {
-        if !(a.is_finite() && b.is_finite()) {
-            return false;
-        }
-        self.chart_q(a, b);
-        true
-    }
-
-    #[wasm_bindgen(js_name = toggleElbow)]
-    pub fn toggle_elbow(&mut self) {
-        self.model.toggle_elbow();
-    }
-
-    #[wasm_bindgen(js_name = setPlaying)]
-    pub fn set_playing(&mut self, on: bool) {
-        self.model.set_playing(on);
-    }
-
-    /// Advance the play motion by dt seconds; true when something moved.
-    pub fn step(&mut self, dt: f64) -> bool {
-        self.model.step_play(dt)
-    }
-
-    /// A world point (metres) in workspace CSS pixels: [x, y].
-    #[wasm_bindgen(js_name = worldToScreen)]
-    pub fn world_to_screen(&self, x: f64, y: f64) -> Vec<f64> {
-        let (a, b) = self.ws.to_screen(x, y);
-        vec![a, b]
-    }
-
-    /// A configuration (degrees) in chart CSS pixels: [x, y].
-    #[wasm_bindgen(js_name = chartToScreen)]
-    pub fn chart_to_screen(&self, d1: f64, d2: f64) -> Vec<f64> {
-        let (a, b) = self.chart.to_screen(d1, d2);
-        vec![a, b]
     }
 }

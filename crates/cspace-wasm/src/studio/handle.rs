@@ -8,7 +8,7 @@ use super::model::{Body, Grab, Mode, StudioModel};
 use super::readout::StudioReadout;
 use super::{paint_aux, paint_plane};
 use crate::draw::{Pen, Surface, View};
-use crate::widget::{arrow, cycle, Look, Widget};
+use crate::widget::{arg, arrow, cycle, unknown, Look, Widget};
 use crate::{input, js_err};
 
 const PLANE: usize = 0;
@@ -181,6 +181,95 @@ impl Widget for Studio {
         }
         true
     }
+    fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String> {
+        if name == "preset" {
+            let model = StudioModel::from_preset(value.unwrap_or("star"))?;
+            self.model = model;
+            self.refit();
+            return Ok(());
+        }
+        let Some(v) = value else {
+            return if PROPERTIES.contains(&name) {
+                Ok(())
+            } else {
+                Err(unknown("property", name, PROPERTIES))
+            };
+        };
+        match name {
+            "robot" => self.model.set_robot(&input::vertices("robot", v)?)?,
+            "obstacle" => self.model.set_obstacle(&input::vertices("obstacle", v)?)?,
+            "theta" => self
+                .model
+                .set_theta_deg(input::number(v).unwrap_or(f64::NAN))?,
+            "at" => self.model.set_at(v)?,
+            "mode" => self.model.set_mode(v)?,
+            "pose" => {
+                let [x, y] = input::pair(v).ok_or_else(|| {
+                    format!("pose \"{v}\" is not accepted; give [x, y] in metres")
+                })?;
+                self.model.set_pose(x, y);
+            }
+            _ => return Err(unknown("property", name, PROPERTIES)),
+        }
+        if name == "robot" || name == "obstacle" {
+            self.refit();
+        }
+        Ok(())
+    }
+    fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, String> {
+        let m = &mut self.model;
+        let x = || arg(name, args, 0);
+        Ok(match name {
+            "next" => m.step_forward(),
+            "prev" => m.step_back(),
+            "step" => m.set_step(x()?.max(0.0) as usize),
+            "brute" => {
+                m.show_brute = x()? != 0.0;
+                true
+            }
+            "yaw" => m.set_yaw_deg(x()?),
+            "elevation" => m.set_elevation_deg(x()?),
+            "pick" => {
+                m.set_pick_index(x()?.max(0.0) as usize);
+                true
+            }
+            "move-vertex" => {
+                let body = if x()? == 0.0 {
+                    Body::Robot
+                } else {
+                    Body::Obstacle
+                };
+                let (k, px, py) = (
+                    arg(name, args, 1)?,
+                    arg(name, args, 2)?,
+                    arg(name, args, 3)?,
+                );
+                m.move_vertex(body, k.max(0.0) as usize, v2(px, py))?
+            }
+            _ => return Err(unknown("action", name, ACTIONS)),
+        })
+    }
+    fn to_screen(&self, _k: usize, x: f64, y: f64) -> (f64, f64) {
+        self.plane.to_screen(x, y)
+    }
+    fn state(&self) -> String {
+        let r = self.model.readout();
+        let list = |v: &[[f64; 2]]| {
+            v.iter()
+                .map(|p| format!("[{},{}]", p[0], p[1]))
+                .collect::<Vec<_>>()
+                .join(",")
+        };
+        format!(
+            "{{\"robot\":[{}],\"obstacle\":[{}],\"theta\":{},\"pose\":[{},{}],\"mode\":\"{}\"}}",
+            list(&r.robot),
+            list(&r.obstacle),
+            r.theta,
+            r.pose[0],
+            r.pose[1],
+            r.mode
+        )
+    }
     fn look(&mut self) -> &mut Look {
         &mut self.look
     }
@@ -188,15 +277,19 @@ impl Widget for Studio {
 
 crate::export_widget!(Studio);
 
-fn body(name: &str) -> Result<Body, JsError> {
-    match name {
-        "robot" => Ok(Body::Robot),
-        "obstacle" => Ok(Body::Obstacle),
-        other => Err(JsError::new(&format!(
-            "body \"{other}\": use robot or obstacle"
-        ))),
-    }
-}
+/// The properties `set` takes, in the order an element applies them.
+pub const PROPERTIES: &[&str] = &["preset", "robot", "obstacle", "theta", "at", "mode", "pose"];
+/// The actions `act` runs (`move-vertex`: body 0 for the robot or 1 for the obstacle, vertex k, world x, y).
+pub const ACTIONS: &[&str] = &[
+    "next",
+    "prev",
+    "step",
+    "brute",
+    "yaw",
+    "elevation",
+    "pick",
+    "move-vertex",
+];
 
 #[wasm_bindgen]
 impl Studio {
@@ -206,126 +299,5 @@ impl Studio {
         StudioModel::from_preset(preset)
             .map(Studio::wrap)
             .map_err(js_err)
-    }
-
-    /// The robot's vertices as JSON `[[x, y], …]` in its own frame, convex and counterclockwise.
-    /// On error the previous robot stays.
-    #[wasm_bindgen(js_name = setRobot)]
-    pub fn set_robot(&mut self, json: &str) -> Result<(), JsError> {
-        let v = input::vertices("robot", json).map_err(js_err)?;
-        self.model.set_robot(&v).map_err(js_err)?;
-        self.refit();
-        Ok(())
-    }
-
-    /// The obstacle's vertices as JSON `[[x, y], …]`, convex and counterclockwise. On error the previous stays.
-    #[wasm_bindgen(js_name = setObstacle)]
-    pub fn set_obstacle(&mut self, json: &str) -> Result<(), JsError> {
-        let v = input::vertices("obstacle", json).map_err(js_err)?;
-        self.model.set_obstacle(&v).map_err(js_err)?;
-        self.refit();
-        Ok(())
-    }
-
-    /// The heading in degrees.
-    #[wasm_bindgen(js_name = setTheta)]
-    pub fn set_theta(&mut self, degrees: f64) -> Result<(), JsError> {
-        self.model.set_theta_deg(degrees).map_err(js_err)
-    }
-
-    /// `star`, `stack` or `gjk`.
-    #[wasm_bindgen(js_name = setMode)]
-    pub fn set_mode(&mut self, mode: &str) -> Result<(), JsError> {
-        self.model.set_mode(mode).map_err(js_err)
-    }
-
-    /// The robot's reference point (metres). False when unchanged or not finite.
-    #[wasm_bindgen(js_name = setPose)]
-    pub fn set_pose(&mut self, x: f64, y: f64) -> bool {
-        self.model.set_pose(x, y)
-    }
-
-    /// `qa` or `qb` (the contacts_f7 preset).
-    #[wasm_bindgen(js_name = setAt)]
-    pub fn set_at(&mut self, at: &str) -> Result<(), JsError> {
-        self.model.set_at(at).map_err(js_err)
-    }
-
-    /// One step forward in the current mode's stepper.
-    #[wasm_bindgen(js_name = next)]
-    pub fn step_forward(&mut self) -> bool {
-        self.model.step_forward()
-    }
-    /// One step back.
-    #[wasm_bindgen(js_name = prev)]
-    pub fn step_back(&mut self) -> bool {
-        self.model.step_back()
-    }
-    /// Set the current mode's stepper.
-    #[wasm_bindgen(js_name = setStep)]
-    pub fn set_step(&mut self, k: f64) -> bool {
-        k.is_finite() && k >= 0.0 && self.model.set_step(k as usize)
-    }
-    /// [value, min, max] of the current mode's stepper.
-    pub fn stepper(&self) -> Vec<f64> {
-        let (a, b, c) = self.model.stepper();
-        vec![a as f64, b as f64, c as f64]
-    }
-    /// Whether the stepper is at its end (play restarts from the start).
-    #[wasm_bindgen(js_name = atEnd)]
-    pub fn at_end(&self) -> bool {
-        self.model.at_end()
-    }
-
-    /// Overlay the brute-force hull of all o_j − r_i.
-    #[wasm_bindgen(js_name = setShowBruteForce)]
-    pub fn set_show_brute_force(&mut self, on: bool) {
-        self.model.show_brute = on;
-    }
-
-    /// The stack view's rotation about the θ axis (degrees).
-    #[wasm_bindgen(js_name = setYaw)]
-    pub fn set_yaw(&mut self, degrees: f64) -> bool {
-        self.model.set_yaw_deg(degrees)
-    }
-    /// The stack view's elevation (degrees, 5…85).
-    #[wasm_bindgen(js_name = setElevation)]
-    pub fn set_elevation(&mut self, degrees: f64) -> bool {
-        self.model.set_elevation_deg(degrees)
-    }
-
-    /// Select picker entry k (0 = the robot's pose, then r1…, then o1…).
-    #[wasm_bindgen(js_name = setPick)]
-    pub fn set_pick(&mut self, k: usize) {
-        self.model.set_pick_index(k);
-    }
-
-    /// Move vertex k of "robot" or "obstacle" to the world point (x, y). A refused edit is an error.
-    #[wasm_bindgen(js_name = moveVertex)]
-    pub fn move_vertex(&mut self, which: &str, k: usize, x: f64, y: f64) -> Result<bool, JsError> {
-        self.model
-            .move_vertex(body(which)?, k, v2(x, y))
-            .map_err(js_err)
-    }
-
-    /// A world point (metres) in plane-canvas CSS pixels: [x, y].
-    #[wasm_bindgen(js_name = worldToScreen)]
-    pub fn world_to_screen(&self, x: f64, y: f64) -> Vec<f64> {
-        let (a, b) = self.plane.to_screen(x, y);
-        vec![a, b]
-    }
-
-    /// The world position of vertex k of "robot" (at its pose) or "obstacle": [x, y].
-    #[wasm_bindgen(js_name = vertexWorld)]
-    pub fn vertex_world(&self, which: &str, k: usize) -> Vec<f64> {
-        let p = self.model.vertex_world(
-            if which == "robot" {
-                Body::Robot
-            } else {
-                Body::Obstacle
-            },
-            k,
-        );
-        vec![p.x, p.y]
     }
 }

@@ -90,6 +90,11 @@ pub struct StudioReadout {
     pub at: Option<&'static str>,
     pub robot: Vec<[f64; 2]>,
     pub obstacle: Vec<[f64; 2]>,
+    /// The robot's vertices at its pose (x, y, θ), in the world.
+    pub placed: Vec<[f64; 2]>,
+    /// The current mode's stepper: [value, min, max], and whether it stands at its end (play restarts then).
+    pub stepper: [usize; 3],
+    pub at_end: bool,
     /// QO(θ) after dropping collinear points.
     pub vertex_count: usize,
     pub vertices: Vec<[f64; 2]>,
@@ -207,6 +212,12 @@ impl StudioModel {
             pose: pt(self.pose),
             at: self.at(),
             robot: self.robot.vertices().iter().map(|&p| pt(p)).collect(),
+            placed: self.placed.vertices().iter().map(|&p| pt(p)).collect(),
+            stepper: {
+                let (a, b, c) = self.stepper();
+                [a, b, c]
+            },
+            at_end: self.at_end(),
             obstacle: self.obstacle.vertices().iter().map(|&p| pt(p)).collect(),
             vertex_count: poly.len(),
             vertices: poly.vertices().iter().map(|&p| pt(p)).collect(),

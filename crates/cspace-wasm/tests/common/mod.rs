@@ -1,5 +1,6 @@
-//! Helpers the browser tests share: a canvas in the document and its pixels.
+//! Helpers the wasm tests share: the handle contract's `set` and `act`, a canvas in the document and its pixels.
 #![allow(dead_code)]
+use cspace_wasm::widget::Widget;
 use wasm_bindgen::JsCast;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -34,4 +35,20 @@ pub fn inked(ctx: &CanvasRenderingContext2d, w: u32) -> f64 {
         .filter(|p| p[0] < 240 || p[1] < 240 || p[2] < 240)
         .count();
     n as f64 / (w * w) as f64
+}
+
+/// Sets one property of a widget from its text, as an attribute would.
+pub fn set(w: &mut impl Widget, name: &str, value: &str) -> Result<(), String> {
+    w.set(name, Some(value))
+}
+
+/// Runs one named action of a widget.
+pub fn act(w: &mut impl Widget, name: &str, args: &[f64]) -> Result<bool, String> {
+    w.act(name, args)
+}
+
+/// A point of canvas k's world in CSS pixels, as a pair.
+pub fn screen(w: &impl Widget, k: usize, x: f64, y: f64) -> [f64; 2] {
+    let (a, b) = w.to_screen(k, x, y);
+    [a, b]
 }
