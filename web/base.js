@@ -15,6 +15,23 @@ export function h(tag, attrs = {}, ...children) {
   return el;
 }
 
+/** Properties that read the readout and set the attribute of the same name (strings as they are, anything else as
+ * JSON): `reflect(Cls, { theta: 'theta', theta1: (r) => r.q[0] })`. Setting validates, like the attribute. */
+export function reflect(cls, props) {
+  for (const [name, read] of Object.entries(props)) {
+    Object.defineProperty(cls.prototype, name, {
+      configurable: true,
+      get() {
+        const r = this._readout;
+        return r ? (typeof read === 'function' ? read(r, this) : r[read] ?? null) : null;
+      },
+      set(v) {
+        this.setAttribute(name, typeof v === 'string' ? v : JSON.stringify(v));
+      },
+    });
+  }
+}
+
 /** Formats a number for readouts. */
 export function fmt(x, digits = 2) {
   if (x == null || Number.isNaN(x)) return '—';

@@ -1,7 +1,7 @@
 // <disc-doorway>: Choset's figure 3.5 with numbers. A 4 × 5 m room with a 0.6 m doorway, one crate, three discs;
 // the grown map (C-obstacle) for the selected disc, the shortest path when there is one, the free components when
 // there is not. Every number and every shape comes from the wasm core; this file only wires events and words.
-import { CspaceElement, h, fmt } from './base.js';
+import { CspaceElement, h, fmt, reflect } from './base.js';
 
 const DISCS = ['point', 'rusty', 'custom'];
 const ITEMS = ['crate', 'start', 'goal'];
@@ -63,18 +63,6 @@ export class DiscDoorway extends CspaceElement {
     this.wire();
   }
 
-  get radius() {
-    return this._readout?.radius;
-  }
-  set radius(v) {
-    this.setAttribute('radius', String(v));
-  }
-  get disc() {
-    return this._readout?.disc;
-  }
-  set disc(v) {
-    this.setAttribute('disc', String(v));
-  }
 
   /** Sets your radius from a control; out-of-range input shows the error and keeps the state. */
   setRadiusFromControl(value) {
@@ -147,3 +135,4 @@ export class DiscDoorway extends CspaceElement {
     this.legend.hidden = r.freeComponents < 2;
   }
 }
+reflect(DiscDoorway, { radius: 'radius', disc: 'disc' });

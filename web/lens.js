@@ -4,7 +4,7 @@
 //
 // <cspace-predict for="lens" theta2="10">: a prediction exercise. The reader types a guess, presses Reveal, and the
 // named Lens is set to θ2 and its readout (computed by the core) is shown beside the guess.
-import { CspaceElement, h, fmt } from './base.js';
+import { CspaceElement, h, fmt, reflect } from './base.js';
 
 /** A number for the readout; values that round to zero print without a minus sign. */
 const num = (x, d) => (x == null || Number.isNaN(x) ? '—' : fmt(Math.abs(x) < 0.5 * 10 ** -d ? 0 : x, d));
@@ -59,36 +59,12 @@ export class JacobianLens extends CspaceElement {
     this.wire();
   }
 
-  get theta1() {
-    return this._readout?.q[0];
-  }
-  set theta1(v) {
-    this.setAttribute('theta1', String(v));
-  }
-  get theta2() {
-    return this._readout?.q[1];
-  }
-  set theta2(v) {
-    this.setAttribute('theta2', String(v));
-  }
-  get lengths() {
-    return this._readout?.lengths;
-  }
-  set lengths(v) {
-    this.setAttribute('lengths', Array.isArray(v) ? JSON.stringify(v) : String(v));
-  }
   get transpose() {
     return Boolean(this._readout?.transpose);
   }
   set transpose(on) {
     if (on) this.setAttribute('transpose', '');
     else this.removeAttribute('transpose');
-  }
-  get qdot() {
-    return this._readout?.qdot;
-  }
-  set qdot(v) {
-    this.setAttribute('qdot', Array.isArray(v) ? JSON.stringify(v) : String(v));
   }
 
   /** Where the head of the force arrow is on the workspace canvas (CSS pixels). */
@@ -149,6 +125,7 @@ export class JacobianLens extends CspaceElement {
       h('p', { class: 'cs-lens-status', 'data-state': state, text: r.status.charAt(0).toUpperCase() + r.status.slice(1) + '.' }));
   }
 }
+reflect(JacobianLens, { theta1: (r) => r.q[0], theta2: (r) => r.q[1], lengths: 'lengths', qdot: 'qdot' });
 
 /** A prediction exercise tied to a Jacobian Lens: guess, reveal, compare. */
 export class CspacePredict extends HTMLElement {

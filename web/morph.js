@@ -1,6 +1,6 @@
 // <cspace-morph>: the C-Space Morph. A workspace with Reach and its obstacles beside the torus chart of joint
 // angles; drag an obstacle and its C-obstacle changes on every pointer move. All geometry runs in wasm.
-import { CspaceElement, h, fmt } from './base.js';
+import { CspaceElement, h, fmt, reflect } from './base.js';
 
 const deg = (x) => `${fmt(x, 0)}°`;
 
@@ -64,24 +64,6 @@ export class CspaceMorph extends CspaceElement {
     this.layoutAndPaint();
   }
 
-  get thickness() {
-    return this._readout?.thickness;
-  }
-  set thickness(v) {
-    this.setAttribute('thickness', String(v));
-  }
-  get resolution() {
-    return this._readout?.resolutionDeg;
-  }
-  set resolution(v) {
-    this.setAttribute('resolution', String(v));
-  }
-  get preset() {
-    return this.getAttribute('preset');
-  }
-  set preset(v) {
-    this.setAttribute('preset', v);
-  }
 
   get canvases() {
     return [this.ws, this.chart];
@@ -152,3 +134,4 @@ export class CspaceMorph extends CspaceElement {
     this.readoutBox.replaceChildren(...lines.map((t) => h('p', { text: t })));
   }
 }
+reflect(CspaceMorph, { thickness: 'thickness', resolution: 'resolutionDeg', preset: (r, el) => el.getAttribute('preset') });

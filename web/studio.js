@@ -1,7 +1,7 @@
 // <minkowski-studio>: the Minkowski Studio. A convex robot and a convex obstacle; the C-obstacle QO(θ) built by the
 // star algorithm one merge step at a time, the exact SE(2) slices stacked along θ, and GJK on the Minkowski
 // difference with its certificate; a live table of the Type A / Type B contacts. All geometry runs in wasm.
-import { CspaceElement, h, fmt } from './base.js';
+import { CspaceElement, h, fmt, reflect } from './base.js';
 
 const MODES = [
   ['star', 'Star algorithm'],
@@ -100,42 +100,6 @@ export class MinkowskiStudio extends CspaceElement {
   }
 
   // Properties reflect the current state; setting one sets its attribute (which validates).
-  get robot() {
-    return this._readout?.robot ?? null;
-  }
-  set robot(v) {
-    this.setAttribute('robot', typeof v === 'string' ? v : JSON.stringify(v));
-  }
-  get obstacle() {
-    return this._readout?.obstacle ?? null;
-  }
-  set obstacle(v) {
-    this.setAttribute('obstacle', typeof v === 'string' ? v : JSON.stringify(v));
-  }
-  get theta() {
-    return this._readout?.theta ?? null;
-  }
-  set theta(v) {
-    this.setAttribute('theta', String(v));
-  }
-  get mode() {
-    return this._readout?.mode ?? null;
-  }
-  set mode(v) {
-    this.setAttribute('mode', String(v));
-  }
-  get preset() {
-    return this._readout?.preset ?? null;
-  }
-  set preset(v) {
-    this.setAttribute('preset', String(v));
-  }
-  get at() {
-    return this._readout?.at ?? null;
-  }
-  set at(v) {
-    this.setAttribute('at', String(v));
-  }
   /** The robot's reference point [x, y] in metres. */
   get pose() {
     return this._readout?.pose ?? null;
@@ -281,3 +245,4 @@ export class MinkowskiStudio extends CspaceElement {
     }
   }
 }
+reflect(MinkowskiStudio, { robot: 'robot', obstacle: 'obstacle', theta: 'theta', mode: 'mode', preset: 'preset', at: 'at' });

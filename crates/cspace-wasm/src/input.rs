@@ -88,33 +88,28 @@ mod tests {
 
     #[test]
     fn parsers_accept_what_they_say_and_nothing_else() {
-        assert_eq!(number(" 45 "), Some(45.0));
-        assert_eq!(number("NaN"), None);
-        assert_eq!(number(""), None);
-        assert_eq!(pair("[1, 0.8]"), Some([1.0, 0.8]));
-        assert_eq!(pair("[1]"), None);
-        assert_eq!(pair("[1,2,3]"), None);
-        assert!(vertices("robot", "[[0,0],[1,0],[0,1]]").unwrap().len() == 3);
-        assert!(vertices("robot", "{")
-            .unwrap_err()
-            .contains("not valid JSON"));
-        assert!(vertices("robot", "[1,2]")
-            .unwrap_err()
-            .contains("number pairs"));
-        assert!(vertices("robot", "[[0,0],[1,0],[NaN,1]]")
-            .unwrap_err()
-            .contains("not valid JSON"));
-        assert!(vertices("robot", "[[\"a\",\"b\"],[1,0],[0,1]]")
-            .unwrap_err()
-            .contains("number pairs"));
         assert_eq!(
-            vertices("robot", " [ [0.1, -2e-3] , [1e2,0] ] ").unwrap(),
-            vec![[0.1, -0.002], [100.0, 0.0]]
+            (number(" 45 "), number("NaN"), number("")),
+            (Some(45.0), None, None)
         );
+        assert_eq!(
+            (pair("[1, 0.8]"), pair("[1]"), pair("[1,2,3]")),
+            (Some([1.0, 0.8]), None, None)
+        );
+        let ok = vertices("robot", " [ [0.1, -2e-3] , [1e2,0] ] ").unwrap();
+        assert_eq!(ok, vec![[0.1, -0.002], [100.0, 0.0]]);
         assert_eq!(vertices("robot", "[]").unwrap(), Vec::<[f64; 2]>::new());
-        assert!(vertices("robot", "[[1,2,3]]")
-            .unwrap_err()
-            .contains("number pairs"));
+        let refusals = [
+            ("{", "not valid JSON"),
+            ("[[0,0],[1,0],[NaN,1]]", "not valid JSON"),
+            ("[1,2]", "number pairs"),
+            ("[[\"a\",\"b\"],[1,0],[0,1]]", "number pairs"),
+            ("[[1,2,3]]", "number pairs"),
+        ];
+        for (text, words) in refusals {
+            let e = vertices("robot", text).unwrap_err();
+            assert!(e.contains(words) && e.starts_with("robot"), "{text}: {e}");
+        }
         assert_eq!(flag("transpose", Some("")), Ok(true));
         assert_eq!(flag("transpose", Some("False")), Ok(false));
         assert!(flag("transpose", Some("yes")).is_err());

@@ -48,11 +48,9 @@ impl Look {
     }
 }
 
-/// What every widget does; [`export_widget!`] turns it into the shared `#[wasm_bindgen]` methods.
+/// What every widget does; [`export_widget!`] turns it into the shared `#[wasm_bindgen]` methods. A handle also
+/// has a field `model` whose `readout()` is the widget's readout, and a field `look` of type [`Look`].
 pub trait Widget {
-    type Readout: Serialize;
-    /// The readout of the current state.
-    fn readout(&self) -> Self::Readout;
     /// CSS sizes of the canvases, in order.
     fn resize(&mut self, sizes: &[(f64, f64)]);
     /// Paints canvas k.
@@ -89,8 +87,23 @@ pub trait Widget {
     fn to_screen(&self, k: usize, x: f64, y: f64) -> (f64, f64);
     /// The state a permalink carries: a JSON object of property names and values that [`Widget::set`] takes back.
     fn state(&self) -> String;
-    /// The widget's look (palette, focus, dpr).
-    fn look(&mut self) -> &mut Look;
+}
+
+impl Look {
+    /// A pen on a surface for one canvas: the frame begun on the palette's background.
+    pub fn pen<'a>(
+        &'a self,
+        s: &'a mut dyn Surface,
+        view: crate::draw::View,
+    ) -> crate::draw::Pen<'a> {
+        crate::draw::Pen::begin(s, view, &self.palette, self.focus)
+    }
+}
+
+/// The CSS size of canvas k (at least 1 × 1), or `default` when the element sent none.
+pub fn size(sizes: &[(f64, f64)], k: usize, default: (f64, f64)) -> (f64, f64) {
+    let (w, h) = sizes.get(k).copied().unwrap_or(default);
+    (w.max(1.0), h.max(1.0))
 }
 
 /// The error for a property or action a widget does not have.
@@ -156,7 +169,7 @@ macro_rules! export_widget {
         impl $t {
             /// The readout as a plain object (camelCase keys; missing values are null).
             pub fn readout(&self) -> Result<wasm_bindgen::JsValue, wasm_bindgen::JsError> {
-                $crate::widget::to_js(&$crate::widget::Widget::readout(self))
+                $crate::widget::to_js(&self.model.readout())
             }
             /// CSS sizes `[w0, h0, w1, h1, …]` of the canvases and the device pixel ratio.
             pub fn resize(&mut self, sizes: &[f64], dpr: f64) {
@@ -164,7 +177,7 @@ macro_rules! export_widget {
                     .chunks(2)
                     .map(|c| (c[0], *c.get(1).unwrap_or(&c[0])))
                     .collect();
-                $crate::widget::Widget::look(self).dpr = $crate::draw::canvas::sane_dpr(dpr);
+                self.look.dpr = $crate::draw::canvas::sane_dpr(dpr);
                 $crate::widget::Widget::resize(self, &pairs);
             }
             /// Paints canvas k.
@@ -174,7 +187,7 @@ macro_rules! export_widget {
                 k: usize,
                 ctx: &web_sys::CanvasRenderingContext2d,
             ) -> Result<(), wasm_bindgen::JsError> {
-                let mut look = core::mem::take($crate::widget::Widget::look(self));
+                let mut look = core::mem::take(&mut self.look);
                 if look.offscreen.len() <= k {
                     look.offscreen.resize_with(k + 1, Default::default);
                 }
@@ -184,7 +197,7 @@ macro_rules! export_widget {
                 $crate::widget::Widget::paint(self, k, &mut s, &look);
                 let done = s.finish();
                 look.offscreen[k] = off;
-                *$crate::widget::Widget::look(self) = look;
+                self.look = look;
                 done
             }
             /// The pointer went down on canvas k: what it grabbed, or "none".
@@ -228,7 +241,7 @@ macro_rules! export_widget {
             /// Mute every role but one: "cobstacle", "robot", "obstacle", or "" for none.
             #[wasm_bindgen(js_name = setTermFocus)]
             pub fn set_term_focus(&mut self, role: &str) {
-                $crate::widget::Widget::look(self).focus = $crate::draw::Focus::from_role(role);
+                self.look.focus = $crate::draw::Focus::from_role(role);
             }
             /// One property from its attribute text (`undefined`: its default); a bad value throws why.
             pub fn set(
@@ -256,7 +269,7 @@ macro_rules! export_widget {
             #[wasm_bindgen(js_name = setColour)]
             pub fn set_colour(&mut self, property: &str, css: &str) -> bool {
                 match $crate::draw::Rgba::parse(css) {
-                    Some(c) => $crate::widget::Widget::look(self).palette.set(property, c),
+                    Some(c) => self.look.palette.set(property, c),
                     None => false,
                 }
             }

@@ -69,35 +69,36 @@ pub fn applicable_contacts(
     obstacle: &ConvexPolygon,
 ) -> Vec<ContactKind> {
     let r = robot.transformed(0.0, 0.0, theta);
-    let (nr, nw) = (r.len(), obstacle.len());
     let mut out = Vec::new();
-    for i in 0..nr {
-        let n = r.normal(i);
-        for j in 0..nw {
-            let o = obstacle.vertex(j);
-            let (prev, next) = (obstacle.vertex(j + nw - 1), obstacle.vertex(j + 1));
-            if (prev - o).dot(&n) >= 0.0 && (next - o).dot(&n) >= 0.0 {
-                out.push(ContactKind::A {
+    for i in 0..r.len() {
+        out.extend(
+            (0..obstacle.len())
+                .filter(|&j| faces(obstacle, j, r.normal(i)))
+                .map(|j| ContactKind::A {
                     robot_edge: i,
                     obstacle_vertex: j,
-                });
-            }
-        }
+                }),
+        );
     }
-    for j in 0..nw {
-        let n = obstacle.normal(j);
-        for i in 0..nr {
-            let v = r.vertex(i);
-            let (prev, next) = (r.vertex(i + nr - 1), r.vertex(i + 1));
-            if (prev - v).dot(&n) >= 0.0 && (next - v).dot(&n) >= 0.0 {
-                out.push(ContactKind::B {
+    for j in 0..obstacle.len() {
+        out.extend(
+            (0..r.len())
+                .filter(|&i| faces(&r, i, obstacle.normal(j)))
+                .map(|i| ContactKind::B {
                     obstacle_edge: j,
                     robot_vertex: i,
-                });
-            }
-        }
+                }),
+        );
     }
     out
+}
+
+/// Whether vertex k of a polygon can touch an edge of normal n: both its edges turn away from n, so the vertex is
+/// extreme along −n (App. F.2, the applicability condition).
+fn faces(poly: &ConvexPolygon, k: usize, n: crate::Vec2) -> bool {
+    let v = poly.vertex(k);
+    let (prev, next) = (poly.vertex(k + poly.len() - 1), poly.vertex(k + 1));
+    (prev - v).dot(&n) >= 0.0 && (next - v).dot(&n) >= 0.0
 }
 
 /// f^R_ij(q) = n^R_i(θ)·(o_j − r_i(q)) (F.4) or f^W_ij(q) = n^W_j·(r_i(q) − o_j) (F.6), robot at pose (x, y, θ).

@@ -5,10 +5,9 @@ use wasm_bindgen::prelude::*;
 
 use super::model::{Disc, DoorwayModel, Item};
 use super::paint;
-use super::readout::RoomReadout;
-use crate::draw::{Pen, Surface, View};
+use crate::draw::{Surface, View};
 use crate::input;
-use crate::widget::{arg, arrow, cycle, unknown, Look, Widget};
+use crate::widget::{arg, arrow, cycle, size, unknown, Look, Widget};
 
 /// The doorway handle.
 #[wasm_bindgen]
@@ -26,10 +25,6 @@ impl Default for Doorway {
 }
 
 impl Doorway {
-    /// The model (native tests use it).
-    pub fn model(&self) -> &DoorwayModel {
-        &self.model
-    }
     fn slack(&self) -> f64 {
         6.0 / self.view.scale()
     }
@@ -52,17 +47,12 @@ impl Doorway {
 }
 
 impl Widget for Doorway {
-    type Readout = RoomReadout;
-    fn readout(&self) -> RoomReadout {
-        self.model.readout()
-    }
     fn resize(&mut self, sizes: &[(f64, f64)]) {
-        let (w, h) = sizes.first().copied().unwrap_or((400.0, 500.0));
+        let (w, h) = size(sizes, 0, (400.0, 500.0));
         self.fit(w, h);
     }
     fn paint(&mut self, _k: usize, s: &mut dyn Surface, look: &Look) {
-        let mut pen = Pen::begin(s, self.view, &look.palette, look.focus);
-        paint::room(&self.model, &mut pen, &mut self.pixels);
+        paint::room(&self.model, &mut look.pen(s, self.view), &mut self.pixels);
     }
     fn pointer_down(&mut self, _k: usize, x: f64, y: f64) -> &'static str {
         let (p, s) = (self.world(x, y), self.slack());
@@ -158,9 +148,6 @@ impl Widget for Doorway {
             p(Item::Start),
             p(Item::Goal)
         )
-    }
-    fn look(&mut self) -> &mut Look {
-        &mut self.look
     }
 }
 

@@ -13,30 +13,19 @@ pub fn metre_grid(pen: &mut Pen, step: f64, heavy_axes: bool) {
     let (x0, y1) = v.to_world(0.0, 0.0);
     let (x1, y0) = v.to_world(v.w, v.h);
     let st = Stroke::new(pen.pal.grid, 1.0).butt();
-    let width = |g: f64| if heavy_axes && g == 0.0 { 1.6 } else { 1.0 };
-    let mut g = (x0 / step).floor() * step;
-    while g <= x1 + 1e-9 {
-        pen.seg(
-            v2(g, y0),
-            v2(g, y1),
-            Stroke {
-                width: width(g),
-                ..st
-            },
-        );
-        g += step;
-    }
-    let mut g = (y0 / step).floor() * step;
-    while g <= y1 + 1e-9 {
-        pen.seg(
-            v2(x0, g),
-            v2(x1, g),
-            Stroke {
-                width: width(g),
-                ..st
-            },
-        );
-        g += step;
+    // Vertical lines at x = g, then horizontal ones at y = g.
+    for (lo, hi, vertical) in [(x0, x1, true), (y0, y1, false)] {
+        let mut g = (lo / step).floor() * step;
+        while g <= hi + 1e-9 {
+            let (a, b) = if vertical {
+                (v2(g, y0), v2(g, y1))
+            } else {
+                (v2(x0, g), v2(x1, g))
+            };
+            let width = if heavy_axes && g == 0.0 { 1.6 } else { 1.0 };
+            pen.seg(a, b, Stroke { width, ..st });
+            g += step;
+        }
     }
 }
 

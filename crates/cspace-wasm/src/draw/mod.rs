@@ -17,4 +17,4 @@ pub use palette::{Palette, Rgba};
 pub use pen::{Focus, Pen};
 pub use surface::{Align, Font, Stroke, Surface, TextStyle};
 pub use text::{fmt_num, trim_num};
-pub use view::{Chart, Oblique, View};
+pub use view::{ArmViews, Chart, Oblique, View};

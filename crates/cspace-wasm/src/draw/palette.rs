@@ -71,20 +71,22 @@ impl Rgba {
     }
     /// WCAG relative luminance (alpha ignored).
     pub fn luminance(self) -> f64 {
-        let ch = |v: u8| {
-            let v = v as f64 / 255.0;
-            if v <= 0.04045 {
-                v / 12.92
-            } else {
-                libm::pow((v + 0.055) / 1.055, 2.4)
-            }
-        };
-        0.2126 * ch(self.0) + 0.7152 * ch(self.1) + 0.0722 * ch(self.2)
+        0.2126 * linear(self.0) + 0.7152 * linear(self.1) + 0.0722 * linear(self.2)
     }
     /// WCAG contrast ratio of two colours (1 … 21).
     pub fn contrast(self, other: Rgba) -> f64 {
         let (a, b) = (self.luminance(), other.luminance());
         (a.max(b) + 0.05) / (a.min(b) + 0.05)
+    }
+}
+
+/// An sRGB channel byte in linear light (IEC 61966-2-1).
+pub fn linear(v: u8) -> f64 {
+    let v = v as f64 / 255.0;
+    if v <= 0.04045 {
+        v / 12.92
+    } else {
+        libm::pow((v + 0.055) / 1.055, 2.4)
     }
 }
 
@@ -243,14 +245,6 @@ mod tests {
     ];
 
     fn simulate(c: Rgba, m: [[f64; 3]; 3]) -> Rgba {
-        let lin = |v: u8| {
-            let v = v as f64 / 255.0;
-            if v <= 0.04045 {
-                v / 12.92
-            } else {
-                libm::pow((v + 0.055) / 1.055, 2.4)
-            }
-        };
         let gam = |v: f64| {
             let v = v.clamp(0.0, 1.0);
             let g = if v <= 0.0031308 {
@@ -260,7 +254,7 @@ mod tests {
             };
             (g * 255.0).round() as u8
         };
-        let rgb = [lin(c.0), lin(c.1), lin(c.2)];
+        let rgb = [linear(c.0), linear(c.1), linear(c.2)];
         let row = |r: usize| gam(m[r][0] * rgb[0] + m[r][1] * rgb[1] + m[r][2] * rgb[2]);
         Rgba(row(0), row(1), row(2), 0xff)
     }

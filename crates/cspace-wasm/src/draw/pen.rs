@@ -204,6 +204,30 @@ impl<'a> Pen<'a> {
         };
         self.labels.set(&mut *self.s, &l)
     }
+    /// A caption along the bottom left, in the muted ink: the scale, or what the picture shows.
+    pub fn caption(&mut self, t: &str) {
+        let (muted, h) = (self.pal.muted, self.view.h);
+        self.label(t, Font::new(12.0), muted, &[(8.0, h - 8.0, Align::Left)]);
+    }
+    /// A filled square of half-size r pixels at a CSS-pixel point.
+    pub fn square_px(&mut self, x: f64, y: f64, r: f64, c: Rgba) {
+        self.trace_px(
+            &[
+                (x - r, y - r),
+                (x + r, y - r),
+                (x + r, y + r),
+                (x - r, y + r),
+            ],
+            true,
+        );
+        self.s.fill(c, false);
+    }
+    /// An arm's base: a square in ink.
+    pub fn base(&mut self, p: Vec2) {
+        let (x, y) = self.px(p);
+        self.square_px(x, y, 6.0, self.pal.ink);
+        self.labels.keep_clear(x, y, 7.0);
+    }
     /// A label beside a world point: to its upper right, else lower right, upper left, lower left.
     pub fn label_near(&mut self, p: Vec2, t: &str, font: Font, c: Rgba) -> [f64; 4] {
         let (x, y) = self.px(p);

@@ -34,6 +34,11 @@ impl View {
             self.h / 2.0 - (y - self.cy) * s,
         )
     }
+    /// A CSS-pixel point in the world.
+    pub fn world(&self, px: f64, py: f64) -> Vec2 {
+        let (x, y) = self.to_world(px, py);
+        v2(x, y)
+    }
     pub fn to_world(&self, px: f64, py: f64) -> (f64, f64) {
         let s = self.scale();
         (
@@ -65,6 +70,10 @@ impl Chart {
             size,
         }
     }
+    /// The chart's canvas as a pixel window (its world is the canvas itself).
+    pub fn canvas(&self) -> View {
+        View::new(self.w, self.h, 0.0, 0.0, 1.0)
+    }
     /// Degrees → CSS pixels.
     pub fn to_screen(&self, d1: f64, d2: f64) -> (f64, f64) {
         (
@@ -80,6 +89,40 @@ impl Chart {
             return None;
         }
         Some((u * 360.0 - 180.0, 180.0 - v * 360.0))
+    }
+}
+
+/// The two canvases of an arm widget: a workspace window about the base and a torus chart.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmViews {
+    pub ws: View,
+    pub chart: Chart,
+}
+
+impl ArmViews {
+    /// A workspace showing the disc of radius `half` about the base, beside a chart.
+    pub fn new(half: f64) -> ArmViews {
+        ArmViews {
+            ws: View::new(300.0, 300.0, 0.0, 0.0, half),
+            chart: Chart::new(300.0, 300.0),
+        }
+    }
+    /// New canvas sizes (CSS pixels), the workspace still showing `half` metres about the base.
+    pub fn resize(&mut self, ws: (f64, f64), chart: (f64, f64), half: f64) {
+        self.ws = View::new(ws.0, ws.1, 0.0, 0.0, half);
+        self.chart = Chart::new(chart.0, chart.1);
+    }
+    /// The same canvases showing `half` metres.
+    pub fn refit(&mut self, half: f64) {
+        self.ws = View::new(self.ws.w, self.ws.h, 0.0, 0.0, half);
+    }
+    /// A point of canvas k's world (0: metres; 1: degrees on the chart) in CSS pixels.
+    pub fn to_screen(&self, k: usize, x: f64, y: f64) -> (f64, f64) {
+        if k == 0 {
+            self.ws.to_screen(x, y)
+        } else {
+            self.chart.to_screen(x, y)
+        }
     }
 }
 

@@ -1,22 +1,19 @@
 //! The Lens's `#[wasm_bindgen]` handle: the model, the workspace window, the chart and the look. Canvas 0 is the
 //! workspace, canvas 1 the chart; the shared methods come from [`crate::export_widget!`].
 use cspace::math::rad;
-use cspace::v2;
 use wasm_bindgen::prelude::*;
 
 use super::model::{chart_q, LensGrab, LensModel};
 use super::paint;
-use super::readout::LensReadout;
-use crate::draw::{Chart, Pen, Surface, View};
+use crate::draw::{ArmViews, Surface};
 use crate::input;
-use crate::widget::{arg, arrow, unknown, Look, Widget};
+use crate::widget::{arg, arrow, size, unknown, Look, Widget};
 
 /// The Jacobian Lens handle.
 #[wasm_bindgen]
 pub struct Lens {
     model: LensModel,
-    ws: View,
-    chart: Chart,
+    v: ArmViews,
     look: Look,
 }
 
@@ -29,43 +26,47 @@ impl Default for Lens {
 }
 
 impl Lens {
-    /// The model (native tests use it).
-    pub fn model(&self) -> &LensModel {
-        &self.model
-    }
-    fn fit_view(&mut self, w: f64, h: f64) {
-        let reach = self.model.arm().reach();
-        self.ws = View::new(w, h, 0.0, 0.0, reach * 1.25);
+    /// The workspace shows a quarter more than the reach about the base.
+    fn half(&self) -> f64 {
+        self.model.arm().reach() * 1.25
     }
     /// A few pixels, in metres.
     fn slack(&self) -> f64 {
-        8.0 / self.ws.scale()
+        8.0 / self.v.ws.scale()
     }
     fn world(&self, x: f64, y: f64) -> cspace::Vec2 {
-        let (wx, wy) = self.ws.to_world(x, y);
-        v2(wx, wy)
+        self.v.ws.world(x, y)
+    }
+    /// q from a chart point, clamped to the chart square (drags may leave it).
+    fn chart_drag(&mut self, x: f64, y: f64) -> bool {
+        let c = self.v.chart;
+        let (px, py) = (
+            x.max(c.left).min(c.left + c.size),
+            y.max(c.top).min(c.top + c.size),
+        );
+        c.to_deg(px, py)
+            .map(|(a, b)| self.model.set_q(chart_q(a, b)))
+            .is_some()
     }
 }
 
 impl Widget for Lens {
-    type Readout = LensReadout;
-    fn readout(&self) -> LensReadout {
-        self.model.readout()
-    }
     fn resize(&mut self, sizes: &[(f64, f64)]) {
-        let ws = sizes.first().copied().unwrap_or((300.0, 300.0));
-        let ch = sizes.get(1).copied().unwrap_or((200.0, 200.0));
-        self.fit_view(ws.0.max(1.0), ws.1.max(1.0));
-        self.chart = Chart::new(ch.0.max(1.0), ch.1.max(1.0));
+        let half = self.half();
+        self.v.resize(
+            size(sizes, 0, (300.0, 300.0)),
+            size(sizes, 1, (200.0, 200.0)),
+            half,
+        );
     }
     fn paint(&mut self, k: usize, s: &mut dyn Surface, look: &Look) {
-        if k == WORKSPACE {
-            let mut pen = Pen::begin(s, self.ws, &look.palette, look.focus);
-            paint::workspace(&self.model, &mut pen);
-        } else {
-            let view = View::new(self.chart.w, self.chart.h, 0.0, 0.0, 1.0);
-            let mut pen = Pen::begin(s, view, &look.palette, look.focus);
-            paint::chart(&self.model, &self.chart, &mut pen);
+        match k {
+            WORKSPACE => paint::workspace(&self.model, &mut look.pen(s, self.v.ws)),
+            _ => paint::chart(
+                &self.model,
+                &self.v.chart,
+                &mut look.pen(s, self.v.chart.canvas()),
+            ),
         }
     }
     fn pointer_down(&mut self, k: usize, x: f64, y: f64) -> &'static str {
@@ -73,14 +74,12 @@ impl Widget for Lens {
             let (p, slack) = (self.world(x, y), self.slack());
             return self.model.down(p, slack).name();
         }
-        match self.chart.to_deg(x, y) {
-            Some((a, b)) => {
-                self.model.grab = LensGrab::Chart;
-                self.model.set_q(chart_q(a, b));
-                "configuration"
-            }
-            None => "none",
-        }
+        let Some((a, b)) = self.v.chart.to_deg(x, y) else {
+            return "none";
+        };
+        self.model.grab = LensGrab::Chart;
+        self.model.set_q(chart_q(a, b));
+        "configuration"
     }
     fn pointer_move(&mut self, k: usize, x: f64, y: f64) -> Result<bool, String> {
         match self.model.grab {
@@ -94,18 +93,7 @@ impl Widget for Lens {
                 self.model.hover = over;
                 Ok(changed)
             }
-            LensGrab::Chart => {
-                let c = self.chart;
-                let px = x.max(c.left).min(c.left + c.size);
-                let py = y.max(c.top).min(c.top + c.size);
-                Ok(match c.to_deg(px, py) {
-                    Some((a, b)) => {
-                        self.model.set_q(chart_q(a, b));
-                        true
-                    }
-                    None => false,
-                })
-            }
+            LensGrab::Chart => Ok(self.chart_drag(x, y)),
             _ => Ok(self.model.drag(self.world(x, y))),
         }
     }
@@ -134,8 +122,8 @@ impl Widget for Lens {
         match (name, value) {
             ("lengths", v) => {
                 m.set_lengths_text(v.unwrap_or("[1, 1]"))?;
-                let (w, h) = (self.ws.w, self.ws.h);
-                self.fit_view(w, h);
+                let half = self.half();
+                self.v.refit(half);
             }
             ("theta1", Some(v)) => m.set_theta_text(0, v)?,
             ("theta2", Some(v)) => m.set_theta_text(1, v)?,
@@ -169,11 +157,7 @@ impl Widget for Lens {
         Ok(true)
     }
     fn to_screen(&self, k: usize, x: f64, y: f64) -> (f64, f64) {
-        if k == WORKSPACE {
-            self.ws.to_screen(x, y)
-        } else {
-            self.chart.to_screen(x, y)
-        }
+        self.v.to_screen(k, x, y)
     }
     fn state(&self) -> String {
         let r = self.model.readout();
@@ -181,9 +165,6 @@ impl Widget for Lens {
             "{{\"lengths\":[{},{}],\"q\":[{},{}],\"transpose\":{},\"force-angle\":{},\"qdot\":[{},{}]}}",
             r.lengths[0], r.lengths[1], r.q[0], r.q[1], r.transpose, r.force_angle_deg, r.qdot[0], r.qdot[1]
         )
-    }
-    fn look(&mut self) -> &mut Look {
-        &mut self.look
     }
 }
 
@@ -205,13 +186,12 @@ impl Lens {
     /// A Lens on the `jacobian` preset: L1 = L2 = 1 at q = (45°, 90°).
     #[wasm_bindgen(constructor)]
     pub fn new() -> Lens {
-        let mut l = Lens {
-            model: LensModel::new(),
-            ws: View::new(300.0, 300.0, 0.0, 0.0, 2.0),
-            chart: Chart::new(200.0, 200.0),
+        let model = LensModel::new();
+        let half = model.arm().reach() * 1.25;
+        Lens {
+            model,
+            v: ArmViews::new(half),
             look: Look::new(2),
-        };
-        l.fit_view(300.0, 300.0);
-        l
+        }
     }
 }

@@ -9,3 +9,6 @@ pub mod readout;
 pub use handle::Lens;
 pub use model::{chart_q, LensGrab, LensModel};
 pub use readout::LensReadout;
+
+#[cfg(test)]
+mod tests;

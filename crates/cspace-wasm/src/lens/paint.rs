@@ -129,17 +129,7 @@ fn arm(m: &LensModel, pen: &mut Pen) {
         let (x, y) = pen.px(p);
         pen.labels.keep_clear(x, y, r + 1.0);
     }
-    let (cx, cy) = pen.px(base);
-    pen.trace_px(
-        &[
-            (cx - 6.0, cy - 6.0),
-            (cx + 6.0, cy - 6.0),
-            (cx + 6.0, cy + 6.0),
-            (cx - 6.0, cy + 6.0),
-        ],
-        true,
-    );
-    pen.s.fill(pen.pal.ink, false);
+    pen.base(base);
 }
 
 /// The columns of J at the tip (what each joint alone does at 1 rad/s) and the tip velocity ẋ = J q̇; a column that
@@ -287,13 +277,7 @@ fn status(m: &LensModel, pen: &mut Pen, step: f64) {
     if m.transpose {
         legend.push_str(&format!(" · force: 1 N drawn as {:.2} m", m.force_scale()));
     }
-    let (muted, h) = (pen.pal.muted, pen.view.h);
-    pen.label(
-        &legend,
-        Font::new(12.0),
-        muted,
-        &[(10.0, h - 10.0, Align::Left)],
-    );
+    pen.caption(&legend);
 }
 
 /// The chart: bands shaded by how near each θ2 is to singular, the frame, the singular lines and q.

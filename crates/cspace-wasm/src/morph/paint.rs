@@ -15,15 +15,7 @@ pub fn workspace(m: &MorphModel, pen: &mut Pen) {
     obstacles(m, pen);
     arm(m, pen);
     pen.role(Focus::All);
-    let (muted, h) = (pen.pal.muted, pen.view.h);
-    pen.text_px(
-        "grid: 0.5 m",
-        8.0,
-        h - 8.0,
-        Font::new(12.0),
-        muted,
-        Align::Left,
-    );
+    pen.caption("grid: 0.5 m");
 }
 
 /// The annulus the tip can reach, lightly filled, its outer circle dashed.
@@ -114,17 +106,7 @@ fn arm(m: &MorphModel, pen: &mut Pen) {
         let (x, y) = pen.px(p);
         pen.labels.keep_clear(x, y, 7.0);
     }
-    let (cx, cy) = pen.px(v2(0.0, 0.0));
-    pen.trace_px(
-        &[
-            (cx - 6.0, cy - 6.0),
-            (cx + 6.0, cy - 6.0),
-            (cx + 6.0, cy + 6.0),
-            (cx - 6.0, cy + 6.0),
-        ],
-        true,
-    );
-    pen.s.fill(pen.pal.ink, false);
+    pen.base(v2(0.0, 0.0));
 }
 
 /// The chart: the raster (one pixel per cell), its frame and glued edges, start and goal, q and the hover.

@@ -5,10 +5,9 @@ use cspace::{v2, Vec2};
 use wasm_bindgen::prelude::*;
 
 use super::model::{Body, Grab, Mode, StudioModel};
-use super::readout::StudioReadout;
 use super::{paint_aux, paint_plane};
-use crate::draw::{Pen, Surface, View};
-use crate::widget::{arg, arrow, cycle, unknown, Look, Widget};
+use crate::draw::{Surface, View};
+use crate::widget::{arg, arrow, cycle, size, unknown, Look, Widget};
 use crate::{input, js_err};
 
 const PLANE: usize = 0;
@@ -54,10 +53,6 @@ impl Studio {
             self.refit();
         }
     }
-    /// The model (native tests use it).
-    pub fn model(&self) -> &StudioModel {
-        &self.model
-    }
     fn slack(&self) -> f64 {
         9.0 / self.plane.scale()
     }
@@ -76,28 +71,22 @@ impl Studio {
 }
 
 impl Widget for Studio {
-    type Readout = StudioReadout;
-    fn readout(&self) -> StudioReadout {
-        self.model.readout()
-    }
     fn resize(&mut self, sizes: &[(f64, f64)]) {
-        let p = sizes.first().copied().unwrap_or((300.0, 300.0));
-        let a = sizes.get(1).copied().unwrap_or(p);
+        let ((pw, ph), (aw, ah)) = (
+            size(sizes, 0, (300.0, 300.0)),
+            size(sizes, 1, (300.0, 300.0)),
+        );
         let v = self.plane;
-        self.plane = View::new(p.0.max(1.0), p.1.max(1.0), v.cx, v.cy, v.half);
-        self.aux = View::new(a.0.max(1.0), a.1.max(1.0), 0.0, 0.0, 1.0);
+        self.plane = View::new(pw, ph, v.cx, v.cy, v.half);
+        self.aux = View::new(aw, ah, 0.0, 0.0, 1.0);
     }
     fn paint(&mut self, k: usize, s: &mut dyn Surface, look: &Look) {
-        if k == PLANE {
-            let mut pen = Pen::begin(s, self.plane, &look.palette, look.focus);
-            paint_plane::plane(&self.model, &mut pen);
-        } else {
-            let mut pen = Pen::begin(s, self.aux, &look.palette, look.focus);
-            match self.model.mode {
-                Mode::Star => paint_aux::normal_circle(&self.model, &mut pen),
-                Mode::Stack => paint_aux::stack(&self.model, &mut pen),
-                Mode::Gjk => paint_aux::difference(&self.model, &mut pen),
-            }
+        let m = &self.model;
+        match (k, m.mode) {
+            (PLANE, _) => paint_plane::plane(m, &mut look.pen(s, self.plane)),
+            (_, Mode::Star) => paint_aux::normal_circle(m, &mut look.pen(s, self.aux)),
+            (_, Mode::Stack) => paint_aux::stack(m, &mut look.pen(s, self.aux)),
+            (_, Mode::Gjk) => paint_aux::difference(m, &mut look.pen(s, self.aux)),
         }
     }
     fn pointer_down(&mut self, k: usize, x: f64, y: f64) -> &'static str {
@@ -269,9 +258,6 @@ impl Widget for Studio {
             r.pose[1],
             r.mode
         )
-    }
-    fn look(&mut self) -> &mut Look {
-        &mut self.look
     }
 }
 

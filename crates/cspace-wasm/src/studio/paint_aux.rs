@@ -36,13 +36,7 @@ pub fn normal_circle(m: &StudioModel, pen: &mut Pen) {
         m.step(),
         s.steps.len()
     );
-    let muted = pen.pal.muted;
-    pen.label(
-        &text,
-        Font::new(11.0),
-        muted,
-        &[(8.0, h - 8.0, Align::Left)],
-    );
+    pen.caption(&text);
 }
 
 /// Ticks at 0°, 90°, 180° and 270°, labelled just inside the rim on the side no arrow label uses.
@@ -188,13 +182,7 @@ pub fn stack(m: &StudioModel, pen: &mut Pen) {
         fmt_num(m.yaw_deg(), 0),
         fmt_num(m.elevation_deg(), 0)
     );
-    let muted = pen.pal.muted;
-    pen.label(
-        &text,
-        Font::new(11.0),
-        muted,
-        &[(8.0, h - 8.0, Align::Left)],
-    );
+    pen.caption(&text);
 }
 
 /// The θ axis through the stack's centre with its ticks, and the base directions x and y (to see the rotation).
@@ -313,13 +301,7 @@ pub fn difference(m: &StudioModel, pen: &mut Pen) {
             fmt_num(o.distance, 3)
         )
     };
-    let muted = pen.pal.muted;
-    pen.label(
-        &note,
-        Font::new(12.0),
-        muted,
-        &[(8.0, h - 8.0, Align::Left)],
-    );
+    pen.caption(&note);
 }
 
 /// The iteration on display: the certificate (last, separated) or the bound through z_k, the simplex, x_k, z_k.

@@ -29,13 +29,7 @@ pub fn plane(m: &StudioModel, pen: &mut Pen) {
         if big { "1" } else { "0.5" },
         fmt_num(m.theta_deg(), 1)
     );
-    let (muted, h) = (pen.pal.muted, pen.view.h);
-    pen.label(
-        &text,
-        Font::new(12.0),
-        muted,
-        &[(8.0, h - 8.0, Align::Left)],
-    );
+    pen.caption(&text);
 }
 
 /// The obstacle in slate, the robot at its pose with its reference point, and the vertex names: obstacle vertices

@@ -3,10 +3,10 @@ use cspace::contact::contact_table;
 use cspace::math::rad;
 use cspace::{v2, ConvexPolygon, Vec2};
 
-use super::model::{Body, Grab, Mode, Pick, StudioModel};
-
 use cspace::gjk::{gjk, Rounded};
 use cspace::rng::SplitMix64;
+
+use super::model::{Body, Grab, Mode, Pick, StudioModel};
 
 fn pt(p: Vec2) -> [f64; 2] {
     [p.x, p.y]

@@ -58,22 +58,16 @@ fn closest_pair(a: &[Vec2], b: &[Vec2]) -> (f64, Vec2, Vec2) {
     if poly_contains(b, a[0]) {
         return (0.0, a[0], a[0]);
     }
+    // Vertices of a against edges of b, then vertices of b against edges of a (the pair kept as (on a, on b)).
     let mut best = (f64::INFINITY, a[0], b[0]);
-    for &p in a {
-        for (q0, q1) in edges_of(b) {
-            let q = closest_on_segment(p, q0, q1);
-            let d = norm(p - q);
-            if d < best.0 {
-                best = (d, p, q);
-            }
-        }
-    }
-    for &q in b {
-        for (p0, p1) in edges_of(a) {
-            let p = closest_on_segment(q, p0, p1);
-            let d = norm(p - q);
-            if d < best.0 {
-                best = (d, p, q);
+    for (from, to, flip) in [(a, b, false), (b, a, true)] {
+        for &p in from {
+            for (q0, q1) in edges_of(to) {
+                let q = closest_on_segment(p, q0, q1);
+                let d = norm(p - q);
+                if d < best.0 {
+                    best = if flip { (d, q, p) } else { (d, p, q) };
+                }
             }
         }
     }
