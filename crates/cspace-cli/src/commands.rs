@@ -291,7 +291,8 @@ pub fn jacobian(a: &Args) -> Result<Value, String> {
         .transpose()?
         .unwrap_or([1.0, 0.0]);
     let arm = cspace::Arm::try_new(lengths.to_vec(), 0.0).map_err(|e| e.to_string())?;
-    let r = cspace::jacobian::readout(&arm, [rad(q[0]), rad(q[1])], qdot, force);
+    // q as the Lens holds it: both angles wrapped into [−180°, 180°).
+    let r = cspace::jacobian::readout(&arm, cspace::T2::from_deg(q[0], q[1]).angles(), qdot, force);
     Ok(json!({
         "j": r.j, "det": r.det, "l1_l2_sin_theta2": r.l1_l2_sin_theta2,
         "sigma": r.sigma, "ratio": r.ratio, "manipulability": r.manipulability, "singular": r.singular,

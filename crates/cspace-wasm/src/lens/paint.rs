@@ -7,11 +7,12 @@ use nalgebra::Vector2;
 
 use super::model::LensModel;
 use crate::draw::grid::chart_frame;
-use crate::draw::{fmt_num, Align, Chart, Font, Pen, Stroke};
+use crate::draw::{fmt_num, Align, Chart, Focus, Font, Pen, Stroke};
 
 /// The workspace.
 pub fn workspace(m: &LensModel, pen: &mut Pen) {
     let step = grid(pen);
+    pen.role(Focus::Robot);
     reach(m, pen);
     if m.transpose {
         force_ellipse(m, pen);
@@ -22,6 +23,7 @@ pub fn workspace(m: &LensModel, pen: &mut Pen) {
     if m.transpose {
         force(m, pen);
     }
+    pen.role(Focus::All);
     status(m, pen, step);
 }
 
@@ -285,6 +287,7 @@ pub fn chart(m: &LensModel, ch: &Chart, pen: &mut Pen) {
     bands(m, ch, pen);
     chart_frame(pen, ch);
     singular_lines(ch, pen);
+    pen.role(Focus::Robot);
     let q = m.q();
     let (x, y) = ch.to_screen(
         cspace::math::deg_clean(q.th1()),

@@ -1,0 +1,115 @@
+//! Every widget's model and the `cspace` command print the same numbers: for each preset (and a few more states),
+//! every key the widget's readout shares with the command's output (camelCase there, snake_case here) is equal to
+//! the last bit. Both come from one core function, so a disagreement is a widget computing a number itself.
+use std::process::Command;
+
+use cspace_wasm::doorway::{Disc, DoorwayModel};
+use cspace_wasm::lens::LensModel;
+use cspace_wasm::morph::MorphModel;
+use cspace_wasm::studio::StudioModel;
+use serde_json::{Map, Value};
+
+fn cli(args: &[&str]) -> Value {
+    let out = Command::new(env!("CARGO_BIN_EXE_cspace")).args(args).output().expect("runs");
+    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).expect("JSON")
+}
+
+/// camelCase → snake_case, with the digits of "l1l2" kept together.
+fn snake(k: &str) -> String {
+    let mut s = String::new();
+    for c in k.chars() {
+        if c.is_ascii_uppercase() {
+            s.push('_');
+            s.push(c.to_ascii_lowercase());
+        } else {
+            s.push(c);
+        }
+    }
+    s.replace("l1l2_", "l1_l2_")
+}
+
+fn snake_keys(v: &Value) -> Map<String, Value> {
+    v.as_object().expect("an object").iter().map(|(k, x)| (snake(k), x.clone())).collect()
+}
+
+/// Keys the two name alike but mean differently: the Studio's `steps` counts the steps the command lists, and its
+/// `pose` is (x, y) where the command's is (x, y, θ).
+const HOMONYMS: [&str; 2] = ["steps", "pose"];
+
+/// Asserts every key of `widget` that `command` also has is equal (objects key by key, camelCase keys inside them
+/// compared as snake_case); returns how many values were compared.
+fn agree(what: &str, widget: &Map<String, Value>, command: &Value) -> usize {
+    let command = command.as_object().expect("an object");
+    let mut n = 0;
+    for (k, w) in widget {
+        let Some(c) = command.get(k).filter(|_| !HOMONYMS.contains(&k.as_str())) else { continue };
+        if let (Value::Object(_), Value::Object(_)) = (w, c) {
+            n += agree(&format!("{what}.{k}"), &snake_keys(w), c);
+        } else {
+            assert_eq!(w, c, "{what}: key {k}");
+            n += 1;
+        }
+    }
+    n
+}
+
+#[test]
+fn the_morph_and_cspace_raster_agree_on_every_preset() {
+    for preset in ["micro", "workbench", "lab"] {
+        let w = snake_keys(&serde_json::to_value(MorphModel::from_preset(preset).unwrap().readout()).unwrap());
+        let c = cli(&["raster", "--preset", preset]);
+        let n = agree(preset, &w, &c);
+        let query = if preset == "lab" { 5 } else { 0 };
+        assert!(n >= 9 + query, "{preset}: {n} keys compared");
+    }
+}
+
+#[test]
+fn the_lens_and_cspace_jacobian_agree() {
+    for q in [[45.0, 90.0], [30.0, 10.0], [-120.0, 0.0], [10.0, 180.0]] {
+        let mut m = LensModel::new();
+        m.set_q_deg(q[0], q[1]).unwrap();
+        let mut w = snake_keys(&serde_json::to_value(m.readout()).unwrap());
+        w.insert("sigma".into(), serde_json::json!([w["sigma1"], w["sigma2"]]));
+        let c = cli(&["jacobian", "--lengths", "1,1", "--q-deg", &format!("{},{}", q[0], q[1])]);
+        let n = agree(&format!("{q:?}"), &w, &c);
+        assert!(n >= 10, "{q:?}: {n} keys compared");
+    }
+}
+
+#[test]
+fn the_studio_and_cspace_star_contacts_gjk_agree() {
+    let mut s = StudioModel::from_preset("star").unwrap();
+    for theta in [0.0, 30.0, -75.0] {
+        s.set_theta_deg(theta).unwrap();
+        let w = snake_keys(&serde_json::to_value(s.readout()).unwrap());
+        let c = cli(&["star", "--preset", "star", "--theta-deg", &theta.to_string()]);
+        assert!(agree(&format!("star {theta}"), &w, &c) >= 5);
+        let merged: Vec<Value> = w["merged"].as_array().unwrap().iter().map(|e| e["angleDeg"].clone()).collect();
+        assert_eq!(Value::from(merged), c["merged_deg"], "merged angles at {theta}");
+    }
+    let mut f7 = StudioModel::from_preset("contacts_f7").unwrap();
+    for at in ["qa", "qb"] {
+        f7.set_at(at).unwrap();
+        let w = snake_keys(&serde_json::to_value(f7.readout()).unwrap());
+        let c = cli(&["contacts", "--preset", "contacts_f7", "--at", at]);
+        assert!(agree(at, &w, &c) >= 2, "contacts and collision at {at}");
+        let p = &w["pose"];
+        let pose = format!("{},{},0", p[0], p[1]);
+        let g = cli(&["gjk", "--preset", "contacts_f7", "--pose", &pose]);
+        assert!(agree(&format!("gjk {at}"), &snake_keys(&w["gjk"]), &g) >= 5, "gjk at {at}");
+    }
+}
+
+#[test]
+fn the_doorway_and_cspace_doorway_agree() {
+    for r in [0.0, 0.11, 0.29, 0.35] {
+        let mut m = DoorwayModel::new();
+        m.set_custom_radius(r).unwrap();
+        m.set_disc(Disc::Custom);
+        let w = snake_keys(&serde_json::to_value(m.readout()).unwrap());
+        let c = cli(&["doorway", "--radius", &r.to_string()]);
+        assert!(agree(&format!("r = {r}"), &w, &c) >= 8, "r = {r}");
+    }
+}
