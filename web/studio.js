@@ -198,7 +198,7 @@ export class MinkowskiStudio extends CspaceElement {
     this.merged.replaceChildren(...r.merged.map((e, k) => {
       const s = r.scan[k];
       const li = h('li', { class: k < r.step ? 'cs-done' : '' },
-        `${e.label} at ${degs(e.angleDeg)} — Type ${s.kind} (${s.label}): ${s.slid}, to ${pt(s.to)}`);
+        `${e.label} at ${degs(e.angleDeg)} — Type ${s.kind} (${s.label}): ${s.slid}, to point ${s.point} ${pt(s.to)}`);
       if (k + 1 === r.step) li.setAttribute('aria-current', 'step');
       return li;
     }));
@@ -217,9 +217,10 @@ export class MinkowskiStudio extends CspaceElement {
     if (mode === 'star') {
       if (r.current) {
         const c = r.current;
-        lines.push(`Step ${r.step} of ${r.steps}: ${c.entry} at ${degs(c.angleDeg)}. Type ${c.kind} (${c.label}): ${c.slid}, emitting ${pt(c.to)}.`);
+        const closes = c.point === 0 ? ', back where the scan began: QO(θ) is closed' : '';
+        lines.push(`Step ${r.step} of ${r.steps}: ${c.entry} at ${degs(c.angleDeg)}. Type ${c.kind} (${c.label}): ${c.slid}, reaching point ${c.point} ${pt(c.to)}${closes}.`);
       } else {
-        lines.push(`Step 0 of ${r.steps}: the scan starts at the vertex pair extreme in +x, ${pt(r.emitted[0])}.`);
+        lines.push(`Step 0 of ${r.steps}: the scan starts at point 0, the vertex pair extreme in +x, ${pt(r.emitted[0])}.`);
       }
     } else if (mode === 'stack') {
       lines.push(`${r.slices} exact slices, 15° apart. The heading ${degs(r.theta)} ${r.onSlice ? `is slice ${r.sliceIndex + 1} of ${r.slices}` : 'lies between two slices: its exact slice is drawn in place, but the stack itself never tested it'}.`);

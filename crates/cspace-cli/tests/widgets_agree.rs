@@ -10,8 +10,15 @@ use cspace_wasm::studio::StudioModel;
 use serde_json::{Map, Value};
 
 fn cli(args: &[&str]) -> Value {
-    let out = Command::new(env!("CARGO_BIN_EXE_cspace")).args(args).output().expect("runs");
-    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    let out = Command::new(env!("CARGO_BIN_EXE_cspace"))
+        .args(args)
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).expect("JSON")
 }
 
@@ -30,7 +37,11 @@ fn snake(k: &str) -> String {
 }
 
 fn snake_keys(v: &Value) -> Map<String, Value> {
-    v.as_object().expect("an object").iter().map(|(k, x)| (snake(k), x.clone())).collect()
+    v.as_object()
+        .expect("an object")
+        .iter()
+        .map(|(k, x)| (snake(k), x.clone()))
+        .collect()
 }
 
 /// Keys the two name alike but mean differently: the Studio's `steps` counts the steps the command lists, and its
@@ -43,7 +54,9 @@ fn agree(what: &str, widget: &Map<String, Value>, command: &Value) -> usize {
     let command = command.as_object().expect("an object");
     let mut n = 0;
     for (k, w) in widget {
-        let Some(c) = command.get(k).filter(|_| !HOMONYMS.contains(&k.as_str())) else { continue };
+        let Some(c) = command.get(k).filter(|_| !HOMONYMS.contains(&k.as_str())) else {
+            continue;
+        };
         if let (Value::Object(_), Value::Object(_)) = (w, c) {
             n += agree(&format!("{what}.{k}"), &snake_keys(w), c);
         } else {
@@ -57,7 +70,9 @@ fn agree(what: &str, widget: &Map<String, Value>, command: &Value) -> usize {
 #[test]
 fn the_morph_and_cspace_raster_agree_on_every_preset() {
     for preset in ["micro", "workbench", "lab"] {
-        let w = snake_keys(&serde_json::to_value(MorphModel::from_preset(preset).unwrap().readout()).unwrap());
+        let w = snake_keys(
+            &serde_json::to_value(MorphModel::from_preset(preset).unwrap().readout()).unwrap(),
+        );
         let c = cli(&["raster", "--preset", preset]);
         let n = agree(preset, &w, &c);
         let query = if preset == "lab" { 5 } else { 0 };
@@ -71,8 +86,17 @@ fn the_lens_and_cspace_jacobian_agree() {
         let mut m = LensModel::new();
         m.set_q_deg(q[0], q[1]).unwrap();
         let mut w = snake_keys(&serde_json::to_value(m.readout()).unwrap());
-        w.insert("sigma".into(), serde_json::json!([w["sigma1"], w["sigma2"]]));
-        let c = cli(&["jacobian", "--lengths", "1,1", "--q-deg", &format!("{},{}", q[0], q[1])]);
+        w.insert(
+            "sigma".into(),
+            serde_json::json!([w["sigma1"], w["sigma2"]]),
+        );
+        let c = cli(&[
+            "jacobian",
+            "--lengths",
+            "1,1",
+            "--q-deg",
+            &format!("{},{}", q[0], q[1]),
+        ]);
         let n = agree(&format!("{q:?}"), &w, &c);
         assert!(n >= 10, "{q:?}: {n} keys compared");
     }
@@ -84,10 +108,25 @@ fn the_studio_and_cspace_star_contacts_gjk_agree() {
     for theta in [0.0, 30.0, -75.0] {
         s.set_theta_deg(theta).unwrap();
         let w = snake_keys(&serde_json::to_value(s.readout()).unwrap());
-        let c = cli(&["star", "--preset", "star", "--theta-deg", &theta.to_string()]);
+        let c = cli(&[
+            "star",
+            "--preset",
+            "star",
+            "--theta-deg",
+            &theta.to_string(),
+        ]);
         assert!(agree(&format!("star {theta}"), &w, &c) >= 5);
-        let merged: Vec<Value> = w["merged"].as_array().unwrap().iter().map(|e| e["angleDeg"].clone()).collect();
-        assert_eq!(Value::from(merged), c["merged_deg"], "merged angles at {theta}");
+        let merged: Vec<Value> = w["merged"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| e["angleDeg"].clone())
+            .collect();
+        assert_eq!(
+            Value::from(merged),
+            c["merged_deg"],
+            "merged angles at {theta}"
+        );
     }
     let mut f7 = StudioModel::from_preset("contacts_f7").unwrap();
     for at in ["qa", "qb"] {
@@ -98,7 +137,10 @@ fn the_studio_and_cspace_star_contacts_gjk_agree() {
         let p = &w["pose"];
         let pose = format!("{},{},0", p[0], p[1]);
         let g = cli(&["gjk", "--preset", "contacts_f7", "--pose", &pose]);
-        assert!(agree(&format!("gjk {at}"), &snake_keys(&w["gjk"]), &g) >= 5, "gjk at {at}");
+        assert!(
+            agree(&format!("gjk {at}"), &snake_keys(&w["gjk"]), &g) >= 5,
+            "gjk at {at}"
+        );
     }
 }
 

@@ -45,13 +45,13 @@ impl BenchKernel {
         let bits = self.raster.rasterize(&self.scene, 0.0, self.engine);
         let a = self.qo.compute(bits, true, true, true).count();
         let b = self.free.compute(bits, false, true, true).count();
-        let px = self.cells.paint(bits, None, colours());
+        let px = self.cells.paint(bits, None, colours(), None);
         a + b + px[0] as usize % 2
     }
     /// The pixels alone (the floor a frame cannot go below).
     pub fn pixels_only(&mut self) -> usize {
         let bits = self.raster.combined();
-        let px = self.cells.paint(bits, None, colours());
+        let px = self.cells.paint(bits, None, colours(), None);
         px[px.len() / 2] as usize % 2
     }
 }

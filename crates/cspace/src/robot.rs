@@ -156,6 +156,17 @@ impl Arm {
         Some([branch(th2), branch(-th2)])
     }
 
+    /// The other elbow branch with the same tip: θ2 → −θ2 and θ1 turned by twice the angle the elbow puts between
+    /// link 1 and the tip (§4.2's two inverse-kinematics solutions). Straight and folded arms are their own mirror.
+    pub fn other_elbow(&self, q: T2) -> T2 {
+        if self.links() < 2 {
+            return q;
+        }
+        let (l1, l2) = (self.lengths[0], self.lengths[1]);
+        let bend = atan2(l2 * sin(q.th2()), l1 + l2 * cos(q.th2()));
+        T2::new(q.th1() + 2.0 * bend, -q.th2())
+    }
+
     /// The configuration of the first two links that brings the tip to p on the elbow-up (θ2 ≥ 0) or elbow-down
     /// branch: the one clamped inverse kinematics of every widget. Beyond the reach the arm points straight at p
     /// (θ2 = 0); inside the inner radius |L1 − L2| it folds (θ2 = π) with the tip toward p, keeping `th1` when p is
@@ -181,6 +192,16 @@ impl Arm {
         }
         self.ik2(p)
             .map(|[up, down]| if elbow_up { up } else { down })
+    }
+}
+
+/// The elbow branch q is on (θ2 > 0 is "up"); a straight or folded arm is on both, so it keeps `was`.
+pub fn elbow_up_at(q: T2, was: bool) -> bool {
+    let s = sin(q.th2());
+    if s.abs() > 1e-12 {
+        s > 0.0
+    } else {
+        was
     }
 }
 

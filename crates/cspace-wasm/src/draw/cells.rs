@@ -1,6 +1,6 @@
 //! Colouring a torus raster into pixels for the chart: one pixel per cell, filled run by run by copying from
 //! template rows (bulk memory copies, fast whatever the optimisation level).
-use cspace::raster::BitGrid;
+use cspace::raster::{BitGrid, Components};
 
 use super::palette::Rgba;
 use super::view::Chart;
@@ -13,25 +13,60 @@ pub struct CellColours {
     pub hot: Rgba,
 }
 
+/// Free space in pieces: its components, which of them hold the query's start and goal, and their tints (the
+/// start's, the goal's, any other).
+#[derive(Debug, Clone, Copy)]
+pub struct Tints<'a> {
+    pub components: &'a Components,
+    pub start: Option<u32>,
+    pub goal: Option<u32>,
+    pub colours: [Rgba; 3],
+}
+
 /// The pixel buffer of a raster and the template rows it is copied from; reused from frame to frame.
 #[derive(Debug, Clone, Default)]
 pub struct Cells {
     pixels: Vec<u32>,
-    rows: [Vec<u32>; 3],
+    rows: [Vec<u32>; 6],
 }
 
 impl Cells {
-    /// One packed RGBA pixel per cell, row i of the image = row i of the grid (θ1), column j = θ2.
-    pub fn paint(&mut self, grid: &BitGrid, highlight: Option<&BitGrid>, c: CellColours) -> &[u32] {
+    /// One packed RGBA pixel per cell, row i of the image = row i of the grid (θ1), column j = θ2; free cells in
+    /// their component's tint when `tints` is given.
+    pub fn paint(
+        &mut self,
+        grid: &BitGrid,
+        highlight: Option<&BitGrid>,
+        c: CellColours,
+        tints: Option<Tints>,
+    ) -> &[u32] {
         let (n1, n2) = (grid.n1(), grid.n2());
         self.pixels.resize(n1 * n2, 0);
-        for (row, colour) in self.rows.iter_mut().zip([c.free, c.occupied, c.hot]) {
+        let t = tints.map(|t| t.colours).unwrap_or([c.free; 3]);
+        for (row, colour) in self
+            .rows
+            .iter_mut()
+            .zip([c.free, c.occupied, c.hot, t[0], t[1], t[2]])
+        {
             row.clear();
             row.resize(n2, colour.packed());
         }
-        let [free, occ, hot] = &self.rows;
+        let [free, occ, hot, ts, tg, to] = &self.rows;
         for (i, row) in self.pixels.chunks_exact_mut(n2.max(1)).enumerate().take(n1) {
             row.copy_from_slice(free);
+            if let Some(t) = tints {
+                for run in t.components.row_runs(i) {
+                    let tint = if Some(run.label) == t.start {
+                        ts
+                    } else if Some(run.label) == t.goal {
+                        tg
+                    } else {
+                        to
+                    };
+                    let (a, b) = (run.j0 as usize, run.j1 as usize);
+                    row[a..=b].copy_from_slice(&tint[a..=b]);
+                }
+            }
             grid.for_each_run(i, true, |a, b| row[a..=b].copy_from_slice(&occ[a..=b]));
             if let Some(h) = highlight {
                 h.for_each_run(i, true, |a, b| row[a..=b].copy_from_slice(&hot[a..=b]));

@@ -2,6 +2,7 @@
 //! the pointer holds (Choset §3.8). Every number comes from `cspace::jacobian`; this is plain Rust, tested natively.
 use cspace::jacobian::{is_singular, jacobian2, singular_values, SINGULAR_REL};
 use cspace::math::{atan2, cos, deg, norm, rad, round, sin, unit, FRAC_PI_2, TAU};
+use cspace::robot::elbow_up_at;
 use cspace::{presets, v2, Arm, Vec2, T2};
 use nalgebra::{Matrix2, Vector2};
 
@@ -132,10 +133,7 @@ impl LensModel {
     /// Set q (radians). The elbow branch follows the sign of θ2 (kept when the arm is straight or folded).
     pub fn set_q(&mut self, q: T2) {
         self.q = q;
-        let s = sin(q.th2());
-        if s.abs() > 1e-12 {
-            self.elbow_up = s > 0.0;
-        }
+        self.elbow_up = elbow_up_at(q, self.elbow_up);
     }
 
     /// Set q in degrees.
@@ -290,10 +288,7 @@ impl LensModel {
         if self.singular() {
             return;
         }
-        let tip = self.joints()[2];
-        if let Some([up, down]) = self.arm.ik2(tip) {
-            self.q = if self.elbow_up { up } else { down };
-        }
+        self.q = self.arm.other_elbow(self.q);
     }
 
     /// What is under world point p (slack: a few pixels in metres).

@@ -39,9 +39,9 @@ impl Morph {
             cells: Cells::default(),
         }
     }
-    /// The workspace shows a little more than the reach about the base.
+    /// The workspace shows the model's window about the base.
     fn half(m: &MorphModel) -> f64 {
-        m.scene.arm.reach() * 1.12 + 0.05
+        m.window()
     }
     /// The model (native tests and the bench use it).
     pub fn model(&self) -> &MorphModel {

@@ -9,3 +9,6 @@ pub mod readout;
 pub use handle::Morph;
 pub use model::{Grab, MorphModel};
 pub use readout::MorphReadout;
+
+#[cfg(test)]
+mod tests;

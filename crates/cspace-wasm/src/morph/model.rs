@@ -1,9 +1,10 @@
 //! The C-Space Morph's state: a Workbench scene, its torus raster kept live while the reader drags (one cached grid
 //! per obstacle, QO(A ∪ B) = QO(A) ∪ QO(B)), the components of QO and Qfree, the arm's configuration and what the
 //! pointer and the keyboard hold. Plain Rust over the core, tested natively.
-use cspace::math::{norm, rad, wrap_pi, TAU};
+use cspace::math::{norm, rad, TAU};
 use cspace::raster::{Components, Engine, Rasterizer, TorusGrid};
 use cspace::rng::SplitMix64;
+use cspace::robot::elbow_up_at;
 use cspace::{presets, v2, Scene, Vec2, T2};
 
 /// What a pointer grabbed.
@@ -21,12 +22,14 @@ pub enum Grab {
 /// Link radii the thickness control accepts (metres).
 pub const THICKNESS_MAX: f64 = 0.1;
 
-/// The seeded "play" motion: the first obstacle slides on a Lissajous curve while the arm sweeps.
+/// The seeded "play" motion: the first obstacle slides on a Lissajous curve while the arm sweeps. Stopping puts
+/// both back where they were when play began.
 #[derive(Debug, Clone)]
 struct Play {
     t: f64,
     phase: [f64; 2],
     origin: Vec2,
+    q: T2,
     on: bool,
 }
 
@@ -50,6 +53,8 @@ pub struct MorphModel {
     pub keyboard: bool,
     pub grab: Grab,
     play: Play,
+    /// Half the side of the square window the workspace shows (and keeps every obstacle inside), m.
+    window: f64,
 }
 
 impl MorphModel {
@@ -67,7 +72,7 @@ impl MorphModel {
             qo: Components::new(),
             free: Components::new(),
             q,
-            elbow_up: true,
+            elbow_up: elbow_up_at(q, true),
             hover: None,
             hovered_obstacle: None,
             pick: 0,
@@ -77,9 +82,12 @@ impl MorphModel {
                 t: 0.0,
                 phase: [0.0; 2],
                 origin: Vec2::zeros(),
+                q,
                 on: false,
             },
+            window: 1.0,
         };
+        m.window = m.fit_window();
         let mut rng = SplitMix64::new(2026);
         m.play.phase = [rng.range(0.0, TAU), rng.range(0.0, TAU)];
         m.recompute_all();
@@ -107,7 +115,7 @@ impl MorphModel {
         let scene = Scene::from_json(json).map_err(|e| e.to_string())?;
         let q = self.q;
         *self = MorphModel::new(scene);
-        self.q = q;
+        self.set_q(q);
         Ok(())
     }
 
@@ -199,7 +207,7 @@ impl MorphModel {
     /// Set q (radians), as a click on the torus does.
     pub fn set_q(&mut self, q: T2) {
         self.q = q;
-        self.elbow_up = q.th2() >= 0.0;
+        self.elbow_up = elbow_up_at(q, self.elbow_up);
     }
 
     /// The obstacle under a world point (topmost last), if any.
@@ -211,6 +219,7 @@ impl MorphModel {
 
     /// A pointer went down on the workspace at world point p; `slack` is a few pixels in metres.
     pub fn workspace_down(&mut self, p: Vec2, slack: f64) -> Grab {
+        self.interrupt_play();
         let tip = self.scene.arm.tip(&self.q.angles());
         self.grab = if norm(p - tip) <= 2.0 * slack {
             Grab::Tip
@@ -242,13 +251,39 @@ impl MorphModel {
         self.grab = Grab::None;
     }
 
-    /// Move obstacle k so its centroid is at c (clamped to a window of three reaches), re-rasterizing only it.
+    /// The square the workspace shows about the base: a little more than the reach, or every obstacle.
+    fn fit_window(&self) -> f64 {
+        let reach = self.scene.arm.reach() * 1.12 + 0.05;
+        let far = self
+            .scene
+            .obstacles
+            .iter()
+            .flat_map(|o| o.polygon.vertices())
+            .fold(0.0f64, |m, v| m.max(v.amax()));
+        reach.max(far * 1.05)
+    }
+
+    /// Half the side of the workspace's window, m.
+    pub fn window(&self) -> f64 {
+        self.window
+    }
+
+    /// Move obstacle k so its centroid is at c, kept wholly inside the window (so it cannot be lost), re-rasterizing
+    /// only it.
     pub fn move_obstacle_to(&mut self, k: usize, c: Vec2) -> bool {
+        let Some(o) = self.scene.obstacles.get(k) else {
+            return false;
+        };
         if !(c.x.is_finite() && c.y.is_finite()) {
             return false;
         }
-        let lim = 3.0 * self.scene.arm.reach().max(0.5);
-        let c = v2(c.x.clamp(-lim, lim), c.y.clamp(-lim, lim));
+        let (lo, hi) = o.polygon.aabb();
+        let at = o.polygon.centroid();
+        let w = self.window;
+        let keep = |x: f64, lo: f64, hi: f64, at: f64| {
+            x.max(-w + at - lo).min((w - (hi - at)).max(-w + at - lo))
+        };
+        let c = v2(keep(c.x, lo.x, hi.x, at.x), keep(c.y, lo.y, hi.y, at.y));
         if self.scene.move_obstacle_to(k, c) {
             self.recompute_obstacle(k);
             true
@@ -279,11 +314,10 @@ impl MorphModel {
         }
     }
 
-    /// Switch between the two inverse-kinematics branches, keeping the tip.
+    /// Switch to the other inverse-kinematics branch, keeping the tip (a straight or folded arm is its own mirror).
     pub fn toggle_elbow(&mut self) {
-        let tip = self.scene.arm.tip(&self.q.angles());
         self.elbow_up = !self.elbow_up;
-        self.move_tip_to(tip);
+        self.q = self.scene.arm.other_elbow(self.q);
     }
 
     /// Hover on the torus at (degrees), or leave it (`None`).
@@ -298,7 +332,7 @@ impl MorphModel {
         g.point(i, j)
     }
 
-    /// Start or stop the seeded motion.
+    /// Start the seeded motion, or stop it and put the obstacle and the arm back where they were.
     pub fn set_playing(&mut self, on: bool) {
         if on && !self.play.on {
             self.play.origin = self
@@ -307,9 +341,19 @@ impl MorphModel {
                 .first()
                 .map(|o| o.polygon.centroid())
                 .unwrap_or_default();
+            self.play.q = self.q;
             self.play.t = 0.0;
         }
+        if !on && self.play.on {
+            self.set_q(self.play.q);
+            self.move_obstacle_to(0, self.play.origin);
+        }
         self.play.on = on;
+    }
+
+    /// Stop the motion where it is (the reader took hold of something).
+    pub fn interrupt_play(&mut self) {
+        self.play.on = false;
     }
 
     /// Advance the motion by dt seconds.
@@ -325,7 +369,7 @@ impl MorphModel {
             o.x + 0.35 * sin(0.7 * t + a) - 0.35 * sin(a),
             o.y + 0.3 * sin(0.45 * t + b) - 0.3 * sin(b),
         );
-        self.q = T2::new(self.q.th1() + 0.6 * dt, wrap_pi(self.q.th2() + 0.25 * dt));
+        self.set_q(T2::new(self.q.th1() + 0.6 * dt, self.q.th2() + 0.25 * dt));
         self.move_obstacle_to(0, c)
     }
 }

@@ -4,7 +4,7 @@ use cspace::math::TAU;
 use cspace::v2;
 
 use super::model::{Grab, MorphModel};
-use crate::draw::cells::{chart_image_map, CellColours, Cells};
+use crate::draw::cells::{chart_image_map, CellColours, Cells, Tints};
 use crate::draw::grid::{chart_frame, metre_grid};
 use crate::draw::{Align, Chart, Focus, Font, Pen, Stroke};
 
@@ -143,8 +143,40 @@ fn cells(m: &MorphModel, ch: &Chart, pen: &mut Pen, cells: &mut Cells) {
         _ => None,
     });
     let hl = highlight.and_then(|k| m.raster().obstacle_grid(k));
-    let px = cells.paint(m.raster().combined(), hl, colours);
+    let px = cells.paint(m.raster().combined(), hl, colours, tints(m, pen, muted));
     pen.s.image(px, g.n2, g.n1, chart_image_map(ch, g.n1, g.n2));
+}
+
+/// When free space falls in pieces, each piece in a tint: the start's, the goal's, any other (the legend names
+/// them). Without a query the first two pieces take the first two tints.
+fn tints<'a>(m: &'a MorphModel, pen: &Pen, muted: bool) -> Option<Tints<'a>> {
+    let free = m.free_components();
+    if free.count() < 2 {
+        return None;
+    }
+    let p = pen.pal;
+    let colours = if muted {
+        [p.free_muted; 3]
+    } else {
+        [p.tint_start, p.tint_goal, p.tint_other]
+    };
+    let (start, goal) = match m.scene.query {
+        Some(q) => {
+            let g = m.grid();
+            let at = |t| {
+                let (i, j) = g.nearest_cell(t);
+                free.label_at(i, j)
+            };
+            (at(q.start), at(q.goal))
+        }
+        None => (Some(0), Some(1)),
+    };
+    Some(Tints {
+        components: free,
+        start,
+        goal,
+        colours,
+    })
 }
 
 /// The query's start and goal cells, named.

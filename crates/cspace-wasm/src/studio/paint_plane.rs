@@ -100,7 +100,14 @@ fn star(m: &StudioModel, pen: &mut Pen) {
         brute_force(m, pen);
     }
     current_step(m, pen);
+    emitted_points(m, pen, upto);
+}
+
+/// The points emitted so far, numbered as the steps that reach them: step k ends on point k, and the scan starts
+/// (and, at its last step, closes) on point 0.
+fn emitted_points(m: &StudioModel, pen: &mut Pen, upto: usize) {
     pen.role(Focus::CObstacle);
+    let s = m.star_result();
     let c = s.polygon.centroid();
     for (i, &p) in s.emitted[..upto].iter().enumerate() {
         pen.dot(p, 3.2, pen.pal.ink);
@@ -109,15 +116,11 @@ fn star(m: &StudioModel, pen: &mut Pen) {
         let (x, y) = pen.px(p);
         let (ux, uy) = (d.x / l, -d.y / l);
         let ink = pen.pal.amber_ink;
-        pen.label(
-            &format!("{}", i + 1),
-            Font::new(10.0),
-            ink,
-            &[
-                (x + ux * 11.0, y + uy * 11.0 + 4.0, Align::Center),
-                (x + ux * 18.0, y + uy * 18.0 + 4.0, Align::Center),
-            ],
-        );
+        let at = [
+            (x + ux * 11.0, y + uy * 11.0 + 4.0, Align::Center),
+            (x + ux * 20.0, y + uy * 20.0 + 4.0, Align::Center),
+        ];
+        pen.label(&format!("{i}"), Font::new(10.0), ink, &at);
     }
 }
 

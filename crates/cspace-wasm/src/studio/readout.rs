@@ -37,6 +37,9 @@ pub struct StepReadout {
     pub slid: String,
     pub from: [f64; 2],
     pub to: [f64; 2],
+    /// Which emitted point the step ends on: `emitted[point]` (step k ends on point k; the last step closes the
+    /// polygon on point 0, where the scan began).
+    pub point: usize,
 }
 
 /// One row of the contact table.
@@ -172,6 +175,7 @@ impl StudioModel {
             slid,
             from: pt(s.from),
             to: pt(s.to),
+            point: k % self.star.emitted.len().max(1),
         })
     }
 

@@ -6,6 +6,7 @@ use super::path::{tangent_graph_path, Path};
 use super::{area::free_area, DoorwayError, Room, DRAWN_CHORDS_PER_TURN, MAX_RADIUS, READOUT_CELL};
 use crate::inflate::{inflate_chord_area, inflated_area, sane_radius};
 use crate::math::PI;
+use alloc::vec;
 
 /// The numbers the doorway widget shows for one radius.
 #[derive(Debug, Clone, PartialEq)]
