@@ -10,6 +10,7 @@ use crate::draw::{trim_num, Align, Focus, Font, Pen, Rgba, Stroke};
 
 /// The whole room.
 pub fn room(m: &DoorwayModel, pen: &mut Pen, pixels: &mut Vec<u32>) {
+    status(m, pen);
     floor(m, pen, pixels);
     grid(m, pen);
     pen.role(Focus::CObstacle);
@@ -22,7 +23,6 @@ pub fn room(m: &DoorwayModel, pen: &mut Pen, pixels: &mut Vec<u32>) {
     path(m, pen);
     discs(m, pen);
     pen.role(Focus::All);
-    status(m, pen);
 }
 
 /// The room's rectangle [x0, x1] × [y0, y1] as the current path.
@@ -284,48 +284,42 @@ fn discs(m: &DoorwayModel, pen: &mut Pen) {
     }
 }
 
-/// The status line above the room: the path's length, or why there is none.
+/// The status line above the room: the path's length, or why there is none (the first wording that fits).
 fn status(m: &DoorwayModel, pen: &mut Pen) {
     let c = m.core();
-    let (text, ink) = if c.path_exists {
-        (
-            format!(
-                "Path: {:.3} m, drawn in purple",
-                c.path_length.unwrap_or(0.0)
-            ),
-            pen.pal.path_ink,
-        )
-    } else if !c.start_free && !c.goal_free {
-        (
-            "No path: start and goal are both in collision".to_string(),
-            pen.pal.danger_ink,
-        )
-    } else if !c.start_free {
-        (
-            "No path: the start is in collision".to_string(),
-            pen.pal.danger_ink,
-        )
-    } else if !c.goal_free {
-        (
-            "No path: the goal is in collision".to_string(),
-            pen.pal.danger_ink,
-        )
+    let (texts, ink) = if c.path_exists {
+        let t = format!(
+            "Path: {:.3} m, drawn in purple",
+            c.path_length.unwrap_or(0.0)
+        );
+        (vec![t], pen.pal.path_ink)
     } else {
-        (
-            format!(
-                "No path: start and goal lie in different components ({})",
-                c.free_components
-            ),
-            pen.pal.danger_ink,
-        )
+        let why = match (c.start_free, c.goal_free) {
+            (false, false) => vec!["No path: start and goal are both in collision".to_string()],
+            (false, true) => vec!["No path: the start is in collision".to_string()],
+            (true, false) => vec!["No path: the goal is in collision".to_string()],
+            (true, true) => vec![
+                format!(
+                    "No path: start and goal lie in different components ({})",
+                    c.free_components
+                ),
+                format!(
+                    "No path: start and goal in different components ({})",
+                    c.free_components
+                ),
+                "No path: start and goal are not connected".to_string(),
+            ],
+        };
+        (why, pen.pal.danger_ink)
     };
-    let w = pen.view.w;
-    let big = Font::bold(13.0);
-    let font = if pen.s.measure(&text, big) > w - 12.0 {
-        Font::bold(11.0)
-    } else {
-        big
-    };
+    let room = pen.view.w - 12.0;
+    let fits = |pen: &mut Pen, t: &str, f: Font| pen.s.measure(t, f) <= room;
+    let (text, font) = [Font::bold(13.0), Font::bold(11.0)]
+        .iter()
+        .flat_map(|&f| texts.iter().map(move |t| (t, f)))
+        .find(|&(t, f)| fits(pen, t, f))
+        .unwrap_or((&texts[texts.len() - 1], Font::bold(11.0)));
     let (_, top) = pen.px(v2(0.0, m.room.bounds[3]));
-    pen.label(&text, font, ink, &[(w / 2.0, top - 10.0, Align::Center)]);
+    let w = pen.view.w;
+    pen.pin(text, font, ink, (w / 2.0, top - 10.0, Align::Center));
 }

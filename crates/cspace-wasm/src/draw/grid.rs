@@ -1,10 +1,10 @@
 //! Grids and frames: the metre grid of a workspace, and the frame of a torus chart with its ticks, axis names and
 //! the arrows that say which edges are glued.
-use cspace::math::FRAC_PI_2;
 use cspace::v2;
 
 use super::pen::Pen;
 use super::surface::{Align, Font, Stroke};
+use super::text::fmt_num;
 use super::view::Chart;
 
 /// Grid lines every `step` metres across the whole canvas; the axes through the origin slightly heavier if asked.
@@ -29,8 +29,9 @@ pub fn metre_grid(pen: &mut Pen, step: f64, heavy_axes: bool) {
     }
 }
 
-/// The chart's frame, ticks every 90° with their degrees, the axis names, and the glued edges: single arrows mark
-/// left ≡ right (θ1 wraps), double arrows bottom ≡ top (θ2 wraps).
+/// The chart's frame, ticks every 90° with their degrees, the axis names between two ticks, and the glued edges:
+/// single arrows mark left ≡ right (θ1 wraps), double arrows bottom ≡ top (θ2 wraps). Every text goes through the
+/// label placer, so later labels keep clear of it.
 pub fn chart_frame(pen: &mut Pen, ch: &Chart) {
     let (ink, seam) = (pen.pal.ink, pen.pal.seam);
     pen.trace_px(
@@ -45,37 +46,29 @@ pub fn chart_frame(pen: &mut Pen, ch: &Chart) {
     pen.s.stroke(&Stroke::new(ink, 1.0).butt());
     let font = Font::new(11.0);
     let bottom = ch.top + ch.size;
+    let tick = Stroke::new(ink, 1.0).butt();
     for d in [-180.0, -90.0, 0.0, 90.0, 180.0] {
         let (x, _) = ch.to_screen(d, 0.0);
-        pen.seg_px((x, bottom), (x, bottom + 4.0), Stroke::new(ink, 1.0).butt());
-        pen.text_px(&format!("{d}°"), x, bottom + 15.0, font, ink, Align::Center);
-        let (_, y) = ch.to_screen(0.0, d);
-        pen.seg_px(
-            (ch.left - 4.0, y),
-            (ch.left, y),
-            Stroke::new(ink, 1.0).butt(),
-        );
-        pen.text_px(
-            &format!("{d}"),
-            ch.left - 6.0,
-            y + 4.0,
+        pen.seg_px((x, bottom), (x, bottom + 4.0), tick);
+        pen.label(
+            &format!("{}°", fmt_num(d, 0)),
             font,
             ink,
-            Align::Right,
+            &[(x, bottom + 16.0, Align::Center)],
+        );
+        let (_, y) = ch.to_screen(0.0, d);
+        pen.seg_px((ch.left - 4.0, y), (ch.left, y), tick);
+        pen.label(
+            &fmt_num(d, 0),
+            font,
+            ink,
+            &[(ch.left - 6.0, y + 4.0, Align::Right)],
         );
     }
-    pen.text_px(
-        "θ1 →",
-        ch.left + ch.size / 2.0,
-        bottom + 26.0,
-        font,
-        ink,
-        Align::Center,
-    );
-    let st = super::surface::TextStyle::new(font, ink)
-        .align(Align::Center)
-        .rotated(-FRAC_PI_2);
-    pen.s.text("θ2 →", 10.0, ch.top + ch.size / 2.0, &st);
+    let (x, _) = ch.to_screen(45.0, 0.0);
+    pen.label("θ1 →", font, ink, &[(x, bottom + 16.0, Align::Center)]);
+    let (_, y) = ch.to_screen(0.0, 135.0);
+    pen.label("θ2 ↑", font, ink, &[(ch.left - 6.0, y + 4.0, Align::Right)]);
     glue_arrows(pen, ch, seam);
 }
 

@@ -47,6 +47,19 @@ pub struct Pen<'a> {
     pub pal: &'a Palette,
     pub focus: Focus,
     pub labels: Labels,
+    /// Pinned texts (captions, status lines): placed when pinned, drawn on top when the frame ends.
+    pinned: Vec<(String, f64, f64, TextStyle)>,
+    /// Caption lines pinned so far, stacked up from the bottom.
+    caption_lines: usize,
+}
+
+/// The pinned texts go on last, over everything the frame drew.
+impl Drop for Pen<'_> {
+    fn drop(&mut self) {
+        for (t, x, y, st) in core::mem::take(&mut self.pinned) {
+            self.s.text(&t, x, y, &st);
+        }
+    }
 }
 
 impl<'a> Pen<'a> {
@@ -59,6 +72,8 @@ impl<'a> Pen<'a> {
             pal,
             focus,
             labels: Labels::new(view.w, view.h),
+            pinned: Vec::new(),
+            caption_lines: 0,
         }
     }
     /// Draws what follows as `role` (muted unless the page focuses it); `Focus::All` draws at full strength.
@@ -167,6 +182,7 @@ impl<'a> Pen<'a> {
     /// An arrow between CSS-pixel points with a filled head of `head` pixels.
     pub fn arrow_px(&mut self, a: (f64, f64), b: (f64, f64), c: Rgba, width: f64, head: f64) {
         self.seg_px(a, b, Stroke::new(c, width));
+        self.labels.keep_clear_segment(a, b, width / 2.0 + 1.0);
         self.arrow_head_px(a, b, c, head);
     }
     /// A filled arrow head of `head` pixels at b, pointing away from a.
@@ -204,10 +220,65 @@ impl<'a> Pen<'a> {
         };
         self.labels.set(&mut *self.s, &l)
     }
-    /// A caption along the bottom left, in the muted ink: the scale, or what the picture shows.
+    /// A text whose place is fixed (a status line): its box is reserved now, so labels set later keep clear of
+    /// it, and it is drawn over the finished frame. Pin before the layers whose labels must avoid it.
+    pub fn pin(
+        &mut self,
+        t: &str,
+        font: Font,
+        c: Rgba,
+        (x, y, align): (f64, f64, Align),
+    ) -> [f64; 4] {
+        let w = self.s.measure(t, font);
+        let b = super::surface::text_box(x, y, w, font, align);
+        let dx = (2.0 - b[0]).max(0.0)
+            - (b[0] + b[2] - (self.view.w - 2.0))
+                .max(0.0)
+                .min((b[0] - 2.0).max(0.0));
+        self.labels.reserve([b[0] + dx, b[1], b[2], b[3]]);
+        let st = TextStyle::new(font, c)
+            .align(align)
+            .halo(self.pal.halo.a(0.92));
+        self.pinned.push((t.to_string(), x + dx, y, st));
+        [b[0] + dx, b[1], b[2], b[3]]
+    }
+    /// A caption along the bottom left in the muted ink (the scale, or what the picture shows), pinned. A caption
+    /// wider than the canvas breaks at its " · " separators into lines stacked upward.
     pub fn caption(&mut self, t: &str) {
-        let (muted, h) = (self.pal.muted, self.view.h);
-        self.label(t, Font::new(12.0), muted, &[(8.0, h - 8.0, Align::Left)]);
+        self.caption_in(t, self.pal.muted);
+    }
+    /// A caption in colour c (what a coloured mark means), stacked above the captions before it.
+    pub fn caption_in(&mut self, t: &str, c: Rgba) {
+        let font = Font::new(12.0);
+        let room = self.view.w - 16.0;
+        let mut lines: Vec<String> = Vec::new();
+        for part in t.split(" · ") {
+            // A part too wide for a line of its own breaks between words.
+            let pieces: Vec<&str> = if self.s.measure(part, font) <= room {
+                vec![part]
+            } else {
+                part.split(' ').collect()
+            };
+            for (i, piece) in pieces.iter().enumerate() {
+                let sep = if i == 0 { " · " } else { " " };
+                match lines.last_mut() {
+                    Some(l)
+                        if (i > 0 || !l.is_empty())
+                            && self.s.measure(&format!("{l}{sep}{piece}"), font) <= room =>
+                    {
+                        l.push_str(sep);
+                        l.push_str(piece);
+                    }
+                    _ => lines.push(piece.to_string()),
+                }
+            }
+        }
+        let h = self.view.h;
+        for line in lines.iter().rev() {
+            let y = h - 8.0 - 15.0 * self.caption_lines as f64;
+            self.pin(line, font, c, (8.0, y, Align::Left));
+            self.caption_lines += 1;
+        }
     }
     /// A filled square of half-size r pixels at a CSS-pixel point.
     pub fn square_px(&mut self, x: f64, y: f64, r: f64, c: Rgba) {
@@ -244,6 +315,13 @@ impl<'a> Pen<'a> {
                 (x, y + 20.0, Align::Center),
             ],
         )
+    }
+    /// Keeps a world polyline (a link, an edge) free of labels, with `half` pixels either side.
+    pub fn keep_clear_path(&mut self, pts: &[Vec2], half: f64) {
+        for w in pts.windows(2) {
+            let (a, b) = (self.px(w[0]), self.px(w[1]));
+            self.labels.keep_clear_segment(a, b, half);
+        }
     }
     /// A world point offset from p by (dx, dy) pixels, back in world coordinates.
     pub fn offset(&self, p: Vec2, dx: f64, dy: f64) -> Vec2 {

@@ -170,6 +170,9 @@ pub struct Recorder {
     pub strokes: Vec<Stroke>,
     pub images: usize,
     pub paths: usize,
+    /// Every stroked polyline (arcs left out) in CSS pixels, with its stroke.
+    pub lines: Vec<(Vec<(f64, f64)>, Stroke)>,
+    current: Vec<Vec<(f64, f64)>>,
 }
 
 impl Surface for Recorder {
@@ -182,9 +185,17 @@ impl Surface for Recorder {
     fn set_alpha(&mut self, _a: f64) {}
     fn begin_path(&mut self) {
         self.paths += 1;
+        self.current.clear();
     }
-    fn move_to(&mut self, _x: f64, _y: f64) {}
-    fn line_to(&mut self, _x: f64, _y: f64) {}
+    fn move_to(&mut self, x: f64, y: f64) {
+        self.current.push(vec![(x, y)]);
+    }
+    fn line_to(&mut self, x: f64, y: f64) {
+        match self.current.last_mut() {
+            Some(p) => p.push((x, y)),
+            None => self.current.push(vec![(x, y)]),
+        }
+    }
     fn arc(&mut self, _x: f64, _y: f64, _r: f64, _a0: f64, _a1: f64, _ccw: bool) {}
     fn close_path(&mut self) {}
     fn fill(&mut self, color: Rgba, _even_odd: bool) {
@@ -192,6 +203,9 @@ impl Surface for Recorder {
     }
     fn stroke(&mut self, s: &Stroke) {
         self.strokes.push(*s);
+        for p in &self.current {
+            self.lines.push((p.clone(), *s));
+        }
     }
     fn clip(&mut self) {}
     fn save(&mut self) {}

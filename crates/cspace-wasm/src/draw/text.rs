@@ -44,6 +44,9 @@ fn outside(a: [f64; 4], w: f64, h: f64) -> f64 {
     (-a[0]).max(0.0) + (a[0] + a[2] - w).max(0.0) + (-a[1]).max(0.0) + (a[1] + a[3] - h).max(0.0)
 }
 
+/// A stroke labels keep clear of: its end points and half-width, CSS pixels.
+pub type Segment = ((f64, f64), (f64, f64), f64);
+
 /// A baseline anchor: (x, y, alignment).
 pub type Anchor = (f64, f64, Align);
 
@@ -56,6 +59,8 @@ pub struct Labels {
     pub placed: Vec<[f64; 4]>,
     /// Boxes of marks labels must not cover (handles, arrow heads).
     pub keep_clear: Vec<[f64; 4]>,
+    /// Strokes labels must not cross (arrows, links): end points and half-width, CSS pixels.
+    pub segments: Vec<Segment>,
 }
 
 /// A label to place: its text and style, and the anchor positions to try, best first.
@@ -80,50 +85,127 @@ impl Labels {
     pub fn keep_clear(&mut self, x: f64, y: f64, r: f64) {
         self.keep_clear.push([x - r, y - r, 2.0 * r, 2.0 * r]);
     }
-    fn cost(&self, b: [f64; 4]) -> f64 {
-        let hits = self
+    /// Keeps a stroke from a to b (CSS pixels, `half` its half-width) free of labels.
+    pub fn keep_clear_segment(&mut self, a: (f64, f64), b: (f64, f64), half: f64) {
+        self.segments.push((a, b, half));
+    }
+    /// Reserves a box (a pinned label drawn later) that every later label keeps clear of.
+    pub fn reserve(&mut self, b: [f64; 4]) {
+        self.placed.push(b);
+    }
+    /// What placing a box costs: (hard, soft). Hard: pixels outside the canvas, then boxes it covers; soft: strokes
+    /// it crosses.
+    fn cost(&self, b: [f64; 4]) -> (f64, usize) {
+        let boxes = self
             .placed
             .iter()
             .chain(&self.keep_clear)
             .filter(|o| overlaps(b, **o))
             .count();
-        1e6 * outside(b, self.w, self.h) + hits as f64
+        let strokes = self
+            .segments
+            .iter()
+            .filter(|&&(p, q, half)| segment_hits_box(p, q, grow(b, half)))
+            .count();
+        (1e6 * outside(b, self.w, self.h) + boxes as f64, strokes)
     }
-    /// Sets the label at the first candidate that is inside the canvas and clear of every earlier label and mark;
-    /// failing that, at the least bad candidate moved inside the canvas. Returns its box.
+    /// How far to move box b to bring it inside the canvas with a 2 px margin (never a panic, whatever the sizes).
+    fn pull_inside(&self, b: [f64; 4]) -> (f64, f64) {
+        let pull = |lo: f64, len: f64, size: f64| {
+            (2.0 - lo).max(0.0) - (lo + len - (size - 2.0)).max(0.0).min((lo - 2.0).max(0.0))
+        };
+        (pull(b[0], b[2], self.w), pull(b[1], b[3], self.h))
+    }
+    /// Sets the label at the best of its candidates: inside the canvas and clear of every earlier label and mark,
+    /// crossing as few strokes as it can. When no candidate is clear, the nearest ring about the first candidate
+    /// with a clear place is searched; failing that, the least bad place is moved inside the canvas. Returns its box.
     pub fn set(&mut self, s: &mut dyn Surface, l: &Label) -> [f64; 4] {
         let width = s.measure(l.text, l.font);
-        let mut best: Option<(f64, Anchor, [f64; 4])> = None;
-        for &(x, y, align) in l.at {
-            let b = text_box(x, y, width, l.font, align);
-            let c = self.cost(b);
-            if best.as_ref().is_none_or(|(bc, ..)| c < *bc) {
-                best = Some((c, (x, y, align), b));
-            }
-            if c == 0.0 {
-                break;
+        let pick = |labels: &Labels, anchors: &mut dyn Iterator<Item = Anchor>| {
+            anchors
+                .map(|(x, y, align)| {
+                    let b = text_box(x, y, width, l.font, align);
+                    (labels.cost(b), (x, y, align), b)
+                })
+                .min_by(|a, b| a.0 .0.total_cmp(&b.0 .0).then(a.0 .1.cmp(&b.0 .1)))
+        };
+        let mut best = pick(self, &mut l.at.iter().copied()).map(|(c, a, b)| {
+            let (dx, dy) = self.pull_inside(b);
+            ((c, a, b), (a.0 + dx, a.1 + dy, a.2))
+        });
+        // Not clear: search rings about the best candidate brought inside the canvas, out to 90 px for a place clear
+        // of labels and marks, or to 40 px for one that also crosses no stroke.
+        if let Some(((cost, ..), inside)) = best.filter(|((c, ..), _)| *c != (0.0, 0)) {
+            let (rings, want) = if cost.0 > 0.0 {
+                (9, None)
+            } else {
+                (4, Some(0))
+            };
+            for r in 0..=rings {
+                let mut around: Box<dyn Iterator<Item = Anchor>> = if r == 0 {
+                    Box::new(core::iter::once(inside))
+                } else {
+                    Box::new(ring(inside, r))
+                };
+                let good = |c: &(f64, usize)| c.0 == 0.0 && want.is_none_or(|w| c.1 == w);
+                if let Some(found) = pick(self, &mut *around).filter(|(c, ..)| good(c)) {
+                    best = Some((found, found.1));
+                    break;
+                }
             }
         }
-        let Some((_, (mut x, mut y, align), mut b)) = best else {
+        let Some(((_, (x, y, align), b), _)) = best else {
             return [0.0; 4];
         };
-        // Pull a box that pokes out back inside (never a panic, whatever the sizes).
-        let dx = (2.0 - b[0]).max(0.0)
-            - (b[0] + b[2] - (self.w - 2.0))
-                .max(0.0)
-                .min((b[0] - 2.0).max(0.0));
-        let dy = (2.0 - b[1]).max(0.0)
-            - (b[1] + b[3] - (self.h - 2.0))
-                .max(0.0)
-                .min((b[1] - 2.0).max(0.0));
-        (x, y) = (x + dx, y + dy);
-        b = [b[0] + dx, b[1] + dy, b[2], b[3]];
+        let (dx, dy) = self.pull_inside(b);
+        let (x, y) = (x + dx, y + dy);
+        let b = [b[0] + dx, b[1] + dy, b[2], b[3]];
         let mut style = TextStyle::new(l.font, l.color).align(align);
         style.halo = l.halo;
         s.text(l.text, x, y, &style);
         self.placed.push(b);
         b
     }
+}
+
+/// Twelve candidate anchors on the ring 10·r pixels about an anchor.
+fn ring((x, y, align): Anchor, r: usize) -> impl Iterator<Item = Anchor> {
+    (0..12).map(move |k| {
+        let a = core::f64::consts::TAU * k as f64 / 12.0;
+        let d = 10.0 * r as f64;
+        (x + d * libm::cos(a), y + d * libm::sin(a), align)
+    })
+}
+
+/// Box b grown by d on every side.
+fn grow(b: [f64; 4], d: f64) -> [f64; 4] {
+    [b[0] - d, b[1] - d, b[2] + 2.0 * d, b[3] + 2.0 * d]
+}
+
+/// Whether the segment p q meets the box [x, y, w, h] (Liang–Barsky clipping).
+pub fn segment_hits_box(p: (f64, f64), q: (f64, f64), b: [f64; 4]) -> bool {
+    let (dx, dy) = (q.0 - p.0, q.1 - p.1);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (den, num) in [
+        (-dx, p.0 - b[0]),
+        (dx, b[0] + b[2] - p.0),
+        (-dy, p.1 - b[1]),
+        (dy, b[1] + b[3] - p.1),
+    ] {
+        if den == 0.0 {
+            if num < 0.0 {
+                return false;
+            }
+        } else {
+            let t = num / den;
+            if den < 0.0 {
+                t0 = t0.max(t);
+            } else {
+                t1 = t1.min(t);
+            }
+        }
+    }
+    t0 <= t1
 }
 
 #[cfg(test)]

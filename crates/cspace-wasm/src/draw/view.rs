@@ -60,7 +60,7 @@ pub struct Chart {
 
 impl Chart {
     pub fn new(w: f64, h: f64) -> Self {
-        let (ml, mb, mt, mr) = (34.0, 30.0, 10.0, 18.0);
+        let (ml, mb, mt, mr) = (40.0, 22.0, 10.0, 14.0);
         let size = (w - ml - mr).min(h - mt - mb).max(10.0);
         Chart {
             w,

@@ -12,6 +12,8 @@ use crate::draw::{fmt_num, Align, Chart, Focus, Font, Pen, Stroke};
 /// The workspace.
 pub fn workspace(m: &LensModel, pen: &mut Pen) {
     let step = grid(pen);
+    status(m, pen, step);
+    keep_arrows_clear(m, pen);
     pen.role(Focus::Robot);
     reach(m, pen);
     if m.transpose {
@@ -24,7 +26,6 @@ pub fn workspace(m: &LensModel, pen: &mut Pen) {
         force(m, pen);
     }
     pen.role(Focus::All);
-    status(m, pen, step);
 }
 
 /// Half-metre grid lines (coarser on a large arm); returns the step.
@@ -33,6 +34,33 @@ fn grid(pen: &mut Pen) -> f64 {
     let step = if half > 6.0 { (half / 6.0).ceil() } else { 0.5 };
     crate::draw::grid::metre_grid(pen, step, false);
     step
+}
+
+/// Every label keeps clear of the links, the columns of J, ẋ and (in Jᵀ mode) the force, whichever layer sets it.
+fn keep_arrows_clear(m: &LensModel, pen: &mut Pen) {
+    let [base, elbow, tip] = m.joints();
+    pen.keep_clear_path(&[base, elbow, tip], 4.0);
+    let j = m.jacobian();
+    let qd = m.qdot();
+    let k = m.velocity_scale();
+    let v = j * Vector2::new(qd[0], qd[1]);
+    let mut ends = vec![tip + j.column(0) * k, tip + j.column(1) * k, tip + v * k];
+    if m.transpose {
+        ends.push(m.force_head());
+        let (q, tau) = (m.q(), cspace::jacobian::torques(&j, m.force()));
+        for (c, a0, t, r) in [
+            (base, q.th1(), tau.x, 26.0),
+            (elbow, q.th1() + q.th2(), tau.y, 20.0),
+        ] {
+            let pts = arc_px(pen, c, a0, torque_sweep(m, t), r);
+            for w in pts.windows(2) {
+                pen.labels.keep_clear_segment(w[0], w[1], 3.0);
+            }
+        }
+    }
+    for e in ends {
+        pen.keep_clear_path(&[tip, e], 3.0);
+    }
 }
 
 /// The workspace annulus: where the tip can be.
@@ -221,17 +249,47 @@ fn force(m: &LensModel, pen: &mut Pen) {
     );
     let q = m.q();
     let tau = cspace::jacobian::torques(&m.jacobian(), f);
-    torque_arc(m, pen, base, q.th1(), tau.x, 26.0, "τ1");
-    torque_arc(m, pen, elbow, q.th1() + q.th2(), tau.y, 20.0, "τ2");
+    let labels = [
+        torque_arc(m, pen, base, q.th1(), tau.x, 26.0, "τ1"),
+        torque_arc(m, pen, elbow, q.th1() + q.th2(), tau.y, 20.0, "τ2"),
+    ];
+    for (text, at) in labels {
+        pen.label(&text, Font::new(12.0), fc, &at);
+    }
+}
+
+/// How far a torque arc turns for torque τ: in proportion, up to 1.6π at the arm's reach (counterclockwise > 0).
+fn torque_sweep(m: &LensModel, tau: f64) -> f64 {
+    (tau / m.arm().reach()).clamp(-1.0, 1.0) * 1.6 * PI
+}
+
+/// The arc of radius r pixels about world point c from heading a0 through `sweep`, as 41 CSS-pixel points.
+fn arc_px(pen: &Pen, c: Vec2, a0: f64, sweep: f64, r: f64) -> Vec<(f64, f64)> {
+    let (cx, cy) = pen.px(c);
+    (0..=40)
+        .map(|i| {
+            let a = a0 + sweep * i as f64 / 40.0;
+            (cx + r * cos(a), cy - r * sin(a))
+        })
+        .collect()
 }
 
 /// A torque arc about joint c starting at world heading a0: its sweep is proportional to τ (counterclockwise
-/// positive), with an arrowhead at the end and the value beside it.
-fn torque_arc(m: &LensModel, pen: &mut Pen, c: Vec2, a0: f64, tau: f64, r: f64, name: &str) {
-    let sweep = (tau / m.arm().reach()).clamp(-1.0, 1.0) * 1.6 * PI;
+/// positive), with an arrowhead at the end. Returns its value label and the anchors to try, set once both arcs are
+/// drawn (labels keep clear of every arc).
+fn torque_arc(
+    m: &LensModel,
+    pen: &mut Pen,
+    c: Vec2,
+    a0: f64,
+    tau: f64,
+    r: f64,
+    name: &str,
+) -> (String, [(f64, f64, Align); 3]) {
+    let sweep = torque_sweep(m, tau);
     let (cx, cy) = pen.px(c);
     let at = |a: f64| (cx + r * cos(a), cy - r * sin(a));
-    let pts: Vec<(f64, f64)> = (0..=40).map(|i| at(a0 + sweep * i as f64 / 40.0)).collect();
+    let pts = arc_px(pen, c, a0, sweep, r);
     let fc = pen.pal.force;
     pen.trace_px(&pts, false);
     pen.s.stroke(&Stroke::new(fc, 3.0));
@@ -246,16 +304,12 @@ fn torque_arc(m: &LensModel, pen: &mut Pen, c: Vec2, a0: f64, tau: f64, r: f64, 
     let (lx, ly) = at(a0 + sweep / 2.0 + PI);
     let (lx, ly) = (cx + 1.9 * (lx - cx), cy + 1.9 * (ly - cy));
     let text = format!("{name} = {}", fmt_num(tau, 3));
-    pen.label(
-        &text,
-        Font::new(12.0),
-        fc,
-        &[
-            (lx, ly + 4.0, Align::Center),
-            (lx, ly + 20.0, Align::Center),
-            (lx, ly - 12.0, Align::Center),
-        ],
-    );
+    let at = [
+        (lx, ly + 4.0, Align::Center),
+        (lx, ly + 20.0, Align::Center),
+        (lx, ly - 12.0, Align::Center),
+    ];
+    (text, at)
 }
 
 /// The status line (singular, nearly singular or det J) and the scales.
@@ -271,7 +325,7 @@ fn status(m: &LensModel, pen: &mut Pen, step: f64) {
         (None, true) => ("nearly singular".to_string(), pen.pal.danger),
         _ => (format!("det J = {}", fmt_num(j.det, 3)), pen.pal.ink),
     };
-    pen.label(&text, Font::bold(13.0), c, &[(10.0, 20.0, Align::Left)]);
+    pen.pin(&text, Font::bold(13.0), c, (10.0, 20.0, Align::Left));
     let mut legend = format!(
         "grid {step} m · ellipse: 1 m/s drawn as {:.2} m",
         m.velocity_scale()

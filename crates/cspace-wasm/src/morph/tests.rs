@@ -98,7 +98,7 @@ fn stop_returns_to_where_play_began() {
     assert!(norm(m.scene.obstacles[0].polygon.centroid() - c0) < 1e-12);
     assert_eq!((m.q.th1(), m.q.th2()), (q0.th1(), q0.th2()));
     let r = m.readout();
-    assert_eq!(r.elbow_up, false);
+    assert!(!r.elbow_up);
     m.set_playing(true);
     m.step_play(0.2);
     let moved = m.scene.obstacles[0].polygon.centroid();

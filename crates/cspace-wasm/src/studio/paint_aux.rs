@@ -25,18 +25,18 @@ pub fn normal_circle(m: &StudioModel, pen: &mut Pen) {
         &[(cx, 16.0, Align::Center)],
     );
     let s = m.star_result();
-    for labels in [false, true] {
-        for (t, e) in s.merged.iter().enumerate() {
-            normal_arrow(m, pen, (cx, cy), r, t, e, labels);
-        }
-    }
-    pen.s.set_alpha(1.0);
     let text = format!(
         "blue −n_iR (robot) · slate n_jW (obstacle) · step {}/{}",
         m.step(),
         s.steps.len()
     );
     pen.caption(&text);
+    for labels in [false, true] {
+        for (t, e) in s.merged.iter().enumerate() {
+            normal_arrow(m, pen, (cx, cy), r, t, e, labels);
+        }
+    }
+    pen.s.set_alpha(1.0);
 }
 
 /// Ticks at 0°, 90°, 180° and 270°, labelled just inside the rim on the side no arrow label uses.

@@ -12,6 +12,26 @@ use crate::draw::{fmt_num, Align, Focus, Font, Pen, Stroke};
 pub fn plane(m: &StudioModel, pen: &mut Pen) {
     let big = pen.view.half > 3.0;
     metre_grid(pen, if big { 1.0 } else { 0.5 }, true);
+    let text = format!(
+        "grid {} m · robot heading θ = {}°",
+        if big { "1" } else { "0.5" },
+        fmt_num(m.theta_deg(), 1)
+    );
+    pen.caption(&text);
+    if m.mode == Mode::Star && m.show_brute {
+        let n = m.robot().len() * m.obstacle().len();
+        pen.caption_in(
+            &format!("violet dashed: hull of all {n} differences o_j − r_i"),
+            pen.pal.path,
+        );
+    }
+    if let Some(c) = most_violated(m.contacts()) {
+        let text = format!(
+            "red dashed: {} > 0, a separating line (apart)",
+            c.kind.label()
+        );
+        pen.caption_in(&text, pen.pal.separating);
+    }
     for &p in m.obstacle().vertices().iter().chain(m.placed().vertices()) {
         let (x, y) = pen.px(p);
         pen.labels.keep_clear(x, y, 6.0);
@@ -23,13 +43,6 @@ pub fn plane(m: &StudioModel, pen: &mut Pen) {
     }
     separating(m, pen);
     handles(m, pen);
-    pen.role(Focus::All);
-    let text = format!(
-        "grid {} m · robot heading θ = {}°",
-        if big { "1" } else { "0.5" },
-        fmt_num(m.theta_deg(), 1)
-    );
-    pen.caption(&text);
 }
 
 /// The obstacle in slate, the robot at its pose with its reference point, and the vertex names: obstacle vertices
@@ -47,15 +60,21 @@ fn bodies(m: &StudioModel, pen: &mut Pen) {
     let (x, y) = pen.px(m.pose());
     pen.cross_px(x, y, 7.0, Stroke::new(robot, 1.2).butt());
     pen.labels.keep_clear(x, y, 4.0);
+    pen.keep_clear_path(&closed(ob.vertices()), 1.0);
+    pen.keep_clear_path(&closed(rb.vertices()), 1.0);
     pen.role(Focus::Obstacle);
-    let on_slate = pen.pal.bg;
-    vertex_names(pen, ob, 'o', -13.0, on_slate);
+    vertex_names(pen, ob, 'o', pen.pal.slate);
     pen.role(Focus::Robot);
-    vertex_names(pen, rb, 'r', 11.0, robot);
+    vertex_names(pen, rb, 'r', robot);
 }
 
-/// Names v1… of a polygon's vertices, `out` pixels outward from its centroid (negative: inward).
-fn vertex_names(pen: &mut Pen, poly: &ConvexPolygon, letter: char, out: f64, c: crate::draw::Rgba) {
+/// A polygon's vertices with the first repeated at the end.
+fn closed(v: &[Vec2]) -> Vec<Vec2> {
+    v.iter().chain(v.first()).copied().collect()
+}
+
+/// Names v1… of a polygon's vertices, haloed, just outside the vertex away from the centroid (or beside it).
+fn vertex_names(pen: &mut Pen, poly: &ConvexPolygon, letter: char, c: crate::draw::Rgba) {
     let centre = poly.centroid();
     for k in 0..poly.len() {
         let d = poly.vertex(k) - centre;
@@ -63,15 +82,12 @@ fn vertex_names(pen: &mut Pen, poly: &ConvexPolygon, letter: char, out: f64, c: 
         let (x, y) = pen.px(poly.vertex(k));
         let (ux, uy) = (d.x / l, -d.y / l);
         let at = [
-            (x + ux * out, y + uy * out + 4.0, Align::Center),
-            (x + ux * out * 1.6, y + uy * out * 1.6 + 4.0, Align::Center),
+            (x + ux * 12.0, y + uy * 12.0 + 4.0, Align::Center),
+            (x + ux * 20.0, y + uy * 20.0 + 4.0, Align::Center),
+            (x + uy * 14.0, y - ux * 14.0 + 4.0, Align::Center),
+            (x - uy * 14.0, y + ux * 14.0 + 4.0, Align::Center),
         ];
-        let name = format!("{letter}{}", k + 1);
-        if out < 0.0 {
-            pen.text_px(&name, at[0].0, at[0].1, Font::new(11.0), c, Align::Center);
-        } else {
-            pen.label(&name, Font::new(11.0), c, &at);
-        }
+        pen.label(&format!("{letter}{}", k + 1), Font::new(11.0), c, &at);
     }
 }
 
@@ -134,8 +150,6 @@ fn brute_force(m: &StudioModel, pen: &mut Pen) {
     for &p in &pts {
         pen.ring(p, 3.5, Stroke::new(v, 1.4));
     }
-    let text = format!("violet: hull of all {} differences o_j − r_i", pts.len());
-    pen.label(&text, Font::new(12.0), v, &[(8.0, 18.0, Align::Left)]);
 }
 
 /// The step on display: the robot copy half way along the edge it slides, the sliding edge and vertex, the emitted
@@ -253,14 +267,6 @@ fn separating(m: &StudioModel, pen: &mut Pen) {
     pen.role(Focus::All);
     let sep = pen.pal.separating;
     pen.line(p, d, Stroke::new(sep, 1.6).dashed(6.0, 4.0));
-    let text = format!("separating line: {} violated", c.kind.label());
-    let h = pen.view.h;
-    pen.label(
-        &text,
-        Font::new(12.0),
-        sep,
-        &[(8.0, h - 24.0, Align::Left), (8.0, h - 40.0, Align::Left)],
-    );
 }
 
 /// Every vertex as a handle (larger under the pointer, or picked while the keyboard has the plane), and a ring

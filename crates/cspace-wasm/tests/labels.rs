@@ -1,0 +1,286 @@
+//! Every text a widget paints, in every preset and the states the chapter sends readers to, at desktop and phone
+//! sizes: no two texts overlap and none leaves its canvas (issue 18, defect 7). Painted natively into a
+//! [`Recorder`], which measures text at 0.56 em per character (a little wider than the system sans-serif).
+#![cfg(not(target_arch = "wasm32"))]
+
+use cspace_wasm::doorway::Doorway;
+use cspace_wasm::draw::surface::{Recorder, SetText};
+use cspace_wasm::draw::text::overlaps;
+use cspace_wasm::lens::Lens;
+use cspace_wasm::morph::Morph;
+use cspace_wasm::studio::Studio;
+use cspace_wasm::widget::{Look, Widget};
+
+/// A state to paint: properties to set, then actions to take.
+struct Case {
+    name: &'static str,
+    set: &'static [(&'static str, &'static str)],
+    act: &'static [(&'static str, &'static [f64])],
+}
+
+const fn case(
+    name: &'static str,
+    set: &'static [(&'static str, &'static str)],
+    act: &'static [(&'static str, &'static [f64])],
+) -> Case {
+    Case { name, set, act }
+}
+
+/// Square canvases at a phone's, a narrow column's and a wide column's width.
+const SQUARES: [f64; 3] = [300.0, 340.0, 460.0];
+
+/// The boxes that overlap each other or leave the w × h canvas, in words.
+fn faults(texts: &[SetText], w: f64, h: f64) -> Vec<String> {
+    let mut out = Vec::new();
+    for (i, a) in texts.iter().enumerate() {
+        let [x, y, bw, bh] = a.rect;
+        if x < -0.5 || y < -0.5 || x + bw > w + 0.5 || y + bh > h + 0.5 {
+            out.push(format!(
+                "{:?} leaves the {w}×{h} canvas at {:?}",
+                a.text, a.rect
+            ));
+        }
+        for b in &texts[i + 1..] {
+            if overlaps(a.rect, b.rect) {
+                out.push(format!(
+                    "{:?} {:?} overlaps {:?} {:?}",
+                    a.text, a.rect, b.text, b.rect
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// Sets up `case` on a fresh widget, paints each canvas at each size, and collects every fault.
+fn check<W: Widget>(make: impl Fn() -> W, widget: &str, cases: &[Case], sizes: &[Vec<(f64, f64)>]) {
+    let mut all = Vec::new();
+    for c in cases {
+        for size in sizes {
+            let mut w = make();
+            w.resize(size);
+            for (name, value) in c.set {
+                w.set(name, Some(value))
+                    .unwrap_or_else(|e| panic!("{widget} {}: {name}: {e}", c.name));
+            }
+            for (name, args) in c.act {
+                w.act(name, args)
+                    .unwrap_or_else(|e| panic!("{widget} {}: {name}: {e}", c.name));
+            }
+            w.resize(size);
+            let look = Look::new(size.len());
+            for (k, &(cw, ch)) in size.iter().enumerate() {
+                let mut rec = Recorder::default();
+                w.paint(k, &mut rec, &look);
+                assert!(
+                    !rec.texts.is_empty() || k > 0,
+                    "{widget} {} canvas {k} painted no text",
+                    c.name
+                );
+                for f in faults(&rec.texts, cw, ch) {
+                    all.push(format!("{widget} {} canvas {k} at {cw}×{ch}: {f}", c.name));
+                }
+            }
+        }
+    }
+    assert!(
+        all.is_empty(),
+        "{} label faults:\n{}",
+        all.len(),
+        all.join("\n")
+    );
+}
+
+fn pairs(w: f64, h: f64, n: usize) -> Vec<(f64, f64)> {
+    vec![(w, h); n]
+}
+
+#[test]
+fn morph_labels_are_disjoint_and_inside() {
+    let cases = [
+        case("workbench", &[("preset", "workbench")], &[]),
+        case(
+            "workbench elbow flipped",
+            &[("preset", "workbench"), ("q", "[90, -60]")],
+            &[("toggle-elbow", &[])],
+        ),
+        case("micro", &[("preset", "micro")], &[]),
+        case("lab", &[("preset", "lab")], &[]),
+        case(
+            "lab, block at the edge",
+            &[("preset", "lab")],
+            &[("move-obstacle", &[0.0, 9.0, 9.0])],
+        ),
+        case(
+            "lab, clamp at the base",
+            &[("preset", "lab")],
+            &[("move-obstacle", &[1.0, 0.0, 0.0])],
+        ),
+        case(
+            "lab, arm stretched",
+            &[("preset", "lab"), ("q", "[0, 0]")],
+            &[],
+        ),
+        case(
+            "lab, arm at the corner",
+            &[("preset", "lab"), ("q", "[-135, 0]")],
+            &[],
+        ),
+        case(
+            "lab, 2°",
+            &[("preset", "lab"), ("resolution", "2"), ("thickness", "0.1")],
+            &[],
+        ),
+    ];
+    let sizes: Vec<_> = SQUARES.iter().map(|&s| pairs(s, s, 2)).collect();
+    check(|| Morph::new("lab").unwrap(), "morph", &cases, &sizes);
+}
+
+#[test]
+fn lens_labels_are_disjoint_and_inside() {
+    let cases = [
+        case("Choset 45, 90", &[], &[]),
+        case("Jᵀ on", &[("transpose", "true")], &[]),
+        case(
+            "Jᵀ on, force along the arm",
+            &[("transpose", "true"), ("force-angle", "135")],
+            &[],
+        ),
+        case(
+            "Jᵀ on, force down",
+            &[("transpose", "true"), ("force-angle", "-90")],
+            &[],
+        ),
+        case("θ2 = 10°", &[("theta2", "10")], &[]),
+        case(
+            "straight",
+            &[("theta1", "0"), ("theta2", "0"), ("transpose", "true")],
+            &[],
+        ),
+        case("folded", &[("theta2", "180")], &[]),
+        case(
+            "long link 2",
+            &[
+                ("lengths", "[0.5, 1.5]"),
+                ("theta1", "-160"),
+                ("theta2", "30"),
+            ],
+            &[],
+        ),
+        case(
+            "elbow down",
+            &[("theta1", "135"), ("theta2", "-90"), ("transpose", "true")],
+            &[],
+        ),
+    ];
+    let sizes: Vec<_> = [300.0, 420.0]
+        .iter()
+        .map(|&s| vec![(s, s), (300.0, 300.0)])
+        .collect();
+    check(Lens::new, "lens", &cases, &sizes);
+}
+
+#[test]
+fn studio_labels_are_disjoint_and_inside() {
+    let cases = [
+        case("star θ 0", &[("preset", "star"), ("mode", "star")], &[]),
+        case(
+            "star step 3",
+            &[("preset", "star"), ("mode", "star")],
+            &[("step", &[3.0])],
+        ),
+        case(
+            "star step 7",
+            &[("preset", "star"), ("mode", "star")],
+            &[("step", &[7.0])],
+        ),
+        case(
+            "star θ 30 brute",
+            &[("preset", "star"), ("mode", "star"), ("theta", "30")],
+            &[("brute", &[1.0])],
+        ),
+        case(
+            "star edited",
+            &[("preset", "star"), ("mode", "star")],
+            &[("move-vertex", &[1.0, 0.0, 2.3, 0.9]), ("step", &[2.0])],
+        ),
+        case("stack", &[("preset", "star"), ("mode", "stack")], &[]),
+        case("gjk", &[("preset", "star"), ("mode", "gjk")], &[]),
+        case(
+            "f7 qa",
+            &[("preset", "contacts_f7"), ("mode", "gjk"), ("at", "qa")],
+            &[],
+        ),
+        case(
+            "f7 qb",
+            &[("preset", "contacts_f7"), ("mode", "gjk"), ("at", "qb")],
+            &[],
+        ),
+        case(
+            "f7 qb star",
+            &[("preset", "contacts_f7"), ("mode", "star"), ("at", "qb")],
+            &[("step", &[4.0])],
+        ),
+    ];
+    let sizes: Vec<_> = SQUARES.iter().map(|&s| pairs(s, s, 2)).collect();
+    check(|| Studio::new("star").unwrap(), "studio", &cases, &sizes);
+}
+
+#[test]
+fn doorway_labels_are_disjoint_and_inside() {
+    let cases = [
+        case("Rusty", &[("disc", "rusty")], &[]),
+        case("point", &[("disc", "point")], &[]),
+        case("r = 0.3", &[("radius", "0.3")], &[]),
+        case("r = 0.5", &[("radius", "0.5")], &[]),
+        case(
+            "crate above the doorway",
+            &[("disc", "rusty"), ("crate", "[2, 2.7]")],
+            &[],
+        ),
+        case("start in the crate", &[("start", "[2, 2.5]")], &[]),
+    ];
+    let sizes = vec![vec![(300.0, 300.0 * 558.0 / 440.0)], vec![(440.0, 558.0)]];
+    check(Doorway::new, "doorway", &cases, &sizes);
+}
+
+/// Issue 18.7: with Jᵀ on, no label sits on an arrow: the columns of J, the force and the torque arcs.
+#[test]
+fn lens_labels_keep_off_the_arrows() {
+    use cspace_wasm::draw::text::segment_hits_box;
+    for angle in ["0", "45", "90", "135", "180", "-45", "-90", "-135"] {
+        for (t1, t2) in [("45", "90"), ("0", "30"), ("120", "-60"), ("-150", "150")] {
+            let mut w = Lens::new();
+            Widget::resize(&mut w, &[(360.0, 360.0), (300.0, 300.0)]);
+            for (name, value) in [
+                ("transpose", "true"),
+                ("theta1", t1),
+                ("theta2", t2),
+                ("force-angle", angle),
+            ] {
+                Widget::set(&mut w, name, Some(value)).unwrap();
+            }
+            let mut rec = Recorder::default();
+            let look = Look::new(2);
+            w.paint(0, &mut rec, &look);
+            let p = &look.palette;
+            // Arrows and torque arcs are drawn 2.5 px and wider; the dashed force ellipse is not an arrow.
+            let arrows = rec
+                .lines
+                .iter()
+                .filter(|(_, s)| s.width >= 2.5 && [p.col1, p.col2, p.force].contains(&s.color));
+            for (line, st) in arrows {
+                for t in &rec.texts {
+                    let [x, y, bw, bh] = t.rect;
+                    let inner = [x + 1.0, y + 1.0, bw - 2.0, bh - 2.0];
+                    let crossed = line.windows(2).any(|s| segment_hits_box(s[0], s[1], inner));
+                    assert!(
+                        !crossed,
+                        "θ = ({t1}, {t2}), force at {angle}°: {:?} lies on a {:?} stroke",
+                        t.text, st.color
+                    );
+                }
+            }
+        }
+    }
+}
