@@ -1,6 +1,7 @@
 // The element contract every widget follows: `ready`, `readout`, `readout`/`error` events, a visible error box,
 // attributes that configure, properties that reflect, and `destroy()` on removal (wasm freed, listeners removed).
 import { loadWasm, hasCrashed, onCrash, noteTrap } from './wasm.js';
+import { applyTheme, forgetTheme, keysHelp, onThemeChange, renderLegend } from './theme.js';
 
 /** Creates an element with attributes and children (text is always text, never HTML). */
 export function h(tag, attrs = {}, ...children) {
@@ -33,10 +34,7 @@ export function reflect(cls, props) {
 }
 
 /** Formats a number for readouts. */
-export function fmt(x, digits = 2) {
-  if (x == null || Number.isNaN(x)) return '—';
-  return Number(x).toFixed(digits).replace('-', '−');
-}
+export { fmt } from './format.js';
 
 /** The keys a focused canvas hands to its widget (the widget says whether it used one). */
 export const KEYS = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Home', 'End', 'PageUp', 'PageDown', 'n', 'N']);
@@ -77,6 +75,8 @@ export class CspaceElement extends HTMLElement {
     this.classList.add('cspace-widget');
     if (!this._built) {
       this.build();
+      // The error box sits at the top of the widget, where a refusal cannot be missed.
+      if (this.errorBox) this.prepend(this.errorBox);
       this._built = true;
     }
     this._offCrash = onCrash(() => this.showCrash());
@@ -86,8 +86,15 @@ export class CspaceElement extends HTMLElement {
       .then((wasm) => {
         if (signal.aborted) return;
         this.wasm = wasm;
+        this._mounting = true;
         this.guard(() => this.mount(wasm));
+        this._mounting = false;
         if (!this._handle) throw new Error(this._lastError || 'the widget could not start');
+        forgetTheme(this);
+        this.readTheme();
+        this.addKeysHelp();
+        const offTheme = onThemeChange(() => this.readTheme() && this.repaint());
+        signal.addEventListener('abort', offTheme);
         this.restoreFromLink();
         this.layoutAndPaint();
         this._resolveReady(this);
@@ -194,7 +201,9 @@ export class CspaceElement extends HTMLElement {
 
   /** Shows a message in the error box and dispatches `error`; the previous valid state stays. */
   fail(e) {
-    const message = (e && e.message) || String(e);
+    let message = (e && e.message) || String(e);
+    // A bad attribute at start-up: say what the widget shows instead.
+    if (this._mounting && this._handle && this.fallbackNote) message += ` The widget shows ${this.fallbackNote} instead.`;
     this._lastError = message;
     if (this.errorBox) {
       this.errorBox.textContent = message;
@@ -212,9 +221,42 @@ export class CspaceElement extends HTMLElement {
     this.append(h('div', { class: 'cs-crash', role: 'alert', text: 'This widget crashed — reload the page to start it again.' }));
   }
 
+  /** The keyboard help, once, after the controls (or at the end). */
+  addKeysHelp() {
+    if (this._keysHelp) return;
+    this._keysHelp = keysHelp(this._handle.keys(), this.canvasNames ?? []);
+    const controls = this.querySelector('.cs-controls');
+    if (controls) controls.after(this._keysHelp);
+    else this.append(this._keysHelp);
+  }
+
+  /** Re-reads the theme's colours and repaints: for pages that restyle `--cs-…` properties themselves. */
+  refreshTheme() {
+    if (this.readTheme()) this.repaint();
+  }
+
+  /** Reads the palette's custom properties this element inherits into its handle; true when a colour changed. */
+  readTheme() {
+    return !!this._handle && this.guard(() => applyTheme(this, this._handle, this.wasm.colourProperties())) === true;
+  }
+
+  /** The legend under the figures, rebuilt only when the keys changed. */
+  updateLegend() {
+    const keys = this._handle.legend();
+    const json = JSON.stringify(keys);
+    if (json === this._legendJson) return;
+    this._legendJson = json;
+    if (!this._legend) {
+      this._legend = h('ul', { class: 'cs-legend', 'aria-label': 'What the colours mean' });
+      (this.querySelector('.cs-figs') ?? this.firstElementChild)?.after(this._legend);
+    }
+    renderLegend(this._legend, keys);
+  }
+
   /** Publishes a new readout: DOM text and a `readout` event (and, with `permalink`, the URL fragment). */
   publish(readout) {
     this._readout = readout;
+    this.updateLegend();
     this.renderReadout(readout);
     this.dispatchEvent(new CustomEvent('readout', { detail: readout }));
     if (this.hasAttribute('permalink') && this.linkState) {
@@ -409,6 +451,27 @@ export class CspaceElement extends HTMLElement {
   }
 }
 
+/** Says what focusing a term does: each term is described by a hidden note (aria-describedby) and a tooltip. */
+function describeTerms(roles) {
+  const words = { cobstacle: 'C-obstacles', robot: 'robots', obstacle: 'obstacles' };
+  const describe = () => {
+    for (const role of roles) {
+      const text = `Highlights the ${words[role]} in every figure on this page and mutes the rest, while hovered or focused.`;
+      let note = document.getElementById(`cs-term-${role}`);
+      if (!note) {
+        note = h('p', { id: `cs-term-${role}`, hidden: true, text });
+        document.body.append(note);
+      }
+      for (const t of document.querySelectorAll(`.term-${role}`)) {
+        if (!t.hasAttribute('aria-describedby')) t.setAttribute('aria-describedby', note.id);
+        if (!t.hasAttribute('title')) t.setAttribute('title', text);
+      }
+    }
+  };
+  if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', describe, { once: true });
+  else describe();
+}
+
 /** Page-level cross-highlighting: hovering a term marked term-cobstacle / term-robot / term-obstacle mutes the
  * other roles in every widget. */
 export function installTermHighlighting() {
@@ -419,6 +482,7 @@ export function installTermHighlighting() {
     const t = el?.closest?.('.term-cobstacle, .term-robot, .term-obstacle');
     return t ? roles.find((r) => t.classList.contains(`term-${r}`)) : null;
   };
+  describeTerms(roles);
   const set = (role) => {
     document.documentElement.dataset.csFocus = role || '';
     for (const w of document.querySelectorAll('.cspace-widget')) w.setFocusRole?.(role || '');

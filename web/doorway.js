@@ -1,12 +1,11 @@
 // <disc-doorway>: Choset's figure 3.5 with numbers. A 4 × 5 m room with a 0.6 m doorway, one crate, three discs;
 // the grown map (C-obstacle) for the selected disc, the shortest path when there is one, the free components when
 // there is not. Every number and every shape comes from the wasm core; this file only wires events and words.
-import { CspaceElement, h, fmt, reflect } from './base.js';
+import { CspaceElement, h, reflect } from './base.js';
+import { fmt, metres as m, plural } from './format.js';
 
 const DISCS = ['point', 'rusty', 'custom'];
 const ITEMS = ['crate', 'start', 'goal'];
-const m = (x, d = 2) => `${fmt(x, d)} m`;
-const plural = (n, one, many) => `${n} ${n === 1 ? one : many}`;
 
 export class DiscDoorway extends CspaceElement {
   /** `radius` selects your disc; `disc` picks one: at mount an explicit `disc` wins (it is applied second); later
@@ -37,12 +36,11 @@ export class DiscDoorway extends CspaceElement {
     this.resetBtn = h('button', { type: 'button', class: 'cs-reset', text: 'Reset room' });
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
     this.readoutBox = h('div', { class: 'cs-readout', 'aria-live': 'polite', 'aria-atomic': 'true' });
-    this.legend = h('p', { class: 'cs-legend' });
     this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
     this.append(
       h('div', { class: 'cs-figs' },
         h('figure', { class: 'cs-fig cs-room-fig' }, this.canvas,
-          h('figcaption', { text: 'Slate: walls and crate. Amber: the grown map, where the disc\'s centre may not go. Blue: the disc at start and goal. Purple: the shortest path.' })),
+          h('figcaption', { text: 'The room from above, 1 m grid: drag the crate, the start or the goal.' })),
         h('div', { class: 'cs-side' },
           h('div', { class: 'cs-controls' },
             discs,
@@ -54,7 +52,7 @@ export class DiscDoorway extends CspaceElement {
               h('label', { for: `${id}-pick`, text: 'Arrow keys move the ' }), this.pick),
             this.resetBtn, this.savePngBtn),
           h('p', { class: 'cs-note', id: `${id}-rnote`, text: 'Moving the slider selects your disc. The doorway is 0.6 m wide: watch what happens near 0.30 m.' }),
-          this.readoutBox, this.legend, this.errorBox)));
+          this.readoutBox, this.errorBox)));
   }
 
   mount(wasm) {
@@ -68,6 +66,11 @@ export class DiscDoorway extends CspaceElement {
   setRadiusFromControl(value) {
     this.clearError();
     this.act((hd) => hd.set('radius', value));
+  }
+
+  /** What the keyboard help calls each canvas. */
+  get canvasNames() {
+    return ['room'];
   }
 
   get canvases() {
@@ -92,16 +95,31 @@ export class DiscDoorway extends CspaceElement {
 
   renderReadout(r) {
     for (const d of DISCS) this.radios[d].checked = r.disc === d;
-    const custom = String(r.customRadius);
-    if (this.slider.value !== custom) this.slider.value = custom;
-    if (document.activeElement !== this.number) this.number.value = custom;
+    // The radius controls show the selected disc's radius; moving them selects your disc.
+    const shown = String(r.radius);
+    if (this.slider.value !== shown) this.slider.value = shown;
+    if (document.activeElement !== this.number) this.number.value = shown;
     if (this.pick.value !== r.selected) this.pick.value = r.selected;
     this.canvas.style.cursor = r.dragging ? 'grabbing' : r.hovered ? 'grab' : '';
+    this.readoutBox.replaceChildren(...DiscDoorway.sentences(r).map((t) => h('p', { text: t })));
+  }
+
+  /** The readout in words. When the start or the goal is in collision only what still applies is said. */
+  static sentences(r) {
     const name = { point: 'The point', rusty: 'Rusty', custom: 'Your disc' }[r.disc];
     const rr = fmt(r.radius, 3);
-    const lines = [];
-    lines.push(`${name}, r = ${rr} m. Free area of its configuration space: ${fmt(r.freeArea, 4)} m² (exact).`);
-    lines.push(`The crate's C-obstacle: ${fmt(r.crateArea, 2)} + ${rr} × ${fmt(r.cratePerimeter, 2)} + π × ${rr}² = ${fmt(r.crateArea, 4)} + ${fmt(r.crateStripArea, 4)} + ${fmt(r.crateCornerArea, 4)} = ${fmt(r.crateCobstacleArea, 4)} m² (closed form: area + r·perimeter + πr²). A polygon of ${r.chordsPerTurn} chords per turn would cover ${fmt(r.crateChordArea, 5)} m², a little less.`);
+    const lines = [
+      `${name}, r = ${m(r.radius, 3)}. Free area of its configuration space: ${fmt(r.freeArea, 4)} m² (exact, from the grown outlines).`,
+      `The crate's C-obstacle: ${fmt(r.crateArea, 2)} + ${rr} × ${fmt(r.cratePerimeter, 2)} + π × ${rr}² = ${fmt(r.crateArea, 4)} + ${fmt(r.crateStripArea, 4)} + ${fmt(r.crateCornerArea, 4)} = ${fmt(r.crateCobstacleArea, 4)} m² (area + r · perimeter + π r²). A polygon of ${r.chordsPerTurn} chords per turn would cover ${fmt(r.crateChordArea, 5)} m², a little less.`,
+    ];
+    const blocked = [!r.startFree && 'the start', !r.goalFree && 'the goal'].filter(Boolean);
+    if (blocked.length) {
+      const who = blocked.join(' and ');
+      const verb = blocked.length === 2 ? 'are' : 'is';
+      lines.push(`Collision: ${who} ${verb} inside the grown map, so this disc cannot stand there. There is no path to look for; move ${blocked.length === 2 ? 'them' : 'it'} or pick a smaller disc.`);
+      lines.push(`Free space: ${plural(r.freeComponents, 'component')}, counted on a ${m(r.latticeCell, 2)} lattice of cell centres.`);
+      return lines;
+    }
     const gap = `The narrowest gap between start and goal is ${m(r.doorwayGap, 3)} wide (the doorway, unless the crate makes a narrower one)`;
     if (r.doorwayLeft > 0) {
       lines.push(`${gap}; the grown walls leave ${m(r.doorwayLeft, 3)} of it for the disc's centre: ${m(r.clearancePerSide, 3)} to spare on each side.`);
@@ -110,29 +128,13 @@ export class DiscDoorway extends CspaceElement {
     } else {
       lines.push(`${gap}; the grown walls overlap there by ${m(-r.doorwayLeft, 3)} (${m(-r.clearancePerSide, 3)} on each side): the disc does not fit.`);
     }
-    lines.push(`Free space: ${plural(r.freeComponents, 'component', 'components')} (on a ${fmt(r.latticeCell, 2)} m lattice).`);
-    let path;
-    if (r.pathExists) {
-      path = `Path from start to goal: yes, ${m(r.pathLength, 3)} long (purple).`;
-    } else if (!r.startFree || !r.goalFree) {
-      const which = !r.startFree && !r.goalFree ? 'start and goal are' : !r.startFree ? 'the start is' : 'the goal is';
-      path = `Path from start to goal: none — ${which} in collision for this disc.`;
-    } else {
-      path = 'Path from start to goal: none — they lie in different components; no search can join them.';
-    }
+    lines.push(`Free space: ${plural(r.freeComponents, 'component')}, counted on a ${m(r.latticeCell, 2)} lattice of cell centres (the areas above are exact; the count is a sampled check).`);
+    const path = r.pathExists
+      ? `Path from start to goal: yes, ${m(r.pathLength, 3)} long (purple).`
+      : 'Path from start to goal: none. They lie in different components, so no search can join them.';
     lines.push(`${path} Start and goal separate at r = ${m(r.closingRadius, 3)}.`);
     lines.push(`Crate centre (${fmt(r.crate[0], 2)}, ${fmt(r.crate[1], 2)}) m; start (${fmt(r.start[0], 2)}, ${fmt(r.start[1], 2)}); goal (${fmt(r.goal[0], 2)}, ${fmt(r.goal[1], 2)}).`);
-    this.readoutBox.replaceChildren(...lines.map((t) => h('p', { text: t })));
-    this.legend.replaceChildren();
-    if (r.freeComponents >= 2) {
-      this.legend.append(
-        h('span', { class: 'cs-swatch cs-tint-start', 'aria-hidden': 'true' }), h('span', { text: ' the start\'s component  ' }),
-        h('span', { class: 'cs-swatch cs-tint-goal', 'aria-hidden': 'true' }), h('span', { text: ' the goal\'s component' }));
-      if (r.freeComponents > 2 || r.startComponent === r.goalComponent) {
-        this.legend.append(h('span', { class: 'cs-swatch cs-tint-other', 'aria-hidden': 'true' }), h('span', { text: ' any other' }));
-      }
-    }
-    this.legend.hidden = r.freeComponents < 2;
+    return lines;
   }
 }
 reflect(DiscDoorway, { radius: 'radius', disc: 'disc' });

@@ -30,7 +30,6 @@ export class JacobianLens extends CspaceElement {
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
     this.readoutBox = h('div', { class: 'cs-readout', 'aria-live': 'polite', 'aria-atomic': 'true' });
     this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
-    const key = (cls, text) => h('li', {}, h('span', { class: `cs-lens-sw ${cls}`, 'aria-hidden': 'true' }), text);
     this.append(
       h('div', { class: 'cs-figs' },
         h('figure', { class: 'cs-fig cs-lens-wsfig' }, this.ws,
@@ -38,12 +37,6 @@ export class JacobianLens extends CspaceElement {
         h('div', { class: 'cs-lens-side' },
           h('figure', { class: 'cs-fig cs-lens-chartfig' }, this.chart,
             h('figcaption', { text: 'Torus T²: red lines are where J loses rank; click or drag to set q' })),
-          h('ul', { class: 'cs-lens-legend' },
-            key('cs-lens-sw-ellipse', 'velocity ellipse: J applied to every unit q̇, semi-axes σ1 ≥ σ2'),
-            key('cs-lens-sw-col1', 'J·e1, column 1: tip velocity when only θ1 turns'),
-            key('cs-lens-sw-col2', 'J·e2, column 2: tip velocity when only θ2 turns'),
-            key('cs-lens-sw-xdot', 'ẋ = J q̇ for the joint speeds below'),
-            key('cs-lens-sw-force', 'Jᵀ on: unit force f, torques as arcs, dashed force ellipse')),
           h('div', { class: 'cs-controls' },
             this.transposeBtn, this.elbow,
             h('fieldset', { class: 'cs-lens-qdot' }, h('legend', { text: 'Joint speed q̇ (rad/s)' }),
@@ -75,6 +68,11 @@ export class JacobianLens extends CspaceElement {
 
   toggleElbow() {
     this.act((m) => m.act('toggle-elbow', []));
+  }
+
+  /** What the keyboard help calls each canvas. */
+  get canvasNames() {
+    return ['workspace', 'chart'];
   }
 
   get canvases() {

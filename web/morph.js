@@ -1,8 +1,7 @@
 // <cspace-morph>: the C-Space Morph. A workspace with Reach and its obstacles beside the torus chart of joint
 // angles; drag an obstacle and its C-obstacle changes on every pointer move. All geometry runs in wasm.
-import { CspaceElement, h, fmt, reflect } from './base.js';
-
-const deg = (x) => `${fmt(x, 0)}°`;
+import { CspaceElement, h, reflect } from './base.js';
+import { deg, fmt, pct, plural } from './format.js';
 
 export class CspaceMorph extends CspaceElement {
   static get attrs() {
@@ -19,7 +18,8 @@ export class CspaceMorph extends CspaceElement {
     this.thickOut = h('output', { for: `${id}-thick` });
     this.res1 = h('input', { type: 'radio', name: `${id}-res`, value: 1, id: `${id}-r1` });
     this.res2 = h('input', { type: 'radio', name: `${id}-res`, value: 2, id: `${id}-r2` });
-    this.play = h('button', { type: 'button', class: 'cs-play', 'aria-pressed': 'false', text: 'Play' });
+    this.play = h('button', { type: 'button', class: 'cs-play', 'aria-pressed': 'false', text: 'Play',
+      title: 'Play slides the first block around a loop while the arm turns; Stop puts both back where they were.' });
     this.elbow = h('button', { type: 'button', class: 'cs-elbow', text: 'Flip elbow' });
     this.pick = h('select', { id: `${id}-pick`, class: 'cs-pick' });
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
@@ -37,6 +37,12 @@ export class CspaceMorph extends CspaceElement {
         this.play, this.elbow, this.savePngBtn),
       h('p', { class: 'cs-note', text: 'A raster tests cell centres only. With a thicker link, a free cell certifies that the thinner arm is free near that configuration too: conservative, resolution complete, not complete.' }),
       this.readoutBox, this.errorBox);
+  }
+
+  /** What a bad `preset` or `scene` attribute leaves on screen. */
+  get fallbackNote() {
+    const p = this.getAttribute('preset');
+    return `the ${this.wasm?.scenePresets().includes(p) ? p : 'lab'} preset`;
   }
 
   mount(wasm) {
@@ -65,6 +71,11 @@ export class CspaceMorph extends CspaceElement {
   }
 
 
+  /** What the keyboard help calls each canvas. */
+  get canvasNames() {
+    return ['workspace', 'chart'];
+  }
+
   get canvases() {
     return [this.ws, this.chart];
   }
@@ -89,7 +100,7 @@ export class CspaceMorph extends CspaceElement {
 
   setPlaying(on) {
     this._playing = on;
-    this.play.textContent = on ? 'Pause' : 'Play';
+    this.play.textContent = on ? 'Stop' : 'Play';
     this.play.setAttribute('aria-pressed', String(on));
     this.act((m) => m.act('play', [on ? 1 : 0]));
     if (on) {
@@ -119,19 +130,34 @@ export class CspaceMorph extends CspaceElement {
     this.thickOut.textContent = `${fmt(r.thickness * 100, 1)} cm`;
     this.res1.checked = r.resolutionDeg === 1;
     this.res2.checked = r.resolutionDeg === 2;
+    const lines = CspaceMorph.sentences(r);
+    this.readoutBox.replaceChildren(...lines.map(([t, cls]) => h('p', { text: t, class: cls })));
+  }
+
+  /** The readout in words, each with an optional class (a collision is marked, not only coloured). */
+  static sentences(r) {
     const lines = [];
-    lines.push(`C-obstacle: ${r.occupied.toLocaleString('en')} of ${r.cells.toLocaleString('en')} cells (${fmt(r.percent, 2)} %) in ${r.qoComponents} component${r.qoComponents === 1 ? '' : 's'}; ${r.touchesSeam ? 'it touches a seam of the chart' : 'it touches no seam'}.`);
-    lines.push(`Free space: ${r.freeComponents} component${r.freeComponents === 1 ? '' : 's'} on the torus.`);
-    const contact = r.contacts.map((c) => `link ${c.link} meets ${c.obstacle}`).join(', ');
-    lines.push(`Arm at (${deg(r.q[0])}, ${deg(r.q[1])}), elbow ${r.elbowUp ? 'up' : 'down'}: ${r.collides ? `collision (${contact})` : 'free'}.`);
+    const seam = r.touchesSeam
+      ? 'it reaches an edge of the chart, so on the torus it continues across the glued edge'
+      : 'it touches no edge of the chart';
+    lines.push([`C-obstacle: ${plural(r.occupied, 'cell')} of ${plural(r.cells, 'cell')} (${pct(r.percent, 2)}) in ${plural(r.qoComponents, 'piece')}; ${seam}.`]);
+    lines.push([`Free space: ${plural(r.freeComponents, 'component')} on the torus.`]);
+    const where = `Arm at (${deg(r.q[0])}, ${deg(r.q[1])}), elbow ${r.elbowUp ? 'up' : 'down'}`;
+    if (r.collides) {
+      const contact = r.contacts.map((c) => `link ${c.link} meets ${c.obstacle}`).join(', ');
+      lines.push([`${where}: collision (${contact}).`, 'cs-collision']);
+    } else {
+      lines.push([`${where}: free.`]);
+    }
     if (r.hover) {
-      lines.push(`Cursor at (${deg(r.hover.q[0])}, ${deg(r.hover.q[1])}): ${r.hover.collides ? 'in the C-obstacle' : 'free'}; its θ1 row holds ${r.hover.rowCount} occupied cells.`);
+      lines.push([`Cursor at (${deg(r.hover.q[0])}, ${deg(r.hover.q[1])}): ${r.hover.collides ? 'in the C-obstacle' : 'free'}; its θ1 column holds ${plural(r.hover.rowCount, 'occupied cell')}.`]);
     }
     if (r.start && r.goal) {
       const say = (e) => (e.free ? `free, component ${e.component + 1}` : 'in collision');
-      lines.push(`Start (${deg(r.start.q[0])}, ${deg(r.start.q[1])}) ${say(r.start)}; goal (${deg(r.goal.q[0])}, ${deg(r.goal.q[1])}) ${say(r.goal)}: ${r.sameComponent ? 'one component — a path exists on the raster' : 'not connected — no planner can join them'}.`);
+      lines.push([`Start (${deg(r.start.q[0])}, ${deg(r.start.q[1])}) ${say(r.start)}; goal (${deg(r.goal.q[0])}, ${deg(r.goal.q[1])}) ${say(r.goal)}: ${r.sameComponent ? 'one component, so a path exists on the raster' : 'not connected, so no planner can join them'}.`]);
     }
-    this.readoutBox.replaceChildren(...lines.map((t) => h('p', { text: t })));
+    if (r.playing) lines.push(['Playing: the first block slides around a loop while the arm turns. Stop puts both back.']);
+    return lines;
   }
 }
 reflect(CspaceMorph, { thickness: 'thickness', resolution: 'resolutionDeg', preset: (r, el) => el.getAttribute('preset') });

@@ -1,7 +1,8 @@
 // <minkowski-studio>: the Minkowski Studio. A convex robot and a convex obstacle; the C-obstacle QO(θ) built by the
 // star algorithm one merge step at a time, the exact SE(2) slices stacked along θ, and GJK on the Minkowski
 // difference with its certificate; a live table of the Type A / Type B contacts. All geometry runs in wasm.
-import { CspaceElement, h, fmt, reflect } from './base.js';
+import { CspaceElement, h, reflect } from './base.js';
+import { fmt, plural } from './format.js';
 
 const MODES = [
   ['star', 'Star algorithm'],
@@ -19,7 +20,7 @@ const CAPTIONS = {
 const NOTES = {
   star: 'Both normal lists are already sorted around the circle, so merging them is one pass: n_R + n_W steps build the whole C-obstacle. No pair of vertices is ever searched.',
   stack: 'Each slice is exact: the star algorithm run at that heading. The gaps between slices are untested. A motion that turns between two slices passes through headings that no slice checked, just as the arm\u2019s raster checks cell centres only.',
-  gjk: 'GJK never builds Z. Each iteration asks each body for one support vertex, so a step costs n_A + n_B dot products. At the end, the line through x perpendicular to x has all of Z on its far side: that line is the proof.',
+  gjk: 'GJK never builds Z. Each iteration asks each body for one support vertex, so a step costs n_A + n_B dot products. At the end, the line through x perpendicular to x has all of Z on its far side: that line is the proof. Z is the star mode\u2019s C-obstacle turned through the origin and moved to the robot: Z = p \u2212 QO(θ) for the robot at p, so the origin lies in Z exactly when p lies in QO(θ).',
 };
 const STEP_WORD = { star: 'Step', stack: 'Slice', gjk: 'Iteration' };
 
@@ -66,6 +67,7 @@ export class MinkowskiStudio extends CspaceElement {
     this.tableCap = h('caption');
     this.tbody = h('tbody');
     this.table = h('table', { class: 'cs-studio-contacts' }, this.tableCap,
+      h('colgroup', {}, ...['22%', '12%', '24%', '42%'].map((w) => h('col', { class: `cs-w${parseInt(w, 10)}` }))),
       h('thead', {}, h('tr', {},
         h('th', { scope: 'col', text: 'contact' }), h('th', { scope: 'col', text: 'type' }),
         h('th', { scope: 'col', text: 'half-plane value f(q)' }), h('th', { scope: 'col', text: 'holds (f ≤ 0)?' }))),
@@ -85,6 +87,11 @@ export class MinkowskiStudio extends CspaceElement {
         h('span', { class: 'cs-studio-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.pick),
         this.saveBtn),
       this.note, this.readoutBox, this.errorBox, this.merged, this.table);
+  }
+
+  /** What a bad `preset` or `scene` attribute leaves on screen. */
+  get fallbackNote() {
+    return `the ${this._handle.readout().preset} preset`;
   }
 
   mount(wasm) {
@@ -113,6 +120,11 @@ export class MinkowskiStudio extends CspaceElement {
     const r = this._readout;
     const p = r && (body === 'robot' ? r.placed : r.obstacle)[k];
     return p ? this.worldToScreen(p[0], p[1]) : null;
+  }
+
+  /** What the keyboard help calls each canvas. */
+  get canvasNames() {
+    return ['plane', 'second view'];
   }
 
   get canvases() {
@@ -178,6 +190,9 @@ export class MinkowskiStudio extends CspaceElement {
     this.stepRange.max = String(hi);
     this.stepRange.value = String(v);
     this.stepLabel.textContent = `${STEP_WORD[mode]} `;
+    // In the stack the slices are headings: the heading slider (and Previous/Next) choose them, so the step
+    // slider would only duplicate it.
+    this.stepRange.parentElement.hidden = mode === 'stack';
     this.stepOut.textContent = mode === 'stack' ? `${v + 1} of ${hi + 1}` : `${v} of ${hi}`;
     this.prevBtn.disabled = mode !== 'stack' && v <= lo;
     this.nextBtn.disabled = mode !== 'stack' && v >= hi;
@@ -203,14 +218,14 @@ export class MinkowskiStudio extends CspaceElement {
       return li;
     }));
     // The contacts table.
-    this.tableCap.textContent = `Applicable contacts with the robot at (${num(r.pose[0])}, ${num(r.pose[1])}), θ = ${degs(r.theta)}: ${r.collision ? 'every half-plane holds, so the bodies collide' : 'a violated row separates the bodies'}`;
+    this.tableCap.textContent = `Applicable contacts with the robot at (${num(r.pose[0])}, ${num(r.pose[1])}), θ = ${degs(r.theta)}: ${r.collision ? 'every half-plane holds, so the bodies overlap' : 'a row with f > 0 puts the bodies on opposite sides of its line: they are apart'}`;
     this.tbody.replaceChildren(...r.contacts.map((c) => {
       const sep = c.label === r.separating;
-      return h('tr', { class: c.holds ? '' : sep ? 'cs-violated cs-separating' : 'cs-violated' },
+      return h('tr', { class: c.holds ? '' : sep ? 'cs-apart cs-separating' : 'cs-apart' },
         h('th', { scope: 'row', text: c.label }),
         h('td', { text: c.kind }),
         h('td', { text: signed(c.value) }),
-        h('td', { text: c.holds ? 'yes' : sep ? 'no: the separating line (drawn)' : 'no' }));
+        h('td', { text: c.holds ? 'yes' : sep ? 'no: apart, the separating line (drawn)' : 'no: apart along this line' }));
     }));
     // The readout in words.
     const lines = [];
@@ -229,14 +244,16 @@ export class MinkowskiStudio extends CspaceElement {
       const xn = Math.hypot(g.nearest[0], g.nearest[1]);
       if (g.last) {
         lines.push(g.intersecting
-          ? `GJK, ${g.iterations} iteration${g.iterations === 1 ? '' : 's'}: the origin lies inside Z, so the bodies overlap (distance 0, common point ${pt(g.witnessA)}).`
-          : `GJK, ${g.iterations} iteration${g.iterations === 1 ? '' : 's'}: distance ${num(g.distance, 3)} m, from ${pt(g.witnessA, 3)} on the robot to ${pt(g.witnessB, 3)} on the obstacle. The line through x perpendicular to x is the certificate.`);
+          ? `GJK, ${plural(g.iterations, 'iteration')}: the origin lies inside Z, so the bodies overlap (distance 0, common point ${pt(g.witnessA)}).`
+          : `GJK, ${plural(g.iterations, 'iteration')}: distance ${num(g.distance, 3)} m, from ${pt(g.witnessA, 3)} on the robot to ${pt(g.witnessB, 3)} on the obstacle. The line through x perpendicular to x is the certificate.`);
       } else {
-        lines.push(`GJK iteration ${g.shown} of ${g.iterations}: simplex of ${g.simplex.length} point${g.simplex.length === 1 ? '' : 's'}, nearest point x = ${pt(g.nearest, 3)} at ${num(xn, 3)} m, support point z = ${pt(g.support, 3)}.`);
+        lines.push(`GJK iteration ${g.shown} of ${g.iterations}: simplex of ${plural(g.simplex.length, 'point')}, nearest point x = ${pt(g.nearest, 3)} at ${num(xn, 3)} m, support point z = ${pt(g.support, 3)}.`);
       }
     }
     lines.push(`QO(${degs(r.theta)}) has ${r.vertexCount} vertices and area ${num(r.area, 3)} m²; the brute-force hull of all o_j − r_i ${r.bruteForceAgrees ? 'agrees: the same polygon' : 'does not agree'}.`);
-    const sep = r.separating ? `${r.separating} is violated (${signed(r.contacts.find((c) => c.label === r.separating).value)}): no collision, and that line proves it` : 'every one holds: collision';
+    const sep = r.separating
+      ? `${r.separating} has f = ${signed(r.contacts.find((c) => c.label === r.separating).value)} > 0, so its line separates the bodies: no collision, and that line proves it`
+      : 'every f ≤ 0, every half-plane holds: the bodies overlap';
     lines.push(`Robot at (${num(r.pose[0])}, ${num(r.pose[1])}), θ = ${degs(r.theta)}: ${r.contacts.length} applicable contacts; ${sep}.`);
     // Rewrite the live region only when its words change, so hovering does not make a screen reader repeat itself.
     const said = lines.join('\n');

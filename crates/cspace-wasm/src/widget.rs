@@ -22,6 +22,8 @@
 //! | `act(name, args)` | one action (a button, a control, a step of play) with numeric arguments; `true` when it changed something |
 //! | `state()` | the state a permalink carries: JSON of property names and values that `set` takes back |
 //! | `toScreen(k, x, y)` | where a point of canvas k's world (metres, or degrees on a chart) is, in CSS pixels |
+//! | `legend()` | what each colour drawn now means: `[{colour, mark, text}]`, colour a `--cs-…` property |
+//! | `keys()` | the keyboard help: `[{canvas, keys, does}]`, every key `key()` uses |
 //! | `free()` | frees the handle (wasm-bindgen) |
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -87,7 +89,28 @@ pub trait Widget {
     fn to_screen(&self, k: usize, x: f64, y: f64) -> (f64, f64);
     /// The state a permalink carries: a JSON object of property names and values that [`Widget::set`] takes back.
     fn state(&self) -> String;
+    /// What each colour drawn now means, in the order the legend lists them.
+    fn legend(&self) -> Vec<crate::draw::Key>;
+    /// The keyboard help: every key [`Widget::key`] uses, by canvas.
+    fn keys(&self) -> Vec<KeyHelp>;
 }
+
+/// One line of a widget's keyboard help: which keys, on which canvas, do what (the element shows it, and a test
+/// presses each key to check that it does something).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct KeyHelp {
+    pub canvas: usize,
+    pub keys: &'static [&'static str],
+    pub does: &'static str,
+}
+
+/// A line of keyboard help.
+pub const fn help(canvas: usize, keys: &'static [&'static str], does: &'static str) -> KeyHelp {
+    KeyHelp { canvas, keys, does }
+}
+
+/// The four arrow keys, as [`Widget::key`] receives them.
+pub const ARROWS: &[&str] = &["ArrowLeft", "ArrowRight", "ArrowUp", "ArrowDown"];
 
 impl Look {
     /// A pen on a surface for one canvas: the frame begun on the palette's background.
@@ -254,6 +277,14 @@ macro_rules! export_widget {
             /// One named action with numeric arguments: true when it changed something.
             pub fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, wasm_bindgen::JsError> {
                 $crate::widget::Widget::act(self, name, args).map_err($crate::js_err)
+            }
+            /// The keyboard help: `[{canvas, keys: ["ArrowLeft", …], does}, …]`.
+            pub fn keys(&self) -> Result<wasm_bindgen::JsValue, wasm_bindgen::JsError> {
+                $crate::widget::to_js(&$crate::widget::Widget::keys(self))
+            }
+            /// What each colour drawn now means: `[{colour: "--cs-amber", mark: "fill", text}, …]`.
+            pub fn legend(&self) -> Result<wasm_bindgen::JsValue, wasm_bindgen::JsError> {
+                $crate::widget::to_js(&$crate::widget::Widget::legend(self))
             }
             /// The state a permalink carries (JSON: property name → value, each accepted by `set`).
             pub fn state(&self) -> String {

@@ -7,7 +7,7 @@ use super::model::{Disc, DoorwayModel, Item};
 use super::paint;
 use crate::draw::{Surface, View};
 use crate::input;
-use crate::widget::{arg, arrow, cycle, size, unknown, Look, Widget};
+use crate::widget::{arg, arrow, cycle, help, size, unknown, KeyHelp, Look, Widget, ARROWS};
 
 /// The doorway handle.
 #[wasm_bindgen]
@@ -133,6 +133,23 @@ impl Widget for Doorway {
     }
     fn to_screen(&self, _k: usize, x: f64, y: f64) -> (f64, f64) {
         self.view.to_screen(x, y)
+    }
+    fn legend(&self) -> Vec<crate::draw::Key> {
+        paint::legend(&self.model)
+    }
+    fn keys(&self) -> Vec<KeyHelp> {
+        vec![
+            help(
+                0,
+                ARROWS,
+                "move the selected crate, start or goal 2 cm (Shift: 10 cm)",
+            ),
+            help(
+                0,
+                &["n", "N"],
+                "select the next (previous) of crate, start and goal",
+            ),
+        ]
     }
     fn state(&self) -> String {
         let m = &self.model;

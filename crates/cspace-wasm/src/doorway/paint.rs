@@ -6,7 +6,7 @@ use cspace::math::TAU;
 use cspace::v2;
 
 use super::model::{DoorwayModel, Item};
-use crate::draw::{trim_num, Align, Focus, Font, Pen, Rgba, Stroke};
+use crate::draw::{key, trim_num, Align, Focus, Font, Key, Mark, Pen, Rgba, Stroke};
 
 /// The whole room.
 pub fn room(m: &DoorwayModel, pen: &mut Pen, pixels: &mut Vec<u32>) {
@@ -23,6 +23,77 @@ pub fn room(m: &DoorwayModel, pen: &mut Pen, pixels: &mut Vec<u32>) {
     path(m, pen);
     discs(m, pen);
     pen.role(Focus::All);
+}
+
+/// What the doorway's colours mean now.
+pub fn legend(m: &DoorwayModel) -> Vec<Key> {
+    let c = m.core();
+    let mut keys = vec![key(
+        "--cs-slate",
+        Mark::Fill,
+        "the room's walls and the crate",
+    )];
+    if m.hovered == Some(Item::Crate) || m.dragging() == Some(Item::Crate) {
+        keys.push(key(
+            "--cs-slate-hot",
+            Mark::Fill,
+            "the crate under the pointer",
+        ));
+    }
+    if c.radius > 0.0 {
+        keys.push(key(
+            "--cs-grown",
+            Mark::Fill,
+            "grown map: where the disc's centre cannot go (its C-obstacles)",
+        ));
+        keys.push(key(
+            "--cs-amber-ink",
+            Mark::Line,
+            "the crate's C-obstacle, with its area in closed form",
+        ));
+    }
+    keys.push(key(
+        "--cs-robot",
+        Mark::Fill,
+        "the disc at its start and at its goal",
+    ));
+    if !(c.start_free && c.goal_free) {
+        keys.push(key("--cs-danger", Mark::Fill, "a disc in collision"));
+    }
+    if c.path_exists {
+        keys.push(key(
+            "--cs-path",
+            Mark::Line,
+            "the shortest path of the disc's centre",
+        ));
+    }
+    if c.free_components >= 2 {
+        keys.push(key(
+            "--cs-tint-start",
+            Mark::Fill,
+            "the free component holding the start",
+        ));
+        keys.push(key(
+            "--cs-tint-goal",
+            Mark::Fill,
+            "the free component holding the goal",
+        ));
+        if c.free_components > 2 {
+            keys.push(key(
+                "--cs-tint-other",
+                Mark::Fill,
+                "any other free component",
+            ));
+        }
+    }
+    if m.keyboard && m.selected == Item::Crate {
+        keys.push(key(
+            "--cs-robot",
+            Mark::Ring,
+            "outline: the crate the arrow keys move",
+        ));
+    }
+    keys
 }
 
 /// The room's rectangle [x0, x1] × [y0, y1] as the current path.

@@ -126,6 +126,17 @@ macro_rules! palette {
             }
             /// The CSS custom property of every role, in declaration order: `--cs-amber`, …
             pub const PROPERTIES: &'static [&'static str] = &[$(concat!("--cs-", $css),)*];
+            /// A role's colour by its custom property name.
+            pub fn get(&self, property: &str) -> Option<Rgba> {
+                match property.trim().strip_prefix("--cs-").unwrap_or("") {
+                    $($css => Some(self.$name),)*
+                    _ => None,
+                }
+            }
+            /// Every role as (custom property, colour), in declaration order.
+            pub fn entries(&self) -> Vec<(&'static str, Rgba)> {
+                vec![$((concat!("--cs-", $css), self.$name),)*]
+            }
             /// Sets a role by its custom property name; false for an unknown name.
             pub fn set(&mut self, property: &str, c: Rgba) -> bool {
                 match property.trim().strip_prefix("--cs-").unwrap_or("") {
@@ -138,6 +149,10 @@ macro_rules! palette {
 }
 
 palette! {
+    /// The widget's panel behind its canvases and controls.
+    panel "panel": 0xfffdf9, 0x0b1120;
+    /// Borders of the panel, canvases and controls.
+    border "border": 0xd6d0c4, 0x475569;
     /// Canvas background.
     bg "bg": 0xffffff, 0x111827;
     /// Text and outlines.
@@ -149,7 +164,7 @@ palette! {
     /// The halo behind labels.
     halo "halo": 0xffffff, 0x111827;
     /// The C-obstacle on the torus and in the plane.
-    amber "amber": 0xcf7a00, 0xe0901a;
+    amber "amber": 0xcf7a00, 0xa86400;
     /// One obstacle's own C-obstacle, highlighted.
     amber_hot "amber-hot": 0x9a4a05, 0xfcd34d;
     /// Amber text and outlines (the current step, the closed form).
@@ -165,31 +180,33 @@ palette! {
     /// The doorway's floor.
     floor "floor": 0xf8f6f0, 0x1f2937;
     /// Workspace obstacles.
-    slate "slate": 0x334155, 0x94a3b8;
+    slate "slate": 0x334155, 0xcbd5e1;
     /// The obstacle under the pointer.
-    slate_hot "slate-hot": 0x0f172a, 0xe2e8f0;
+    slate_hot "slate-hot": 0x0f172a, 0xf1f5f9;
     /// The robot.
     robot "robot": 0x2563eb, 0x60a5fa;
     /// The glued edges of the chart.
-    seam "seam": 0x7c2d12, 0xfdba74;
+    seam "seam": 0x78716c, 0xa8a29e;
     /// The start configuration, and a certificate that holds.
-    start "start": 0x15803d, 0x4ade80;
+    start "start": 0x0e7490, 0x22d3ee;
     /// The goal configuration.
     goal "goal": 0xbe123c, 0xfb7185;
     /// A separating line (a violated half-plane).
-    separating "separating": 0xbe123c, 0xfb7185;
-    /// Paths and the Minkowski difference Z.
+    separating "separating": 0xdb2777, 0xf472b6;
+    /// Paths.
     path "path": 0x7c3aed, 0xc4b5fd;
     /// Text about a path.
     path_ink "path-ink": 0x5b21b6, 0xddd6fe;
+    /// The Minkowski difference Z and the brute-force hull of all differences.
+    difference "difference": 0xa21caf, 0xf0abfc;
     /// The velocity ellipse.
     teal "teal": 0x0f766e, 0x2dd4bf;
     /// J·e1, the first column of J.
-    col1 "col1": 0xc2410c, 0xfb923c;
+    col1 "col1": 0xd97706, 0xfbbf24;
     /// J·e2, the second column of J.
     col2 "col2": 0xa21caf, 0xf0abfc;
     /// Forces and torques (Jᵀ).
-    force "force": 0x6d28d9, 0xa78bfa;
+    force "force": 0x15803d, 0x86efac;
     /// Singular configurations and collisions.
     danger "danger": 0xb91c1c, 0xf87171;
     /// Text saying something failed.
@@ -199,7 +216,31 @@ palette! {
     /// The goal's free component.
     tint_goal "tint-goal": 0xd9c2f0, 0x4c1d95;
     /// Any other free component.
-    tint_other "tint-other": 0xe7e5e4, 0x374151;
+    tint_other "tint-other": 0xa8a29e, 0x57534e;
+}
+
+impl Palette {
+    /// The palette as a style sheet: the light set on `:root`, the dark set for `prefers-color-scheme: dark` and for
+    /// `data-cs-theme="dark"` on any ancestor; `data-cs-theme="light"` keeps the light set. Generated into
+    /// `web/cspace-palette.css` (a test keeps that file in step with this one).
+    pub fn style_sheet() -> String {
+        let block = |p: &Palette| {
+            p.entries()
+                .iter()
+                .map(|(k, c)| format!("  {k}: {};\n", c.css()))
+                .collect::<String>()
+        };
+        let (light, dark) = (block(&Palette::light()), block(&Palette::dark()));
+        format!(
+            "/* The widgets' colours, one custom property per role. Generated from crates/cspace-wasm/src/draw/palette.rs\n \
+             * by `cargo run -p cspace-wasm --example palette-css > web/cspace-palette.css`; do not edit by hand.\n \
+             * Override any of them on a page or a widget; the canvases repaint in the new colours. */\n\
+             :root, [data-cs-theme=\"light\"] {{\n  --cs-scheme: light;\n{light}}}\n\
+             @media (prefers-color-scheme: dark) {{\n  :root:not([data-cs-theme=\"light\"]) {{\n    --cs-scheme: dark;\n{}  }}\n}}\n\
+             [data-cs-theme=\"dark\"] {{\n  --cs-scheme: dark;\n{dark}}}\n",
+            dark.lines().map(|l| format!("  {l}\n")).collect::<String>()
+        )
+    }
 }
 
 impl Default for Palette {
@@ -208,56 +249,82 @@ impl Default for Palette {
     }
 }
 
+/// Colour vision as the tests simulate it: normal, then protanopia, deuteranopia and tritanopia (Machado, Oliveira,
+/// Fernandes 2009, severity 1), as matrices on linear RGB.
+pub const SIMULATIONS: [(&str, [[f64; 3]; 3]); 4] = [
+    (
+        "normal",
+        [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+    ),
+    (
+        "protan",
+        [
+            [0.152286, 1.052583, -0.204868],
+            [0.114503, 0.786281, 0.099216],
+            [-0.003882, -0.048116, 1.051998],
+        ],
+    ),
+    (
+        "deutan",
+        [
+            [0.367322, 0.860646, -0.227968],
+            [0.280085, 0.672501, 0.047413],
+            [-0.011820, 0.042940, 0.968881],
+        ],
+    ),
+    (
+        "tritan",
+        [
+            [1.255528, -0.076749, -0.178779],
+            [-0.078411, 0.930809, 0.147602],
+            [0.004733, 0.691367, 0.303900],
+        ],
+    ),
+];
+
+/// How colour c looks under the vision matrix m.
+pub fn simulate(c: Rgba, m: [[f64; 3]; 3]) -> Rgba {
+    let gam = |v: f64| {
+        let v = v.clamp(0.0, 1.0);
+        let g = if v <= 0.0031308 {
+            v * 12.92
+        } else {
+            1.055 * libm::pow(v, 1.0 / 2.4) - 0.055
+        };
+        (g * 255.0).round() as u8
+    };
+    let rgb = [linear(c.0), linear(c.1), linear(c.2)];
+    let row = |r: usize| gam(m[r][0] * rgb[0] + m[r][1] * rgb[1] + m[r][2] * rgb[2]);
+    Rgba(row(0), row(1), row(2), 0xff)
+}
+
+/// CIE L*a*b* (D65) of an sRGB colour (alpha ignored).
+pub fn lab(c: Rgba) -> [f64; 3] {
+    let (r, g, b) = (linear(c.0), linear(c.1), linear(c.2));
+    let x = (0.4124 * r + 0.3576 * g + 0.1805 * b) / 0.95047;
+    let y = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+    let z = (0.0193 * r + 0.1192 * g + 0.9505 * b) / 1.08883;
+    let f = |t: f64| {
+        if t > 0.008856 {
+            libm::cbrt(t)
+        } else {
+            7.787 * t + 16.0 / 116.0
+        }
+    };
+    let (fx, fy, fz) = (f(x), f(y), f(z));
+    [116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz)]
+}
+
+/// The CIE76 colour difference ΔE*ab: about 2.3 is just noticeable; marks a reader must tell apart at a glance
+/// want 20 or more.
+pub fn delta_e(a: Rgba, b: Rgba) -> f64 {
+    let (p, q) = (lab(a), lab(b));
+    libm::sqrt((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Protanopia, deuteranopia and tritanopia (Machado, Oliveira, Fernandes 2009, severity 1) in linear RGB.
-    const SIMULATIONS: [(&str, [[f64; 3]; 3]); 4] = [
-        (
-            "normal",
-            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-        ),
-        (
-            "protan",
-            [
-                [0.152286, 1.052583, -0.204868],
-                [0.114503, 0.786281, 0.099216],
-                [-0.003882, -0.048116, 1.051998],
-            ],
-        ),
-        (
-            "deutan",
-            [
-                [0.367322, 0.860646, -0.227968],
-                [0.280085, 0.672501, 0.047413],
-                [-0.011820, 0.042940, 0.968881],
-            ],
-        ),
-        (
-            "tritan",
-            [
-                [1.255528, -0.076749, -0.178779],
-                [-0.078411, 0.930809, 0.147602],
-                [0.004733, 0.691367, 0.303900],
-            ],
-        ),
-    ];
-
-    fn simulate(c: Rgba, m: [[f64; 3]; 3]) -> Rgba {
-        let gam = |v: f64| {
-            let v = v.clamp(0.0, 1.0);
-            let g = if v <= 0.0031308 {
-                v * 12.92
-            } else {
-                1.055 * libm::pow(v, 1.0 / 2.4) - 0.055
-            };
-            (g * 255.0).round() as u8
-        };
-        let rgb = [linear(c.0), linear(c.1), linear(c.2)];
-        let row = |r: usize| gam(m[r][0] * rgb[0] + m[r][1] * rgb[1] + m[r][2] * rgb[2]);
-        Rgba(row(0), row(1), row(2), 0xff)
-    }
 
     /// Lightness alone separates the three roles of the chart, whatever hue survives: WCAG's 3:1 for graphics with
     /// normal vision, at least 2.5:1 under each simulated deficiency; slate stays far from the free space.
@@ -290,6 +357,59 @@ mod tests {
     #[test]
     fn amber_slate_and_free_stay_distinct_under_colour_vision_deficiencies() {
         check(&Palette::light(), "light");
+        check(&Palette::dark(), "dark");
+    }
+
+    /// The style sheet the page loads is the one this palette writes (regenerate it with the example).
+    #[test]
+    fn the_generated_style_sheet_is_current() {
+        let file = include_str!("../../../../web/cspace-palette.css");
+        assert!(
+            file == Palette::style_sheet(),
+            "web/cspace-palette.css is stale: run `cargo run -p cspace-wasm --example palette-css > web/cspace-palette.css`"
+        );
+    }
+
+    /// Text on the canvas keeps WCAG's 4.5:1 against the background, and every mark 3:1, in both sets.
+    #[test]
+    fn text_and_marks_keep_their_contrast_in_both_sets() {
+        for (name, p) in [("light", Palette::light()), ("dark", Palette::dark())] {
+            for (role, c) in [
+                ("ink", p.ink),
+                ("muted", p.muted),
+                ("amber-ink", p.amber_ink),
+                ("danger-ink", p.danger_ink),
+                ("path-ink", p.path_ink),
+            ] {
+                assert!(
+                    c.contrast(p.bg) >= 4.5,
+                    "{name} {role} on bg: {:.2}",
+                    c.contrast(p.bg)
+                );
+            }
+            for (role, c) in [
+                ("robot", p.robot),
+                ("slate", p.slate),
+                ("amber", p.amber),
+                ("teal", p.teal),
+                ("col1", p.col1),
+                ("col2", p.col2),
+                ("force", p.force),
+                ("danger", p.danger),
+                ("start", p.start),
+                ("goal", p.goal),
+                ("path", p.path),
+                ("difference", p.difference),
+                ("separating", p.separating),
+                ("seam", p.seam),
+            ] {
+                assert!(
+                    c.contrast(p.bg) >= 3.0,
+                    "{name} {role} on bg: {:.2}",
+                    c.contrast(p.bg)
+                );
+            }
+        }
     }
 
     #[test]
@@ -317,6 +437,6 @@ mod tests {
         assert!(p.set("--cs-amber", Rgba::hex(0x123456)) && p.amber == Rgba::hex(0x123456));
         assert!(p.set("--cs-amber-hot", Rgba::hex(0x010203)) && p.amber_hot == Rgba::hex(0x010203));
         assert!(!p.set("--cs-nope", Rgba::hex(0)));
-        assert_eq!(Palette::PROPERTIES.len(), 31);
+        assert_eq!(Palette::PROPERTIES.len(), 34);
     }
 }

@@ -169,6 +169,8 @@ pub struct Recorder {
     pub fills: Vec<Rgba>,
     pub strokes: Vec<Stroke>,
     pub images: usize,
+    /// The distinct colours of every image drawn.
+    pub image_colours: Vec<Rgba>,
     pub paths: usize,
     /// Every stroked polyline (arcs left out) in CSS pixels, with its stroke.
     pub lines: Vec<(Vec<(f64, f64)>, Stroke)>,
@@ -221,7 +223,19 @@ impl Surface for Recorder {
     fn measure(&mut self, t: &str, font: Font) -> f64 {
         0.56 * font.size * t.chars().count() as f64
     }
-    fn image(&mut self, _pixels: &[u32], _w: usize, _h: usize, _m: [f64; 6]) {
+    fn image(&mut self, pixels: &[u32], _w: usize, _h: usize, _m: [f64; 6]) {
         self.images += 1;
+        let mut seen: Vec<u32> = self.image_colours.iter().map(|c| c.packed()).collect();
+        for &p in pixels {
+            if !seen.contains(&p) {
+                seen.push(p);
+                self.image_colours.push(Rgba(
+                    p as u8,
+                    (p >> 8) as u8,
+                    (p >> 16) as u8,
+                    (p >> 24) as u8,
+                ));
+            }
+        }
     }
 }

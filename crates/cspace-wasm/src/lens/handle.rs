@@ -7,17 +7,18 @@ use super::model::{chart_q, LensGrab, LensModel};
 use super::paint;
 use crate::draw::{ArmViews, Surface};
 use crate::input;
-use crate::widget::{arg, arrow, size, unknown, Look, Widget};
+use crate::widget::{arg, arrow, help, size, unknown, KeyHelp, Look, Widget, ARROWS};
 
 /// The Jacobian Lens handle.
 #[wasm_bindgen]
 pub struct Lens {
-    model: LensModel,
+    pub(crate) model: LensModel,
     v: ArmViews,
     look: Look,
 }
 
 const WORKSPACE: usize = 0;
+const CHART: usize = 1;
 
 impl Default for Lens {
     fn default() -> Self {
@@ -106,13 +107,24 @@ impl Widget for Lens {
         self.model.release();
         true
     }
+    /// Arrow keys move q by 1° (10° with Shift); with Jᵀ on, PageUp and PageDown turn the tip force by 5° (15°).
     fn key(&mut self, _k: usize, key: &str, shift: bool) -> Result<bool, String> {
-        let Some((dx, dy)) = arrow(key) else {
-            return Ok(false);
-        };
         let s = if shift { 10.0 } else { 1.0 };
-        self.model.nudge_deg(dx * s, dy * s);
-        Ok(true)
+        if let Some((dx, dy)) = arrow(key) {
+            self.model.nudge_deg(dx * s, dy * s);
+            return Ok(true);
+        }
+        let turn = match key {
+            "PageUp" => 1.0,
+            "PageDown" => -1.0,
+            _ => return Ok(false),
+        };
+        if !self.model.transpose {
+            return Ok(false);
+        }
+        let step: f64 = if shift { 15.0 } else { 5.0 };
+        let a = self.model.force_angle() + cspace::math::rad(turn * step);
+        Ok(self.model.set_force_angle(a))
     }
     fn set_keyboard_focus(&mut self, _k: usize, _on: bool) -> bool {
         false
@@ -158,6 +170,24 @@ impl Widget for Lens {
     }
     fn to_screen(&self, k: usize, x: f64, y: f64) -> (f64, f64) {
         self.v.to_screen(k, x, y)
+    }
+    fn legend(&self) -> Vec<crate::draw::Key> {
+        paint::legend(&self.model)
+    }
+    fn keys(&self) -> Vec<KeyHelp> {
+        vec![
+            help(
+                WORKSPACE,
+                ARROWS,
+                "θ1 (left, right) and θ2 (up, down) by 1° (Shift: 10°)",
+            ),
+            help(
+                WORKSPACE,
+                &["PageUp", "PageDown"],
+                "with Jᵀ on, turn the tip force by 5° (Shift: 15°)",
+            ),
+            help(CHART, ARROWS, "θ1 and θ2 by 1° (Shift: 10°)"),
+        ]
     }
     fn state(&self) -> String {
         let r = self.model.readout();

@@ -7,7 +7,7 @@ use nalgebra::Vector2;
 
 use super::model::LensModel;
 use crate::draw::grid::chart_frame;
-use crate::draw::{fmt_num, Align, Chart, Focus, Font, Pen, Stroke};
+use crate::draw::{fmt_num, key, Align, Chart, Focus, Font, Key, Mark, Pen, Stroke};
 
 /// The workspace.
 pub fn workspace(m: &LensModel, pen: &mut Pen) {
@@ -26,6 +26,62 @@ pub fn workspace(m: &LensModel, pen: &mut Pen) {
         force(m, pen);
     }
     pen.role(Focus::All);
+}
+
+/// What the Lens's colours mean now.
+pub fn legend(m: &LensModel) -> Vec<Key> {
+    let singular = m.singular();
+    let mut keys = vec![
+        key(
+            "--cs-robot",
+            Mark::Line,
+            "the arm; on the chart, its configuration q",
+        ),
+        key(
+            "--cs-teal",
+            Mark::Fill,
+            "velocity ellipse: J applied to every unit q̇, semi-axes σ1 ≥ σ2",
+        ),
+        key(
+            "--cs-col1",
+            Mark::Line,
+            "J·e1, column 1: the tip's velocity when only θ1 turns",
+        ),
+        key(
+            "--cs-col2",
+            Mark::Dash,
+            "J·e2, column 2: the tip's velocity when only θ2 turns",
+        ),
+        key(
+            "--cs-ink",
+            Mark::Dash,
+            "ẋ = J q̇ for the joint speeds set below",
+        ),
+    ];
+    if m.transpose {
+        keys.push(key(
+            "--cs-force",
+            Mark::Line,
+            "unit tip force f (drag its head) and the torques τ = Jᵀ f as arcs",
+        ));
+        keys.push(key(
+            "--cs-force",
+            Mark::Dash,
+            "force ellipse: the forces one unit of torque can hold",
+        ));
+    }
+    let danger = if singular {
+        "singular: the arm (red) and, on the chart, θ2 = 0 and ±180°"
+    } else {
+        "on the chart: the singular lines θ2 = 0 and ±180°, shaded where J is nearly singular"
+    };
+    keys.push(key("--cs-danger", Mark::Line, danger));
+    keys.push(key(
+        "--cs-seam",
+        Mark::Line,
+        "chevrons: edges of the chart glued together (a torus)",
+    ));
+    keys
 }
 
 /// Half-metre grid lines (coarser on a large arm); returns the step.
@@ -170,14 +226,20 @@ fn columns(m: &LensModel, pen: &mut Pen) {
     let qd = m.qdot();
     let v = j * Vector2::new(qd[0], qd[1]);
     let t = pen.px(tip);
+    // Column 2 is dashed, so the two columns differ in form as well as in colour.
     let cols = [
-        (j.column(0).into_owned(), pen.pal.col1, "J·e1"),
-        (j.column(1).into_owned(), pen.pal.col2, "J·e2"),
+        (j.column(0).into_owned(), pen.pal.col1, "J·e1", false),
+        (j.column(1).into_owned(), pen.pal.col2, "J·e2", true),
     ];
     let mut v_named = false;
-    for (c, colour, name) in cols {
+    for (c, colour, name, dashed) in cols {
         let e = pen.px(tip + c * k);
-        pen.arrow_px(t, e, colour, 2.5, 11.0);
+        if dashed {
+            pen.seg_px(t, e, Stroke::new(colour, 2.5).dashed(7.0, 4.0));
+            pen.arrow_head_px(t, e, colour, 11.0);
+        } else {
+            pen.arrow_px(t, e, colour, 2.5, 11.0);
+        }
         let same = (v - c).norm() * k * s < 1.0;
         v_named |= same;
         if c.norm() * k * s >= 2.0 {

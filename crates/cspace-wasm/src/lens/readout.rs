@@ -76,14 +76,24 @@ fn kind_name(k: SingularKind) -> &'static str {
     }
 }
 
+/// A ratio as a percentage with one decimal, never a positive share printed as "0.0 %" (issue 18.10).
+pub fn share(ratio: f64) -> String {
+    let pct = 100.0 * ratio;
+    if pct > 0.0 && pct < 0.05 {
+        "< 0.1\u{a0}%".to_string()
+    } else {
+        format!("{}\u{a0}%", crate::draw::fmt_num(pct, 1))
+    }
+}
+
 /// The sentence about singularity.
 fn status(kind: Option<&str>, near: bool, straightish: bool, s1: f64, s2: f64) -> String {
     match (kind, near) {
         (Some(k), _) => format!("singular: the arm is {k}, motion along the arm is impossible"),
         (None, true) => format!(
-            "nearly singular: the arm is almost {}, the tip can hardly move along the arm (σ2 is {:.1} % of σ1)",
+            "nearly singular: the arm is almost {}, the tip can hardly move along the arm (σ2 is {} of σ1)",
             if straightish { "straight" } else { "folded" },
-            100.0 * s2 / s1
+            share(s2 / s1)
         ),
         (None, false) => "not singular: the tip can move in every direction".to_string(),
     }

@@ -305,3 +305,38 @@ fn bad_attributes_name_what_is_accepted_and_keep_state() {
     m.set_transpose_text(None).unwrap();
     assert!(!m.readout().transpose);
 }
+
+/// Issue 18.10: a positive σ2 is never "0.0 % of σ1".
+#[test]
+fn tiny_shares_read_less_than_a_tenth_of_a_percent() {
+    use super::readout::share;
+    assert_eq!(share(0.0004), "< 0.1\u{a0}%");
+    assert_eq!(share(0.035), "3.5\u{a0}%");
+    let mut m = LensModel::new();
+    m.set_q_deg(0.0, 0.01).unwrap();
+    let r = m.readout();
+    assert!(
+        r.near_singular && !r.status.contains("0.0 %"),
+        "{}",
+        r.status
+    );
+    assert!(r.status.contains("< 0.1"), "{}", r.status);
+}
+
+/// Issue 18.9: the Jᵀ force direction has keys, PageUp and PageDown, and they do nothing while Jᵀ is off.
+#[test]
+fn page_keys_turn_the_force() {
+    use crate::lens::Lens;
+    use crate::widget::Widget;
+    let mut w = Lens::new();
+    assert!(
+        !Widget::key(&mut w, 0, "PageUp", false).unwrap(),
+        "Jᵀ off: not used"
+    );
+    Widget::set(&mut w, "transpose", Some("true")).unwrap();
+    let a0 = w.model.force_angle();
+    assert!(Widget::key(&mut w, 0, "PageUp", false).unwrap());
+    assert!((w.model.force_angle() - a0 - 5f64.to_radians()).abs() < 1e-12);
+    assert!(Widget::key(&mut w, 0, "PageDown", true).unwrap());
+    assert!((w.model.force_angle() - a0 + 10f64.to_radians()).abs() < 1e-12);
+}

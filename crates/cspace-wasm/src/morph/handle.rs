@@ -8,8 +8,8 @@ use wasm_bindgen::prelude::*;
 use super::model::{Grab, MorphModel};
 use super::paint;
 use crate::draw::cells::Cells;
-use crate::draw::{ArmViews, Surface};
-use crate::widget::{arg, arrow, cycle, size, unknown, Look, Widget};
+use crate::draw::{ArmViews, Key, Surface};
+use crate::widget::{arg, arrow, cycle, help, size, unknown, KeyHelp, Look, Widget, ARROWS};
 use crate::{input, js_err};
 
 /// The C-Space Morph handle.
@@ -23,6 +23,7 @@ pub struct Morph {
 
 /// Canvas 0 is the workspace (canvas 1, the chart, is everything else).
 const WORKSPACE: usize = 0;
+const CHART: usize = 1;
 
 /// The properties `set` takes, in the order an element applies them.
 pub const PROPERTIES: &[&str] = &["preset", "scene", "resolution", "thickness", "q"];
@@ -193,6 +194,20 @@ impl Widget for Morph {
     }
     fn to_screen(&self, k: usize, x: f64, y: f64) -> (f64, f64) {
         self.v.to_screen(k, x, y)
+    }
+    fn legend(&self) -> Vec<Key> {
+        paint::legend(&self.model)
+    }
+    fn keys(&self) -> Vec<KeyHelp> {
+        vec![
+            help(
+                WORKSPACE,
+                ARROWS,
+                "move the selected block 2 cm (Shift: 10 cm)",
+            ),
+            help(WORKSPACE, &["n", "N"], "select the next (previous) block"),
+            help(CHART, ARROWS, "move q one cell (Shift: ten cells)"),
+        ]
     }
     fn state(&self) -> String {
         let (a, b) = (deg_clean(self.model.q.th1()), deg_clean(self.model.q.th2()));

@@ -6,16 +6,152 @@ use cspace::v2;
 use super::model::{Grab, MorphModel};
 use crate::draw::cells::{chart_image_map, CellColours, Cells, Tints};
 use crate::draw::grid::{chart_frame, metre_grid};
-use crate::draw::{Align, Chart, Focus, Font, Pen, Stroke};
+use crate::draw::{key, Align, Chart, Focus, Font, Key, Mark, Pen, Stroke};
 
-/// The workspace: grid, reach annulus, obstacles, the ghost arm at the hovered configuration, the arm.
+/// The workspace: grid, reach annulus, obstacles, the ghost arm at the hovered configuration, the arm, and a
+/// collision said in words as well as in colour.
 pub fn workspace(m: &MorphModel, pen: &mut Pen) {
     metre_grid(pen, 0.5, false);
+    pen.caption("grid: 0.5 m");
+    collision_banner(m, pen);
     reach(m, pen);
     obstacles(m, pen);
     arm(m, pen);
     pen.role(Focus::All);
-    pen.caption("grid: 0.5 m");
+}
+
+/// "Collision: link 2 meets the block", pinned at the top left while the arm at q collides.
+fn collision_banner(m: &MorphModel, pen: &mut Pen) {
+    let contacts = m.contacts(m.q);
+    let Some(&(link, k)) = contacts.first() else {
+        return;
+    };
+    let name = &m.scene.obstacles[k].name;
+    let more = if contacts.len() > 1 {
+        " (and more)"
+    } else {
+        ""
+    };
+    let text = format!("Collision: link {} meets {name}{more}", link + 1);
+    pen.pin(
+        &text,
+        Font::bold(13.0),
+        pen.pal.danger,
+        (10.0, 20.0, Align::Left),
+    );
+}
+
+/// What the Morph's colours mean now.
+pub fn legend(m: &MorphModel) -> Vec<Key> {
+    let mut keys = vec![
+        key("--cs-slate", Mark::Fill, "block (a workspace obstacle)"),
+        key(
+            "--cs-robot",
+            Mark::Line,
+            "the arm Reach; on the chart, its configuration q",
+        ),
+    ];
+    let highlight = highlighted(m).is_some();
+    if highlight {
+        keys.push(key(
+            "--cs-slate-hot",
+            Mark::Fill,
+            "the block under the pointer",
+        ));
+    }
+    if !m.contacts(m.q).is_empty() {
+        keys.push(key(
+            "--cs-danger",
+            Mark::Line,
+            "a link in collision; q inside the C-obstacle",
+        ));
+    }
+    if let Some(h) = m.hover {
+        let (c, text) = if m.contacts(h).is_empty() {
+            (
+                "--cs-robot",
+                "dashed: the arm at the cell under the pointer (free)",
+            )
+        } else {
+            (
+                "--cs-danger",
+                "dashed: the arm at the cell under the pointer (in collision)",
+            )
+        };
+        keys.push(key(c, Mark::Dash, text));
+    }
+    if m.keyboard {
+        keys.push(key(
+            "--cs-amber",
+            Mark::Ring,
+            "outline: the block the arrow keys move",
+        ));
+    }
+    keys.push(key(
+        "--cs-amber",
+        Mark::Fill,
+        "C-obstacle: every (θ1, θ2) at which the arm meets a block",
+    ));
+    if highlight {
+        keys.push(key(
+            "--cs-amber-hot",
+            Mark::Fill,
+            "the C-obstacle of the block under the pointer",
+        ));
+    }
+    keys.extend(free_keys(m));
+    if m.scene.query.is_some() {
+        keys.push(key("--cs-start", Mark::Dot, "start"));
+        keys.push(key("--cs-goal", Mark::Dot, "goal"));
+    }
+    keys.push(key(
+        "--cs-seam",
+        Mark::Line,
+        "chevrons: edges glued together (the chart is a torus)",
+    ));
+    keys
+}
+
+/// The free space's keys: one fill, or one tint per kind of component when it falls in pieces.
+fn free_keys(m: &MorphModel) -> Vec<Key> {
+    let n = m.free_components().count();
+    if n < 2 {
+        return vec![key("--cs-free", Mark::Fill, "free configurations")];
+    }
+    let mut keys = match m.scene.query {
+        Some(_) => vec![
+            key(
+                "--cs-tint-start",
+                Mark::Fill,
+                "the free component holding the start",
+            ),
+            key(
+                "--cs-tint-goal",
+                Mark::Fill,
+                "the free component holding the goal",
+            ),
+        ],
+        None => vec![
+            key("--cs-tint-start", Mark::Fill, "one free component"),
+            key("--cs-tint-goal", Mark::Fill, "another free component"),
+        ],
+    };
+    if n > 2 {
+        keys.push(key(
+            "--cs-tint-other",
+            Mark::Fill,
+            "any other free component",
+        ));
+    }
+    keys
+}
+
+/// The obstacle under the pointer or being dragged.
+fn highlighted(m: &MorphModel) -> Option<usize> {
+    m.hovered_obstacle.or(match m.grab {
+        Grab::Obstacle(k, _) => Some(k),
+        _ => None,
+    })
 }
 
 /// The annulus the tip can reach, lightly filled, its outer circle dashed.
@@ -81,21 +217,22 @@ fn arm(m: &MorphModel, pen: &mut Pen) {
         let c = if m.contacts(hq).is_empty() {
             pen.pal.robot.a(0.45)
         } else {
-            pen.pal.amber.a(0.75)
+            pen.pal.danger.a(0.75)
         };
         pen.stroke_poly(&m.joints(hq), false, Stroke::new(c, width).dashed(6.0, 5.0));
     }
     let joints = m.joints(m.q);
     let robot = pen.pal.robot;
     pen.stroke_poly(&joints, false, Stroke::new(robot, width));
+    // A colliding link is drawn in the danger colour, wider, over the blue.
     for (link, _) in m.contacts(m.q) {
         pen.stroke_poly(
             &joints[link..=link + 1],
             false,
-            Stroke::new(pen.pal.amber, width + 3.0),
+            Stroke::new(pen.pal.danger, width + 3.0),
         );
-        pen.stroke_poly(&joints[link..=link + 1], false, Stroke::new(robot, width));
     }
+    pen.keep_clear_path(&joints, width / 2.0 + 1.0);
     for (k, &p) in joints.iter().enumerate() {
         if k + 1 == joints.len() {
             pen.dot(p, 7.0, pen.pal.bg);
@@ -138,11 +275,7 @@ fn cells(m: &MorphModel, ch: &Chart, pen: &mut Pen, cells: &mut Cells) {
             hot: p.amber_hot,
         }
     };
-    let highlight = m.hovered_obstacle.or(match m.grab {
-        Grab::Obstacle(k, _) => Some(k),
-        _ => None,
-    });
-    let hl = highlight.and_then(|k| m.raster().obstacle_grid(k));
+    let hl = highlighted(m).and_then(|k| m.raster().obstacle_grid(k));
     let px = cells.paint(m.raster().combined(), hl, colours, tints(m, pen, muted));
     pen.s.image(px, g.n2, g.n1, chart_image_map(ch, g.n1, g.n2));
 }
@@ -213,10 +346,16 @@ fn query_ends(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
 fn marker(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
     let deg = cspace::math::deg_clean;
     let (x, y) = ch.to_screen(deg(m.q.th1()), deg(m.q.th2()));
-    let robot = pen.pal.robot;
-    pen.cross_px(x, y, 9.0, Stroke::new(robot, 1.0).butt());
+    let c = if m.contacts(m.q).is_empty() {
+        pen.pal.robot
+    } else {
+        pen.pal.danger
+    };
+    pen.cross_px(x, y, 9.0, Stroke::new(c, 1.0).butt());
     pen.circle_px(x, y, 4.5);
-    pen.s.fill(robot, false);
+    pen.s.fill(c, false);
+    pen.s.stroke(&Stroke::new(pen.pal.bg, 1.5));
+    pen.labels.keep_clear(x, y, 6.0);
     if let Some(h) = m.hover {
         let (hx, hy) = ch.to_screen(deg(h.th1()), deg(h.th2()));
         pen.circle_px(hx, hy, 5.0);

@@ -7,10 +7,11 @@ use wasm_bindgen::prelude::*;
 use super::model::{Body, Grab, Mode, StudioModel};
 use super::{paint_aux, paint_plane};
 use crate::draw::{Surface, View};
-use crate::widget::{arg, arrow, cycle, size, unknown, Look, Widget};
+use crate::widget::{arg, arrow, cycle, help, size, unknown, KeyHelp, Look, Widget, ARROWS};
 use crate::{input, js_err};
 
 const PLANE: usize = 0;
+const AUX: usize = 1;
 
 /// The Minkowski Studio handle.
 #[wasm_bindgen]
@@ -135,6 +136,14 @@ impl Widget for Studio {
     }
     fn key(&mut self, k: usize, key: &str, shift: bool) -> Result<bool, String> {
         if k != PLANE {
+            let m = &mut self.model;
+            match key {
+                "PageDown" => return Ok(m.step_forward()),
+                "PageUp" => return Ok(m.step_back()),
+                "Home" => return Ok(m.set_step(0)),
+                "End" => return Ok(m.set_step(usize::MAX)),
+                _ => {}
+            }
             let (Some((dx, dy)), Mode::Stack) = (arrow(key), self.model.mode) else {
                 return Ok(false);
             };
@@ -240,6 +249,30 @@ impl Widget for Studio {
     }
     fn to_screen(&self, _k: usize, x: f64, y: f64) -> (f64, f64) {
         self.plane.to_screen(x, y)
+    }
+    fn legend(&self) -> Vec<crate::draw::Key> {
+        paint_plane::legend(&self.model)
+    }
+    fn keys(&self) -> Vec<KeyHelp> {
+        vec![
+            help(
+                PLANE,
+                ARROWS,
+                "move the selected handle 2 cm (Shift: 10 cm)",
+            ),
+            help(
+                PLANE,
+                &["n", "N"],
+                "select the next (previous) handle: the robot, then each vertex",
+            ),
+            help(
+                AUX,
+                &["PageDown", "PageUp"],
+                "the next (previous) step, slice or iteration",
+            ),
+            help(AUX, &["Home", "End"], "the first (last) step"),
+            help(AUX, ARROWS, "in the stack, rotate the view 5° (Shift: 15°)"),
+        ]
     }
     fn state(&self) -> String {
         let r = self.model.readout();

@@ -262,11 +262,11 @@ pub fn difference(m: &StudioModel, pen: &mut Pen) {
     let grid = Stroke::new(pen.pal.grid, 1.0);
     pen.seg(v2(-2.0 * half, 0.0), v2(2.0 * half, 0.0), grid);
     pen.seg(v2(0.0, -2.0 * half), v2(0.0, 2.0 * half), grid);
-    let violet = pen.pal.path;
-    pen.fill_poly(z.vertices(), violet.a(0.13));
-    pen.stroke_poly(z.vertices(), true, Stroke::new(violet, 1.6));
+    let magenta = pen.pal.difference;
+    pen.fill_poly(z.vertices(), magenta.a(0.13));
+    pen.stroke_poly(z.vertices(), true, Stroke::new(magenta, 1.6));
     for &p in z.vertices() {
-        pen.dot(p, 2.2, violet);
+        pen.dot(p, 2.2, magenta);
     }
     iteration(m, pen);
     let ink = pen.pal.ink;

@@ -6,7 +6,7 @@ use cspace::{ConvexPolygon, Vec2};
 
 use super::model::{Body, Mode, Pick, StudioModel};
 use crate::draw::grid::metre_grid;
-use crate::draw::{fmt_num, Align, Focus, Font, Pen, Stroke};
+use crate::draw::{fmt_num, key, Align, Focus, Font, Key, Mark, Pen, Stroke};
 
 /// The whole plane.
 pub fn plane(m: &StudioModel, pen: &mut Pen) {
@@ -21,8 +21,8 @@ pub fn plane(m: &StudioModel, pen: &mut Pen) {
     if m.mode == Mode::Star && m.show_brute {
         let n = m.robot().len() * m.obstacle().len();
         pen.caption_in(
-            &format!("violet dashed: hull of all {n} differences o_j − r_i"),
-            pen.pal.path,
+            &format!("magenta dashed: hull of all {n} differences o_j − r_i"),
+            pen.pal.difference,
         );
     }
     if let Some(c) = most_violated(m.contacts()) {
@@ -43,6 +43,105 @@ pub fn plane(m: &StudioModel, pen: &mut Pen) {
     }
     separating(m, pen);
     handles(m, pen);
+}
+
+/// What the Studio's colours mean now, on both canvases.
+pub fn legend(m: &StudioModel) -> Vec<Key> {
+    let mut keys = vec![
+        key(
+            "--cs-slate",
+            Mark::Fill,
+            "obstacle WO, vertices o1, o2, …; on the circle, its normals n_jW",
+        ),
+        key(
+            "--cs-robot",
+            Mark::Fill,
+            "robot R at its pose (× is its reference point), vertices r1, …; its normals −n_iR",
+        ),
+    ];
+    match m.mode {
+        Mode::Star => {
+            keys.push(key(
+                "--cs-amber",
+                Mark::Fill,
+                "QO(θ) = WO ⊖ R(θ): built so far, the whole slice dashed",
+            ));
+            keys.push(key("--cs-amber-ink", Mark::Line, "the current step: its edge, the vertex it slides along, the edge it emits; points numbered by step"));
+            keys.push(key(
+                "--cs-robot",
+                Mark::Dash,
+                "the robot halfway along the current step",
+            ));
+            if m.show_brute {
+                keys.push(key(
+                    "--cs-difference",
+                    Mark::Dash,
+                    "brute force: the hull of every difference o_j − r_i",
+                ));
+            }
+        }
+        Mode::Stack => {
+            keys.push(key(
+                "--cs-amber",
+                Mark::Fill,
+                "QO(θ), the exact slice at this heading; on the right, the stack of slices",
+            ));
+            keys.push(key(
+                "--cs-amber-ink",
+                Mark::Line,
+                "in the stack: the slice at the current heading",
+            ));
+        }
+        Mode::Gjk => {
+            keys.push(key(
+                "--cs-difference",
+                Mark::Fill,
+                "Z = robot ⊖ obstacle = −QO: the C-obstacle turned through the origin",
+            ));
+            keys.push(key(
+                "--cs-robot",
+                Mark::Line,
+                "GJK's simplex (at most three points of Z)",
+            ));
+            keys.push(key(
+                "--cs-amber-ink",
+                Mark::Dot,
+                "the support point z_k of the iteration shown",
+            ));
+            keys.push(key(
+                "--cs-start",
+                Mark::Line,
+                "the nearest pair, and the certificate line ⟂ x",
+            ));
+            if m.gjk_output().intersecting {
+                keys.push(key(
+                    "--cs-separating",
+                    Mark::Dot,
+                    "a point the bodies share: they overlap",
+                ));
+            }
+        }
+    }
+    if most_violated(m.contacts()).is_some() {
+        keys.push(key(
+            "--cs-separating",
+            Mark::Dash,
+            "a separating line: a contact whose value is > 0",
+        ));
+    }
+    keys.push(key(
+        "--cs-slate-hot",
+        Mark::Dot,
+        "handles: drag a vertex to reshape a body, or the robot to move it",
+    ));
+    if m.keyboard {
+        keys.push(key(
+            "--cs-amber",
+            Mark::Ring,
+            "ring: what the arrow keys move",
+        ));
+    }
+    keys
 }
 
 /// The obstacle in slate, the robot at its pose with its reference point, and the vertex names: obstacle vertices
@@ -140,9 +239,9 @@ fn emitted_points(m: &StudioModel, pen: &mut Pen, upto: usize) {
     }
 }
 
-/// The brute-force hull of all the differences, dashed in violet, and the differences themselves.
+/// The brute-force hull of all the differences, dashed in magenta, and the differences themselves.
 fn brute_force(m: &StudioModel, pen: &mut Pen) {
-    let v = pen.pal.path;
+    let v = pen.pal.difference;
     if let Some(b) = m.brute() {
         pen.stroke_poly(b.vertices(), true, Stroke::new(v, 2.2).dashed(6.0, 4.0));
     }
@@ -218,14 +317,14 @@ fn gjk(m: &StudioModel, pen: &mut Pen) {
     let o = m.gjk_output();
     let shown = m.gjk_shown();
     let last = shown == m.gjk_trace().len();
-    let violet = pen.pal.path;
+    let magenta = pen.pal.difference;
     if let (false, Some(st)) = (
         last,
         shown.checked_sub(1).and_then(|k| m.gjk_trace().get(k)),
     ) {
         for (p, name) in [(st.support_a, "s_A(−x_k)"), (st.support_b, "s_B(x_k)")] {
-            pen.ring(p, 7.0, Stroke::new(violet, 2.0));
-            pen.label_near(p, name, Font::new(12.0), violet);
+            pen.ring(p, 7.0, Stroke::new(magenta, 2.0));
+            pen.label_near(p, name, Font::new(12.0), magenta);
         }
     }
     if !last {

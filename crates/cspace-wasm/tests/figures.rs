@@ -4,8 +4,10 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use cspace_wasm::doorway::Doorway;
+use cspace_wasm::draw::palette::{delta_e, simulate, SIMULATIONS};
 use cspace_wasm::draw::surface::{Recorder, SetText};
 use cspace_wasm::draw::text::overlaps;
+use cspace_wasm::draw::{Key, Palette, Rgba};
 use cspace_wasm::lens::Lens;
 use cspace_wasm::morph::Morph;
 use cspace_wasm::studio::Studio;
@@ -68,17 +70,37 @@ fn check<W: Widget>(make: impl Fn() -> W, widget: &str, cases: &[Case], sizes: &
                     .unwrap_or_else(|e| panic!("{widget} {}: {name}: {e}", c.name));
             }
             w.resize(size);
-            let look = Look::new(size.len());
-            for (k, &(cw, ch)) in size.iter().enumerate() {
-                let mut rec = Recorder::default();
-                w.paint(k, &mut rec, &look);
-                assert!(
-                    !rec.texts.is_empty() || k > 0,
-                    "{widget} {} canvas {k} painted no text",
-                    c.name
-                );
-                for f in faults(&rec.texts, cw, ch) {
-                    all.push(format!("{widget} {} canvas {k} at {cw}×{ch}: {f}", c.name));
+            for palette in [Palette::light(), Palette::dark()] {
+                let mut look = Look::new(size.len());
+                look.palette = palette;
+                let mut painted = Vec::new();
+                for (k, &(cw, ch)) in size.iter().enumerate() {
+                    let mut rec = Recorder::default();
+                    w.paint(k, &mut rec, &look);
+                    assert!(
+                        !rec.texts.is_empty() || k > 0,
+                        "{widget} {} canvas {k} painted no text",
+                        c.name
+                    );
+                    for f in faults(&rec.texts, cw, ch) {
+                        all.push(format!("{widget} {} canvas {k} at {cw}×{ch}: {f}", c.name));
+                    }
+                    painted.extend(rec.fills.iter().copied());
+                    painted.extend(rec.strokes.iter().map(|s| s.color));
+                    painted.extend(rec.image_colours.iter().copied());
+                }
+                let legend = w.legend();
+                let p = &look.palette;
+                let dark = if *p == Palette::dark() {
+                    "dark"
+                } else {
+                    "light"
+                };
+                for f in unexplained(p, &painted, &legend)
+                    .into_iter()
+                    .chain(confusable(p, &legend))
+                {
+                    all.push(format!("{widget} {} ({dark}): {f}", c.name));
                 }
             }
         }
@@ -89,6 +111,72 @@ fn check<W: Widget>(make: impl Fn() -> W, widget: &str, cases: &[Case], sizes: &
         all.len(),
         all.join("\n")
     );
+}
+
+/// Roles that need no key: the canvas, the ink of text and outlines, grids, halos and the muted forms a hovered
+/// term gives the other roles.
+const NEUTRAL: &[&str] = &[
+    "--cs-bg",
+    "--cs-panel",
+    "--cs-border",
+    "--cs-ink",
+    "--cs-muted",
+    "--cs-grid",
+    "--cs-halo",
+    "--cs-floor",
+    "--cs-amber-muted",
+    "--cs-free-muted",
+];
+
+/// The painted colours (compared without alpha) whose role is neither neutral nor in the legend.
+fn unexplained(p: &Palette, painted: &[Rgba], legend: &[Key]) -> Vec<String> {
+    let rgb = |c: Rgba| (c.0, c.1, c.2);
+    let mut out = Vec::new();
+    for &c in painted.iter().filter(|c| c.3 > 0) {
+        let roles: Vec<&str> = p
+            .entries()
+            .into_iter()
+            .filter(|(_, r)| rgb(*r) == rgb(c))
+            .map(|(k, _)| k)
+            .collect();
+        let explained = roles
+            .iter()
+            .any(|r| NEUTRAL.contains(r) || legend.iter().any(|k| k.colour == *r));
+        let line = format!(
+            "colour {} ({}) is painted but has no legend key",
+            c.css(),
+            roles.join(" or ")
+        );
+        if !explained && !out.contains(&line) {
+            out.push(line);
+        }
+    }
+    out
+}
+
+/// Pairs of keys drawn with the same mark (two areas, two solid lines, …) in different colours, told apart by colour
+/// alone, whose colours come closer than ΔE*ab = 20 with normal vision, or 12 under a simulated deficiency.
+fn confusable(p: &Palette, legend: &[Key]) -> Vec<String> {
+    let mut out = Vec::new();
+    for (i, a) in legend.iter().enumerate() {
+        for b in &legend[i + 1..] {
+            if a.colour == b.colour || a.mark != b.mark {
+                continue;
+            }
+            let (ca, cb) = (p.get(a.colour).unwrap(), p.get(b.colour).unwrap());
+            for (vision, m) in SIMULATIONS {
+                let d = delta_e(simulate(ca, m), simulate(cb, m));
+                let min = if vision == "normal" { 20.0 } else { 12.0 };
+                if d < min {
+                    out.push(format!(
+                        "{} and {} ({:?}) are only ΔE {d:.1} apart for {vision} vision ({} / {})",
+                        a.colour, b.colour, a.mark, a.text, b.text
+                    ));
+                }
+            }
+        }
+    }
+    out
 }
 
 fn pairs(w: f64, h: f64, n: usize) -> Vec<(f64, f64)> {

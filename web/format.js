@@ -1,0 +1,30 @@
+// How every widget writes a number in words: the minus sign (U+2212), never "−0", units and per cent signs held to
+// their number by a no-break space, plurals that agree, and shares too small to print said as "< 0.1 %".
+
+const NBSP = '\u00a0';
+
+/** x with `digits` decimals, a true minus sign, and no "−0" for values that round to zero; "—" for none. */
+export function fmt(x, digits = 2) {
+  if (x == null || Number.isNaN(Number(x))) return '—';
+  if (!Number.isFinite(Number(x))) return Number(x) > 0 ? '∞' : '−∞';
+  const s = Number(x).toFixed(digits);
+  return (/^-0(\.0+)?$/.test(s) ? s.slice(1) : s).replace('-', '−');
+}
+
+/** An integer count with thousands separators. */
+export const count = (n) => Number(n).toLocaleString('en');
+
+/** "1 cell", "2,015 cells". */
+export const plural = (n, one, many = `${one}s`) => `${count(n)}${NBSP}${n === 1 ? one : many}`;
+
+/** A percentage that never prints a positive share as 0: "33.52 %", "< 0.01 %", "0 %". */
+export function pct(x, digits = 2) {
+  const least = 10 ** -digits;
+  if (x > 0 && x < least / 2) return `<${NBSP}${least.toFixed(digits)}${NBSP}%`;
+  return `${fmt(x, digits)}${NBSP}%`;
+}
+
+/** Metres, degrees: the unit held to its number. */
+export const metres = (x, d = 2) => `${fmt(x, d)}${NBSP}m`;
+export const deg = (x, d = 0) => `${fmt(x, d)}°`;
+export const pair = (v, d = 2) => `(${fmt(v[0], d)}, ${fmt(v[1], d)})`;
