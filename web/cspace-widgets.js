@@ -5,6 +5,8 @@ import { CspaceMorph } from './morph.js';
 import { MinkowskiStudio } from './studio.js';
 import { DiscDoorway } from './doorway.js';
 import { JacobianLens } from './lens.js';
+import { CspaceLink } from './link.js';
+import { CspacePredict } from './predict.js';
 import { installTermHighlighting } from './base.js';
 
 export { loadWasm } from './wasm.js';
@@ -22,4 +24,6 @@ define('cspace-morph', CspaceMorph);
 define('minkowski-studio', MinkowskiStudio);
 define('disc-doorway', DiscDoorway);
 define('jacobian-lens', JacobianLens);
+define('cspace-link', CspaceLink);
+define('cspace-predict', CspacePredict);
 installTermHighlighting();

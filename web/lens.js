@@ -1,9 +1,6 @@
 // <jacobian-lens>: the Jacobian Lens. Reach at q with its velocity ellipse (the unit circle of joint speeds pushed
 // through J), the columns of J at the tip, the force map τ = Jᵀ f, and a torus chart with the singular lines.
 // Every number and every drawn point comes from the wasm handle (cspace::jacobian); this file only wires events.
-//
-// <cspace-predict for="lens" theta2="10">: a prediction exercise. The reader types a guess, presses Reveal, and the
-// named Lens is set to θ2 and its readout (computed by the core) is shown beside the guess.
 import { CspaceElement, h, fmt, reflect } from './base.js';
 
 /** A number for the readout; values that round to zero print without a minus sign. */
@@ -124,60 +121,3 @@ export class JacobianLens extends CspaceElement {
   }
 }
 reflect(JacobianLens, { theta1: (r) => r.q[0], theta2: (r) => r.q[1], lengths: 'lengths', qdot: 'qdot' });
-
-/** A prediction exercise tied to a Jacobian Lens: guess, reveal, compare. */
-export class CspacePredict extends HTMLElement {
-  connectedCallback() {
-    if (this._built) return;
-    this._built = true;
-    const id = `cs-predict-${Math.random().toString(36).slice(2, 8)}`;
-    const t2 = this.getAttribute('theta2') ?? '10';
-    this.classList.add('cs-lens-predict');
-    this.input = h('input', { type: 'number', step: 'any', id: `${id}-in`, inputmode: 'decimal', class: 'cs-lens-guess' });
-    this.button = h('button', { type: 'button', class: 'cs-lens-reveal', text: 'Reveal' });
-    this.answer = h('p', { class: 'cs-lens-answer', 'aria-live': 'polite' });
-    this.append(
-      h('label', { for: `${id}-in`, text: this.getAttribute('label') || `Your prediction of σ1/σ2 at θ2 = ${t2}°: ` }),
-      this.input, this.button, this.answer);
-    this.button.addEventListener('click', () => this.reveal());
-    this.input.addEventListener('keydown', (e) => { if (e.key === 'Enter') this.reveal(); });
-  }
-
-  /** The revealed readout (null before Reveal). */
-  get result() {
-    return this._result ?? null;
-  }
-
-  async reveal() {
-    const lens = document.getElementById(this.getAttribute('for') || '');
-    if (!lens || !(lens instanceof JacobianLens)) {
-      this.answer.textContent = `No Jacobian Lens with id "${this.getAttribute('for')}" on this page.`;
-      return;
-    }
-    try {
-      await lens.ready;
-    } catch {
-      this.answer.textContent = 'The Lens could not start, so there is nothing to reveal.';
-      return;
-    }
-    const t2 = this.getAttribute('theta2') ?? '10';
-    lens.setAttribute('theta2', t2);
-    const r = lens.readout;
-    if (!r) return;
-    this._result = r;
-    const guess = this.input.valueAsNumber;
-    const ratio = r.ratio == null || r.singular ? '∞' : num(r.ratio, 1);
-    let text = `At θ2 = ${deg(r.q[1])} the Lens computes σ1 = ${num(r.sigma1, 3)} and σ2 = ${num(r.sigma2, 3)}, so σ1/σ2 = ${ratio}.`;
-    if (!Number.isNaN(guess) && r.ratio) {
-      const off = ((guess - r.ratio) / r.ratio) * 100;
-      text += Math.abs(off) < 2.5
-        ? ` Your prediction, ${guess}, is right.`
-        : ` Your prediction, ${guess}, is ${num(Math.abs(off), 0)} % ${off < 0 ? 'low' : 'high'}.`;
-    }
-    this.answer.textContent = text;
-    this.dataset.revealed = '';
-    this.dispatchEvent(new CustomEvent('reveal', { detail: r }));
-  }
-}
-
-if (!customElements.get('cspace-predict')) customElements.define('cspace-predict', CspacePredict);

@@ -313,7 +313,8 @@ pub fn remove_collinear(vs: &[Vec2]) -> Vec<Vec2> {
     out
 }
 
-/// Convex hull by Andrew's monotone chain, counterclockwise, without collinear points.
+/// Convex hull by Andrew's monotone chain, counterclockwise, without collinear points (nor points within rounding
+/// of an edge, as [`remove_collinear`] judges them).
 /// Returns fewer than 3 points when the input is degenerate.
 pub fn convex_hull_points(points: &[Vec2]) -> Vec<Vec2> {
     let mut pts: Vec<Vec2> = points
@@ -347,7 +348,8 @@ pub fn convex_hull_points(points: &[Vec2]) -> Vec<Vec2> {
         }
         hull.pop();
     }
-    hull
+    // Points within rounding of an edge go too, by the one test of collinearity every polygon here uses.
+    remove_collinear(&hull)
 }
 
 /// The convex hull as a polygon.

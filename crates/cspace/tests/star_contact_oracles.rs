@@ -72,3 +72,28 @@ fn contact_test_agrees_with_gjk() {
     );
     eprintln!("5000 poses: contact test == GJK verdict; {hits} collisions");
 }
+
+/// At headings where an edge of the robot runs parallel to an edge of the obstacle the scan emits points that lie on
+/// an edge up to rounding; the star polygon and the brute-force hull drop them alike (θ = 45° in the chapter's star
+/// preset once disagreed). Every whole degree, both presets.
+#[test]
+fn star_equals_bruteforce_at_every_whole_degree() {
+    let (star_robot, star_obstacle, ..) = cspace::presets::star();
+    let (f7_robot, f7_obstacle, ..) = cspace::presets::contacts_f7();
+    for (preset, robot, obstacle) in [
+        ("star", star_robot, star_obstacle),
+        ("contacts_f7", f7_robot, f7_obstacle),
+    ] {
+        for d in -180..180 {
+            let theta = cspace::math::rad(d as f64);
+            let s = star(&robot, theta, &obstacle);
+            let b = minkowski_bruteforce(&robot, theta, &obstacle).unwrap();
+            assert!(
+                same_polygon(&s.polygon, &b, 1e-9),
+                "{preset} at {d}°: star {:?} vs brute {:?}",
+                s.polygon,
+                b
+            );
+        }
+    }
+}

@@ -26,7 +26,7 @@ const WORKSPACE: usize = 0;
 const CHART: usize = 1;
 
 /// The properties `set` takes, in the order an element applies them.
-pub const PROPERTIES: &[&str] = &["preset", "scene", "resolution", "thickness", "q"];
+pub const PROPERTIES: &[&str] = &["preset", "scene", "resolution", "thickness", "q", "centres"];
 /// The actions `act` runs.
 pub const ACTIONS: &[&str] = &["toggle-elbow", "play", "step", "pick", "move-obstacle"];
 
@@ -67,6 +67,43 @@ impl Morph {
             format!("q \"{text}\" is not accepted; give [θ1, θ2] in degrees, such as [90, 57]")
         })?;
         self.chart_q(a, b);
+        Ok(())
+    }
+    /// The `centres` property: `{"block": [x, y], …}` moves each named obstacle's centroid there (kept inside the
+    /// window, as a drag is). All or nothing: one bad entry and no obstacle moves.
+    fn set_centres_text(&mut self, text: &str) -> Result<(), String> {
+        let names: Vec<&str> = self
+            .model
+            .scene
+            .obstacles
+            .iter()
+            .map(|o| o.name.as_str())
+            .collect();
+        let bad = || {
+            format!("centres \"{text}\" is not accepted; give {{\"name\": [x, y], …}} in metres for obstacles among: {}", names.join(", "))
+        };
+        let v: serde_json::Value = serde_json::from_str(text).map_err(|_| bad())?;
+        let obj = v.as_object().ok_or_else(bad)?;
+        let mut moves = Vec::new();
+        for (name, at) in obj {
+            let k = names.iter().position(|n| n == name).ok_or_else(|| {
+                format!(
+                    "centres: no obstacle is called \"{name}\"; the scene has: {}",
+                    names.join(", ")
+                )
+            })?;
+            let xy = at
+                .as_array()
+                .filter(|a| a.len() == 2)
+                .and_then(|a| Some([a[0].as_f64()?, a[1].as_f64()?]));
+            let [x, y] = xy
+                .filter(|p| p.iter().all(|c| c.is_finite()))
+                .ok_or_else(bad)?;
+            moves.push((k, v2(x, y)));
+        }
+        for (k, c) in moves {
+            self.model.move_obstacle_to(k, c);
+        }
         Ok(())
     }
     /// `resolution` or `thickness` from attribute text.
@@ -164,6 +201,8 @@ impl Widget for Morph {
             ("scene", Some(json)) => self.model.set_scene_json(json)?,
             ("resolution" | "thickness", Some(t)) => self.set_number(name, t)?,
             ("q", v) => self.set_q_text(v.unwrap_or("[90, -60]"))?,
+            ("centres", Some(v)) => self.set_centres_text(v)?,
+            ("centres", None) => {}
             ("scene" | "resolution" | "thickness", None) => {}
             _ => return Err(unknown("property", name, PROPERTIES)),
         }

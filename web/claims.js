@@ -1,0 +1,75 @@
+// What <cspace-link> and <cspace-predict> share: finding the widget a sentence is about, setting it to a state
+// (the permalink's format: property → value, each accepted by the widget's `set`), and reading its readout.
+
+/** The widget with this id, once it is ready; throws a sentence when there is none or it failed to start. */
+export async function widgetFor(id) {
+  const w = id && document.getElementById(id);
+  if (!w || typeof w.applyLinkState !== 'function') throw new Error(`there is no cspace widget with id "${id}" on this page`);
+  try {
+    await w.ready;
+  } catch {
+    throw new Error(`the widget "${id}" could not start`);
+  }
+  return w;
+}
+
+/** The JSON object in attribute `name` of `el` (an empty object when absent); throws a sentence when it is not one. */
+export function jsonAttr(el, name) {
+  const text = el.getAttribute(name);
+  if (text == null || text.trim() === '') return {};
+  let v;
+  try {
+    v = JSON.parse(text);
+  } catch {
+    throw new Error(`${el.localName} ${name}="${text}" is not JSON; write an object such as {"theta2": 10}`);
+  }
+  if (!v || typeof v !== 'object' || Array.isArray(v)) throw new Error(`${el.localName} ${name} must be a JSON object`);
+  return v;
+}
+
+/** Sets `state` on widget `w` and repaints; a refused property shows in the widget's error box and throws. */
+export function setState(w, state) {
+  let failed = null;
+  w.guard(() => {
+    try {
+      w.applyLinkState(state);
+    } catch (e) {
+      failed = e;
+      throw e;
+    }
+  });
+  w.layoutAndPaint();
+  if (failed) throw failed;
+}
+
+/** The value at a dotted path of a readout: "ratio", "gjk.distance", "rowCounts.180", "fullRowBandsDeg.length". */
+export function readPath(obj, path) {
+  return path.split('.').reduce((v, k) => (v == null ? undefined : v[k]), obj);
+}
+
+/** The decimals a number is written with (0.015 → 3). */
+const decimals = (x) => (String(x).split('.')[1] ?? '').length;
+
+/** Whether a readout value agrees with a value as the prose writes it: numbers to half a unit in the last written
+ * decimal (28.6 holds 28.636), everything else exactly. */
+export function agrees(value, written) {
+  if (typeof written === 'number' && typeof value === 'number') return Math.abs(value - written) <= 0.5 * 10 ** -decimals(written) + 1e-12;
+  if (Array.isArray(written)) return Array.isArray(value) && value.length === written.length && written.every((w, i) => agrees(value[i], w));
+  if (written && typeof written === 'object') return !!value && Object.entries(written).every(([k, w]) => agrees(readPath(value, k), w));
+  return value === written;
+}
+
+/** Entries of `expect` whose readout value disagrees, in words (empty when the claim holds). */
+export function disagreements(readout, expect) {
+  return Object.entries(expect)
+    .filter(([k, w]) => !agrees(readPath(readout, k), w))
+    .map(([k, w]) => `${k} is ${JSON.stringify(readPath(readout, k))}, the sentence says ${JSON.stringify(w)}`);
+}
+
+/** Scrolls an element into view unless it is already wholly visible (smoothly, unless motion is reduced). */
+export function bringIntoView(el) {
+  const b = el.getBoundingClientRect();
+  if (b.top >= 0 && b.bottom <= window.innerHeight) return;
+  const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
+  el.scrollIntoView({ block: b.height > window.innerHeight ? 'start' : 'center', behavior: reduced ? 'auto' : 'smooth' });
+}

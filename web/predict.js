@@ -1,0 +1,180 @@
+// <cspace-predict>: predict, then check. The reader commits a prediction (a number, or one of a few choices), then
+// the widget named by `for` is set to `state` and the readout value at `key` is compared with it; a hint is there
+// on request, and a worked solution (whose <output data-key> numbers are filled from the readout) follows the check.
+//
+//   <cspace-predict for="lens" key="ratio" state='{"theta2": 10}' tolerance="5%" embed>
+//     <span slot="question">σ1/σ2 at θ2 = 10°</span>
+//     <p slot="hint">σ1 σ2 = |det J| and σ1² + σ2² = ‖J‖².</p>
+//     <div slot="solution">… σ1 = <output data-key="sigma1" data-digits="3"></output> …</div>
+//   </cspace-predict>
+//
+// Attributes: for (widget id), key (readout path), state (JSON, the permalink's format), tolerance ("5%" or an
+// absolute number; default 2 %), choices ("yes|no": a truthy value is the first choice), vary (JSON property → list
+// of values: the value becomes whether `key` changes across them), embed (check on a copy of the widget shown in
+// the exercise instead of scrolling to the original), unit (printed after numbers).
+// Events: `check` with detail {guess, value, correct, shown}. Property: `result` (that detail, or null).
+import { bringIntoView, jsonAttr, readPath, setState, widgetFor } from './claims.js';
+import { fmt } from './format.js';
+
+const uid = () => Math.random().toString(36).slice(2, 8);
+
+function el(tag, attrs = {}, ...children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (v == null || v === false) continue;
+    if (k === 'text') e.textContent = v;
+    else if (k === 'class') e.className = v;
+    else e.setAttribute(k, v === true ? '' : String(v));
+  }
+  e.append(...children);
+  return e;
+}
+
+export class CspacePredict extends HTMLElement {
+  connectedCallback() {
+    if (this._built) return;
+    this._built = true;
+    this.classList.add('cs-predict');
+    const id = `cs-predict-${uid()}`;
+    const slot = (name) => this.querySelector(`:scope > [slot="${name}"]`);
+    const question = slot('question') ?? el('span', { text: 'Your prediction' });
+    this.hint = slot('hint');
+    this.solution = slot('solution');
+    for (const s of [this.hint, this.solution]) s?.setAttribute('hidden', '');
+    const choices = this.choices;
+    let field;
+    if (choices) {
+      this.radios = choices.map((c, i) => el('input', { type: 'radio', name: `${id}-c`, value: c, id: `${id}-${i}` }));
+      field = el('fieldset', { class: 'cs-predict-choices' }, el('legend', {}, question),
+        ...this.radios.flatMap((r, i) => [el('span', { class: 'cs-predict-choice' }, r, el('label', { for: r.id, text: choices[i] }))]));
+    } else {
+      this.input = el('input', { type: 'number', step: 'any', id: `${id}-in`, inputmode: 'decimal', class: 'cs-predict-guess' });
+      field = el('span', { class: 'cs-predict-field' }, el('label', { for: this.input.id }, question, ' '), this.input,
+        this.getAttribute('unit') ? ` ${this.getAttribute('unit')}` : '');
+    }
+    this.checkBtn = el('button', { type: 'button', class: 'cs-predict-check', text: 'Check', disabled: true });
+    this.hintBtn = el('button', { type: 'button', class: 'cs-predict-hint', text: 'Hint', hidden: !this.hint });
+    this.showBtn = el('button', { type: 'button', class: 'cs-predict-show', text: 'Show me without guessing' });
+    this.verdict = el('p', { class: 'cs-predict-verdict', 'aria-live': 'polite' });
+    this.stage = el('div', { class: 'cs-predict-stage' });
+    this.prepend(el('div', { class: 'cs-predict-ask' }, field, this.checkBtn, this.hintBtn, this.showBtn));
+    this.append(this.verdict, this.stage);
+    if (this.hint) this.insertBefore(this.hint, this.verdict);
+    if (this.solution) this.insertBefore(this.solution, this.stage);
+    const update = () => (this.checkBtn.disabled = this.guess() == null);
+    this.addEventListener('input', update);
+    this.addEventListener('change', update);
+    this.input?.addEventListener('keydown', (e) => e.key === 'Enter' && this.guess() != null && this.check());
+    this.checkBtn.addEventListener('click', () => this.check());
+    this.showBtn.addEventListener('click', () => this.check({ shown: true }));
+    this.hintBtn.addEventListener('click', () => {
+      this.hint.hidden = false;
+      this.hintBtn.hidden = true;
+    });
+  }
+
+  /** The choices ("yes|no" → ["yes", "no"]), or null for a number. */
+  get choices() {
+    const c = this.getAttribute('choices');
+    return c ? c.split('|').map((s) => s.trim()).filter(Boolean) : null;
+  }
+
+  /** The reader's prediction: a number, a choice, or null when none is given yet. */
+  guess() {
+    if (this.radios) return this.radios.find((r) => r.checked)?.value ?? null;
+    const v = this.input.value.trim() === '' ? NaN : this.input.valueAsNumber;
+    return Number.isFinite(v) ? v : null;
+  }
+
+  /** The last check: {guess, value, answer, correct, shown}, or null. */
+  get result() {
+    return this._result ?? null;
+  }
+
+  /** Sets the widget (or its embedded copy) up, reads the answer, compares, and reveals the solution. */
+  async check({ shown = false } = {}) {
+    const guess = shown ? null : this.guess();
+    if (!shown && guess == null) return null;
+    try {
+      const w = await this.widget();
+      const value = this.measure(w);
+      const answer = this.choices ? this.choices[value ? 0 : 1] : value;
+      const correct = guess == null ? null : this.choices ? guess === answer : this.close(guess, value);
+      this.reveal(w, { guess, value, answer, correct, shown });
+      return this._result;
+    } catch (e) {
+      this.verdict.textContent = `This exercise cannot check: ${e.message}.`;
+      return null;
+    }
+  }
+
+  /** The widget to check on: the page's, or a copy made once inside the exercise (`embed`). */
+  async widget() {
+    const original = await widgetFor(this.getAttribute('for'));
+    if (!this.hasAttribute('embed')) return original;
+    if (!this._copy) {
+      const copy = document.createElement(original.localName);
+      for (const a of original.attributes) if (!['id', 'permalink'].includes(a.name)) copy.setAttribute(a.name, a.value);
+      copy.classList.add('cs-predict-copy');
+      this.stage.append(copy);
+      this._copy = copy;
+    }
+    await this._copy.ready;
+    return this._copy;
+  }
+
+  /** The value the question asks for, at the exercise's state (with `vary`: whether it changes across them). */
+  measure(w) {
+    const key = this.getAttribute('key') ?? '';
+    const state = jsonAttr(this, 'state');
+    const vary = jsonAttr(this, 'vary');
+    const [prop, values] = Object.entries(vary)[0] ?? [];
+    let value;
+    if (prop) {
+      const seen = values.map((v) => {
+        setState(w, { ...state, [prop]: v });
+        return readPath(w.readout, key);
+      });
+      value = seen.some((v) => !this.close(v, seen[0]));
+    }
+    setState(w, state);
+    return prop ? value : readPath(w.readout, key);
+  }
+
+  /** Whether a number is within the tolerance of the value ("5%" relative, or an absolute amount; default 2 %). */
+  close(guess, value) {
+    if (typeof value !== 'number' || typeof guess !== 'number') return guess === value;
+    const t = (this.getAttribute('tolerance') ?? '2%').trim();
+    const tol = t.endsWith('%') ? (Math.abs(value) * parseFloat(t)) / 100 : parseFloat(t);
+    return Math.abs(guess - value) <= (Number.isFinite(tol) ? tol : 0) + 1e-12;
+  }
+
+  /** Shows the verdict, fills the solution's numbers from the readout and brings the widget into view. */
+  reveal(w, result) {
+    const digits = Number(this.getAttribute('digits') ?? 3);
+    const unit = this.getAttribute('unit') ? ` ${this.getAttribute('unit')}` : '';
+    const say = (v) => (typeof v === 'number' ? `${fmt(v, Number.isInteger(v) ? 0 : digits)}${unit}` : String(v));
+    const { guess, answer, correct } = result;
+    let text = `The widget's answer: ${say(answer)}.`;
+    if (guess != null) {
+      if (correct) text += ` Your prediction, ${say(guess)}, is right.`;
+      else if (typeof guess === 'number' && typeof answer === 'number' && answer !== 0) {
+        const off = ((guess - answer) / Math.abs(answer)) * 100;
+        text += ` Your prediction, ${say(guess)}, is ${fmt(Math.abs(off), 0)} % ${off < 0 ? 'low' : 'high'}.`;
+      } else text += ` Your prediction was ${say(guess)}.`;
+    } else text += ' (Shown without a prediction.)';
+    this.verdict.textContent = text;
+    this.dataset.correct = String(correct);
+    if (this.solution) {
+      for (const o of this.solution.querySelectorAll('output[data-key]')) {
+        const v = readPath(w.readout, o.dataset.key);
+        o.textContent = typeof v === 'number' ? fmt(v, Number(o.dataset.digits ?? digits)) : String(v ?? '—');
+      }
+      this.solution.hidden = false;
+    }
+    this.hintBtn.hidden = true;
+    this._result = result;
+    bringIntoView(this.hasAttribute('embed') ? this.stage : w);
+    this.dispatchEvent(new CustomEvent('check', { detail: result }));
+  }
+}
