@@ -108,15 +108,21 @@ export class CspacePredict extends HTMLElement {
     }
   }
 
-  /** The widget to check on: the page's, or a copy made once inside the exercise (`embed`). */
+  /** The widget to check on: the page's, or (`embed`) a fresh copy of it shown inside the exercise, made once and
+   * shared with the exercises after it that embed the same widget. */
   async widget() {
-    const original = await widgetFor(this.getAttribute('for'));
+    const id = this.getAttribute('for');
+    const original = await widgetFor(id);
     if (!this.hasAttribute('embed')) return original;
     if (!this._copy) {
-      const copy = document.createElement(original.localName);
-      for (const a of original.attributes) if (!['id', 'permalink'].includes(a.name)) copy.setAttribute(a.name, a.value);
-      copy.classList.add('cs-predict-copy');
-      this.stage.append(copy);
+      const shared = [...document.querySelectorAll('.cs-predict-copy')].find((c) => c.dataset.copyOf === id);
+      const copy = shared ?? document.createElement(original.localName);
+      if (!shared) {
+        for (const a of original.attributes) if (!['id', 'permalink', 'class'].includes(a.name)) copy.setAttribute(a.name, a.value);
+        copy.classList.add('cs-predict-copy');
+        copy.dataset.copyOf = id;
+        this.stage.append(copy);
+      }
       this._copy = copy;
     }
     await this._copy.ready;
@@ -174,7 +180,7 @@ export class CspacePredict extends HTMLElement {
     }
     this.hintBtn.hidden = true;
     this._result = result;
-    bringIntoView(this.hasAttribute('embed') ? this.stage : w);
+    bringIntoView(w);
     this.dispatchEvent(new CustomEvent('check', { detail: result }));
   }
 }

@@ -51,7 +51,7 @@ test('the chapter numbers for the point and Rusty, as the native command prints 
   close(r.closingRadius, 0.30, 1e-6, 'closing radius');
   assert(r.crateChordArea < r.crateCobstacleArea, 'the chord polygon lies inside the closed form');
   sameAsNative(r, [], 'Rusty:');
-  const text = await page.$eval(`${sel} .cs-readout`, (e) => e.textContent);
+  const text = await page.$eval(`${sel} .cs-readout`, (e) => e.textContent.replace(/\u00a0/g, ' '));
   for (const words of ['0.7240 m²', '0.190 m to spare', '1 component', 'Path from start to goal: yes']) {
     assert(text.includes(words), `readout text mentions "${words}": ${text}`);
   }
@@ -91,8 +91,8 @@ test('the slider moved across 0.30 flips one component to two and removes the pa
   sameAsNative(r, [], 'r = 0.31:');
   const [after] = await countColours(page, [PURPLE]);
   eq(after, 0, 'r = 0.31: no purple on the map');
-  const text = await page.$eval(`${sel} .cs-readout`, (e) => e.textContent);
-  assert(text.includes('2 components') && text.includes('none — they lie in different components'), `text: ${text}`);
+  const text = await page.$eval(`${sel} .cs-readout`, (e) => e.textContent.replace(/\u00a0/g, ' '));
+  assert(text.includes('2 components') && text.includes('none. They lie in different components'), `text: ${text}`);
   // Two tints at 0.35, through the number box.
   await page.locator(`${sel} .cs-radius-n`).fill('0.35');
   await page.locator(`${sel} .cs-radius-n`).press('Enter');

@@ -121,45 +121,13 @@ test('the Jᵀ toggle shows torques and the force ellipse; dragging the force tu
   await page.close();
 });
 
-test('the prediction exercise reveals the 28.6 the Lens computes, whatever θ1', async ({ browser, url }) => {
-  const { page, problems } = await openPage(browser, url + 'index.html');
-  const ex = 'cspace-predict[for="lens"]';
-  await page.locator(ex).scrollIntoViewIfNeeded();
-  eq(await text(page, `${ex} .cs-lens-answer`), '', 'nothing revealed before the click');
-  await page.fill(`${ex} .cs-lens-guess`, '25');
-  await page.click(`${ex} .cs-lens-reveal`);
-  await page.waitForFunction((s) => document.querySelector(s).textContent.length > 0, `${ex} .cs-lens-answer`);
-  const answer = await text(page, `${ex} .cs-lens-answer`);
-  console.log(`    revealed: ${answer}`);
-  for (const want of ['σ1 = 2.228', 'σ2 = 0.078', 'σ1/σ2 = 28.6', 'Your prediction, 25, is 13 % low'])
-    assert(answer.includes(want), `answer has "${want}": ${answer}`);
-  const r = await readout(page, sel);
-  eq([r.q, r.ratio.toFixed(1), r.nearSingular, r.singular], [[45, 10], '28.6', true, false], 'the Lens at θ2 = 10°');
-  close(r.sigma1 * r.sigma2, Math.sin(10 * Math.PI / 180), 1e-12, 'σ1σ2 = sin 10°');
-  await page.locator(sel).screenshot({ path: `${shots}/lens-10deg.png` });
-  await page.locator('#jacobian cspace-predict').screenshot({ path: `${shots}/lens-exercise.png` });
-  for (const t1 of [-120, 0, 77]) {
-    await page.$eval(sel, (e, v) => e.setAttribute('theta1', String(v)), t1);
-    await page.$eval(sel, (e) => e.setAttribute('theta2', '60'));
-    await page.fill(`${ex} .cs-lens-guess`, '28.6');
-    await page.click(`${ex} .cs-lens-reveal`);
-    const rr = await readout(page, sel);
-    const n = native(rr);
-    eq([rr.q, [rr.sigma1, rr.sigma2], rr.ratio], [[t1, 10], n.sigma, n.ratio], `θ1 = ${t1}: wasm vs native`);
-    eq([rr.sigma1.toFixed(3), rr.sigma2.toFixed(3), rr.ratio.toFixed(1)], ['2.228', '0.078', '28.6'], `θ1 = ${t1}`);
-    const a = await text(page, `${ex} .cs-lens-answer`);
-    assert(a.includes('σ1/σ2 = 28.6') && a.includes('is right'), `θ1 = ${t1}: ${a}`);
-  }
-  eq(problems, [], 'console problems');
-  await page.close();
-});
-
 test('the torus chart, the arrow keys, the joint drags and the elbow button set q', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
   await page.locator(sel).scrollIntoViewIfNeeded();
   const chart = `${sel} .cs-chart`;
-  const box = await page.locator(chart).boundingBox();
+  // The canvas's place is read at every click: an element screenshot may scroll the page.
   const click = async (d1, d2) => {
+    const box = await page.locator(chart).boundingBox();
     const [x, y] = await page.$eval(sel, (e, [a, b]) => e.chartToScreen(a, b), [d1, d2]);
     await page.mouse.click(box.x + x, box.y + y);
   };

@@ -14,7 +14,7 @@ test('the chapter page loads with no console error and every preset reads its nu
   assert(Math.abs(lab.percent - 33.5) < 0.05, `lab percent ${lab.percent}`);
   const wb = await readout(page, '#morph-top');
   eq(wb.freeComponents, 1, 'workbench free components');
-  const text = await page.$eval('#morph-lab .cs-readout', (e) => e.textContent);
+  const text = await page.$eval('#morph-lab .cs-readout', (e) => e.textContent.replace(/\u00a0/g, ' '));
   assert(text.includes('33.50 %') && text.includes('2 components'), `lab text: ${text}`);
   eq(await page.$eval('#morph-lab .cs-readout', (e) => e.getAttribute('aria-live')), 'polite', 'aria-live');
   await page.screenshot({ path: `${shots}/page.png`, fullPage: true });

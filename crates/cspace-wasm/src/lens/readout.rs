@@ -36,6 +36,8 @@ pub struct LensReadout {
     pub l1l2_sin_theta2: f64,
     pub sigma1: f64,
     pub sigma2: f64,
+    /// ‖J‖², the sum of the squared entries: σ1² + σ2² (Exercise 4).
+    pub norm_sq: f64,
     /// σ1/σ2; `None` (null) when σ2 = 0.
     pub ratio: Option<f64>,
     /// Yoshikawa's manipulability |det J| = σ1 σ2.
@@ -121,6 +123,7 @@ impl LensModel {
             l1l2_sin_theta2: core.l1_l2_sin_theta2,
             sigma1: s1,
             sigma2: s2,
+            norm_sq: j.iter().flatten().map(|x| x * x).sum(),
             ratio: core.ratio,
             manipulability: core.manipulability,
             ellipse_angle_deg: deg(core.ellipse_angle),

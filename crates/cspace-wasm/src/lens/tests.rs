@@ -340,3 +340,15 @@ fn page_keys_turn_the_force() {
     assert!(Widget::key(&mut w, 0, "PageDown", true).unwrap());
     assert!((w.model.force_angle() - a0 + 10f64.to_radians()).abs() < 1e-12);
 }
+
+/// Exercise 4's second fact: ‖J‖² = σ1² + σ2² = L1² + 2 L2² + 2 L1 L2 cos θ2, whatever θ1.
+#[test]
+fn norm_sq_is_the_sum_of_squared_singular_values() {
+    let mut m = LensModel::new();
+    for (t1, t2) in [(0.0, 10.0), (70.0, 10.0), (-120.0, 135.0)] {
+        m.set_q_deg(t1, t2).unwrap();
+        let r = m.readout();
+        close(r.norm_sq, r.sigma1.powi(2) + r.sigma2.powi(2), 1e-12, "σ1² + σ2²");
+        close(r.norm_sq, 3.0 + 2.0 * cspace::math::cos(rad(t2)), 1e-12, "3 + 2 cos θ2");
+    }
+}

@@ -29,6 +29,8 @@ struct Play {
     t: f64,
     phase: [f64; 2],
     origin: Vec2,
+    /// The first obstacle as it was when play began, restored exactly on Stop.
+    saved: Option<cspace::ConvexPolygon>,
     q: T2,
     on: bool,
 }
@@ -82,6 +84,7 @@ impl MorphModel {
                 t: 0.0,
                 phase: [0.0; 2],
                 origin: Vec2::zeros(),
+                saved: None,
                 q,
                 on: false,
             },
@@ -341,12 +344,16 @@ impl MorphModel {
                 .first()
                 .map(|o| o.polygon.centroid())
                 .unwrap_or_default();
+            self.play.saved = self.scene.obstacles.first().map(|o| o.polygon.clone());
             self.play.q = self.q;
             self.play.t = 0.0;
         }
         if !on && self.play.on {
             self.set_q(self.play.q);
-            self.move_obstacle_to(0, self.play.origin);
+            if let (Some(p), Some(o)) = (self.play.saved.take(), self.scene.obstacles.first_mut()) {
+                o.polygon = p;
+                self.recompute_obstacle(0);
+            }
         }
         self.play.on = on;
     }
