@@ -135,6 +135,12 @@ export class MinkowskiStudio extends CspaceElement {
     this.wireCanvases();
     for (const b of this.modeButtons) this.listen(b, 'click', () => this.setAttribute('mode', b.dataset.mode));
     this.listen(this.pick, 'change', () => this.act((m) => m.act('pick', [Number(this.pick.value)])));
+    // A row of the step list under the pointer lights its edge, vertex and arrow.
+    this.listen(this.merged, 'pointerover', (e) => {
+      const li = e.target.closest('li[data-step]');
+      if (li) this.act((m) => m.act('hover-step', [Number(li.dataset.step)]));
+    });
+    this.listen(this.merged, 'pointerleave', () => this.act((m) => m.act('hover-step', [0])));
     // Steppers.
     this.listen(this.prevBtn, 'click', () => this.act((m) => m.act('prev', [])));
     this.listen(this.nextBtn, 'click', () => this.act((m) => m.act('next', [])));
@@ -174,10 +180,31 @@ export class MinkowskiStudio extends CspaceElement {
   stopLoop() {
     this._playing = false;
     clearTimeout(this._timer);
+    cancelAnimationFrame(this._tweenRaf);
+  }
+
+  /** Plays a new star step as one scene: the robot copy slides along its edge while the scan hand on the normal
+   * circle turns (the model draws both from `tween`); instant under prefers-reduced-motion. */
+  animateStep(step) {
+    if (step === this._shownStep) return;
+    this._shownStep = step;
+    cancelAnimationFrame(this._tweenRaf);
+    const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
+    if (reduced || !step) return;
+    const t0 = performance.now();
+    const frame = (now) => {
+      if (!this._handle) return;
+      const t = Math.min(1, (now - t0) / 450);
+      this.act((m) => m.act('tween', [t]));
+      if (t < 1) this._tweenRaf = requestAnimationFrame(frame);
+    };
+    this.act((m) => m.act('tween', [0]));
+    this._tweenRaf = requestAnimationFrame(frame);
   }
 
   renderReadout(r) {
     const mode = r.mode;
+    if (mode === 'star') queueMicrotask(() => this.animateStep(r.step));
     for (const b of this.modeButtons) b.setAttribute('aria-pressed', String(b.dataset.mode === mode));
     this.dataset.mode = mode;
     const [cp, ca] = CAPTIONS[mode];
@@ -212,7 +239,7 @@ export class MinkowskiStudio extends CspaceElement {
     // The merged list.
     this.merged.replaceChildren(...r.merged.map((e, k) => {
       const s = r.scan[k];
-      const li = h('li', { class: k < r.step ? 'cs-done' : '' },
+      const li = h('li', { class: k < r.step ? 'cs-done' : '', 'data-step': k + 1 },
         `${e.label} at ${degs(e.angleDeg)} — Type ${s.kind} (${s.label}): ${s.slid}, to point ${s.point} ${pt(s.to)}`);
       if (k + 1 === r.step) li.setAttribute('aria-current', 'step');
       return li;

@@ -263,3 +263,31 @@ test('18.11–18.12: prose and guide say what the widgets show; a bad scene is r
   eq([...problems, ...gp], [], 'console problems');
   await guide.close();
 });
+
+test('the star merge plays as one scene, and hovering a row of the step list lights that step', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const S = '#studio';
+  await page.locator(S).scrollIntoViewIfNeeded();
+  const ink = (k) => page.$eval(`${S} .cs-studio-${k === 0 ? 'plane' : 'aux'}`, (c) => c.toDataURL());
+  await page.$eval(S, (e) => e.act((h) => h.act('step', [0])));
+  await page.waitForTimeout(100);
+  await page.click(`${S} .cs-next`);
+  // Mid-animation the robot copy and the scan hand are on their way: frames differ from the rest frame.
+  const frames = new Set();
+  for (let i = 0; i < 6; i++) {
+    frames.add(await ink(1));
+    await page.waitForTimeout(60);
+  }
+  await page.waitForTimeout(500);
+  const rest = [await ink(0), await ink(1)];
+  assert(frames.size >= 2, `the normal circle animates during the step (${frames.size} distinct frames)`);
+  eq(await page.$eval(S, (e) => e._handle && e.readout.step), 1, 'one step taken');
+  await page.hover(`${S} .cs-studio-merged li[data-step="5"]`);
+  const lit = [await ink(0), await ink(1)];
+  assert(lit[0] !== rest[0] && lit[1] !== rest[1], 'hovering row 5 lights its edge on the plane and its arrow on the circle');
+  await page.locator(S).screenshot({ path: `${shots}/studio-hover-row5.png` });
+  await page.mouse.move(0, 0);
+  eq([await ink(0), await ink(1)], rest, 'leaving the list puts the picture back');
+  eq(problems, [], 'console problems');
+  await page.close();
+});

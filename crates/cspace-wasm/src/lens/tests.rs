@@ -348,7 +348,17 @@ fn norm_sq_is_the_sum_of_squared_singular_values() {
     for (t1, t2) in [(0.0, 10.0), (70.0, 10.0), (-120.0, 135.0)] {
         m.set_q_deg(t1, t2).unwrap();
         let r = m.readout();
-        close(r.norm_sq, r.sigma1.powi(2) + r.sigma2.powi(2), 1e-12, "σ1² + σ2²");
-        close(r.norm_sq, 3.0 + 2.0 * cspace::math::cos(rad(t2)), 1e-12, "3 + 2 cos θ2");
+        close(
+            r.norm_sq,
+            r.sigma1.powi(2) + r.sigma2.powi(2),
+            1e-12,
+            "σ1² + σ2²",
+        );
+        close(
+            r.norm_sq,
+            3.0 + 2.0 * cspace::math::cos(rad(t2)),
+            1e-12,
+            "3 + 2 cos θ2",
+        );
     }
 }

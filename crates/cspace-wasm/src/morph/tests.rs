@@ -95,7 +95,11 @@ fn stop_returns_to_where_play_began() {
     );
     m.set_playing(false);
     assert!(!m.playing());
-    assert_eq!(m.scene.obstacles[0].polygon.centroid(), c0, "exactly back, to the last bit");
+    assert_eq!(
+        m.scene.obstacles[0].polygon.centroid(),
+        c0,
+        "exactly back, to the last bit"
+    );
     assert_eq!((m.q.th1(), m.q.th2()), (q0.th1(), q0.th2()));
     let r = m.readout();
     assert!(!r.elbow_up);

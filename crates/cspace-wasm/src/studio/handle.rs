@@ -225,6 +225,20 @@ impl Widget for Studio {
                 m.show_brute = x()? != 0.0;
                 true
             }
+            "tween" => {
+                let t = x()?.clamp(0.0, 1.0);
+                let changed = t != m.tween;
+                m.tween = t;
+                changed
+            }
+            "hover-step" => {
+                let k = x()?;
+                let h =
+                    (k >= 1.0 && (k as usize) <= m.star_result().steps.len()).then_some(k as usize);
+                let changed = h != m.hover_step;
+                m.hover_step = h;
+                changed
+            }
             "yaw" => m.set_yaw_deg(x()?),
             "elevation" => m.set_elevation_deg(x()?),
             "pick" => {
@@ -304,6 +318,8 @@ pub const ACTIONS: &[&str] = &[
     "prev",
     "step",
     "brute",
+    "tween",
+    "hover-step",
     "yaw",
     "elevation",
     "pick",

@@ -148,6 +148,11 @@ pub struct StudioModel {
     pub keyboard: bool,
     pub(super) yaw_deg: f64,
     pub(super) elevation_deg: f64,
+    /// How far the current star step has gone, 0 … 1: the robot copy slides from the step's first point to its
+    /// last while the scan hand on the normal circle turns to its entry (1 at rest).
+    pub tween: f64,
+    /// The step (1-based) whose row of the step list is under the pointer: its edge, vertex and arrow light up.
+    pub hover_step: Option<usize>,
     // Derived, refreshed by `recompute`.
     pub(super) star: StarResult,
     pub(super) brute: Option<ConvexPolygon>,
@@ -189,6 +194,8 @@ impl StudioModel {
             grab: Grab::None,
             hover: None,
             keyboard: false,
+            tween: 1.0,
+            hover_step: None,
             yaw_deg: -35.0,
             elevation_deg: 24.0,
             star: star0,

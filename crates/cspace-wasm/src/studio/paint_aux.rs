@@ -37,6 +37,25 @@ pub fn normal_circle(m: &StudioModel, pen: &mut Pen) {
         }
     }
     pen.s.set_alpha(1.0);
+    scan_hand(m, pen, (cx, cy), r);
+}
+
+/// While a step plays, a hand sweeps from the previous entry's angle to the current one, in step with the robot
+/// copy sliding on the plane.
+fn scan_hand(m: &StudioModel, pen: &mut Pen, (cx, cy): (f64, f64), r: f64) {
+    let (k, merged) = (m.step(), &m.star_result().merged);
+    if m.tween >= 1.0 || k == 0 || k > merged.len() {
+        return;
+    }
+    let cur = merged[k - 1].angle;
+    let prev = if k >= 2 { merged[k - 2].angle } else { cur };
+    let a = prev + (cur - prev) * m.tween;
+    let hand = (cx + r * cos(a), cy - r * sin(a));
+    pen.seg_px(
+        (cx, cy),
+        hand,
+        Stroke::new(pen.pal.amber_ink, 2.0).dashed(4.0, 3.0),
+    );
 }
 
 /// Ticks at 0°, 90°, 180° and 270°, labelled just inside the rim on the side no arrow label uses.
@@ -79,6 +98,7 @@ fn normal_arrow(
     let robot = e.source == Source::Robot;
     let len = if robot { r } else { r * 0.72 };
     let (current, done) = (t + 1 == k, t < k);
+    let current = current || m.hover_step == Some(t + 1);
     let colour = if current {
         pen.pal.amber_ink
     } else if robot {

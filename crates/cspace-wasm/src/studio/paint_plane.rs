@@ -214,7 +214,12 @@ fn star(m: &StudioModel, pen: &mut Pen) {
     if m.show_brute {
         brute_force(m, pen);
     }
-    current_step(m, pen);
+    if let Some(h) = m.hover_step.filter(|&h| h != k) {
+        step_scene(m, pen, h, 1.0, false);
+    }
+    if k > 0 {
+        step_scene(m, pen, k, m.tween, true);
+    }
     emitted_points(m, pen, upto);
 }
 
@@ -251,22 +256,23 @@ fn brute_force(m: &StudioModel, pen: &mut Pen) {
     }
 }
 
-/// The step on display: the robot copy half way along the edge it slides, the sliding edge and vertex, the emitted
-/// edge, and its label.
-fn current_step(m: &StudioModel, pen: &mut Pen) {
+/// Step k (1-based) as one scene: the robot copy slid a fraction `t` of the way along the step, the edge and the
+/// vertex that slide along each other, the edge emitted so far, and (for the current step) its label. A hovered row
+/// of the step list is drawn the same way, lighter and unlabelled.
+fn step_scene(m: &StudioModel, pen: &mut Pen, k: usize, t: f64, current: bool) {
     let s = m.star_result();
-    let k = m.step();
     let Some(st) = k.checked_sub(1).and_then(|i| s.steps.get(i)) else {
         return;
     };
     let hot = pen.pal.amber_ink;
-    let mid = (st.from + st.to) * 0.5;
-    let ghost = m.robot().transformed(mid.x, mid.y, m.theta());
+    let alpha = if current { 1.0 } else { 0.55 };
+    let at = st.from + (st.to - st.from) * t;
+    let ghost = m.robot().transformed(at.x, at.y, m.theta());
     pen.role(Focus::Robot);
     pen.stroke_poly(
         ghost.vertices(),
         true,
-        Stroke::new(pen.pal.robot, 1.4).dashed(6.0, 4.0),
+        Stroke::new(pen.pal.robot.a(alpha), 1.4).dashed(6.0, 4.0),
     );
     pen.role(Focus::CObstacle);
     let (a, b, dot) = match st.contact {
@@ -287,11 +293,14 @@ fn current_step(m: &StudioModel, pen: &mut Pen) {
             ghost.vertex(robot_vertex),
         ),
     };
-    pen.seg(a, b, Stroke::new(hot, 4.0));
-    pen.dot(dot, 4.5, hot);
-    pen.seg(st.from, st.to, Stroke::new(hot, 4.0));
-    let text = format!("step {k}: {}", st.contact.label());
-    pen.label_near(st.to, &text, Font::bold(12.0), hot);
+    pen.seg(a, b, Stroke::new(hot.a(alpha), 4.0));
+    pen.dot(dot, 4.5, hot.a(alpha));
+    pen.seg(st.from, at, Stroke::new(hot.a(alpha), 4.0));
+    pen.dot(at, 3.5, hot.a(alpha));
+    if current {
+        let text = format!("step {k}: {}", st.contact.label());
+        pen.label_near(st.to, &text, Font::bold(12.0), hot);
+    }
 }
 
 /// Stack mode: the exact slice at the current heading, named at its top vertex.
