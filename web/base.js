@@ -34,7 +34,9 @@ export function reflect(cls, props) {
 }
 
 /** Formats a number for readouts. */
-export { fmt } from './format.js';
+import { fmt } from './format.js';
+
+export { fmt };
 
 /** The keys a focused canvas hands to its widget (the widget says whether it used one). */
 export const KEYS = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Home', 'End', 'PageUp', 'PageDown', 'n', 'N']);
@@ -77,10 +79,16 @@ export class CspaceElement extends HTMLElement {
       this.build();
       // The error box sits at the top of the widget, where a refusal cannot be missed.
       if (this.errorBox) this.prepend(this.errorBox);
+      this.makeAccessible();
       this._built = true;
     }
     this._offCrash = onCrash(() => this.showCrash());
-    this._resize = new ResizeObserver(() => this.layoutAndPaint());
+    this._resize = new ResizeObserver(() => {
+      // A canvas that changes size mid-drag ends the drag (the readout growing a line does not).
+      const d = this._drag;
+      if (d && (d.canvas.clientWidth !== d.w || d.canvas.clientHeight !== d.h)) this.endDrag();
+      this.layoutAndPaint();
+    });
     this._resize.observe(this);
     loadWasm()
       .then((wasm) => {
@@ -89,6 +97,7 @@ export class CspaceElement extends HTMLElement {
         this._mounting = true;
         this.guard(() => this.mount(wasm));
         this._mounting = false;
+        this.addResetButton();
         if (!this._handle) throw new Error(this._lastError || 'the widget could not start');
         forgetTheme(this);
         this.readTheme();
@@ -206,7 +215,11 @@ export class CspaceElement extends HTMLElement {
     if (this._mounting && this._handle && this.fallbackNote) message += ` The widget shows ${this.fallbackNote} instead.`;
     this._lastError = message;
     if (this.errorBox) {
-      this.errorBox.textContent = message;
+      const dismiss = h('button', { type: 'button', class: 'cs-dismiss', 'aria-label': 'Dismiss this message' });
+      dismiss.addEventListener('click', () => this.clearError());
+      this.errorBox.replaceChildren(h('span', { text: message }), dismiss);
+      // During a drag it floats over the top, so that no canvas moves under the pointer; it settles on release.
+      this.errorBox.classList.toggle('cs-floating', !!this._drag);
       this.errorBox.hidden = false;
     }
     this.dispatchEvent(new CustomEvent('error', { detail: { message }, bubbles: false }));
@@ -219,6 +232,122 @@ export class CspaceElement extends HTMLElement {
   showCrash() {
     if (this.querySelector('.cs-crash')) return;
     this.append(h('div', { class: 'cs-crash', role: 'alert', text: 'This widget crashed — reload the page to start it again.' }));
+  }
+
+  /** Screen readers: each canvas is an application (the arrow keys reach the widget, not browse mode) named by its
+   * current text alternative and described by how to operate it; one polite live region says what changed once
+   * input settles. */
+  makeAccessible() {
+    const uid = Math.random().toString(36).slice(2, 8);
+    this.canvases.forEach((c, k) => {
+      c.setAttribute('role', 'application');
+      c.setAttribute('aria-roledescription', 'interactive figure');
+      const how = h('p', { id: `cs-how-${uid}-${k}`, class: 'cs-vh', text: c.dataset.how ?? '' });
+      c.after(how);
+      c.setAttribute('aria-describedby', how.id);
+    });
+    this._say = h('p', { class: 'cs-vh cs-say', 'aria-live': 'polite' });
+    this.append(this._say);
+  }
+
+  /** Names each canvas by what it shows now (`canvasTexts(readout)` of the element), when that changed. */
+  updateCanvasTexts(r) {
+    const texts = this.canvasTexts?.(r) ?? [];
+    this.canvases.forEach((c, k) => {
+      if (texts[k] && c.getAttribute('aria-label') !== texts[k]) c.setAttribute('aria-label', texts[k]);
+    });
+  }
+
+  /** After the readout settles (half a second after the last change the reader made, never while playing or
+   * hovering), the live region says the sentences of the readout that changed since it last spoke, at most two. */
+  scheduleAnnouncement() {
+    if (this._quiet || this._playing) return;
+    clearTimeout(this._sayTimer);
+    this._sayTimer = setTimeout(() => {
+      if (!this._say || !this.readoutBox) return;
+      const now = [...this.readoutBox.querySelectorAll('p:not([data-quiet])')].map((p) => p.textContent);
+      const before = new Set(this._announced ?? []);
+      this._announced = now;
+      const fresh = now.filter((t) => !before.has(t)).slice(0, 2);
+      if (fresh.length && this._saidOnce) this._say.textContent = fresh.join(' ');
+      this._saidOnce = true;
+    }, 500);
+  }
+
+  /** Sliders for θ1 and θ2 (native range inputs: the slider role, a value in words): a keyboard, screen-reader and
+   * touch way to set the configuration. Returns the group to place among the controls. */
+  buildAngleSliders() {
+    const uid = Math.random().toString(36).slice(2, 8);
+    this._angles = [1, 2].map((i) => h('input', { type: 'range', min: -180, max: 180, step: 1, id: `cs-th${i}-${uid}`, class: 'cs-angle' }));
+    return h('span', { class: 'cs-angles', role: 'group', 'aria-label': 'Joint angles' },
+      ...this._angles.flatMap((inp, i) => [h('label', { for: inp.id, text: `θ${i + 1} ` }), inp]));
+  }
+
+  /** Wires the angle sliders: `set(θ1, θ2)` in degrees. */
+  wireAngleSliders(set) {
+    for (const inp of this._angles ?? []) {
+      this.listen(inp, 'input', () => set(Number(this._angles[0].value), Number(this._angles[1].value)));
+    }
+  }
+
+  /** Shows q on the angle sliders, with a value in words such as "θ1 45°, collides: link 2 meets block". */
+  syncAngles(q, state) {
+    (this._angles ?? []).forEach((inp, i) => {
+      const v = String(Math.round(q[i]));
+      if (inp.value !== v) inp.value = v;
+      inp.setAttribute('aria-valuetext', `θ${i + 1} ${fmt(q[i], 0)}°, ${state}`);
+    });
+  }
+
+  /** Creates the handle in its default state, applies the attributes, and wires the element's events. */
+  mount(wasm) {
+    this._handle = this.createHandle(wasm);
+    this.applyAttrs();
+    this.wire();
+    this.afterMount?.();
+  }
+
+  /** A Reset button at the end of the (first) controls, once. */
+  addResetButton() {
+    const controls = this.querySelector('.cs-controls');
+    if (!controls || this._resetBtn) return;
+    this._resetBtn = h('button', { type: 'button', class: 'cs-reset', text: 'Reset',
+      title: 'Back to the state this figure was written with (and off the page address).' });
+    this.listen(this._resetBtn, 'click', () => this.reset());
+    controls.append(this._resetBtn);
+  }
+
+  /** Back to the state the attributes describe: a fresh handle with the attributes applied, the look kept, and
+   * this widget's part of the permalink removed. */
+  reset() {
+    if (!this._handle || !this.wasm) return;
+    this.stopLoop?.();
+    this.guard(() => {
+      const fresh = this.createHandle(this.wasm);
+      const old = this._handle;
+      this._handle = fresh;
+      old.free();
+      this.clearError();
+      this.applyAttrs();
+      this.afterMount?.();
+      forgetTheme(this);
+      this.readTheme();
+      this._handle.setTermFocus(document.documentElement.dataset.csFocus || '');
+    });
+    this._resetting = true;
+    this.layoutAndPaint();
+    this._resetting = false;
+    this.forgetLink();
+    this.dispatchEvent(new CustomEvent('reset'));
+  }
+
+  /** Removes this widget's key from the URL fragment (and any pending write of it). */
+  forgetLink() {
+    clearTimeout(this._linkTimer);
+    const parts = CspaceElement.readFragment();
+    if (!parts.delete(this.linkKey)) return;
+    const hash = [...parts].map(([k, v]) => `${encodeURIComponent(k)}=${v}`).join('&');
+    history.replaceState(null, '', `${location.pathname}${location.search}${hash ? `#${hash}` : ''}`);
   }
 
   /** The keyboard help, once, after the controls (or at the end). */
@@ -258,8 +387,10 @@ export class CspaceElement extends HTMLElement {
     this._readout = readout;
     this.updateLegend();
     this.renderReadout(readout);
+    this.updateCanvasTexts(readout);
+    this.scheduleAnnouncement();
     this.dispatchEvent(new CustomEvent('readout', { detail: readout }));
-    if (this.hasAttribute('permalink') && this.linkState) {
+    if (this.hasAttribute('permalink') && this.linkState && !this._resetting) {
       clearTimeout(this._linkTimer);
       this._linkTimer = setTimeout(() => this.writeLink(), 250);
     }
@@ -353,29 +484,50 @@ export class CspaceElement extends HTMLElement {
     });
   }
 
-  /** One drag controller and one key map for every canvas of every widget: a pointer that goes down on something
-   * draggable drags it (listening on the document, so the drag survives leaving the canvas); elsewhere it hovers;
-   * keys on a focused canvas go to the widget. `onGrab(k, what)` lets an element react to a grab. */
+  /** One drag controller and one key map for every canvas of every widget. A mouse or pen that goes down on
+   * something draggable drags it (listening on the document, so the drag survives leaving the canvas); elsewhere it
+   * hovers, and a click acts (the chart sets the configuration). A finger drags only what `hit` says is draggable:
+   * any other touch scrolls or zooms the page, and a tap (a touch that barely moves) acts as a click. A second
+   * finger, a pointercancel, a lost focus or a resize ends a drag cleanly. `onGrab(k, what)` lets an element react. */
   wireCanvases() {
     this.canvases.forEach((canvas, k) => {
       const at = (e) => CspaceElement.pointerAt(e, canvas);
       this.listen(canvas, 'pointerdown', (e) => {
-        const [x, y] = at(e);
-        const grabbed = this.guard(() => this._handle.pointerDown(k, x, y));
-        if (grabbed && grabbed !== 'none') {
-          e.preventDefault();
-          canvas.focus({ preventScroll: true });
-          this._drag = { k, canvas };
-          this.onGrab?.(k, grabbed);
+        const touch = e.pointerType === 'touch';
+        if (this._drag || (touch && this._touches?.size)) {
+          this.endDrag();
+          this._tap = null;
+          this._touches?.add(e.pointerId);
+          return;
         }
-        this.repaint();
-      });
-      this.listen(canvas, 'pointermove', (e) => {
-        if (this._drag) return;
         const [x, y] = at(e);
-        this.act((m) => m.pointerMove(k, x, y));
+        if (touch) {
+          (this._touches ??= new Set()).add(e.pointerId);
+          if (!this.guard(() => this._handle.hit(k, x, y))) {
+            this._tap = { k, x, y, id: e.pointerId };
+            return;
+          }
+        }
+        this.grab(k, canvas, x, y, e);
       });
-      this.listen(canvas, 'pointerleave', () => !this._drag && this.act((m) => m.pointerLeave(k)));
+      // A touch that starts on a handle must not scroll: cancel its touchstart (the pointerdown came first).
+      this.listen(canvas, 'touchstart', (e) => this._drag && e.cancelable && e.preventDefault(), { passive: false });
+      this.listen(canvas, 'touchmove', (e) => this._drag && e.cancelable && e.preventDefault(), { passive: false });
+      this.listen(canvas, 'pointermove', (e) => {
+        if (this._drag || e.pointerType === 'touch') return;
+        const [x, y] = at(e);
+        this.quietly(() => this.act((m) => m.pointerMove(k, x, y)));
+      });
+      this.listen(canvas, 'pointerup', (e) => {
+        const tap = this._tap;
+        if (!tap || tap.id !== e.pointerId) return;
+        this._tap = null;
+        const [x, y] = at(e);
+        if (Math.hypot(x - tap.x, y - tap.y) > 10) return;
+        this.guard(() => this._handle.pointerDown(k, x, y));
+        this.act((m) => m.release());
+      });
+      this.listen(canvas, 'pointerleave', (e) => e.pointerType !== 'touch' && !this._drag && this.quietly(() => this.act((m) => m.pointerLeave(k))));
       this.listen(canvas, 'keydown', (e) => {
         if (!KEYS.has(e.key) || e.ctrlKey || e.metaKey || e.altKey) return;
         let used = false;
@@ -386,17 +538,52 @@ export class CspaceElement extends HTMLElement {
       this.listen(canvas, 'blur', () => this.act((m) => m.setKeyboardFocus(k, false)));
     });
     this.listen(document, 'pointermove', (e) => {
-      if (!this._drag) return;
+      if (!this._drag || e.pointerId !== this._drag.id) return;
       const [x, y] = CspaceElement.pointerAt(e, this._drag.canvas);
       this.edit((m) => m.pointerMove(this._drag.k, x, y));
     });
-    const up = () => {
-      if (!this._drag) return;
-      this._drag = null;
-      this.act((m) => m.release());
+    const up = (e) => {
+      this._touches?.delete(e.pointerId);
+      if (this._tap?.id === e.pointerId && e.type === 'pointercancel') this._tap = null;
+      if (this._drag?.id === e.pointerId) this.endDrag();
     };
     this.listen(document, 'pointerup', up);
     this.listen(document, 'pointercancel', up);
+    // A second finger anywhere on the page ends a drag (the first finger's own pointerdown was on the canvas).
+    this.listen(document, 'pointerdown', (e) => {
+      if (this._drag && e.pointerId !== this._drag.id) this.endDrag();
+    });
+    this.listen(window, 'blur', () => this.endDrag());
+  }
+
+  /** A pointer went down on canvas k at (x, y): the handle decides what it grabbed. */
+  grab(k, canvas, x, y, e) {
+    const grabbed = this.guard(() => this._handle.pointerDown(k, x, y));
+    if (grabbed && grabbed !== 'none') {
+      e.preventDefault();
+      canvas.focus({ preventScroll: true });
+      this._drag = { k, canvas, id: e.pointerId, w: canvas.clientWidth, h: canvas.clientHeight };
+      this.onGrab?.(k, grabbed);
+    }
+    this.repaint();
+  }
+
+  /** Ends the drag in progress, if any, leaving the last valid state. */
+  endDrag() {
+    if (!this._drag) return;
+    this._drag = null;
+    this.errorBox?.classList.remove('cs-floating');
+    this.act((m) => m.release());
+  }
+
+  /** Runs `fn` without a screen-reader announcement (hover, play): what changes is not the reader's doing. */
+  quietly(fn) {
+    this._quiet = (this._quiet ?? 0) + 1;
+    try {
+      return fn();
+    } finally {
+      this._quiet--;
+    }
   }
 
   /** Sets the term focus ("cobstacle", "robot", "obstacle" or "") and repaints: page-level cross-highlighting. */

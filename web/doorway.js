@@ -18,8 +18,8 @@ export class DiscDoorway extends CspaceElement {
     const id = `cs-door-${Math.random().toString(36).slice(2, 8)}`;
     this._id = id;
     this.classList.add('cs-doorway');
-    this.canvas = h('canvas', { class: 'cs-canvas cs-room', tabindex: 0, role: 'img',
-      'aria-label': 'The 4 by 5 metre room seen from above, with a metre grid: the dividing wall with its doorway, the crate, and in amber the map grown by the selected disc\'s radius. Drag the crate, the start or the goal; or focus here, pick one below and move it with the arrow keys (Shift for 10 cm steps).' });
+    this.canvas = h('canvas', { class: 'cs-canvas cs-room', tabindex: 0,
+      'data-how': 'The 4 by 5 metre room seen from above, with a metre grid: the dividing wall with its doorway, the crate, and in amber the map grown by the selected disc\'s radius. Drag the crate, the start or the goal; or focus here, pick one below and move it with the arrow keys (Shift for 10 cm steps).' });
     this.radios = {};
     const discLabels = { point: 'Point (r = 0)', rusty: 'Rusty (r = 0.11 m)', custom: 'Yours' };
     const discs = h('fieldset', { class: 'cs-discs' }, h('legend', { text: 'Disc' }));
@@ -33,9 +33,8 @@ export class DiscDoorway extends CspaceElement {
       inputmode: 'decimal' });
     this.pick = h('select', { id: `${id}-pick`, class: 'cs-pick' },
       ...ITEMS.map((it) => h('option', { value: it, text: it })));
-    this.resetBtn = h('button', { type: 'button', class: 'cs-reset', text: 'Reset room' });
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
-    this.readoutBox = h('div', { class: 'cs-readout', 'aria-live': 'polite', 'aria-atomic': 'true' });
+    this.readoutBox = h('div', { class: 'cs-readout' });
     this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
     this.append(
       h('div', { class: 'cs-figs' },
@@ -50,15 +49,14 @@ export class DiscDoorway extends CspaceElement {
               h('span', { 'aria-hidden': 'true', text: ' m' })),
             h('span', { class: 'cs-rctl' },
               h('label', { for: `${id}-pick`, text: 'Arrow keys move the ' }), this.pick),
-            this.resetBtn, this.savePngBtn),
+            this.savePngBtn),
           h('p', { class: 'cs-note', id: `${id}-rnote`, text: 'Moving the slider selects your disc. The doorway is 0.6 m wide: watch what happens near 0.30 m.' }),
           this.readoutBox, this.errorBox)));
   }
 
-  mount(wasm) {
-    this._handle = new wasm.Doorway();
-    this.applyAttrs();
-    this.wire();
+  /** A handle in its default state (the attributes are applied after). */
+  createHandle(wasm) {
+    return new wasm.Doorway();
   }
 
 
@@ -89,7 +87,6 @@ export class DiscDoorway extends CspaceElement {
     }
     this.listen(this.slider, 'input', () => this.setRadiusFromControl(this.slider.value));
     this.listen(this.number, 'change', () => this.setRadiusFromControl(this.number.value));
-    this.listen(this.resetBtn, 'click', () => this.act((hd) => hd.act('reset-room', [])));
     this.listen(this.savePngBtn, 'click', () => CspaceElement.savePng(this.canvas, 'doorway.png'));
   }
 
@@ -102,6 +99,13 @@ export class DiscDoorway extends CspaceElement {
     if (this.pick.value !== r.selected) this.pick.value = r.selected;
     this.canvas.style.cursor = r.dragging ? 'grabbing' : r.hovered ? 'grab' : '';
     this.readoutBox.replaceChildren(...DiscDoorway.sentences(r).map((t) => h('p', { text: t })));
+  }
+
+  /** What the canvas shows now, for screen readers. */
+  canvasTexts(r) {
+    const name = { point: 'the point', rusty: 'Rusty', custom: 'your disc' }[r.disc];
+    const path = r.pathExists ? `a path of ${m(r.pathLength, 2)}` : !r.startFree || !r.goalFree ? 'no path: an end is in collision' : 'no path';
+    return [`Room: ${name}, r = ${m(r.radius, 3)}; free space in ${plural(r.freeComponents, 'component')}; ${path}; crate at (${fmt(r.crate[0], 2)}, ${fmt(r.crate[1], 2)}); the arrow keys move the ${r.selected}.`];
   }
 
   /** The readout in words. When the start or the goal is in collision only what still applies is said. */

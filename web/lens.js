@@ -1,7 +1,8 @@
 // <jacobian-lens>: the Jacobian Lens. Reach at q with its velocity ellipse (the unit circle of joint speeds pushed
 // through J), the columns of J at the tip, the force map τ = Jᵀ f, and a torus chart with the singular lines.
 // Every number and every drawn point comes from the wasm handle (cspace::jacobian); this file only wires events.
-import { CspaceElement, h, fmt, reflect } from './base.js';
+import { CspaceElement, h, reflect } from './base.js';
+import { fmt } from './format.js';
 
 /** A number for the readout; values that round to zero print without a minus sign. */
 const num = (x, d) => (x == null || Number.isNaN(x) ? '—' : fmt(Math.abs(x) < 0.5 * 10 ** -d ? 0 : x, d));
@@ -16,16 +17,16 @@ export class JacobianLens extends CspaceElement {
   build() {
     const id = `cs-lens-${Math.random().toString(36).slice(2, 8)}`;
     this.classList.add('cs-lens');
-    this.ws = h('canvas', { class: 'cs-canvas cs-ws', tabindex: 0, role: 'img',
-      'aria-label': 'Workspace: the arm Reach, its velocity ellipse at the tip and the two columns of the Jacobian. Drag the tip (inverse kinematics), the elbow (turns the shoulder) or the second link (turns the elbow); with Jᵀ on, drag the head of the force arrow. Focus here and use the arrow keys: left and right change θ1, up and down change θ2, by 1° (10° with Shift).' });
-    this.chart = h('canvas', { class: 'cs-canvas cs-chart', tabindex: 0, role: 'img',
-      'aria-label': 'Torus chart of the joint angles, θ1 across and θ2 up, from −180° to 180°. Red lines mark the singular configurations θ2 = 0 (straight) and θ2 = ±180° (folded); the dot is the arm. Click or drag to set the arm; arrow keys move it.' });
+    this.ws = h('canvas', { class: 'cs-canvas cs-ws', tabindex: 0,
+      'data-how': 'Workspace: the arm Reach, its velocity ellipse at the tip and the two columns of the Jacobian. Drag the tip (inverse kinematics), the elbow (turns the shoulder) or the second link (turns the elbow); with Jᵀ on, drag the head of the force arrow. Focus here and use the arrow keys: left and right change θ1, up and down change θ2, by 1° (10° with Shift).' });
+    this.chart = h('canvas', { class: 'cs-canvas cs-chart', tabindex: 0,
+      'data-how': 'Torus chart of the joint angles, θ1 across and θ2 up, from −180° to 180°. Red lines mark the singular configurations θ2 = 0 (straight) and θ2 = ±180° (folded); the dot is the arm. Click or drag to set the arm; arrow keys move it.' });
     this.transposeBtn = h('button', { type: 'button', class: 'cs-lens-transpose', 'aria-pressed': 'false', text: 'Jᵀ: tip force → torques' });
     this.elbow = h('button', { type: 'button', class: 'cs-elbow', text: 'Flip elbow' });
     this.qd1 = h('input', { type: 'number', step: 0.1, id: `${id}-qd1`, class: 'cs-lens-qd', inputmode: 'decimal' });
     this.qd2 = h('input', { type: 'number', step: 0.1, id: `${id}-qd2`, class: 'cs-lens-qd', inputmode: 'decimal' });
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
-    this.readoutBox = h('div', { class: 'cs-readout', 'aria-live': 'polite', 'aria-atomic': 'true' });
+    this.readoutBox = h('div', { class: 'cs-readout' });
     this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
     this.append(
       h('div', { class: 'cs-figs' },
@@ -35,6 +36,7 @@ export class JacobianLens extends CspaceElement {
           h('figure', { class: 'cs-fig cs-lens-chartfig' }, this.chart,
             h('figcaption', { text: 'Torus T²: red lines are where J loses rank; click or drag to set q' })),
           h('div', { class: 'cs-controls' },
+            this.buildAngleSliders(),
             this.transposeBtn, this.elbow,
             h('fieldset', { class: 'cs-lens-qdot' }, h('legend', { text: 'Joint speed q̇ (rad/s)' }),
               h('label', { for: `${id}-qd1`, text: 'q̇1 ' }), this.qd1,
@@ -43,10 +45,9 @@ export class JacobianLens extends CspaceElement {
       this.readoutBox, this.errorBox);
   }
 
-  mount(wasm) {
-    this._handle = new wasm.Lens();
-    this.applyAttrs();
-    this.wire();
+  /** A handle in its default state (the attributes are applied after). */
+  createHandle(wasm) {
+    return new wasm.Lens();
   }
 
   get transpose() {
@@ -80,6 +81,7 @@ export class JacobianLens extends CspaceElement {
     this.wireCanvases();
     this.listen(this.transposeBtn, 'click', () => { this.transpose = !this.transpose; });
     this.listen(this.elbow, 'click', () => this.toggleElbow());
+    this.wireAngleSliders((a, b) => this.act((m) => m.set('q', `[${a}, ${b}]`)));
     for (const input of [this.qd1, this.qd2]) {
       this.listen(input, 'input', () => {
         const a = this.qd1.valueAsNumber;
@@ -95,7 +97,17 @@ export class JacobianLens extends CspaceElement {
     });
   }
 
+  /** What each canvas shows now, for screen readers. */
+  canvasTexts(r) {
+    const status = r.singular ? `singular (${r.singularKind})` : r.nearSingular ? 'nearly singular' : 'not singular';
+    return [
+      `Workspace: arm at θ1 = ${deg(r.q[0])}, θ2 = ${deg(r.q[1])}, ${status}; velocity ellipse σ1 = ${num(r.sigma1, 3)}, σ2 = ${num(r.sigma2, 3)}${r.transpose ? `; tip force at ${deg(r.forceAngleDeg)}, torques ${pair(r.torques, 3)}` : ''}.`,
+      `Torus chart: q at (${deg(r.q[0])}, ${deg(r.q[1])}); the singular lines are θ2 = 0 and θ2 = ±180°.`,
+    ];
+  }
+
   renderReadout(r) {
+    this.syncAngles(r.q, r.singular ? 'singular' : r.nearSingular ? 'nearly singular' : 'not singular');
     this.ws.style.cursor = this._drag ? 'grabbing' : r.hover !== 'none' ? 'grab' : '';
     this.transposeBtn.setAttribute('aria-pressed', String(r.transpose));
     for (const [input, v] of [[this.qd1, r.qdot[0]], [this.qd2, r.qdot[1]]]) {

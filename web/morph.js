@@ -10,10 +10,10 @@ export class CspaceMorph extends CspaceElement {
 
   build() {
     const id = `cs-morph-${Math.random().toString(36).slice(2, 8)}`;
-    this.ws = h('canvas', { class: 'cs-canvas cs-ws', tabindex: 0, role: 'img',
-      'aria-label': 'Workspace: the arm Reach and the obstacles. Drag an obstacle, or focus here and move the selected obstacle with the arrow keys; drag the arm tip to move it by inverse kinematics.' });
-    this.chart = h('canvas', { class: 'cs-canvas cs-chart', tabindex: 0, role: 'img',
-      'aria-label': 'Torus chart of the joint angles, theta 1 across and theta 2 up, both from −180° to 180°; the C-obstacle in amber. Click to set the arm; focus here and use the arrow keys to move the configuration.' });
+    this.ws = h('canvas', { class: 'cs-canvas cs-ws', tabindex: 0,
+      'data-how': 'Workspace: the arm Reach and the obstacles. Drag an obstacle, or focus here and move the selected obstacle with the arrow keys; drag the arm tip to move it by inverse kinematics.' });
+    this.chart = h('canvas', { class: 'cs-canvas cs-chart', tabindex: 0,
+      'data-how': 'Torus chart of the joint angles, theta 1 across and theta 2 up, both from −180° to 180°; the C-obstacle in amber. Click to set the arm; focus here and use the arrow keys to move the configuration.' });
     this.thick = h('input', { type: 'range', min: 0, max: 0.1, step: 0.005, id: `${id}-thick`, class: 'cs-thick' });
     this.thickOut = h('output', { for: `${id}-thick` });
     this.res1 = h('input', { type: 'radio', name: `${id}-res`, value: 1, id: `${id}-r1` });
@@ -23,7 +23,7 @@ export class CspaceMorph extends CspaceElement {
     this.elbow = h('button', { type: 'button', class: 'cs-elbow', text: 'Flip elbow' });
     this.pick = h('select', { id: `${id}-pick`, class: 'cs-pick' });
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
-    this.readoutBox = h('div', { class: 'cs-readout', 'aria-live': 'polite', 'aria-atomic': 'true' });
+    this.readoutBox = h('div', { class: 'cs-readout' });
     this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
     this.append(
       h('div', { class: 'cs-figs' },
@@ -33,9 +33,10 @@ export class CspaceMorph extends CspaceElement {
         h('label', { for: `${id}-thick`, text: 'Link radius ' }), this.thick, this.thickOut,
         h('fieldset', { class: 'cs-res' }, h('legend', { text: 'Raster' }),
           this.res1, h('label', { for: `${id}-r1`, text: '1°' }), this.res2, h('label', { for: `${id}-r2`, text: '2°' })),
-        h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.pick,
+        h('span', { class: 'cs-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.pick),
+        this.buildAngleSliders(),
         this.play, this.elbow, this.savePngBtn),
-      h('p', { class: 'cs-note', text: 'A raster tests cell centres only. With a thicker link, a free cell certifies that the thinner arm is free near that configuration too: conservative, resolution complete, not complete.' }),
+      h('p', { class: 'cs-note', text: 'A raster tests cell centres only, so a free cell is a sample, not a proof. A thicker link makes a free cell vouch for the real arm near that configuration too: the raster is then conservative (what it calls free is free) and resolution complete (fine enough cells find any path with some clearance), but not complete (a passage narrower than a cell can be missed).' }),
       this.readoutBox, this.errorBox);
   }
 
@@ -45,13 +46,15 @@ export class CspaceMorph extends CspaceElement {
     return `the ${this.wasm?.scenePresets().includes(p) ? p : 'lab'} preset`;
   }
 
-  mount(wasm) {
+  /** A handle in its default state (the attributes are applied after). */
+  createHandle(wasm) {
     // The lab until the attributes say otherwise: a bad preset or scene shows its message over a working widget.
-    this._handle = new wasm.Morph('lab');
-    this.applyAttrs();
+    return new wasm.Morph('lab');
+  }
+
+  afterMount() {
     const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
     if (this.hasAttribute('autoplay') && !reduced) this.setPlaying(true);
-    this.wire();
   }
 
   /** A new preset keeps the resolution and thickness the attributes ask for. */
@@ -91,6 +94,7 @@ export class CspaceMorph extends CspaceElement {
       this.listen(r, 'change', () => r.checked && this.act((m) => m.set('resolution', r.value)));
     }
     this.listen(this.elbow, 'click', () => this.act((m) => m.act('toggle-elbow', [])));
+    this.wireAngleSliders((a, b) => this.act((m) => m.set('q', `[${a}, ${b}]`)));
     this.listen(this.play, 'click', () => this.setPlaying(!this._playing));
     this.listen(this.savePngBtn, 'click', () => {
       CspaceElement.savePng(this.ws, 'workspace.png');
@@ -131,7 +135,19 @@ export class CspaceMorph extends CspaceElement {
     this.res1.checked = r.resolutionDeg === 1;
     this.res2.checked = r.resolutionDeg === 2;
     const lines = CspaceMorph.sentences(r);
-    this.readoutBox.replaceChildren(...lines.map(([t, cls]) => h('p', { text: t, class: cls })));
+    this.readoutBox.replaceChildren(...lines.map(([t, cls, quiet]) => h('p', { text: t, class: cls, 'data-quiet': quiet })));
+    this.syncAngles(r.q, r.collides ? `collides: ${r.contacts.map((c) => `link ${c.link} meets ${c.obstacle}`).join(', ')}` : 'free');
+  }
+
+  /** What each canvas shows now, for screen readers. */
+  canvasTexts(r) {
+    const blocks = r.obstacles.map((o) => `${o.name} at (${fmt(o.centre[0], 2)}, ${fmt(o.centre[1], 2)})`).join(', ');
+    const arm = `arm at (${deg(r.q[0])}, ${deg(r.q[1])}), ${r.collides ? 'in collision' : 'free'}`;
+    const query = r.start && r.goal ? `; start and goal ${r.sameComponent ? 'in the same' : 'in different'} free components` : '';
+    return [
+      `Workspace: ${arm}; ${blocks}; the arrow keys move the ${r.obstacles[r.pick]?.name ?? 'block'}.`,
+      `Torus chart: C-obstacle in ${plural(r.qoComponents, 'piece')} covering ${pct(r.percent, 1)}; free space in ${plural(r.freeComponents, 'component')}${query}; q at (${deg(r.q[0])}, ${deg(r.q[1])}).`,
+    ];
   }
 
   /** The readout in words, each with an optional class (a collision is marked, not only coloured). */
@@ -150,13 +166,13 @@ export class CspaceMorph extends CspaceElement {
       lines.push([`${where}: free.`]);
     }
     if (r.hover) {
-      lines.push([`Cursor at (${deg(r.hover.q[0])}, ${deg(r.hover.q[1])}): ${r.hover.collides ? 'in the C-obstacle' : 'free'}; its θ1 column holds ${plural(r.hover.rowCount, 'occupied cell')}.`]);
+      lines.push([`Cursor at (${deg(r.hover.q[0])}, ${deg(r.hover.q[1])}): ${r.hover.collides ? 'in the C-obstacle' : 'free'}; its θ1 column holds ${plural(r.hover.rowCount, 'occupied cell')}.`, null, true]);
     }
     if (r.start && r.goal) {
       const say = (e) => (e.free ? `free, component ${e.component + 1}` : 'in collision');
       lines.push([`Start (${deg(r.start.q[0])}, ${deg(r.start.q[1])}) ${say(r.start)}; goal (${deg(r.goal.q[0])}, ${deg(r.goal.q[1])}) ${say(r.goal)}: ${r.sameComponent ? 'one component, so a path exists on the raster' : 'not connected, so no planner can join them'}.`]);
     }
-    if (r.playing) lines.push(['Playing: the first block slides around a loop while the arm turns. Stop puts both back.']);
+    if (r.playing) lines.push(['Playing: the first block slides around a loop while the arm turns. Stop puts both back.', null, true]);
     return lines;
   }
 }

@@ -39,10 +39,10 @@ export class MinkowskiStudio extends CspaceElement {
     this.classList.add('cs-studio');
     this.modeButtons = MODES.map(([m, label]) =>
       h('button', { type: 'button', class: 'cs-studio-mode', 'data-mode': m, 'aria-pressed': 'false', text: label }));
-    this.plane = h('canvas', { class: 'cs-canvas cs-studio-plane', tabindex: 0, role: 'img',
-      'aria-label': 'Plane: the obstacle, the robot at its pose and the C-obstacle. Drag a vertex to reshape a body, drag the robot to move it; or focus here, choose a handle in the picker and move it with the arrow keys (Shift for larger steps, N to pick the next handle).' });
-    this.aux = h('canvas', { class: 'cs-canvas cs-studio-aux', tabindex: 0, role: 'img',
-      'aria-label': 'Second view: the normal circle, the SE(2) stack or the Minkowski difference, depending on the mode. In the stack, drag or use the arrow keys to rotate the view.' });
+    this.plane = h('canvas', { class: 'cs-canvas cs-studio-plane', tabindex: 0,
+      'data-how': 'Plane: the obstacle, the robot at its pose and the C-obstacle. Drag a vertex to reshape a body, drag the robot to move it; or focus here, choose a handle in the picker and move it with the arrow keys (Shift for larger steps, N to pick the next handle).' });
+    this.aux = h('canvas', { class: 'cs-canvas cs-studio-aux', tabindex: 0,
+      'data-how': 'Second view: the normal circle, the SE(2) stack or the Minkowski difference, depending on the mode. In the stack, drag or use the arrow keys to rotate the view.' });
     this.planeCap = h('figcaption');
     this.auxCap = h('figcaption');
     this.prevBtn = h('button', { type: 'button', class: 'cs-prev', text: '◀ Previous' });
@@ -72,7 +72,7 @@ export class MinkowskiStudio extends CspaceElement {
         h('th', { scope: 'col', text: 'contact' }), h('th', { scope: 'col', text: 'type' }),
         h('th', { scope: 'col', text: 'half-plane value f(q)' }), h('th', { scope: 'col', text: 'holds (f ≤ 0)?' }))),
       this.tbody);
-    this.readoutBox = h('div', { class: 'cs-readout', 'aria-live': 'polite', 'aria-atomic': 'true' });
+    this.readoutBox = h('div', { class: 'cs-readout' });
     this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
     this.append(
       h('div', { class: 'cs-studio-modes', role: 'group', 'aria-label': 'Mode' }, ...this.modeButtons),
@@ -94,11 +94,10 @@ export class MinkowskiStudio extends CspaceElement {
     return `the ${this._handle.readout().preset} preset`;
   }
 
-  mount(wasm) {
+  /** A handle in its default state (the attributes are applied after). */
+  createHandle(wasm) {
     // The star preset until the attributes say otherwise: a bad preset shows its message over a working studio.
-    this._handle = new wasm.Studio('star');
-    this.applyAttrs();
-    this.wire();
+    return new wasm.Studio('star');
   }
 
   /** A new preset keeps the bodies, heading, pose and mode the other attributes ask for. */
@@ -200,6 +199,18 @@ export class MinkowskiStudio extends CspaceElement {
     };
     this.act((m) => m.act('tween', [0]));
     this._tweenRaf = requestAnimationFrame(frame);
+  }
+
+  /** What each canvas shows now, for screen readers. */
+  canvasTexts(r) {
+    const apart = r.collision ? 'the bodies overlap' : `apart: ${r.separating} separates them`;
+    const plane = `Plane: robot at (${num(r.pose[0])}, ${num(r.pose[1])}), θ = ${degs(r.theta)}; QO(θ) has ${plural(r.vertexCount, 'vertex', 'vertices')}, area ${num(r.area, 3)} m²; ${apart}.`;
+    const aux = {
+      star: `Normal circle: step ${r.step} of ${r.steps}${r.current ? `, ${r.current.entry} at ${degs(r.current.angleDeg)}` : ''}.`,
+      stack: `SE(2) stack of ${r.slices} exact slices, viewed from ${degs(r.yaw)}.`,
+      gjk: `Minkowski difference Z with the origin: ${r.gjk.intersecting ? 'the origin is inside Z' : `distance ${num(r.gjk.distance, 3)} m`}, iteration ${r.gjk.shown} of ${r.gjk.iterations}.`,
+    }[r.mode];
+    return [plane, aux];
   }
 
   renderReadout(r) {

@@ -55,7 +55,7 @@ test('the chapter numbers for the point and Rusty, as the native command prints 
   for (const words of ['0.7240 m²', '0.190 m to spare', '1 component', 'Path from start to goal: yes']) {
     assert(text.includes(words), `readout text mentions "${words}": ${text}`);
   }
-  eq(await page.$eval(`${sel} .cs-readout`, (e) => e.getAttribute('aria-live')), 'polite', 'aria-live');
+  eq(await page.$eval(`${sel} .cs-say`, (e) => e.getAttribute('aria-live')), 'polite', 'the widget has one polite live region');
   const [purple] = await countColours(page, [PURPLE]);
   assert(purple > 150, `the purple path is drawn (${purple} px)`);
   await page.locator(sel).screenshot({ path: `${shots}/doorway-rusty-0.11.png` });

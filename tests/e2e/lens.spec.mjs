@@ -44,7 +44,7 @@ test('the Lens opens at Choset\'s example and every number equals the native com
     'J q̇ = (−1.414, 0.000) m/s', 'Not singular']) assert(t.includes(want), `readout text has "${want}": ${t}`);
   eq(await page.$$eval(`${sel} .cs-lens-matrix td`, (tds) => tds.map((td) => td.textContent)),
     ['−1.4142', '−0.7071', '0.0000', '−0.7071'], 'J in the DOM');
-  eq(await page.$eval(`${sel} .cs-readout`, (e) => e.getAttribute('aria-live')), 'polite', 'aria-live');
+  eq(await page.$eval(`${sel} .cs-say`, (e) => e.getAttribute('aria-live')), 'polite', 'the widget has one polite live region');
   await page.locator(sel).screenshot({ path: `${shots}/lens.png` });
   eq(problems, [], 'console problems');
   await page.close();

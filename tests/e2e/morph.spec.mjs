@@ -16,7 +16,7 @@ test('the chapter page loads with no console error and every preset reads its nu
   eq(wb.freeComponents, 1, 'workbench free components');
   const text = await page.$eval('#morph-lab .cs-readout', (e) => e.textContent.replace(/\u00a0/g, ' '));
   assert(text.includes('33.50 %') && text.includes('2 components'), `lab text: ${text}`);
-  eq(await page.$eval('#morph-lab .cs-readout', (e) => e.getAttribute('aria-live')), 'polite', 'aria-live');
+  eq(await page.$eval('#morph-lab .cs-say', (e) => e.getAttribute('aria-live')), 'polite', 'the widget has one polite live region');
   await page.screenshot({ path: `${shots}/page.png`, fullPage: true });
   await page.locator('#morph-lab').screenshot({ path: `${shots}/lab.png` });
   await page.locator('#morph-micro').screenshot({ path: `${shots}/micro.png` });

@@ -10,6 +10,7 @@
 //! | `readout()` | the widget's numbers as a plain object, camelCase keys; a missing value is `null` |
 //! | `resize(sizes, dpr)` | `[w0, h0, w1, h1, …]` CSS pixels of every canvas, and the device pixel ratio |
 //! | `paintCanvas(k, ctx)` | paints canvas k through its 2-D context (painters never build a readout) |
+//! | `hit(k, x, y)` | whether something draggable is under the point (a touch there drags; elsewhere it scrolls) |
 //! | `pointerDown(k, x, y)` | what the pointer grabbed (`"none"` when nothing: the page may scroll then) |
 //! | `pointerMove(k, x, y)` | a drag step or a hover; `true` when the widget must repaint; a refused edit throws |
 //! | `pointerLeave(k)` | the pointer left canvas k (hover ends); `true` when it must repaint |
@@ -57,6 +58,9 @@ pub trait Widget {
     fn resize(&mut self, sizes: &[(f64, f64)]);
     /// Paints canvas k.
     fn paint(&mut self, k: usize, s: &mut dyn Surface, look: &Look);
+    /// Whether something draggable lies under (x, y) on canvas k, changing nothing: a touch that starts there drags
+    /// it, any other touch scrolls the page (a tap still acts, as a click would).
+    fn hit(&self, k: usize, x: f64, y: f64) -> bool;
     /// The pointer went down on canvas k: what it grabbed, or "none".
     fn pointer_down(&mut self, k: usize, x: f64, y: f64) -> &'static str;
     /// A drag step or hover on canvas k; true when something changed.
@@ -223,6 +227,10 @@ macro_rules! export_widget {
                 self.look = look;
                 done
             }
+            /// Whether something draggable lies under (x, y) on canvas k (nothing changes).
+            pub fn hit(&self, k: usize, x: f64, y: f64) -> bool {
+                $crate::widget::Widget::hit(self, k, x, y)
+            }
             /// The pointer went down on canvas k: what it grabbed, or "none".
             #[wasm_bindgen(js_name = pointerDown)]
             pub fn pointer_down(&mut self, k: usize, x: f64, y: f64) -> String {
@@ -306,4 +314,10 @@ macro_rules! export_widget {
             }
         }
     };
+}
+
+/// Whether a CSS-pixel point is within `r` pixels of another: the touch target of a marker.
+pub fn near_px(a: (f64, f64), b: (f64, f64), r: f64) -> bool {
+    let (dx, dy) = (a.0 - b.0, a.1 - b.1);
+    dx * dx + dy * dy <= r * r
 }

@@ -54,6 +54,9 @@ impl Widget for Doorway {
     fn paint(&mut self, _k: usize, s: &mut dyn Surface, look: &Look) {
         paint::room(&self.model, &mut look.pen(s, self.view), &mut self.pixels);
     }
+    fn hit(&self, _k: usize, x: f64, y: f64) -> bool {
+        self.model.item_at(self.world(x, y), self.slack()).is_some()
+    }
     fn pointer_down(&mut self, _k: usize, x: f64, y: f64) -> &'static str {
         let (p, s) = (self.world(x, y), self.slack());
         self.model

@@ -7,7 +7,7 @@ use super::model::{chart_q, LensGrab, LensModel};
 use super::paint;
 use crate::draw::{ArmViews, Surface};
 use crate::input;
-use crate::widget::{arg, arrow, help, size, unknown, KeyHelp, Look, Widget, ARROWS};
+use crate::widget::{arg, arrow, help, near_px, size, unknown, KeyHelp, Look, Widget, ARROWS};
 
 /// The Jacobian Lens handle.
 #[wasm_bindgen]
@@ -69,6 +69,15 @@ impl Widget for Lens {
                 &mut look.pen(s, self.v.chart.canvas()),
             ),
         }
+    }
+    fn hit(&self, k: usize, x: f64, y: f64) -> bool {
+        if k == WORKSPACE {
+            return self.model.hit(self.world(x, y), self.slack()) != LensGrab::None;
+        }
+        let q = self.model.q();
+        let d = cspace::math::deg_clean;
+        let at = self.v.chart.to_screen(d(q.th1()), d(q.th2()));
+        near_px((x, y), at, 14.0)
     }
     fn pointer_down(&mut self, k: usize, x: f64, y: f64) -> &'static str {
         if k == WORKSPACE {

@@ -9,7 +9,9 @@ use super::model::{Grab, MorphModel};
 use super::paint;
 use crate::draw::cells::Cells;
 use crate::draw::{ArmViews, Key, Surface};
-use crate::widget::{arg, arrow, cycle, help, size, unknown, KeyHelp, Look, Widget, ARROWS};
+use crate::widget::{
+    arg, arrow, cycle, help, near_px, size, unknown, KeyHelp, Look, Widget, ARROWS,
+};
 use crate::{input, js_err};
 
 /// The C-Space Morph handle.
@@ -131,6 +133,16 @@ impl Widget for Morph {
                 paint::chart(&self.model, &self.v.chart, &mut pen, &mut self.cells)
             }
         }
+    }
+    fn hit(&self, k: usize, x: f64, y: f64) -> bool {
+        let m = &self.model;
+        if k == WORKSPACE {
+            let (p, slack) = (self.v.ws.world(x, y), self.slack());
+            let tip = m.scene.arm.tip(&m.q.angles());
+            return (p - tip).norm() <= 2.0 * slack || m.obstacle_at(p, slack).is_some();
+        }
+        let q = (deg_clean(m.q.th1()), deg_clean(m.q.th2()));
+        near_px((x, y), self.v.chart.to_screen(q.0, q.1), 14.0)
     }
     fn pointer_down(&mut self, k: usize, x: f64, y: f64) -> &'static str {
         if k == WORKSPACE {

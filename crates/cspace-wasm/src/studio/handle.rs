@@ -90,6 +90,9 @@ impl Widget for Studio {
             (_, Mode::Gjk) => paint_aux::difference(m, &mut look.pen(s, self.aux)),
         }
     }
+    fn hit(&self, k: usize, x: f64, y: f64) -> bool {
+        k == PLANE && self.model.hit(self.world(x, y), self.slack()).is_some()
+    }
     fn pointer_down(&mut self, k: usize, x: f64, y: f64) -> &'static str {
         if k != PLANE {
             if self.model.mode != Mode::Stack {
