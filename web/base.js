@@ -16,6 +16,22 @@ export function h(tag, attrs = {}, ...children) {
   return el;
 }
 
+/** Sets an element's text only when it differs: assigning textContent always replaces the text node, so a readout
+ * rewritten on every drag step would be shaped and laid out anew even where nothing changed. */
+export function setText(el, text) {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+/** Makes `els` the children of `box`, replacing only those that differ from what is there (compared as nodes). */
+export function syncChildren(box, els) {
+  els.forEach((el, i) => {
+    const old = box.children[i];
+    if (!old) box.append(el);
+    else if (!old.isEqualNode(el)) old.replaceWith(el);
+  });
+  while (box.children.length > els.length) box.lastElementChild.remove();
+}
+
 /** Properties that read the readout and set the attribute of the same name (strings as they are, anything else as
  * JSON): `reflect(Cls, { theta: 'theta', theta1: (r) => r.q[0] })`. Setting validates, like the attribute. */
 export function reflect(cls, props) {
@@ -539,8 +555,9 @@ export class CspaceElement extends HTMLElement {
     });
     this.listen(document, 'pointermove', (e) => {
       if (!this._drag || e.pointerId !== this._drag.id) return;
-      const [x, y] = CspaceElement.pointerAt(e, this._drag.canvas);
-      this.edit((m) => m.pointerMove(this._drag.k, x, y));
+      const d = this._drag;
+      d.rect ??= d.canvas.getBoundingClientRect();
+      this.edit((m) => m.pointerMove(d.k, e.clientX - d.rect.left, e.clientY - d.rect.top));
     });
     const up = (e) => {
       this._touches?.delete(e.pointerId);
@@ -554,6 +571,9 @@ export class CspaceElement extends HTMLElement {
       if (this._drag && e.pointerId !== this._drag.id) this.endDrag();
     });
     this.listen(window, 'blur', () => this.endDrag());
+    // The dragged canvas's box is read once per drag (reading it on every move would force a layout each time);
+    // a scroll during the drag moves it.
+    this.listen(window, 'scroll', () => this._drag && (this._drag.rect = null), { capture: true, passive: true });
   }
 
   /** A pointer went down on canvas k at (x, y): the handle decides what it grabbed. */
@@ -562,7 +582,7 @@ export class CspaceElement extends HTMLElement {
     if (grabbed && grabbed !== 'none') {
       e.preventDefault();
       canvas.focus({ preventScroll: true });
-      this._drag = { k, canvas, id: e.pointerId, w: canvas.clientWidth, h: canvas.clientHeight };
+      this._drag = { k, canvas, id: e.pointerId, w: canvas.clientWidth, h: canvas.clientHeight, rect: canvas.getBoundingClientRect() };
       this.onGrab?.(k, grabbed);
     }
     this.repaint();

@@ -1,7 +1,7 @@
 // <disc-doorway>: Choset's figure 3.5 with numbers. A 4 × 5 m room with a 0.6 m doorway, one crate, three discs;
 // the grown map (C-obstacle) for the selected disc, the shortest path when there is one, the free components when
 // there is not. Every number and every shape comes from the wasm core; this file only wires events and words.
-import { CspaceElement, h, reflect } from './base.js';
+import { CspaceElement, h, reflect, syncChildren } from './base.js';
 import { fmt, metres as m, plural } from './format.js';
 
 const DISCS = ['point', 'rusty', 'custom'];
@@ -98,7 +98,7 @@ export class DiscDoorway extends CspaceElement {
     if (document.activeElement !== this.number) this.number.value = shown;
     if (this.pick.value !== r.selected) this.pick.value = r.selected;
     this.canvas.style.cursor = r.dragging ? 'grabbing' : r.hovered ? 'grab' : '';
-    this.readoutBox.replaceChildren(...DiscDoorway.sentences(r).map((t) => h('p', { text: t })));
+    syncChildren(this.readoutBox, DiscDoorway.sentences(r).map((t) => h('p', { text: t })));
   }
 
   /** What the canvas shows now, for screen readers. */

@@ -1,6 +1,6 @@
 // <cspace-morph>: the C-Space Morph. A workspace with Reach and its obstacles beside the torus chart of joint
 // angles; drag an obstacle and its C-obstacle changes on every pointer move. All geometry runs in wasm.
-import { CspaceElement, h, reflect } from './base.js';
+import { CspaceElement, h, reflect, setText, syncChildren } from './base.js';
 import { deg, fmt, pct, plural } from './format.js';
 
 export class CspaceMorph extends CspaceElement {
@@ -131,11 +131,11 @@ export class CspaceMorph extends CspaceElement {
     CspaceElement.syncPicker(this.pick, r.obstacles.map((o) => o.name), r.pick);
     this.ws.style.cursor = r.hoveredObstacle ? 'grab' : '';
     this.thick.value = String(r.thickness);
-    this.thickOut.textContent = `${fmt(r.thickness * 100, 1)} cm`;
+    setText(this.thickOut, `${fmt(r.thickness * 100, 1)} cm`);
     this.res1.checked = r.resolutionDeg === 1;
     this.res2.checked = r.resolutionDeg === 2;
     const lines = CspaceMorph.sentences(r);
-    this.readoutBox.replaceChildren(...lines.map(([t, cls, quiet]) => h('p', { text: t, class: cls, 'data-quiet': quiet })));
+    syncChildren(this.readoutBox, lines.map(([t, cls, quiet]) => h('p', { text: t, class: cls, 'data-quiet': quiet })));
     this.syncAngles(r.q, r.collides ? `collides: ${r.contacts.map((c) => `link ${c.link} meets ${c.obstacle}`).join(', ')}` : 'free');
   }
 

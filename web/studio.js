@@ -1,7 +1,7 @@
 // <minkowski-studio>: the Minkowski Studio. A convex robot and a convex obstacle; the C-obstacle QO(θ) built by the
 // star algorithm one merge step at a time, the exact SE(2) slices stacked along θ, and GJK on the Minkowski
 // difference with its certificate; a live table of the Type A / Type B contacts. All geometry runs in wasm.
-import { CspaceElement, h, reflect } from './base.js';
+import { CspaceElement, h, reflect, setText, syncChildren } from './base.js';
 import { fmt, plural } from './format.js';
 
 const MODES = [
@@ -219,23 +219,23 @@ export class MinkowskiStudio extends CspaceElement {
     for (const b of this.modeButtons) b.setAttribute('aria-pressed', String(b.dataset.mode === mode));
     this.dataset.mode = mode;
     const [cp, ca] = CAPTIONS[mode];
-    this.planeCap.textContent = cp;
-    this.auxCap.textContent = ca;
-    this.note.textContent = NOTES[mode];
+    setText(this.planeCap, cp);
+    setText(this.auxCap, ca);
+    setText(this.note, NOTES[mode]);
     // Steppers.
     const [v, lo, hi] = r.stepper;
     this.stepRange.min = String(lo);
     this.stepRange.max = String(hi);
     this.stepRange.value = String(v);
-    this.stepLabel.textContent = `${STEP_WORD[mode]} `;
+    setText(this.stepLabel, `${STEP_WORD[mode]} `);
     // In the stack the slices are headings: the heading slider (and Previous/Next) choose them, so the step
     // slider would only duplicate it.
     this.stepRange.parentElement.hidden = mode === 'stack';
-    this.stepOut.textContent = mode === 'stack' ? `${v + 1} of ${hi + 1}` : `${v} of ${hi}`;
+    setText(this.stepOut, mode === 'stack' ? `${v + 1} of ${hi + 1}` : `${v} of ${hi}`);
     this.prevBtn.disabled = mode !== 'stack' && v <= lo;
     this.nextBtn.disabled = mode !== 'stack' && v >= hi;
     this.thetaRange.value = String(Math.round(r.theta));
-    this.thetaOut.textContent = degs(r.theta);
+    setText(this.thetaOut, degs(r.theta));
     this.bruteBtn.hidden = mode !== 'star';
     this.bruteBtn.setAttribute('aria-pressed', String(r.showBruteForce));
     this.yawWrap.hidden = mode !== 'stack';
@@ -248,7 +248,7 @@ export class MinkowskiStudio extends CspaceElement {
     this.aux.style.cursor = mode === 'stack' ? 'grab' : '';
     CspaceElement.syncPicker(this.pick, r.picks, r.pick);
     // The merged list.
-    this.merged.replaceChildren(...r.merged.map((e, k) => {
+    syncChildren(this.merged, r.merged.map((e, k) => {
       const s = r.scan[k];
       const li = h('li', { class: k < r.step ? 'cs-done' : '', 'data-step': k + 1 },
         `${e.label} at ${degs(e.angleDeg)} — Type ${s.kind} (${s.label}): ${s.slid}, to point ${s.point} ${pt(s.to)}`);
@@ -256,8 +256,8 @@ export class MinkowskiStudio extends CspaceElement {
       return li;
     }));
     // The contacts table.
-    this.tableCap.textContent = `Applicable contacts with the robot at (${num(r.pose[0])}, ${num(r.pose[1])}), θ = ${degs(r.theta)}: ${r.collision ? 'every half-plane holds, so the bodies overlap' : 'a row with f > 0 puts the bodies on opposite sides of its line: they are apart'}`;
-    this.tbody.replaceChildren(...r.contacts.map((c) => {
+    setText(this.tableCap, `Applicable contacts with the robot at (${num(r.pose[0])}, ${num(r.pose[1])}), θ = ${degs(r.theta)}: ${r.collision ? 'every half-plane holds, so the bodies overlap' : 'a row with f > 0 puts the bodies on opposite sides of its line: they are apart'}`);
+    syncChildren(this.tbody, r.contacts.map((c) => {
       const sep = c.label === r.separating;
       return h('tr', { class: c.holds ? '' : sep ? 'cs-apart cs-separating' : 'cs-apart' },
         h('th', { scope: 'row', text: c.label }),
@@ -297,7 +297,7 @@ export class MinkowskiStudio extends CspaceElement {
     const said = lines.join('\n');
     if (said !== this._said) {
       this._said = said;
-      this.readoutBox.replaceChildren(...lines.map((t) => h('p', { text: t })));
+      syncChildren(this.readoutBox, lines.map((t) => h('p', { text: t })));
     }
   }
 }

@@ -6,7 +6,8 @@ import path from 'node:path';
 
 export const shots = 'target/e2e-shots';
 fs.mkdirSync(shots, { recursive: true });
-const cli = path.resolve('target/release/cspace');
+// The native command: CSPACE_CLI, or the release build (npm test points it at the debug build cargo test made).
+const cli = path.resolve(process.env.CSPACE_CLI || 'target/release/cspace');
 
 export function assert(cond, msg) {
   if (!cond) throw new Error(msg);

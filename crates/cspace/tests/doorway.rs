@@ -557,3 +557,126 @@ fn coincident_boundaries() {
         }
     }
 }
+
+/// The lattice, computed the slow way (every node tested against every obstacle, as it was before rows and boxes
+/// pruned the far ones): the same labels, node for node, for seeded crate positions and radii, r = 0 included.
+#[test]
+fn the_pruned_lattice_equals_the_exhaustive_one() {
+    let mut rng = cspace::rng::SplitMix64::new(44);
+    for k in 0..24 {
+        let c = v2(rng.range(0.6, 3.4), rng.range(0.5, 4.5));
+        let room = Room::preset().with_crate_at(c);
+        let r = if k % 6 == 0 {
+            0.0
+        } else {
+            rng.range(0.0, 0.45)
+        };
+        let fast = free_components(&room, r, READOUT_CELL);
+        let slow = exhaustive_components(&room, r, fast.cell, fast.nx, fast.ny);
+        assert_eq!(
+            (fast.count, &fast.labels),
+            (slow.0, &slow.1),
+            "crate at {c:?}, r = {r}"
+        );
+    }
+}
+
+/// A crate dragged through the room (and a radius change, a start move, a bad room between): the cache that
+/// recomputes only the rows near the crate's old and new places gives the full lattice's labels at every step.
+#[test]
+fn the_cached_lattice_follows_a_crate_drag_exactly() {
+    let mut rng = cspace::rng::SplitMix64::new(45);
+    let mut cache = LatticeCache::default();
+    let mut r = 0.11;
+    for k in 0..40 {
+        let c = v2(rng.range(0.4, 3.6), rng.range(0.3, 4.7));
+        let mut room = Room::preset().with_crate_at(c);
+        if k % 10 == 9 {
+            r = rng.range(0.0, 0.45);
+        }
+        if k % 7 == 3 {
+            room.start = v2(rng.range(0.2, 3.8), rng.range(0.2, 4.8));
+        }
+        if k == 20 {
+            let mut bad = room.clone();
+            bad.bounds = [1.0, 1.0, 0.0, 0.0];
+            assert_eq!(
+                cache.components(&bad, r).count,
+                0,
+                "an invalid room has no lattice"
+            );
+        }
+        let cached = cache.components(&room, r);
+        assert_eq!(
+            *cached,
+            free_components(&room, r, READOUT_CELL),
+            "step {k}: crate at {c:?}, r = {r}"
+        );
+    }
+}
+
+/// The reference lattice: free nodes by `is_free`, exact clearances, joins by `is_segment_free`, labels in scan order.
+fn exhaustive_components(
+    room: &Room,
+    r: f64,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+) -> (usize, Vec<u32>) {
+    let [x0, y0, ..] = room.bounds;
+    let at = |i: usize, j: usize| v2(x0 + i as f64 * cell, y0 + j as f64 * cell);
+    let clear: Vec<f64> = (0..nx * ny)
+        .map(|a| {
+            let p = at(a % nx, a / nx);
+            if !is_free(room, r, p) {
+                return f64::NAN;
+            }
+            let poly = &room.crate_;
+            let edges = (0..poly.len()).map(|i| (poly.vertex(i), poly.vertex(i + 1)));
+            let d2 = edges
+                .chain(room.walls.iter().copied())
+                .map(|(a, b)| point_segment_dist_sq(p, a, b))
+                .fold(f64::INFINITY, f64::min);
+            if poly.contains(p) {
+                0.0
+            } else {
+                d2.sqrt()
+            }
+        })
+        .collect();
+    let mut parent: Vec<usize> = (0..nx * ny).collect();
+    fn root(p: &mut [usize], mut a: usize) -> usize {
+        while p[a] != a {
+            p[a] = p[p[a]];
+            a = p[a];
+        }
+        a
+    }
+    for a in 0..nx * ny {
+        let (i, j) = (a % nx, a / nx);
+        for (b, ok) in [(a + 1, i + 1 < nx), (a + nx, j + 1 < ny)] {
+            if !ok || clear[a].is_nan() || clear[b].is_nan() {
+                continue;
+            }
+            let m = clear[a].min(clear[b]);
+            let (pa, pb) = (at(i, j), at(b % nx, b / nx));
+            if m - 0.5 * cell > r * (1.0 + 1e-12) + 1e-12 || is_segment_free(room, r, pa, pb) {
+                let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
+                parent[ra.max(rb)] = ra.min(rb);
+            }
+        }
+    }
+    let (mut labels, mut of_root, mut count) = (vec![0u32; nx * ny], vec![0u32; nx * ny], 0u32);
+    for a in 0..nx * ny {
+        if clear[a].is_nan() {
+            continue;
+        }
+        let ra = root(&mut parent, a);
+        if of_root[ra] == 0 {
+            count += 1;
+            of_root[ra] = count;
+        }
+        labels[a] = of_root[ra];
+    }
+    (count as usize, labels)
+}

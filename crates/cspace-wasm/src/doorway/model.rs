@@ -1,6 +1,8 @@
 //! The disc doorway's state: the room (the crate, start and goal may move), the selected disc, and what the core
 //! computed for it (Choset §3.2.1, figure 3.5). Plain Rust over `cspace::doorway`, tested natively.
-use cspace::doorway::{self, DoorwayReadout, LatticeComponents, Path, Room, RUSTY_RADIUS};
+use cspace::doorway::{
+    self, DoorwayReadout, LatticeCache, LatticeComponents, Path, Room, RUSTY_RADIUS,
+};
 use cspace::math::norm;
 use cspace::{v2, Vec2};
 
@@ -80,8 +82,10 @@ pub struct DoorwayModel {
     /// Whether the canvas has keyboard focus (the selected item is outlined then).
     pub keyboard: bool,
     core: DoorwayReadout,
-    components: LatticeComponents,
+    components: std::rc::Rc<LatticeComponents>,
     path: Option<Path>,
+    /// The last lattice, reused while only the start or the goal moves.
+    lattice: LatticeCache,
 }
 
 impl Default for DoorwayModel {
@@ -94,7 +98,8 @@ impl DoorwayModel {
     /// The preset room with Rusty selected.
     pub fn new() -> Self {
         let room = Room::preset();
-        let full = doorway::readout_full(&room, RUSTY_RADIUS);
+        let mut lattice = LatticeCache::default();
+        let full = doorway::readout_full_cached(&room, RUSTY_RADIUS, &mut lattice);
         DoorwayModel {
             crate_at: room.crate_centre(),
             room,
@@ -107,6 +112,7 @@ impl DoorwayModel {
             core: full.readout,
             components: full.components,
             path: full.path,
+            lattice,
         }
     }
 
@@ -128,7 +134,7 @@ impl DoorwayModel {
 
     /// Everything the core computes for the current room and radius.
     fn recompute(&mut self) {
-        let full = doorway::readout_full(&self.room, self.radius());
+        let full = doorway::readout_full_cached(&self.room, self.radius(), &mut self.lattice);
         self.core = full.readout;
         self.components = full.components;
         self.path = full.path;

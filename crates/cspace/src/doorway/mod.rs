@@ -26,9 +26,11 @@ pub use crate::inflate::{inflate_chord_area, inflate_chords, inflated_area};
 pub use area::{free_area, grown_outlines, Prim};
 pub use blockers::{closing_radius, doorway_gap};
 pub use field::{clearance, is_free, is_segment_free};
-pub use lattice::{free_components, LatticeComponents};
+pub use lattice::{free_components, LatticeCache, LatticeComponents};
 pub use path::{shortest_path, Path};
-pub use readout::{readout, readout_full, try_readout, DoorwayFull, DoorwayReadout};
+pub use readout::{
+    readout, readout_full, readout_full_cached, try_readout, DoorwayFull, DoorwayReadout,
+};
 
 /// Rusty's radius, m.
 pub const RUSTY_RADIUS: f64 = 0.11;
@@ -196,7 +198,7 @@ mod tests {
         let room = Room::preset().with_crate_at(v2(2.0, 3.0));
         for r in [0.0, 0.11, 0.13, 0.35] {
             let full = readout_full(&room, r);
-            assert_eq!(full.components, free_components(&room, r, READOUT_CELL));
+            assert_eq!(*full.components, free_components(&room, r, READOUT_CELL));
             assert_eq!(full.path, shortest_path(&room, r));
             assert_eq!(
                 full.readout.path_length,

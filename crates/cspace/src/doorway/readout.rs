@@ -1,11 +1,12 @@
 //! The numbers the doorway widget and `cspace doorway` print, computed once for both.
 use super::blockers::{bottleneck, connected_exact, Blockers};
 use super::field::{clearance, Field};
-use super::lattice::{free_components, LatticeComponents};
+use super::lattice::{LatticeCache, LatticeComponents};
 use super::path::{tangent_graph_path, Path};
-use super::{area::free_area, DoorwayError, Room, DRAWN_CHORDS_PER_TURN, MAX_RADIUS, READOUT_CELL};
+use super::{area::free_area, DoorwayError, Room, DRAWN_CHORDS_PER_TURN, MAX_RADIUS};
 use crate::inflate::{inflate_chord_area, inflated_area, sane_radius};
 use crate::math::PI;
+use alloc::rc::Rc;
 use alloc::vec;
 
 /// The numbers the doorway widget shows for one radius.
@@ -21,7 +22,7 @@ pub struct DoorwayReadout {
     pub crate_chord_area: f64,
     /// (gap − 2r)/2 with gap = [`doorway_gap`] (0.6 m for the preset); negative once the disc does not fit.
     pub clearance_per_side: f64,
-    /// 4-connected components of free lattice nodes at 0.02 m ([`free_components`]).
+    /// 4-connected components of free lattice nodes at 0.02 m ([`free_components`](super::free_components)).
     pub free_components: usize,
     /// Start and goal connected, by the exact criterion of [`closing_radius`].
     pub path_exists: bool,
@@ -53,14 +54,19 @@ pub fn readout(room: &Room, r: f64) -> DoorwayReadout {
 #[derive(Debug, Clone, PartialEq)]
 pub struct DoorwayFull {
     pub readout: DoorwayReadout,
-    /// [`free_components`] at [`READOUT_CELL`].
-    pub components: LatticeComponents,
+    /// [`free_components`](super::free_components) at [`READOUT_CELL`](super::READOUT_CELL), shared with the cache.
+    pub components: Rc<LatticeComponents>,
     /// The polyline of [`shortest_path`] when `path_exists` (None otherwise).
     pub path: Option<Path>,
 }
 
 /// [`readout`] together with its lattice and path (NaN or negative r counts as 0; an invalid room reads as empty).
 pub fn readout_full(room: &Room, r: f64) -> DoorwayFull {
+    readout_full_cached(room, r, &mut LatticeCache::default())
+}
+
+/// [`readout_full`] reusing the lattice of the last call when only the start or the goal moved.
+pub fn readout_full_cached(room: &Room, r: f64, cache: &mut LatticeCache) -> DoorwayFull {
     let r = sane_radius(r);
     let valid = room.validate().is_ok();
     let blockers = Blockers::new(room);
@@ -89,7 +95,7 @@ pub fn readout_full(room: &Room, r: f64) -> DoorwayFull {
     } else {
         None
     };
-    let components = free_components(room, r, READOUT_CELL);
+    let components = cache.components(room, r);
     let readout = DoorwayReadout {
         radius: r,
         free_area: free_area(room, r),
