@@ -21,8 +21,10 @@ function median(runs, f) {
 for (const scene of ['micro', 'lab']) {
   for (const [engine, runs] of [['fast', 400], ['per-cell', 12]]) {
     const k = new BenchKernel(scene, engine);
-    for (const what of ['raster', 'frame', ...(engine === 'fast' ? ['pixels'] : [])]) {
-      const fn = what === 'raster' ? () => k.raster() : what === 'frame' ? () => k.frame() : () => k.pixels_only();
+    const extra = engine === 'fast' ? ['pixels', ...(scene === 'lab' ? ['path'] : [])] : [];
+    for (const what of ['raster', 'frame', ...extra]) {
+      const fn = { raster: () => k.raster(), frame: () => k.frame(), pixels: () => k.pixels_only(), path: () => k.path() }[what];
+      if (what === 'path') k.raster();
       const line = { target: 'wasm', scene, n: 360, engine, what, median_ms: Number(median(runs, fn).toFixed(5)), runs };
       console.log(JSON.stringify(line));
       lines.push(line);
@@ -44,5 +46,11 @@ for (const target of ['native', 'wasm']) {
   }
 }
 const labFrame = get('wasm', 'lab', 'fast', 'frame');
+// The torus path (issue 13.1), against the raster it searches, in the same process.
+for (const target of ['native', 'wasm']) {
+  const path = get(target, 'lab', 'fast', 'path');
+  const raster = get(target, 'lab', 'fast', 'raster');
+  if (path) summary[`${target}/lab/path`] = { path_ms: path, per_raster: Number((path / raster).toFixed(2)), max_ms: target === 'native' ? 1 : 2, met: path <= (target === 'native' ? 1 : 2) };
+}
 summary.targets = { wasm_lab_frame_ms_max: 0.25, wasm_lab_frame_ms: labFrame, met: labFrame <= 0.25, speedup_min: 50 };
 console.log(JSON.stringify({ summary }));

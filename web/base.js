@@ -120,7 +120,9 @@ export class CspaceElement extends HTMLElement {
         this.addKeysHelp();
         const offTheme = onThemeChange(() => this.readTheme() && this.repaint());
         signal.addEventListener('abort', offTheme);
+        this.noteWrittenState();
         this.restoreFromLink();
+        this.settleAnnouncements();
         this.layoutAndPaint();
         this._resolveReady(this);
       })
@@ -277,17 +279,30 @@ export class CspaceElement extends HTMLElement {
   /** After the readout settles (half a second after the last change the reader made, never while playing or
    * hovering), the live region says the sentences of the readout that changed since it last spoke, at most two. */
   scheduleAnnouncement() {
+    // The first readout is what the page says when it opens: the baseline, never announced.
+    if (!this._announced?.length) return this.settleAnnouncements();
     if (this._quiet || this._playing) return;
     clearTimeout(this._sayTimer);
     this._sayTimer = setTimeout(() => {
-      if (!this._say || !this.readoutBox) return;
-      const now = [...this.readoutBox.querySelectorAll('p:not([data-quiet])')].map((p) => p.textContent);
-      const before = new Set(this._announced ?? []);
+      if (!this._say) return;
+      const now = this.spokenSentences();
+      const before = new Set(this._announced);
       this._announced = now;
       const fresh = now.filter((t) => !before.has(t)).slice(0, 2);
-      if (fresh.length && this._saidOnce) this._say.textContent = fresh.join(' ');
-      this._saidOnce = true;
+      if (fresh.length) this._say.textContent = fresh.join(' ');
     }, 500);
+  }
+
+  /** The readout's sentences a screen reader may hear (not the hover's). */
+  spokenSentences() {
+    return [...(this.readoutBox?.querySelectorAll('p:not([data-quiet])') ?? [])].map((p) => p.textContent);
+  }
+
+  /** What the readout says now becomes what the live region compares with (the page as it opened, a permalink
+   * restored): nothing is announced for it. */
+  settleAnnouncements() {
+    clearTimeout(this._sayTimer);
+    this._announced = this.spokenSentences();
   }
 
   /** Sliders for θ1 and θ2 (native range inputs: the slider role, a value in words): a keyboard, screen-reader and
@@ -353,8 +368,14 @@ export class CspaceElement extends HTMLElement {
     this._resetting = true;
     this.layoutAndPaint();
     this._resetting = false;
+    this.noteWrittenState();
     this.forgetLink();
     this.dispatchEvent(new CustomEvent('reset'));
+  }
+
+  /** Remembers the state the attributes describe, which the page address never needs to carry. */
+  noteWrittenState() {
+    this._writtenState = this._handle && this.linkState ? JSON.stringify(this.linkState()) : null;
   }
 
   /** Removes this widget's key from the URL fragment (and any pending write of it). */
@@ -429,8 +450,11 @@ export class CspaceElement extends HTMLElement {
 
   writeLink() {
     if (!this._handle || !this.linkState) return;
+    const state = JSON.stringify(this.linkState());
+    // The address carries changes only: back in the written state (a hover, an undo by hand), the key goes.
+    if (state === this._writtenState) return this.forgetLink();
     const parts = CspaceElement.readFragment();
-    parts.set(this.linkKey, encodeURIComponent(JSON.stringify(this.linkState())));
+    parts.set(this.linkKey, encodeURIComponent(state));
     const hash = [...parts].map(([k, v]) => `${encodeURIComponent(k)}=${v}`).join('&');
     history.replaceState(null, '', `${location.pathname}${location.search}#${hash}`);
   }

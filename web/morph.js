@@ -13,13 +13,15 @@ export class CspaceMorph extends CspaceElement {
     this.ws = h('canvas', { class: 'cs-canvas cs-ws', tabindex: 0,
       'data-how': 'Workspace: the arm Reach and the obstacles. Drag an obstacle, or focus here and move the selected obstacle with the arrow keys; drag the arm tip to move it by inverse kinematics.' });
     this.chart = h('canvas', { class: 'cs-canvas cs-chart', tabindex: 0,
-      'data-how': 'Torus chart of the joint angles, theta 1 across and theta 2 up, both from −180° to 180°; the C-obstacle in amber. Click to set the arm; focus here and use the arrow keys to move the configuration.' });
+      'data-how': 'Torus chart of the joint angles, theta 1 across and theta 2 up, both from −180° to 180°; the C-obstacle in amber. Click to set the arm, or drag the start or goal marker; focus here and use the arrow keys to move the configuration, and n to move the start or the goal instead.' });
     this.thick = h('input', { type: 'range', min: 0, max: 0.1, step: 0.005, id: `${id}-thick`, class: 'cs-thick' });
     this.thickOut = h('output', { for: `${id}-thick` });
     this.res1 = h('input', { type: 'radio', name: `${id}-res`, value: 1, id: `${id}-r1` });
     this.res2 = h('input', { type: 'radio', name: `${id}-res`, value: 2, id: `${id}-r2` });
     this.play = h('button', { type: 'button', class: 'cs-play', 'aria-pressed': 'false', text: 'Play',
       title: 'Play slides the first block around a loop while the arm turns; Stop puts both back where they were.' });
+    this.playPath = h('button', { type: 'button', class: 'cs-play-path', 'aria-pressed': 'false', text: 'Play path', disabled: true,
+      title: 'Play path walks the arm along the shortest path over free cells from the start to the goal.' });
     this.elbow = h('button', { type: 'button', class: 'cs-elbow', text: 'Flip elbow' });
     this.pick = h('select', { id: `${id}-pick`, class: 'cs-pick' });
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
@@ -35,7 +37,7 @@ export class CspaceMorph extends CspaceElement {
           this.res1, h('label', { for: `${id}-r1`, text: '1°' }), this.res2, h('label', { for: `${id}-r2`, text: '2°' })),
         h('span', { class: 'cs-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.pick),
         this.buildAngleSliders(),
-        this.play, this.elbow, this.savePngBtn),
+        this.play, this.playPath, this.elbow, this.savePngBtn),
       h('p', { class: 'cs-note', text: 'A raster tests cell centres only, so a free cell is a sample, not a proof. A thicker link makes a free cell vouch for the real arm near that configuration too: the raster is then conservative (what it calls free is free) and resolution complete (fine enough cells find any path with some clearance), but not complete (a passage narrower than a cell can be missed).' }),
       this.readoutBox, this.errorBox);
   }
@@ -95,32 +97,45 @@ export class CspaceMorph extends CspaceElement {
     }
     this.listen(this.elbow, 'click', () => this.act((m) => m.act('toggle-elbow', [])));
     this.wireAngleSliders((a, b) => this.act((m) => m.set('q', `[${a}, ${b}]`)));
-    this.listen(this.play, 'click', () => this.setPlaying(!this._playing));
+    this.listen(this.play, 'click', () => this.setPlaying(!this._readout?.playing));
+    this.listen(this.playPath, 'click', () => this.setPathPlaying(!this._readout?.playingPath));
     this.listen(this.savePngBtn, 'click', () => {
       CspaceElement.savePng(this.ws, 'workspace.png');
       CspaceElement.savePng(this.chart, 'torus.png');
     });
   }
 
+  /** Play slides the first block around a loop while the arm turns; Stop puts both back. */
   setPlaying(on) {
     this._playing = on;
-    this.play.textContent = on ? 'Stop' : 'Play';
-    this.play.setAttribute('aria-pressed', String(on));
     this.act((m) => m.act('play', [on ? 1 : 0]));
-    if (on) {
-      let last = performance.now();
-      const tick = (now) => {
-        if (!this._playing || !this._handle) return;
-        const dt = (now - last) / 1000;
-        last = now;
-        this.act((m) => m.act('step', [dt]));
-        this._raf = requestAnimationFrame(tick);
-      };
-      this._raf = requestAnimationFrame(tick);
-    } else if (this._raf) {
-      cancelAnimationFrame(this._raf);
+    this.syncLoop();
+  }
+
+  /** Play path walks the arm from the start to the goal along the shortest path (§3.2.2); it stops at the goal. */
+  setPathPlaying(on) {
+    this._playing = on;
+    this.act((m) => m.act('play-path', [on ? 1 : 0]));
+    this.syncLoop();
+  }
+
+  /** One step a frame while the model plays (the block's loop or the path); the loop ends when the model stops,
+   * whether at the goal, by Stop, or because the reader took hold of something. */
+  syncLoop() {
+    const playing = () => !!(this._readout?.playing || this._readout?.playingPath);
+    this._playing = playing();
+    if (!this._playing || this._raf) return;
+    let last = performance.now();
+    const tick = (now) => {
       this._raf = 0;
-    }
+      if (!this._playing || !this._handle) return;
+      const dt = (now - last) / 1000;
+      last = now;
+      this.act((m) => m.act('step', [dt]));
+      this._playing = playing();
+      if (this._playing) this._raf = requestAnimationFrame(tick);
+    };
+    this._raf = requestAnimationFrame(tick);
   }
 
   stopLoop() {
@@ -129,6 +144,11 @@ export class CspaceMorph extends CspaceElement {
 
   renderReadout(r) {
     CspaceElement.syncPicker(this.pick, r.obstacles.map((o) => o.name), r.pick);
+    setText(this.play, r.playing ? 'Stop' : 'Play');
+    this.play.setAttribute('aria-pressed', String(r.playing));
+    setText(this.playPath, r.playingPath ? 'Stop path' : 'Play path');
+    this.playPath.setAttribute('aria-pressed', String(r.playingPath));
+    this.playPath.disabled = !r.path;
     this.ws.style.cursor = r.hoveredObstacle ? 'grab' : '';
     this.thick.value = String(r.thickness);
     setText(this.thickOut, `${fmt(r.thickness * 100, 1)} cm`);
@@ -143,11 +163,20 @@ export class CspaceMorph extends CspaceElement {
   canvasTexts(r) {
     const blocks = r.obstacles.map((o) => `${o.name} at (${fmt(o.centre[0], 2)}, ${fmt(o.centre[1], 2)})`).join(', ');
     const arm = `arm at (${deg(r.q[0])}, ${deg(r.q[1])}), ${r.collides ? 'in collision' : 'free'}`;
-    const query = r.start && r.goal ? `; start and goal ${r.sameComponent ? 'in the same' : 'in different'} free components` : '';
+    const path = r.path ? `, joined by a shortest path of ${plural(r.path.moves, 'move')}` : '';
+    const query = r.start && r.goal ? `; start and goal ${r.sameComponent ? 'in the same' : 'in different'} free components${path}` : '';
     return [
       `Workspace: ${arm}; ${blocks}; the arrow keys move the ${r.obstacles[r.pick]?.name ?? 'block'}.`,
       `Torus chart: C-obstacle in ${plural(r.qoComponents, 'piece')} covering ${pct(r.percent, 1)}; free space in ${plural(r.freeComponents, 'component')}${query}; q at (${deg(r.q[0])}, ${deg(r.q[1])}).`,
     ];
+  }
+
+  /** The path in words: its length in moves and where it crosses the glued edges. */
+  static pathSentence({ moves, wraps }) {
+    const times = (n) => (n === 1 ? 'once' : n === 2 ? 'twice' : `${n} times`);
+    const seams = [[wraps[0], 'θ1'], [wraps[1], 'θ2']].filter(([n]) => n > 0).map(([n, t]) => `crosses the ${t} glued edge ${times(n)}`);
+    const how = seams.length ? `; it ${seams.join(' and ')}` : '; it crosses no glued edge';
+    return `Shortest path over free cells: ${plural(moves, 'move')} from cell to neighbouring cell (the breadth-first distance)${how}.`;
   }
 
   /** The readout in words, each with an optional class (a collision is marked, not only coloured). */
@@ -170,8 +199,13 @@ export class CspaceMorph extends CspaceElement {
     }
     if (r.start && r.goal) {
       const say = (e) => (e.free ? `free, component ${e.component + 1}` : 'in collision');
-      lines.push([`Start (${deg(r.start.q[0])}, ${deg(r.start.q[1])}) ${say(r.start)}; goal (${deg(r.goal.q[0])}, ${deg(r.goal.q[1])}) ${say(r.goal)}: ${r.sameComponent ? 'one component, so a path exists on the raster' : 'not connected, so no planner can join them'}.`]);
+      const apart = r.start.free && r.goal.free
+        ? 'not connected (the chart tints the two components apart), so no planner can join them'
+        : 'not connected, so no planner can join them';
+      lines.push([`Start (${deg(r.start.q[0])}, ${deg(r.start.q[1])}) ${say(r.start)}; goal (${deg(r.goal.q[0])}, ${deg(r.goal.q[1])}) ${say(r.goal)}: ${r.sameComponent ? 'one component, so a path exists on the raster' : apart}.`]);
     }
+    if (r.path) lines.push([CspaceMorph.pathSentence(r.path)]);
+    if (r.playingPath) lines.push(['Playing the path: the arm walks it one cell at a time and stops at the goal.', null, true]);
     if (r.playing) lines.push(['Playing: the first block slides around a loop while the arm turns. Stop puts both back.', null, true]);
     return lines;
   }

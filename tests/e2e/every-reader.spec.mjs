@@ -153,6 +153,9 @@ test('screen readers: canvases are named applications, angles are sliders in wor
   eq(await page.getByRole('slider', { name: 'θ1' }).count() >= 2, true, 'θ sliders on the Morphs and the Lens');
   const snap = await page.locator('#morph-lab').ariaSnapshot();
   assert(/application "Workspace: arm at \(90°, 57°\), free/.test(snap.replace(/\u00a0/g, ' ')), `aria snapshot names the workspace: ${snap.slice(0, 400)}`);
+  // Opening the page is not news: after the first readouts settle, every live region is still silent.
+  await page.waitForTimeout(800);
+  eq(await page.$$eval('.cs-say', (xs) => xs.map((x) => x.textContent).filter(Boolean)), [], 'nothing is announced as the page opens');
   // Count what the live region says during and after a 30-step drag of the block.
   await page.$eval('#morph-lab', (e) => {
     window.__said = [];

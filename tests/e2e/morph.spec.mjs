@@ -1,5 +1,5 @@
 // End-to-end tests of <cspace-morph> on the chapter page.
-import { assert, eq, nativeRaster, openPage, readout, shots } from './common.mjs';
+import { assert, close, eq, nativeRaster, openPage, readout, shots } from './common.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -271,5 +271,68 @@ test('autoplay plays the seeded path, but never under prefers-reduced-motion; Pl
   const stopped = await readout(page, '#morph-lab');
   await page.waitForTimeout(200);
   eq([stopped.playing, (await readout(page, '#morph-lab')).obstacles[0].centre], [false, stopped.obstacles[0].centre], 'Pause stops the path');
+  await page.close();
+});
+
+test('the torus path: drawn when start and goal share a component, played, and re-searched when an end is dragged or keyed', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const sel = '#morph-lab';
+  await page.locator(sel).scrollIntoViewIfNeeded();
+  eq((await readout(page, sel)).path, null, 'the lab: start and goal apart, no path');
+  eq(await page.$eval(`${sel} .cs-play-path`, (b) => b.disabled), true, 'Play path waits for a path');
+  // Push the clamp into the corner with the mouse.
+  const ws = await page.locator(`${sel} .cs-ws`).boundingBox();
+  const [cx, cy] = await page.$eval(sel, (e) => e.worldToScreen(-0.55, 0.55));
+  const [tx, ty] = await page.$eval(sel, (e) => e.worldToScreen(-1.8, 1.8));
+  await page.mouse.move(ws.x + cx, ws.y + cy);
+  await page.mouse.down();
+  for (let k = 1; k <= 8; k++) await page.mouse.move(ws.x + cx + ((tx - cx) * k) / 8, ws.y + cy + ((ty - cy) * k) / 8);
+  await page.mouse.up();
+  let r = await readout(page, sel);
+  let native = nativeRaster(await page.$eval(sel, (e) => e.scene));
+  eq([r.path?.moves, r.path?.wraps], [native.path_moves, native.path_wraps], 'the drawn path is the native one');
+  assert(r.path.moves >= 244, `a path of ${r.path.moves} moves (244 with no clamp at all)`);
+  const text = await page.$eval(`${sel} .cs-readout`, (e) => e.textContent.replace(/\u00a0/g, ' '));
+  assert(text.includes(`${r.path.moves} moves`) && text.includes('glued edge'), `the readout says so: ${text}`);
+  await page.locator(sel).screenshot({ path: `${shots}/lab-path.png` });
+  // Play path: the arm walks to the goal cell and stops there; every configuration it passes is free.
+  await page.click(`${sel} .cs-play-path`);
+  eq((await readout(page, sel)).playingPath, true, 'playing');
+  const seenFree = [];
+  for (let k = 0; k < 60 && (await readout(page, sel)).playingPath; k++) {
+    seenFree.push(!(await readout(page, sel)).collides);
+    await page.waitForTimeout(100);
+  }
+  r = await readout(page, sel);
+  eq([r.playingPath, r.q], [false, r.goal.q], 'the walk ends at the goal');
+  assert(seenFree.length > 3 && seenFree.every(Boolean), `free all the way (${seenFree.length} samples)`);
+  // Drag the goal on the chart to another cell: the path is searched again, equal to the native one.
+  const chart = await page.locator(`${sel} .cs-chart`).boundingBox();
+  const [gx, gy] = await page.$eval(sel, (e) => e.chartToScreen(-90, 57));
+  const [hx, hy] = await page.$eval(sel, (e) => e.chartToScreen(-160, 140));
+  await page.mouse.move(chart.x + gx, chart.y + gy);
+  await page.mouse.down();
+  for (let k = 1; k <= 6; k++) await page.mouse.move(chart.x + gx + ((hx - gx) * k) / 6, chart.y + gy + ((hy - gy) * k) / 6);
+  await page.mouse.up();
+  r = await readout(page, sel);
+  close(r.goal.q[0], -160, 1.01, 'the goal moved in θ1');
+  close(r.goal.q[1], 140, 1.01, 'the goal moved in θ2');
+  assert(r.goal.free && r.path, 'the new goal is free and joined');
+  native = nativeRaster(await page.$eval(sel, (e) => e.scene));
+  eq(r.path?.moves, native.path_moves, 'after dragging the goal');
+  // Keyboard: the dragged goal is what the arrows move; n cycles to q, then to the start.
+  eq((await readout(page, sel)).chartPick, 'goal', 'the dragged end is picked');
+  await page.focus(`${sel} .cs-chart`);
+  await page.keyboard.press('n');
+  eq((await readout(page, sel)).chartPick, 'q', 'n: q');
+  await page.keyboard.press('n');
+  eq((await readout(page, sel)).chartPick, 'start', 'n: the start');
+  const s0 = (await readout(page, sel)).start.q;
+  await page.keyboard.press('ArrowUp');
+  r = await readout(page, sel);
+  eq(r.start.q, [s0[0], s0[1] + 1], 'ArrowUp moves the start one cell');
+  native = nativeRaster(await page.$eval(sel, (e) => e.scene));
+  eq(r.path?.moves ?? null, native.path_moves, 'after keying the start');
+  eq(problems, [], 'console problems');
   await page.close();
 });

@@ -80,6 +80,41 @@ fn the_morph_and_cspace_raster_agree_on_every_preset() {
     }
 }
 
+/// Issue 13.1: the Morph's path and `cspace raster`'s `path_moves` for the lab (apart), the lab without its clamp
+/// at 1° and at 2°, and a goal moved on the chart.
+#[test]
+fn the_morph_path_and_cspace_raster_path_moves_agree() {
+    let mut open = MorphModel::from_preset("lab").unwrap();
+    open.scene.obstacles.retain(|o| o.name != "clamp");
+    let mut moved = MorphModel::new(open.scene.clone());
+    moved.set_end(
+        cspace_wasm::morph::End::Goal,
+        cspace::T2::from_deg(-120.0, 20.0),
+    );
+    let mut coarse = MorphModel::new(open.scene.clone());
+    coarse.set_resolution(2.0).unwrap();
+    let dir = std::env::temp_dir();
+    for (name, m) in [
+        ("lab", MorphModel::from_preset("lab").unwrap()),
+        ("open", MorphModel::new(open.scene.clone())),
+        ("moved", moved),
+        ("coarse", coarse),
+    ] {
+        let file = dir.join(format!("cspace-path-{name}-{}.json", std::process::id()));
+        std::fs::write(&file, m.scene.to_json()).unwrap();
+        let c = cli(&["raster", file.to_str().unwrap()]);
+        let _ = std::fs::remove_file(&file);
+        let w = serde_json::to_value(m.readout()).unwrap();
+        assert_eq!(
+            w["path"]["moves"].as_u64(),
+            c["path_moves"].as_u64(),
+            "{name}"
+        );
+        assert_eq!(w["path"].is_null(), c["path_moves"].is_null(), "{name}");
+        assert_eq!(w["path"]["wraps"], c["path_wraps"], "{name}: wraps");
+    }
+}
+
 #[test]
 fn the_lens_and_cspace_jacobian_agree() {
     for q in [[45.0, 90.0], [30.0, 10.0], [-120.0, 0.0], [10.0, 180.0]] {

@@ -62,6 +62,10 @@ fn main() {
                         + free.compute(&bits, false, true, true).count()
                 });
                 line(name, n, label, "components", ms, runs);
+                if name == "lab" {
+                    k.raster();
+                    line(name, n, label, "path", median_ms(runs, || k.path()), runs);
+                }
             }
         }
     }

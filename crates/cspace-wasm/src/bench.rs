@@ -1,5 +1,5 @@
 //! The frame kernels the benchmark times in wasm (under node) — the same core calls the native bench makes.
-use cspace::raster::{Components, Engine, Rasterizer};
+use cspace::raster::{Components, Engine, PathSearch, Rasterizer};
 use wasm_bindgen::prelude::*;
 
 use crate::draw::cells::{CellColours, Cells};
@@ -14,6 +14,7 @@ pub struct BenchKernel {
     qo: Components,
     free: Components,
     cells: Cells,
+    search: PathSearch,
 }
 
 #[wasm_bindgen]
@@ -34,6 +35,7 @@ impl BenchKernel {
             engine,
             qo: Components::new(),
             free: Components::new(),
+            search: PathSearch::new(),
         })
     }
     /// Rasterize the whole scene; returns the occupied count (so the work cannot be optimized away).
@@ -47,6 +49,18 @@ impl BenchKernel {
         let b = self.free.compute(bits, false, true, true).count();
         let px = self.cells.paint(bits, None, colours(), None);
         a + b + px[0] as usize % 2
+    }
+    /// The path search between the query's cells on the current raster, components or not (issue 13.1; in the
+    /// lab they are apart, so the search visits the start's whole component: its worst case). Returns the moves + 1,
+    /// or 0 without a path or a query.
+    pub fn path(&mut self) -> usize {
+        let Some(q) = self.scene.query else { return 0 };
+        let g = self.raster.grid();
+        let (a, b) = (g.nearest_cell(q.start), g.nearest_cell(q.goal));
+        let bits = self.raster.combined();
+        self.search
+            .shortest(bits, [a.0, a.1], [b.0, b.1])
+            .map_or(0, |p| p.cells.len())
     }
     /// The pixels alone (the floor a frame cannot go below).
     pub fn pixels_only(&mut self) -> usize {

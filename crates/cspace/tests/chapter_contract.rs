@@ -319,6 +319,85 @@ fn lab_numbers_hold() {
     assert_eq!(lab_numbers(&no_clamp).2, 1);
 }
 
+/// The Morph's path (numbers.md, "Shortest path on the torus"): start and goal cells joined over free cells,
+/// 4-neighbour with both seams glued. Checked against a breadth-first search written here over explicit
+/// neighbour lists, and the path itself walked cell by cell.
+#[test]
+fn torus_path_numbers_hold() {
+    use cspace::raster::readout::query_path;
+    use cspace::raster::PathSearch;
+    use cspace::scene::Query;
+    let moves = |s: &Scene| {
+        let bits = rasterize_fast(s, 0.0);
+        let mut free = Components::new();
+        free.compute(&bits, false, true, true);
+        let path = query_path(&bits, &free, s.query, &mut PathSearch::new());
+        if let Some(p) = &path {
+            let g = TorusGrid::new(s.n1, s.n2);
+            let q = s.query.unwrap();
+            let ends = (g.nearest_cell(q.start), g.nearest_cell(q.goal));
+            assert_eq!(
+                (p.cells[0], *p.cells.last().unwrap()),
+                ([ends.0 .0, ends.0 .1], [ends.1 .0, ends.1 .1])
+            );
+            assert!(
+                p.cells.iter().all(|c| !bits.get(c[0], c[1])),
+                "every cell free"
+            );
+            assert_eq!(
+                Some(p.moves()),
+                reference_distance(&bits, p.cells[0], *p.cells.last().unwrap())
+            );
+        }
+        path.map(|p| p.moves())
+    };
+    let lab = presets::scene("lab").unwrap();
+    assert_eq!(moves(&lab), None, "the clamp separates start and goal");
+    let mut open = lab.clone();
+    open.obstacles.retain(|o| o.name != "clamp");
+    assert_eq!(moves(&open), Some(244));
+    let at_2deg = |a: f64, b: f64| Scene {
+        n1: 180,
+        n2: 180,
+        query: Some(Query {
+            start: T2::from_deg(90.0, a),
+            goal: T2::from_deg(-90.0, b),
+        }),
+        ..open.clone()
+    };
+    assert_eq!(moves(&at_2deg(58.0, 58.0)), Some(122));
+    assert_eq!(moves(&at_2deg(56.0, 56.0)), Some(124));
+    assert_eq!(
+        moves(&at_2deg(57.0, 57.0)),
+        Some(122),
+        "57° lies on a boundary: it goes to the cell above, 58°"
+    );
+}
+
+/// Breadth-first distance over free cells with a queue of explicit neighbour pairs (no shared code with the core).
+fn reference_distance(
+    bits: &cspace::raster::BitGrid,
+    a: [usize; 2],
+    b: [usize; 2],
+) -> Option<usize> {
+    let (n1, n2) = (bits.n1() as i64, bits.n2() as i64);
+    let mut dist = vec![usize::MAX; (n1 * n2) as usize];
+    let idx = |i: i64, j: i64| (i.rem_euclid(n1) * n2 + j.rem_euclid(n2)) as usize;
+    let mut queue = std::collections::VecDeque::from([(a[0] as i64, a[1] as i64)]);
+    dist[idx(a[0] as i64, a[1] as i64)] = 0;
+    while let Some((i, j)) = queue.pop_front() {
+        for (di, dj) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
+            let (u, v) = ((i + di).rem_euclid(n1), (j + dj).rem_euclid(n2));
+            if !bits.get(u as usize, v as usize) && dist[idx(u, v)] == usize::MAX {
+                dist[idx(u, v)] = dist[idx(i, j)] + 1;
+                queue.push_back((u, v));
+            }
+        }
+    }
+    let d = dist[idx(b[0] as i64, b[1] as i64)];
+    (d != usize::MAX).then_some(d)
+}
+
 #[test]
 fn default_workbench() {
     let s = presets::scene("workbench").unwrap();

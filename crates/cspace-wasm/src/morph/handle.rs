@@ -5,7 +5,7 @@ use cspace::math::{deg, deg_clean};
 use cspace::v2;
 use wasm_bindgen::prelude::*;
 
-use super::model::{Grab, MorphModel};
+use super::model::{ChartItem, End, Grab, MorphModel};
 use super::paint;
 use crate::draw::cells::Cells;
 use crate::draw::{ArmViews, Key, Surface};
@@ -30,7 +30,14 @@ const CHART: usize = 1;
 /// The properties `set` takes, in the order an element applies them.
 pub const PROPERTIES: &[&str] = &["preset", "scene", "resolution", "thickness", "q", "centres"];
 /// The actions `act` runs.
-pub const ACTIONS: &[&str] = &["toggle-elbow", "play", "step", "pick", "move-obstacle"];
+pub const ACTIONS: &[&str] = &[
+    "toggle-elbow",
+    "play",
+    "play-path",
+    "step",
+    "pick",
+    "move-obstacle",
+];
 
 impl Morph {
     fn wrap(model: MorphModel) -> Morph {
@@ -62,6 +69,58 @@ impl Morph {
     fn chart_q(&mut self, a: f64, b: f64) {
         let q = self.model.snap(a.to_radians(), b.to_radians());
         self.model.set_q(q);
+    }
+    /// The end of the query drawn within a few pixels of the chart point (x, y), if any.
+    fn end_at(&self, x: f64, y: f64) -> Option<End> {
+        [End::Start, End::Goal].into_iter().find(|&e| {
+            self.model.end(e).is_some_and(|q| {
+                let q = self.model.snap(q.th1(), q.th2());
+                near_px(
+                    (x, y),
+                    self.v
+                        .chart
+                        .to_screen(deg_clean(q.th1()), deg_clean(q.th2())),
+                    10.0,
+                )
+            })
+        })
+    }
+    /// Move what the chart's arrow keys move by (d1, d2) degrees.
+    fn nudge_chart(&mut self, d1: f64, d2: f64) -> bool {
+        let m = &mut self.model;
+        match m.chart_pick {
+            ChartItem::Q => {
+                let q = m.q;
+                self.chart_q(deg(q.th1()) + d1, deg(q.th2()) + d2);
+                true
+            }
+            ChartItem::End(e) => match m.end(e) {
+                Some(q) => m.set_end(
+                    e,
+                    cspace::T2::new(q.th1() + d1.to_radians(), q.th2() + d2.to_radians()),
+                ),
+                None => false,
+            },
+        }
+    }
+    /// `n` / `N` on the chart: q, the start, the goal (the ends only when the scene has a query).
+    fn cycle_chart_pick(&mut self, key: &str) -> bool {
+        let items: &[ChartItem] = if self.model.scene.query.is_some() {
+            &[
+                ChartItem::Q,
+                ChartItem::End(End::Start),
+                ChartItem::End(End::Goal),
+            ]
+        } else {
+            &[ChartItem::Q]
+        };
+        let k = items
+            .iter()
+            .position(|&i| i == self.model.chart_pick)
+            .unwrap_or(0);
+        cycle(key, k, items.len())
+            .map(|n| self.model.chart_pick = items[n])
+            .is_some()
     }
     /// The `q` property: [θ1, θ2] in degrees.
     fn set_q_text(&mut self, text: &str) -> Result<(), String> {
@@ -142,7 +201,7 @@ impl Widget for Morph {
             return (p - tip).norm() <= 2.0 * slack || m.obstacle_at(p, slack).is_some();
         }
         let q = (deg_clean(m.q.th1()), deg_clean(m.q.th2()));
-        near_px((x, y), self.v.chart.to_screen(q.0, q.1), 14.0)
+        near_px((x, y), self.v.chart.to_screen(q.0, q.1), 14.0) || self.end_at(x, y).is_some()
     }
     fn pointer_down(&mut self, k: usize, x: f64, y: f64) -> &'static str {
         if k == WORKSPACE {
@@ -153,9 +212,16 @@ impl Widget for Morph {
                 _ => "none",
             };
         }
+        if let Some(e) = self.end_at(x, y) {
+            self.model.interrupt_play();
+            self.model.grab = Grab::End(e);
+            self.model.chart_pick = ChartItem::End(e);
+            return if e == End::Start { "start" } else { "goal" };
+        }
         let Some((a, b)) = self.v.chart.to_deg(x, y) else {
             return "none";
         };
+        self.model.interrupt_play();
         self.chart_q(a, b);
         self.model.grab = Grab::Chart;
         self.model.hover_chart(Some((a, b)));
@@ -167,8 +233,12 @@ impl Widget for Morph {
             return Ok(self.model.workspace_move(p, slack));
         }
         let d = self.v.chart.to_deg(x, y);
-        if let (Grab::Chart, Some((a, b))) = (self.model.grab, d) {
-            self.chart_q(a, b);
+        match (self.model.grab, d) {
+            (Grab::Chart, Some((a, b))) => self.chart_q(a, b),
+            (Grab::End(e), Some((a, b))) => {
+                self.model.set_end(e, cspace::T2::from_deg(a, b));
+            }
+            _ => {}
         }
         self.model.hover_chart(d);
         Ok(true)
@@ -196,11 +266,10 @@ impl Widget for Morph {
                 .is_some()),
             (_, Some((dx, dy))) => {
                 let step = if shift { 10.0 } else { 1.0 } * 360.0 / self.model.grid().n1 as f64;
-                let q = self.model.q;
-                self.chart_q(deg(q.th1()) + dx * step, deg(q.th2()) + dy * step);
-                Ok(true)
+                self.model.interrupt_play();
+                Ok(self.nudge_chart(dx * step, dy * step))
             }
-            _ => Ok(false),
+            _ => Ok(self.cycle_chart_pick(key)),
         }
     }
     fn set_keyboard_focus(&mut self, k: usize, on: bool) -> bool {
@@ -226,6 +295,7 @@ impl Widget for Morph {
         match name {
             "toggle-elbow" => m.toggle_elbow(),
             "play" => m.set_playing(arg(name, args, 0)? != 0.0),
+            "play-path" => return Ok(m.set_playing_path(arg(name, args, 0)? != 0.0)),
             "step" => return Ok(m.step_play(arg(name, args, 0)?)),
             "pick" => {
                 let k = arg(name, args, 0)?.max(0.0) as usize;
@@ -257,7 +327,16 @@ impl Widget for Morph {
                 "move the selected block 2 cm (Shift: 10 cm)",
             ),
             help(WORKSPACE, &["n", "N"], "select the next (previous) block"),
-            help(CHART, ARROWS, "move q one cell (Shift: ten cells)"),
+            help(
+                CHART,
+                ARROWS,
+                "move q, or the start or goal, one cell (Shift: ten cells)",
+            ),
+            help(
+                CHART,
+                &["n", "N"],
+                "choose what the arrow keys move: q, the start, the goal",
+            ),
         ]
     }
     fn state(&self) -> String {

@@ -7,7 +7,7 @@ pub mod paint;
 pub mod readout;
 
 pub use handle::Morph;
-pub use model::{Grab, MorphModel};
+pub use model::{ChartItem, End, Grab, MorphModel};
 pub use readout::MorphReadout;
 
 #[cfg(test)]

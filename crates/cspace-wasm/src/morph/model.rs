@@ -2,7 +2,8 @@
 //! per obstacle, QO(A ∪ B) = QO(A) ∪ QO(B)), the components of QO and Qfree, the arm's configuration and what the
 //! pointer and the keyboard hold. Plain Rust over the core, tested natively.
 use cspace::math::{norm, rad, TAU};
-use cspace::raster::{Components, Engine, Rasterizer, TorusGrid};
+use cspace::raster::readout::query_path;
+use cspace::raster::{Components, Engine, PathSearch, Rasterizer, TorusGrid, TorusPath};
 use cspace::rng::SplitMix64;
 use cspace::robot::elbow_up_at;
 use cspace::{presets, v2, Scene, Vec2, T2};
@@ -17,7 +18,36 @@ pub enum Grab {
     Tip,
     /// The torus chart (sets q).
     Chart,
+    /// The query's start or goal on the chart.
+    End(End),
 }
+
+/// An end of the query.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum End {
+    Start,
+    Goal,
+}
+
+/// What the arrow keys move on the chart: q, or an end of the query (`n` cycles them).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ChartItem {
+    Q,
+    End(End),
+}
+
+impl ChartItem {
+    pub fn name(self) -> &'static str {
+        match self {
+            ChartItem::Q => "q",
+            ChartItem::End(End::Start) => "start",
+            ChartItem::End(End::Goal) => "goal",
+        }
+    }
+}
+
+/// Cells per second the arm moves along the path when the path plays.
+pub const PATH_CELLS_PER_S: f64 = 60.0;
 
 /// Link radii the thickness control accepts (metres).
 pub const THICKNESS_MAX: f64 = 0.1;
@@ -54,7 +84,14 @@ pub struct MorphModel {
     /// Whether the workspace canvas has keyboard focus (the picked obstacle is ringed then).
     pub keyboard: bool,
     pub grab: Grab,
+    /// What the chart's arrow keys move.
+    pub chart_pick: ChartItem,
     play: Play,
+    /// The shortest path between the query's cells on the current raster (§3.2.2), kept with the raster.
+    path: Option<TorusPath>,
+    search: PathSearch,
+    /// Where the arm is along the path while it plays, in moves from the start.
+    path_play: Option<f64>,
     /// Half the side of the square window the workspace shows (and keeps every obstacle inside), m.
     window: f64,
 }
@@ -80,6 +117,10 @@ impl MorphModel {
             pick: 0,
             keyboard: false,
             grab: Grab::None,
+            chart_pick: ChartItem::Q,
+            path: None,
+            search: PathSearch::new(),
+            path_play: None,
             play: Play {
                 t: 0.0,
                 phase: [0.0; 2],
@@ -139,6 +180,77 @@ impl MorphModel {
         let bits = self.raster.combined();
         self.qo.compute(bits, true, true, true);
         self.free.compute(bits, false, true, true);
+        self.research();
+    }
+
+    /// Search the query's path again (the raster or an end changed); a playing path stops.
+    fn research(&mut self) {
+        let bits = self.raster.combined();
+        self.path = query_path(bits, &self.free, self.scene.query, &mut self.search);
+        self.path_play = None;
+    }
+
+    /// The shortest path between start and goal, when they share a free component.
+    pub fn path(&self) -> Option<&TorusPath> {
+        self.path.as_ref()
+    }
+
+    /// Move an end of the query to the cell centre nearest q (a scene without a query has no ends). True when it
+    /// moved.
+    pub fn set_end(&mut self, end: End, q: T2) -> bool {
+        let snapped = {
+            let g = self.grid();
+            let (i, j) = g.nearest_cell(q);
+            g.point(i, j)
+        };
+        let Some(query) = self.scene.query.as_mut() else {
+            return false;
+        };
+        let slot = match end {
+            End::Start => &mut query.start,
+            End::Goal => &mut query.goal,
+        };
+        if self.raster.grid().nearest_cell(*slot) == self.raster.grid().nearest_cell(snapped) {
+            return false;
+        }
+        *slot = snapped;
+        self.research();
+        true
+    }
+
+    /// An end of the query (None without one).
+    pub fn end(&self, end: End) -> Option<T2> {
+        self.scene.query.map(|q| match end {
+            End::Start => q.start,
+            End::Goal => q.goal,
+        })
+    }
+
+    /// Play the path: the arm starts at the start cell and walks the path (false when there is none).
+    pub fn set_playing_path(&mut self, on: bool) -> bool {
+        self.set_playing(false);
+        self.path_play = (on && self.path.is_some()).then_some(0.0);
+        if let (Some(p), true) = (&self.path, on) {
+            let [i, j] = p.cells[0];
+            self.set_q(self.grid().point(i, j));
+        }
+        self.path_play.is_some()
+    }
+
+    pub fn playing_path(&self) -> bool {
+        self.path_play.is_some()
+    }
+
+    /// Advance the arm along the path by dt seconds; it stops at the goal.
+    fn step_path(&mut self, dt: f64) -> bool {
+        let (Some(s), Some(p)) = (self.path_play, &self.path) else {
+            return false;
+        };
+        let s = (s + dt * PATH_CELLS_PER_S).min(p.moves() as f64);
+        let q = along(self.grid(), &p.cells, s);
+        self.path_play = (s < p.moves() as f64).then_some(s);
+        self.set_q(q);
+        true
     }
 
     pub fn raster(&self) -> &Rasterizer {
@@ -240,7 +352,7 @@ impl MorphModel {
         match self.grab {
             Grab::Obstacle(k, off) => self.move_obstacle_to(k, p - off),
             Grab::Tip => self.move_tip_to(p),
-            Grab::Chart => false,
+            Grab::Chart | Grab::End(_) => false,
             Grab::None => {
                 let h = self.obstacle_at(p, slack);
                 let changed = h != self.hovered_obstacle;
@@ -337,6 +449,9 @@ impl MorphModel {
 
     /// Start the seeded motion, or stop it and put the obstacle and the arm back where they were.
     pub fn set_playing(&mut self, on: bool) {
+        if on {
+            self.path_play = None;
+        }
         if on && !self.play.on {
             self.play.origin = self
                 .scene
@@ -358,13 +473,17 @@ impl MorphModel {
         self.play.on = on;
     }
 
-    /// Stop the motion where it is (the reader took hold of something).
+    /// Stop the motion (and a playing path) where it is (the reader took hold of something).
     pub fn interrupt_play(&mut self) {
         self.play.on = false;
+        self.path_play = None;
     }
 
     /// Advance the motion by dt seconds.
     pub fn step_play(&mut self, dt: f64) -> bool {
+        if self.path_play.is_some() && dt.is_finite() {
+            return self.step_path(dt.clamp(0.0, 0.25));
+        }
         if !self.play.on || self.scene.obstacles.is_empty() || !dt.is_finite() {
             return false;
         }
@@ -379,4 +498,20 @@ impl MorphModel {
         self.set_q(T2::new(self.q.th1() + 0.6 * dt, self.q.th2() + 0.25 * dt));
         self.move_obstacle_to(0, c)
     }
+}
+
+/// The configuration s moves along a path of cells (between cell centres, the short way across a seam).
+fn along(g: TorusGrid, cells: &[[usize; 2]], s: f64) -> T2 {
+    let k = (s.max(0.0) as usize).min(cells.len().saturating_sub(1));
+    let a = g.point(cells[k][0], cells[k][1]);
+    let Some(next) = cells.get(k + 1) else {
+        return a;
+    };
+    let b = g.point(next[0], next[1]);
+    let t = s - k as f64;
+    let d = |x: f64, y: f64| cspace::math::wrap_pi(y - x);
+    T2::new(
+        a.th1() + t * d(a.th1(), b.th1()),
+        a.th2() + t * d(a.th2(), b.th2()),
+    )
 }

@@ -1,6 +1,7 @@
 //! The Morph's two canvases as short layers over a [`Pen`]: the workspace (grid, reach, obstacles, arm) and the
 //! torus chart (cells, frame, query ends, q). Painters read the model; they never build a readout.
 use cspace::math::TAU;
+use cspace::raster::TorusGrid;
 use cspace::v2;
 
 use super::model::{Grab, MorphModel};
@@ -103,6 +104,20 @@ pub fn legend(m: &MorphModel) -> Vec<Key> {
     if m.scene.query.is_some() {
         keys.push(key("--cs-start", Mark::Dot, "start"));
         keys.push(key("--cs-goal", Mark::Dot, "goal"));
+    }
+    if m.path().is_some() {
+        keys.push(key(
+            "--cs-path",
+            Mark::Line,
+            "a shortest path over free cells from start to goal (an arrowhead where it leaves by a glued edge)",
+        ));
+    }
+    if m.chart_pick != super::model::ChartItem::Q {
+        keys.push(key(
+            "--cs-amber-ink",
+            Mark::Ring,
+            "ring: the end of the query the chart's arrow keys move",
+        ));
     }
     keys.push(key(
         "--cs-seam",
@@ -251,6 +266,7 @@ pub fn chart(m: &MorphModel, ch: &Chart, pen: &mut Pen, pixels: &mut Cells) {
     cells(m, ch, pen, pixels);
     chart_frame(pen, ch);
     pen.role(Focus::Robot);
+    torus_path(m, ch, pen);
     query_ends(m, ch, pen);
     marker(m, ch, pen);
     pen.role(Focus::All);
@@ -312,6 +328,103 @@ fn tints<'a>(m: &'a MorphModel, pen: &Pen, muted: bool) -> Option<Tints<'a>> {
     })
 }
 
+/// The shortest path through cell centres, merged into straight runs; where it crosses a glued edge it is drawn to
+/// that edge with an arrowhead and goes on from the opposite edge (the same place on the torus).
+fn torus_path(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
+    let Some(path) = m.path() else { return };
+    let g = m.grid();
+    let pieces = path_pieces(g, &path.cells);
+    let (c, halo) = (pen.pal.path, pen.pal.bg);
+    for piece in &pieces {
+        let px: Vec<(f64, f64)> = piece.iter().map(|&(a, b)| ch.to_screen(a, b)).collect();
+        pen.trace_px(&px, false);
+        pen.s.stroke(&Stroke::new(halo, 4.5));
+        pen.trace_px(&px, false);
+        pen.s.stroke(&Stroke::new(c, 2.0));
+    }
+    // An arrowhead on the edge it leaves by, and one just inside the edge it comes back through.
+    for w in pieces.windows(2) {
+        let (exit, before) = (w[0][w[0].len() - 1], w[0][w[0].len().saturating_sub(2)]);
+        pen.arrow_head_px(
+            ch.to_screen(before.0, before.1),
+            ch.to_screen(exit.0, exit.1),
+            c,
+            7.0,
+        );
+        let (entry, next) = (
+            ch.to_screen(w[1][0].0, w[1][0].1),
+            ch.to_screen(w[1][1].0, w[1][1].1),
+        );
+        let len = ((next.0 - entry.0).hypot(next.1 - entry.1)).max(1e-9);
+        let step = 9.0_f64.min(len);
+        let tip = (
+            entry.0 + (next.0 - entry.0) / len * step,
+            entry.1 + (next.1 - entry.1) / len * step,
+        );
+        pen.arrow_head_px(entry, tip, c, 7.0);
+    }
+}
+
+/// A path of cells as pieces of chart polyline in degrees, split where a move crosses a glued edge (each piece
+/// ends on the edge it leaves by and the next starts on the edge opposite), with straight runs merged.
+pub fn path_pieces(g: TorusGrid, cells: &[[usize; 2]]) -> Vec<Vec<(f64, f64)>> {
+    let deg = |c: [usize; 2]| {
+        (
+            cspace::math::deg_clean(g.theta1(c[0])),
+            cspace::math::deg_clean(g.theta2(c[1])),
+        )
+    };
+    let mut pieces: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut piece = match cells.first() {
+        Some(&c) => vec![deg(c)],
+        None => return pieces,
+    };
+    for s in cells.windows(2) {
+        let (a, b) = (deg(s[0]), deg(s[1]));
+        let wrap1 = s[0][0].abs_diff(s[1][0]) > 1;
+        let wrap2 = s[0][1].abs_diff(s[1][1]) > 1;
+        if wrap1 || wrap2 {
+            // Leaving toward +180° when the move goes to index 0, toward −180° when it leaves index 0.
+            let out = |wrap: bool, from: usize, v: f64| {
+                if !wrap {
+                    v
+                } else if from == 0 {
+                    -180.0
+                } else {
+                    180.0
+                }
+            };
+            let exit = (out(wrap1, s[0][0], a.0), out(wrap2, s[0][1], a.1));
+            let entry = (
+                if wrap1 { -exit.0 } else { b.0 },
+                if wrap2 { -exit.1 } else { b.1 },
+            );
+            push_point(&mut piece, exit);
+            pieces.push(core::mem::replace(&mut piece, vec![entry]));
+        }
+        push_point(&mut piece, b);
+    }
+    pieces.push(piece);
+    pieces.retain(|p| p.len() > 1);
+    pieces
+}
+
+/// Appends p to a polyline, replacing the last point when the last two and p are on one axis-parallel line.
+fn push_point(piece: &mut Vec<(f64, f64)>, p: (f64, f64)) {
+    let n = piece.len();
+    if n >= 2 {
+        let (a, b) = (piece[n - 2], piece[n - 1]);
+        let same_line = (a.0 == b.0 && b.0 == p.0) || (a.1 == b.1 && b.1 == p.1);
+        if same_line {
+            piece[n - 1] = p;
+            return;
+        }
+    }
+    if piece.last() != Some(&p) {
+        piece.push(p);
+    }
+}
+
 /// The query's start and goal cells, named.
 fn query_ends(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
     let Some(q) = m.scene.query else { return };
@@ -327,7 +440,11 @@ fn query_ends(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
         );
         pen.circle_px(x, y, 6.0);
         pen.s.fill(c, false);
-        pen.labels.keep_clear(x, y, 6.0);
+        if m.chart_pick.name() == name {
+            pen.circle_px(x, y, 9.5);
+            pen.s.stroke(&Stroke::new(pen.pal.amber_ink, 2.0));
+        }
+        pen.labels.keep_clear(x, y, 9.5);
         let ink = pen.pal.ink;
         pen.label(
             name,

@@ -39,7 +39,23 @@ pub struct MorphReadout {
     pub start: Option<QueryEnd>,
     pub goal: Option<QueryEnd>,
     pub same_component: Option<bool>,
+    /// The shortest path over free cells between start and goal (§3.2.2), or None without a query or a path.
+    pub path: Option<PathReadout>,
     pub playing: bool,
+    /// The arm is walking the path.
+    pub playing_path: bool,
+    /// What the chart's arrow keys move: "q", "start" or "goal".
+    pub chart_pick: &'static str,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PathReadout {
+    /// Breadth-first distance in cells (4-neighbour moves, both seams wrapping): the same as `cspace raster`'s
+    /// `path_moves`.
+    pub moves: usize,
+    /// Moves that cross the θ1 seam and the θ2 seam.
+    pub wraps: [usize; 2],
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -82,11 +98,12 @@ impl MorphModel {
     /// The readout.
     pub fn readout(&self) -> MorphReadout {
         let bits = self.raster().combined();
-        let core = raster::readout(
+        let core = raster::readout_with_path(
             bits,
             self.qo_components(),
             self.free_components(),
             self.scene.query,
+            self.path(),
         );
         let g = self.grid();
         let names = |k: usize| self.scene.obstacles[k].name.clone();
@@ -135,7 +152,13 @@ impl MorphModel {
             start: core.start.map(end),
             goal: core.goal.map(end),
             same_component: core.same_component,
+            path: core
+                .path_moves
+                .zip(core.path_wraps)
+                .map(|(moves, wraps)| PathReadout { moves, wraps }),
             playing: self.playing(),
+            playing_path: self.playing_path(),
+            chart_pick: self.chart_pick.name(),
         }
     }
 

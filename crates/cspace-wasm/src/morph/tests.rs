@@ -113,3 +113,115 @@ fn stop_returns_to_where_play_began() {
         "a grab keeps what Play did"
     );
 }
+
+/// The lab without its clamp: one free component, so start and goal are joined (numbers.md: 244 moves at 1°).
+fn open_lab() -> MorphModel {
+    let mut s = MorphModel::from_preset("lab").unwrap().scene;
+    s.obstacles.retain(|o| o.name != "clamp");
+    MorphModel::new(s)
+}
+
+/// Issue 13.1: the path readout is the core's breadth-first distance, null when the ends are apart.
+#[test]
+fn the_path_joins_start_and_goal_only_when_they_share_a_component() {
+    let lab = lab();
+    assert_eq!(
+        (lab.readout().same_component, lab.readout().path),
+        (Some(false), None)
+    );
+    let m = open_lab();
+    let r = m.readout();
+    let p = r.path.expect("a path without the clamp");
+    assert_eq!(p.moves, 244);
+    assert_eq!(m.path().unwrap().wraps(), p.wraps);
+    let mut two = open_lab();
+    two.set_resolution(2.0).unwrap();
+    assert_eq!(
+        two.readout().path.map(|p| p.moves),
+        Some(122),
+        "57° goes to the cell above, 58°"
+    );
+}
+
+/// Issue 13.1: Play path walks the arm from the start cell to the goal cell through free configurations only (the
+/// arm itself checked at each cell centre it passes, not the raster), and stops there.
+#[test]
+fn play_path_walks_the_arm_through_free_cells_to_the_goal() {
+    let mut m = open_lab();
+    assert!(m.set_playing_path(true));
+    let g = m.grid();
+    let goal = m.path().unwrap().cells.last().copied().unwrap();
+    let mut steps = 0;
+    while m.playing_path() {
+        assert!(m.step_play(1.0 / super::model::PATH_CELLS_PER_S));
+        steps += 1;
+        assert!(steps <= 244, "the walk ends after the path's moves");
+        let (i, j) = g.nearest_cell(m.q);
+        assert!(
+            !m.raster().combined().get(i, j),
+            "q at a free cell after {steps} steps"
+        );
+        assert!(
+            m.contacts(g.point(i, j)).is_empty(),
+            "the arm is free at cell ({i}, {j})"
+        );
+    }
+    assert_eq!(steps, 244);
+    assert_eq!(g.nearest_cell(m.q), (goal[0], goal[1]));
+    assert!(!lab().set_playing_path(true), "no path, nothing to play");
+}
+
+/// Issue 13.1: moving an end on the chart re-searches; moving an obstacle stops a playing path.
+#[test]
+fn moving_an_end_or_a_block_updates_the_path() {
+    use super::model::End;
+    let mut m = open_lab();
+    let before = m.readout().path.unwrap().moves;
+    assert!(m.set_end(End::Goal, T2::from_deg(-90.0, 0.0)));
+    let after = m.readout().path.unwrap().moves;
+    assert_ne!(before, after);
+    assert!(
+        !m.set_end(End::Goal, T2::from_deg(-90.2, 0.3)),
+        "the same cell is no move"
+    );
+    assert!(m.set_playing_path(true));
+    assert!(m.move_obstacle_to(0, v2(0.75, 0.6)));
+    assert!(!m.playing_path(), "the raster changed under the path");
+    let mut free = MorphModel::from_preset("workbench").unwrap();
+    assert!(
+        !free.set_end(End::Start, T2::from_deg(0.0, 0.0)),
+        "a scene without a query has no ends"
+    );
+}
+
+/// Issue 13.1: a path that wraps is drawn as pieces that end and start on opposite glued edges, one more piece than
+/// seam crossings, every point inside the chart.
+#[test]
+fn a_wrapping_path_is_drawn_in_pieces_meeting_the_glued_edges() {
+    use super::paint::path_pieces;
+    use cspace::raster::{BitGrid, PathSearch, TorusGrid};
+    let bits = BitGrid::new(36, 36);
+    let p = PathSearch::new().shortest(&bits, [1, 34], [34, 2]).unwrap();
+    assert_eq!(p.wraps(), [1, 1]);
+    let pieces = path_pieces(TorusGrid::new(36, 36), &p.cells);
+    assert_eq!(pieces.len(), 3);
+    for w in pieces.windows(2) {
+        let (exit, entry) = (w[0][w[0].len() - 1], w[1][0]);
+        let on_edge = |v: f64| v.abs() == 180.0;
+        assert!(
+            on_edge(exit.0) || on_edge(exit.1),
+            "{exit:?} ends on an edge"
+        );
+        assert!((exit.0 == -entry.0 && on_edge(exit.0)) || (exit.1 == -entry.1 && on_edge(exit.1)));
+    }
+    assert!(pieces
+        .iter()
+        .flatten()
+        .all(|&(a, b)| a.abs() <= 180.0 && b.abs() <= 180.0));
+    let lab = open_lab();
+    let n = lab.path().unwrap().wraps();
+    assert_eq!(
+        path_pieces(lab.grid(), &lab.path().unwrap().cells).len(),
+        1 + n[0] + n[1]
+    );
+}

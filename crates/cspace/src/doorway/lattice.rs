@@ -192,13 +192,16 @@ pub fn free_components(room: &Room, r: f64, cell: f64) -> LatticeComponents {
     label(&field, &g, r, &clear)
 }
 
+/// What a lattice's clearances depend on besides the crate: the radius, the bounds and the walls.
+type StaticKey = (f64, [f64; 4], Vec<(Vec2, Vec2)>);
+
 /// [`free_components`] at [`READOUT_CELL`] for the last room and radius asked for. Moving the start or the goal
 /// leaves the lattice as it is; moving the crate recomputes the clearances of the rows near its old and new places
 /// only (no other row can see it), then the labels: a crate drag costs a fraction of a full lattice.
 #[derive(Debug, Clone, Default)]
 pub struct LatticeCache {
     /// Radius, bounds and walls of `clear`, and the crate it was computed with.
-    key: Option<(f64, [f64; 4], Vec<(Vec2, Vec2)>)>,
+    key: Option<StaticKey>,
     crate_: Option<crate::ConvexPolygon>,
     clear: Vec<f64>,
     components: Rc<LatticeComponents>,

@@ -1,12 +1,14 @@
 //! The numbers of a scene's torus raster, computed once for the Morph and for `cspace raster`.
 use alloc::vec::Vec;
 
+use super::path::{PathSearch, TorusPath};
 use super::{BitGrid, Components, TorusGrid};
 use crate::math::{deg, deg_clean, TAU};
 use crate::robot::T2;
 use crate::scene::Query;
 
 /// Where a query configuration lands: the cell whose centre is nearest (scene format: queries are looked up there).
+/// An angle exactly on a cell boundary goes to the cell above it (the larger angle): 57° at 2° per cell is 58°.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct QueryEnd {
@@ -43,6 +45,11 @@ pub struct RasterReadout {
     /// Start and goal free and in one free component (only with a query).
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub same_component: Option<bool>,
+    /// The breadth-first distance from the start cell to the goal cell over free cells (4-neighbour, both seams
+    /// wrapping: the components' graph); None without a query or a path.
+    pub path_moves: Option<usize>,
+    /// How many moves of that path cross the θ1 seam and the θ2 seam.
+    pub path_wraps: Option<[usize; 2]>,
 }
 
 /// The end of a query: its nearest cell and that cell's free component.
@@ -79,12 +86,44 @@ pub fn full_row_bands_deg(bits: &BitGrid) -> Vec<[f64; 2]> {
     bands
 }
 
-/// The readout of a raster `bits` whose occupied and free components are `qo` and `free`.
+/// The readout of a raster `bits` whose occupied and free components are `qo` and `free`, with the query's
+/// shortest path searched here.
 pub fn readout(
     bits: &BitGrid,
     qo: &Components,
     free: &Components,
     query: Option<Query>,
+) -> RasterReadout {
+    let path = query_path(bits, free, query, &mut PathSearch::new());
+    readout_with_path(bits, qo, free, query, path.as_ref())
+}
+
+/// The shortest path between the query's cells (None without a query or when they are apart).
+pub fn query_path(
+    bits: &BitGrid,
+    free: &Components,
+    query: Option<Query>,
+    search: &mut PathSearch,
+) -> Option<TorusPath> {
+    let grid = TorusGrid::new(bits.n1(), bits.n2());
+    let q = query?;
+    let (s, g) = (
+        query_end(grid, free, q.start),
+        query_end(grid, free, q.goal),
+    );
+    let together = s.component.is_some() && s.component == g.component;
+    together
+        .then(|| search.shortest(bits, s.cell, g.cell))
+        .flatten()
+}
+
+/// [`readout`] with the query's path already searched (by [`query_path`] on the same raster).
+pub fn readout_with_path(
+    bits: &BitGrid,
+    qo: &Components,
+    free: &Components,
+    query: Option<Query>,
+    path: Option<&TorusPath>,
 ) -> RasterReadout {
     let grid = TorusGrid::new(bits.n1(), bits.n2());
     let ends = query.map(|q| {
@@ -106,5 +145,7 @@ pub fn readout(
         start: ends.map(|e| e.0),
         goal: ends.map(|e| e.1),
         same_component: ends.map(|(s, g)| s.component.is_some() && s.component == g.component),
+        path_moves: path.map(TorusPath::moves),
+        path_wraps: path.map(TorusPath::wraps),
     }
 }
