@@ -11,8 +11,11 @@ export function fmt(x, digits = 2) {
   return (/^-0(\.0+)?$/.test(s) ? s.slice(1) : s).replace('-', '−');
 }
 
-/** An integer count with thousands separators. */
-export const count = (n) => Number(n).toLocaleString('en');
+/** An integer with thousands separators and a true minus sign: "9,004", "−6". */
+export function count(n) {
+  const s = Math.abs(Number(n)).toLocaleString('en');
+  return Number(n) < 0 ? `−${s}` : s;
+}
 
 /** "1 cell", "2,015 cells". */
 export const plural = (n, one, many = `${one}s`) => `${count(n)}${NBSP}${n === 1 ? one : many}`;

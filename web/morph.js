@@ -149,6 +149,7 @@ export class CspaceMorph extends CspaceElement {
     setText(this.playPath, r.playingPath ? 'Stop path' : 'Play path');
     this.playPath.setAttribute('aria-pressed', String(r.playingPath));
     this.playPath.disabled = !r.path;
+    this.playPath.hidden = !r.start;
     this.ws.style.cursor = r.hoveredObstacle ? 'grab' : '';
     this.thick.value = String(r.thickness);
     setText(this.thickOut, `${fmt(r.thickness * 100, 1)} cm`);
@@ -171,6 +172,14 @@ export class CspaceMorph extends CspaceElement {
     ];
   }
 
+  /** The full vertical bands in words: where link 1 alone collides, on the raster and (thin links) exactly. */
+  static bandSentence(r) {
+    const bands = r.fullRowBandsDeg.map(([a, b], k) => `${deg(a)} to ${deg(b)} (${deg(r.fullRowBandWidthsDeg[k])} of columns)`);
+    const exact = r.link1Bands.map((b) => `${deg(b.widthDeg, 2)} for the ${b.obstacle}`);
+    const then = exact.length ? `; exactly, the thin first link meets it over ${exact.join(', ')}` : '';
+    return `Full vertical bands, where link 1 collides whatever θ2 is: θ1 from ${bands.join(' and ')}${then}.`;
+  }
+
   /** The path in words: its length in moves and where it crosses the glued edges. */
   static pathSentence({ moves, wraps }) {
     const times = (n) => (n === 1 ? 'once' : n === 2 ? 'twice' : `${n} times`);
@@ -187,6 +196,7 @@ export class CspaceMorph extends CspaceElement {
       : 'it touches no edge of the chart';
     lines.push([`C-obstacle: ${plural(r.occupied, 'cell')} of ${plural(r.cells, 'cell')} (${pct(r.percent, 2)}) in ${plural(r.qoComponents, 'piece')}; ${seam}.`]);
     lines.push([`Free space: ${plural(r.freeComponents, 'component')} on the torus.`]);
+    if (r.fullRowBandsDeg.length) lines.push([CspaceMorph.bandSentence(r)]);
     const where = `Arm at (${deg(r.q[0])}, ${deg(r.q[1])}), elbow ${r.elbowUp ? 'up' : 'down'}`;
     if (r.collides) {
       const contact = r.contacts.map((c) => `link ${c.link} meets ${c.obstacle}`).join(', ');

@@ -11,10 +11,15 @@
 // Attributes: for (widget id), key (readout path), state (JSON, the permalink's format), tolerance ("5%" or an
 // absolute number; default 2 %), choices ("yes|no": a truthy value is the first choice), vary (JSON property → list
 // of values: the value becomes whether `key` changes across them), embed (check on a copy of the widget shown in
-// the exercise instead of scrolling to the original), unit (printed after numbers).
+// the exercise instead of scrolling to the original), unit (printed after numbers), slide (the name of the
+// obstacle whose centre `state` sets: the check slides it there in view, and a reader who drags it there, to
+// within 2 cm, is checked on release).
 // Events: `check` with detail {guess, value, correct, shown}. Property: `result` (that detail, or null).
 import { bringIntoView, jsonAttr, readPath, setState, widgetFor } from './claims.js';
-import { fmt } from './format.js';
+import { count, fmt } from './format.js';
+
+/** A readout number as the prose writes it: whole counts grouped by thousands (9,004), others to `digits`. */
+const written = (v, digits) => (digits === 0 && Number.isInteger(v) ? count(v) : fmt(v, digits));
 
 const uid = () => Math.random().toString(36).slice(2, 8);
 
@@ -55,6 +60,10 @@ export class CspacePredict extends HTMLElement {
     this.checkBtn = el('button', { type: 'button', class: 'cs-predict-check', text: 'Check', disabled: true });
     this.hintBtn = el('button', { type: 'button', class: 'cs-predict-hint', text: 'Hint', hidden: !this.hint });
     this.showBtn = el('button', { type: 'button', class: 'cs-predict-show', text: 'Show me without guessing' });
+    if (this.slideName) {
+      this.checkBtn.textContent = 'Slide it there and check';
+      this.watchDrags();
+    }
     this.verdict = el('p', { class: 'cs-predict-verdict', 'aria-live': 'polite' });
     this.stage = el('div', { class: 'cs-predict-stage' });
     this.prepend(el('div', { class: 'cs-predict-ask' }, field, this.checkBtn, this.hintBtn, this.showBtn));
@@ -79,6 +88,56 @@ export class CspacePredict extends HTMLElement {
     return c ? c.split('|').map((s) => s.trim()).filter(Boolean) : null;
   }
 
+  /** The obstacle `slide` names, or null. */
+  get slideName() {
+    return this.getAttribute('slide')?.trim() || null;
+  }
+
+  /** Where the state puts the sliding obstacle ([x, y]), or null. */
+  slideTarget() {
+    const to = jsonAttr(this, 'state').centres?.[this.slideName];
+    return Array.isArray(to) && to.length === 2 ? to : null;
+  }
+
+  /** A drag that ends with the sliding obstacle within 2 cm of its target checks the prediction (once one is
+   * typed), as the button would. */
+  async watchDrags() {
+    let w;
+    try {
+      w = await widgetFor(this.getAttribute('for'));
+    } catch {
+      return;
+    }
+    w.addEventListener('readout', (e) => {
+      const to = this.slideTarget();
+      const c = e.detail.obstacles?.find((o) => o.name === this.slideName)?.centre;
+      if (!to || !c || w._drag || this._checking || this.guess() == null) return;
+      if (Math.hypot(c[0] - to[0], c[1] - to[1]) <= 0.02 && !(this._result && this._result.guess === this.guess())) this.check();
+    });
+  }
+
+  /** Slides the obstacle from where it is to its target, the widget computing every frame (instant when motion is
+   * reduced); the exact state follows. */
+  async slide(w) {
+    const to = this.slideTarget();
+    const from = w.readout?.obstacles?.find((o) => o.name === this.slideName)?.centre;
+    const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
+    if (!to || !from || reduced) return;
+    bringIntoView(w);
+    const ms = 700;
+    const t0 = performance.now();
+    await new Promise((done) => {
+      const frame = (now) => {
+        const t = Math.min(1, (now - t0) / ms);
+        const e = t * t * (3 - 2 * t);
+        setState(w, { centres: { [this.slideName]: [from[0] + (to[0] - from[0]) * e, from[1] + (to[1] - from[1]) * e] } });
+        if (t < 1) requestAnimationFrame(frame);
+        else done();
+      };
+      requestAnimationFrame(frame);
+    });
+  }
+
   /** The reader's prediction: a number, a choice, or null when none is given yet. */
   guess() {
     if (this.radios) return this.radios.find((r) => r.checked)?.value ?? null;
@@ -95,8 +154,10 @@ export class CspacePredict extends HTMLElement {
   async check({ shown = false } = {}) {
     const guess = shown ? null : this.guess();
     if (!shown && guess == null) return null;
+    this._checking = true;
     try {
       const w = await this.widget();
+      if (this.slideName) await this.slide(w);
       const value = this.measure(w);
       const answer = this.choices ? this.choices[value ? 0 : 1] : value;
       const correct = guess == null ? null : this.choices ? guess === answer : this.close(guess, value);
@@ -105,6 +166,8 @@ export class CspacePredict extends HTMLElement {
     } catch (e) {
       this.verdict.textContent = `This exercise cannot check: ${e.message}.`;
       return null;
+    } finally {
+      this._checking = false;
     }
   }
 
@@ -159,7 +222,7 @@ export class CspacePredict extends HTMLElement {
   reveal(w, result) {
     const digits = Number(this.getAttribute('digits') ?? 3);
     const unit = this.getAttribute('unit') ? ` ${this.getAttribute('unit')}` : '';
-    const say = (v) => (typeof v === 'number' ? `${fmt(v, Number.isInteger(v) ? 0 : digits)}${unit}` : String(v));
+    const say = (v) => (typeof v === 'number' ? `${written(v, Number.isInteger(v) ? 0 : digits)}${unit}` : String(v));
     const { guess, answer, correct } = result;
     let text = `The widget's answer: ${say(answer)}.`;
     if (guess != null) {
@@ -174,7 +237,7 @@ export class CspacePredict extends HTMLElement {
     if (this.solution) {
       for (const o of this.solution.querySelectorAll('output[data-key]')) {
         const v = readPath(w.readout, o.dataset.key);
-        o.textContent = typeof v === 'number' ? fmt(v, Number(o.dataset.digits ?? digits)) : String(v ?? '—');
+        o.textContent = typeof v === 'number' ? written(v, Number(o.dataset.digits ?? digits)) : String(v ?? '—');
       }
       this.solution.hidden = false;
     }

@@ -15,7 +15,7 @@ export async function launch() {
 export function serve(dir, { csp = false } = {}) {
   return new Promise((resolve, reject) => {
     const args = ['scripts/serve.mjs', dir, '--port', '0'];
-    if (csp) args.push('--csp');
+    args.push(csp ? '--csp' : '--no-csp');
     const p = spawn(process.execPath, args, { stdio: ['ignore', 'pipe', 'inherit'] });
     p.stdout.on('data', (d) => {
       const m = /http:\/\/127\.0\.0\.1:(\d+)\//.exec(String(d));

@@ -336,3 +336,42 @@ test('the torus path: drawn when start and goal share a component, played, and r
   eq(problems, [], 'console problems');
   await page.close();
 });
+
+test('Exercise 3: predict the band, then slide the square there (or drag it): the reveal is computed live and equals the native raster', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const ex = '#exercise-3';
+  await page.locator(ex).scrollIntoViewIfNeeded();
+  await page.fill(`${ex} .cs-predict-guess`, '13.4');
+  await page.click(`${ex} .cs-predict-check`);
+  await page.waitForFunction((s) => document.querySelector(s).result, ex, { timeout: 5000 });
+  const result = await page.$eval(ex, (e) => e.result);
+  const r = await readout(page, '#morph-micro');
+  const native = nativeRaster(await page.$eval('#morph-micro', (e) => e.scene));
+  close(r.obstacles[0].centre[0], 0.95, 1e-9, 'the square slid to x = 0.95');
+  close(r.obstacles[0].centre[1], 0, 1e-9, 'and y = 0');
+  eq([r.occupied, r.fullRowBandsDeg, r.rowCounts], [native.occupied, native.full_row_bands_deg, native.row_counts], 'the raster equals the native one');
+  eq(native.full_row_bands_deg, [[-6, 6]], 'one full band, θ1 from −6° to 6°');
+  eq(result.value, 13, 'the raster band is 13° of columns');
+  eq(result.correct, true, '13.4 is within a degree');
+  close(r.link1Bands[0].widthDeg, 2 * Math.atan(0.1 / 0.85) * 180 / Math.PI, 1e-9, 'the exact width is 2 atan(0.1/0.85)');
+  close(native.link1_bands[0].width_deg, r.link1Bands[0].widthDeg, 1e-12, 'the command prints the same exact band');
+  const solution = await page.$eval(`${ex} [slot="solution"]`, (e) => ({ hidden: e.hidden, text: e.textContent.replace(/\s+/g, ' ').replace(/\u00a0/g, ' ') }));
+  eq(solution.hidden, false, 'the solution is shown');
+  for (const want of ['13.42°', `${native.occupied.toLocaleString('en-US')} of the`, 'θ1 = −6° to 6°']) {
+    assert(solution.text.includes(want), `the solution says ${want}: ${solution.text}`);
+  }
+  // A reader who drags the square there instead is checked on release.
+  await page.click('#morph-micro .cs-reset');
+  await page.fill(`${ex} .cs-predict-guess`, '20');
+  const ws = await page.locator('#morph-micro .cs-ws').boundingBox();
+  const [ax, ay] = await page.$eval('#morph-micro', (e) => e.worldToScreen(1.5, 0));
+  const [bx, by] = await page.$eval('#morph-micro', (e) => e.worldToScreen(0.95, 0));
+  await page.mouse.move(ws.x + ax, ws.y + ay);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(ws.x + ax + ((bx - ax) * k) / 10, ws.y + ay + ((by - ay) * k) / 10);
+  await page.mouse.up();
+  await page.waitForFunction((s) => document.querySelector(s).result?.guess === 20, ex, { timeout: 5000 });
+  eq(await page.$eval(ex, (e) => [e.result.value, e.result.correct]), [13, false], 'the drag checked the new prediction: 20 is wrong');
+  eq(problems, [], 'console problems');
+  await page.close();
+});

@@ -1,7 +1,7 @@
 // The number words every widget prints (issue 18, defect 10): node --test tests/js
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { fmt, plural, pct, metres, deg, pair } from '../../web/format.js';
+import { count, fmt, plural, pct, metres, deg, pair } from '../../web/format.js';
 
 test('the minus sign, and never minus zero', () => {
   assert.equal(fmt(-1, 3), '−1.000');
@@ -18,6 +18,9 @@ test('plurals agree with their count', () => {
   assert.equal(plural(1, 'occupied cell'), '1\u00a0occupied cell');
   assert.equal(plural(2015, 'cell'), '2,015\u00a0cells');
   assert.equal(plural(0, 'component'), '0\u00a0components');
+  assert.equal(count(9004), '9,004');
+  assert.equal(count(-6), '−6', 'a count keeps the true minus sign');
+  assert.equal(count(-12345), '−12,345');
 });
 
 test('a small positive share is never printed as zero, and the sign stays with its number', () => {

@@ -76,13 +76,19 @@ pub fn raster_readout(scene: &Scene, thicken: f64, engine: Engine) -> Value {
     let (mut qo, mut free) = (Components::new(), Components::new());
     qo.compute(bits, true, true, true);
     free.compute(bits, false, true, true);
-    serde_json::to_value(cspace::raster::readout::readout(
+    let mut v = serde_json::to_value(cspace::raster::readout::readout(
         bits,
         &qo,
         &free,
         scene.query,
     ))
-    .unwrap_or_default()
+    .unwrap_or_default();
+    let bands: Vec<Value> = cspace::raster::link1_bands(scene)
+        .iter()
+        .map(|b| json!({ "obstacle": b.obstacle, "deg": b.deg, "width_deg": b.width_deg }))
+        .collect();
+    v["link1_bands"] = Value::Array(bands);
+    v
 }
 
 pub fn raster(a: &Args) -> Result<Value, String> {

@@ -107,7 +107,7 @@ pub fn legend(m: &MorphModel) -> Vec<Key> {
     }
     if m.path().is_some() {
         keys.push(key(
-            "--cs-path",
+            "--cs-ink",
             Mark::Line,
             "a shortest path over free cells from start to goal (an arrowhead where it leaves by a glued edge)",
         ));
@@ -334,7 +334,8 @@ fn torus_path(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
     let Some(path) = m.path() else { return };
     let g = m.grid();
     let pieces = path_pieces(g, &path.cells);
-    let (c, halo) = (pen.pal.path, pen.pal.bg);
+    // Ink, not the doorway's violet: on the chart the path must stand apart from the arm's blue for every reader.
+    let (c, halo) = (pen.pal.ink, pen.pal.bg);
     for piece in &pieces {
         let px: Vec<(f64, f64)> = piece.iter().map(|&(a, b)| ch.to_screen(a, b)).collect();
         pen.trace_px(&px, false);

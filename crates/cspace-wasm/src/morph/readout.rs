@@ -21,8 +21,12 @@ pub struct MorphReadout {
     pub free_components: usize,
     pub touches_seam: bool,
     pub row_counts: Vec<usize>,
-    /// The θ1 bands link 1 fills, [first, last] in degrees.
+    /// The θ1 bands link 1 fills on the raster, [first, last] cell centres in degrees.
     pub full_row_bands_deg: Vec<[f64; 2]>,
+    /// The same bands as widths in degrees (cells × degrees per cell).
+    pub full_row_band_widths_deg: Vec<f64>,
+    /// The exact band of each obstacle the first link reaches, for thin links (empty when the links have a radius).
+    pub link1_bands: Vec<Link1BandReadout>,
     /// Current configuration in degrees.
     pub q: [f64; 2],
     pub tip: [f64; 2],
@@ -56,6 +60,15 @@ pub struct PathReadout {
     pub moves: usize,
     /// Moves that cross the θ1 seam and the θ2 seam.
     pub wraps: [usize; 2],
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Link1BandReadout {
+    pub obstacle: String,
+    /// [from, to] in degrees.
+    pub deg: [f64; 2],
+    pub width_deg: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -129,7 +142,20 @@ impl MorphModel {
             free_components: core.free_components,
             touches_seam: core.touches_seam,
             row_counts: core.row_counts,
+            full_row_band_widths_deg: core
+                .full_row_bands_deg
+                .iter()
+                .map(|b| b[1] - b[0] + 360.0 / g.n1 as f64)
+                .collect(),
             full_row_bands_deg: core.full_row_bands_deg,
+            link1_bands: cspace::raster::link1_bands(&self.scene)
+                .into_iter()
+                .map(|b| Link1BandReadout {
+                    obstacle: b.obstacle,
+                    deg: b.deg,
+                    width_deg: b.width_deg,
+                })
+                .collect(),
             q: degrees(self.q),
             tip: [tip.x, tip.y],
             elbow_up: self.elbow_up,
