@@ -345,6 +345,10 @@ export class CspaceElement extends HTMLElement {
     this._resetBtn = h('button', { type: 'button', class: 'cs-reset', text: 'Reset',
       title: 'Back to the state this figure was written with (and off the page address).' });
     this.listen(this._resetBtn, 'click', () => this.reset());
+    this._svgBtn = h('button', { type: 'button', class: 'cs-save-svg', text: 'Save SVG',
+      title: 'The figure as vectors, for print and PDF (Save PNG keeps the screen image).' });
+    this.listen(this._svgBtn, 'click', () => this.saveSvg());
+    controls.querySelector('.cs-save')?.after(this._svgBtn) ?? controls.append(this._svgBtn);
     controls.append(this._resetBtn);
   }
 
@@ -674,10 +678,39 @@ export class CspaceElement extends HTMLElement {
   }
 
   /** Saves a canvas as a PNG download. */
-  static savePng(canvas, name) {
+  /** The file name figures are saved under, without the extension. */
+  get figureName() {
+    return this.id || this.localName;
+  }
+
+  /** Save PNG: every canvas of the widget side by side in one image, at the screen's resolution. */
+  savePng() {
+    const gap = Math.round(16 * (window.devicePixelRatio || 1));
+    const cs = this.canvases;
+    const out = h('canvas', { width: cs.reduce((w, c) => w + c.width, 0) + gap * (cs.length - 1), height: Math.max(...cs.map((c) => c.height)) });
+    const ctx = out.getContext('2d');
+    let x = 0;
+    for (const c of cs) {
+      ctx.drawImage(c, x, 0);
+      x += c.width + gap;
+    }
+    CspaceElement.download(out.toDataURL('image/png'), `${this.figureName}.png`);
+  }
+
+  /** Save SVG: the same panels as vectors, drawn by the same painters (for print and PDF). */
+  saveSvg() {
+    this.guard(() => {
+      const svg = this._handle.figure(this.canvases.length);
+      const url = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
+      CspaceElement.download(url, `${this.figureName}.svg`);
+      setTimeout(() => URL.revokeObjectURL(url), 1000);
+    });
+  }
+
+  static download(href, name) {
     const a = document.createElement('a');
     a.download = name;
-    a.href = canvas.toDataURL('image/png');
+    a.href = href;
     a.click();
   }
 }

@@ -87,7 +87,7 @@ export class DiscDoorway extends CspaceElement {
     }
     this.listen(this.slider, 'input', () => this.setRadiusFromControl(this.slider.value));
     this.listen(this.number, 'change', () => this.setRadiusFromControl(this.number.value));
-    this.listen(this.savePngBtn, 'click', () => CspaceElement.savePng(this.canvas, 'doorway.png'));
+    this.listen(this.savePngBtn, 'click', () => this.savePng());
   }
 
   renderReadout(r) {

@@ -91,10 +91,7 @@ export class JacobianLens extends CspaceElement {
         this.act((m) => m.act('qdot', [a, b]));
       });
     }
-    this.listen(this.savePngBtn, 'click', () => {
-      CspaceElement.savePng(this.ws, 'jacobian-lens.png');
-      CspaceElement.savePng(this.chart, 'jacobian-lens-torus.png');
-    });
+    this.listen(this.savePngBtn, 'click', () => this.savePng());
   }
 
   /** What each canvas shows now, for screen readers. */

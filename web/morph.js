@@ -99,10 +99,7 @@ export class CspaceMorph extends CspaceElement {
     this.wireAngleSliders((a, b) => this.act((m) => m.set('q', `[${a}, ${b}]`)));
     this.listen(this.play, 'click', () => this.setPlaying(!this._readout?.playing));
     this.listen(this.playPath, 'click', () => this.setPathPlaying(!this._readout?.playingPath));
-    this.listen(this.savePngBtn, 'click', () => {
-      CspaceElement.savePng(this.ws, 'workspace.png');
-      CspaceElement.savePng(this.chart, 'torus.png');
-    });
+    this.listen(this.savePngBtn, 'click', () => this.savePng());
   }
 
   /** Play slides the first block around a loop while the arm turns; Stop puts both back. */

@@ -153,10 +153,12 @@ export class MinkowskiStudio extends CspaceElement {
     this.listen(this.yaw, 'input', () => this.act((m) => m.act('yaw', [Number(this.yaw.value)])));
     this.listen(this.qaBtn, 'click', () => this.setAttribute('at', 'qa'));
     this.listen(this.qbBtn, 'click', () => this.setAttribute('at', 'qb'));
-    this.listen(this.saveBtn, 'click', () => {
-      CspaceElement.savePng(this.plane, `minkowski-${this._readout?.mode}-plane.png`);
-      CspaceElement.savePng(this.aux, `minkowski-${this._readout?.mode}-view.png`);
-    });
+    this.listen(this.saveBtn, 'click', () => this.savePng());
+  }
+
+  /** Saved figures are named by the mode shown: minkowski-star.png, minkowski-gjk.svg, … */
+  get figureName() {
+    return `minkowski-${this._readout?.mode ?? 'star'}`;
   }
 
   setPlaying(on) {

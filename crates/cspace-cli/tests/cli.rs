@@ -217,3 +217,145 @@ fn bad_input_is_one_line_and_status_two() {
     assert_eq!(code, 0);
     assert!(out.contains("cspace raster") && out.contains("cspace doorway"));
 }
+
+/// Tags of an XML document balance (start, end, self-closing), attribute quotes close, and nothing but one root
+/// element: enough to know a browser's SVG parser will take it (the e2e test also renders it).
+fn well_formed(doc: &str) -> Result<usize, String> {
+    let mut stack: Vec<String> = Vec::new();
+    let mut elements = 0;
+    let mut rest = doc.trim();
+    while let Some(open) = rest.find('<') {
+        if !rest[..open].trim().is_empty() && stack.is_empty() {
+            return Err(format!(
+                "text outside the root: {:?}",
+                &rest[..open.min(40)]
+            ));
+        }
+        let close = rest[open..].find('>').ok_or("a tag never closes")? + open;
+        let tag = &rest[open + 1..close];
+        if tag.matches('"').count() % 2 == 1 {
+            return Err(format!("unbalanced quotes in <{tag}>"));
+        }
+        if let Some(name) = tag.strip_prefix('/') {
+            let top = stack
+                .pop()
+                .ok_or_else(|| format!("</{name}> closes nothing"))?;
+            if top != name {
+                return Err(format!("</{name}> closes <{top}>"));
+            }
+        } else {
+            elements += 1;
+            let name = tag
+                .split_whitespace()
+                .next()
+                .unwrap_or("")
+                .trim_end_matches('/')
+                .to_string();
+            if !tag.ends_with('/') {
+                stack.push(name);
+            }
+        }
+        rest = &rest[close + 1..];
+        if stack.is_empty() && !rest.trim().is_empty() {
+            return Err("more than one root element".into());
+        }
+    }
+    if stack.is_empty() {
+        Ok(elements)
+    } else {
+        Err(format!("unclosed <{}>", stack.join("> <")))
+    }
+}
+
+/// Issue 15.3: `cspace figure` paints a widget's panels with the widgets' own painters into one SVG file.
+#[test]
+fn figure_writes_each_widget_as_one_well_formed_svg() {
+    let dir = std::env::temp_dir();
+    for (preset, widget, panels) in [
+        ("lab", "morph", 2),
+        ("micro", "morph", 2),
+        ("star", "studio", 2),
+        ("contacts_f7", "studio", 2),
+        ("doorway", "doorway", 1),
+        ("jacobian", "lens", 2),
+    ] {
+        let out = dir.join(format!("cspace-figure-{preset}-{}.svg", std::process::id()));
+        let v = json(&["figure", "--preset", preset, "--out", out.to_str().unwrap()]);
+        assert_eq!(
+            (v["widget"].as_str(), v["panels"].as_u64()),
+            (Some(widget), Some(panels)),
+            "{preset}"
+        );
+        let svg = std::fs::read_to_string(&out).unwrap();
+        let _ = std::fs::remove_file(&out);
+        assert!(
+            svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""),
+            "{preset}"
+        );
+        let n = well_formed(&svg).unwrap_or_else(|e| panic!("{preset}: {e}"));
+        assert!(n > 50, "{preset}: {n} elements is too few for a figure");
+        assert!(
+            svg.matches("<g transform=\"translate(").count() >= panels as usize,
+            "{preset}: one group per panel"
+        );
+        assert!(svg.contains("<text"), "{preset}: labels are text");
+    }
+    let lab = std::fs::read_to_string({
+        let out = dir.join(format!("cspace-figure-lab2-{}.svg", std::process::id()));
+        json(&[
+            "figure",
+            "--preset",
+            "lab",
+            "--out",
+            out.to_str().unwrap(),
+            "--size",
+            "300",
+        ]);
+        out
+    })
+    .unwrap();
+    assert!(
+        lab.contains("width=\"616\""),
+        "two 300 px panels 16 px apart"
+    );
+    assert!(
+        lab.contains("data:image/png;base64,"),
+        "the raster is embedded as an image"
+    );
+}
+
+#[test]
+fn figure_refuses_what_it_cannot_write() {
+    for (args, says) in [
+        (
+            vec!["figure", "--preset", "lab"],
+            "--out FILE.svg is required",
+        ),
+        (
+            vec!["figure", "--preset", "lab", "--out", "x.png"],
+            "ending in .svg",
+        ),
+        (
+            vec![
+                "figure", "--preset", "star", "--widget", "morph", "--out", "x.svg",
+            ],
+            "the morph widget opens micro, workbench, lab",
+        ),
+        (
+            vec!["figure", "--widget", "torus", "--out", "x.svg"],
+            "use morph, studio, doorway or lens",
+        ),
+        (
+            vec!["figure", "--out", "/nonexistent-dir/x.svg"],
+            "cannot write it",
+        ),
+        (vec!["figure", "--out", "x.svg", "--size", "5"], "size"),
+    ] {
+        let (code, out, err) = run(&args);
+        assert_eq!((code, out.as_str()), (2, ""), "{args:?}");
+        assert!(
+            err.contains(says) && err.lines().count() == 1,
+            "{args:?}: {err}"
+        );
+    }
+}

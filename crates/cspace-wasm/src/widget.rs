@@ -10,6 +10,7 @@
 //! | `readout()` | the widget's numbers as a plain object, camelCase keys; a missing value is `null` |
 //! | `resize(sizes, dpr)` | `[w0, h0, w1, h1, …]` CSS pixels of every canvas, and the device pixel ratio |
 //! | `paintCanvas(k, ctx)` | paints canvas k through its 2-D context (painters never build a readout) |
+//! | `svg(k)`, `figure(n)` | canvas k, or the first n side by side, as SVG from the same painters (print, Save SVG) |
 //! | `hit(k, x, y)` | whether something draggable is under the point (a touch there drags; elsewhere it scrolls) |
 //! | `pointerDown(k, x, y)` | what the pointer grabbed (`"none"` when nothing: the page may scroll then) |
 //! | `pointerMove(k, x, y)` | a drag step or a hover; `true` when the widget must repaint; a refused edit throws |
@@ -192,6 +193,18 @@ pub fn cycle(key: &str, k: usize, count: usize) -> Option<usize> {
 #[macro_export]
 macro_rules! export_widget {
     ($t:ty) => {
+        impl $t {
+            /// Canvas k painted into an SVG surface: the document and its size in CSS pixels.
+            fn svg_panel(&mut self, k: usize) -> (String, f64, f64) {
+                let look = core::mem::take(&mut self.look);
+                let mut s = $crate::draw::svg::SvgSurface::new();
+                $crate::widget::Widget::paint(self, k, &mut s, &look);
+                self.look = look;
+                let (w, h) = s.size();
+                (s.finish(), w, h)
+            }
+        }
+
         #[wasm_bindgen::prelude::wasm_bindgen]
         impl $t {
             /// The readout as a plain object (camelCase keys; missing values are null).
@@ -226,6 +239,16 @@ macro_rules! export_widget {
                 look.offscreen[k] = off;
                 self.look = look;
                 done
+            }
+            /// Canvas k as an SVG document, painted by the same painter as the canvas (print figures).
+            pub fn svg(&mut self, k: usize) -> String {
+                self.svg_panel(k).0
+            }
+            /// The first `canvases` canvases side by side as one SVG document (Save SVG, `cspace figure`).
+            pub fn figure(&mut self, canvases: usize) -> String {
+                let panels: Vec<(String, f64, f64)> =
+                    (0..canvases).map(|k| self.svg_panel(k)).collect();
+                $crate::draw::svg::SvgSurface::side_by_side(&panels, 16.0)
             }
             /// Whether something draggable lies under (x, y) on canvas k (nothing changes).
             pub fn hit(&self, k: usize, x: f64, y: f64) -> bool {

@@ -57,6 +57,27 @@ impl SvgSurface {
             h = self.h
         )
     }
+    /// The frame's size in CSS pixels (after [`Surface::begin_frame`]).
+    pub fn size(&self) -> (f64, f64) {
+        (self.w, self.h)
+    }
+    /// Panels (whole documents from [`SvgSurface::finish`], with their widths) side by side, `gap` apart, as one
+    /// document: a widget's figure for print.
+    pub fn side_by_side(panels: &[(String, f64, f64)], gap: f64) -> String {
+        let mut x = 0.0;
+        let mut h = 0.0f64;
+        let mut body = String::new();
+        for (svg, w, ph) in panels {
+            body.push_str(&SvgSurface::group(svg, x));
+            x += w + gap;
+            h = h.max(*ph);
+        }
+        let w = (x - gap).max(0.0);
+        format!(
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" \
+             font-family=\"system-ui, -apple-system, 'Segoe UI', sans-serif\">{body}</svg>\n"
+        )
+    }
     /// The document of an image at an x offset, for combining several panels side by side.
     pub fn group(svg: &str, dx: f64) -> String {
         let inner = svg.split_once('>').map(|x| x.1).unwrap_or("");

@@ -124,7 +124,7 @@ mod tests {
         let back = ConvexPolygon::try_rect(-0.9, -0.1, -0.7, 0.1).unwrap();
         let [a, b] = link1_band(&back, 1.0).unwrap();
         assert!(
-            a >= -crate::math::PI && a < crate::math::PI && b > a && b - a < 0.3,
+            (-crate::math::PI..crate::math::PI).contains(&a) && b > a && b - a < 0.3,
             "{a} {b}"
         );
     }

@@ -1,0 +1,91 @@
+// Print figures (issue 15.3): each widget's SVG, painted by the same painters as its canvases, parses and looks like
+// the canvas it stands for; Save PNG is one image of every panel; Save SVG downloads the combined figure.
+import { assert, eq, openPage } from './common.mjs';
+
+export const tests = [];
+const test = (name, fn) => tests.push({ name, fn });
+
+/** In the page: canvas k of widget `id` against its SVG rendered at the same size, as the share of pixels within
+ * 48 of each other per channel and the mean difference. Both go through the same rasterizer, so they agree almost
+ * to the pixel (99.9 %, mean ≤ 0.1 here); an SVG that lost only its labels scores 99.7 % and 0.46, and fails. */
+function compare({ id, k }) {
+  const e = document.getElementById(id);
+  const canvas = e.canvases[k];
+  const svg = e._handle.svg(k);
+  const parsed = new DOMParser().parseFromString(svg, 'image/svg+xml');
+  if (parsed.querySelector('parsererror')) return { error: parsed.querySelector('parsererror').textContent };
+  return new Promise((resolve) => {
+    const img = new Image();
+    img.onload = () => {
+      const off = document.createElement('canvas');
+      off.width = canvas.width;
+      off.height = canvas.height;
+      const ctx = off.getContext('2d');
+      ctx.drawImage(img, 0, 0, canvas.width, canvas.height);
+      const a = ctx.getImageData(0, 0, off.width, off.height).data;
+      const b = canvas.getContext('2d').getImageData(0, 0, off.width, off.height).data;
+      let near = 0;
+      let sum = 0;
+      for (let i = 0; i < a.length; i += 4) {
+        const d = Math.max(Math.abs(a[i] - b[i]), Math.abs(a[i + 1] - b[i + 1]), Math.abs(a[i + 2] - b[i + 2]));
+        sum += d;
+        if (d <= 48) near++;
+      }
+      resolve({ near: near / (a.length / 4), mean: sum / (a.length / 4), elements: parsed.documentElement.querySelectorAll('*').length });
+    };
+    img.onerror = () => resolve({ error: 'the SVG did not load as an image' });
+    img.src = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
+  });
+}
+
+test('every panel of every widget as SVG parses and matches its canvas to within a small pixel difference', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  for (const [id, n] of [['morph-lab', 2], ['morph-micro', 2], ['studio', 2], ['studio-f7', 2], ['doorway', 1], ['lens', 2]]) {
+    for (let k = 0; k < n; k++) {
+      const r = await page.evaluate(compare, { id, k });
+      console.log(`    ${id} panel ${k}: ${r.error ?? `${(100 * r.near).toFixed(1)} % of pixels within 48, mean difference ${r.mean.toFixed(1)}, ${r.elements} elements`}`);
+      assert(!r.error, `${id} ${k}: ${r.error}`);
+      assert(r.near >= 0.998 && r.mean <= 0.3, `${id} panel ${k} differs: ${(100 * r.near).toFixed(1)} % near, mean ${r.mean.toFixed(1)}`);
+    }
+  }
+  eq(problems, [], 'console problems');
+  await page.close();
+});
+
+test('Save PNG is one image of every panel, and Save SVG downloads the combined figure', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  await page.locator('#morph-lab').scrollIntoViewIfNeeded();
+  const [png] = await Promise.all([page.waitForEvent('download'), page.click('#morph-lab .cs-save')]);
+  eq(png.suggestedFilename(), 'morph-lab.png', 'one PNG');
+  const size = await page.evaluate(async (u) => {
+    const img = new Image();
+    img.src = u;
+    await img.decode();
+    return [img.width, img.height];
+  }, png.url());
+  const widths = await page.$eval('#morph-lab', (e) => e.canvases.map((c) => [c.width, c.height]));
+  eq(size, [widths[0][0] + widths[1][0] + 16, Math.max(widths[0][1], widths[1][1])], 'both panels side by side');
+  const [svg] = await Promise.all([page.waitForEvent('download'), page.click('#morph-lab .cs-save-svg')]);
+  eq(svg.suggestedFilename(), 'morph-lab.svg', 'one SVG');
+  const text = await (await import('node:fs')).promises.readFile(await svg.path(), 'utf8');
+  assert(text.startsWith('<svg') && text.includes('translate(') && text.includes('data:image/png;base64,'), 'the SVG holds both panels and the raster');
+  eq(problems, [], 'console problems');
+  await page.close();
+});
+
+test('printed, a widget keeps its figures, legend and readout together and drops its controls', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  await page.emulateMedia({ media: 'print' });
+  const seen = await page.$$eval('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens', (ws) => ws.map((w) => ({
+    id: w.id,
+    avoid: getComputedStyle(w).breakInside,
+    controls: [...w.querySelectorAll('.cs-controls')].every((c) => getComputedStyle(c).display === 'none'),
+    canvases: w.canvases.every((c) => c.getBoundingClientRect().width > 100),
+    readout: getComputedStyle(w.querySelector('.cs-readout')).display !== 'none',
+  })));
+  for (const s of seen) eq([s.avoid, s.controls, s.canvases, s.readout], ['avoid', true, true, true], `${s.id} in print`);
+  const pdf = await page.pdf({ format: 'A4' });
+  assert(pdf.length > 50000, `the page prints (${pdf.length} bytes of PDF)`);
+  eq(problems, [], 'console problems');
+  await page.close();
+});
