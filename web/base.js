@@ -92,6 +92,7 @@ export class CspaceElement extends HTMLElement {
     const signal = this._abort.signal;
     this.classList.add('cspace-widget');
     if (!this._built) {
+      this.hideFallback();
       this.build();
       // The error box sits at the top of the widget, where a refusal cannot be missed.
       if (this.errorBox) this.prepend(this.errorBox);
@@ -678,6 +679,16 @@ export class CspaceElement extends HTMLElement {
   }
 
   /** Saves a canvas as a PNG download. */
+  /** What an author put inside the element (an image, a sentence for readers without JavaScript) showed until now;
+   * it stays in the document, hidden, once the widget is built. */
+  hideFallback() {
+    const kids = [...this.childNodes].filter((n) => n.nodeType === Node.ELEMENT_NODE || n.textContent.trim());
+    if (!kids.length) return;
+    const box = h('div', { class: 'cs-fallback', hidden: true });
+    box.append(...kids);
+    this.append(box);
+  }
+
   /** The file name figures are saved under, without the extension. */
   get figureName() {
     return this.id || this.localName;

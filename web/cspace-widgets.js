@@ -11,6 +11,7 @@ import { installTermHighlighting } from './base.js';
 
 export { loadWasm } from './wasm.js';
 
+// A page that links the stylesheet itself (with data-cspace-widgets) gets the reserved space before this script runs.
 if (!document.querySelector('link[data-cspace-widgets]')) {
   const link = document.createElement('link');
   link.rel = 'stylesheet';

@@ -89,3 +89,31 @@ test('printed, a widget keeps its figures, legend and readout together and drops
   eq(problems, [], 'console problems');
   await page.close();
 });
+
+test('an author\'s fallback shows in reserved space until the element is defined, then hides', async ({ browser, url }) => {
+  const page = await browser.newPage({ viewport: { width: 1100, height: 900 } });
+  let release;
+  const held = new Promise((r) => (release = r));
+  await page.route('**/cspace-widgets.js', async (route) => {
+    await held;
+    await route.continue();
+  });
+  // A module script holds DOMContentLoaded back, so wait for the parsed element instead.
+  await page.goto(url + 'index.html', { waitUntil: 'commit' });
+  await page.waitForSelector('#morph-top p', { state: 'attached' });
+  await page.waitForFunction(() => document.querySelector('#morph-top').getBoundingClientRect().height > 0);
+  const before = await page.$eval('#morph-top', (e) => ({
+    defined: !!customElements.get('cspace-morph'),
+    text: e.querySelector('p')?.checkVisibility() ? e.querySelector('p').textContent : null,
+    height: e.getBoundingClientRect().height,
+  }));
+  eq(before.defined, false, 'the script is held back');
+  assert(before.text?.startsWith('Interactive figure: the C-Space Morph'), `the fallback sentence shows: ${before.text}`);
+  assert(before.height >= 600, `the space is reserved (${before.height} px)`);
+  release();
+  await page.waitForFunction(() => document.querySelector('#morph-top').readout);
+  const after = await page.$eval('#morph-top', (e) => ({ hidden: e.querySelector('.cs-fallback').hidden, visible: e.querySelector('.cs-fallback p').checkVisibility(), height: e.getBoundingClientRect().height }));
+  eq([after.hidden, after.visible], [true, false], 'the fallback is hidden once the widget is built');
+  console.log(`    reserved ${before.height.toFixed(0)} px, the widget takes ${after.height.toFixed(0)} px`);
+  await page.close();
+});
