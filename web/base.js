@@ -336,7 +336,36 @@ export class CspaceElement extends HTMLElement {
     this._handle = this.createHandle(wasm);
     this.applyAttrs();
     this.wire();
+    this.wireChange();
     this.afterMount?.();
+  }
+
+  /** One `change` event (bubbling, detail: the readout) for each edit the reader commits: a drag's end, a key, a
+   * control's change. The controls' own change events stop at the widget, so a page hears the widget, not its
+   * inputs; `readout` still fires on every step. */
+  wireChange() {
+    this.listen(this, 'change', (e) => {
+      if (e.target === this) return;
+      e.stopPropagation();
+      this.emitChange();
+    });
+  }
+
+  emitChange() {
+    queueMicrotask(() => this.dispatchEvent(new CustomEvent('change', { bubbles: true, detail: this._readout })));
+  }
+
+  /** The widget's state in the permalink's format (property → value, e.g. {"q": [90, 57]}); null before ready.
+   * Setting it applies each property as an attribute would (a refused one shows in the error box, and what was
+   * applied before it stays). */
+  get state() {
+    return this._handle ? this.linkState() : null;
+  }
+  set state(obj) {
+    if (!this._handle) return;
+    this.clearError();
+    this.guard(() => this.applyLinkState(obj && typeof obj === 'object' ? obj : JSON.parse(String(obj))));
+    this.layoutAndPaint();
   }
 
   /** A Reset button at the end of the (first) controls, once. */
@@ -577,7 +606,10 @@ export class CspaceElement extends HTMLElement {
         if (!KEYS.has(e.key) || e.ctrlKey || e.metaKey || e.altKey) return;
         let used = false;
         this.edit((m) => (used = m.key(k, e.key, e.shiftKey)));
-        if (used) e.preventDefault();
+        if (used) {
+          e.preventDefault();
+          this.emitChange();
+        }
       });
       this.listen(canvas, 'focus', () => this.act((m) => m.setKeyboardFocus(k, true)));
       this.listen(canvas, 'blur', () => this.act((m) => m.setKeyboardFocus(k, false)));
@@ -623,6 +655,7 @@ export class CspaceElement extends HTMLElement {
     this._drag = null;
     this.errorBox?.classList.remove('cs-floating');
     this.act((m) => m.release());
+    this.emitChange();
   }
 
   /** Runs `fn` without a screen-reader announcement (hover, play): what changes is not the reader's doing. */

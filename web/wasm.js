@@ -6,9 +6,20 @@ let exports = null;
 let crashed = false;
 const crashListeners = new Set();
 
-/** The wasm bindings, loaded once. */
-export function loadWasm() {
-  loading ??= init({ module_or_path: new URL('./pkg/cspace_wasm_bg.wasm', import.meta.url) }).then((e) => {
+/** Where the wasm is: `loadWasm({ url })`, else a `data-wasm-url` on any script tag of the page (relative to the
+ * page), else next to this module. */
+function wasmSource({ url, module } = {}) {
+  if (module) return module;
+  const tagged = document.querySelector('script[data-wasm-url]')?.dataset.wasmUrl;
+  if (url ?? tagged) return new URL(url ?? tagged, document.baseURI);
+  return new URL('./pkg/cspace_wasm_bg.wasm', import.meta.url);
+}
+
+/** The wasm bindings, loaded once (the first call's options win). Options: `url` (where the .wasm is, for a host
+ * that moves or renames files), or `module` (a WebAssembly.Module, or the bytes, for a bundler or a notebook that
+ * inlines it). */
+export function loadWasm(options) {
+  loading ??= init({ module_or_path: wasmSource(options) }).then((e) => {
     exports = e;
     return bindings;
   });
