@@ -47,29 +47,31 @@ impl PathSearch {
 
     /// A shortest path from cell `a` to cell `b` through free cells of `bits`, or None when either is occupied,
     /// outside the grid, or they lie in different free components. Ties go to the first neighbour in the order
-    /// θ1 − 1, θ1 + 1, θ2 − 1, θ2 + 1 (walking back from the goal), so the path is the same on every run.
+    /// θ1 − 1, θ1 + 1, θ2 − 1, θ2 + 1 (walking back from the goal), so the path is the same on every run. Grids up
+    /// to 65,535 cells a side (scenes allow 1,440); a larger one has no path here.
     pub fn shortest(&mut self, bits: &BitGrid, a: [usize; 2], b: [usize; 2]) -> Option<TorusPath> {
         let (n1, n2) = (bits.n1(), bits.n2());
         let ok = |c: [usize; 2]| c[0] < n1 && c[1] < n2 && !bits.get(c[0], c[1]);
-        if !ok(a) || !ok(b) {
+        if n1 > 0xffff || n2 > 0xffff || !ok(a) || !ok(b) {
             return None;
         }
         self.dist.clear();
         self.dist.resize(n1 * n2, UNSEEN);
         self.queue.clear();
-        let (start, goal) = (a[0] * n2 + a[1], b[0] * n2 + b[1]);
-        self.dist[start] = 0;
-        self.queue.push(start as u32);
+        let goal = b[0] * n2 + b[1];
+        self.dist[a[0] * n2 + a[1]] = 0;
+        // Cells queue as (i << 16) | j (rasters are at most 1440 a side): no division on the hot path.
+        self.queue.push(pack(a));
         let mut head = 0;
         while head < self.queue.len() && self.dist[goal] == UNSEEN {
-            let c = self.queue[head] as usize;
+            let c = unpack(self.queue[head]);
             head += 1;
-            let d = self.dist[c] + 1;
-            for nb in neighbours(c / n2, c % n2, n1, n2) {
+            let d = self.dist[c[0] * n2 + c[1]] + 1;
+            for nb in neighbours(c[0], c[1], n1, n2) {
                 let k = nb[0] * n2 + nb[1];
                 if self.dist[k] == UNSEEN && !bits.get(nb[0], nb[1]) {
                     self.dist[k] = d;
-                    self.queue.push(k as u32);
+                    self.queue.push(pack(nb));
                 }
             }
         }
@@ -96,12 +98,22 @@ impl PathSearch {
 
 /// The four neighbours of cell (i, j), both axes wrapping.
 fn neighbours(i: usize, j: usize, n1: usize, n2: usize) -> [[usize; 2]; 4] {
+    let before = |k: usize, n: usize| if k == 0 { n - 1 } else { k - 1 };
+    let after = |k: usize, n: usize| if k + 1 == n { 0 } else { k + 1 };
     [
-        [(i + n1 - 1) % n1, j],
-        [(i + 1) % n1, j],
-        [i, (j + n2 - 1) % n2],
-        [i, (j + 1) % n2],
+        [before(i, n1), j],
+        [after(i, n1), j],
+        [i, before(j, n2)],
+        [i, after(j, n2)],
     ]
+}
+
+fn pack(c: [usize; 2]) -> u32 {
+    ((c[0] as u32) << 16) | c[1] as u32
+}
+
+fn unpack(c: u32) -> [usize; 2] {
+    [(c >> 16) as usize, (c & 0xffff) as usize]
 }
 
 #[cfg(test)]
