@@ -156,6 +156,7 @@ export class CspacePredict extends HTMLElement {
     if (!shown && guess == null) return null;
     this._checking = true;
     try {
+      if (this.choices && this.choices.length < 2) throw new Error('choices must name two answers or more, separated by |, such as "yes|no"');
       const w = await this.widget();
       if (this.slideName) await this.slide(w);
       const value = this.measure(w);
@@ -207,7 +208,13 @@ export class CspacePredict extends HTMLElement {
       value = seen.some((v) => !this.close(v, seen[0]));
     }
     setState(w, state);
-    return prop ? value : readPath(w.readout, key);
+    if (prop) return value;
+    const v = readPath(w.readout, key);
+    if (v === undefined) {
+      const keys = Object.keys(w.readout ?? {}).slice(0, 8).join(', ');
+      throw new Error(`the widget's readout has nothing at key "${key}" (its keys include ${keys})`);
+    }
+    return v;
   }
 
   /** Whether a number is within the tolerance of the value ("5%" relative, or an absolute amount; default 2 %). */

@@ -24,10 +24,54 @@ const scenes = ['{', 'null', '[]', '42', '{}', '{"arm":{"lengths":[1,1]}}', '{"a
 /** Per element: a valid starting markup and, per attribute, the hostile values. */
 const table = {
   'cspace-morph': { attrs: { preset: 'micro' }, sweep: { scene: scenes, preset: ['nope', '', '<img src=x onerror=alert(1)>'], resolution: ['3', '0', ...numbers], thickness: ['0.5', '-0.01', ...numbers] } },
-  'minkowski-studio': { attrs: {}, sweep: { robot: polygons, obstacle: polygons, theta: numbers, mode: ['nope', ''] } },
+  'minkowski-studio': { attrs: {}, sweep: { robot: polygons, obstacle: polygons, theta: numbers, mode: ['nope', ''],
+    preset: ['nope', '', '<img src=x onerror=alert(1)>'], at: ['qc', 'QQ', '1'] } },
   'disc-doorway': { attrs: {}, sweep: { radius: ['-0.1', '5', ...numbers], disc: ['nope', ''] } },
-  'jacobian-lens': { attrs: {}, sweep: { theta1: numbers, theta2: numbers, lengths: ['{', '[1]', '[1,2,3]', '[1,-1]', '[0,1]', '[NaN,1]', '[1e300,1]', '"1,1"', '{}', '[]'] } },
+  'jacobian-lens': { attrs: {}, sweep: { theta1: numbers, theta2: numbers, lengths: ['{', '[1]', '[1,2,3]', '[1,-1]', '[0,1]', '[NaN,1]', '[1e300,1]', '"1,1"', '{}', '[]'],
+    transpose: ['yes', '1', 'nope'], qdot: ['{', '[1]', '[NaN,0]', '[1e300,0]', '"1,0"', '{}'] } },
 };
+
+test('the sweep covers every attribute every element declares', async ({ browser, url }) => {
+  const { page } = await openPage(browser, url + 'index.html');
+  const declared = await page.evaluate((tags) => Object.fromEntries(tags.map((t) => [t, customElements.get(t).attrs])), Object.keys(table));
+  for (const [tag, attrs] of Object.entries(declared)) {
+    eq(attrs.filter((a) => !(a in table[tag].sweep)), [], `${tag}: attributes without hostile values`);
+  }
+  await page.close();
+});
+
+test('cspace-predict: every hostile attribute gives the reader a sentence, not a crash', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const cases = [
+    ['for', 'no-such-widget'], ['for', ''], ['key', 'no.such.path'], ['state', '{'], ['state', '[1,2]'], ['state', '{"q": "north"}'],
+    ['tolerance', 'abc'], ['vary', '{'], ['vary', '{"q": 5}'], ['slide', 'no-such-obstacle'], ['choices', '|'], ['digits', 'abc'],
+  ];
+  const out = await page.evaluate(async (cases) => {
+    const results = [];
+    for (const [attr, value] of cases) {
+      const p = document.createElement('cspace-predict');
+      p.setAttribute('for', 'lens');
+      p.setAttribute('key', 'ratio');
+      p.setAttribute(attr, value);
+      p.innerHTML = '<span slot="question">q</span>';
+      document.body.append(p);
+      await new Promise((r) => setTimeout(r, 0));
+      const input = p.querySelector('.cs-predict-guess');
+      if (input) input.value = '1';
+      if (input) input.dispatchEvent(new Event('input', { bubbles: true }));
+      await p.check({ shown: !input });
+      results.push([attr, value, p.querySelector('.cs-predict-verdict')?.textContent ?? '']);
+      p.remove();
+    }
+    return results;
+  }, cases);
+  for (const [attr, value, verdict] of out) {
+    assert(verdict.length > 20 && !/undefined|NaN|\[object/.test(verdict), `${attr}=${JSON.stringify(value)}: the verdict says ${JSON.stringify(verdict)}`);
+  }
+  console.log(`    e.g. for="no-such-widget" → ${out[0][2]}`);
+  eq(problems.filter((p) => !p.startsWith('console.warning')), [], 'console problems');
+  await page.close();
+});
 
 for (const [tag, spec] of Object.entries(table)) {
   test(`${tag}: every hostile attribute value is refused clearly, the previous state kept`, async ({ browser, url }) => {

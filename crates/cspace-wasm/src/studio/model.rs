@@ -76,7 +76,7 @@ impl Preset {
     /// A name other than `star` or `contacts_f7`.
     pub fn parse(s: &str) -> Result<Preset, String> {
         match s.trim() {
-            "" | "star" => Ok(Preset::Star),
+            "star" => Ok(Preset::Star),
             "contacts_f7" => Ok(Preset::ContactsF7),
             other => Err(format!(
                 "preset \"{other}\" is not a Minkowski Studio preset; use star or contacts_f7"
