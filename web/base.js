@@ -616,9 +616,10 @@ export class CspaceElement extends HTMLElement {
     });
     this.listen(document, 'pointermove', (e) => {
       if (!this._drag || e.pointerId !== this._drag.id) return;
-      const d = this._drag;
-      d.rect ??= d.canvas.getBoundingClientRect();
-      this.edit((m) => m.pointerMove(d.k, e.clientX - d.rect.left, e.clientY - d.rect.top));
+      // The canvas's box is read on every move: content above it can change height during a drag (no scroll event
+      // says so), and a stale box would put the pointer somewhere else.
+      const [x, y] = CspaceElement.pointerAt(e, this._drag.canvas);
+      this.edit((m) => m.pointerMove(this._drag.k, x, y));
     });
     const up = (e) => {
       this._touches?.delete(e.pointerId);
@@ -632,9 +633,6 @@ export class CspaceElement extends HTMLElement {
       if (this._drag && e.pointerId !== this._drag.id) this.endDrag();
     });
     this.listen(window, 'blur', () => this.endDrag());
-    // The dragged canvas's box is read once per drag (reading it on every move would force a layout each time);
-    // a scroll during the drag moves it.
-    this.listen(window, 'scroll', () => this._drag && (this._drag.rect = null), { capture: true, passive: true });
   }
 
   /** A pointer went down on canvas k at (x, y): the handle decides what it grabbed. */
@@ -643,7 +641,7 @@ export class CspaceElement extends HTMLElement {
     if (grabbed && grabbed !== 'none') {
       e.preventDefault();
       canvas.focus({ preventScroll: true });
-      this._drag = { k, canvas, id: e.pointerId, w: canvas.clientWidth, h: canvas.clientHeight, rect: canvas.getBoundingClientRect() };
+      this._drag = { k, canvas, id: e.pointerId, w: canvas.clientWidth, h: canvas.clientHeight };
       this.onGrab?.(k, grabbed);
     }
     this.repaint();
