@@ -1,9 +1,10 @@
 // The wasm half of the benchmark: the same kernels (crates/cspace-wasm/src/bench.rs) compiled to wasm, timed under
 // node. Reads the native lines from argv[2] and ends with the summary line of fast/per-cell ratios.
 import fs from 'node:fs';
-import { initSync, BenchKernel } from '../dist/pkg/cspace_wasm.js';
+import { initSync, BenchKernel, SlicesKernel } from '../dist/pkg/cspace_wasm.js';
 
-initSync({ module: fs.readFileSync(new URL('../dist/pkg/cspace_wasm_bg.wasm', import.meta.url)) });
+const wasmExports = initSync({ module: fs.readFileSync(new URL('../dist/pkg/cspace_wasm_bg.wasm', import.meta.url)) });
+const wasmMemoryBytes = () => wasmExports.memory.buffer.byteLength;
 const lines = fs.existsSync(process.argv[2] || '') ? fs.readFileSync(process.argv[2], 'utf8').trim().split('\n').map((l) => JSON.parse(l)) : [];
 
 function median(runs, f) {
@@ -54,3 +55,26 @@ for (const target of ['native', 'wasm']) {
 }
 summary.targets = { wasm_lab_frame_ms_max: 0.25, wasm_lab_frame_ms: labFrame, met: labFrame <= 0.25, speedup_min: 50 };
 console.log(JSON.stringify({ summary }));
+
+// Exercise 5 (issue 13.3): <torus-slices>' drag step at 2° against its whole recompute at 2° (same process), and
+// the 1° recompute, with the wasm memory it needs.
+{
+  const two = new SlicesKernel(2);
+  const drag = median(15, () => two.drag_step());
+  const whole2 = median(9, () => two.recompute());
+  const pixels = median(15, () => two.pixels());
+  two.free();
+  const one = new SlicesKernel(1);
+  const whole1 = median(3, () => one.recompute());
+  const memory = wasmMemoryBytes();
+  one.free();
+  for (const [what, n, ms, runs] of [['t3-drag-step', 180, drag, 15], ['t3-recompute', 180, whole2, 9], ['t3-pixels', 180, pixels, 15], ['t3-recompute', 360, whole1, 3]]) {
+    console.log(JSON.stringify({ target: 'wasm', scene: 'workbench3', n, engine: 'fast', what, median_ms: Number(ms.toFixed(3)), runs }));
+  }
+  console.log(JSON.stringify({ summary_t3: {
+    drag_step_2deg_ms: Number(drag.toFixed(2)), max_ms: 16, met: drag <= 16,
+    drag_vs_recompute: Number((whole2 / drag).toFixed(2)),
+    recompute_1deg_ms: Number(whole1.toFixed(1)), recompute_1deg_max_ms: 250, recompute_met: whole1 <= 250,
+    wasm_memory_mb_at_1deg: Number((memory / 1048576).toFixed(1)),
+  } }));
+}

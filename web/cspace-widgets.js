@@ -7,6 +7,7 @@ import { DiscDoorway } from './doorway.js';
 import { JacobianLens } from './lens.js';
 import { CspaceLink } from './link.js';
 import { CspacePredict } from './predict.js';
+import { TorusSlices } from './slices.js';
 import { installTermHighlighting } from './base.js';
 
 export { loadWasm } from './wasm.js';
@@ -27,4 +28,5 @@ define('disc-doorway', DiscDoorway);
 define('jacobian-lens', JacobianLens);
 define('cspace-link', CspaceLink);
 define('cspace-predict', CspacePredict);
+define('torus-slices', TorusSlices);
 installTermHighlighting();

@@ -76,7 +76,7 @@ test('Save PNG is one image of every panel, and Save SVG downloads the combined 
 test('printed, a widget keeps its figures, legend and readout together and drops its controls', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
   await page.emulateMedia({ media: 'print' });
-  const seen = await page.$$eval('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens', (ws) => ws.map((w) => ({
+  const seen = await page.$$eval('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices', (ws) => ws.map((w) => ({
     id: w.id,
     avoid: getComputedStyle(w).breakInside,
     controls: [...w.querySelectorAll('.cs-controls')].every((c) => getComputedStyle(c).display === 'none'),

@@ -29,6 +29,9 @@ const table = {
   'disc-doorway': { attrs: {}, sweep: { radius: ['-0.1', '5', ...numbers], disc: ['nope', ''] } },
   'jacobian-lens': { attrs: {}, sweep: { theta1: numbers, theta2: numbers, lengths: ['{', '[1]', '[1,2,3]', '[1,-1]', '[0,1]', '[NaN,1]', '[1e300,1]', '"1,1"', '{}', '[]'],
     transpose: ['yes', '1', 'nope'], qdot: ['{', '[1]', '[NaN,0]', '[1e300,0]', '"1,0"', '{}'] } },
+  'torus-slices': { attrs: { resolution: '3' }, sweep: { preset: ['nope', '', '<img src=x onerror=alert(1)>'], scene: scenes,
+    l3: ['0.81', '-0.01', ...numbers], resolution: ['4', '0', '1.5', ...numbers], slices: ['0', '7', '2.5', ...numbers],
+    q: ['[1, 2]', '[1, 2, NaN]', '[1e300, 0, 0]', '"north"', ...numbers], yaw: numbers } },
 };
 
 test('the sweep covers every attribute every element declares', async ({ browser, url }) => {

@@ -190,3 +190,56 @@ fn the_doorway_and_cspace_doorway_agree() {
         assert!(agree(&format!("r = {r}"), &w, &c) >= 8, "r = {r}");
     }
 }
+
+/// Issue 13.3: `<torus-slices>` and `cspace raster3` agree on every shared key and on every slice, for the exercise
+/// at 2° and 3°, a shorter third link, four slices, and a moved block.
+#[test]
+fn torus_slices_and_cspace_raster3_agree() {
+    use cspace_wasm::slices::SlicesModel;
+    let dir = std::env::temp_dir();
+    for (name, deg, l3, k, moved) in [
+        ("exercise", 2.0, 0.5, 3, false),
+        ("coarse", 3.0, 0.5, 3, false),
+        ("short", 3.0, 0.2, 4, false),
+        ("moved", 3.0, 0.5, 3, true),
+    ] {
+        let mut m = SlicesModel::from_preset("workbench3").unwrap();
+        m.set_resolution(deg).unwrap();
+        m.set_l3(l3).unwrap();
+        m.set_slices(k as f64).unwrap();
+        if moved {
+            assert!(m.move_obstacle_to(0, cspace::v2(0.2, 0.9)));
+        }
+        let file = dir.join(format!("cspace-t3-{name}-{}.json", std::process::id()));
+        std::fs::write(&file, m.scene_json()).unwrap();
+        let n = (360.0 / deg) as usize;
+        let c = cli(&[
+            "raster3",
+            file.to_str().unwrap(),
+            "--l3",
+            &l3.to_string(),
+            "--n",
+            &n.to_string(),
+            "--slices",
+            &k.to_string(),
+        ]);
+        let _ = std::fs::remove_file(&file);
+        let mut w = snake_keys(&serde_json::to_value(m.readout()).unwrap());
+        let slices = w.remove("slices").unwrap();
+        assert!(agree(name, &w, &c) >= 7, "{name}: keys compared");
+        let ws = slices.as_array().unwrap();
+        let cs = c["slices"].as_array().unwrap();
+        assert_eq!(ws.len(), k, "{name}: slices");
+        assert_eq!(ws.len(), cs.len(), "{name}: slices");
+        for (a, b) in ws.iter().zip(cs) {
+            assert_eq!(a["occupied"], b["occupied"], "{name}");
+            assert_eq!(a["freeComponents"], b["free_components"], "{name}");
+            let t = b["theta3_deg"].as_f64().unwrap();
+            assert_eq!(
+                a["theta3Deg"].as_f64().unwrap(),
+                (t * 1e9).round() / 1e9,
+                "{name}"
+            );
+        }
+    }
+}

@@ -79,3 +79,57 @@ fn colours() -> CellColours {
         hot: p.amber_hot,
     }
 }
+
+/// Exercise 5's widget (`<torus-slices>`) for the benchmark: a drag step at 2° (re-rasterize the dragged block,
+/// unite, label T³ and its slices, and colour the K slices and the stack's slices into pixels) and a whole
+/// recompute, at the current resolution.
+#[wasm_bindgen]
+pub struct SlicesKernel {
+    model: crate::slices::SlicesModel,
+    cells: Cells,
+    flip: bool,
+}
+
+#[wasm_bindgen]
+impl SlicesKernel {
+    /// The exercise's scene (`workbench3`) at `degrees` per cell (1, 2 or 3).
+    #[wasm_bindgen(constructor)]
+    pub fn new(degrees: f64) -> Result<SlicesKernel, JsError> {
+        let mut model =
+            crate::slices::SlicesModel::from_preset("workbench3").map_err(crate::js_err)?;
+        model.set_resolution(degrees).map_err(crate::js_err)?;
+        Ok(SlicesKernel {
+            model,
+            cells: Cells::default(),
+            flip: false,
+        })
+    }
+    /// One drag step of the first block (1 cm, back and forth) and the pixels a frame paints.
+    pub fn drag_step(&mut self) -> usize {
+        self.flip = !self.flip;
+        let d = if self.flip { 0.01 } else { -0.01 };
+        self.model.nudge_obstacle(0, d, 0.0);
+        self.model.readout().occupied + self.pixels()
+    }
+    /// Every block rasterized again, united and labelled (a new resolution or third link).
+    pub fn recompute(&mut self) -> usize {
+        self.model.recompute_all();
+        self.model.numbers().occupied
+    }
+    /// The pixels of one frame: the K slices and the stack's slices.
+    pub fn pixels(&mut self) -> usize {
+        let (m, n) = (&self.model, self.model.n());
+        let k3 = (0..crate::slices::model::STACK).map(|s| s * n / crate::slices::model::STACK);
+        let mut bit = 0;
+        for s in 0..m.slices {
+            if let Some(g) = m.slice_grid(s) {
+                bit ^= self.cells.paint(g, None, colours(), None)[0] as usize & 1;
+            }
+        }
+        for k in k3 {
+            let g = m.raster().slice(k);
+            bit ^= self.cells.paint(&g, None, colours(), None)[0] as usize & 1;
+        }
+        bit
+    }
+}

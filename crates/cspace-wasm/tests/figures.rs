@@ -10,6 +10,7 @@ use cspace_wasm::draw::text::overlaps;
 use cspace_wasm::draw::{Key, Palette, Rgba};
 use cspace_wasm::lens::Lens;
 use cspace_wasm::morph::Morph;
+use cspace_wasm::slices::TorusSlices;
 use cspace_wasm::studio::Studio;
 use cspace_wasm::widget::{Look, Widget};
 
@@ -330,6 +331,45 @@ fn doorway_labels_are_disjoint_and_inside() {
     ];
     let sizes = vec![vec![(300.0, 300.0 * 558.0 / 440.0)], vec![(440.0, 558.0)]];
     check(Doorway::new, "doorway", &cases, &sizes);
+}
+
+#[test]
+fn torus_slices_labels_are_disjoint_and_inside() {
+    let cases = [
+        case("workbench3", &[("resolution", "3")], &[]),
+        case("no third link", &[("resolution", "3"), ("l3", "0")], &[]),
+        case(
+            "arm on a slice",
+            &[("resolution", "3"), ("q", "[-90, 90, -180]")],
+            &[],
+        ),
+        case(
+            "one slice, turned",
+            &[("resolution", "3"), ("slices", "1"), ("yaw", "120")],
+            &[],
+        ),
+        case("six slices", &[("resolution", "3"), ("slices", "6")], &[]),
+        case(
+            "lab",
+            &[("resolution", "3"), ("preset", "lab"), ("l3", "0.8")],
+            &[],
+        ),
+        case(
+            "block moved",
+            &[("resolution", "3")],
+            &[("move-obstacle", &[0.0, 0.2, 0.6])],
+        ),
+    ];
+    let sizes = vec![
+        vec![(300.0, 300.0), (300.0, 900.0), (300.0, 300.0)],
+        vec![(460.0, 460.0), (940.0, 320.0), (460.0, 460.0)],
+    ];
+    check(
+        || TorusSlices::new("workbench3").unwrap(),
+        "torus-slices",
+        &cases,
+        &sizes,
+    );
 }
 
 /// Issue 18.7: with Jᵀ on, no label sits on an arrow: the columns of J, the force and the torque arcs.

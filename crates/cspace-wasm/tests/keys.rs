@@ -82,4 +82,10 @@ fn studio_keys_in_star_and_stack_modes() {
 #[test]
 fn doorway_keys() {
     every_key_works(Doorway::new, &[], &[], "doorway");
+    every_key_works(
+        || cspace_wasm::slices::TorusSlices::new("workbench3").unwrap(),
+        &[("resolution", "3")],
+        &[],
+        "torus-slices",
+    );
 }

@@ -71,4 +71,18 @@ fn every_widget_says_what_a_finger_would_grab() {
             (0, 3.7, 0.3, false),
         ],
     );
+    // <torus-slices>: the block at (0.75, 1.25); q's (θ1, θ2) = (90°, −60°) on the slice charts; empty chart and
+    // empty workspace hold nothing.
+    let mut t3 = cspace_wasm::slices::TorusSlices::new("workbench3").unwrap();
+    Widget::set(&mut t3, "resolution", Some("3")).unwrap();
+    check(
+        t3,
+        "torus-slices",
+        &[
+            (0, 0.75, 1.25, true),
+            (0, -1.8, 1.8, false),
+            (1, 90.0, -60.0, true),
+            (1, -90.0, 90.0, false),
+        ],
+    );
 }

@@ -3,6 +3,7 @@
 //! (row i·n2 + j) and whose columns are θ3.
 use alloc::vec::Vec;
 
+use crate::polygon::ConvexPolygon;
 use crate::raster::{
     apply_sweep, capsule_hits, cell_angle, cell_hits_q, sweep, BitGrid, Components, Prepared,
     RowTrig,
@@ -37,6 +38,10 @@ impl Raster3 {
     }
     pub fn cells(&self) -> usize {
         self.n1 * self.n2 * self.n3
+    }
+    /// Adds another raster's occupied cells (same grid): the union of two C-obstacles.
+    pub fn union_with(&mut self, other: &Raster3) {
+        self.bits.union_with(&other.bits);
     }
     /// The θ3 = θ3_k slice as a 2-D (θ1, θ2) grid.
     pub fn slice(&self, k: usize) -> BitGrid {
@@ -89,13 +94,33 @@ pub fn rasterize3_per_cell(arm: &Arm, r: f64, scene: &Scene, n: [usize; 3]) -> R
 ///
 /// Returns `None` unless the arm has exactly three links.
 pub fn rasterize3_fast(arm: &Arm, r: f64, scene: &Scene, n: [usize; 3]) -> Option<Raster3> {
+    rasterize3_polygons(arm, r, scene.polygons(), n)
+}
+
+/// The C-obstacle of one obstacle alone on T³: since QO(A ∪ B) = QO(A) ∪ QO(B), the union of these over a scene's
+/// obstacles is [`rasterize3_fast`] of the scene, bit for bit (a widget re-rasterizes only the obstacle dragged).
+pub fn rasterize3_obstacle(
+    arm: &Arm,
+    r: f64,
+    obstacle: &ConvexPolygon,
+    n: [usize; 3],
+) -> Option<Raster3> {
+    rasterize3_polygons(arm, r, core::iter::once(obstacle), n)
+}
+
+fn rasterize3_polygons<'a>(
+    arm: &Arm,
+    r: f64,
+    polygons: impl Iterator<Item = &'a ConvexPolygon>,
+    n: [usize; 3],
+) -> Option<Raster3> {
     if arm.links() != 3 {
         return None;
     }
     let [n1, n2, n3] = n;
     let (l1, l2, l3) = (arm.lengths()[0], arm.lengths()[1], arm.lengths()[2]);
     let trig = RowTrig::new(n1);
-    let preps: Vec<Prepared> = scene.polygons().map(Prepared::new).collect();
+    let preps: Vec<Prepared> = polygons.map(Prepared::new).collect();
     let mut out = Raster3::new(n1, n2, n3);
     let mut exact: Vec<usize> = Vec::new();
     // Link 1: θ1 slabs, per obstacle, united.
@@ -190,43 +215,63 @@ pub struct Readout3 {
     pub slices: Vec<(f64, usize, usize)>,
 }
 
+/// The scene's first two links plus a third of length `l3`.
+///
+/// # Errors
+/// When `l3` is not a finite length between 0 and 1000 m.
+pub fn arm3(scene: &Scene, l3: f64) -> Result<Arm, &'static str> {
+    if !(0.0..=1e3).contains(&l3) {
+        return Err("--l3 must be a finite length between 0 and 1000 m");
+    }
+    let ls = scene.arm.lengths();
+    Arm::try_new(alloc::vec![ls[0], ls[1], l3], scene.arm.radius()).map_err(|_| "bad arm")
+}
+
 /// The scene's first two links plus a third of length `l3`, rasterized on an n³ grid.
 ///
 /// # Errors
 /// When `l3` is not a finite length ≥ 0 or n is outside 8…360.
 pub fn readout(scene: &Scene, l3: f64, n: usize, slices: usize) -> Result<Readout3, &'static str> {
-    if !(0.0..=1e3).contains(&l3) {
-        return Err("--l3 must be a finite length between 0 and 1000 m");
-    }
+    let arm = arm3(scene, l3)?;
     if !(8..=360).contains(&n) {
         return Err("--n must be between 8 and 360 cells per axis");
     }
-    let ls = scene.arm.lengths();
-    let arm =
-        Arm::try_new(alloc::vec![ls[0], ls[1], l3], scene.arm.radius()).map_err(|_| "bad arm")?;
     let raster = rasterize3_fast(&arm, arm.radius(), scene, [n, n, n]).ok_or("bad arm")?;
-    let mut c = Components::new();
-    let qo = raster.components(true, &mut c);
-    let free = raster.components(false, &mut c);
-    let slices = (0..slices.min(n))
-        .map(|s| {
-            let k = s * n / slices.max(1);
-            let g = raster.slice(k);
-            (
-                crate::math::deg(cell_angle(n, k)),
-                g.count(),
-                c.compute(&g, false, true, true).count(),
-            )
-        })
-        .collect();
-    Ok(Readout3 {
-        n,
-        l3,
-        cells: raster.cells(),
-        occupied: raster.count(),
-        percent: 100.0 * raster.count() as f64 / raster.cells() as f64,
-        qo_components: qo,
-        free_components: free,
-        slices,
-    })
+    Ok(Readout3::of(&raster, l3, slices, &mut Components::new()))
+}
+
+/// The θ3 index of slice s of K: k = s·n/K (as `numbers.md` pins it).
+pub fn slice_index(n: usize, s: usize, slices: usize) -> usize {
+    s * n / slices.max(1)
+}
+
+impl Readout3 {
+    /// The numbers of a raster on an n³ grid (n = `raster.n3`) with its first `slices` evenly spaced θ3 slices:
+    /// components face-adjacent with all three axes wrapping; each slice's free components on T².
+    pub fn of(raster: &Raster3, l3: f64, slices: usize, c: &mut Components) -> Readout3 {
+        let n = raster.n3;
+        let qo = raster.components(true, c);
+        let free = raster.components(false, c);
+        let slices = (0..slices.min(n))
+            .map(|s| {
+                let k = slice_index(n, s, slices);
+                let g = raster.slice(k);
+                (
+                    crate::math::deg(cell_angle(n, k)),
+                    g.count(),
+                    c.compute(&g, false, true, true).count(),
+                )
+            })
+            .collect();
+        Readout3 {
+            n,
+            l3,
+            cells: raster.cells(),
+            occupied: raster.count(),
+            percent: 100.0 * raster.count() as f64 / raster.cells() as f64,
+            qo_components: qo,
+            free_components: free,
+            slices,
+        }
+    }
 }

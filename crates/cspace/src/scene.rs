@@ -167,6 +167,40 @@ impl Scene {
             _ => false,
         }
     }
+
+    /// Half the side of the square about the base that a workspace view shows: a little more than the arm's reach,
+    /// or every obstacle, whichever is larger.
+    pub fn view_half_width(&self) -> f64 {
+        let reach = self.arm.reach() * 1.12 + 0.05;
+        let far = self
+            .obstacles
+            .iter()
+            .flat_map(|o| o.polygon.vertices())
+            .fold(0.0f64, |m, v| m.max(v.amax()));
+        reach.max(far * 1.05)
+    }
+
+    /// [`Scene::move_obstacle_to`], with the centre clamped so that the whole obstacle stays inside the square of
+    /// half-side `half` about the base (a dragged obstacle cannot be lost off the view).
+    pub fn move_obstacle_within(&mut self, k: usize, centre: Vec2, half: f64) -> bool {
+        let Some(o) = self.obstacles.get(k) else {
+            return false;
+        };
+        if !(centre.x.is_finite() && centre.y.is_finite()) {
+            return false;
+        }
+        let (lo, hi) = o.polygon.aabb();
+        let at = o.polygon.centroid();
+        let keep = |x: f64, lo: f64, hi: f64, at: f64| {
+            x.max(-half + at - lo)
+                .min((half - (hi - at)).max(-half + at - lo))
+        };
+        let c = Vec2::new(
+            keep(centre.x, lo.x, hi.x, at.x),
+            keep(centre.y, lo.y, hi.y, at.y),
+        );
+        self.move_obstacle_to(k, c)
+    }
 }
 
 #[cfg(feature = "serde")]

@@ -64,3 +64,20 @@ fn t3_components_wrap_all_three_axes() {
     assert_eq!(r.cells, 36 * 36 * 36);
     assert!(cspace::raster3::readout(&s, f64::NAN, 36, 3).is_err());
 }
+
+#[test]
+fn per_obstacle_rasters_unite_to_the_scene_raster() {
+    use cspace::raster3::{rasterize3_obstacle, Raster3};
+    for name in ["workbench", "lab", "micro"] {
+        let s = presets::scene(name).unwrap();
+        let arm = cspace::raster3::arm3(&s, 0.5).unwrap();
+        let n = [30, 36, 24];
+        let mut union = Raster3::new(n[0], n[1], n[2]);
+        for p in s.polygons() {
+            union.union_with(&rasterize3_obstacle(&arm, arm.radius(), p, n).unwrap());
+        }
+        let whole = rasterize3_fast(&arm, arm.radius(), &s, n).unwrap();
+        assert!(whole.count() > 0, "{name}: the scene must occupy something");
+        assert_eq!(union, whole, "{name}: QO(A ∪ B) = QO(A) ∪ QO(B)");
+    }
+}

@@ -13,6 +13,7 @@ pub mod surface;
 pub mod svg;
 pub mod text;
 pub mod view;
+pub mod workbench;
 
 pub use legend::{key, Key, Mark};
 pub use palette::{Palette, Rgba};

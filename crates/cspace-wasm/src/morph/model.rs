@@ -131,7 +131,7 @@ impl MorphModel {
             },
             window: 1.0,
         };
-        m.window = m.fit_window();
+        m.window = m.scene.view_half_width();
         let mut rng = SplitMix64::new(2026);
         m.play.phase = [rng.range(0.0, TAU), rng.range(0.0, TAU)];
         m.recompute_all();
@@ -366,18 +366,6 @@ impl MorphModel {
         self.grab = Grab::None;
     }
 
-    /// The square the workspace shows about the base: a little more than the reach, or every obstacle.
-    fn fit_window(&self) -> f64 {
-        let reach = self.scene.arm.reach() * 1.12 + 0.05;
-        let far = self
-            .scene
-            .obstacles
-            .iter()
-            .flat_map(|o| o.polygon.vertices())
-            .fold(0.0f64, |m, v| m.max(v.amax()));
-        reach.max(far * 1.05)
-    }
-
     /// Half the side of the workspace's window, m.
     pub fn window(&self) -> f64 {
         self.window
@@ -386,20 +374,7 @@ impl MorphModel {
     /// Move obstacle k so its centroid is at c, kept wholly inside the window (so it cannot be lost), re-rasterizing
     /// only it.
     pub fn move_obstacle_to(&mut self, k: usize, c: Vec2) -> bool {
-        let Some(o) = self.scene.obstacles.get(k) else {
-            return false;
-        };
-        if !(c.x.is_finite() && c.y.is_finite()) {
-            return false;
-        }
-        let (lo, hi) = o.polygon.aabb();
-        let at = o.polygon.centroid();
-        let w = self.window;
-        let keep = |x: f64, lo: f64, hi: f64, at: f64| {
-            x.max(-w + at - lo).min((w - (hi - at)).max(-w + at - lo))
-        };
-        let c = v2(keep(c.x, lo.x, hi.x, at.x), keep(c.y, lo.y, hi.y, at.y));
-        if self.scene.move_obstacle_to(k, c) {
+        if self.scene.move_obstacle_within(k, c, self.window) {
             self.recompute_obstacle(k);
             true
         } else {

@@ -7,6 +7,7 @@ use cspace::v2;
 use super::model::{Grab, MorphModel};
 use crate::draw::cells::{chart_image_map, CellColours, Cells, Tints};
 use crate::draw::grid::{chart_frame, metre_grid};
+use crate::draw::workbench;
 use crate::draw::{key, Align, Chart, Focus, Font, Key, Mark, Pen, Stroke};
 
 /// The workspace: grid, reach annulus, obstacles, the ghost arm at the hovered configuration, the arm, and a
@@ -14,32 +15,10 @@ use crate::draw::{key, Align, Chart, Focus, Font, Key, Mark, Pen, Stroke};
 pub fn workspace(m: &MorphModel, pen: &mut Pen) {
     metre_grid(pen, 0.5, false);
     pen.caption("grid: 0.5 m");
-    collision_banner(m, pen);
+    workbench::collision_banner(pen, &m.scene, &m.contacts(m.q));
     reach(m, pen);
-    obstacles(m, pen);
-    arm(m, pen);
+    obstacles_and_arm(m, pen);
     pen.role(Focus::All);
-}
-
-/// "Collision: link 2 meets the block", pinned at the top left while the arm at q collides.
-fn collision_banner(m: &MorphModel, pen: &mut Pen) {
-    let contacts = m.contacts(m.q);
-    let Some(&(link, k)) = contacts.first() else {
-        return;
-    };
-    let name = &m.scene.obstacles[k].name;
-    let more = if contacts.len() > 1 {
-        " (and more)"
-    } else {
-        ""
-    };
-    let text = format!("Collision: link {} meets {name}{more}", link + 1);
-    pen.pin(
-        &text,
-        Font::bold(13.0),
-        pen.pal.danger,
-        (10.0, 20.0, Align::Left),
-    );
 }
 
 /// What the Morph's colours mean now.
@@ -189,76 +168,16 @@ fn reach(m: &MorphModel, pen: &mut Pen) {
         .stroke(&Stroke::new(pen.pal.robot.a(0.35), 1.0).dashed(3.0, 4.0));
 }
 
-/// The obstacles in slate (darker under the pointer), the picked one ringed while the keyboard has the canvas,
-/// each named above itself.
-fn obstacles(m: &MorphModel, pen: &mut Pen) {
-    pen.role(Focus::Obstacle);
-    for (k, o) in m.scene.obstacles.iter().enumerate() {
-        let hot = m.hovered_obstacle == Some(k) || matches!(m.grab, Grab::Obstacle(g, _) if g == k);
-        let c = if hot {
-            pen.pal.slate_hot
-        } else {
-            pen.pal.slate
-        };
-        pen.fill_poly(o.polygon.vertices(), c);
-        if m.keyboard && m.pick == k {
-            pen.stroke_poly(o.polygon.vertices(), true, Stroke::new(pen.pal.amber, 2.5));
-        }
-    }
-    for o in &m.scene.obstacles {
-        let (lo, hi) = o.polygon.aabb();
-        let c = o.polygon.centroid();
-        let (x, top) = pen.px(v2(c.x, hi.y));
-        let (_, bottom) = pen.px(v2(c.x, lo.y));
-        let ink = pen.pal.ink;
-        pen.label(
-            &o.name,
-            Font::new(12.0),
-            ink,
-            &[
-                (x, top - 5.0, Align::Center),
-                (x, bottom + 15.0, Align::Center),
-            ],
-        );
-    }
-}
-
-/// The ghost arm at the hovered configuration (amber when it collides), the arm at q with colliding links
-/// outlined in amber, its joints, tip and base.
-fn arm(m: &MorphModel, pen: &mut Pen) {
-    pen.role(Focus::Robot);
+/// The obstacles (the hovered or dragged one darker, the picked one ringed while the keyboard has the canvas) and
+/// the arm with its ghost at the hovered configuration.
+fn obstacles_and_arm(m: &MorphModel, pen: &mut Pen) {
+    let ringed = m.keyboard.then_some(m.pick);
+    workbench::obstacles(pen, &m.scene, highlighted(m), ringed);
     let width = (2.0 * m.thickness * pen.scale()).max(3.0);
-    if let Some(hq) = m.hover {
-        let c = if m.contacts(hq).is_empty() {
-            pen.pal.robot.a(0.45)
-        } else {
-            pen.pal.danger.a(0.75)
-        };
-        pen.stroke_poly(&m.joints(hq), false, Stroke::new(c, width).dashed(6.0, 5.0));
-    }
-    let joints = m.joints(m.q);
-    let robot = pen.pal.robot;
-    pen.stroke_poly(&joints, false, Stroke::new(robot, width));
-    // A colliding link is drawn in the danger colour, wider, over the blue.
-    for (link, _) in m.contacts(m.q) {
-        pen.stroke_poly(
-            &joints[link..=link + 1],
-            false,
-            Stroke::new(pen.pal.danger, width + 3.0),
-        );
-    }
-    pen.keep_clear_path(&joints, width / 2.0 + 1.0);
-    for (k, &p) in joints.iter().enumerate() {
-        if k + 1 == joints.len() {
-            pen.dot(p, 7.0, pen.pal.bg);
-            pen.ring(p, 7.0, Stroke::new(robot, 2.5));
-        } else {
-            pen.dot(p, 4.0, pen.pal.ink);
-        }
-        let (x, y) = pen.px(p);
-        pen.labels.keep_clear(x, y, 7.0);
-    }
-    pen.base(v2(0.0, 0.0));
+    let ghost = m.hover.map(|h| (m.joints(h), !m.contacts(h).is_empty()));
+    let colliding: Vec<usize> = m.contacts(m.q).iter().map(|c| c.0).collect();
+    let ghost = ghost.as_ref().map(|(j, hits)| (j.as_slice(), *hits));
+    workbench::arm(pen, &m.joints(m.q), &colliding, width, ghost);
 }
 
 /// The chart: the raster (one pixel per cell), its frame and glued edges, start and goal, q and the hover.

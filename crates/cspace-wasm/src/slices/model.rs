@@ -1,0 +1,400 @@
+//! The T³ widget's state (Exercise 5): the Workbench's two links plus a third of length l3, its raster of
+//! T³ = (θ1, θ2, θ3) kept live while the reader drags (one raster per obstacle, QO(A ∪ B) = QO(A) ∪ QO(B)), the
+//! numbers of [`Readout3`], the K θ3-slices, the arm's configuration and what the pointer and the keyboard hold.
+//! Plain Rust over the core, tested natively.
+use cspace::math::rad;
+use cspace::raster::TorusGrid;
+use cspace::raster::{cell_angle, BitGrid, Components};
+use cspace::raster3::{arm3, rasterize3_obstacle, slice_index, Raster3, Readout3};
+use cspace::{presets, v2, Scene, Vec2, T2};
+
+/// The third link's longest length the widget takes, m.
+pub const L3_MAX: f64 = 0.8;
+/// The most θ3-slices drawn side by side.
+pub const SLICES_MAX: usize = 6;
+/// Slices drawn in the stacked view (every 20°).
+pub const STACK: usize = 18;
+/// The preset of the exercise: the Workbench with a third link of 0.5 m.
+pub const PRESET: &str = "workbench3";
+/// The names the `preset` property takes.
+pub const PRESETS: [&str; 4] = ["workbench3", "micro", "workbench", "lab"];
+
+/// What a pointer grabbed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Grab {
+    None,
+    /// Obstacle k, grabbed at this offset from its centroid.
+    Obstacle(usize, Vec2),
+    /// The configuration marker on slice chart s (θ3 = that slice's).
+    Marker(usize),
+    /// The stacked view, turned by a horizontal drag: where it went down and the yaw then (degrees).
+    Turn(f64, f64),
+}
+
+/// The state of `<torus-slices>`.
+#[derive(Debug, Clone)]
+pub struct SlicesModel {
+    /// The scene, its arm the three-link arm (the scene's first two links and l3).
+    pub scene: Scene,
+    pub l3: f64,
+    n: usize,
+    /// How many θ3-slices are drawn side by side (K).
+    pub slices: usize,
+    per_obstacle: Vec<Raster3>,
+    raster: Raster3,
+    components: Components,
+    numbers: Readout3,
+    slice_grids: Vec<BitGrid>,
+    /// The arm's configuration (radians, on cell centres).
+    pub q: [f64; 3],
+    /// The configuration under the pointer on a slice chart.
+    pub hover: Option<[f64; 3]>,
+    pub hovered_obstacle: Option<usize>,
+    /// The obstacle the arrow keys move.
+    pub pick: usize,
+    /// Which canvas has keyboard focus.
+    pub keyboard: Option<usize>,
+    pub grab: Grab,
+    /// The stacked view's turn about the θ3 axis, degrees.
+    pub yaw_deg: f64,
+    /// How many slice charts the canvas fits side by side (set by the handle's layout; the readout tells the
+    /// element, which sizes the canvas by it).
+    pub columns: usize,
+    window: f64,
+}
+
+impl SlicesModel {
+    /// The widget on a scene, at 2° per cell with three slices.
+    ///
+    /// # Errors
+    /// When `l3` is outside 0…[`L3_MAX`].
+    pub fn new(scene: Scene, l3: f64) -> Result<Self, String> {
+        check_l3(l3)?;
+        let arm = arm3(&scene, l3).map_err(str::to_string)?;
+        let scene = Scene { arm, ..scene };
+        let mut m = SlicesModel {
+            scene,
+            l3,
+            n: 180,
+            slices: 3,
+            per_obstacle: Vec::new(),
+            raster: Raster3::new(1, 1, 1),
+            components: Components::new(),
+            numbers: Readout3::of(&Raster3::new(1, 1, 1), l3, 0, &mut Components::new()),
+            slice_grids: Vec::new(),
+            q: [rad(90.0), rad(-60.0), 0.0],
+            hover: None,
+            hovered_obstacle: None,
+            pick: 0,
+            keyboard: None,
+            grab: Grab::None,
+            yaw_deg: -30.0,
+            columns: 3,
+            window: 1.0,
+        };
+        m.window = m.scene.view_half_width();
+        m.recompute_all();
+        m.set_q(m.q);
+        Ok(m)
+    }
+
+    /// A preset by name: `workbench3` (the exercise: the Workbench, l3 = 0.5 m) or a Workbench scene preset with
+    /// the same third link.
+    ///
+    /// # Errors
+    /// When the name is not one of [`PRESETS`].
+    pub fn from_preset(name: &str) -> Result<Self, String> {
+        let scene = if name == PRESET {
+            presets::scene("workbench")
+        } else {
+            presets::scene(name)
+        };
+        let scene = scene.ok_or_else(|| {
+            format!(
+                "preset \"{name}\" is not accepted; use one of: {}",
+                PRESETS.join(", ")
+            )
+        })?;
+        Self::new(scene, 0.5)
+    }
+
+    /// Replace the scene (a Workbench scene; its first two links are kept and l3 added), keeping l3, the
+    /// resolution, K and q; the previous state is untouched on error.
+    ///
+    /// # Errors
+    /// The scene parser's message.
+    pub fn set_scene_json(&mut self, json: &str) -> Result<(), String> {
+        let scene = Scene::from_json(json).map_err(|e| e.to_string())?;
+        let mut m = SlicesModel::new(scene, self.l3)?;
+        m.n = self.n;
+        m.slices = self.slices;
+        m.yaw_deg = self.yaw_deg;
+        m.columns = self.columns;
+        m.recompute_all();
+        m.set_q(self.q);
+        *self = m;
+        Ok(())
+    }
+
+    /// The scene as the scene format writes it: the two links of the Workbench (l3 is its own property).
+    pub fn scene_json(&self) -> String {
+        let ls = self.scene.arm.lengths();
+        let two = cspace::Arm::try_new(ls[..2].to_vec(), self.scene.arm.radius());
+        let scene = match two {
+            Ok(arm) => Scene {
+                arm,
+                n1: self.n,
+                n2: self.n,
+                query: None,
+                ..self.scene.clone()
+            },
+            Err(_) => self.scene.clone(),
+        };
+        scene.to_json()
+    }
+
+    /// Cells per axis.
+    pub fn n(&self) -> usize {
+        self.n
+    }
+
+    /// Degrees per cell.
+    pub fn resolution_deg(&self) -> f64 {
+        360.0 / self.n as f64
+    }
+
+    /// 1, 2 or 3 degrees per cell (360³, 180³ or 120³ cells).
+    ///
+    /// # Errors
+    /// Any other value.
+    pub fn set_resolution(&mut self, degrees: f64) -> Result<(), String> {
+        let n = match degrees {
+            1.0 => 360,
+            2.0 => 180,
+            3.0 => 120,
+            _ => {
+                return Err(format!(
+                    "resolution {degrees} is not accepted; use 1, 2 or 3 (degrees per cell on each axis)"
+                ))
+            }
+        };
+        if n != self.n {
+            self.n = n;
+            self.recompute_all();
+            self.set_q(self.q);
+        }
+        Ok(())
+    }
+
+    /// The third link's length, 0…0.8 m.
+    ///
+    /// # Errors
+    /// Outside that range or not finite.
+    pub fn set_l3(&mut self, l3: f64) -> Result<(), String> {
+        check_l3(l3)?;
+        if l3 != self.l3 {
+            self.scene.arm = arm3(&self.scene, l3).map_err(str::to_string)?;
+            self.l3 = l3;
+            self.window = self.scene.view_half_width();
+            self.recompute_all();
+        }
+        Ok(())
+    }
+
+    /// How many θ3-slices to draw side by side, 1…6.
+    ///
+    /// # Errors
+    /// Outside that range or not a whole number.
+    pub fn set_slices(&mut self, k: f64) -> Result<(), String> {
+        if !(1.0..=SLICES_MAX as f64).contains(&k) || k.fract() != 0.0 {
+            return Err(format!(
+                "slices {k} is not accepted; give a whole number of θ3-slices from 1 to {SLICES_MAX}"
+            ));
+        }
+        if k as usize != self.slices {
+            self.slices = k as usize;
+            self.relabel();
+        }
+        Ok(())
+    }
+
+    /// Rasterize every obstacle, unite and relabel.
+    pub fn recompute_all(&mut self) {
+        let n = [self.n; 3];
+        let (arm, r) = (&self.scene.arm, self.scene.arm.radius());
+        self.per_obstacle = self
+            .scene
+            .polygons()
+            .filter_map(|p| rasterize3_obstacle(arm, r, p, n))
+            .collect();
+        self.unite();
+    }
+
+    /// Rasterize only obstacle k, unite and relabel.
+    pub fn recompute_obstacle(&mut self, k: usize) {
+        let n = [self.n; 3];
+        let (arm, r) = (&self.scene.arm, self.scene.arm.radius());
+        let (Some(p), true) = (self.scene.obstacles.get(k), k < self.per_obstacle.len()) else {
+            return self.recompute_all();
+        };
+        if let Some(g) = rasterize3_obstacle(arm, r, &p.polygon, n) {
+            self.per_obstacle[k] = g;
+        }
+        self.unite();
+    }
+
+    fn unite(&mut self) {
+        let n = self.n;
+        let mut all = core::mem::replace(&mut self.raster, Raster3::new(1, 1, 1));
+        if all.n1 != n {
+            all = Raster3::new(n, n, n);
+        } else {
+            all.bits.clear();
+        }
+        self.per_obstacle.iter().for_each(|g| all.union_with(g));
+        self.raster = all;
+        self.relabel();
+    }
+
+    fn relabel(&mut self) {
+        self.numbers = Readout3::of(&self.raster, self.l3, self.slices, &mut self.components);
+        let n = self.n;
+        self.slice_grids = (0..self.slices)
+            .map(|s| self.raster.slice(slice_index(n, s, self.slices)))
+            .collect();
+    }
+
+    /// The numbers `cspace raster3` prints for this scene, l3, n and K.
+    pub fn numbers(&self) -> &Readout3 {
+        &self.numbers
+    }
+    pub fn raster(&self) -> &Raster3 {
+        &self.raster
+    }
+    /// Slice s of the K drawn side by side, as a (θ1, θ2) grid.
+    pub fn slice_grid(&self, s: usize) -> Option<&BitGrid> {
+        self.slice_grids.get(s)
+    }
+    /// The θ3 index of slice s of K.
+    pub fn slice_k(&self, s: usize) -> usize {
+        slice_index(self.n, s, self.slices)
+    }
+    /// The θ3 of slice s, radians.
+    pub fn slice_theta3(&self, s: usize) -> f64 {
+        cell_angle(self.n, self.slice_k(s))
+    }
+
+    /// The cell whose centre is nearest to an angle on an axis of n cells (a boundary goes to the cell above, as on
+    /// the Morph's chart).
+    pub fn cell_of(&self, t: f64) -> usize {
+        TorusGrid::new(self.n, self.n)
+            .nearest_cell(T2::new(t, 0.0))
+            .0
+    }
+
+    /// The cell indices of a configuration.
+    pub fn cells_of(&self, q: [f64; 3]) -> [usize; 3] {
+        q.map(|t| self.cell_of(t))
+    }
+
+    /// Set q, snapped to the nearest cell centre on every axis.
+    pub fn set_q(&mut self, q: [f64; 3]) {
+        if q.iter().all(|t| t.is_finite()) {
+            self.q = self.cells_of(q).map(|i| cell_angle(self.n, i));
+        }
+    }
+
+    /// Move q by whole cells on each axis (wrapping).
+    pub fn step_q(&mut self, d: [i64; 3]) -> bool {
+        let step = cspace::math::TAU / self.n as f64;
+        let q = [0, 1, 2].map(|a| self.q[a] + d[a] as f64 * step);
+        let before = self.q;
+        self.set_q(q);
+        self.q != before
+    }
+
+    /// The slice (of the K drawn) the arm's θ3 lies on, if any.
+    pub fn on_slice(&self) -> Option<usize> {
+        let k = self.cell_of(self.q[2]);
+        (0..self.slices).find(|&s| self.slice_k(s) == k)
+    }
+
+    /// Which (link, obstacle) meet at q (0-based), by the exact test.
+    pub fn contacts(&self, q: [f64; 3]) -> Vec<(usize, usize)> {
+        self.scene.contacts_at(&q)
+    }
+
+    /// Whether the raster marks the cell of q occupied (equal to the exact test at the cell centre).
+    pub fn occupied_at(&self, q: [f64; 3]) -> bool {
+        let [i, j, k] = self.cells_of(q);
+        self.raster.get(i, j, k)
+    }
+
+    /// Joints (base, elbow, wrist, tip) at q.
+    pub fn joints(&self, q: [f64; 3]) -> Vec<Vec2> {
+        self.scene.arm.joints(&q)
+    }
+
+    /// The obstacle under a world point (topmost last), if any.
+    pub fn obstacle_at(&self, p: Vec2, slack: f64) -> Option<usize> {
+        (0..self.scene.obstacles.len())
+            .rev()
+            .find(|&k| self.scene.obstacles[k].polygon.dist_sq_to_point(p) <= slack * slack)
+    }
+
+    /// Half the side of the workspace's window, m.
+    pub fn window(&self) -> f64 {
+        self.window
+    }
+
+    /// Move obstacle k so its centroid is at c, kept wholly inside the window, re-rasterizing only it.
+    pub fn move_obstacle_to(&mut self, k: usize, c: Vec2) -> bool {
+        if self.scene.move_obstacle_within(k, c, self.window) {
+            self.recompute_obstacle(k);
+            true
+        } else {
+            false
+        }
+    }
+
+    /// Move obstacle k by (dx, dy) metres (arrow keys).
+    pub fn nudge_obstacle(&mut self, k: usize, dx: f64, dy: f64) -> bool {
+        match self.scene.obstacles.get(k) {
+            Some(o) => {
+                let c = o.polygon.centroid() + v2(dx, dy);
+                self.move_obstacle_to(k, c)
+            }
+            None => false,
+        }
+    }
+
+    /// The stacked view's turn, wrapped to −180…180°.
+    ///
+    /// # Errors
+    /// When it is not a number within ±1e6.
+    pub fn set_yaw_deg(&mut self, d: f64) -> Result<bool, String> {
+        if d.is_nan() || d.abs() > 1e6 {
+            return Err(format!(
+                "yaw {d} is not accepted; give the stacked view's turn in degrees (within ±1e6)"
+            ));
+        }
+        let d = d - 360.0 * libm::floor((d + 180.0) / 360.0);
+        let changed = d != self.yaw_deg;
+        self.yaw_deg = d;
+        Ok(changed)
+    }
+
+    pub fn release(&mut self) {
+        self.grab = Grab::None;
+    }
+}
+
+fn check_l3(l3: f64) -> Result<(), String> {
+    if l3.is_finite() && (0.0..=L3_MAX).contains(&l3) {
+        Ok(())
+    } else {
+        Err(format!(
+            "l3 {l3} is not accepted; give the third link's length between 0 and {L3_MAX} m"
+        ))
+    }
+}

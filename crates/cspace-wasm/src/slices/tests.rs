@@ -1,0 +1,238 @@
+//! `<torus-slices>` against the core and against what a reader does to it (Exercise 5).
+use cspace::math::rad;
+use cspace::raster::{cell_angle, Engine, Rasterizer};
+use cspace::{presets, v2, Scene};
+
+use super::handle::{TorusSlices, SLICES, STACKED, WORKSPACE};
+use super::model::SlicesModel;
+use crate::widget::Widget;
+
+fn exercise() -> SlicesModel {
+    SlicesModel::from_preset("workbench3").unwrap()
+}
+
+/// The pinned numbers at 2° (numbers.md, Exercise 5): 749,268 occupied cells of 5,832,000, 4 C-obstacle pieces, 1
+/// free component, slices k = 0, 60, 120 with 3,327, 4,187 and 4,347 occupied cells.
+#[test]
+fn the_exercise_readout_is_the_pinned_one_and_the_cores() {
+    let m = exercise();
+    let r = m.readout();
+    assert_eq!((r.n, r.cells, r.occupied), (180, 5_832_000, 749_268));
+    assert_eq!((r.qo_components, r.free_components), (4, 1));
+    let occ: Vec<usize> = r.slices.iter().map(|s| s.occupied).collect();
+    assert_eq!(occ, [3_327, 4_187, 4_347]);
+    let core =
+        cspace::raster3::readout(&presets::scene("workbench").unwrap(), 0.5, 180, 3).unwrap();
+    assert_eq!(core.occupied, r.occupied);
+    for (a, b) in core.slices.iter().zip(&r.slices) {
+        assert_eq!((a.1, a.2), (b.occupied, b.free_components));
+        assert!((a.0 - b.theta3_deg).abs() < 1e-9);
+    }
+}
+
+/// A dragged block re-rasterizes only itself; the united raster stays equal to the whole scene's, step by step.
+#[test]
+fn a_drag_keeps_the_raster_equal_to_the_whole_scene() {
+    let mut m = exercise();
+    m.set_resolution(3.0).unwrap();
+    let start = m.scene.obstacles[0].polygon.centroid();
+    for step in 1..=6 {
+        let c = start + v2(-0.12 * step as f64, 0.05 * step as f64);
+        assert!(m.move_obstacle_to(0, c));
+        let whole = cspace::raster3::rasterize3_fast(
+            &m.scene.arm,
+            m.scene.arm.radius(),
+            &m.scene,
+            [120; 3],
+        )
+        .unwrap();
+        assert_eq!(m.raster(), &whole, "step {step}");
+        let mut moved = m.scene.clone();
+        moved.arm = cspace::Arm::try_new(m.scene.arm.lengths()[..2].to_vec(), m.scene.arm.radius())
+            .unwrap();
+        let core = cspace::raster3::readout(&moved, m.l3, 120, 3).unwrap();
+        let r = m.readout();
+        assert_eq!(
+            (r.occupied, r.qo_components, r.free_components),
+            (core.occupied, core.qo_components, core.free_components),
+            "step {step}"
+        );
+    }
+}
+
+/// The arm's verdict is the exact test at q, and the raster marks q's cell the same way, over a sweep of cells.
+#[test]
+fn the_verdict_at_q_is_the_rasters_cell() {
+    let mut m = exercise();
+    m.set_resolution(3.0).unwrap();
+    let (mut hits, mut free) = (0, 0);
+    for i in (0..120).step_by(7) {
+        for j in (0..120).step_by(11) {
+            for k in (0..120).step_by(13) {
+                m.set_q([cell_angle(120, i), cell_angle(120, j), cell_angle(120, k)]);
+                let r = m.readout();
+                assert_eq!(r.cell, [i, j, k]);
+                assert_eq!(r.collides, r.occupied_at_q, "cell {:?}", r.cell);
+                if r.collides {
+                    hits += 1
+                } else {
+                    free += 1
+                }
+            }
+        }
+    }
+    assert!(
+        hits > 20 && free > 20,
+        "the sweep meets both verdicts: {hits} / {free}"
+    );
+}
+
+/// With l3 = 0 the third link is a point at the wrist: every θ3-slice is the two-link Morph's raster, bit for bit.
+#[test]
+fn with_l3_zero_every_slice_is_the_two_link_chart() {
+    let mut m = exercise();
+    m.set_l3(0.0).unwrap();
+    m.set_q([rad(90.0), rad(-60.0), 0.0]);
+    let s2 = Scene {
+        n1: 180,
+        n2: 180,
+        ..presets::scene("workbench").unwrap()
+    };
+    let mut two = Rasterizer::new(180, 180);
+    let grid = two.rasterize(&s2, 0.0, Engine::Fast).clone();
+    let r = m.readout();
+    assert_eq!(r.arm_slice.theta3_deg, 0.0);
+    assert_eq!(r.arm_slice.occupied, grid.count());
+    assert_eq!(r.arm_slice_row_counts, grid.row_counts());
+    for s in 0..3 {
+        assert_eq!(m.slice_grid(s), Some(&grid), "slice {s}");
+    }
+}
+
+/// Every refused value names what is accepted, and leaves the state as it was.
+#[test]
+fn bad_values_are_refused_and_change_nothing() {
+    let mut w = TorusSlices::new("workbench3").unwrap();
+    let before = Widget::state(&w);
+    for (name, v, says) in [
+        ("l3", "0.81", "between 0 and 0.8"),
+        ("l3", "-0.1", "between 0 and 0.8"),
+        ("l3", "NaN", "between 0 and 0.8"),
+        ("resolution", "4", "use 1, 2 or 3"),
+        ("resolution", "", "use 1, 2 or 3"),
+        ("slices", "0", "from 1 to 6"),
+        ("slices", "2.5", "from 1 to 6"),
+        ("slices", "7", "from 1 to 6"),
+        ("q", "[1, 2]", "[θ1, θ2, θ3]"),
+        ("q", "[1, 2, x]", "[θ1, θ2, θ3]"),
+        ("preset", "", "use one of: workbench3"),
+        ("preset", "moon", "use one of: workbench3"),
+        ("scene", "{", "JSON"),
+        ("centres", "{\"nothing\": [0, 0]}", "the scene has"),
+        ("yaw", "inf", "degrees"),
+        ("colour", "1", "use one of"),
+    ] {
+        let e = Widget::set(&mut w, name, Some(v)).expect_err(name);
+        assert!(e.contains(says), "{name} = {v:?}: {e}");
+        assert_eq!(
+            Widget::state(&w),
+            before,
+            "{name} = {v:?} changed the state"
+        );
+    }
+}
+
+/// A permalink's state, applied to a fresh widget, gives the same readout.
+#[test]
+fn the_state_round_trips() {
+    let mut a = TorusSlices::new("workbench3").unwrap();
+    for (n, v) in [
+        ("resolution", "3"),
+        ("l3", "0.3"),
+        ("slices", "4"),
+        ("q", "[30, 60, -90]"),
+        ("yaw", "15"),
+    ] {
+        Widget::set(&mut a, n, Some(v)).unwrap();
+    }
+    Widget::act(&mut a, "move-obstacle", &[0.0, 0.2, 1.1]).unwrap();
+    let state: serde_json::Map<String, serde_json::Value> =
+        serde_json::from_str(&Widget::state(&a)).unwrap();
+    let mut b = TorusSlices::new("workbench3").unwrap();
+    for (k, v) in &state {
+        let text = match v {
+            serde_json::Value::String(s) => s.clone(),
+            v => v.to_string(),
+        };
+        Widget::set(&mut b, k, Some(&text)).unwrap();
+    }
+    assert_eq!(a_model(&a).readout(), a_model(&b).readout());
+    assert_eq!(a_model(&a).readout(), a.model_readout());
+    // A state read back is a fixed point (numbers print as they parse).
+    assert_eq!(Widget::state(&b), Widget::state(&a_model_handle(&b)));
+}
+
+fn a_model(w: &TorusSlices) -> SlicesModel {
+    a_model_handle(w).into_model()
+}
+
+fn a_model_handle(w: &TorusSlices) -> TorusSlices {
+    // The handle's model through its state: a fresh model with the same properties.
+    let mut t = TorusSlices::new("workbench3").unwrap();
+    let state: serde_json::Map<String, serde_json::Value> =
+        serde_json::from_str(&Widget::state(w)).unwrap();
+    for (k, v) in &state {
+        let text = match v {
+            serde_json::Value::String(s) => s.clone(),
+            v => v.to_string(),
+        };
+        Widget::set(&mut t, k, Some(&text)).unwrap();
+    }
+    t
+}
+
+/// Every key the help lists does something on its canvas, and the slice keys move q on T³.
+#[test]
+fn every_listed_key_acts() {
+    let mut w = TorusSlices::new("workbench3").unwrap();
+    Widget::resize(&mut w, &[(300.0, 300.0), (660.0, 240.0), (300.0, 300.0)]);
+    for h in Widget::keys(&w) {
+        for key in h.keys {
+            let before = Widget::state(&w);
+            assert!(
+                Widget::key(&mut w, h.canvas, key, false).unwrap(),
+                "{key} on canvas {}",
+                h.canvas
+            );
+            assert!(
+                Widget::state(&w) != before
+                    || h.canvas == WORKSPACE && key.starts_with('n')
+                    || key.starts_with('N'),
+                "{key} on canvas {} changed nothing",
+                h.canvas
+            );
+        }
+    }
+    let q0 = Widget::state(&w);
+    assert!(Widget::key(&mut w, SLICES, "PageUp", false).unwrap());
+    assert!(Widget::key(&mut w, SLICES, "PageDown", false).unwrap());
+    assert_eq!(Widget::state(&w), q0, "up and down a cell in θ3 comes back");
+    assert!(Widget::key(&mut w, STACKED, "ArrowRight", true).unwrap());
+}
+
+/// A press on a slice chart puts q there, with that slice's θ3; a drag on the stack turns it.
+#[test]
+fn pointer_on_a_slice_sets_q_and_on_the_stack_turns() {
+    let mut w = TorusSlices::new("workbench3").unwrap();
+    Widget::resize(&mut w, &[(300.0, 300.0), (900.0, 300.0), (300.0, 300.0)]);
+    let (x, y) = Widget::to_screen(&w, SLICES, 0.0, 0.0);
+    assert_eq!(Widget::pointer_down(&mut w, SLICES, x, y), "configuration");
+    let r = w.model_readout();
+    assert_eq!(r.on_slice, Some(0));
+    assert_eq!(r.q[2], -180.0);
+    Widget::release(&mut w);
+    let yaw = w.model_readout().yaw_deg;
+    assert_eq!(Widget::pointer_down(&mut w, STACKED, 100.0, 100.0), "stack");
+    assert!(Widget::pointer_move(&mut w, STACKED, 140.0, 100.0).unwrap());
+    assert_eq!(w.model_readout().yaw_deg, yaw + 20.0);
+}
