@@ -20,6 +20,8 @@ cp www/*.html www/*.css www/*.svg www/*.js dist/
 mkdir -p dist/authors && cp www/authors/*.html dist/authors/
 cp web/*.js web/*.css dist/
 cp "$out/cspace_wasm.js" "$out/cspace_wasm_bg.wasm" dist/pkg/
+node scripts/hash-assets.mjs dist >/dev/null
+node scripts/guide-tables.mjs dist/embed.html >/dev/null
 raw=$(stat -c %s dist/pkg/cspace_wasm_bg.wasm)
 gz=$(gzip -9 -c dist/pkg/cspace_wasm_bg.wasm | wc -c)
 echo "[build] dist/ ready: cspace_wasm_bg.wasm $raw bytes raw, $gz bytes gzip" >&2

@@ -9,19 +9,44 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh || exit 1
 export PATH="${TOOLS_ROOT:-$HOME/.cargo}/bin:$PWD/node_modules/.bin:$PATH"
 log=target/test-log.txt
+counts=target/test-counts.tsv
 mkdir -p target
 : >"$log"
+printf 'tier\tpassed\tfailed\tseconds\n' >"$counts"
 status=0
+# One tier's own counts from its own output: cargo's and wasm-bindgen's "test result: … N passed; M failed" lines,
+# node --test's "# pass N" / "# fail N", or the e2e and WebDriver runners' closing "N passed, N failed" line.
+tier_counts() {
+  local out="$1"
+  local p f
+  if grep -qE '^[0-9]+ passed, [0-9]+ failed$' "$out"; then
+    read -r p f < <(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$out" | tail -1 | awk '{print $1, $3}')
+  elif grep -qE '^# pass [0-9]+' "$out"; then
+    p=$(grep -oE '^# pass [0-9]+' "$out" | awk '{s+=$3} END {print s+0}')
+    f=$(grep -oE '^# fail [0-9]+' "$out" | awk '{s+=$3} END {print s+0}')
+  else
+    p=$(grep -oE 'test result: (ok|FAILED)\. [0-9]+ passed; [0-9]+ failed' "$out" | awk '{s+=$4} END {print s+0}')
+    f=$(grep -oE 'test result: (ok|FAILED)\. [0-9]+ passed; [0-9]+ failed' "$out" | awk '{s+=$6} END {print s+0}')
+  fi
+  echo "${p:-0} ${f:-0}"
+}
 step() {
   local name="$1"; shift
   echo "== $name" | tee -a "$log"
-  local t0=$SECONDS
-  if "$@" 2>&1 | tee -a "$log"; then
+  local t0=$SECONDS out
+  out=$(mktemp)
+  if "$@" 2>&1 | tee -a "$log" "$out"; then
     echo "== $name: ok ($((SECONDS - t0)) s)" | tee -a "$log"
   else
     echo "== $name: FAILED ($((SECONDS - t0)) s)" | tee -a "$log"
     status=1
+    echo "FAILED" >>"$out"
   fi
+  read -r p f < <(tier_counts "$out")
+  # A tier that failed without a failing test (a build, a lint) counts as one failure.
+  grep -q '^FAILED$' "$out" && [ "$f" = 0 ] && f=1
+  printf '%s\t%s\t%s\t%s\n' "$name" "$p" "$f" "$((SECONDS - t0))" >>"$counts"
+  rm -f "$out"
 }
 step "rustfmt" cargo fmt --all -- --check
 step "clippy (host)" cargo clippy --workspace --all-targets -q -- -D warnings
@@ -39,19 +64,10 @@ export CSPACE_CLI=target/debug/cspace
 step "cspace command (debug)" cargo build -p cspace-cli -q
 step "end-to-end (Chromium)" node tests/e2e/run.mjs dist
 step "end-to-end (Firefox ESR, WebKitGTK)" node tests/webdriver/run.mjs dist
-passed=$(grep -hoE '(test result: (ok|FAILED)\. )?[0-9]+ passed' "$log" | grep -oE '[0-9]+ passed' | awk '{s+=$1} END {print s+0}')
-failed=$(grep -hoE '[0-9]+ failed' "$log" | awk '{s+=$1} END {print s+0}')
-# The e2e runner prints its total twice (its own line and the plain one); count it once.
-# node --test reports "# pass N" and "# fail N".
-passed=$((passed + $(grep -oE '^# pass [0-9]+' "$log" | awk '{s+=$3} END {print s+0}')))
-failed=$((failed + $(grep -oE '^# fail [0-9]+' "$log" | awk '{s+=$3} END {print s+0}')))
-for runner in e2e webdriver; do
-  p=$(grep -oE "^$runner: [0-9]+ passed" "$log" | grep -oE '[0-9]+' | head -1)
-  f=$(grep -oE "^$runner: [0-9]+ passed, [0-9]+ failed" "$log" | grep -oE '[0-9]+ failed' | grep -oE '[0-9]+' | head -1)
-  passed=$((passed - ${p:-0})); failed=$((failed - ${f:-0}))
-done
-steps_failed=$(grep -c ': FAILED (' "$log")
-[ "$status" = 0 ] || failed=$((failed > 0 ? failed : steps_failed))
+echo
+column -t -s $'\t' "$counts" 2>/dev/null || cat "$counts"
+passed=$(awk -F'\t' 'NR > 1 {s+=$2} END {print s+0}' "$counts")
+failed=$(awk -F'\t' 'NR > 1 {s+=$3} END {print s+0}' "$counts")
 echo
 echo "all tiers: $passed passed, $failed failed"
 echo "$passed passed, $failed failed"

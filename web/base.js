@@ -49,6 +49,23 @@ export function reflect(cls, props) {
   }
 }
 
+/** A `scene` property for a widget with a Workbench scene: the scene as an object in the scene format; setting it
+ * validates and replaces the scene (a refused one shows in the error box). */
+export function sceneProperty(cls) {
+  Object.defineProperty(cls.prototype, 'scene', {
+    configurable: true,
+    get() {
+      return this._handle ? this.linkState().scene : null;
+    },
+    set(obj) {
+      if (!this._handle) return;
+      this.clearError();
+      this.guard(() => this.setProperty('scene', obj));
+      this.layoutAndPaint();
+    },
+  });
+}
+
 /** Formats a number for readouts. */
 import { fmt } from './format.js';
 

@@ -2,6 +2,7 @@
 // the grown map (C-obstacle) for the selected disc, the shortest path when there is one, the free components when
 // there is not. Every number and every shape comes from the wasm core; this file only wires events and words.
 import { CspaceElement, h, reflect, syncChildren } from './base.js';
+import { observed } from './interface.js';
 import { fmt, metres as m, plural } from './format.js';
 
 const DISCS = ['point', 'rusty', 'custom'];
@@ -11,7 +12,7 @@ export class DiscDoorway extends CspaceElement {
   /** `radius` selects your disc; `disc` picks one: at mount an explicit `disc` wins (it is applied second); later
    * the attribute set last wins. */
   static get attrs() {
-    return ['radius', 'disc'];
+    return observed('disc-doorway');
   }
 
   build() {

@@ -2,6 +2,7 @@
 // through J), the columns of J at the tip, the force map τ = Jᵀ f, and a torus chart with the singular lines.
 // Every number and every drawn point comes from the wasm handle (cspace::jacobian); this file only wires events.
 import { CspaceElement, h, reflect, syncChildren } from './base.js';
+import { observed } from './interface.js';
 import { fmt } from './format.js';
 
 /** A number for the readout; values that round to zero print without a minus sign. */
@@ -11,7 +12,7 @@ const pair = (v, d) => `(${num(v[0], d)}, ${num(v[1], d)})`;
 
 export class JacobianLens extends CspaceElement {
   static get attrs() {
-    return ['lengths', 'theta1', 'theta2', 'transpose', 'qdot'];
+    return observed('jacobian-lens');
   }
 
   build() {

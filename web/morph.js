@@ -1,11 +1,12 @@
 // <cspace-morph>: the C-Space Morph. A workspace with Reach and its obstacles beside the torus chart of joint
 // angles; drag an obstacle and its C-obstacle changes on every pointer move. All geometry runs in wasm.
-import { CspaceElement, h, reflect, setText, syncChildren } from './base.js';
+import { CspaceElement, h, reflect, sceneProperty, setText, syncChildren } from './base.js';
+import { observed } from './interface.js';
 import { deg, fmt, pct, plural } from './format.js';
 
 export class CspaceMorph extends CspaceElement {
   static get attrs() {
-    return ['preset', 'scene', 'resolution', 'thickness'];
+    return observed('cspace-morph');
   }
 
   build() {
@@ -63,18 +64,6 @@ export class CspaceMorph extends CspaceElement {
   afterAttr(name) {
     if (name === 'preset') this.applyAttrs(['resolution', 'thickness']);
   }
-
-  /** The scene as an object in the scene format; setting it validates and replaces the scene. */
-  get scene() {
-    return this._handle ? this.linkState().scene : null;
-  }
-  set scene(obj) {
-    if (!this._handle) return;
-    this.clearError();
-    this.guard(() => this.setProperty('scene', obj));
-    this.layoutAndPaint();
-  }
-
 
   /** What the keyboard help calls each canvas. */
   get canvasNames() {
@@ -218,3 +207,4 @@ export class CspaceMorph extends CspaceElement {
   }
 }
 reflect(CspaceMorph, { thickness: 'thickness', resolution: 'resolutionDeg', preset: (r, el) => el.getAttribute('preset') });
+sceneProperty(CspaceMorph);

@@ -1,12 +1,13 @@
 // <torus-slices>: Exercise 5 live. The Workbench arm with a third link; its configuration space is the 3-torus T³.
 // K θ3-slices side by side as torus charts, and a stacked view of T³ that turns. Every number and every cell comes
 // from the wasm core; this file only wires events and words.
-import { CspaceElement, h, reflect, setText, syncChildren } from './base.js';
+import { CspaceElement, h, reflect, sceneProperty, setText, syncChildren } from './base.js';
+import { observed } from './interface.js';
 import { deg, fmt, pct, plural } from './format.js';
 
 export class TorusSlices extends CspaceElement {
   static get attrs() {
-    return ['preset', 'scene', 'l3', 'resolution', 'slices', 'q', 'yaw'];
+    return observed('torus-slices');
   }
 
   build() {
@@ -133,3 +134,4 @@ export class TorusSlices extends CspaceElement {
   }
 }
 reflect(TorusSlices, { l3: 'l3', resolution: 'resolutionDeg', slices: (r) => r.slices.length, preset: (r, el) => el.getAttribute('preset') });
+sceneProperty(TorusSlices);

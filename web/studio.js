@@ -2,6 +2,7 @@
 // star algorithm one merge step at a time, the exact SE(2) slices stacked along θ, and GJK on the Minkowski
 // difference with its certificate; a live table of the Type A / Type B contacts. All geometry runs in wasm.
 import { CspaceElement, h, reflect, setText, syncChildren } from './base.js';
+import { observed } from './interface.js';
 import { fmt, plural } from './format.js';
 
 const MODES = [
@@ -31,7 +32,7 @@ const signed = (x, d = 3) => (x > 0 ? `+${num(x, d)}` : num(x, d));
 
 export class MinkowskiStudio extends CspaceElement {
   static get attrs() {
-    return ['preset', 'robot', 'obstacle', 'theta', 'at', 'mode'];
+    return observed('minkowski-studio');
   }
 
   build() {

@@ -40,7 +40,7 @@ function compare({ id, k }) {
 
 test('every panel of every widget as SVG parses and matches its canvas to within a small pixel difference', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
-  for (const [id, n] of [['morph-lab', 2], ['morph-micro', 2], ['studio', 2], ['studio-f7', 2], ['doorway', 1], ['lens', 2]]) {
+  for (const [id, n] of [['morph-lab', 2], ['morph-micro', 2], ['studio', 2], ['studio-f7', 2], ['doorway', 1], ['lens', 2], ['t3', 3]]) {
     for (let k = 0; k < n; k++) {
       const r = await page.evaluate(compare, { id, k });
       console.log(`    ${id} panel ${k}: ${r.error ?? `${(100 * r.near).toFixed(1)} % of pixels within 48, mean difference ${r.mean.toFixed(1)}, ${r.elements} elements`}`);

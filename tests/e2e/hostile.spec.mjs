@@ -3,6 +3,7 @@
 // clear message in the element's error box and its `error` event, keep the previous valid state, leave the other
 // widgets working, and log nothing to the console.
 import { assert, eq, openPage } from './common.mjs';
+import { ELEMENTS, WIDGET_TAGS } from '../../web/interface.js';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -34,21 +35,29 @@ const table = {
     q: ['[1, 2]', '[1, 2, NaN]', '[1e300, 0, 0]', '"north"', ...numbers], yaw: numbers } },
 };
 
-test('the sweep covers every attribute every element declares', async ({ browser, url }) => {
-  const { page } = await openPage(browser, url + 'index.html');
-  const declared = await page.evaluate((tags) => Object.fromEntries(tags.map((t) => [t, customElements.get(t).attrs])), Object.keys(table));
-  for (const [tag, attrs] of Object.entries(declared)) {
-    eq(attrs.filter((a) => !(a in table[tag].sweep)), [], `${tag}: attributes without hostile values`);
+test('the sweep covers every attribute of every widget in the interface (web/interface.js) and every one it observes', async ({ browser, url }) => {
+  eq(Object.keys(table).sort(), [...WIDGET_TAGS].sort(), 'a sweep for every widget');
+  for (const tag of WIDGET_TAGS) {
+    eq(ELEMENTS[tag].attributes.map((a) => a.name).filter((a) => !(a in table[tag].sweep)), [], `${tag}: attributes without hostile values`);
   }
+  const { page } = await openPage(browser, url + 'index.html');
+  const declared = await page.evaluate((tags) => Object.fromEntries(tags.map((t) => [t, customElements.get(t).observedAttributes])), WIDGET_TAGS);
+  for (const [tag, attrs] of Object.entries(declared)) {
+    eq(attrs.filter((a) => !(a in table[tag].sweep)), [], `${tag}: observed attributes without hostile values`);
+  }
+  eq(ELEMENTS['cspace-predict'].attributes.map((a) => a.name).filter((a) => !PREDICT_CASES.some(([k]) => k === a) && !['embed', 'unit'].includes(a)), [],
+    'cspace-predict: attributes without hostile values (embed and unit take any text)');
   await page.close();
 });
 
+const PREDICT_CASES = [
+  ['for', 'no-such-widget'], ['for', ''], ['key', 'no.such.path'], ['state', '{'], ['state', '[1,2]'], ['state', '{"q": "north"}'],
+  ['tolerance', 'abc'], ['vary', '{'], ['vary', '{"q": 5}'], ['slide', 'no-such-obstacle'], ['choices', '|'], ['digits', 'abc'],
+];
+
 test('cspace-predict: every hostile attribute gives the reader a sentence, not a crash', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
-  const cases = [
-    ['for', 'no-such-widget'], ['for', ''], ['key', 'no.such.path'], ['state', '{'], ['state', '[1,2]'], ['state', '{"q": "north"}'],
-    ['tolerance', 'abc'], ['vary', '{'], ['vary', '{"q": 5}'], ['slide', 'no-such-obstacle'], ['choices', '|'], ['digits', 'abc'],
-  ];
+  const cases = PREDICT_CASES;
   const out = await page.evaluate(async (cases) => {
     const results = [];
     for (const [attr, value] of cases) {

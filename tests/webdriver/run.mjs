@@ -18,6 +18,16 @@ const nativeRaster = (scene) => {
   fs.writeFileSync(f, JSON.stringify(scene));
   return native('raster', f);
 };
+/** `cspace raster3` of a scene (the Workbench preset when none) with the third link, n and three slices. */
+const nativeRaster3 = (scene, l3 = 0.5, n = 180) => {
+  const args = ['raster3', '--l3', String(l3), '--n', String(n), '--slices', '3'];
+  if (!scene) return native(...args, '--preset', 'workbench');
+  const f = path.join(os.tmpdir(), `cspace-wd3-${process.pid}.json`);
+  fs.writeFileSync(f, JSON.stringify(scene));
+  return native(...args, f);
+};
+const sameT3 = (r, n, what) => eq([r.occupied, r.qoComponents, r.freeComponents, r.slices.map((x) => x.occupied)],
+  [n.occupied, n.qo_components, n.free_components, n.slices.map((x) => x.occupied)], what);
 const shots = 'target/webdriver-shots';
 fs.mkdirSync(shots, { recursive: true });
 
@@ -58,8 +68,8 @@ function serve() {
 async function openChapter(s, url) {
   await s.go(url + 'index.html');
   await s.runAsync(`
-    for (const tag of ['cspace-morph', 'minkowski-studio', 'disc-doorway', 'jacobian-lens']) await customElements.whenDefined(tag);
-    const ws = [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens')];
+    for (const tag of ['cspace-morph', 'minkowski-studio', 'disc-doorway', 'jacobian-lens', 'torus-slices']) await customElements.whenDefined(tag);
+    const ws = [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices')];
     await Promise.all(ws.map((w) => w.ready));
     window.__problems = [];
     addEventListener('error', (e) => __problems.push('error: ' + e.message));
@@ -101,6 +111,7 @@ const checks = [
     eq([st.vertexCount, st.area], [native('star', '--preset', 'star', '--theta-deg', '0').vertex_count, 1.42], 'the studio');
     const f7 = await readout(s, 'studio-f7');
     eq(f7.collision, true, 'F.7 at qa');
+    sameT3(await readout(s, 't3'), nativeRaster3(null), 'the T³ slices');
     const styled = await s.run("return [getComputedStyle(document.getElementById('morph-lab')).borderTopLeftRadius, getComputedStyle(document.querySelector('#morph-lab .cs-sw')).width];");
     eq(styled, ['10px', '18px'], 'the widget styles load under the CSP');
     eq(await s.run('return __problems;'), [], 'page errors');
@@ -119,6 +130,7 @@ const checks = [
         close(r.sigma1, n[0], 1e-9, 'the Lens σ1');
         close(r.sigma2, n[1], 1e-9, 'the Lens σ2');
       }],
+      ['t3', '.cs-ws', [0.75, 1.25], async (r) => sameT3(r, nativeRaster3(await scene('t3')), 'the T³ slices, block dragged')],
       ['studio', '.cs-studio-plane', [2, 2], async (r) => {
         const n = native('star', '--robot', JSON.stringify(r.robot), '--obstacle', JSON.stringify(r.obstacle), '--theta-deg', String(r.theta));
         eq([r.vertexCount, r.area], [n.vertex_count, n.area], 'the studio');

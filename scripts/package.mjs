@@ -1,0 +1,173 @@
+// The author's package (issue 15.1): `node scripts/package.mjs` (after scripts/build.sh) writes target/package/, a
+// folder `npm pack` turns into cspace-widgets-X.Y.Z.tgz:
+//   the elements (web/*.js, the CSS), the wasm and its glue under content-hashed names (a redeploy never pairs new
+//   glue with a cached old wasm), custom-elements.json and cspace-widgets.d.ts generated from web/interface.js and
+//   from the widgets' own readouts (each handle run under node in the states listed below), and the author README.
+// Prints the folder. `--pack` also runs `npm pack` into target/ and prints the tarball's path.
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { ELEMENTS } from '../web/interface.js';
+import { hashAssets } from './hash-assets.mjs';
+
+const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..');
+const dist = path.join(root, 'dist');
+const out = path.join(root, 'target/package');
+const version = JSON.parse(fs.readFileSync(path.join(root, 'package.json'), 'utf8')).version;
+
+/** Copies the elements and the site's hashed wasm and glue (scripts/hash-assets.mjs), wasm.js pointing at them. */
+function copyAssets() {
+  fs.rmSync(out, { recursive: true, force: true });
+  fs.mkdirSync(path.join(out, 'pkg'), { recursive: true });
+  const web = fs.readdirSync(path.join(root, 'web')).filter((f) => /\.(js|css)$/.test(f));
+  for (const f of web) fs.copyFileSync(path.join(root, 'web', f), path.join(out, f));
+  for (const f of ['cspace_wasm.js', 'cspace_wasm_bg.wasm']) fs.copyFileSync(path.join(dist, 'pkg', f), path.join(out, 'pkg', f));
+  const hashed = hashAssets(out);
+  for (const f of ['cspace_wasm.js', 'cspace_wasm_bg.wasm']) fs.rmSync(path.join(out, 'pkg', f));
+  return [...web, ...hashed];
+}
+
+/** Each widget's handle in the states whose readouts show every key with a value (hover, a path, a contact …). */
+const SAMPLES = {
+  'cspace-morph': (w) => [new w.Morph('lab'), (() => { const m = new w.Morph('lab'); m.resize(new Float64Array([300, 300, 300, 300]), 1); m.pointerMove(1, 150, 150); m.set('centres', '{"clamp": [-1.8, 1.8]}'); return m; })()],
+  'minkowski-studio': (w) => [new w.Studio('star'), (() => { const s = new w.Studio('contacts_f7'); s.set('mode', 'gjk'); s.set('at', 'qb'); return s; })()],
+  'disc-doorway': (w) => [new w.Doorway(), (() => { const d = new w.Doorway(); d.set('radius', '0.35'); return d; })()],
+  'jacobian-lens': (w) => [new w.Lens(), (() => { const l = new w.Lens(); l.set('theta2', '0'); l.set('transpose', 'true'); return l; })()],
+  'torus-slices': (w) => [(() => { const t = new w.TorusSlices('workbench3'); t.set('resolution', '3'); return t; })(),
+    (() => { const t = new w.TorusSlices('workbench3'); t.set('resolution', '3'); t.resize(new Float64Array([300, 300, 660, 240, 300, 300]), 1); t.pointerMove(1, 100, 100); return t; })()],
+};
+
+/** The TypeScript type of a sampled value; `null` seen in one sample and a value in another makes `T | null`. */
+function typeOf(values, indent = '  ') {
+  const seen = values.filter((v) => v !== null && v !== undefined);
+  const nullable = seen.length < values.length ? ' | null' : '';
+  if (!seen.length) return 'unknown | null';
+  const v = seen[0];
+  if (Array.isArray(v)) {
+    const items = seen.flat();
+    const tuple = seen.every((a) => a.length === v.length) && v.length > 0 && v.length <= 3 && v.every((x) => typeof x === 'number');
+    const item = items.length ? typeOf(items, indent) : 'unknown';
+    return `${tuple ? `[${v.map(() => 'number').join(', ')}]` : `Array<${item}>`}${nullable}`;
+  }
+  if (typeof v === 'object') {
+    const keys = [...new Set(seen.flatMap((o) => Object.keys(o)))];
+    const body = keys.map((k) => `${indent}  ${k}: ${typeOf(seen.map((o) => o[k]), `${indent}  `)};`).join('\n');
+    return `{\n${body}\n${indent}}${nullable}`;
+  }
+  return `${typeof v}${nullable}`;
+}
+
+/** Every widget's readout samples and default state, from the handles under node. */
+async function sampleWidgets() {
+  const glue = await import(path.join(dist, 'pkg/cspace_wasm.js'));
+  glue.initSync({ module: fs.readFileSync(path.join(dist, 'pkg/cspace_wasm_bg.wasm')) });
+  const found = {};
+  for (const [tag, make] of Object.entries(SAMPLES)) {
+    const handles = make(glue);
+    found[tag] = { readouts: handles.map((h) => h.readout()), state: JSON.parse(handles[0].state()) };
+    handles.forEach((h) => h.free());
+  }
+  return found;
+}
+
+const pascal = (tag) => ELEMENTS[tag].className;
+
+/** The Custom Elements Manifest (schema 2.0.0): one module per element, attributes with types and defaults,
+ * events with their detail, and the palette's CSS custom properties. */
+function manifest(samples, cssProperties) {
+  const modules = Object.entries(ELEMENTS).map(([tag, e]) => ({
+    kind: 'javascript-module',
+    path: 'cspace-widgets.js',
+    declarations: [{
+      kind: 'class', name: e.className, tagName: tag, customElement: true, description: e.summary,
+      attributes: [...e.attributes, ...e.flags].map((a) => ({ name: a.name, type: { text: a.type }, description: a.description,
+        ...(defaultOf(samples, tag, a) != null ? { default: defaultOf(samples, tag, a) } : {}) })),
+      members: samples[tag] ? [
+        { kind: 'field', name: 'readout', type: { text: `${pascal(tag)}Readout | null` }, readonly: true, description: 'The widget\'s numbers, or null before the first.' },
+        { kind: 'field', name: 'state', type: { text: `${pascal(tag)}State | null` }, description: 'The permalink\'s state; assigning it sets the widget.' },
+        { kind: 'field', name: 'ready', type: { text: `Promise<${e.className}Element>` }, readonly: true },
+        { kind: 'method', name: 'destroy', description: 'Frees the wasm handle and every listener.' },
+        { kind: 'method', name: 'refreshTheme', description: 'Re-reads the --cs-… colours.' },
+      ] : [],
+      events: e.events.map((ev) => ({ name: ev.name, type: { text: `CustomEvent<${ev.detail === 'Readout' ? `${pascal(tag)}Readout` : ev.detail}>` }, description: ev.description })),
+      cssProperties: samples[tag] ? cssProperties.map((name) => ({ name, description: 'A palette colour (web/cspace-palette.css).' })) : [],
+    }],
+    exports: [{ kind: 'custom-element-definition', name: tag, declaration: { name: e.className, module: 'cspace-widgets.js' } }],
+  }));
+  return { schemaVersion: '2.0.0', readme: 'README.md', modules };
+}
+
+/** An attribute's default: the widget's own state when it carries the property, else the interface's. */
+function defaultOf(samples, tag, a) {
+  const s = samples[tag]?.state;
+  if (s && a.name in s && typeof s[a.name] !== 'object') return JSON.stringify(s[a.name]);
+  return a.default == null ? null : JSON.stringify(a.default);
+}
+
+/** TypeScript declarations: the readouts and states as sampled, the elements, the tag map and the events. */
+function declarations(samples) {
+  const lines = ['// Generated by scripts/package.mjs from web/interface.js and the widgets\' readouts; do not edit.', ''];
+  for (const [tag, e] of Object.entries(ELEMENTS)) {
+    const name = pascal(tag);
+    if (samples[tag]) {
+      lines.push(`/** The readout of <${tag}> (el.readout, the readout and change events' detail). */`);
+      lines.push(`export interface ${name}Readout ${typeOf(samples[tag].readouts, '')}`, '');
+      lines.push(`/** The state of <${tag}>: what a permalink carries and el.state gets and sets. */`);
+      lines.push(`export type ${name}State = Partial<${typeOf([samples[tag].state], '')}>;`, '');
+    }
+    const events = e.events.map((ev) => `  ${JSON.stringify(ev.name)}: CustomEvent<${ev.detail === 'Readout' ? `${name}Readout` : ev.detail}>;`);
+    lines.push(`export interface ${e.className}EventMap extends HTMLElementEventMap {`, ...events, '}', '');
+    lines.push(`/** <${tag}>: ${e.summary} */`);
+    lines.push(`export interface ${e.className}Element extends HTMLElement {`);
+    if (samples[tag]) {
+      lines.push(`  readonly readout: ${name}Readout | null;`, `  state: ${name}State | null;`, `  readonly ready: Promise<${e.className}Element>;`,
+        '  destroy(): void;', '  refreshTheme(): void;');
+    }
+    lines.push(`  addEventListener<K extends keyof ${e.className}EventMap>(type: K, listener: (this: ${e.className}Element, ev: ${e.className}EventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;`);
+    lines.push('  addEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | AddEventListenerOptions): void;');
+    lines.push('}', '');
+  }
+  lines.push('declare global {', '  interface HTMLElementTagNameMap {');
+  for (const [tag, e] of Object.entries(ELEMENTS)) lines.push(`    ${JSON.stringify(tag)}: ${e.className}Element;`);
+  lines.push('  }', '}', '');
+  lines.push('/** Loads the wasm once (the first call\'s options win): `url` where the .wasm is, or `module` its bytes. */');
+  lines.push('export function loadWasm(options?: { url?: string | URL; module?: WebAssembly.Module | BufferSource }): Promise<unknown>;', '');
+  return lines.join('\n');
+}
+
+function packageJson(files) {
+  return {
+    name: 'cspace-widgets',
+    version,
+    description: 'Configuration-space widgets for robot-motion chapters: custom elements over a Rust geometry core in WebAssembly.',
+    type: 'module',
+    main: './cspace-widgets.js',
+    module: './cspace-widgets.js',
+    types: './cspace-widgets.d.ts',
+    customElements: './custom-elements.json',
+    exports: {
+      '.': { types: './cspace-widgets.d.ts', default: './cspace-widgets.js' },
+      './cspace-widgets.css': './cspace-widgets.css',
+      './custom-elements.json': './custom-elements.json',
+      './package.json': './package.json',
+      './pkg/*': './pkg/*',
+    },
+    files: [...files, 'custom-elements.json', 'cspace-widgets.d.ts', 'README.md'].sort(),
+    sideEffects: true,
+    keywords: ['configuration-space', 'robotics', 'custom-elements', 'webassembly', 'textbook'],
+  };
+}
+
+const files = copyAssets();
+const samples = await sampleWidgets();
+const css = fs.readFileSync(path.join(root, 'web/cspace-palette.css'), 'utf8');
+const cssProperties = [...new Set([...css.matchAll(/(--cs-[a-z0-9-]+):/g)].map((m) => m[1]))];
+fs.writeFileSync(path.join(out, 'custom-elements.json'), `${JSON.stringify(manifest(samples, cssProperties), null, 2)}\n`);
+fs.writeFileSync(path.join(out, 'cspace-widgets.d.ts'), declarations(samples));
+fs.copyFileSync(path.join(root, 'docs/package-readme.md'), path.join(out, 'README.md'));
+fs.writeFileSync(path.join(out, 'package.json'), `${JSON.stringify(packageJson(files), null, 2)}\n`);
+console.log(out);
+if (process.argv.includes('--pack')) {
+  const name = execFileSync('npm', ['pack', '--pack-destination', path.join(root, 'target'), '--silent'], { cwd: out, encoding: 'utf8' }).trim().split('\n').pop();
+  console.log(path.join(root, 'target', name));
+}

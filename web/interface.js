@@ -1,0 +1,118 @@
+// The elements' interface, written once: every element's attributes (with their type, default and what they
+// accept), its events and its summary. The elements read their observed attributes from here, the package's
+// custom-elements.json and TypeScript declarations are generated from it (scripts/package.mjs, which adds the
+// readout types from the widgets' own readouts), and the hostile-input sweep checks it covers every attribute.
+
+/** An attribute: name, TypeScript type of its text's meaning, default (null: none), what it accepts. */
+const attr = (name, type, dflt, description) => ({ name, type, default: dflt, description });
+
+const PERMALINK = attr('permalink', 'boolean', null, 'Keep the state in the URL fragment (keyed by the id) and restore it on load.');
+const WIDGET_EVENTS = [
+  { name: 'readout', detail: 'Readout', description: 'After every change (each drag step); detail is the readout.' },
+  { name: 'change', detail: 'Readout', description: 'Bubbles once for each edit the reader commits (a drag\'s end, a key, a control).' },
+  { name: 'error', detail: '{ message: string }', description: 'A refused value: what is wrong and what is accepted; the previous state stays.' },
+  { name: 'reset', detail: 'null', description: 'Reset put the widget back to the state its attributes describe.' },
+];
+const SCENE = attr('scene', 'string', null, 'A Workbench scene as JSON in the scene format; wins over preset.');
+
+export const ELEMENTS = {
+  'cspace-morph': {
+    className: 'CspaceMorph',
+    summary: 'The C-Space Morph: a two-link arm among obstacles beside its torus chart of joint angles (§3.2.2).',
+    attributes: [
+      attr('preset', "'micro' | 'workbench' | 'lab'", 'lab', 'A scene preset.'),
+      SCENE,
+      attr('resolution', '1 | 2', '1', 'Degrees per cell of the torus raster.'),
+      attr('thickness', 'number', '0.03', 'The link radius in metres, 0 to 0.1.'),
+    ],
+    flags: [PERMALINK, attr('autoplay', 'boolean', null, 'Start the seeded play motion (not under prefers-reduced-motion).')],
+    events: WIDGET_EVENTS,
+  },
+  'minkowski-studio': {
+    className: 'MinkowskiStudio',
+    summary: 'The Minkowski Studio: the star algorithm, the SE(2) stack of C-obstacle slices and GJK (App. F).',
+    attributes: [
+      attr('preset', "'star' | 'contacts_f7'", 'star', 'A pair of polygons from the chapter.'),
+      attr('robot', 'string', null, 'A JSON vertex list [[x, y], …], convex and counterclockwise, 3 to 64 vertices.'),
+      attr('obstacle', 'string', null, 'A JSON vertex list, as robot.'),
+      attr('theta', 'number', '0', 'The robot\'s heading in degrees (within ±3600).'),
+      attr('at', "'qa' | 'qb'", null, 'With contacts_f7: one of the two placements of figure F.7.'),
+      attr('mode', "'star' | 'stack' | 'gjk'", 'star', 'What the second panel shows.'),
+    ],
+    flags: [PERMALINK],
+    events: WIDGET_EVENTS,
+  },
+  'disc-doorway': {
+    className: 'DiscDoorway',
+    summary: 'The disc doorway: a room, a doorway, a crate and three discs; the grown map and the path (§3.2.1).',
+    attributes: [
+      attr('radius', 'number', '0.35', 'Your disc\'s radius in metres, 0 to 0.5 (setting it selects your disc).'),
+      attr('disc', "'point' | 'rusty' | 'custom'", 'rusty', 'Which disc moves.'),
+    ],
+    flags: [PERMALINK],
+    events: WIDGET_EVENTS,
+  },
+  'jacobian-lens': {
+    className: 'JacobianLens',
+    summary: 'The Jacobian Lens: the velocity ellipse, the force map Jᵀ and the singular configurations (§3.8).',
+    attributes: [
+      attr('lengths', 'string', '[1, 1]', 'A JSON pair of positive link lengths.'),
+      attr('theta1', 'number', '45', 'Joint angle θ1 in degrees.'),
+      attr('theta2', 'number', '90', 'Joint angle θ2 in degrees.'),
+      attr('transpose', 'boolean', 'false', 'Show the force map Jᵀ from the start.'),
+      attr('qdot', 'string', '[1, 0]', 'A JSON pair of joint speeds (rad/s) for the tip velocity.'),
+    ],
+    flags: [PERMALINK],
+    events: WIDGET_EVENTS,
+  },
+  'torus-slices': {
+    className: 'TorusSlices',
+    summary: 'A three-link arm on T³ (Exercise 5): θ3-slices side by side and a stacked view that turns.',
+    attributes: [
+      attr('preset', "'workbench3' | 'micro' | 'workbench' | 'lab'", 'workbench3', 'A scene preset with a third link.'),
+      attr('scene', 'string', null, 'A Workbench scene as JSON; its first two links are used, the third is l3.'),
+      attr('l3', 'number', '0.5', 'The third link\'s length, 0 to 0.8 m.'),
+      attr('resolution', '1 | 2 | 3', '2', 'Degrees per cell on every axis.'),
+      attr('slices', 'number', '3', 'How many θ3-slices to draw side by side, 1 to 6.'),
+      attr('q', 'string', '[90, -60, 0]', 'The arm\'s configuration [θ1, θ2, θ3] in degrees, snapped to cell centres.'),
+      attr('yaw', 'number', '-30', 'The stacked view\'s turn in degrees.'),
+    ],
+    flags: [PERMALINK],
+    events: WIDGET_EVENTS,
+  },
+  'cspace-predict': {
+    className: 'CspacePredict',
+    summary: 'Predict, then check: an exercise bound to a widget, with a hint and a worked answer from the readout.',
+    attributes: [
+      attr('for', 'string', null, 'The id of the widget the exercise checks on.'),
+      attr('key', 'string', null, 'The readout value asked for, as a dotted path (ratio, rowCounts.180).'),
+      attr('state', 'string', null, 'JSON in the permalink\'s format: what to set before reading.'),
+      attr('tolerance', 'string', '2%', 'A relative ("5%") or absolute ("0.005") tolerance; 0 for counts.'),
+      attr('choices', 'string', null, '"yes|no" or other answers: a truthy readout value is the first.'),
+      attr('vary', 'string', null, 'JSON, a property and values: the answer is whether key changes across them.'),
+      attr('embed', 'boolean', null, 'Check on a copy of the widget shown inside the exercise.'),
+      attr('unit', 'string', null, 'Printed after numbers.'),
+      attr('digits', 'number', '3', 'Decimals shown.'),
+      attr('slide', 'string', null, 'The obstacle whose centre state sets: Check slides it there in view.'),
+    ],
+    flags: [],
+    events: [{ name: 'check', detail: '{ guess: number | string | null; value: unknown; answer: unknown; correct: boolean | null; shown: boolean }', description: 'After a check.' }],
+  },
+  'cspace-link': {
+    className: 'CspaceLink',
+    summary: 'A sentence that sets a widget to the state it describes, and checks the claim against the readout.',
+    attributes: [
+      attr('for', 'string', null, 'The widget\'s id.'),
+      attr('state', 'string', null, 'JSON in the permalink\'s format.'),
+      attr('expect', 'string', null, 'Optional JSON: the readout your sentence states, e.g. {"freeComponents": 1}. Numbers are compared to half a unit in the last decimal written (28.6 holds 28.63); after following, data-holds and el.holds say whether it held, and a console warning names any value that did not.'),
+    ],
+    flags: [],
+    events: [{ name: 'follow', detail: '{ readout: unknown; holds: boolean; wrong: string[] }', description: 'After the link was followed.' }],
+  },
+};
+
+/** The attributes an element observes, in the order they are applied. */
+export const observed = (tag) => ELEMENTS[tag].attributes.map((a) => a.name);
+
+/** The widgets (elements with a wasm handle and a readout). */
+export const WIDGET_TAGS = Object.keys(ELEMENTS).filter((t) => ELEMENTS[t].events === WIDGET_EVENTS);
