@@ -1,7 +1,7 @@
 // The wasm half of the benchmark: the same kernels (crates/cspace-wasm/src/bench.rs) compiled to wasm, timed under
 // node. Reads the native lines from argv[2] and ends with the summary line of fast/per-cell ratios.
 import fs from 'node:fs';
-import { initSync, BenchKernel, SlicesKernel } from '../dist/pkg/cspace_wasm.js';
+import { initSync, BenchKernel, SlicesKernel, TranslateKernel } from '../dist/pkg/cspace_wasm.js';
 
 const wasmExports = initSync({ module: fs.readFileSync(new URL('../dist/pkg/cspace_wasm_bg.wasm', import.meta.url)) });
 const wasmMemoryBytes = () => wasmExports.memory.buffer.byteLength;
@@ -76,5 +76,22 @@ console.log(JSON.stringify({ summary }));
     drag_vs_recompute: Number((whole2 / drag).toFixed(2)),
     recompute_1deg_ms: Number(whole1.toFixed(1)), recompute_1deg_max_ms: 250, recompute_met: whole1 <= 250,
     wasm_memory_mb_at_1deg: Number((memory / 1048576).toFixed(1)),
+  } }));
+}
+
+// Exercise 6 (issue 14): the rod preset's verdict at one heading, and the strip of 360 whole-degree headings.
+{
+  const k = new TranslateKernel();
+  const heading = median(50, () => k.heading());
+  const strip = median(9, () => k.strip());
+  k.free();
+  for (const [what, n, ms, runs] of [['translate-heading', 1, heading, 50], ['translate-strip', 360, strip, 9]]) {
+    console.log(JSON.stringify({ target: 'wasm', scene: 'rod', n, engine: 'exact', what, median_ms: Number(ms.toFixed(3)), runs }));
+  }
+  const native = (what) => lines.find((l) => l.target === 'native' && l.scene === 'rod' && l.what === what)?.median_ms;
+  console.log(JSON.stringify({ summary_translate: {
+    heading_ms: Number(heading.toFixed(3)), heading_max_ms: 1, heading_met: heading <= 1,
+    strip_ms: Number(strip.toFixed(2)), strip_max_ms: 50, strip_met: strip <= 50,
+    wasm_per_native: native('translate-strip') ? Number((strip / native('translate-strip')).toFixed(2)) : null,
   } }));
 }

@@ -19,17 +19,21 @@ fn scene_from(a: &Args) -> Result<Scene, String> {
             )
         }),
         (None, Some(path)) => {
-            let text = if path == "-" {
-                let mut s = String::new();
-                std::io::Read::read_to_string(&mut std::io::stdin(), &mut s)
-                    .map_err(|e| format!("reading standard input: {e}"))?;
-                s
-            } else {
-                std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))?
-            };
-            Scene::from_json(&text).map_err(|e| format!("{path}: {e}"))
+            Scene::from_json(&read_text(path)?).map_err(|e| format!("{path}: {e}"))
         }
         (None, None) => Err("give a SCENE.json file (or - for stdin) or --preset NAME".into()),
+    }
+}
+
+/// A file's text, or standard input for `-`.
+fn read_text(path: &str) -> Result<String, String> {
+    if path == "-" {
+        let mut s = String::new();
+        std::io::Read::read_to_string(&mut std::io::stdin(), &mut s)
+            .map_err(|e| format!("reading standard input: {e}"))?;
+        Ok(s)
+    } else {
+        std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))
     }
 }
 
@@ -379,4 +383,54 @@ pub fn figure(a: &Args) -> Result<Value, String> {
     Ok(
         json!({ "widget": widget, "preset": preset, "out": out, "panels": panels, "bytes": svg.len() }),
     )
+}
+
+/// Exercise 6: a convex robot translating at a fixed heading (`cspace translate SCENE.json | --preset rod
+/// [--theta-deg T] [--sweep STEP_DEG]`).
+pub fn translate(a: &Args) -> Result<Value, String> {
+    use cspace::translate::{sweep, TranslationScene};
+    let scene = match (a.get("preset"), a.positional.first()) {
+        (Some(_), Some(_)) => {
+            return Err("give either --preset rod or a SCENE.json file, not both".into())
+        }
+        (Some(name), None) => presets::translation(name)
+            .ok_or_else(|| format!("no translation preset `{name}`; translation presets: rod"))?,
+        (None, Some(path)) => {
+            TranslationScene::from_json(&read_text(path)?).map_err(|e| format!("{path}: {e}"))?
+        }
+        (None, None) => {
+            return Err(
+                "give a translation SCENE.json file (or - for stdin) or --preset rod".into(),
+            )
+        }
+    };
+    let theta = match a.get("theta-deg") {
+        Some(t) => cspace::math::rad(number("theta-deg", t, -1e6, 1e6)?),
+        None => scene.theta,
+    };
+    let v = scene.verdict(theta);
+    let poly = |p: &ConvexPolygon| {
+        p.vertices()
+            .iter()
+            .map(|v| json!([v.x, v.y]))
+            .collect::<Vec<_>>()
+    };
+    let mut out = json!({
+        "theta_deg": v.theta_deg,
+        "start_free": v.start_free,
+        "goal_free": v.goal_free,
+        "free_components": v.free_components,
+        "path_exists": v.path_exists,
+        "path": v.path.as_ref().map(|p| p.iter().map(|&q| pt(q)).collect::<Vec<_>>()),
+        "path_length": v.path_length(),
+        "cobstacles": v.cobstacles.iter().map(poly).collect::<Vec<_>>(),
+    });
+    if let Some(step) = a.get("sweep") {
+        let sw = sweep(&scene, number("sweep", step, 0.1, 90.0)?)?;
+        out["headings_with_path"] = json!(sw.intervals);
+        out["headings_with_path_count"] = json!(sw.with_path());
+        out["headings_swept"] = json!(sw.headings.len());
+        out["boundary_headings"] = json!(sw.boundaries);
+    }
+    Ok(out)
 }

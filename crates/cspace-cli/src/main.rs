@@ -16,6 +16,7 @@ usage:
   cspace contacts --robot ... --obstacle ... --pose X,Y,THETA_DEG | --preset contacts_f7 [--at qa|qb]
   cspace doorway [--radius R] [--crate-at X,Y]
   cspace jacobian --lengths L1,L2 --q-deg A,B [--qdot A,B] [--force FX,FY] | --preset jacobian
+  cspace translate SCENE.json | --preset rod [--theta-deg T] [--sweep STEP_DEG]
   cspace figure --out FILE.svg [--preset NAME] [--widget morph|studio|doorway|lens] [--size PX]
   cspace presets
   cspace --help
@@ -95,8 +96,9 @@ fn run(args: &[String]) -> Result<Value, String> {
         "contacts" => commands::contacts(&Args::parse(rest, &["robot", "obstacle", "pose", "preset", "at"])?),
         "doorway" => commands::doorway(&Args::parse(rest, &["radius", "crate-at", "preset"])?),
         "jacobian" => commands::jacobian(&Args::parse(rest, &["lengths", "q-deg", "qdot", "force", "preset"])?),
+        "translate" => commands::translate(&Args::parse(rest, &["preset", "theta-deg", "sweep"])?),
         "figure" => commands::figure(&Args::parse(rest, &["preset", "widget", "out", "size"])?),
         "presets" => Ok(json!({ "presets": cspace::presets::ALL_PRESETS })),
-        other => Err(format!("unknown command `{other}`; commands: raster, raster3, star, gjk, contacts, doorway, jacobian, figure, presets (see cspace --help)")),
+        other => Err(format!("unknown command `{other}`; commands: raster, raster3, star, gjk, contacts, doorway, jacobian, translate, figure, presets (see cspace --help)")),
     }
 }

@@ -359,3 +359,73 @@ fn figure_refuses_what_it_cannot_write() {
         );
     }
 }
+
+/// Exercise 6: `cspace translate` with the keys of docs/scene-format.md, the rod's pinned verdicts and sweep, a
+/// scene from a file, and bad input as one line with status 2.
+#[test]
+fn translate_prints_the_pinned_rod_and_refuses_bad_scenes() {
+    let at0 = json(&["translate", "--preset", "rod"]);
+    assert_eq!(
+        (
+            &at0["start_free"],
+            &at0["goal_free"],
+            &at0["free_components"],
+            &at0["path_exists"],
+            &at0["path"]
+        ),
+        (
+            &Value::Bool(true),
+            &Value::Bool(true),
+            &Value::from(2),
+            &Value::Bool(false),
+            &Value::Null
+        )
+    );
+    assert_eq!(at0["cobstacles"].as_array().unwrap().len(), 6);
+    let at90 = json(&["translate", "--preset", "rod", "--theta-deg", "90"]);
+    assert_eq!(
+        (&at90["free_components"], &at90["path_exists"]),
+        (&Value::from(1), &Value::Bool(true))
+    );
+    assert!(
+        at90["path"].as_array().unwrap().len() >= 2 && at90["path_length"].as_f64().unwrap() >= 3.0
+    );
+    let sw = json(&["translate", "--preset", "rod", "--sweep", "1"]);
+    assert_eq!(sw["headings_with_path_count"], Value::from(214));
+    assert_eq!(
+        sw["headings_with_path"],
+        serde_json::json!([[-143.0, -37.0], [37.0, 143.0]])
+    );
+    let b: Vec<f64> = sw["boundary_headings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let a = 0.75f64.atan().to_degrees();
+    for (got, want) in b.iter().zip([-(180.0 - a), -a, a, 180.0 - a]) {
+        assert!((got - want).abs() < 2e-6, "{got} vs {want}");
+    }
+    let file = std::env::temp_dir().join(format!("cspace-rod-{}.json", std::process::id()));
+    std::fs::write(&file, r#"{"robot": [[-0.5,-0.1],[0.5,-0.1],[0.5,0.1],[-0.5,0.1]], "obstacles": [{"name": "west", "rect": [-3,-0.1,-0.3,0.1]}, {"name": "east", "rect": [0.3,-0.1,3,0.1]}], "bounds": [-3,-3,3,3], "theta_deg": 90, "start": [0,-1.5], "goal": [0,1.5]}"#).unwrap();
+    let f = json(&["translate", file.to_str().unwrap()]);
+    assert_eq!(
+        (&f["theta_deg"], &f["path_exists"]),
+        (&Value::from(90.0), &Value::Bool(true))
+    );
+    for bad in [
+        vec!["translate", "--preset", "moon"],
+        vec!["translate"],
+        vec!["translate", "--preset", "rod", "--sweep", "0"],
+        vec!["translate", "--preset", "rod", "--theta-deg", "north"],
+        vec!["translate", "/no/such/file.json"],
+    ] {
+        let (code, out, err) = run(&bad);
+        assert_eq!(code, 2, "{bad:?}");
+        assert!(
+            out.is_empty() && err.trim().lines().count() == 1 && err.len() > 20,
+            "{bad:?}: {err}"
+        );
+    }
+    let _ = std::fs::remove_file(&file);
+}

@@ -87,4 +87,22 @@ fn main() {
         });
         line("workbench-3link", n, "fast", "components3", ms, runs);
     }
+    // Exercise 6: the rod preset, one heading (decomposition and path) and the 1° strip.
+    let k = cspace_wasm::bench::TranslateKernel::default();
+    line(
+        "rod",
+        1,
+        "exact",
+        "translate-heading",
+        median_ms(50, || k.heading()),
+        50,
+    );
+    line(
+        "rod",
+        360,
+        "exact",
+        "translate-strip",
+        median_ms(9, || k.strip()),
+        9,
+    );
 }

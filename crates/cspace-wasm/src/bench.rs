@@ -133,3 +133,41 @@ impl SlicesKernel {
         bit
     }
 }
+
+/// Exercise 6's core for the benchmark: one heading of the rod preset (slices, union, decomposition, components,
+/// path) and the 1° strip of 360 headings (the verdict at each).
+#[wasm_bindgen]
+pub struct TranslateKernel {
+    scene: cspace::translate::TranslationScene,
+}
+
+impl Default for TranslateKernel {
+    fn default() -> Self {
+        Self::new().expect("the rod preset exists")
+    }
+}
+
+#[wasm_bindgen]
+impl TranslateKernel {
+    /// The rod preset.
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Result<TranslateKernel, JsError> {
+        let scene =
+            cspace::presets::translation("rod").ok_or_else(|| JsError::new("no rod preset"))?;
+        Ok(TranslateKernel { scene })
+    }
+    /// The verdict and path at 90° (a path exists); returns the number of path points.
+    pub fn heading(&self) -> usize {
+        let v = self.scene.verdict(cspace::math::rad(90.0));
+        v.path.map_or(0, |p| p.len()) + v.free_components
+    }
+    /// The verdict at each whole degree −180…179; returns how many have a path (214).
+    pub fn strip(&self) -> usize {
+        (0..360)
+            .filter(|k| {
+                self.scene
+                    .path_exists(cspace::math::rad(-180.0 + *k as f64))
+            })
+            .count()
+    }
+}

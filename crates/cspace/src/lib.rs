@@ -38,6 +38,7 @@ pub mod rng;
 pub mod robot;
 pub mod scene;
 pub mod star;
+pub mod translate;
 pub mod unionfind;
 
 pub use polygon::{ConvexPolygon, PolygonError};

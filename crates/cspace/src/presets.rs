@@ -10,7 +10,7 @@ use crate::{v2, Vec2};
 /// The names `Scene` presets answer to.
 pub const SCENE_PRESETS: [&str; 3] = ["micro", "workbench", "lab"];
 /// Every preset name, scenes and the other widgets' presets.
-pub const ALL_PRESETS: [&str; 8] = [
+pub const ALL_PRESETS: [&str; 9] = [
     "micro",
     "workbench",
     "lab",
@@ -19,6 +19,7 @@ pub const ALL_PRESETS: [&str; 8] = [
     "star",
     "inflate",
     "jacobian",
+    "rod",
 ];
 
 fn rect(name: &str, r: [f64; 4]) -> Obstacle {
@@ -116,4 +117,28 @@ pub fn obstacle_names(name: &str) -> Vec<alloc::string::String> {
     scene(name)
         .map(|s| s.obstacles.into_iter().map(|o| o.name).collect())
         .unwrap_or_default()
+}
+
+/// Exercise 6's translation preset `rod`: a 1.0 × 0.2 m rod translating at a fixed heading through the 0.6 m gap
+/// of a 0.2 m wall, from (0, −1.5) to (0, 1.5), the room's walls just outside `bounds`.
+pub fn translation(name: &str) -> Option<crate::translate::TranslationScene> {
+    if name != "rod" {
+        return None;
+    }
+    let robot = ConvexPolygon::try_rect(-0.5, -0.1, 0.5, 0.1).expect("the rod is valid");
+    Some(crate::translate::TranslationScene {
+        robot,
+        obstacles: alloc::vec![
+            rect("wall west of the gap", [-3.0, -0.1, -0.3, 0.1]),
+            rect("wall east of the gap", [0.3, -0.1, 3.0, 0.1]),
+            rect("room west", [-3.3, -3.3, -3.0, 3.3]),
+            rect("room east", [3.0, -3.3, 3.3, 3.3]),
+            rect("room south", [-3.0, -3.3, 3.0, -3.0]),
+            rect("room north", [-3.0, 3.0, 3.0, 3.3]),
+        ],
+        bounds: [-3.0, -3.0, 3.0, 3.0],
+        theta: 0.0,
+        start: v2(0.0, -1.5),
+        goal: v2(0.0, 1.5),
+    })
 }

@@ -65,7 +65,7 @@ impl fmt::Display for SceneError {
 #[cfg(feature = "std")]
 impl std::error::Error for SceneError {}
 
-fn field(field: &str, problem: impl Into<String>) -> SceneError {
+pub(crate) fn field(field: &str, problem: impl Into<String>) -> SceneError {
     SceneError::Field {
         field: field.to_string(),
         problem: problem.into(),
@@ -73,7 +73,7 @@ fn field(field: &str, problem: impl Into<String>) -> SceneError {
 }
 
 #[cfg(feature = "serde")]
-fn check_number(name: &str, x: f64) -> Result<f64, SceneError> {
+pub(crate) fn check_number(name: &str, x: f64) -> Result<f64, SceneError> {
     if !x.is_finite() {
         return Err(field(
             name,
@@ -204,7 +204,7 @@ impl Scene {
 }
 
 #[cfg(feature = "serde")]
-mod json {
+pub(crate) mod json {
     use super::*;
     use serde::{Deserialize, Serialize};
 
@@ -388,7 +388,7 @@ mod json {
         Ok(Obstacle { name, polygon })
     }
 
-    type Built = Result<ConvexPolygon, PolygonError>;
+    pub(crate) type Built = Result<ConvexPolygon, PolygonError>;
 
     fn rect_from(
         at: &dyn Fn(&str) -> String,
@@ -419,7 +419,10 @@ mod json {
         Ok(ConvexPolygon::try_rect(x0, y0, x1, y1))
     }
 
-    fn polygon_from(at: &dyn Fn(&str) -> String, vs: &[[f64; 2]]) -> Result<Built, SceneError> {
+    pub(crate) fn polygon_from(
+        at: &dyn Fn(&str) -> String,
+        vs: &[[f64; 2]],
+    ) -> Result<Built, SceneError> {
         if vs.len() > 1000 {
             return Err(field(
                 &at("polygon"),
