@@ -52,7 +52,7 @@ const results = {};
 for (const rate of [1, 4]) {
   const page = await browser.newPage({ viewport: { width: 360, height: 740 }, deviceScaleFactor: 2, hasTouch: true, isMobile: true });
   await page.goto(srv.url + 'index.html');
-  await page.waitForFunction(() => [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices')].every((e) => e.readout));
+  await page.waitForFunction(() => [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')].every((e) => e.readout));
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('Emulation.setCPUThrottlingRate', { rate });
   for (const h of HANDLES) {

@@ -35,6 +35,8 @@ const SAMPLES = {
   'jacobian-lens': (w) => [new w.Lens(), (() => { const l = new w.Lens(); l.set('theta2', '0'); l.set('transpose', 'true'); return l; })()],
   'torus-slices': (w) => [(() => { const t = new w.TorusSlices('workbench3'); t.set('resolution', '3'); return t; })(),
     (() => { const t = new w.TorusSlices('workbench3'); t.set('resolution', '3'); t.resize(new Float64Array([300, 300, 660, 240, 300, 300]), 1); t.pointerMove(1, 100, 100); return t; })()],
+  'heading-planner': (w) => [new w.HeadingPlanner('rod'),
+    (() => { const p = new w.HeadingPlanner('rod'); p.set('theta', '90'); p.resize(new Float64Array([400, 400, 600, 76]), 1); p.pointerMove(0, 100, 100); return p; })()],
 };
 
 /** The TypeScript type of a sampled value; `null` seen in one sample and a value in another makes `T | null`. */

@@ -8,6 +8,7 @@ import { JacobianLens } from './lens.js';
 import { CspaceLink } from './link.js';
 import { CspacePredict } from './predict.js';
 import { TorusSlices } from './slices.js';
+import { HeadingPlanner } from './planner.js';
 import { installTermHighlighting } from './base.js';
 
 export { loadWasm } from './wasm.js';
@@ -29,4 +30,5 @@ define('jacobian-lens', JacobianLens);
 define('cspace-link', CspaceLink);
 define('cspace-predict', CspacePredict);
 define('torus-slices', TorusSlices);
+define('heading-planner', HeadingPlanner);
 installTermHighlighting();

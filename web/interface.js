@@ -80,6 +80,18 @@ export const ELEMENTS = {
     flags: [PERMALINK],
     events: WIDGET_EVENTS,
   },
+  'heading-planner': {
+    className: 'HeadingPlanner',
+    summary: 'A convex robot translating at a fixed heading (Exercise 6): QO(θ), its free space, a path, and the headings with a path.',
+    attributes: [
+      attr('preset', "'rod'", 'rod', 'A translation scene preset.'),
+      attr('scene', 'string', null, 'A translation scene as JSON: robot, obstacles, bounds, theta_deg, start, goal.'),
+      attr('theta', 'number', '0', 'The heading in degrees.'),
+      attr('pick', 'string', null, 'What the arrow keys move: an obstacle\'s name, start or goal.'),
+    ],
+    flags: [PERMALINK],
+    events: WIDGET_EVENTS,
+  },
   'cspace-predict': {
     className: 'CspacePredict',
     summary: 'Predict, then check: an exercise bound to a widget, with a hint and a worked answer from the readout.',

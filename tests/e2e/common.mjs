@@ -39,7 +39,7 @@ export async function openPage(browser, url, { width = 1100, height = 900 } = {}
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`requestfailed: ${r.url()}`));
   await page.goto(url);
-  await page.waitForFunction(() => [...document.querySelectorAll('.cspace-widget, cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices')].every((e) => e.readout));
+  await page.waitForFunction(() => [...document.querySelectorAll('.cspace-widget, cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')].every((e) => e.readout));
   return { page, problems };
 }
 

@@ -13,7 +13,7 @@ async function phone(browser, url) {
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
   await page.goto(url + 'index.html');
-  await page.waitForFunction(() => [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices')].every((e) => e.readout));
+  await page.waitForFunction(() => [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')].every((e) => e.readout));
   const cdp = await page.context().newCDPSession(page);
   return { page, problems, cdp };
 }
@@ -228,7 +228,7 @@ test('dark mode: every canvas, the page and the controls follow the dark palette
   const problems = [];
   page.on('pageerror', (e) => problems.push(e.message));
   await page.goto(url + 'index.html');
-  await page.waitForFunction(() => [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices')].every((e) => e.readout));
+  await page.waitForFunction(() => [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')].every((e) => e.readout));
   const dark = await corners(page);
   assert(dark.length >= 11 && dark.every((c) => lum(c) < 0.15), `every canvas background is dark: ${JSON.stringify(dark)}`);
   const body = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);

@@ -40,7 +40,7 @@ function compare({ id, k }) {
 
 test('every panel of every widget as SVG parses and matches its canvas to within a small pixel difference', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
-  for (const [id, n] of [['morph-lab', 2], ['morph-micro', 2], ['studio', 2], ['studio-f7', 2], ['doorway', 1], ['lens', 2], ['t3', 3]]) {
+  for (const [id, n] of [['morph-lab', 2], ['morph-micro', 2], ['studio', 2], ['studio-f7', 2], ['doorway', 1], ['lens', 2], ['t3', 3], ['planner', 2]]) {
     for (let k = 0; k < n; k++) {
       const r = await page.evaluate(compare, { id, k });
       console.log(`    ${id} panel ${k}: ${r.error ?? `${(100 * r.near).toFixed(1)} % of pixels within 48, mean difference ${r.mean.toFixed(1)}, ${r.elements} elements`}`);
@@ -76,7 +76,7 @@ test('Save PNG is one image of every panel, and Save SVG downloads the combined 
 test('printed, a widget keeps its figures, legend and readout together and drops its controls', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
   await page.emulateMedia({ media: 'print' });
-  const seen = await page.$$eval('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices', (ws) => ws.map((w) => ({
+  const seen = await page.$$eval('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner', (ws) => ws.map((w) => ({
     id: w.id,
     avoid: getComputedStyle(w).breakInside,
     controls: [...w.querySelectorAll('.cs-controls')].every((c) => getComputedStyle(c).display === 'none'),

@@ -137,7 +137,7 @@ test('a page in another directory includes the bundle; dist/ works from a plain 
   }
 });
 
-const TAGS = ['cspace-morph', 'minkowski-studio', 'disc-doorway', 'jacobian-lens', 'torus-slices'];
+const TAGS = ['cspace-morph', 'minkowski-studio', 'disc-doorway', 'jacobian-lens', 'torus-slices', 'heading-planner'];
 
 test('ten of each widget on one page load the wasm once; 100 mount/unmount cycles of each free everything', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
@@ -178,7 +178,7 @@ test('a panic shows "this widget crashed" on every widget instead of freezing th
   const cards = await page.evaluate(async () => {
     const el = document.querySelector('#morph-micro');
     el.guard(() => el.wasm.debugPanic());
-    const widgets = [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices')];
+    const widgets = [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')];
     return { widgets: widgets.length, cards: widgets.filter((w) => w.querySelector('.cs-crash')?.textContent.includes('crashed')).length };
   });
   assert(cards.widgets >= 5, `widgets on the page: ${cards.widgets}`);
@@ -209,7 +209,7 @@ test('every widget restores its state from a permalink', async ({ browser, url }
   await page.waitForFunction(() => [...document.querySelectorAll('.cspace-widget')].every((e) => e.readout));
   const states = await page.evaluate(() => [...document.querySelectorAll('.cspace-widget')].filter((e) => e.linkState && e.id)
     .map((e) => [e.id, e.localName, JSON.stringify(e.linkState())]));
-  assert(states.length >= 5 && new Set(states.map((s) => s[1])).size === 5, `widgets with link state: ${states.map((s) => s[1])}`);
+  assert(states.length >= 5 && new Set(states.map((s) => s[1])).size === 6, `widgets with link state: ${states.map((s) => s[1])}`);
   for (const [id, tag] of states) {
     // Change the widget, link it, and load the link in a fresh page with the permalink attribute added.
     const changed = await page.evaluate(([id, tag]) => {
@@ -219,6 +219,7 @@ test('every widget restores its state from a permalink', async ({ browser, url }
       if (tag === 'minkowski-studio') m.set('theta', '40');
       if (tag === 'disc-doorway') { m.set('crate', '[2.6, 3.9]'); m.set('radius', '0.2'); }
       if (tag === 'jacobian-lens') m.set('q', '[-30, 50]');
+      if (tag === 'heading-planner') { m.set('theta', '50'); m.act('move', [1, 1.2, 0]); }
       if (tag === 'torus-slices') { m.set('l3', '0.3'); m.set('q', '[30, 60, -90]'); m.act('move-obstacle', [1, 1.2, -0.3]); }
       el.repaint();
       return JSON.stringify(el.linkState());

@@ -33,6 +33,12 @@ const table = {
   'torus-slices': { attrs: { resolution: '3' }, sweep: { preset: ['nope', '', '<img src=x onerror=alert(1)>'], scene: scenes,
     l3: ['0.81', '-0.01', ...numbers], resolution: ['4', '0', '1.5', ...numbers], slices: ['0', '7', '2.5', ...numbers],
     q: ['[1, 2]', '[1, 2, NaN]', '[1e300, 0, 0]', '"north"', ...numbers], yaw: numbers } },
+  'heading-planner': { attrs: {}, sweep: { preset: ['nope', '', '<img src=x onerror=alert(1)>'], theta: numbers, pick: ['nobody', ''],
+    scene: ['{', 'null', '[]', '{}', '{"robot": [[0,0],[1,0],[0,1]], "obstacles": [], "bounds": [0,0,1,1], "start": [2,2], "goal": [0,0]}',
+      `{"robot": ${clockwise}, "obstacles": [], "bounds": [-1,-1,1,1], "start": [0,0], "goal": [0,0]}`,
+      `{"robot": [[0,0],[1,0],[0,1]], "obstacles": [{"polygon": ${nonConvex}}], "bounds": [-1,-1,1,1], "start": [0,0], "goal": [0,0]}`,
+      '{"robot": [[0,0],[1,0],[0,1]], "obstacles": [], "bounds": [1,1,-1,-1], "start": [0,0], "goal": [0,0]}',
+      `{"robot": ${ngon(10000)}, "obstacles": [], "bounds": [-1,-1,1,1], "start": [0,0], "goal": [0,0]}`] } },
 };
 
 test('the sweep covers every attribute of every widget in the interface (web/interface.js) and every one it observes', async ({ browser, url }) => {

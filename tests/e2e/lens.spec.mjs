@@ -52,7 +52,9 @@ test('the Lens opens at Choset\'s example and every number equals the native com
 
 test('dragging the tip toward full extension drives σ2 to 0 and turns on the singular readout', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
-  await page.locator(sel).scrollIntoViewIfNeeded();
+  // The drag ends beyond the reach: with the canvas in the middle of the viewport every point of it is on screen
+  // (a move outside the viewport reaches no element, and the drag would stop short).
+  await page.$eval(`${sel} .cs-ws`, (c) => c.scrollIntoView({ block: 'center' }));
   const r0 = await readout(page, sel);
   const [tx, ty] = r0.tip;
   const d = Math.hypot(tx, ty);
@@ -64,7 +66,8 @@ test('dragging the tip toward full extension drives σ2 to 0 and turns on the si
     const r = await readout(page, sel);
     sigmas.push(r.sigma2);
     singular.push(r.singular);
-    if (k === 6) await page.locator(sel).screenshot({ path: `${shots}/lens-dragging.png` });
+    // A viewport shot: an element shot would scroll the page under the pointer mid-drag.
+    if (k === 6) await page.screenshot({ path: `${shots}/lens-dragging.png` });
   });
   console.log(`    σ2 along the drag: ${sigmas.map((s) => s.toFixed(3)).join(' → ')}`);
   for (let k = 1; k < sigmas.length; k++) assert(sigmas[k] <= sigmas[k - 1] + 1e-12, `σ2 decreases: ${sigmas}`);

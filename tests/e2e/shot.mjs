@@ -7,7 +7,7 @@ const page = await browser.newPage({ viewport: { width: Number(width), height: 9
 page.on('console', (m) => console.log(`console.${m.type()}: ${m.text()}`));
 page.on('pageerror', (e) => console.log(`pageerror: ${e.message}`));
 await page.goto(srv.url + pagePath);
-await page.waitForFunction(() => [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices')].every((e) => e.readout));
+await page.waitForFunction(() => [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')].every((e) => e.readout));
 if (selector) await page.locator(selector).screenshot({ path: out });
 else await page.screenshot({ path: out, fullPage: true });
 await browser.close();

@@ -68,8 +68,8 @@ function serve() {
 async function openChapter(s, url) {
   await s.go(url + 'index.html');
   await s.runAsync(`
-    for (const tag of ['cspace-morph', 'minkowski-studio', 'disc-doorway', 'jacobian-lens', 'torus-slices']) await customElements.whenDefined(tag);
-    const ws = [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices')];
+    for (const tag of ['cspace-morph', 'minkowski-studio', 'disc-doorway', 'jacobian-lens', 'torus-slices', 'heading-planner']) await customElements.whenDefined(tag);
+    const ws = [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')];
     await Promise.all(ws.map((w) => w.ready));
     window.__problems = [];
     addEventListener('error', (e) => __problems.push('error: ' + e.message));

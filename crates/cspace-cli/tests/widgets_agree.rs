@@ -45,8 +45,9 @@ fn snake_keys(v: &Value) -> Map<String, Value> {
 }
 
 /// Keys the two name alike but mean differently: the Studio's `steps` counts the steps the command lists, and its
-/// `pose` is (x, y) where the command's is (x, y, θ).
-const HOMONYMS: [&str; 2] = ["steps", "pose"];
+/// `pose` is (x, y) where the command's is (x, y, θ); the planner's `headingsWithPath` counts the headings the
+/// command's `headings_with_path` lists as intervals (its count is `headings_with_path_count`).
+const HOMONYMS: [&str; 3] = ["steps", "pose", "headings_with_path"];
 
 /// Asserts every key of `widget` that `command` also has is equal (objects key by key, camelCase keys inside them
 /// compared as snake_case); returns how many values were compared.
@@ -241,5 +242,43 @@ fn torus_slices_and_cspace_raster3_agree() {
                 "{name}"
             );
         }
+    }
+}
+
+/// Issue 14: `<heading-planner>` and `cspace translate --sweep 1` agree on every shared key, at three headings and
+/// with a wall moved.
+#[test]
+fn the_heading_planner_and_cspace_translate_agree() {
+    use cspace_wasm::planner::PlannerModel;
+    let dir = std::env::temp_dir();
+    for (name, theta, moved) in [
+        ("flat", 0.0, false),
+        ("upright", 90.0, false),
+        ("slant", 40.0, false),
+        ("wider", 30.0, true),
+    ] {
+        let mut m = PlannerModel::from_preset("rod").unwrap();
+        m.set_theta_deg(theta).unwrap();
+        if moved {
+            let c = m
+                .position(cspace_wasm::planner::model::Item::Obstacle(1))
+                .unwrap();
+            assert!(m.move_to(
+                cspace_wasm::planner::model::Item::Obstacle(1),
+                c + cspace::v2(0.3, 0.0)
+            ));
+        }
+        let file = dir.join(format!("cspace-hp-{name}-{}.json", std::process::id()));
+        std::fs::write(&file, m.scene.to_json()).unwrap();
+        let c = cli(&["translate", file.to_str().unwrap(), "--sweep", "1"]);
+        let _ = std::fs::remove_file(&file);
+        let w = snake_keys(&serde_json::to_value(m.readout()).unwrap());
+        assert!(agree(name, &w, &c) >= 7, "{name}: keys compared");
+        assert_eq!(
+            w["headings_with_path"], c["headings_with_path_count"],
+            "{name}"
+        );
+        assert_eq!(w["heading_intervals"], c["headings_with_path"], "{name}");
+        assert_eq!(w["theta"], c["theta_deg"], "{name}");
     }
 }

@@ -8,6 +8,7 @@ pub mod draw;
 pub mod input;
 pub mod lens;
 pub mod morph;
+pub mod planner;
 pub mod slices;
 pub mod studio;
 pub mod widget;

@@ -344,3 +344,33 @@ pub fn near_px(a: (f64, f64), b: (f64, f64), r: f64) -> bool {
     let (dx, dy) = (a.0 - b.0, a.1 - b.1);
     dx * dx + dy * dy <= r * r
 }
+
+/// Test support shared by the widgets' own tests.
+#[cfg(test)]
+pub(crate) mod testing {
+    use super::Widget;
+
+    /// Applies a widget's permalink state (its `state()` JSON) property by property, as the element does.
+    pub fn apply_state(w: &mut impl Widget, state: &str) {
+        let state: serde_json::Map<String, serde_json::Value> =
+            serde_json::from_str(state).unwrap();
+        for (k, v) in &state {
+            let text = match v {
+                serde_json::Value::String(s) => s.clone(),
+                v => v.to_string(),
+            };
+            w.set(k, Some(&text)).unwrap_or_else(|e| panic!("{k}: {e}"));
+        }
+    }
+
+    /// Sets each (name, value) and asserts it is refused with a message containing the text given, the state
+    /// unchanged.
+    pub fn refuses(w: &mut impl Widget, cases: &[(&str, &str, &str)]) {
+        let before = w.state();
+        for &(name, v, says) in cases {
+            let e = w.set(name, Some(v)).expect_err(name);
+            assert!(e.contains(says), "{name} = {v:?}: {e}");
+            assert_eq!(w.state(), before, "{name} = {v:?} changed the state");
+        }
+    }
+}

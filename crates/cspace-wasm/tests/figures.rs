@@ -10,6 +10,7 @@ use cspace_wasm::draw::text::overlaps;
 use cspace_wasm::draw::{Key, Palette, Rgba};
 use cspace_wasm::lens::Lens;
 use cspace_wasm::morph::Morph;
+use cspace_wasm::planner::HeadingPlanner;
 use cspace_wasm::slices::TorusSlices;
 use cspace_wasm::studio::Studio;
 use cspace_wasm::widget::{Look, Widget};
@@ -367,6 +368,35 @@ fn torus_slices_labels_are_disjoint_and_inside() {
     check(
         || TorusSlices::new("workbench3").unwrap(),
         "torus-slices",
+        &cases,
+        &sizes,
+    );
+}
+
+#[test]
+fn heading_planner_labels_are_disjoint_and_inside() {
+    let cases = [
+        case("rod at 0°", &[("theta", "0")], &[]),
+        case("rod at 90°", &[("theta", "90")], &[]),
+        case("rod at 37°", &[("theta", "37")], &[]),
+        case(
+            "wall moved",
+            &[("theta", "60")],
+            &[("move", &[1.0, 1.8, 0.0])],
+        ),
+        case(
+            "start in a wall",
+            &[("theta", "0")],
+            &[("move", &[2.0, 1.0, 0.0])],
+        ),
+    ];
+    let sizes = vec![
+        vec![(300.0, 300.0), (300.0, 76.0)],
+        vec![(520.0, 520.0), (940.0, 76.0)],
+    ];
+    check(
+        || HeadingPlanner::new("rod").unwrap(),
+        "heading-planner",
         &cases,
         &sizes,
     );

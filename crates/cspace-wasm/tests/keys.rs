@@ -88,4 +88,10 @@ fn doorway_keys() {
         &[],
         "torus-slices",
     );
+    every_key_works(
+        || cspace_wasm::planner::HeadingPlanner::new("rod").unwrap(),
+        &[],
+        &[],
+        "heading-planner",
+    );
 }

@@ -85,4 +85,18 @@ fn every_widget_says_what_a_finger_would_grab() {
             (1, -90.0, 90.0, false),
         ],
     );
+    // <heading-planner>: the east wall, the start and the goal hold something; empty plane and the strip far from
+    // the heading do not.
+    check(
+        cspace_wasm::planner::HeadingPlanner::new("rod").unwrap(),
+        "heading-planner",
+        &[
+            (0, 1.65, 0.0, true),
+            (0, 0.0, -1.5, true),
+            (0, 0.0, 1.5, true),
+            (0, -2.0, 2.0, false),
+            (1, 0.0, 0.0, true),
+            (1, 120.0, 0.0, false),
+        ],
+    );
 }

@@ -225,6 +225,16 @@ pub(crate) mod json {
         #[serde(default, skip_serializing_if = "Option::is_none")]
         polygon: Option<Vec<[f64; 2]>>,
     }
+    impl ObstacleJson {
+        /// A named polygon obstacle, as `to_json` writes obstacles.
+        pub(crate) fn polygon(name: &str, vs: Vec<[f64; 2]>) -> ObstacleJson {
+            ObstacleJson {
+                name: Some(name.to_string()),
+                rect: None,
+                polygon: Some(vs),
+            }
+        }
+    }
     #[derive(Deserialize, Serialize)]
     #[serde(deny_unknown_fields)]
     struct RasterJson {

@@ -5,6 +5,7 @@ use cspace::{presets, v2, Scene};
 
 use super::handle::{TorusSlices, SLICES, STACKED, WORKSPACE};
 use super::model::SlicesModel;
+use crate::widget::testing::apply_state;
 use crate::widget::Widget;
 
 fn exercise() -> SlicesModel {
@@ -156,16 +157,8 @@ fn the_state_round_trips() {
         Widget::set(&mut a, n, Some(v)).unwrap();
     }
     Widget::act(&mut a, "move-obstacle", &[0.0, 0.2, 1.1]).unwrap();
-    let state: serde_json::Map<String, serde_json::Value> =
-        serde_json::from_str(&Widget::state(&a)).unwrap();
     let mut b = TorusSlices::new("workbench3").unwrap();
-    for (k, v) in &state {
-        let text = match v {
-            serde_json::Value::String(s) => s.clone(),
-            v => v.to_string(),
-        };
-        Widget::set(&mut b, k, Some(&text)).unwrap();
-    }
+    apply_state(&mut b, &Widget::state(&a));
     assert_eq!(a_model(&a).readout(), a_model(&b).readout());
     assert_eq!(a_model(&a).readout(), a.model_readout());
     // A state read back is a fixed point (numbers print as they parse).
@@ -177,17 +170,9 @@ fn a_model(w: &TorusSlices) -> SlicesModel {
 }
 
 fn a_model_handle(w: &TorusSlices) -> TorusSlices {
-    // The handle's model through its state: a fresh model with the same properties.
+    // The handle's model through its state: a fresh handle with the same properties.
     let mut t = TorusSlices::new("workbench3").unwrap();
-    let state: serde_json::Map<String, serde_json::Value> =
-        serde_json::from_str(&Widget::state(w)).unwrap();
-    for (k, v) in &state {
-        let text = match v {
-            serde_json::Value::String(s) => s.clone(),
-            v => v.to_string(),
-        };
-        Widget::set(&mut t, k, Some(&text)).unwrap();
-    }
+    apply_state(&mut t, &Widget::state(w));
     t
 }
 

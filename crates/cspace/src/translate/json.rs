@@ -4,7 +4,7 @@
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use super::TranslationScene;
 use crate::math::rad;
@@ -12,7 +12,7 @@ use crate::scene::json::{obstacles_from, polygon_from, ObstacleJson};
 use crate::scene::{check_number, field, SceneError};
 use crate::Vec2;
 
-#[derive(Deserialize)]
+#[derive(Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 struct TranslationJson {
     robot: Vec<[f64; 2]>,
@@ -23,7 +23,7 @@ struct TranslationJson {
     start: [f64; 2],
     goal: [f64; 2],
     /// Free text, ignored (presets.json carries it).
-    #[serde(default)]
+    #[serde(default, skip_serializing)]
     #[allow(dead_code)]
     about: Option<String>,
 }
@@ -64,6 +64,27 @@ impl TranslationScene {
             start,
             goal,
         })
+    }
+}
+
+impl TranslationScene {
+    /// The scene as JSON in the same format (obstacles as polygons).
+    pub fn to_json(&self) -> String {
+        let pts = |p: &crate::ConvexPolygon| p.vertices().iter().map(|v| [v.x, v.y]).collect();
+        let raw = TranslationJson {
+            robot: pts(&self.robot),
+            obstacles: self
+                .obstacles
+                .iter()
+                .map(|o| ObstacleJson::polygon(&o.name, pts(&o.polygon)))
+                .collect(),
+            bounds: self.bounds,
+            theta_deg: crate::math::deg_clean(self.theta),
+            start: [self.start.x, self.start.y],
+            goal: [self.goal.x, self.goal.y],
+            about: None,
+        };
+        serde_json::to_string(&raw).unwrap_or_default()
     }
 }
 

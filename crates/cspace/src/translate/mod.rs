@@ -10,7 +10,7 @@ mod json;
 use alloc::string::String;
 use alloc::vec::Vec;
 
-use crate::math::{deg, norm, rad};
+use crate::math::{norm, rad};
 use crate::polygon::ConvexPolygon;
 use crate::scene::Obstacle;
 use crate::star::star;
@@ -79,7 +79,7 @@ impl TranslationScene {
             _ => None,
         };
         Verdict {
-            theta_deg: deg(theta),
+            theta_deg: crate::math::deg_clean(theta),
             start_free: s.is_some(),
             goal_free: g.is_some(),
             free_components: d.components,

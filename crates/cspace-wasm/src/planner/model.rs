@@ -1,0 +1,250 @@
+//! The heading planner's state (Exercise 6): a translation scene, its verdict at the current heading (the QO_i(θ),
+//! the decomposition, the start's component, a path) and the strip of every whole-degree heading with its verdict
+//! and the exact boundary headings, recomputed when an obstacle moves. Plain Rust over the core, tested natively.
+use cspace::math::{deg, norm, rad};
+use cspace::translate::{sweep, Decomposition, Sweep, TranslationScene, Verdict};
+use cspace::{presets, v2, Vec2};
+
+/// The preset of the exercise.
+pub const PRESET: &str = "rod";
+/// Metres per second the robot moves along the path when it plays.
+pub const PLAY_SPEED: f64 = 1.0;
+
+/// What can be picked and moved: an obstacle, the start or the goal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Item {
+    Obstacle(usize),
+    Start,
+    Goal,
+}
+
+/// What a pointer holds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Grab {
+    None,
+    /// An item, grabbed at this offset from its centre.
+    Item(Item, Vec2),
+    /// The heading strip (sets θ).
+    Strip,
+}
+
+/// The planner's state.
+#[derive(Debug, Clone)]
+pub struct PlannerModel {
+    pub scene: TranslationScene,
+    verdict: Verdict,
+    decomposition: Decomposition,
+    strip: Sweep,
+    pub pick: Item,
+    pub hovered: Option<Item>,
+    /// The reference point under the pointer on the plane.
+    pub ghost: Option<Vec2>,
+    pub grab: Grab,
+    pub keyboard: Option<usize>,
+    /// How far along the path the robot is while it plays, m.
+    play: Option<f64>,
+}
+
+impl PlannerModel {
+    pub fn new(scene: TranslationScene) -> PlannerModel {
+        let mut m = PlannerModel {
+            verdict: scene.verdict(scene.theta),
+            decomposition: scene.decompose(scene.theta),
+            strip: sweep(&scene, 1.0).expect("1° is a valid step"),
+            scene,
+            pick: Item::Obstacle(0),
+            hovered: None,
+            ghost: None,
+            grab: Grab::None,
+            keyboard: None,
+            play: None,
+        };
+        m.recompute_heading();
+        m
+    }
+
+    /// A preset by name (`rod`).
+    ///
+    /// # Errors
+    /// Any other name.
+    pub fn from_preset(name: &str) -> Result<PlannerModel, String> {
+        presets::translation(name)
+            .map(PlannerModel::new)
+            .ok_or_else(|| format!("preset \"{name}\" is not accepted; use: {PRESET}"))
+    }
+
+    /// Replace the scene from its JSON text, keeping the heading; the previous state stays on error.
+    ///
+    /// # Errors
+    /// The scene parser's message.
+    pub fn set_scene_json(&mut self, json: &str) -> Result<(), String> {
+        let theta = self.scene.theta;
+        let scene = TranslationScene::from_json(json).map_err(|e| e.to_string())?;
+        *self = PlannerModel::new(scene);
+        self.set_theta_deg(deg(theta))
+    }
+
+    /// The verdict at the current heading.
+    pub fn verdict(&self) -> &Verdict {
+        &self.verdict
+    }
+    pub fn decomposition(&self) -> &Decomposition {
+        &self.decomposition
+    }
+    /// The 1° strip of headings.
+    pub fn strip(&self) -> &Sweep {
+        &self.strip
+    }
+    /// The heading in degrees.
+    pub fn theta_deg(&self) -> f64 {
+        cspace::math::round(deg(self.scene.theta) * 1e9) / 1e9
+    }
+
+    /// The heading, within ±1e6 degrees (wrapped to −180…180).
+    ///
+    /// # Errors
+    /// Not a number or beyond ±1e6.
+    pub fn set_theta_deg(&mut self, d: f64) -> Result<(), String> {
+        if d.is_nan() || d.abs() > 1e6 {
+            return Err(format!(
+                "theta {d} is not accepted; give the heading in degrees"
+            ));
+        }
+        let d = d - 360.0 * libm::floor((d + 180.0) / 360.0);
+        if rad(d) != self.scene.theta {
+            self.scene.theta = rad(d);
+            self.play = None;
+            self.recompute_heading();
+        }
+        Ok(())
+    }
+
+    fn recompute_heading(&mut self) {
+        self.verdict = self.scene.verdict(self.scene.theta);
+        self.decomposition = self.scene.decompose(self.scene.theta);
+    }
+
+    /// Everything again: the heading's verdict and the strip (an obstacle moved).
+    fn recompute_all(&mut self) {
+        self.recompute_heading();
+        self.strip = sweep(&self.scene, 1.0).expect("1° is a valid step");
+    }
+
+    /// An item's centre: an obstacle's centroid, the start or the goal.
+    pub fn position(&self, it: Item) -> Option<Vec2> {
+        match it {
+            Item::Obstacle(k) => self.scene.obstacles.get(k).map(|o| o.polygon.centroid()),
+            Item::Start => Some(self.scene.start),
+            Item::Goal => Some(self.scene.goal),
+        }
+    }
+
+    /// Every item, in the order `n` cycles them: the movable obstacles, the start, the goal.
+    pub fn items(&self) -> Vec<Item> {
+        (0..self.scene.obstacles.len())
+            .filter(|&k| self.movable(k))
+            .map(Item::Obstacle)
+            .chain([Item::Start, Item::Goal])
+            .collect()
+    }
+
+    /// Move an item so its centre is at c (kept inside the bounds); true when it moved.
+    pub fn move_to(&mut self, it: Item, c: Vec2) -> bool {
+        let [x0, y0, x1, y1] = self.scene.bounds;
+        if !(c.x.is_finite() && c.y.is_finite()) {
+            return false;
+        }
+        let c = v2(c.x.clamp(x0, x1), c.y.clamp(y0, y1));
+        let moved = match it {
+            Item::Obstacle(k) if !self.movable(k) => false,
+            Item::Obstacle(k) => match self.scene.obstacles.get_mut(k) {
+                Some(o) => {
+                    let d = c - o.polygon.centroid();
+                    o.polygon = o.polygon.translated(d);
+                    d != Vec2::zeros()
+                }
+                None => false,
+            },
+            Item::Start => std::mem::replace(&mut self.scene.start, c) != c,
+            Item::Goal => std::mem::replace(&mut self.scene.goal, c) != c,
+        };
+        if moved {
+            self.play = None;
+            self.recompute_all();
+        }
+        moved
+    }
+
+    /// Whether obstacle k can be dragged: its centre lies inside the bounds (the room's walls, outside, stay).
+    pub fn movable(&self, k: usize) -> bool {
+        let [x0, y0, x1, y1] = self.scene.bounds;
+        self.scene.obstacles.get(k).is_some_and(|o| {
+            let c = o.polygon.centroid();
+            c.x > x0 && c.x < x1 && c.y > y0 && c.y < y1
+        })
+    }
+
+    /// The item under a world point (the start and goal first, then the topmost movable obstacle), within `slack`
+    /// metres.
+    pub fn item_at(&self, p: Vec2, slack: f64) -> Option<Item> {
+        for it in [Item::Start, Item::Goal] {
+            if self
+                .position(it)
+                .is_some_and(|q| norm(q - p) <= 2.0 * slack)
+            {
+                return Some(it);
+            }
+        }
+        (0..self.scene.obstacles.len())
+            .rev()
+            .filter(|&k| self.movable(k))
+            .find(|&k| self.scene.obstacles[k].polygon.dist_sq_to_point(p) <= slack * slack)
+            .map(Item::Obstacle)
+    }
+
+    /// The robot's outline with its reference point at p, at the current heading.
+    pub fn robot_at(&self, p: Vec2) -> Vec<Vec2> {
+        self.scene
+            .robot
+            .transformed(p.x, p.y, self.scene.theta)
+            .vertices()
+            .to_vec()
+    }
+
+    /// Play the path (false when there is none).
+    pub fn set_playing(&mut self, on: bool) -> bool {
+        self.play = (on && self.verdict.path.is_some()).then_some(0.0);
+        self.play.is_some()
+    }
+    pub fn playing(&self) -> bool {
+        self.play.is_some()
+    }
+
+    /// Advance the robot along the path by dt seconds; it stops at the goal.
+    pub fn step(&mut self, dt: f64) -> bool {
+        let (Some(s), Some(len)) = (self.play, self.verdict.path_length()) else {
+            return false;
+        };
+        let s = s + dt.clamp(0.0, 0.25) * PLAY_SPEED;
+        self.play = (s < len).then_some(s);
+        true
+    }
+
+    /// Where the robot's reference point is along the path while it plays.
+    pub fn play_point(&self) -> Option<Vec2> {
+        let (s, path) = (self.play?, self.verdict.path.as_ref()?);
+        let mut left = s;
+        for w in path.windows(2) {
+            let l = norm(w[1] - w[0]);
+            if left <= l && l > 0.0 {
+                return Some(w[0] + (w[1] - w[0]) * (left / l));
+            }
+            left -= l;
+        }
+        path.last().copied()
+    }
+
+    pub fn release(&mut self) {
+        self.grab = Grab::None;
+    }
+}

@@ -1,0 +1,127 @@
+//! `<heading-planner>` against the core and against what a reader does to it (Exercise 6).
+use cspace::math::rad;
+use cspace::translate::{sweep, TranslationScene};
+use cspace::v2;
+
+use super::handle::{HeadingPlanner, PLANE, STRIP};
+use super::model::{Item, PlannerModel};
+use crate::widget::testing::{apply_state, refuses};
+use crate::widget::Widget;
+
+fn rod() -> PlannerModel {
+    PlannerModel::from_preset("rod").unwrap()
+}
+
+/// numbers.md: at 0° two components and no path; at 90° one and a path; 214 headings; boundaries ±36.87°, ±143.13°.
+#[test]
+fn the_rod_reads_the_pinned_numbers() {
+    let mut m = rod();
+    let r = m.readout();
+    assert_eq!(
+        (r.start_free, r.goal_free, r.free_components, r.path_exists),
+        (true, true, 2, false)
+    );
+    assert_eq!(r.headings_with_path, 214);
+    assert_eq!(
+        r.boundary_headings,
+        vec![-143.130102, -36.869898, 36.869898, 143.130102]
+    );
+    m.set_theta_deg(90.0).unwrap();
+    let r = m.readout();
+    assert_eq!((r.free_components, r.path_exists), (1, true));
+    let p = r.path.unwrap();
+    assert_eq!((p[0], *p.last().unwrap()), ([0.0, -1.5], [0.0, 1.5]));
+}
+
+/// After a drag the readout is the core's verdict and sweep of the dragged scene.
+#[test]
+fn a_moved_wall_changes_the_strip_as_the_core_says() {
+    let mut m = rod();
+    let c = m.position(Item::Obstacle(1)).unwrap();
+    assert!(m.move_to(Item::Obstacle(1), c + v2(0.3, 0.0)));
+    let r = m.readout();
+    let s: TranslationScene = m.scene.clone();
+    let sw = sweep(&s, 1.0).unwrap();
+    let v = s.verdict(rad(r.theta));
+    assert_eq!(r.headings_with_path, sw.with_path());
+    assert!(
+        r.headings_with_path > 214,
+        "a wider gap passes more headings: {}",
+        r.headings_with_path
+    );
+    assert_eq!(r.boundary_headings, sw.boundaries);
+    assert_eq!(
+        (r.free_components, r.path_exists),
+        (v.free_components, v.path_exists)
+    );
+}
+
+#[test]
+fn bad_values_are_refused_and_change_nothing() {
+    let mut w = HeadingPlanner::new("rod").unwrap();
+    refuses(
+        &mut w,
+        &[
+            ("theta", "NaN", "heading in degrees"),
+            ("theta", "1e300", "heading in degrees"),
+            ("theta", "", "heading in degrees"),
+            ("preset", "moon", "use: rod"),
+            ("scene", "{", "JSON"),
+            (
+                "scene",
+                r#"{"robot": [[0,0],[1,0],[0,1]], "obstacles": [], "bounds": [0,0,1,1], "start": [2,2], "goal": [0,0]}"#,
+                "outside bounds",
+            ),
+            ("pick", "moon", "use one of"),
+            ("colour", "1", "use one of"),
+        ],
+    );
+}
+
+#[test]
+fn the_state_round_trips() {
+    let mut a = HeadingPlanner::new("rod").unwrap();
+    Widget::set(&mut a, "theta", Some("50")).unwrap();
+    Widget::act(&mut a, "move", &[0.0, -1.0, 0.5]).unwrap();
+    let mut b = HeadingPlanner::new("rod").unwrap();
+    apply_state(&mut b, &Widget::state(&a));
+    assert_eq!(Widget::state(&a), Widget::state(&b));
+    assert_eq!(a.model().readout(), b.model().readout());
+}
+
+#[test]
+fn keys_turn_the_heading_and_move_the_picked_item() {
+    let mut w = HeadingPlanner::new("rod").unwrap();
+    Widget::resize(&mut w, &[(400.0, 400.0), (600.0, 70.0)]);
+    assert!(Widget::key(&mut w, STRIP, "ArrowRight", true).unwrap());
+    assert_eq!(w.model().readout().theta, 10.0);
+    assert!(Widget::key(&mut w, PLANE, "n", false).unwrap());
+    assert!(Widget::key(&mut w, PLANE, "N", false).unwrap());
+    let before = w.model().readout().obstacles[0].centre;
+    assert!(Widget::key(&mut w, PLANE, "ArrowUp", false).unwrap());
+    let after = w.model().readout().obstacles[0].centre;
+    assert!((after[1] - before[1] - 0.02).abs() < 1e-12);
+    // A press on the strip sets the heading there.
+    let (x, y) = Widget::to_screen(&w, STRIP, 90.0, 0.0);
+    assert_eq!(Widget::pointer_down(&mut w, STRIP, x, y), "heading");
+    assert!((w.model().readout().theta - 90.0).abs() < 1.0);
+    assert!(w.model().readout().path_exists);
+}
+
+#[test]
+fn play_walks_the_path_to_the_goal() {
+    let mut m = rod();
+    m.set_theta_deg(90.0).unwrap();
+    assert!(m.set_playing(true));
+    let mut steps = 0;
+    while m.step(0.1) && m.playing() {
+        let p = m.play_point().unwrap();
+        assert!(
+            m.decomposition().is_free(p),
+            "the robot stays free at {p:?}"
+        );
+        steps += 1;
+        assert!(steps < 1000);
+    }
+    assert!(!m.playing() && steps >= 25, "{steps} steps to the goal");
+}
