@@ -105,7 +105,7 @@ export class HeadingPlanner extends CspaceElement {
     if (ends.length) {
       lines.push([`Collision: at this heading the robot cannot stand at ${ends.join(' or ')}.`, 'cs-collision']);
     } else if (r.pathExists) {
-      lines.push([`Start and goal share a component: a path exists (the dark line, ${metres(r.pathLength, 2)} as drawn, through the free trapezoids).`]);
+      lines.push([`Start and goal share a component: a path exists (drawn in ink, ${metres(r.pathLength, 2)} long as drawn, through the free trapezoids).`]);
     } else {
       lines.push(['Start and goal lie in different components: no translation at this heading joins them.']);
     }

@@ -53,6 +53,12 @@ impl HeadingPlanner {
     }
     fn plane_down(&mut self, x: f64, y: f64) -> &'static str {
         let p = self.world(x, y);
+        if let Some((k, i)) = self.model.vertex_at(p, 1.5 * self.slack()) {
+            self.model.set_playing(false);
+            self.model.pick = Item::Obstacle(k);
+            self.model.grab = Grab::Vertex(k, i);
+            return "vertex";
+        }
         match self.model.item_at(p, self.slack()) {
             Some(it) => {
                 self.model.set_playing(false);
@@ -68,10 +74,11 @@ impl HeadingPlanner {
             None => "none",
         }
     }
-    fn plane_move(&mut self, x: f64, y: f64) -> bool {
+    fn plane_move(&mut self, x: f64, y: f64) -> Result<bool, String> {
         let p = self.world(x, y);
-        match self.model.grab {
+        Ok(match self.model.grab {
             Grab::Item(it, off) => self.model.move_to(it, p - off),
+            Grab::Vertex(k, i) => self.model.move_vertex(k, i, p)?,
             _ => {
                 let h = self.model.item_at(p, self.slack());
                 let [x0, y0, x1, y1] = self.model.scene.bounds;
@@ -82,7 +89,7 @@ impl HeadingPlanner {
                 self.model.ghost = ghost;
                 changed
             }
-        }
+        })
     }
     fn pick_index(&self) -> usize {
         self.model
@@ -111,7 +118,9 @@ impl Widget for HeadingPlanner {
     }
     fn hit(&self, k: usize, x: f64, y: f64) -> bool {
         if k == PLANE {
-            return self.model.item_at(self.world(x, y), self.slack()).is_some();
+            let p = self.world(x, y);
+            return self.model.vertex_at(p, 1.5 * self.slack()).is_some()
+                || self.model.item_at(p, self.slack()).is_some();
         }
         near_px(
             (x, y),
@@ -135,7 +144,7 @@ impl Widget for HeadingPlanner {
     }
     fn pointer_move(&mut self, k: usize, x: f64, y: f64) -> Result<bool, String> {
         Ok(match (k, self.model.grab) {
-            (PLANE, _) => self.plane_move(x, y),
+            (PLANE, _) => self.plane_move(x, y)?,
             (_, Grab::Strip) => {
                 self.model.set_theta_deg(self.strip.deg(x))?;
                 true

@@ -24,6 +24,8 @@ pub enum Grab {
     None,
     /// An item, grabbed at this offset from its centre.
     Item(Item, Vec2),
+    /// Vertex i of obstacle k.
+    Vertex(usize, usize),
     /// The heading strip (sets θ).
     Strip,
 }
@@ -200,6 +202,64 @@ impl PlannerModel {
             .filter(|&k| self.movable(k))
             .find(|&k| self.scene.obstacles[k].polygon.dist_sq_to_point(p) <= slack * slack)
             .map(Item::Obstacle)
+    }
+
+    /// The vertex (obstacle, index) of a movable obstacle within `slack` of p, if any.
+    pub fn vertex_at(&self, p: Vec2, slack: f64) -> Option<(usize, usize)> {
+        (0..self.scene.obstacles.len())
+            .rev()
+            .filter(|&k| self.movable(k))
+            .find_map(|k| {
+                let vs = self.scene.obstacles[k].polygon.vertices();
+                (0..vs.len())
+                    .find(|&i| norm(vs[i] - p) <= slack)
+                    .map(|i| (k, i))
+            })
+    }
+
+    /// Moves vertex i of obstacle k to p (kept inside the bounds), as the Studio edits its polygons: an edit that
+    /// would make the obstacle non-convex, clockwise or merge two vertices is refused and the obstacle stays.
+    ///
+    /// # Errors
+    /// The refusal, in words.
+    pub fn move_vertex(&mut self, k: usize, i: usize, p: Vec2) -> Result<bool, String> {
+        let [x0, y0, x1, y1] = self.scene.bounds;
+        if !self.movable(k) || !p.x.is_finite() || !p.y.is_finite() {
+            return Ok(false);
+        }
+        let p = v2(p.x.clamp(x0, x1), p.y.clamp(y0, y1));
+        let o = &self.scene.obstacles[k];
+        let mut vs = o.polygon.vertices().to_vec();
+        if i >= vs.len() || vs[i] == p {
+            return Ok(false);
+        }
+        vs[i] = p;
+        let n = vs.len();
+        match cspace::ConvexPolygon::try_new(vs) {
+            Ok(q) if q.len() == n && self.contains_centre(&q) => {
+                self.scene.obstacles[k].polygon = q;
+                self.play = None;
+                self.recompute_all();
+                Ok(true)
+            }
+            Ok(_) => Err(format!(
+                "Edit refused: with vertex {} there, {} would lose a vertex or leave the box. The previous shape is kept.",
+                i + 1,
+                o.name
+            )),
+            Err(e) => Err(format!(
+                "Edit refused: with vertex {} there, {} {e}. The previous shape is kept.",
+                i + 1,
+                o.name
+            )),
+        }
+    }
+
+    /// Whether an edited obstacle stays movable (its centre inside the bounds).
+    fn contains_centre(&self, q: &cspace::ConvexPolygon) -> bool {
+        let [x0, y0, x1, y1] = self.scene.bounds;
+        let c = q.centroid();
+        c.x > x0 && c.x < x1 && c.y > y0 && c.y < y1
     }
 
     /// The robot's outline with its reference point at p, at the current heading.

@@ -95,6 +95,7 @@ impl PlannerModel {
             dragging: match self.grab {
                 Grab::None => "none",
                 Grab::Item(..) => "item",
+                Grab::Vertex(..) => "vertex",
                 Grab::Strip => "heading",
             },
         }

@@ -125,3 +125,22 @@ fn play_walks_the_path_to_the_goal() {
     }
     assert!(!m.playing() && steps >= 25, "{steps} steps to the goal");
 }
+
+/// A corner drag reshapes an obstacle and the strip follows; a drag that would make it non-convex is refused, the
+/// last valid shape kept.
+#[test]
+fn a_corner_drag_reshapes_a_wall_or_is_refused() {
+    let mut m = rod();
+    let before = m.readout().headings_with_path;
+    // The east wall's corner at (0.3, 0.1), pulled right: the gap widens at its top.
+    let (k, i) = m.vertex_at(v2(0.3, 0.1), 1e-6).expect("a corner there");
+    assert_eq!(k, 1);
+    assert!(m.move_vertex(k, i, v2(0.5, 0.1)).unwrap());
+    assert!(m.readout().headings_with_path >= before);
+    let shape = m.scene.obstacles[1].polygon.clone();
+    let e = m
+        .move_vertex(k, i, v2(2.0, -0.05))
+        .expect_err("a dent is refused");
+    assert!(e.contains("Edit refused") && e.contains("kept"), "{e}");
+    assert_eq!(m.scene.obstacles[1].polygon, shape);
+}
