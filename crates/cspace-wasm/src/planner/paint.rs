@@ -46,11 +46,17 @@ pub fn plane(m: &PlannerModel, pen: &mut Pen) {
         fmt_num(x1 - x0, 1),
         fmt_num(y1 - y0, 1)
     ));
+    // The C-obstacles and the free space are sets of reference points, which range over the bounds: drawn
+    // inside them only (the room's walls, outside, keep their own shape).
+    pen.s.save();
+    pen.trace(&frame, true);
+    pen.s.clip();
     start_component(m, pen);
     pen.role(Focus::CObstacle);
     for q in &m.verdict().cobstacles {
         pen.fill_poly(q.vertices(), pen.pal.amber.a(0.55));
     }
+    pen.s.restore();
     pen.role(Focus::Obstacle);
     for (k, o) in m.scene.obstacles.iter().enumerate() {
         let hot = m.hovered == Some(Item::Obstacle(k))
