@@ -82,6 +82,39 @@ pub fn flag(name: &str, v: Option<&str>) -> Result<bool, String> {
     }
 }
 
+/// `{"name": [x, y], …}`: obstacle centres by name, as the `centres` property takes them (all or nothing: any bad
+/// entry refuses the whole text). Returns (obstacle index, centre) pairs.
+///
+/// # Errors
+/// Invalid JSON, a name the scene does not have, or a centre that is not a pair of finite numbers.
+pub fn centres(text: &str, names: &[&str]) -> Result<Vec<(usize, [f64; 2])>, String> {
+    let bad = || {
+        format!(
+            "centres \"{text}\" is not accepted; give {{\"name\": [x, y], …}} in metres for obstacles among: {}",
+            names.join(", ")
+        )
+    };
+    let v: serde_json::Value = serde_json::from_str(text).map_err(|_| bad())?;
+    let obj = v.as_object().ok_or_else(bad)?;
+    let mut moves = Vec::new();
+    for (name, at) in obj {
+        let k = names.iter().position(|n| n == name).ok_or_else(|| {
+            format!(
+                "centres: no obstacle is called \"{name}\"; the scene has: {}",
+                names.join(", ")
+            )
+        })?;
+        let xy = at
+            .as_array()
+            .filter(|a| a.len() == 2)
+            .and_then(|a| Some([a[0].as_f64()?, a[1].as_f64()?]))
+            .filter(|p| p.iter().all(|c| c.is_finite()))
+            .ok_or_else(bad)?;
+        moves.push((k, xy));
+    }
+    Ok(moves)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -13,6 +13,26 @@ pub struct CellColours {
     pub hot: Rgba,
 }
 
+impl CellColours {
+    /// The raster's colours for a pen: muted when a term focuses a role other than the C-obstacle.
+    pub fn of(pen: &super::Pen) -> CellColours {
+        let p = pen.pal;
+        if pen.focus != super::Focus::All && pen.focus != super::Focus::CObstacle {
+            CellColours {
+                occupied: p.amber_muted,
+                free: p.free_muted,
+                hot: p.amber_muted,
+            }
+        } else {
+            CellColours {
+                occupied: p.amber,
+                free: p.free,
+                hot: p.amber_hot,
+            }
+        }
+    }
+}
+
 /// Free space in pieces: its components, which of them hold the query's start and goal, and their tints (the
 /// start's, the goal's, any other).
 #[derive(Debug, Clone, Copy)]

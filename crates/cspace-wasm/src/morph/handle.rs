@@ -140,30 +140,8 @@ impl Morph {
             .iter()
             .map(|o| o.name.as_str())
             .collect();
-        let bad = || {
-            format!("centres \"{text}\" is not accepted; give {{\"name\": [x, y], …}} in metres for obstacles among: {}", names.join(", "))
-        };
-        let v: serde_json::Value = serde_json::from_str(text).map_err(|_| bad())?;
-        let obj = v.as_object().ok_or_else(bad)?;
-        let mut moves = Vec::new();
-        for (name, at) in obj {
-            let k = names.iter().position(|n| n == name).ok_or_else(|| {
-                format!(
-                    "centres: no obstacle is called \"{name}\"; the scene has: {}",
-                    names.join(", ")
-                )
-            })?;
-            let xy = at
-                .as_array()
-                .filter(|a| a.len() == 2)
-                .and_then(|a| Some([a[0].as_f64()?, a[1].as_f64()?]));
-            let [x, y] = xy
-                .filter(|p| p.iter().all(|c| c.is_finite()))
-                .ok_or_else(bad)?;
-            moves.push((k, v2(x, y)));
-        }
-        for (k, c) in moves {
-            self.model.move_obstacle_to(k, c);
+        for (k, [x, y]) in input::centres(text, &names)? {
+            self.model.move_obstacle_to(k, v2(x, y));
         }
         Ok(())
     }

@@ -195,21 +195,8 @@ pub fn chart(m: &MorphModel, ch: &Chart, pen: &mut Pen, pixels: &mut Cells) {
 /// focuses another role.
 fn cells(m: &MorphModel, ch: &Chart, pen: &mut Pen, cells: &mut Cells) {
     let g = m.grid();
-    let p = pen.pal;
     let muted = pen.focus != Focus::All && pen.focus != Focus::CObstacle;
-    let colours = if muted {
-        CellColours {
-            occupied: p.amber_muted,
-            free: p.free_muted,
-            hot: p.amber_muted,
-        }
-    } else {
-        CellColours {
-            occupied: p.amber,
-            free: p.free,
-            hot: p.amber_hot,
-        }
-    };
+    let colours = CellColours::of(pen);
     let hl = highlighted(m).and_then(|k| m.raster().obstacle_grid(k));
     let px = cells.paint(m.raster().combined(), hl, colours, tints(m, pen, muted));
     pen.s.image(px, g.n2, g.n1, chart_image_map(ch, g.n1, g.n2));

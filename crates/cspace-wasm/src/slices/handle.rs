@@ -118,40 +118,17 @@ impl TorusSlices {
             )),
         }
     }
-    /// `centres` from attribute text: {"name": [x, y], …}, as the Morph takes it.
-    fn set_centres_text(&mut self, v: &str) -> Result<(), String> {
-        let bad = || {
-            format!(
-                "centres \"{v}\" is not accepted; give {{\"obstacle name\": [x, y], …}} in metres"
-            )
-        };
-        let map: serde_json::Map<String, serde_json::Value> =
-            serde_json::from_str(v).map_err(|_| bad())?;
-        let names: Vec<String> = self
+    /// `centres` from attribute text: {"name": [x, y], …}, every named obstacle moved (kept inside the window).
+    fn set_centres_text(&mut self, text: &str) -> Result<(), String> {
+        let names: Vec<&str> = self
             .model
             .scene
             .obstacles
             .iter()
-            .map(|o| o.name.clone())
+            .map(|o| o.name.as_str())
             .collect();
-        let mut moves = Vec::new();
-        for (name, at) in &map {
-            let k = names.iter().position(|n| n == name).ok_or_else(|| {
-                format!(
-                    "centres: no obstacle is called \"{name}\"; the scene has: {}",
-                    names.join(", ")
-                )
-            })?;
-            let xy = at
-                .as_array()
-                .filter(|a| a.len() == 2)
-                .and_then(|a| Some([a[0].as_f64()?, a[1].as_f64()?]))
-                .filter(|p| p.iter().all(|c| c.is_finite()))
-                .ok_or_else(bad)?;
-            moves.push((k, v2(xy[0], xy[1])));
-        }
-        for (k, c) in moves {
-            self.model.move_obstacle_to(k, c);
+        for (k, [x, y]) in input::centres(text, &names)? {
+            self.model.move_obstacle_to(k, v2(x, y));
         }
         Ok(())
     }

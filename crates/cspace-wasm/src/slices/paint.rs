@@ -79,29 +79,11 @@ fn obstacles_and_arm(m: &SlicesModel, pen: &mut Pen) {
     workbench::arm(pen, &m.joints(m.q), &colliding, width, ghost);
 }
 
-/// The colours of a slice's cells, muted when a term focuses another role.
-fn cell_colours(pen: &Pen) -> CellColours {
-    let p = pen.pal;
-    if pen.focus != Focus::All && pen.focus != Focus::CObstacle {
-        CellColours {
-            occupied: p.amber_muted,
-            free: p.free_muted,
-            hot: p.amber_muted,
-        }
-    } else {
-        CellColours {
-            occupied: p.amber,
-            free: p.free,
-            hot: p.amber,
-        }
-    }
-}
-
 /// The K slices side by side: each a torus chart of (θ1, θ2) at its θ3, titled, the one holding the arm's θ3
 /// framed in the arm's colour with q on it; on the others q's (θ1, θ2) as a hollow ring.
 pub fn slices(m: &SlicesModel, layout: &SliceLayout, pen: &mut Pen, cells: &mut Cells) {
     let n = m.n();
-    let colours = cell_colours(pen);
+    let colours = CellColours::of(pen);
     for (s, ch) in layout.charts.iter().enumerate() {
         let Some(g) = m.slice_grid(s) else { continue };
         let px = cells.paint(g, None, colours, None);
@@ -186,7 +168,7 @@ pub fn stack(m: &SlicesModel, pen: &mut Pen, cells: &mut Cells) {
         ks.push(kq);
         ks.sort_unstable();
     }
-    let colours = cell_colours(pen);
+    let colours = CellColours::of(pen);
     for &k in &ks {
         let strong = k == kq;
         let c = CellColours {
