@@ -109,7 +109,7 @@ export class HeadingPlanner extends CspaceElement {
     } else {
       lines.push(['Start and goal lie in different components: no translation at this heading joins them.']);
     }
-    const runs = r.headingIntervals.map(([a, b]) => `${deg(a)} to ${deg(b)}`).join(' and ');
+    const runs = r.headingIntervals.map(([a, b]) => (a === b ? deg(a) : `${deg(a)} to ${deg(b)}`)).join(', ');
     lines.push([`Of the 360 whole-degree headings, ${count(r.headingsWithPath)} have a path${runs ? ` (${runs})` : ''}; exactly, the verdict changes at ${r.boundaryHeadings.map((b) => deg(b, 3)).join(', ') || 'no heading'}.`]);
     if (r.ghost) lines.push([`Pointer at (${fmt(r.ghost[0], 2)}, ${fmt(r.ghost[1], 2)}): the robot there is ${r.ghostFree ? 'free' : 'in collision'}.`, null, true]);
     if (r.playing) lines.push(['Playing: the robot translates along the path at this heading.', null, true]);
