@@ -385,9 +385,9 @@ export class CspaceElement extends HTMLElement {
     this.layoutAndPaint();
   }
 
-  /** A Reset button at the end of the (first) controls, once. */
+  /** A Reset button at the end of the widget's controls (not a panel's own, `.cs-local`), once. */
   addResetButton() {
-    const controls = this.querySelector('.cs-controls');
+    const controls = this.querySelector('.cs-controls:not(.cs-local)');
     if (!controls || this._resetBtn) return;
     this._resetBtn = h('button', { type: 'button', class: 'cs-reset', text: 'Reset',
       title: 'Back to the state this figure was written with (and off the page address).' });
@@ -442,7 +442,7 @@ export class CspaceElement extends HTMLElement {
   addKeysHelp() {
     if (this._keysHelp) return;
     this._keysHelp = keysHelp(this._handle.keys(), this.canvasNames ?? []);
-    const controls = this.querySelector('.cs-controls');
+    const controls = this.querySelector('.cs-controls:not(.cs-local)');
     if (controls) controls.after(this._keysHelp);
     else this.append(this._keysHelp);
   }

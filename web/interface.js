@@ -24,6 +24,7 @@ export const ELEMENTS = {
       SCENE,
       attr('resolution', '1 | 2', '1', 'Degrees per cell of the torus raster.'),
       attr('thickness', 'number', '0.03', 'The link radius in metres, 0 to 0.1.'),
+      attr('torus', "'on' | 'off'", 'on for the lab preset, off otherwise', 'The third panel: the raster glued into a torus in 3-D, turned by dragging, with Roll (the square into a cylinder, then the torus).'),
     ],
     flags: [PERMALINK, attr('autoplay', 'boolean', null, 'Start the seeded play motion (not under prefers-reduced-motion).')],
     events: WIDGET_EVENTS,

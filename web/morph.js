@@ -3,6 +3,7 @@
 import { CspaceElement, h, reflect, sceneProperty, setText, syncChildren } from './base.js';
 import { observed } from './interface.js';
 import { deg, fmt, pct, plural } from './format.js';
+import { TorusGl } from './torus-gl.js';
 
 export class CspaceMorph extends CspaceElement {
   static get attrs() {
@@ -15,6 +16,17 @@ export class CspaceMorph extends CspaceElement {
       'data-how': 'Workspace: the arm Reach and the obstacles. Drag an obstacle, or focus here and move the selected obstacle with the arrow keys; drag the arm tip to move it by inverse kinematics.' });
     this.chart = h('canvas', { class: 'cs-canvas cs-chart', tabindex: 0,
       'data-how': 'Torus chart of the joint angles, theta 1 across and theta 2 up, both from −180° to 180°; the C-obstacle in amber. Click to set the arm, or drag the start or goal marker; focus here and use the arrow keys to move the configuration, and n to move the start or the goal instead.' });
+    this.torus = h('canvas', { class: 'cs-canvas cs-torus', tabindex: 0,
+      'data-how': 'The same raster glued into a torus: theta 1 goes around the axis of the ring, theta 2 around the tube. Drag to turn it, or focus here and use the arrow keys; hover or tap a point to see the arm there.' });
+    this.torusGlCanvas = h('canvas', { class: 'cs-torus-gl', 'aria-hidden': 'true' });
+    this.rollBtn = h('button', { type: 'button', class: 'cs-roll', text: 'Unroll',
+      title: 'Roll the square chart into a cylinder (gluing θ2’s edges) and then into the torus (gluing θ1’s), or back.' });
+    this.glue = h('input', { type: 'range', min: 0, max: 2, step: 0.05, id: `${id}-glue`, class: 'cs-glue' });
+    this.torusFig = h('figure', { class: 'cs-fig cs-torus-fig' },
+      h('div', { class: 'cs-torus-stack' }, this.torusGlCanvas, this.torus),
+      h('figcaption', { text: 'The chart glued: θ1 around the ring’s axis, θ2 around the tube; dashed lines are the glued edges. The surface wears the raster’s cells (their centres), nothing more.' }),
+      h('div', { class: 'cs-controls cs-local' },
+        this.rollBtn, h('label', { for: `${id}-glue`, text: 'Glue ' }), this.glue));
     this.thick = h('input', { type: 'range', min: 0, max: 0.1, step: 0.005, id: `${id}-thick`, class: 'cs-thick' });
     this.thickOut = h('output', { for: `${id}-thick` });
     this.res1 = h('input', { type: 'radio', name: `${id}-res`, value: 1, id: `${id}-r1` });
@@ -31,7 +43,8 @@ export class CspaceMorph extends CspaceElement {
     this.append(
       h('div', { class: 'cs-figs' },
         h('figure', { class: 'cs-fig' }, this.ws, h('figcaption', { text: 'Workspace (slate obstacles, blue arm)' })),
-        h('figure', { class: 'cs-fig' }, this.chart, h('figcaption', { text: 'Torus T² chart: θ1 across, θ2 up; arrows mark the glued edges' }))),
+        h('figure', { class: 'cs-fig' }, this.chart, h('figcaption', { text: 'Torus T² chart: θ1 across, θ2 up; arrows mark the glued edges' })),
+        this.torusFig),
       h('div', { class: 'cs-controls' },
         h('label', { for: `${id}-thick`, text: 'Link radius ' }), this.thick, this.thickOut,
         h('fieldset', { class: 'cs-res' }, h('legend', { text: 'Raster' }),
@@ -56,22 +69,41 @@ export class CspaceMorph extends CspaceElement {
   }
 
   afterMount() {
+    this.gl ??= TorusGl.on(this.torusGlCanvas);
+    this.act((m) => m.act('torus-renderer', [this.gl ? 1 : 0]));
+    this.listen(this.torusGlCanvas, 'webglcontextlost', () => {
+      this.gl = null;
+      this.act((m) => m.act('torus-renderer', [0]));
+    });
     const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
     if (this.hasAttribute('autoplay') && !reduced) this.setPlaying(true);
   }
 
   /** A new preset keeps the resolution and thickness the attributes ask for. */
   afterAttr(name) {
-    if (name === 'preset') this.applyAttrs(['resolution', 'thickness']);
+    if (name === 'preset') this.applyAttrs(['resolution', 'thickness', 'torus']);
   }
 
   /** What the keyboard help calls each canvas. */
   get canvasNames() {
-    return ['workspace', 'chart'];
+    return ['workspace', 'chart', 'torus'];
   }
 
   get canvases() {
-    return [this.ws, this.chart];
+    return [this.ws, this.chart, this.torus];
+  }
+
+  /** The 2-D canvases, then the WebGL2 layer under the torus (when the browser has one and the panel shows). */
+  repaint() {
+    super.repaint();
+    const r = this._readout;
+    if (this.gl && this._handle && r?.torus.shown) this.guard(() => this.gl.draw(this._handle, r, this.torus));
+  }
+
+  destroy() {
+    super.destroy();
+    this.gl?.destroy();
+    this.gl = null;
   }
 
   wire() {
@@ -89,6 +121,19 @@ export class CspaceMorph extends CspaceElement {
     this.listen(this.play, 'click', () => this.setPlaying(!this._readout?.playing));
     this.listen(this.playPath, 'click', () => this.setPathPlaying(!this._readout?.playingPath));
     this.listen(this.savePngBtn, 'click', () => this.savePng());
+    this.listen(this.rollBtn, 'click', () => this.roll());
+    this.listen(this.glue, 'input', () => this.act((m) => m.act('set-roll', [Number(this.glue.value)])));
+  }
+
+  /** Roll the square into the torus (or back), animated unless the reader prefers reduced motion: then it jumps. */
+  roll() {
+    const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
+    if (reduced) {
+      this.act((m) => m.act('set-roll', [this._readout?.torus.roll === 2 ? 0 : 2]));
+      return;
+    }
+    this.act((m) => m.act('roll', []));
+    this.syncLoop();
   }
 
   /** Play slides the first block around a loop while the arm turns; Stop puts both back. */
@@ -108,7 +153,7 @@ export class CspaceMorph extends CspaceElement {
   /** One step a frame while the model plays (the block's loop or the path); the loop ends when the model stops,
    * whether at the goal, by Stop, or because the reader took hold of something. */
   syncLoop() {
-    const playing = () => !!(this._readout?.playing || this._readout?.playingPath);
+    const playing = () => !!(this._readout?.playing || this._readout?.playingPath || this._readout?.torus.rolling);
     this._playing = playing();
     if (!this._playing || this._raf) return;
     let last = performance.now();
@@ -141,9 +186,20 @@ export class CspaceMorph extends CspaceElement {
     setText(this.thickOut, `${fmt(r.thickness * 100, 1)} cm`);
     this.res1.checked = r.resolutionDeg === 1;
     this.res2.checked = r.resolutionDeg === 2;
+    this.torusFig.hidden = !r.torus.shown;
+    setText(this.rollBtn, r.torus.rolling ? 'Stop' : r.torus.roll === 2 ? 'Unroll to the square' : 'Roll into a torus');
+    this.rollBtn.setAttribute('aria-pressed', String(r.torus.rolling));
+    if (!this.glue.matches(':active')) this.glue.value = String(r.torus.roll);
+    this.glue.setAttribute('aria-valuetext', CspaceMorph.stageWords(r.torus));
     const lines = CspaceMorph.sentences(r);
     syncChildren(this.readoutBox, lines.map(([t, cls, quiet]) => h('p', { text: t, class: cls, 'data-quiet': quiet })));
     this.syncAngles(r.q, r.collides ? `collides: ${r.contacts.map((c) => `link ${c.link} meets ${c.obstacle}`).join(', ')}` : 'free');
+  }
+
+  /** The roll in words. */
+  static stageWords(t) {
+    return { square: 'the flat square', cylinder: 'a cylinder, θ2’s edges glued', torus: 'the torus, both pairs of edges glued' }[t.stage]
+      ?? `rolling, ${fmt(t.roll * 50, 0)} % of the way to the torus`;
   }
 
   /** What each canvas shows now, for screen readers. */
@@ -155,6 +211,7 @@ export class CspaceMorph extends CspaceElement {
     return [
       `Workspace: ${arm}; ${blocks}; the arrow keys move the ${r.obstacles[r.pick]?.name ?? 'block'}.`,
       `Torus chart: C-obstacle in ${plural(r.qoComponents, 'piece')} covering ${pct(r.percent, 1)}; free space in ${plural(r.freeComponents, 'component')}${query}; q at (${deg(r.q[0])}, ${deg(r.q[1])}).`,
+      `Glued torus: the chart's raster shown as ${CspaceMorph.stageWords(r.torus)}, θ1 around the axis and θ2 around the tube, turned to ${deg(r.torus.yawDeg)} and tilted ${deg(r.torus.pitchDeg)}; free space in ${plural(r.freeComponents, 'component')}.`,
     ];
   }
 

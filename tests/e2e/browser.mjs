@@ -7,7 +7,9 @@ export async function launch() {
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     headless: true,
     args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--disable-background-networking', '--disable-component-update',
-      '--disable-sync', '--no-first-run', '--disable-dev-shm-usage'],
+      '--disable-sync', '--no-first-run', '--disable-dev-shm-usage',
+      // WebGL2 in software, so the glued torus's WebGL2 layer is what the tests see in Chromium.
+      '--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
   });
 }
 

@@ -31,11 +31,18 @@ export function nativeRaster(scene, extra = []) {
   return cspace('raster', f, ...extra);
 }
 
+/** A console error or warning of the page's own. Software WebGL's driver notes ("GL Driver Message … Performance",
+ * e.g. a stall while a screenshot reads the glued torus's canvas back) are the browser's, not the page's. */
+export function isProblem(m) {
+  if (m.type() !== 'error' && m.type() !== 'warning') return false;
+  return !(m.type() === 'warning' && /GL Driver Message \(OpenGL, Performance/.test(m.text()));
+}
+
 /** Opens a page, collecting console errors and warnings, and waits until every widget has a readout. */
 export async function openPage(browser, url, { width = 1100, height = 900 } = {}) {
   const page = await browser.newPage({ viewport: { width, height } });
   const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`console.${m.type()}: ${m.text()}`); });
+  page.on('console', (m) => { if (isProblem(m)) problems.push(`console.${m.type()}: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`requestfailed: ${r.url()}`));
   await page.goto(url);

@@ -7,7 +7,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { ELEMENTS, WIDGET_TAGS } from '../../web/interface.js';
 import { serve } from './browser.mjs';
-import { assert, eq } from './common.mjs';
+import { assert, eq, isProblem } from './common.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -49,7 +49,7 @@ test('the package installs into an empty folder and a page importing it from nod
   const page = await browser.newPage();
   const problems = [];
   const wasm = [];
-  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(m.text()); });
+  page.on('console', (m) => { if (isProblem(m)) problems.push(m.text()); });
   page.on('pageerror', (e) => problems.push(e.message));
   page.on('request', (r) => { if (r.url().endsWith('.wasm')) wasm.push(r.url()); });
   page.on('response', (r) => { if (r.status() >= 400) problems.push(`${r.status()} ${r.url()}`); });

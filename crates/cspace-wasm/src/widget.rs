@@ -40,6 +40,8 @@ pub struct Look {
     pub focus: Focus,
     pub dpr: f64,
     pub offscreen: Vec<Offscreen>,
+    /// Painting for SVG (print, Save SVG): no WebGL layer draws under the picture then.
+    pub svg: bool,
 }
 
 impl Look {
@@ -124,7 +126,21 @@ impl Look {
         s: &'a mut dyn Surface,
         view: crate::draw::View,
     ) -> crate::draw::Pen<'a> {
-        crate::draw::Pen::begin(s, view, &self.palette, self.focus)
+        crate::draw::Pen::begin(s, view, &self.palette, self.focus, self.palette.bg)
+    }
+    /// A pen whose frame begins clear (transparent), for a canvas laid over another layer.
+    pub fn pen_clear<'a>(
+        &'a self,
+        s: &'a mut dyn Surface,
+        view: crate::draw::View,
+    ) -> crate::draw::Pen<'a> {
+        crate::draw::Pen::begin(
+            s,
+            view,
+            &self.palette,
+            self.focus,
+            crate::draw::Rgba(0, 0, 0, 0),
+        )
     }
 }
 
@@ -196,9 +212,11 @@ macro_rules! export_widget {
         impl $t {
             /// Canvas k painted into an SVG surface: the document and its size in CSS pixels.
             fn svg_panel(&mut self, k: usize) -> (String, f64, f64) {
-                let look = core::mem::take(&mut self.look);
+                let mut look = core::mem::take(&mut self.look);
+                look.svg = true;
                 let mut s = $crate::draw::svg::SvgSurface::new();
                 $crate::widget::Widget::paint(self, k, &mut s, &look);
+                look.svg = false;
                 self.look = look;
                 let (w, h) = s.size();
                 (s.finish(), w, h)

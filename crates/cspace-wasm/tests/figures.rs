@@ -87,7 +87,11 @@ fn check<W: Widget>(make: impl Fn() -> W, widget: &str, cases: &[Case], sizes: &
                     for f in faults(&rec.texts, cw, ch) {
                         all.push(format!("{widget} {} canvas {k} at {cw}×{ch}: {f}", c.name));
                     }
-                    painted.extend(rec.fills.iter().copied());
+                    if SHADED.contains(&(widget, k)) {
+                        painted.extend(rec.fills.iter().map(|&c| unshade(&look.palette, c)));
+                    } else {
+                        painted.extend(rec.fills.iter().copied());
+                    }
                     painted.extend(rec.strokes.iter().map(|s| s.color));
                     painted.extend(rec.image_colours.iter().copied());
                 }
@@ -113,6 +117,24 @@ fn check<W: Widget>(make: impl Fn() -> W, widget: &str, cases: &[Case], sizes: &
         all.len(),
         all.join("\n")
     );
+}
+
+/// Canvases whose surface is lit (the Morph's glued torus, drawn in 16 steps of shade from 9/16 to 1): a fill
+/// there counts as the palette colour it is a shade of.
+const SHADED: &[(&str, usize)] = &[("morph", 2)];
+
+/// The palette colour `c` is a shade of (k/16 of it, k = 8 to 16, to within a byte), or `c` itself.
+fn unshade(p: &Palette, c: Rgba) -> Rgba {
+    for (_, e) in p.entries() {
+        for k in 8..=16 {
+            let s = k as f64 / 16.0;
+            let near = |a: u8, b: u8| ((a as f64 * s).round() - b as f64).abs() <= 1.0;
+            if near(e.0, c.0) && near(e.1, c.1) && near(e.2, c.2) {
+                return e;
+            }
+        }
+    }
+    c
 }
 
 /// Roles that need no key: the canvas, the ink of text and outlines, grids, halos and the muted forms a hovered
@@ -222,7 +244,7 @@ fn morph_labels_are_disjoint_and_inside() {
             &[],
         ),
     ];
-    let sizes: Vec<_> = SQUARES.iter().map(|&s| pairs(s, s, 2)).collect();
+    let sizes: Vec<_> = SQUARES.iter().map(|&s| pairs(s, s, 3)).collect();
     check(|| Morph::new("lab").unwrap(), "morph", &cases, &sizes);
 }
 

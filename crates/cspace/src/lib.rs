@@ -27,6 +27,7 @@ extern crate alloc;
 pub mod contact;
 pub mod doorway;
 pub mod gjk;
+pub mod glued;
 pub mod inflate;
 pub mod jacobian;
 pub mod math;

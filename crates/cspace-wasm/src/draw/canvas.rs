@@ -123,6 +123,7 @@ impl Surface for CanvasSurface<'_> {
         self.ctx.set_global_alpha(1.0);
         self.dash(None);
         self.ctx.set_line_join("round");
+        self.ctx.clear_rect(0.0, 0.0, w, h);
         self.ctx.set_fill_style_str(&bg.css());
         self.ctx.fill_rect(0.0, 0.0, w, h);
     }

@@ -51,6 +51,10 @@ pub struct Cells {
 }
 
 impl Cells {
+    /// The pixels last painted (empty before the first paint).
+    pub fn pixels(&self) -> &[u32] {
+        &self.pixels
+    }
     /// One packed RGBA pixel per cell, row i of the image = row i of the grid (θ1), column j = θ2; free cells in
     /// their component's tint when `tints` is given.
     pub fn paint(

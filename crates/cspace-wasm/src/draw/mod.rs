@@ -4,6 +4,7 @@
 //! pixels ([`cells`]); [`legend`] says what each colour means.
 pub mod canvas;
 pub mod cells;
+pub mod glued;
 pub mod grid;
 pub mod legend;
 pub mod palette;

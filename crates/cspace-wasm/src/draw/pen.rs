@@ -64,8 +64,14 @@ impl Drop for Pen<'_> {
 
 impl<'a> Pen<'a> {
     /// Starts a frame of the view's size on the palette's background.
-    pub fn begin(s: &'a mut dyn Surface, view: View, pal: &'a Palette, focus: Focus) -> Pen<'a> {
-        s.begin_frame(view.w, view.h, pal.bg);
+    pub fn begin(
+        s: &'a mut dyn Surface,
+        view: View,
+        pal: &'a Palette,
+        focus: Focus,
+        bg: Rgba,
+    ) -> Pen<'a> {
+        s.begin_frame(view.w, view.h, bg);
         Pen {
             s,
             view,

@@ -1,6 +1,6 @@
 //! The Morph's `#[wasm_bindgen]` handle: the model, the two screen maps and the look. It forwards pointer and key
 //! events in CSS pixels to the model and paints through [`super::paint`]; the shared methods come from
-//! [`crate::export_widget!`]. Canvas 0 is the workspace, canvas 1 the chart.
+//! [`crate::export_widget!`]. Canvas 0 is the workspace, canvas 1 the chart, canvas 2 the glued torus.
 use cspace::math::{deg, deg_clean};
 use cspace::v2;
 use wasm_bindgen::prelude::*;
@@ -23,12 +23,24 @@ pub struct Morph {
     cells: Cells,
 }
 
-/// Canvas 0 is the workspace (canvas 1, the chart, is everything else).
+/// Canvas 0 is the workspace, 1 the chart, 2 the glued torus.
 const WORKSPACE: usize = 0;
 const CHART: usize = 1;
+const TORUS: usize = 2;
+
+/// Degrees the torus turns per CSS pixel of a drag.
+const TURN_PER_PX: f64 = 0.5;
 
 /// The properties `set` takes, in the order an element applies them.
-pub const PROPERTIES: &[&str] = &["preset", "scene", "resolution", "thickness", "q", "centres"];
+pub const PROPERTIES: &[&str] = &[
+    "preset",
+    "scene",
+    "resolution",
+    "thickness",
+    "q",
+    "centres",
+    "torus",
+];
 /// The actions `act` runs.
 pub const ACTIONS: &[&str] = &[
     "toggle-elbow",
@@ -37,6 +49,10 @@ pub const ACTIONS: &[&str] = &[
     "step",
     "pick",
     "move-obstacle",
+    "roll",
+    "set-roll",
+    "turn",
+    "torus-renderer",
 ];
 
 impl Morph {
@@ -145,6 +161,25 @@ impl Morph {
         }
         Ok(())
     }
+    /// The `torus` property: "on" (or empty) shows the panel, "off" hides it; no value, the preset's default.
+    fn set_torus_text(&mut self, v: Option<&str>) -> Result<(), String> {
+        self.model.torus.shown = match v {
+            None => self.model.torus_by_default(),
+            Some("" | "on" | "true") => true,
+            Some("off" | "false") => false,
+            Some(t) => {
+                return Err(format!(
+                    "torus \"{t}\" is not accepted; use on (or no value) to show the glued torus, off to hide it"
+                ))
+            }
+        };
+        Ok(())
+    }
+    /// The chart point in front at (x, y) on the torus canvas, in degrees.
+    fn torus_deg(&self, x: f64, y: f64) -> Option<(f64, f64)> {
+        let (u, v) = self.model.torus.view.pick(x, y)?;
+        Some((u * 360.0 - 180.0, v * 360.0 - 180.0))
+    }
     /// `resolution` or `thickness` from attribute text.
     fn set_number(&mut self, name: &str, text: &str) -> Result<(), String> {
         let x = input::number(text).unwrap_or(f64::NAN);
@@ -161,10 +196,26 @@ impl Widget for Morph {
         let ws = size(sizes, 0, (300.0, 300.0));
         self.v
             .resize(ws, size(sizes, 1, ws), Self::half(&self.model));
+        let (w, h) = size(sizes, TORUS, ws);
+        self.model.torus.view.resize(w, h);
     }
     fn paint(&mut self, k: usize, s: &mut dyn Surface, look: &Look) {
         match k {
             WORKSPACE => paint::workspace(&self.model, &mut look.pen(s, self.v.ws)),
+            TORUS if !self.model.torus.shown => {
+                look.pen_clear(s, crate::draw::View::new(1.0, 1.0, 0.0, 0.0, 1.0));
+            }
+            TORUS => {
+                let (w, h) = self.model.torus.view.size();
+                let view = crate::draw::View::new(w, h, 0.0, 0.0, 1.0);
+                let surface = !self.model.torus.gl || look.svg;
+                let mut pen = if surface {
+                    look.pen(s, view)
+                } else {
+                    look.pen_clear(s, view)
+                };
+                paint::torus(&self.model, &mut pen, &mut self.cells, surface)
+            }
             _ => {
                 let mut pen = look.pen(s, self.v.chart.canvas());
                 paint::chart(&self.model, &self.v.chart, &mut pen, &mut self.cells)
@@ -178,6 +229,9 @@ impl Widget for Morph {
             let tip = m.scene.arm.tip(&m.q.angles());
             return (p - tip).norm() <= 2.0 * slack || m.obstacle_at(p, slack).is_some();
         }
+        if k == TORUS {
+            return self.torus_deg(x, y).is_some();
+        }
         let q = (deg_clean(m.q.th1()), deg_clean(m.q.th2()));
         near_px((x, y), self.v.chart.to_screen(q.0, q.1), 14.0) || self.end_at(x, y).is_some()
     }
@@ -189,6 +243,12 @@ impl Widget for Morph {
                 Grab::Obstacle(..) => "obstacle",
                 _ => "none",
             };
+        }
+        if k == TORUS {
+            // A drag turns the torus; a tap (or a click) ghosts the arm at the point, as hovering does.
+            self.model.hover_chart(self.torus_deg(x, y));
+            self.model.grab = Grab::Turn(x, y);
+            return "turn";
         }
         if let Some(e) = self.end_at(x, y) {
             self.model.interrupt_play();
@@ -210,6 +270,19 @@ impl Widget for Morph {
             let (p, slack) = (self.v.ws.world(x, y), self.slack());
             return Ok(self.model.workspace_move(p, slack));
         }
+        if k == TORUS {
+            if let Grab::Turn(x0, y0) = self.model.grab {
+                self.model.grab = Grab::Turn(x, y);
+                self.model.hover = None;
+                return Ok(self
+                    .model
+                    .torus
+                    .view
+                    .turn((x - x0) * TURN_PER_PX, (y - y0) * TURN_PER_PX));
+            }
+            self.model.hover_chart(self.torus_deg(x, y));
+            return Ok(true);
+        }
         let d = self.v.chart.to_deg(x, y);
         match (self.model.grab, d) {
             (Grab::Chart, Some((a, b))) => self.chart_q(a, b),
@@ -224,6 +297,8 @@ impl Widget for Morph {
     fn pointer_leave(&mut self, k: usize) -> bool {
         if k == WORKSPACE {
             self.model.hovered_obstacle.take().is_some()
+        } else if k == TORUS && matches!(self.model.grab, Grab::Turn(..)) {
+            false
         } else {
             self.model.hover.take().is_some()
         }
@@ -242,6 +317,11 @@ impl Widget for Morph {
             (WORKSPACE, None) => Ok(cycle(key, self.model.pick, picks)
                 .map(|p| self.model.pick = p)
                 .is_some()),
+            (TORUS, Some((dx, dy))) => {
+                let s = if shift { 45.0 } else { 10.0 };
+                Ok(self.model.torus.view.turn(dx * s, dy * s))
+            }
+            (TORUS, None) => Ok(false),
             (_, Some((dx, dy))) => {
                 let step = if shift { 10.0 } else { 1.0 } * 360.0 / self.model.grid().n1 as f64;
                 self.model.interrupt_play();
@@ -256,12 +336,18 @@ impl Widget for Morph {
     }
     fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String> {
         match (name, value.map(str::trim)) {
-            ("preset", v) => self.model = MorphModel::from_preset(v.unwrap_or("lab"))?,
+            ("preset", v) => {
+                let mut m = MorphModel::from_preset(v.unwrap_or("lab"))?;
+                m.torus.view = core::mem::take(&mut self.model.torus.view);
+                m.torus.gl = self.model.torus.gl;
+                self.model = m;
+            }
             ("scene", Some(json)) => self.model.set_scene_json(json)?,
             ("resolution" | "thickness", Some(t)) => self.set_number(name, t)?,
             ("q", v) => self.set_q_text(v.unwrap_or("[90, -60]"))?,
             ("centres", Some(v)) => self.set_centres_text(v)?,
             ("centres", None) => {}
+            ("torus", v) => self.set_torus_text(v)?,
             ("scene" | "resolution" | "thickness", None) => {}
             _ => return Err(unknown("property", name, PROPERTIES)),
         }
@@ -274,7 +360,20 @@ impl Widget for Morph {
             "toggle-elbow" => m.toggle_elbow(),
             "play" => m.set_playing(arg(name, args, 0)? != 0.0),
             "play-path" => return Ok(m.set_playing_path(arg(name, args, 0)? != 0.0)),
-            "step" => return Ok(m.step_play(arg(name, args, 0)?)),
+            "step" => {
+                let dt = arg(name, args, 0)?;
+                let played = m.step_play(dt);
+                return Ok(m.torus.view.step(dt) || played);
+            }
+            "roll" => {
+                // Roll to the other end, or stop a roll under way where it is.
+                if m.torus.view.rolling_to.take().is_none() {
+                    m.torus.view.start_roll();
+                }
+            }
+            "set-roll" => return Ok(m.torus.view.set_roll(arg(name, args, 0)?)),
+            "turn" => return Ok(m.torus.view.turn(arg(name, args, 0)?, arg(name, args, 1)?)),
+            "torus-renderer" => m.torus.gl = arg(name, args, 0)? != 0.0,
             "pick" => {
                 let k = arg(name, args, 0)?.max(0.0) as usize;
                 m.pick = if k < m.scene.obstacles.len() {
@@ -292,6 +391,14 @@ impl Widget for Morph {
         Ok(true)
     }
     fn to_screen(&self, k: usize, x: f64, y: f64) -> (f64, f64) {
+        if k == TORUS {
+            let (px, py, _) = self
+                .model
+                .torus
+                .view
+                .project_angles(x.to_radians(), y.to_radians());
+            return (px, py);
+        }
         self.v.to_screen(k, x, y)
     }
     fn legend(&self) -> Vec<Key> {
@@ -315,6 +422,7 @@ impl Widget for Morph {
                 &["n", "N"],
                 "choose what the arrow keys move: q, the start, the goal",
             ),
+            help(TORUS, ARROWS, "turn the torus 10° (Shift: 45°)"),
         ]
     }
     fn state(&self) -> String {
@@ -330,6 +438,42 @@ crate::export_widget!(Morph);
 
 #[wasm_bindgen]
 impl Morph {
+    /// The glued torus's mesh for a WebGL2 layer: 8 floats a vertex (position, unit normal, texture s = θ2's and
+    /// t = θ1's chart coordinate), at the current roll.
+    #[wasm_bindgen(js_name = torusVertices)]
+    pub fn torus_vertices(&self) -> Vec<f32> {
+        let mesh = self.model.torus.view.mesh();
+        let mut out = Vec::with_capacity(8 * mesh.positions.len());
+        for a in 0..=mesh.m1 {
+            for b in 0..=mesh.m2 {
+                let k = mesh.index(a, b);
+                let (u, v) = mesh.uv(a, b);
+                out.extend(
+                    mesh.positions[k]
+                        .iter()
+                        .chain(&mesh.normals[k])
+                        .map(|&x| x as f32),
+                );
+                out.extend([v as f32, u as f32]);
+            }
+        }
+        out
+    }
+    /// The mesh's triangles (vertex indices, three a triangle).
+    #[wasm_bindgen(js_name = torusIndices)]
+    pub fn torus_indices(&self) -> Vec<u32> {
+        self.model.torus.view.mesh().triangles()
+    }
+    /// The world-to-clip matrix (column-major 4 × 4) and the camera's rotation (3 × 3), 25 floats.
+    #[wasm_bindgen(js_name = torusMatrices)]
+    pub fn torus_matrices(&self) -> Vec<f32> {
+        self.model.torus.view.gl_matrices().to_vec()
+    }
+    /// The raster's colours as last painted on the chart, RGBA bytes, n1 rows (θ1) of n2 pixels (θ2): the texture.
+    #[wasm_bindgen(js_name = torusTexture)]
+    pub fn torus_texture(&self) -> Vec<u8> {
+        bytemuck::cast_slice(self.cells.pixels()).to_vec()
+    }
     /// A Morph on a scene preset (`micro`, `workbench`, `lab`).
     #[wasm_bindgen(constructor)]
     pub fn new(preset: &str) -> Result<Morph, JsError> {

@@ -8,6 +8,8 @@ use cspace::rng::SplitMix64;
 use cspace::robot::elbow_up_at;
 use cspace::{presets, v2, Scene, Vec2, T2};
 
+use crate::draw::glued::GluedView;
+
 /// What a pointer grabbed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Grab {
@@ -20,6 +22,8 @@ pub enum Grab {
     Chart,
     /// The query's start or goal on the chart.
     End(End),
+    /// The glued torus, turned by dragging; the last pointer position in CSS pixels.
+    Turn(f64, f64),
 }
 
 /// An end of the query.
@@ -65,6 +69,15 @@ struct Play {
     on: bool,
 }
 
+/// The third panel: the raster glued into the torus (§3.2.2), its camera and roll, and whether a WebGL2 layer
+/// under the canvas draws the surface (the canvas then paints only what lies on it).
+#[derive(Debug, Clone, Default)]
+pub struct TorusPanel {
+    pub shown: bool,
+    pub gl: bool,
+    pub view: GluedView,
+}
+
 /// The Morph's state.
 #[derive(Debug, Clone)]
 pub struct MorphModel {
@@ -94,6 +107,10 @@ pub struct MorphModel {
     path_play: Option<f64>,
     /// Half the side of the square window the workspace shows (and keeps every obstacle inside), m.
     window: f64,
+    /// The glued torus panel.
+    pub torus: TorusPanel,
+    /// The preset the scene came from, if it came from one.
+    pub preset: Option<String>,
 }
 
 impl MorphModel {
@@ -130,6 +147,8 @@ impl MorphModel {
                 on: false,
             },
             window: 1.0,
+            torus: TorusPanel::default(),
+            preset: None,
         };
         m.window = m.scene.view_half_width();
         let mut rng = SplitMix64::new(2026);
@@ -143,12 +162,20 @@ impl MorphModel {
     /// # Errors
     /// When the name is not a scene preset.
     pub fn from_preset(name: &str) -> Result<Self, String> {
-        presets::scene(name).map(Self::new).ok_or_else(|| {
+        let mut m = presets::scene(name).map(Self::new).ok_or_else(|| {
             format!(
                 "preset \"{name}\" is not a Workbench preset; use one of: {}",
                 presets::SCENE_PRESETS.join(", ")
             )
-        })
+        })?;
+        m.preset = Some(name.to_string());
+        m.torus.shown = m.torus_by_default();
+        Ok(m)
+    }
+
+    /// Whether the torus panel shows when no attribute says: on the lab, whose argument is about the torus.
+    pub fn torus_by_default(&self) -> bool {
+        self.preset.as_deref() == Some("lab")
     }
 
     /// Replace the scene, keeping q; the previous state is untouched on error.
@@ -158,7 +185,9 @@ impl MorphModel {
     pub fn set_scene_json(&mut self, json: &str) -> Result<(), String> {
         let scene = Scene::from_json(json).map_err(|e| e.to_string())?;
         let q = self.q;
+        let torus = core::mem::take(&mut self.torus);
         *self = MorphModel::new(scene);
+        self.torus = torus;
         self.set_q(q);
         Ok(())
     }
@@ -352,7 +381,7 @@ impl MorphModel {
         match self.grab {
             Grab::Obstacle(k, off) => self.move_obstacle_to(k, p - off),
             Grab::Tip => self.move_tip_to(p),
-            Grab::Chart | Grab::End(_) => false,
+            Grab::Chart | Grab::End(_) | Grab::Turn(..) => false,
             Grab::None => {
                 let h = self.obstacle_at(p, slack);
                 let changed = h != self.hovered_obstacle;

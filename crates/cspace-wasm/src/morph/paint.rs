@@ -195,11 +195,127 @@ pub fn chart(m: &MorphModel, ch: &Chart, pen: &mut Pen, pixels: &mut Cells) {
 /// focuses another role.
 fn cells(m: &MorphModel, ch: &Chart, pen: &mut Pen, cells: &mut Cells) {
     let g = m.grid();
+    let px = raster_pixels(m, pen, cells);
+    pen.s.image(px, g.n2, g.n1, chart_image_map(ch, g.n1, g.n2));
+}
+
+/// The raster's colours, one pixel a cell (rows θ1, columns θ2): what the chart shows and the torus wears.
+fn raster_pixels<'c>(m: &MorphModel, pen: &Pen, cells: &'c mut Cells) -> &'c [u32] {
     let muted = pen.focus != Focus::All && pen.focus != Focus::CObstacle;
     let colours = CellColours::of(pen);
     let hl = highlighted(m).and_then(|k| m.raster().obstacle_grid(k));
-    let px = cells.paint(m.raster().combined(), hl, colours, tints(m, pen, muted));
-    pen.s.image(px, g.n2, g.n1, chart_image_map(ch, g.n1, g.n2));
+    cells.paint(m.raster().combined(), hl, colours, tints(m, pen, muted))
+}
+
+/// The glued torus (§3.2.2): the raster on the surface (unless a WebGL2 layer under the canvas draws it), the
+/// glued edges, the path, the query's ends, q and the hovered cell, each drawn where it faces the viewer.
+pub fn torus(m: &MorphModel, pen: &mut Pen, cells: &mut Cells, surface: bool) {
+    let v = &m.torus.view;
+    if surface {
+        let g = m.grid();
+        let px = raster_pixels(m, pen, cells);
+        v.paint_surface(pen, px, g.n1, g.n2);
+    }
+    seams(v, pen);
+    pen.role(Focus::Robot);
+    if let Some(path) = m.path() {
+        let g = m.grid();
+        let uv: Vec<(f64, f64)> = path
+            .cells
+            .iter()
+            .map(|&[i, j]| cspace::glued::chart_uv(g.theta1(i), g.theta2(j)))
+            .collect();
+        for run in v.visible_runs(&uv) {
+            pen.trace_px(&run, false);
+            pen.s.stroke(&Stroke::new(pen.pal.ink, 2.0));
+        }
+    }
+    torus_points(m, v, pen);
+    pen.role(Focus::All);
+    pen.caption(&format!(
+        "θ1 around the axis · θ2 around the tube · dashed: the glued edges · {}",
+        stage(v.roll)
+    ));
+}
+
+/// The roll in words.
+fn stage(roll: f64) -> &'static str {
+    match cspace::glued::stage(roll) {
+        "square" => "the square chart",
+        "cylinder" => "a cylinder",
+        "torus" => "the torus",
+        _ if roll < 1.0 => "gluing θ2's edges",
+        _ => "gluing θ1's edges",
+    }
+}
+
+/// The chart's edges on the surface, dashed: where the square was cut open (they close up as it rolls).
+fn seams(v: &crate::draw::glued::GluedView, pen: &mut Pen) {
+    let n = 120;
+    let line = |f: &dyn Fn(f64) -> (f64, f64)| -> Vec<(f64, f64)> {
+        (0..=n).map(|k| f(k as f64 / n as f64)).collect()
+    };
+    let edges = [
+        line(&|s| (0.0, s)),
+        line(&|s| (1.0, s)),
+        line(&|s| (s, 0.0)),
+        line(&|s| (s, 1.0)),
+    ];
+    let st = Stroke::new(pen.pal.ink, 1.3).dashed(5.0, 4.0);
+    for edge in &edges {
+        for run in v.visible_runs(edge) {
+            pen.trace_px(&run, false);
+            pen.s.stroke(&st);
+        }
+    }
+}
+
+/// The query's ends, q and the hovered cell on the torus; a point hidden behind the surface is a dashed ring.
+fn torus_points(m: &MorphModel, v: &crate::draw::glued::GluedView, pen: &mut Pen) {
+    let g = m.grid();
+    let centre = |t: cspace::T2| {
+        let (i, j) = g.nearest_cell(t);
+        (g.theta1(i), g.theta2(j))
+    };
+    let dot =
+        |pen: &mut Pen, (t1, t2): (f64, f64), r: f64, c: crate::draw::Rgba, label: Option<&str>| {
+            let (x, y, _) = v.project_angles(t1, t2);
+            pen.circle_px(x, y, r);
+            if v.visible(t1, t2) {
+                pen.s.fill(c, false);
+                pen.s.stroke(&Stroke::new(pen.pal.bg, 1.5));
+            } else {
+                pen.s.stroke(&Stroke::new(c, 1.5).dashed(3.0, 2.0));
+            }
+            pen.labels.keep_clear(x, y, r + 2.0);
+            if let Some(t) = label {
+                let ink = pen.pal.ink;
+                pen.label(
+                    t,
+                    Font::new(11.0),
+                    ink,
+                    &[
+                        (x + 8.0, y - 6.0, Align::Left),
+                        (x - 8.0, y - 6.0, Align::Right),
+                    ],
+                );
+            }
+        };
+    if let Some(q) = m.scene.query {
+        dot(pen, centre(q.start), 5.0, pen.pal.start, Some("start"));
+        dot(pen, centre(q.goal), 5.0, pen.pal.goal, Some("goal"));
+    }
+    let c = if m.contacts(m.q).is_empty() {
+        pen.pal.robot
+    } else {
+        pen.pal.danger
+    };
+    dot(pen, centre(m.q), 4.5, c, None);
+    if let Some(h) = m.hover {
+        let (x, y, _) = v.project_angles(h.th1(), h.th2());
+        pen.circle_px(x, y, 5.0);
+        pen.s.stroke(&Stroke::new(pen.pal.ink, 1.0));
+    }
 }
 
 /// When free space falls in pieces, each piece in a tint: the start's, the goal's, any other (the legend names

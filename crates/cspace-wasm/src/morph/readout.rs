@@ -50,6 +50,27 @@ pub struct MorphReadout {
     pub playing_path: bool,
     /// What the chart's arrow keys move: "q", "start" or "goal".
     pub chart_pick: &'static str,
+    /// The glued torus panel.
+    pub torus: TorusReadout,
+}
+
+/// The glued torus panel: what it shows and from where.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct TorusReadout {
+    pub shown: bool,
+    /// "webgl2" when a WebGL2 layer draws the surface, "canvas2d" when the canvas paints its quads.
+    pub renderer: &'static str,
+    /// 0 the flat square, 1 the cylinder (θ2's edges glued), 2 the torus.
+    pub roll: f64,
+    /// "square", "cylinder", "torus", or "rolling" in between.
+    pub stage: &'static str,
+    /// An animated roll is under way.
+    pub rolling: bool,
+    pub yaw_deg: f64,
+    pub pitch_deg: f64,
+    /// Triangles of the mesh the surface is drawn with.
+    pub triangles: usize,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -185,6 +206,23 @@ impl MorphModel {
             playing: self.playing(),
             playing_path: self.playing_path(),
             chart_pick: self.chart_pick.name(),
+            torus: self.torus_readout(),
+        }
+    }
+
+    fn torus_readout(&self) -> TorusReadout {
+        let t = &self.torus;
+        let v = &t.view;
+        let mesh = v.mesh();
+        TorusReadout {
+            shown: t.shown,
+            renderer: if t.gl { "webgl2" } else { "canvas2d" },
+            roll: v.roll,
+            stage: cspace::glued::stage(v.roll),
+            rolling: v.rolling_to.is_some(),
+            yaw_deg: v.yaw,
+            pitch_deg: v.pitch,
+            triangles: 2 * mesh.m1 * mesh.m2,
         }
     }
 

@@ -1,0 +1,165 @@
+//! The Morph's glued torus panel (canvas 2) as a reader uses it: hover or tap a point of the surface and the arm is
+//! ghosted at that cell; drag to turn; roll to the square and back; the `torus` property; the canvas paints the
+//! surface unless a WebGL2 layer draws it.
+#![cfg(not(target_arch = "wasm32"))]
+
+use cspace_wasm::draw::surface::Recorder;
+use cspace_wasm::morph::Morph;
+use cspace_wasm::widget::{Look, Widget};
+
+const TORUS: usize = 2;
+
+fn lab() -> Morph {
+    let mut m = Morph::new("lab").unwrap();
+    Widget::resize(&mut m, &[(400.0, 400.0), (400.0, 400.0), (400.0, 400.0)]);
+    m
+}
+
+#[test]
+fn hovering_a_point_of_the_surface_ghosts_the_arm_at_that_cell() {
+    let mut m = lab();
+    let mut checked = 0;
+    for a in (-170..=170).step_by(20) {
+        for b in (-160..=160).step_by(40) {
+            // A cell centre at 1° per cell (centres on whole degrees).
+            let (d1, d2) = (a as f64, b as f64);
+            let view = &m.model().torus.view;
+            let (t1, t2) = (d1.to_radians(), d2.to_radians());
+            // Where the surface faces the viewer (edge-on, one pixel spans several degrees).
+            if !view.visible(t1, t2) || view.facing(t1, t2) < 0.3 {
+                continue;
+            }
+            let (x, y) = Widget::to_screen(&m, TORUS, d1, d2);
+            Widget::pointer_move(&mut m, TORUS, x, y).unwrap();
+            let hover = m
+                .model()
+                .readout()
+                .hover
+                .expect("the surface is under the pointer");
+            assert_eq!(hover.q, [d1, d2], "hovered at ({x:.1}, {y:.1})");
+            checked += 1;
+        }
+    }
+    assert!(checked > 40, "{checked} visible cells checked");
+    assert!(Widget::pointer_leave(&mut m, TORUS));
+    assert!(m.model().readout().hover.is_none());
+}
+
+#[test]
+fn a_drag_turns_the_torus_and_a_tap_ghosts_the_arm() {
+    let mut m = lab();
+    let (x, y) = Widget::to_screen(&m, TORUS, 0.0, 0.0);
+    assert!(Widget::hit(&m, TORUS, x, y), "the surface is draggable");
+    assert!(
+        !Widget::hit(&m, TORUS, 2.0, 2.0),
+        "the corner is empty: a touch there scrolls the page"
+    );
+    assert_eq!(Widget::pointer_down(&mut m, TORUS, x, y), "turn");
+    assert_eq!(
+        m.model().readout().hover.map(|h| h.q),
+        Some([0.0, 0.0]),
+        "a tap ghosts the arm there"
+    );
+    let before = m.model().readout().torus;
+    Widget::pointer_move(&mut m, TORUS, x + 40.0, y - 20.0).unwrap();
+    let after = m.model().readout().torus;
+    assert_eq!(after.yaw_deg, before.yaw_deg + 20.0);
+    assert_eq!(after.pitch_deg, before.pitch_deg - 10.0);
+    assert!(
+        m.model().readout().hover.is_none(),
+        "no ghost while turning"
+    );
+    Widget::release(&mut m);
+    // The keyboard turns it too.
+    assert_eq!(Widget::key(&mut m, TORUS, "ArrowLeft", false), Ok(true));
+    assert_eq!(m.model().readout().torus.yaw_deg, after.yaw_deg - 10.0);
+}
+
+#[test]
+fn roll_goes_to_the_square_and_back_and_stops_at_each_end() {
+    let mut m = lab();
+    assert_eq!(m.model().readout().torus.stage, "torus");
+    let run = |m: &mut Morph| {
+        Widget::act(m, "roll", &[]).unwrap();
+        let mut seen = Vec::new();
+        for _ in 0..400 {
+            if !m.model().readout().torus.rolling {
+                break;
+            }
+            Widget::act(m, "step", &[1.0 / 60.0]).unwrap();
+            seen.push(m.model().readout().torus.stage);
+        }
+        seen
+    };
+    let down = run(&mut m);
+    assert_eq!(m.model().readout().torus.stage, "square");
+    assert!(down.contains(&"cylinder") || down.contains(&"rolling"));
+    assert!((100..=130).contains(&down.len()), "{} frames", down.len());
+    run(&mut m);
+    assert_eq!(m.model().readout().torus.stage, "torus");
+    // Roll pressed again while rolling stops where it is.
+    Widget::act(&mut m, "roll", &[]).unwrap();
+    Widget::act(&mut m, "step", &[0.3]).unwrap();
+    Widget::act(&mut m, "roll", &[]).unwrap();
+    let r = m.model().readout().torus;
+    assert!(!r.rolling && r.stage == "rolling", "{r:?}");
+    assert_eq!(Widget::act(&mut m, "set-roll", &[1.0]), Ok(true));
+    assert_eq!(m.model().readout().torus.stage, "cylinder");
+    assert!(
+        Widget::act(&mut m, "set-roll", &[f64::NAN]).is_err(),
+        "a roll must be a finite number"
+    );
+}
+
+#[test]
+fn the_torus_property_shows_hides_and_explains_a_bad_value() {
+    let mut m = lab();
+    assert!(m.model().readout().torus.shown, "on by default on the lab");
+    Widget::set(&mut m, "torus", Some("off")).unwrap();
+    assert!(!m.model().readout().torus.shown);
+    let e = Widget::set(&mut m, "torus", Some("maybe")).unwrap_err();
+    assert!(
+        e.contains("torus \"maybe\" is not accepted") && e.contains("off"),
+        "{e}"
+    );
+    assert!(
+        !m.model().readout().torus.shown,
+        "a refused value changes nothing"
+    );
+    Widget::set(&mut m, "torus", None).unwrap();
+    assert!(m.model().readout().torus.shown);
+    Widget::set(&mut m, "preset", Some("workbench")).unwrap();
+    assert!(!m.model().readout().torus.shown, "off by default elsewhere");
+    Widget::set(&mut m, "torus", Some("on")).unwrap();
+    assert!(m.model().readout().torus.shown);
+}
+
+#[test]
+fn the_canvas_paints_the_surface_unless_a_webgl_layer_draws_it() {
+    let mut m = lab();
+    let look = Look::new(3);
+    let paint = |m: &mut Morph| {
+        let mut rec = Recorder::default();
+        Widget::paint(m, 1, &mut rec, &look); // the chart first: the texture comes from it
+        Widget::paint(m, TORUS, &mut rec, &look);
+        rec.fills.len()
+    };
+    let with_surface = paint(&mut m);
+    Widget::act(&mut m, "torus-renderer", &[1.0]).unwrap();
+    assert_eq!(m.model().readout().torus.renderer, "webgl2");
+    let overlay_only = paint(&mut m);
+    assert!(
+        with_surface > overlay_only + 100,
+        "{with_surface} fills with the surface, {overlay_only} without"
+    );
+    assert_eq!(
+        m.torus_texture().len(),
+        360 * 360 * 4,
+        "the texture: one texel a 1° cell"
+    );
+    assert_eq!(
+        m.torus_indices().len(),
+        3 * m.model().readout().torus.triangles
+    );
+    assert_eq!(m.torus_vertices().len(), 8 * 91 * 46);
+}

@@ -1,0 +1,146 @@
+// End-to-end tests of the Morph's glued torus panel (issue 17): the raster on a torus in 3-D, WebGL2 in Chromium
+// and the canvas-2D fallback where a browser has no WebGL2.
+import { assert, eq, nativeRaster, openPage, readout, shots } from './common.mjs';
+
+export const tests = [];
+const test = (name, fn) => tests.push({ name, fn });
+const sel = '#morph-lab';
+
+/** The torus panel's picture as the reader sees it: the WebGL2 layer (if drawn) under the 2-D canvas, composited;
+ * returns the count of pixels near the palette's amber and a hash of the whole picture. */
+const picture = (page) => page.$eval(sel, (el) => {
+  const over = el.querySelector('.cs-torus');
+  const t = document.createElement('canvas');
+  [t.width, t.height] = [over.width, over.height];
+  const x = t.getContext('2d', { willReadFrequently: true });
+  if (el.readout.torus.renderer === 'webgl2') x.drawImage(el.querySelector('.cs-torus-gl'), 0, 0);
+  x.drawImage(over, 0, 0);
+  const px = x.getImageData(0, 0, t.width, t.height).data;
+  const probe = document.createElement('canvas').getContext('2d');
+  probe.fillStyle = getComputedStyle(el).getPropertyValue('--cs-amber').trim();
+  probe.fillRect(0, 0, 1, 1);
+  const [r0, g0, b0] = probe.getImageData(0, 0, 1, 1).data;
+  let amber = 0;
+  let hash = 0;
+  for (let i = 0; i < px.length; i += 4) {
+    // Lit in shades from 0.55 to 1 of the palette's colour: the same hue, scaled.
+    const s = (px[i] + px[i + 1] + px[i + 2]) / (r0 + g0 + b0);
+    if (s > 0.5 && s < 1.05 && Math.abs(px[i] - r0 * s) < 14 && Math.abs(px[i + 1] - g0 * s) < 14 && Math.abs(px[i + 2] - b0 * s) < 14) amber++;
+    hash = (hash * 31 + px[i] + 7 * px[i + 1] + 13 * px[i + 2]) >>> 0;
+  }
+  return { amber, hash };
+});
+
+/** A cell centre (degrees) that faces the viewer, in page pixels on the torus canvas. */
+async function surfacePoint(page, d1, d2) {
+  const box = await page.locator(`${sel} .cs-torus`).boundingBox();
+  const [x, y] = await page.$eval(sel, (e, [a, b]) => Array.from(e._handle.toScreen(2, a, b)), [d1, d2]);
+  return [box.x + x, box.y + y];
+}
+
+async function rollTo(page, stage) {
+  await page.click(`${sel} .cs-roll`);
+  await page.waitForFunction(([s, want]) => document.querySelector(s).readout.torus.stage === want, [sel, stage], { timeout: 5000 });
+}
+
+test('the glued torus in WebGL2: the raster in its colours, changed by a block drag, turned by a drag and the keys, hover ghosts the cell', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  await page.locator(`${sel} .cs-torus`).scrollIntoViewIfNeeded();
+  let r = await readout(page, sel);
+  eq([r.torus.shown, r.torus.renderer, r.torus.stage, r.torus.triangles], [true, 'webgl2', 'torus', 8100], 'the lab shows the torus');
+  const first = await picture(page);
+  assert(first.amber > 2000, `the C-obstacle's amber is on the surface: ${first.amber} px`);
+  await page.locator(`${sel} .cs-torus-fig`).screenshot({ path: `${shots}/torus-front.png` });
+
+  // A drag of the block changes the texture and the torus agrees with the native raster.
+  const ws = await page.locator(`${sel} .cs-ws`).boundingBox();
+  const [bx, by] = await page.$eval(sel, (e) => e.worldToScreen(0.75, 0.35));
+  await page.mouse.move(ws.x + bx, ws.y + by);
+  await page.mouse.down();
+  for (let k = 1; k <= 6; k++) await page.mouse.move(ws.x + bx + 8 * k, ws.y + by - 9 * k);
+  await page.mouse.up();
+  const dragged = await picture(page);
+  r = await readout(page, sel);
+  const native = nativeRaster(await page.$eval(sel, (e) => e.scene));
+  eq([r.occupied, r.freeComponents], [native.occupied, native.free_components], 'the raster on the torus is the native one');
+  assert(dragged.hash !== first.hash && dragged.amber !== first.amber, `the drag changed the surface (${first.amber} → ${dragged.amber} amber px)`);
+
+  // Hover on the surface ghosts the arm at the hovered cell.
+  const [hx, hy] = await surfacePoint(page, 20, 30);
+  await page.mouse.move(hx, hy);
+  r = await readout(page, sel);
+  eq(r.hover?.q, [20, 30], 'the ghost is at the cell under the pointer');
+
+  // A drag on the surface turns it; the keys turn it too.
+  await page.mouse.down();
+  await page.mouse.move(hx + 60, hy, { steps: 6 });
+  await page.mouse.up();
+  r = await readout(page, sel);
+  eq(r.torus.yawDeg, -25 + 30, 'a 60 px drag turns the torus 30°');
+  const turned = await picture(page);
+  assert(turned.hash !== dragged.hash, 'turning changed the picture');
+  await page.locator(`${sel} .cs-torus-fig`).screenshot({ path: `${shots}/torus-turned.png` });
+  await page.focus(`${sel} .cs-torus`);
+  for (let k = 0; k < 4; k++) await page.keyboard.press('ArrowDown');
+  r = await readout(page, sel);
+  eq(r.torus.pitchDeg, -10, 'four ArrowDown tilt it 40° down');
+  await page.locator(`${sel} .cs-torus-fig`).screenshot({ path: `${shots}/torus-below.png` });
+  eq(problems, [], 'console problems');
+  await page.close();
+});
+
+test('Roll unrolls the torus to the square and rolls it back, through the cylinder; reduced motion jumps', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  await page.locator(`${sel} .cs-torus`).scrollIntoViewIfNeeded();
+  const torus = await picture(page);
+  await page.click(`${sel} .cs-roll`);
+  await page.waitForFunction((s) => document.querySelector(s).readout.torus.roll < 1.3, sel);
+  await page.locator(`${sel} .cs-torus-fig`).screenshot({ path: `${shots}/torus-rolling.png` });
+  await page.waitForFunction((s) => document.querySelector(s).readout.torus.stage === 'square', sel, { timeout: 5000 });
+  let r = await readout(page, sel);
+  eq([r.torus.roll, r.torus.rolling], [0, false], 'the roll stops at the square');
+  const square = await picture(page);
+  assert(square.hash !== torus.hash && square.amber > 2000, `the square shows the raster too (${square.amber} amber px)`);
+  await page.locator(`${sel} .cs-torus-fig`).screenshot({ path: `${shots}/torus-square.png` });
+  await page.$eval(`${sel} .cs-glue`, (g) => { g.value = '1'; g.dispatchEvent(new Event('input')); });
+  eq((await readout(page, sel)).torus.stage, 'cylinder', 'Glue at 1 is the cylinder');
+  await rollTo(page, 'torus');
+  eq(problems, [], 'console problems');
+  await page.close();
+
+  const ctx = await browser.newContext({ viewport: { width: 1100, height: 900 }, reducedMotion: 'reduce' });
+  const still = await ctx.newPage();
+  await still.goto(url + 'index.html');
+  await still.waitForFunction((s) => document.querySelector(s)?.readout, sel);
+  await still.click(`${sel} .cs-roll`);
+  r = await readout(still, sel);
+  eq([r.torus.stage, r.torus.rolling], ['square', false], 'under reduced motion Roll jumps to the square');
+  await ctx.close();
+});
+
+test('without WebGL2 the canvas paints the surface itself (the fallback Firefox sees), and hover still ghosts the cell', async ({ browser, url }) => {
+  const ctx = await browser.newContext({ viewport: { width: 1100, height: 900 } });
+  await ctx.addInitScript(() => {
+    const get = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+      return type === 'webgl2' ? null : get.call(this, type, ...rest);
+    };
+  });
+  const page = await ctx.newPage();
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  await page.goto(url + 'index.html');
+  await page.waitForFunction((s) => document.querySelector(s)?.readout, sel);
+  await page.locator(`${sel} .cs-torus`).scrollIntoViewIfNeeded();
+  let r = await readout(page, sel);
+  eq(r.torus.renderer, 'canvas2d', 'no WebGL2: the 2-D fallback');
+  const p = await picture(page);
+  assert(p.amber > 2000, `the fallback paints the C-obstacle's amber: ${p.amber} px`);
+  const [hx, hy] = await surfacePoint(page, -30, 10);
+  await page.mouse.move(hx, hy);
+  r = await readout(page, sel);
+  eq(r.hover?.q, [-30, 10], 'hover ghosts the cell in the fallback too');
+  await page.locator(`${sel} .cs-torus-fig`).screenshot({ path: `${shots}/torus-fallback.png` });
+  eq(problems, [], 'page errors');
+  await ctx.close();
+});
