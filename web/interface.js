@@ -20,7 +20,7 @@ export const ELEMENTS = {
     className: 'CspaceMorph',
     summary: 'The C-Space Morph: a two-link arm among obstacles beside its torus chart of joint angles (§3.2.2).',
     attributes: [
-      attr('preset', "'micro' | 'workbench' | 'lab'", 'lab', 'A scene preset.'),
+      attr('preset', "'micro' | 'workbench' | 'lab' | 'buried'", 'lab', 'A scene preset (buried: blocks a thick link can swallow whole, where an edge-crossing test goes wrong).'),
       SCENE,
       attr('resolution', '1 | 2', '1', 'Degrees per cell of the torus raster.'),
       attr('thickness', 'number', '0.03', 'The link radius in metres, 0 to 0.1.'),

@@ -231,6 +231,14 @@ export class CspaceMorph extends CspaceElement {
     return `Shortest path over free cells: ${plural(moves, 'move')} from cell to neighbouring cell (the breadth-first distance)${how}.`;
   }
 
+  /** What a naive edge-crossing test gets wrong on this scene (the buried preset). */
+  static edgeSentence(r) {
+    const here = r.swallowed.length
+      ? ` Here ${r.swallowed.map((s) => `the ${s.obstacle} lies wholly inside link ${s.link}`).join(' and ')}: a collision no edge crossing shows.`
+      : '';
+    return `Edge-crossing test: it calls ${plural(r.edgeTestMisses, 'cell')} of the C-obstacle free (drawn in ink on the chart), where a block lies wholly inside a thick link and no edge crosses another; the capsule test counts them as collisions.${here}`;
+  }
+
   /** The readout in words, each with an optional class (a collision is marked, not only coloured). */
   static sentences(r) {
     const lines = [];
@@ -258,6 +266,7 @@ export class CspaceMorph extends CspaceElement {
       lines.push([`Start (${deg(r.start.q[0])}, ${deg(r.start.q[1])}) ${say(r.start)}; goal (${deg(r.goal.q[0])}, ${deg(r.goal.q[1])}) ${say(r.goal)}: ${r.sameComponent ? 'one component, so a path exists on the raster' : apart}.`]);
     }
     if (r.path) lines.push([CspaceMorph.pathSentence(r.path)]);
+    if (r.edgeTestMisses !== null) lines.push([CspaceMorph.edgeSentence(r)]);
     if (r.playingPath) lines.push(['Playing the path: the arm walks it one cell at a time and stops at the goal.', null, true]);
     if (r.playing) lines.push(['Playing: the first block slides around a loop while the arm turns. Stop puts both back.', null, true]);
     return lines;

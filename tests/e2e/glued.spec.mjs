@@ -144,3 +144,37 @@ test('without WebGL2 the canvas paints the surface itself (the fallback Firefox 
   eq(problems, [], 'page errors');
   await ctx.close();
 });
+
+test('the buried preset: the cells an edge-crossing test calls free are counted as `cspace raster --edge-test on` counts them, and inked on the chart', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const b = '#morph-buried';
+  await page.locator(b).scrollIntoViewIfNeeded();
+  let r = await readout(page, b);
+  const scene = await page.$eval(b, (e) => e.scene);
+  const native = nativeRaster(scene, ['--edge-test', 'on']);
+  eq([r.occupied, r.edgeTestMisses], [native.occupied, native.edge_test_misses], 'widget = command');
+  assert(r.edgeTestMisses > 1000, `the edge test misses ${r.edgeTestMisses} cells`);
+  const text = await page.$eval(`${b} .cs-readout`, (e) => e.textContent.replace(/\u00a0/g, ' '));
+  assert(text.includes(`it calls ${r.edgeTestMisses.toLocaleString('en-US')} cells of the C-obstacle free`), `the sentence: ${text}`);
+  // The chart shows them in ink: at the pin's band (θ1 = 0°, θ2 = 90°) the chart's pixel is the palette's ink.
+  const [x, y] = await page.$eval(b, (e) => e.chartToScreen(0, 90));
+  const ink = await page.$eval(b, (el, [px, py]) => {
+    const c = el.querySelector('.cs-chart');
+    const t = document.createElement('canvas');
+    [t.width, t.height] = [c.width, c.height];
+    const g = t.getContext('2d');
+    g.drawImage(c, 0, 0);
+    const d = devicePixelRatio;
+    const probe = document.createElement('canvas').getContext('2d');
+    probe.fillStyle = getComputedStyle(el).getPropertyValue('--cs-ink').trim();
+    probe.fillRect(0, 0, 1, 1);
+    return [[...g.getImageData(Math.round(px * d), Math.round(py * d), 1, 1).data.slice(0, 3)], [...probe.getImageData(0, 0, 1, 1).data.slice(0, 3)]];
+  }, [x, y]);
+  eq(ink[0], ink[1], 'a missed cell is inked on the chart');
+  // A thin link swallows nothing: the ink and the count go.
+  await page.locator(`${b} .cs-thick`).fill('0.04');
+  r = await readout(page, b);
+  eq(r.edgeTestMisses, 0, 'at a 4 cm link radius the edge test misses nothing');
+  eq(problems, [], 'console problems');
+  await page.close();
+});

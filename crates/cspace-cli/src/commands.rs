@@ -107,7 +107,18 @@ pub fn raster(a: &Args) -> Result<Value, String> {
         .map(|s| number("thicken", s, 0.0, 1.0))
         .transpose()?
         .unwrap_or(0.0);
-    Ok(raster_readout(&scene, thicken, engine))
+    let mut v = raster_readout(&scene, thicken, engine);
+    match a.get("edge-test") {
+        None | Some("off") => {}
+        Some("on") => {
+            // The C-obstacle's cells a naive edge-crossing test calls free (the Morph's `buried` comparison).
+            let mut r = Rasterizer::new(scene.n1, scene.n2);
+            let bits = r.rasterize(&scene, thicken, engine);
+            v["edge_test_misses"] = json!(cspace::naive::misses(&scene, bits).count());
+        }
+        Some(other) => return Err(format!("--edge-test {other:?}: use on or off")),
+    }
+    Ok(v)
 }
 
 pub fn raster3(a: &Args) -> Result<Value, String> {

@@ -9,7 +9,7 @@ mod commands;
 const HELP: &str = "cspace: the numbers of Chapter 4's widgets, for any scene (JSON on stdout)
 
 usage:
-  cspace raster SCENE.json | --preset NAME [--engine fast|per-cell] [--thicken R]
+  cspace raster SCENE.json | --preset NAME [--engine fast|per-cell] [--thicken R] [--edge-test on]
   cspace raster3 [--preset NAME | SCENE.json] --l3 L [--n N] [--slices K]
   cspace star --robot '[[x,y],...]' --obstacle '[[x,y],...]' --theta-deg T | --preset star
   cspace gjk --robot ... --obstacle ... --pose X,Y,THETA_DEG
@@ -89,7 +89,10 @@ fn run(args: &[String]) -> Result<Value, String> {
     let rest = &args[1..];
     match cmd.as_str() {
         "--help" | "-h" | "help" => Err("help".into()),
-        "raster" => commands::raster(&Args::parse(rest, &["preset", "engine", "thicken"])?),
+        "raster" => commands::raster(&Args::parse(
+            rest,
+            &["preset", "engine", "thicken", "edge-test"],
+        )?),
         "raster3" => commands::raster3(&Args::parse(rest, &["preset", "l3", "n", "slices"])?),
         "star" => commands::star(&Args::parse(rest, &["robot", "obstacle", "theta-deg", "preset"])?),
         "gjk" => commands::gjk(&Args::parse(rest, &["robot", "obstacle", "pose", "preset"])?),

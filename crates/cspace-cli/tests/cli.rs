@@ -126,7 +126,7 @@ fn other_commands_print_their_keys() {
         json(&["jacobian", "--lengths", "1,1", "--q-deg", "30,0"])["singular"],
         Value::Bool(true)
     );
-    assert_eq!(json(&["presets"])["presets"].as_array().unwrap().len(), 9);
+    assert_eq!(json(&["presets"])["presets"].as_array().unwrap().len(), 10);
 }
 
 #[test]

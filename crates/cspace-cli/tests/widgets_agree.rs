@@ -70,14 +70,20 @@ fn agree(what: &str, widget: &Map<String, Value>, command: &Value) -> usize {
 
 #[test]
 fn the_morph_and_cspace_raster_agree_on_every_preset() {
-    for preset in ["micro", "workbench", "lab"] {
+    for preset in ["micro", "workbench", "lab", "buried"] {
         let w = snake_keys(
             &serde_json::to_value(MorphModel::from_preset(preset).unwrap().readout()).unwrap(),
         );
-        let c = cli(&["raster", "--preset", preset]);
+        let edge = if preset == "buried" { "on" } else { "off" };
+        let c = cli(&["raster", "--preset", preset, "--edge-test", edge]);
         let n = agree(preset, &w, &c);
         let query = if preset == "lab" { 5 } else { 0 };
         assert!(n >= 9 + query, "{preset}: {n} keys compared");
+        assert_eq!(
+            w.get("edge_test_misses").filter(|v| !v.is_null()).is_some(),
+            preset == "buried",
+            "only the buried preset compares the edge test"
+        );
     }
 }
 

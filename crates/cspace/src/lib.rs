@@ -31,6 +31,7 @@ pub mod glued;
 pub mod inflate;
 pub mod jacobian;
 pub mod math;
+pub mod naive;
 pub mod polygon;
 pub mod presets;
 pub mod raster;

@@ -8,12 +8,13 @@ use crate::scene::{Obstacle, Query, Scene};
 use crate::{v2, Vec2};
 
 /// The names `Scene` presets answer to.
-pub const SCENE_PRESETS: [&str; 3] = ["micro", "workbench", "lab"];
+pub const SCENE_PRESETS: [&str; 4] = ["micro", "workbench", "lab", "buried"];
 /// Every preset name, scenes and the other widgets' presets.
-pub const ALL_PRESETS: [&str; 9] = [
+pub const ALL_PRESETS: [&str; 10] = [
     "micro",
     "workbench",
     "lab",
+    "buried",
     "doorway",
     "contacts_f7",
     "star",
@@ -33,7 +34,8 @@ fn arm(lengths: [f64; 2], radius: f64) -> Arm {
     Arm::try_new(lengths.to_vec(), radius).expect("preset arms are valid")
 }
 
-/// A scene preset: `micro`, `workbench` or `lab`.
+/// A scene preset: `micro`, `workbench`, `lab` or `buried` (a thick arm with a short second link, and two small
+/// blocks each of which a link can swallow whole: see [`crate::naive`]).
 pub fn scene(name: &str) -> Option<Scene> {
     let post = || rect("post", [1.35, -0.05, 1.45, 0.05]);
     let shelf = || rect("shelf", [-1.0, -1.5, -0.2, -1.45]);
@@ -60,6 +62,15 @@ pub fn scene(name: &str) -> Option<Scene> {
                 start: T2::from_deg(90.0, 57.0),
                 goal: T2::from_deg(-90.0, 57.0),
             }),
+        ),
+        "buried" => (
+            arm([1.0, 0.5], 0.1),
+            alloc::vec![
+                rect("pin", [0.51, -0.04, 0.59, 0.04]),
+                rect("peg", [-0.04, -1.29, 0.04, -1.21]),
+                rect("block", [-1.0, 0.5, -0.6, 0.9]),
+            ],
+            None,
         ),
         _ => return None,
     };

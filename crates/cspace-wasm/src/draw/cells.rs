@@ -51,6 +51,18 @@ pub struct Cells {
 }
 
 impl Cells {
+    /// Paints the cells of `grid` over the last painted pixels in one colour (a mark on top of the raster).
+    pub fn overlay(&mut self, grid: &BitGrid, colour: Rgba) -> &[u32] {
+        let n2 = grid.n2();
+        if self.pixels.len() == grid.n1() * n2 {
+            let c = colour.packed();
+            for (i, row) in self.pixels.chunks_exact_mut(n2.max(1)).enumerate() {
+                grid.for_each_run(i, true, |a, b| row[a..=b].fill(c));
+            }
+        }
+        &self.pixels
+    }
+
     /// The pixels last painted (empty before the first paint).
     pub fn pixels(&self) -> &[u32] {
         &self.pixels

@@ -111,6 +111,9 @@ pub struct MorphModel {
     pub torus: TorusPanel,
     /// The preset the scene came from, if it came from one.
     pub preset: Option<String>,
+    /// The cells the naive edge-crossing test calls free although the capsule test collides ([`cspace::naive`]),
+    /// kept only for a scene that asks for the comparison (the `buried` preset).
+    misses: Option<cspace::BitGrid>,
 }
 
 impl MorphModel {
@@ -149,6 +152,7 @@ impl MorphModel {
             window: 1.0,
             torus: TorusPanel::default(),
             preset: None,
+            misses: None,
         };
         m.window = m.scene.view_half_width();
         let mut rng = SplitMix64::new(2026);
@@ -170,7 +174,16 @@ impl MorphModel {
         })?;
         m.preset = Some(name.to_string());
         m.torus.shown = m.torus_by_default();
+        if name == "buried" {
+            m.misses = Some(cspace::BitGrid::new(0, 0));
+            m.relabel();
+        }
         Ok(m)
+    }
+
+    /// Where the naive edge-crossing test disagrees with the capsule test, when the scene compares them.
+    pub fn misses(&self) -> Option<&cspace::BitGrid> {
+        self.misses.as_ref()
     }
 
     /// Whether the torus panel shows when no attribute says: on the lab, whose argument is about the torus.
@@ -186,8 +199,13 @@ impl MorphModel {
         let scene = Scene::from_json(json).map_err(|e| e.to_string())?;
         let q = self.q;
         let torus = core::mem::take(&mut self.torus);
+        let compare = self.misses.is_some();
         *self = MorphModel::new(scene);
         self.torus = torus;
+        if compare {
+            self.misses = Some(cspace::BitGrid::new(0, 0));
+            self.relabel();
+        }
         self.set_q(q);
         Ok(())
     }
@@ -209,6 +227,9 @@ impl MorphModel {
         let bits = self.raster.combined();
         self.qo.compute(bits, true, true, true);
         self.free.compute(bits, false, true, true);
+        if self.misses.is_some() {
+            self.misses = Some(cspace::naive::misses(&self.scene, bits));
+        }
         self.research();
     }
 

@@ -79,6 +79,13 @@ pub fn legend(m: &MorphModel) -> Vec<Key> {
             "the C-obstacle of the block under the pointer",
         ));
     }
+    if m.misses().is_some() {
+        keys.push(key(
+            "--cs-ink",
+            Mark::Fill,
+            "C-obstacle cells an edge-crossing test calls free: a block wholly inside a link, no edge crossed",
+        ));
+    }
     keys.extend(free_keys(m));
     if m.scene.query.is_some() {
         keys.push(key("--cs-start", Mark::Dot, "start"));
@@ -103,6 +110,13 @@ pub fn legend(m: &MorphModel) -> Vec<Key> {
         Mark::Line,
         "chevrons: edges glued together (the chart is a torus)",
     ));
+    if m.torus.shown {
+        keys.push(key(
+            "--cs-ink",
+            Mark::Dash,
+            "on the torus, dashed: the chart's edges, glued (θ1 runs around the axis, θ2 around the tube)",
+        ));
+    }
     keys
 }
 
@@ -204,7 +218,11 @@ fn raster_pixels<'c>(m: &MorphModel, pen: &Pen, cells: &'c mut Cells) -> &'c [u3
     let muted = pen.focus != Focus::All && pen.focus != Focus::CObstacle;
     let colours = CellColours::of(pen);
     let hl = highlighted(m).and_then(|k| m.raster().obstacle_grid(k));
-    cells.paint(m.raster().combined(), hl, colours, tints(m, pen, muted))
+    cells.paint(m.raster().combined(), hl, colours, tints(m, pen, muted));
+    match m.misses() {
+        Some(misses) => cells.overlay(misses, if muted { pen.pal.muted } else { pen.pal.ink }),
+        None => cells.pixels(),
+    }
 }
 
 /// The glued torus (§3.2.2): the raster on the surface (unless a WebGL2 layer under the canvas draws it), the

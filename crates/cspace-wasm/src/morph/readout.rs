@@ -52,6 +52,10 @@ pub struct MorphReadout {
     pub chart_pick: &'static str,
     /// The glued torus panel.
     pub torus: TorusReadout,
+    /// With the `buried` preset: the C-obstacle's cells that a naive edge-crossing test calls free (null otherwise).
+    pub edge_test_misses: Option<usize>,
+    /// With the `buried` preset: at q, which block lies wholly inside which link (the naive test cannot see it).
+    pub swallowed: Vec<LinkContact>,
 }
 
 /// The glued torus panel: what it shows and from where.
@@ -207,6 +211,21 @@ impl MorphModel {
             playing_path: self.playing_path(),
             chart_pick: self.chart_pick.name(),
             torus: self.torus_readout(),
+            edge_test_misses: self.misses().map(|m| m.count()),
+            swallowed: if self.misses().is_some() {
+                (0..self.scene.arm.links())
+                    .flat_map(|k| {
+                        cspace::naive::swallowed(&self.scene, self.q, k)
+                            .into_iter()
+                            .map(move |o| LinkContact {
+                                link: k + 1,
+                                obstacle: names(o),
+                            })
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            },
         }
     }
 
