@@ -14,15 +14,17 @@ const HANDLES = [
   { id: 'lens', canvas: '.cs-ws', at: [0, Math.SQRT2], what: 'tip' },
   { id: 'studio', canvas: '.cs-studio-plane', at: [2, 2], what: 'vertex' },
   { id: 'studio', canvas: '.cs-studio-plane', at: [0.55, 1.38], what: 'robot' },
+  // The glued torus turned by a drag that starts on its surface at (θ1, θ2) = (20°, 30°).
+  { id: 'morph-lab', canvas: '.cs-torus', at: [20, 30], what: 'torus turn', torus: true },
 ];
 
 /** Drags one handle `moves` times in the page; returns the per-move times in ms. */
-function dragInPage({ id, canvas, at, moves }) {
+function dragInPage({ id, canvas, at, moves, torus }) {
   const e = document.getElementById(id);
   const c = e.querySelector(canvas);
   c.scrollIntoView({ block: 'center' });
   const b = c.getBoundingClientRect();
-  const [px, py] = e.worldToScreen(at[0], at[1]);
+  const [px, py] = torus ? e.torusToScreen(at[0], at[1]) : e.worldToScreen(at[0], at[1]);
   const ev = (type, x, y, target) => target.dispatchEvent(new PointerEvent(type, {
     bubbles: true, cancelable: true, pointerId: 7, pointerType: 'mouse', isPrimary: true, buttons: 1,
     clientX: b.left + x, clientY: b.top + y,

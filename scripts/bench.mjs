@@ -1,7 +1,7 @@
 // The wasm half of the benchmark: the same kernels (crates/cspace-wasm/src/bench.rs) compiled to wasm, timed under
 // node. Reads the native lines from argv[2] and ends with the summary line of fast/per-cell ratios.
 import fs from 'node:fs';
-import { initSync, BenchKernel, SlicesKernel, TranslateKernel } from '../dist/pkg/cspace_wasm.js';
+import { initSync, BenchKernel, GluedKernel, SlicesKernel, TranslateKernel } from '../dist/pkg/cspace_wasm.js';
 
 const wasmExports = initSync({ module: fs.readFileSync(new URL('../dist/pkg/cspace_wasm_bg.wasm', import.meta.url)) });
 const wasmMemoryBytes = () => wasmExports.memory.buffer.byteLength;
@@ -93,5 +93,25 @@ console.log(JSON.stringify({ summary }));
     heading_ms: Number(heading.toFixed(3)), heading_max_ms: 1, heading_met: heading <= 1,
     strip_ms: Number(strip.toFixed(2)), strip_max_ms: 50, strip_met: strip <= 50,
     wasm_per_native: native('translate-strip') ? Number((strip / native('translate-strip')).toFixed(2)) : null,
+  } }));
+}
+
+// The glued torus (issue 17): a drag step's texture update against the lab's whole frame (raster, labels, pixels)
+// in the same process, and a turn, a roll step and the 2-D fallback's surface against the 60 fps frame budget.
+{
+  const k = new GluedKernel();
+  const texture = median(200, () => k.texture());
+  const turn = median(100, () => k.turn());
+  const roll = median(50, () => k.roll());
+  const paint2d = median(50, () => k.paint2d());
+  k.free();
+  for (const [what, ms, runs] of [['glued-texture', texture, 200], ['glued-turn', turn, 100], ['glued-roll-step', roll, 50], ['glued-paint2d', paint2d, 50]]) {
+    console.log(JSON.stringify({ target: 'wasm', scene: 'lab', n: 360, engine: 'fast', what, median_ms: Number(ms.toFixed(3)), runs }));
+  }
+  console.log(JSON.stringify({ summary_glued: {
+    texture_ms: Number(texture.toFixed(3)), texture_max_ms: 1, texture_met: texture <= 1,
+    texture_per_lab_frame: labFrame ? Number((texture / labFrame).toFixed(2)) : null,
+    turn_ms: Number(turn.toFixed(3)), roll_step_ms: Number(roll.toFixed(3)), paint2d_wasm_ms: Number(paint2d.toFixed(3)),
+    frame_budget_ms: 16.7,
   } }));
 }

@@ -742,15 +742,25 @@ export class CspaceElement extends HTMLElement {
     return this.id || this.localName;
   }
 
-  /** Save PNG: every canvas of the widget side by side in one image, at the screen's resolution. */
+  /** The canvases a figure shows (Save PNG, Save SVG, print): all of them, unless an element hides a panel. */
+  get figureCanvases() {
+    return this.canvases;
+  }
+
+  /** Draws canvas c of the figure at x (an element with a layer under a canvas draws both). */
+  drawPanel(ctx, c, x) {
+    ctx.drawImage(c, x, 0);
+  }
+
+  /** Save PNG: every panel of the widget side by side in one image, at the screen's resolution. */
   savePng() {
     const gap = Math.round(16 * (window.devicePixelRatio || 1));
-    const cs = this.canvases;
+    const cs = this.figureCanvases;
     const out = h('canvas', { width: cs.reduce((w, c) => w + c.width, 0) + gap * (cs.length - 1), height: Math.max(...cs.map((c) => c.height)) });
     const ctx = out.getContext('2d');
     let x = 0;
     for (const c of cs) {
-      ctx.drawImage(c, x, 0);
+      this.drawPanel(ctx, c, x);
       x += c.width + gap;
     }
     CspaceElement.download(out.toDataURL('image/png'), `${this.figureName}.png`);
@@ -759,7 +769,7 @@ export class CspaceElement extends HTMLElement {
   /** Save SVG: the same panels as vectors, drawn by the same painters (for print and PDF). */
   saveSvg() {
     this.guard(() => {
-      const svg = this._handle.figure(this.canvases.length);
+      const svg = this._handle.figure(this.figureCanvases.length);
       const url = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
       CspaceElement.download(url, `${this.figureName}.svg`);
       setTimeout(() => URL.revokeObjectURL(url), 1000);

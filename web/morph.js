@@ -18,7 +18,8 @@ export class CspaceMorph extends CspaceElement {
       'data-how': 'Torus chart of the joint angles, theta 1 across and theta 2 up, both from −180° to 180°; the C-obstacle in amber. Click to set the arm, or drag the start or goal marker; focus here and use the arrow keys to move the configuration, and n to move the start or the goal instead.' });
     this.torus = h('canvas', { class: 'cs-canvas cs-torus', tabindex: 0,
       'data-how': 'The same raster glued into a torus: theta 1 goes around the axis of the ring, theta 2 around the tube. Drag to turn it, or focus here and use the arrow keys; hover or tap a point to see the arm there.' });
-    this.torusGlCanvas = h('canvas', { class: 'cs-torus-gl', 'aria-hidden': 'true' });
+    // The WebGL2 picture of the surface, copied here from the page's one WebGL2 context (web/torus-gl.js).
+    this.torusGlCanvas = h('canvas', { class: 'cs-torus-gl', 'aria-hidden': 'true', role: 'presentation' });
     this.rollBtn = h('button', { type: 'button', class: 'cs-roll', text: 'Unroll',
       title: 'Roll the square chart into a cylinder (gluing θ2’s edges) and then into the torus (gluing θ1’s), or back.' });
     this.glue = h('input', { type: 'range', min: 0, max: 2, step: 0.05, id: `${id}-glue`, class: 'cs-glue' });
@@ -71,10 +72,6 @@ export class CspaceMorph extends CspaceElement {
   afterMount() {
     this.gl ??= TorusGl.on(this.torusGlCanvas);
     this.act((m) => m.act('torus-renderer', [this.gl ? 1 : 0]));
-    this.listen(this.torusGlCanvas, 'webglcontextlost', () => {
-      this.gl = null;
-      this.act((m) => m.act('torus-renderer', [0]));
-    });
     const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
     if (this.hasAttribute('autoplay') && !reduced) this.setPlaying(true);
   }
@@ -93,14 +90,43 @@ export class CspaceMorph extends CspaceElement {
     return [this.ws, this.chart, this.torus];
   }
 
-  /** The 2-D canvases, then the WebGL2 layer under the torus (when the browser has one and the panel shows). */
+  /** The figure's panels: the glued torus only when it shows (it is the last canvas). */
+  get figureCanvases() {
+    return this._readout?.torus.shown ? this.canvases : [this.ws, this.chart];
+  }
+
+  /** The torus panel in a saved figure: its WebGL2 layer, then the canvas over it. */
+  drawPanel(ctx, c, x) {
+    if (c === this.torus && this.gl) ctx.drawImage(this.torusGlCanvas, x, 0, c.width, c.height);
+    ctx.drawImage(c, x, 0);
+  }
+
+  /** Where a configuration (degrees) is on the glued torus (the third canvas), in CSS pixels relative to it. */
+  torusToScreen(d1, d2) {
+    return this._handle ? Array.from(this._handle.toScreen(2, d1, d2)) : null;
+  }
+
+  /** The 2-D canvases now, and the WebGL2 layer under the torus at the next animation frame (once a frame however
+   * many changes came before it), when the browser has one and the panel shows. */
   repaint() {
     super.repaint();
+    if (this.gl && this._readout?.torus.shown && !this._glFrame) this._glFrame = requestAnimationFrame(() => this.drawGl());
+  }
+
+  drawGl() {
+    this._glFrame = 0;
     const r = this._readout;
-    if (this.gl && this._handle && r?.torus.shown) this.guard(() => this.gl.draw(this._handle, r, this.torus));
+    if (!this.gl || !this._handle || !r?.torus.shown) return;
+    if (this.guard(() => this.gl.draw(this._handle, r, this.torus)) === false) {
+      // The page's WebGL2 context is gone: the canvas paints the surface from now on.
+      this.gl = null;
+      this.act((m) => m.act('torus-renderer', [0]));
+    }
   }
 
   destroy() {
+    if (this._glFrame) cancelAnimationFrame(this._glFrame);
+    this._glFrame = 0;
     super.destroy();
     this.gl?.destroy();
     this.gl = null;

@@ -63,8 +63,9 @@ test('Save PNG is one image of every panel, and Save SVG downloads the combined 
     await img.decode();
     return [img.width, img.height];
   }, png.url());
-  const widths = await page.$eval('#morph-lab', (e) => e.canvases.map((c) => [c.width, c.height]));
-  eq(size, [widths[0][0] + widths[1][0] + 16, Math.max(widths[0][1], widths[1][1])], 'both panels side by side');
+  const widths = await page.$eval('#morph-lab', (e) => e.figureCanvases.map((c) => [c.width, c.height]));
+  eq(widths.length, 3, 'the lab shows its glued torus');
+  eq(size, [widths.reduce((w, c) => w + c[0], 0) + 16 * (widths.length - 1), Math.max(...widths.map((c) => c[1]))], 'the three panels side by side');
   const [svg] = await Promise.all([page.waitForEvent('download'), page.click('#morph-lab .cs-save-svg')]);
   eq(svg.suggestedFilename(), 'morph-lab.svg', 'one SVG');
   const text = await (await import('node:fs')).promises.readFile(await svg.path(), 'utf8');
@@ -80,7 +81,7 @@ test('printed, a widget keeps its figures, legend and readout together and drops
     id: w.id,
     avoid: getComputedStyle(w).breakInside,
     controls: [...w.querySelectorAll('.cs-controls')].every((c) => getComputedStyle(c).display === 'none'),
-    canvases: w.canvases.every((c) => c.getBoundingClientRect().width > 100),
+    canvases: w.figureCanvases.every((c) => c.getBoundingClientRect().width > 100),
     readout: getComputedStyle(w.querySelector('.cs-readout')).display !== 'none',
   })));
   for (const s of seen) eq([s.avoid, s.controls, s.canvases, s.readout], ['avoid', true, true, true], `${s.id} in print`);

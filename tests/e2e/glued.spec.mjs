@@ -1,40 +1,18 @@
 // End-to-end tests of the Morph's glued torus panel (issue 17): the raster on a torus in 3-D, WebGL2 in Chromium
 // and the canvas-2D fallback where a browser has no WebGL2.
 import { assert, eq, nativeRaster, openPage, readout, shots } from './common.mjs';
+import { torusPicture } from './torus-picture.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 const sel = '#morph-lab';
 
-/** The torus panel's picture as the reader sees it: the WebGL2 layer (if drawn) under the 2-D canvas, composited;
- * returns the count of pixels near the palette's amber and a hash of the whole picture. */
-const picture = (page) => page.$eval(sel, (el) => {
-  const over = el.querySelector('.cs-torus');
-  const t = document.createElement('canvas');
-  [t.width, t.height] = [over.width, over.height];
-  const x = t.getContext('2d', { willReadFrequently: true });
-  if (el.readout.torus.renderer === 'webgl2') x.drawImage(el.querySelector('.cs-torus-gl'), 0, 0);
-  x.drawImage(over, 0, 0);
-  const px = x.getImageData(0, 0, t.width, t.height).data;
-  const probe = document.createElement('canvas').getContext('2d');
-  probe.fillStyle = getComputedStyle(el).getPropertyValue('--cs-amber').trim();
-  probe.fillRect(0, 0, 1, 1);
-  const [r0, g0, b0] = probe.getImageData(0, 0, 1, 1).data;
-  let amber = 0;
-  let hash = 0;
-  for (let i = 0; i < px.length; i += 4) {
-    // Lit in shades from 0.55 to 1 of the palette's colour: the same hue, scaled.
-    const s = (px[i] + px[i + 1] + px[i + 2]) / (r0 + g0 + b0);
-    if (s > 0.5 && s < 1.05 && Math.abs(px[i] - r0 * s) < 14 && Math.abs(px[i + 1] - g0 * s) < 14 && Math.abs(px[i + 2] - b0 * s) < 14) amber++;
-    hash = (hash * 31 + px[i] + 7 * px[i + 1] + 13 * px[i + 2]) >>> 0;
-  }
-  return { amber, hash };
-});
+const picture = (page) => page.$eval(sel, torusPicture);
 
 /** A cell centre (degrees) that faces the viewer, in page pixels on the torus canvas. */
 async function surfacePoint(page, d1, d2) {
   const box = await page.locator(`${sel} .cs-torus`).boundingBox();
-  const [x, y] = await page.$eval(sel, (e, [a, b]) => Array.from(e._handle.toScreen(2, a, b)), [d1, d2]);
+  const [x, y] = await page.$eval(sel, (e, [a, b]) => e.torusToScreen(a, b), [d1, d2]);
   return [box.x + x, box.y + y];
 }
 
@@ -47,7 +25,7 @@ test('the glued torus in WebGL2: the raster in its colours, changed by a block d
   const { page, problems } = await openPage(browser, url + 'index.html');
   await page.locator(`${sel} .cs-torus`).scrollIntoViewIfNeeded();
   let r = await readout(page, sel);
-  eq([r.torus.shown, r.torus.renderer, r.torus.stage, r.torus.triangles], [true, 'webgl2', 'torus', 8100], 'the lab shows the torus');
+  eq([r.torus.shown, r.torus.renderer, r.torus.stage, r.torus.triangles], [true, 'webgl2', 'torus', 3600], 'the lab shows the torus');
   const first = await picture(page);
   assert(first.amber > 2000, `the C-obstacle's amber is on the surface: ${first.amber} px`);
   await page.locator(`${sel} .cs-torus-fig`).screenshot({ path: `${shots}/torus-front.png` });
@@ -121,10 +99,12 @@ test('Roll unrolls the torus to the square and rolls it back, through the cylind
 test('without WebGL2 the canvas paints the surface itself (the fallback Firefox sees), and hover still ghosts the cell', async ({ browser, url }) => {
   const ctx = await browser.newContext({ viewport: { width: 1100, height: 900 } });
   await ctx.addInitScript(() => {
-    const get = HTMLCanvasElement.prototype.getContext;
-    HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
-      return type === 'webgl2' ? null : get.call(this, type, ...rest);
-    };
+    for (const C of [HTMLCanvasElement, OffscreenCanvas]) {
+      const get = C.prototype.getContext;
+      C.prototype.getContext = function (type, ...rest) {
+        return type === 'webgl2' ? null : get.call(this, type, ...rest);
+      };
+    }
   });
   const page = await ctx.newPage();
   const problems = [];

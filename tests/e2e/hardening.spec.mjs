@@ -193,6 +193,9 @@ test('touch targets are at least 24 px and every control has a label', async ({ 
     for (const el of document.querySelectorAll('.cspace-widget button, .cspace-widget input, .cspace-widget select, .cspace-widget canvas')) {
       const r = el.getBoundingClientRect();
       if (r.width === 0 && r.height === 0) continue;
+      // A decorative layer hidden from assistive technology and the pointer (the torus's WebGL2 picture, under
+      // the canvas that takes input) is not a control.
+      if (el.getAttribute('aria-hidden') === 'true' && getComputedStyle(el).pointerEvents === 'none') continue;
       if (r.width < 24 || r.height < 24) out.push(`${el.tagName.toLowerCase()}.${el.className} ${r.width.toFixed(0)}×${r.height.toFixed(0)}`);
       const named = el.labels?.length || el.getAttribute('aria-label') || el.textContent.trim() || el.getAttribute('title');
       if (!named) out.push(`${el.tagName.toLowerCase()}.${el.className} has no label`);

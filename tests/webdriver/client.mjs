@@ -80,6 +80,14 @@ export class Session {
     }).then(() => this.cmd('DELETE', '/actions'));
   }
 
+  /** Moves the mouse to a viewport point, no button pressed (a hover). */
+  hover(x, y) {
+    return this.cmd('POST', '/actions', {
+      actions: [{ type: 'pointer', id: 'mouse', parameters: { pointerType: 'mouse' }, actions: [
+        { type: 'pointerMove', duration: 16, origin: 'viewport', x: Math.round(x), y: Math.round(y) }] }],
+    }).then(() => this.cmd('DELETE', '/actions'));
+  }
+
   /** Presses keys (WebDriver key codes, e.g. '\uE014' for ArrowRight) on whatever has focus. */
   keys(...codes) {
     const actions = codes.flatMap((value) => [{ type: 'keyDown', value }, { type: 'keyUp', value }]);

@@ -8,6 +8,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { KEY, Session, startDriver } from './client.mjs';
+import { torusPicture } from '../e2e/torus-picture.mjs';
 
 const dir = process.argv[2] || 'dist';
 const only = process.argv.slice(3);
@@ -88,9 +89,12 @@ function screenPoint(s, id, canvas, x, y) {
     const c = e.querySelector(canvas);
     c.scrollIntoView({ block: 'center' });
     const b = c.getBoundingClientRect();
-    const [px, py] = e.worldToScreen(x, y);
+    const [px, py] = canvas === '.cs-torus' ? e.torusToScreen(x, y) : e.worldToScreen(x, y);
     return [b.left + px, b.top + py];`, id, canvas, x, y);
 }
+
+/** Pixels of the C-obstacle's amber on the lab's glued torus, as the reader sees it (tests/e2e/torus-picture.mjs). */
+const torusAmber = async (s) => (await s.runAsync(`return await (${torusPicture})(document.getElementById('morph-lab'));`)).amber;
 
 // As a JSON string, parsed here: a driver that parses the page's numbers itself may round them by an ulp.
 const readout = async (s, id) => JSON.parse(await s.run('return JSON.stringify(document.getElementById(arguments[0]).readout);', id));
@@ -166,6 +170,23 @@ const checks = [
     }
     const n = nativeRaster(JSON.parse(await s.run("return JSON.stringify(document.getElementById('morph-lab').scene);")));
     eq((await readout(s, 'morph-lab')).occupied, n.occupied, 'the lab after the keys, against the native raster');
+  }],
+  ['the glued torus draws in this engine (WebGL2 or its canvas-2D fallback), a drag turns it and hover ghosts the cell', async (s) => {
+    const before = (await readout(s, 'morph-lab')).torus;
+    assert(before.shown && ['webgl2', 'canvas2d'].includes(before.renderer), `the panel: ${JSON.stringify(before)}`);
+    const [x, y] = await screenPoint(s, 'morph-lab', '.cs-torus', 20, 30);
+    const amber = await torusAmber(s);
+    assert(amber > 2000, `the C-obstacle's amber on the surface (${before.renderer}): ${amber} px`);
+    await s.drag(Array.from({ length: 7 }, (_, k) => [x + 10 * k, y]));
+    const turned = (await readout(s, 'morph-lab')).torus;
+    eq(turned.yawDeg, before.yawDeg + 30, `a 60 px drag turns the torus 30° (${before.renderer})`);
+    console.log(`       ${before.renderer}: ${amber} amber px on the surface`);
+    // WebDriver moves the pointer to whole pixels, so the cell under it may be the next one over.
+    const [hx, hy] = await screenPoint(s, 'morph-lab', '.cs-torus', -40, 20);
+    await s.hover(hx, hy);
+    const q = (await readout(s, 'morph-lab')).hover?.q;
+    assert(q && Math.abs(q[0] + 40) <= 1 && Math.abs(q[1] - 20) <= 1, `hover on the surface ghosts the cell at (−40°, 20°) or next to it: ${q}`);
+    eq(await s.run('return __problems;'), [], 'page errors');
   }],
   ['a refused attribute on every widget says why, and the widget keeps its state', async (s) => {
     for (const [id, attr, value] of [['morph-top', 'resolution', '7'], ['doorway', 'radius', '-1'], ['lens', 'lengths', '[1]'], ['studio', 'robot', '[[0,0],[1,0]]']]) {

@@ -171,3 +171,78 @@ impl TranslateKernel {
             .count()
     }
 }
+
+/// The glued torus (issue 17) for the benchmark, on the lab at 1° and a 360 px panel: a drag step's texture update
+/// (the raster coloured into one texel a cell with its component tints, and the byte copy a WebGL2 upload reads), a
+/// turn (camera, depth order, pick buffer, seams), a roll step (the mesh moved as well), and the canvas-2D fallback's
+/// surface painted into a recorder (its wasm side; the browser's fills come on top).
+#[wasm_bindgen]
+pub struct GluedKernel {
+    raster: Rasterizer,
+    free: Components,
+    cells: Cells,
+    view: crate::draw::glued::GluedView,
+    flip: bool,
+}
+
+#[wasm_bindgen]
+impl GluedKernel {
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Result<GluedKernel, JsError> {
+        let scene = cspace::presets::scene("lab").ok_or_else(|| JsError::new("no lab"))?;
+        let mut raster = Rasterizer::new(scene.n1, scene.n2);
+        raster.rasterize(&scene, 0.0, Engine::Fast);
+        let mut free = Components::new();
+        free.compute(raster.combined(), false, true, true);
+        let mut view = crate::draw::glued::GluedView::default();
+        view.resize(360.0, 360.0);
+        Ok(GluedKernel {
+            raster,
+            free,
+            cells: Cells::default(),
+            view,
+            flip: false,
+        })
+    }
+    /// The texels of a drag step: colour the raster (tinted by component) and copy the bytes out. Returns a byte.
+    pub fn texture(&mut self) -> usize {
+        let p = Palette::light();
+        let tints = crate::draw::cells::Tints {
+            components: &self.free,
+            start: Some(0),
+            goal: Some(1),
+            colours: [p.tint_start, p.tint_goal, p.tint_other],
+        };
+        let px = self
+            .cells
+            .paint(self.raster.combined(), None, colours(), Some(tints));
+        let bytes: Vec<u8> = bytemuck::cast_slice(px).to_vec();
+        bytes[bytes.len() / 2] as usize
+    }
+    /// A turn of 1° (what one pointer move of a turning drag costs before painting).
+    pub fn turn(&mut self) -> usize {
+        self.flip = !self.flip;
+        self.view.turn(if self.flip { 1.0 } else { -1.0 }, 0.0) as usize
+    }
+    /// A roll step: the mesh moved to a new stage, then the camera's work.
+    pub fn roll(&mut self) -> usize {
+        self.flip = !self.flip;
+        self.view.set_roll(if self.flip { 1.5 } else { 1.6 }) as usize
+    }
+    /// The canvas-2D surface (4,050 quads, far to near) painted into a recorder: the fallback's wasm side.
+    pub fn paint2d(&mut self) -> usize {
+        let pal = Palette::light();
+        let mut rec = crate::draw::surface::Recorder::default();
+        let view = crate::draw::View::new(360.0, 360.0, 0.0, 0.0, 1.0);
+        let mut pen =
+            crate::draw::Pen::begin(&mut rec, view, &pal, crate::draw::Focus::All, pal.bg);
+        let (n1, n2) = (self.raster.combined().n1(), self.raster.combined().n2());
+        if self.cells.pixels().len() != n1 * n2 {
+            self.texture();
+        }
+        self.view
+            .paint_surface(&mut pen, self.cells.pixels(), n1, n2);
+        drop(pen);
+        rec.fills.len()
+    }
+}

@@ -153,13 +153,19 @@ fn the_canvas_paints_the_surface_unless_a_webgl_layer_draws_it() {
         "{with_surface} fills with the surface, {overlay_only} without"
     );
     assert_eq!(
-        m.torus_texture().len(),
+        m.torus_texture(false).len(),
         360 * 360 * 4,
         "the texture: one texel a 1° cell"
     );
     assert_eq!(
+        m.torus_texture(false).len(),
+        0,
+        "unchanged texels are not sent again"
+    );
+    assert_eq!(m.torus_texture(true).len(), 360 * 360 * 4, "unless asked");
+    assert_eq!(
         m.torus_indices().len(),
         3 * m.model().readout().torus.triangles
     );
-    assert_eq!(m.torus_vertices().len(), 8 * 91 * 46);
+    assert_eq!(m.torus_vertices().len(), 8 * 61 * 31);
 }

@@ -7,8 +7,12 @@ use cspace::math::{cos, rad, sin};
 use super::palette::Rgba;
 use super::Pen;
 
-/// Quads around θ1 and around θ2: 4° by 8° (about square on the outer equator, R = 1, r = 0.42).
+/// Quads around θ1 and around θ2 that the canvas paints and picks with: 4° by 8° (about square on the outer
+/// equator, R = 1, r = 0.42); each quad wears the colour of one cell.
 pub const MESH: (usize, usize) = (90, 45);
+/// The coarser mesh a WebGL2 layer draws (6° by 12°): its texture carries the cells, so the mesh only has to be
+/// round (a chord of 6° is 0.2 px off the surface at 100 px per unit), and a software renderer pays per triangle.
+pub const GL_MESH: (usize, usize) = (60, 30);
 /// The pick buffer's pixel, in CSS pixels.
 const PICK_PX: f64 = 2.0;
 /// Seconds for a whole roll, square to torus.
@@ -28,6 +32,7 @@ pub struct GluedView {
     w: f64,
     h: f64,
     mesh: Mesh,
+    gl_mesh: Mesh,
     /// The rotation rows: screen right, away from the viewer, screen up.
     rot: [P3; 3],
     centre: P3,
@@ -37,6 +42,8 @@ pub struct GluedView {
     screen: Vec<(f64, f64, f64)>,
     /// Quads far to near (painter's order), as a m2 + b.
     order: Vec<u32>,
+    /// The chart's four edges on screen where they face the viewer (see [`GluedView::seams`]).
+    seams: Vec<Vec<(f64, f64)>>,
     /// The nearest quad at each pick pixel (u32::MAX: none), pw × ph.
     pick: Vec<u32>,
     pw: usize,
@@ -60,12 +67,14 @@ impl GluedView {
             w: 300.0,
             h: 300.0,
             mesh: Mesh::new(MESH.0, MESH.1, roll),
+            gl_mesh: Mesh::new(GL_MESH.0, GL_MESH.1, roll),
             rot: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
             centre: [0.0; 3],
             scale: 1.0,
             radius: 1.0,
             screen: Vec::new(),
             order: Vec::new(),
+            seams: Vec::new(),
             pick: Vec::new(),
             pw: 0,
             ph: 0,
@@ -144,14 +153,20 @@ impl GluedView {
         true
     }
 
-    /// The mesh as it stands.
+    /// The mesh the canvas paints and picks with, as it stands.
     pub fn mesh(&self) -> &Mesh {
         &self.mesh
+    }
+
+    /// The mesh a WebGL2 layer draws, as it stands.
+    pub fn gl_mesh(&self) -> &Mesh {
+        &self.gl_mesh
     }
 
     /// Recomputes the mesh (when the roll moved), the camera, the screen positions, the order and the pick buffer.
     fn update(&mut self) {
         self.mesh.set_roll(self.roll);
+        self.gl_mesh.set_roll(self.roll);
         let (cy, sy, cp, sp) = (
             cos(rad(self.yaw)),
             sin(rad(self.yaw)),
@@ -175,6 +190,29 @@ impl GluedView {
             .collect();
         self.sort();
         self.fill_pick();
+        self.seams = self.edge_runs();
+    }
+
+    /// The chart's edges (u = 0, u = 1, v = 0, v = 1) as visible runs on screen: where the square was cut open.
+    /// They depend on the view alone, so they are found once per view, not per paint.
+    pub fn seams(&self) -> &[Vec<(f64, f64)>] {
+        &self.seams
+    }
+
+    fn edge_runs(&self) -> Vec<Vec<(f64, f64)>> {
+        let n = 120;
+        let line = |f: &dyn Fn(f64) -> (f64, f64)| -> Vec<(f64, f64)> {
+            (0..=n).map(|k| f(k as f64 / n as f64)).collect()
+        };
+        [
+            line(&|s| (0.0, s)),
+            line(&|s| (1.0, s)),
+            line(&|s| (s, 0.0)),
+            line(&|s| (s, 1.0)),
+        ]
+        .iter()
+        .flat_map(|edge| self.visible_runs(edge))
+        .collect()
     }
 
     /// A point in space on screen: (x, y) CSS pixels and its nearness (larger is nearer).
@@ -278,6 +316,11 @@ impl GluedView {
 
     /// The chart point (u, v) in front at CSS pixel (x, y), if the surface is there.
     pub fn pick(&self, x: f64, y: f64) -> Option<(f64, f64)> {
+        self.pick_flat(x, y).map(|(u, v)| self.refine(u, v, x, y))
+    }
+
+    /// The chart point in front at (x, y) on the flat mesh (within a fraction of a quad of the surface's).
+    fn pick_flat(&self, x: f64, y: f64) -> Option<(f64, f64)> {
         if !(x >= 0.0 && y >= 0.0 && x < self.w && y < self.h) {
             return None;
         }
@@ -305,7 +348,7 @@ impl GluedView {
                 }
             }
         }
-        best.map(|(_, (u, v))| self.refine(u, v, x, y))
+        best.map(|b| b.1)
     }
 
     /// Newton steps on the true surface from the flat quad's answer (the mesh is flat between vertices, the
@@ -348,7 +391,7 @@ impl GluedView {
     /// Whether the surface's point at chart coordinates (u, v) is in front.
     pub fn visible_uv(&self, u: f64, v: f64) -> bool {
         let p = self.project_uv(u, v);
-        let Some((a, b)) = self.pick(p.0, p.1) else {
+        let Some((a, b)) = self.pick_flat(p.0, p.1) else {
             return true;
         };
         // In front when the surface seen at its pixel is the point itself (or within a few pixels of it).

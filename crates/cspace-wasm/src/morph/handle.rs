@@ -21,6 +21,8 @@ pub struct Morph {
     v: ArmViews,
     look: Look,
     cells: Cells,
+    /// The texels last sent to a WebGL2 layer (so an unchanged raster is not sent again).
+    sent: Vec<u32>,
 }
 
 /// Canvas 0 is the workspace, 1 the chart, 2 the glued torus.
@@ -61,8 +63,9 @@ impl Morph {
         Morph {
             model,
             v: ArmViews::new(half),
-            look: Look::new(2),
+            look: Look::new(3),
             cells: Cells::default(),
+            sent: Vec::new(),
         }
     }
     /// The workspace shows the model's window about the base.
@@ -442,7 +445,7 @@ impl Morph {
     /// t = θ1's chart coordinate), at the current roll.
     #[wasm_bindgen(js_name = torusVertices)]
     pub fn torus_vertices(&self) -> Vec<f32> {
-        let mesh = self.model.torus.view.mesh();
+        let mesh = self.model.torus.view.gl_mesh();
         let mut out = Vec::with_capacity(8 * mesh.positions.len());
         for a in 0..=mesh.m1 {
             for b in 0..=mesh.m2 {
@@ -462,7 +465,7 @@ impl Morph {
     /// The mesh's triangles (vertex indices, three a triangle).
     #[wasm_bindgen(js_name = torusIndices)]
     pub fn torus_indices(&self) -> Vec<u32> {
-        self.model.torus.view.mesh().triangles()
+        self.model.torus.view.gl_mesh().triangles()
     }
     /// The world-to-clip matrix (column-major 4 × 4) and the camera's rotation (3 × 3), 25 floats.
     #[wasm_bindgen(js_name = torusMatrices)]
@@ -470,9 +473,16 @@ impl Morph {
         self.model.torus.view.gl_matrices().to_vec()
     }
     /// The raster's colours as last painted on the chart, RGBA bytes, n1 rows (θ1) of n2 pixels (θ2): the texture.
+    /// Empty when they are the ones last sent, unless `always` (a turn or a roll repaints without new texels).
     #[wasm_bindgen(js_name = torusTexture)]
-    pub fn torus_texture(&self) -> Vec<u8> {
-        bytemuck::cast_slice(self.cells.pixels()).to_vec()
+    pub fn torus_texture(&mut self, always: bool) -> Vec<u8> {
+        let px = self.cells.pixels();
+        if !always && px == self.sent.as_slice() {
+            return Vec::new();
+        }
+        self.sent.clear();
+        self.sent.extend_from_slice(px);
+        bytemuck::cast_slice(px).to_vec()
     }
     /// A Morph on a scene preset (`micro`, `workbench`, `lab`).
     #[wasm_bindgen(constructor)]

@@ -269,22 +269,10 @@ fn stage(roll: f64) -> &'static str {
 
 /// The chart's edges on the surface, dashed: where the square was cut open (they close up as it rolls).
 fn seams(v: &crate::draw::glued::GluedView, pen: &mut Pen) {
-    let n = 120;
-    let line = |f: &dyn Fn(f64) -> (f64, f64)| -> Vec<(f64, f64)> {
-        (0..=n).map(|k| f(k as f64 / n as f64)).collect()
-    };
-    let edges = [
-        line(&|s| (0.0, s)),
-        line(&|s| (1.0, s)),
-        line(&|s| (s, 0.0)),
-        line(&|s| (s, 1.0)),
-    ];
     let st = Stroke::new(pen.pal.ink, 1.3).dashed(5.0, 4.0);
-    for edge in &edges {
-        for run in v.visible_runs(edge) {
-            pen.trace_px(&run, false);
-            pen.s.stroke(&st);
-        }
+    for run in v.seams() {
+        pen.trace_px(run, false);
+        pen.s.stroke(&st);
     }
 }
 

@@ -73,7 +73,7 @@ pub struct TorusReadout {
     pub rolling: bool,
     pub yaw_deg: f64,
     pub pitch_deg: f64,
-    /// Triangles of the mesh the surface is drawn with.
+    /// Triangles of the mesh the surface is drawn with (by WebGL2, or as the canvas's quads).
     pub triangles: usize,
 }
 
@@ -232,7 +232,7 @@ impl MorphModel {
     fn torus_readout(&self) -> TorusReadout {
         let t = &self.torus;
         let v = &t.view;
-        let mesh = v.mesh();
+        let mesh = if t.gl { v.gl_mesh() } else { v.mesh() };
         TorusReadout {
             shown: t.shown,
             renderer: if t.gl { "webgl2" } else { "canvas2d" },
