@@ -149,6 +149,10 @@ export class TorusGl {
     gl.clearColor(0, 0, 0, 0);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     gl.enable(gl.DEPTH_TEST);
+    // The closed torus never shows a face turned away (counterclockwise on screen is the side facing the viewer);
+    // the open square and cylinder show both sides.
+    if (r.torus.stage === 'torus') gl.enable(gl.CULL_FACE);
+    else gl.disable(gl.CULL_FACE);
     gl.useProgram(program);
     gl.bindTexture(gl.TEXTURE_2D, this.texture);
     gl.uniformMatrix4fv(loc.clip, false, m.subarray(0, 16));

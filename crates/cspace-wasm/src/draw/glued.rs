@@ -273,13 +273,31 @@ impl GluedView {
         self.mesh.quad(a, b).map(|i| self.screen[i])
     }
 
+    /// The painter's order, far to near. On the closed torus a quad turned away from the viewer is always behind
+    /// one facing it, so those are left out (half the work); the open square and cylinder show both sides.
     fn sort(&mut self) {
         let depth: Vec<f64> = (0..self.quad_count())
             .map(|q| self.corners(q).iter().map(|c| c.2).sum::<f64>())
             .collect();
-        self.order = (0..self.quad_count() as u32).collect();
+        let closed = self.roll == TORUS;
+        self.order = (0..self.quad_count() as u32)
+            .filter(|&q| !closed || self.faces_viewer(q as usize))
+            .collect();
         self.order
             .sort_by(|&a, &b| depth[a as usize].total_cmp(&depth[b as usize]));
+    }
+
+    /// Whether quad q faces the viewer: its corners, in the chart's counterclockwise order, run clockwise on a
+    /// screen whose y points down (the flat square seen from its camera side does).
+    fn faces_viewer(&self, q: usize) -> bool {
+        let c = self.corners(q);
+        let twice_area: f64 = (0..4)
+            .map(|k| {
+                let (a, b) = (c[k], c[(k + 1) % 4]);
+                a.0 * b.1 - b.0 * a.1
+            })
+            .sum();
+        twice_area <= 0.0
     }
 
     /// Paints each quad's screen box into the pick buffer in painter's order, so each pixel keeps the nearest.
@@ -291,20 +309,42 @@ impl GluedView {
         for k in 0..self.order.len() {
             let q = self.order[k] as usize;
             let c = self.corners(q);
-            let (x0, x1) = c
-                .iter()
-                .fold((f64::MAX, f64::MIN), |m, p| (m.0.min(p.0), m.1.max(p.0)));
-            let (y0, y1) = c
-                .iter()
-                .fold((f64::MAX, f64::MIN), |m, p| (m.0.min(p.1), m.1.max(p.1)));
-            let (i0, i1) = (self.cell(x0, self.pw), self.cell(x1, self.pw));
-            let (j0, j1) = (self.cell(y0, self.ph), self.cell(y1, self.ph));
-            for j in j0..=j1 {
-                for i in i0..=i1 {
-                    let (x, y) = ((i as f64 + 0.5) * PICK_PX, (j as f64 + 0.5) * PICK_PX);
-                    if in_quad(&c, x, y).is_some() {
-                        self.pick[j * self.pw + i] = q as u32;
-                    }
+            for tri in [[0, 1, 2], [0, 2, 3]] {
+                self.fill_triangle(tri.map(|i| (c[i].0, c[i].1)), q as u32);
+            }
+        }
+    }
+
+    /// Marks the pick pixels whose centres lie in a screen triangle (edge functions, either winding).
+    fn fill_triangle(&mut self, t: [(f64, f64); 3], q: u32) {
+        let area = (t[1].0 - t[0].0) * (t[2].1 - t[0].1) - (t[1].1 - t[0].1) * (t[2].0 - t[0].0);
+        if area.abs() < 1e-12 {
+            return;
+        }
+        let s = area.signum();
+        // Edge k's function is ≥ 0 inside: a x + b y + c, scaled by the winding's sign.
+        let edge = |p: (f64, f64), r: (f64, f64)| {
+            let (a, b) = (s * (p.1 - r.1), s * (r.0 - p.0));
+            (a, b, -(a * p.0 + b * p.1))
+        };
+        let e = [edge(t[0], t[1]), edge(t[1], t[2]), edge(t[2], t[0])];
+        let (x0, x1) = (
+            t[0].0.min(t[1].0).min(t[2].0),
+            t[0].0.max(t[1].0).max(t[2].0),
+        );
+        let (y0, y1) = (
+            t[0].1.min(t[1].1).min(t[2].1),
+            t[0].1.max(t[1].1).max(t[2].1),
+        );
+        let (i0, i1) = (self.cell(x0, self.pw), self.cell(x1, self.pw));
+        let (j0, j1) = (self.cell(y0, self.ph), self.cell(y1, self.ph));
+        for j in j0..=j1 {
+            let y = (j as f64 + 0.5) * PICK_PX;
+            let row = j * self.pw;
+            for i in i0..=i1 {
+                let x = (i as f64 + 0.5) * PICK_PX;
+                if e.iter().all(|&(a, b, c)| a * x + b * y + c >= -1e-9) {
+                    self.pick[row + i] = q;
                 }
             }
         }
