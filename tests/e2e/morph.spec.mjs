@@ -363,6 +363,8 @@ test('Exercise 3: predict the band, then slide the square there (or drag it): th
   // A reader who drags the square there instead is checked on release.
   await page.click('#morph-micro .cs-reset');
   await page.fill(`${ex} .cs-predict-guess`, '20');
+  // The workspace sits above the exercise, out of view once the Morph has its torus panel: scroll to it first.
+  await page.locator('#morph-micro .cs-ws').scrollIntoViewIfNeeded();
   const ws = await page.locator('#morph-micro .cs-ws').boundingBox();
   const [ax, ay] = await page.$eval('#morph-micro', (e) => e.worldToScreen(1.5, 0));
   const [bx, by] = await page.$eval('#morph-micro', (e) => e.worldToScreen(0.95, 0));
