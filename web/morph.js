@@ -18,7 +18,7 @@ export class CspaceMorph extends CspaceElement {
       'data-how': 'Torus chart of the joint angles, theta 1 across and theta 2 up, both from −180° to 180°; the C-obstacle in amber. Click to set the arm, or drag the start or goal marker; focus here and use the arrow keys to move the configuration, and n to move the start or the goal instead.' });
     this.torus = h('canvas', { class: 'cs-canvas cs-torus', tabindex: 0,
       'data-how': 'The same raster glued into a torus: theta 1 goes around the axis of the ring, theta 2 around the tube. Drag to turn it, or focus here and use the arrow keys; hover or tap a point to see the arm there.' });
-    // The WebGL2 picture of the surface, copied here from the page's one WebGL2 context (web/torus-gl.js).
+    // The WebGL2 picture of the surface, handed here as an ImageBitmap by the page's one WebGL2 context (web/torus-gl.js).
     this.torusGlCanvas = h('canvas', { class: 'cs-torus-gl', 'aria-hidden': 'true', role: 'presentation' });
     this.rollBtn = h('button', { type: 'button', class: 'cs-roll', text: 'Unroll',
       title: 'Roll the square chart into a cylinder (gluing θ2’s edges) and then into the torus (gluing θ1’s), or back.' });

@@ -461,26 +461,9 @@ impl GluedView {
         if pixels.len() < n1 * n2 || n1 == 0 || n2 == 0 {
             return;
         }
-        let m2 = self.mesh.m2;
         let mut open: Option<Rgba> = None;
         for &q in &self.order {
-            let q = q as usize;
-            let (a, b) = (q / m2, q % m2);
-            let (u, v) = (
-                (a as f64 + 0.5) / self.mesh.m1 as f64,
-                (b as f64 + 0.5) / m2 as f64,
-            );
-            let (i, j) = (
-                ((u * n1 as f64) as usize).min(n1 - 1),
-                ((v * n2 as f64) as usize).min(n2 - 1),
-            );
-            let ids = self.mesh.quad(a, b);
-            let n = ids.iter().fold([0.0; 3], |s, &k| {
-                let m = self.mesh.normals[k];
-                [s[0] + m[0], s[1] + m[1], s[2] + m[2]]
-            });
-            let shade = (self.shade(cspace::glued::unit(n)) * 16.0).round() / 16.0;
-            let c = shaded(unpack(pixels[i * n2 + j]), shade);
+            let c = self.quad_colour(q as usize, pixels, n1, n2);
             if open != Some(c) {
                 if let Some(prev) = open {
                     pen.s.fill(prev, false);
@@ -488,26 +471,51 @@ impl GluedView {
                 pen.s.begin_path();
                 open = Some(c);
             }
-            let pts = ids.map(|k| (self.screen[k].0, self.screen[k].1));
-            let (cx, cy) = (
-                pts.iter().map(|p| p.0).sum::<f64>() / 4.0,
-                pts.iter().map(|p| p.1).sum::<f64>() / 4.0,
-            );
-            for (k, &(x, y)) in pts.iter().enumerate() {
-                let (dx, dy) = (x - cx, y - cy);
-                let grow = 1.0 + 0.5 / dx.hypot(dy).max(0.5);
-                let (gx, gy) = (cx + dx * grow, cy + dy * grow);
-                if k == 0 {
-                    pen.s.move_to(gx, gy);
-                } else {
-                    pen.s.line_to(gx, gy);
-                }
-            }
-            pen.s.close_path();
+            self.trace_grown(pen, q as usize);
         }
         if let Some(c) = open {
             pen.s.fill(c, false);
         }
+    }
+
+    /// Quad q's colour: the raster cell at its centre, shaded by its mean normal in 16 steps.
+    fn quad_colour(&self, q: usize, pixels: &[u32], n1: usize, n2: usize) -> Rgba {
+        let (m1, m2) = (self.mesh.m1, self.mesh.m2);
+        let (a, b) = (q / m2, q % m2);
+        let cell = |k: usize, m: usize, n: usize| {
+            (((k as f64 + 0.5) / m as f64 * n as f64) as usize).min(n - 1)
+        };
+        let (i, j) = (cell(a, m1, n1), cell(b, m2, n2));
+        let n = self.mesh.quad(a, b).iter().fold([0.0; 3], |s, &k| {
+            let m = self.mesh.normals[k];
+            [s[0] + m[0], s[1] + m[1], s[2] + m[2]]
+        });
+        let shade = (self.shade(cspace::glued::unit(n)) * 16.0).round() / 16.0;
+        shaded(unpack(pixels[i * n2 + j]), shade)
+    }
+
+    /// Quad q's outline on screen, grown by half a pixel about its centre, added to the current path.
+    fn trace_grown(&self, pen: &mut Pen, q: usize) {
+        let (a, b) = (q / self.mesh.m2, q % self.mesh.m2);
+        let pts = self
+            .mesh
+            .quad(a, b)
+            .map(|k| (self.screen[k].0, self.screen[k].1));
+        let (cx, cy) = (
+            pts.iter().map(|p| p.0).sum::<f64>() / 4.0,
+            pts.iter().map(|p| p.1).sum::<f64>() / 4.0,
+        );
+        for (k, &(x, y)) in pts.iter().enumerate() {
+            let (dx, dy) = (x - cx, y - cy);
+            let grow = 1.0 + 0.5 / dx.hypot(dy).max(0.5);
+            let (gx, gy) = (cx + dx * grow, cy + dy * grow);
+            if k == 0 {
+                pen.s.move_to(gx, gy);
+            } else {
+                pen.s.line_to(gx, gy);
+            }
+        }
+        pen.s.close_path();
     }
 
     /// What a WebGL2 renderer needs to draw the same picture: the world-to-clip matrix (column-major 4 × 4, depth

@@ -79,13 +79,7 @@ pub fn legend(m: &MorphModel) -> Vec<Key> {
             "the C-obstacle of the block under the pointer",
         ));
     }
-    if m.misses().is_some() {
-        keys.push(key(
-            "--cs-ink",
-            Mark::Fill,
-            "C-obstacle cells an edge-crossing test calls free: a block wholly inside a link, no edge crossed",
-        ));
-    }
+    keys.extend(edge_test_keys(m));
     keys.extend(free_keys(m));
     if m.scene.query.is_some() {
         keys.push(key("--cs-start", Mark::Dot, "start"));
@@ -110,14 +104,30 @@ pub fn legend(m: &MorphModel) -> Vec<Key> {
         Mark::Line,
         "chevrons: edges glued together (the chart is a torus)",
     ));
-    if m.torus.shown {
-        keys.push(key(
+    keys.extend(torus_keys(m));
+    keys
+}
+
+/// With the buried preset: the cells a naive edge-crossing test gets wrong.
+fn edge_test_keys(m: &MorphModel) -> Option<Key> {
+    m.misses().map(|_| {
+        key(
+            "--cs-ink",
+            Mark::Fill,
+            "C-obstacle cells an edge-crossing test calls free: a block wholly inside a link, no edge crossed",
+        )
+    })
+}
+
+/// With the torus panel: its dashed glued edges, and which circle is which.
+fn torus_keys(m: &MorphModel) -> Option<Key> {
+    m.torus.shown.then(|| {
+        key(
             "--cs-ink",
             Mark::Dash,
             "on the torus, dashed: the chart's edges, glued (θ1 runs around the axis, θ2 around the tube)",
-        ));
-    }
-    keys
+        )
+    })
 }
 
 /// The free space's keys: one fill, or one tint per kind of component when it falls in pieces.
