@@ -16,15 +16,19 @@ const HANDLES = [
   { id: 'studio', canvas: '.cs-studio-plane', at: [0.55, 1.38], what: 'robot' },
   // The glued torus turned by a drag that starts on its surface at (θ1, θ2) = (20°, 30°).
   { id: 'morph-lab', canvas: '.cs-torus', at: [20, 30], what: 'torus turn', torus: true },
+  // Exercise 5's block (every slice and the stack follow it) and Exercise 6's east wall (the heading strip follows).
+  { id: 't3', canvas: '.cs-ws', at: [0.75, 1.25], what: 'T³ block' },
+  { id: 'planner', canvas: '.cs-plane', obstacle: 1, what: 'wall' },
 ];
 
 /** Drags one handle `moves` times in the page; returns the per-move times in ms. */
-function dragInPage({ id, canvas, at, moves, torus }) {
+function dragInPage({ id, canvas, at, moves, torus, obstacle }) {
   const e = document.getElementById(id);
   const c = e.querySelector(canvas);
   c.scrollIntoView({ block: 'center' });
   const b = c.getBoundingClientRect();
-  const [px, py] = torus ? e.torusToScreen(at[0], at[1]) : e.worldToScreen(at[0], at[1]);
+  const [wx, wy] = obstacle === undefined ? at : e.readout.obstacles[obstacle].centre;
+  const [px, py] = torus ? e.torusToScreen(wx, wy) : e.worldToScreen(wx, wy);
   const ev = (type, x, y, target) => target.dispatchEvent(new PointerEvent(type, {
     bubbles: true, cancelable: true, pointerId: 7, pointerType: 'mouse', isPrimary: true, buttons: 1,
     clientX: b.left + x, clientY: b.top + y,
