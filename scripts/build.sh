@@ -8,6 +8,7 @@ export PATH="${TOOLS_ROOT:-$HOME/.cargo}/bin:$PWD/node_modules/.bin:$PATH"
 mode=--release
 [ "${1:-}" = "--dev" ] && mode=--dev
 out=target/pkg
+mkdir -p target
 wasm-pack build crates/cspace-wasm --target web $mode --no-opt --no-pack --no-typescript --out-dir ../../$out >/dev/null 2>target/wasm-pack.log \
   || { cat target/wasm-pack.log >&2; exit 1; }
 if [ "$mode" = --release ]; then

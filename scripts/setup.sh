@@ -2,7 +2,7 @@
 # Idempotent set-up: installs only what this machine lacks, so it is cheap (about a second) on a ready machine.
 #   rustup targets (wasm32 for the widgets, thumbv7em-none-eabihf to prove the core is no_std),
 #   Debian's chromium + chromedriver, firefox-esr, webkit2gtk-driver and xvfb (browser tests in three engines),
-#   wasm-bindgen-cli at the version Cargo.lock pins, wasm-pack, geckodriver, and the npm dev dependencies
+#   wasm-bindgen-cli at the version Cargo.lock pins, wasm-pack, geckodriver, mdBook (the book example), and the npm dev dependencies
 #   (wasm-opt from npm `binaryen`, playwright-core, axe-core).
 # Never installs Debian's binaryen: its wasm-opt 108 corrupts wasm-bindgen 0.2.130 output.
 set -euo pipefail
@@ -66,6 +66,14 @@ if [ "$NEED_BROWSER" = 1 ] && [ "$(version_of geckodriver)" != "$GECKODRIVER_VER
     || cargo install --force --root "$TOOLS_ROOT" geckodriver --version "$GECKODRIVER_VERSION"
 fi
 
+# mdBook for the book example (npm run book): only the search feature; the book is served by the project's server,
+# so mdBook's own server and file watcher (two thirds of its build time) are left out.
+MDBOOK_VERSION="${MDBOOK_VERSION:-0.4.52}"
+if [ "$(mdbook --version 2>/dev/null | awk '{print $2}')" != "v$MDBOOK_VERSION" ]; then
+  log "cargo install mdbook $MDBOOK_VERSION (about 2 minutes)"
+  cargo install --locked --force --root "$TOOLS_ROOT" mdbook --version "$MDBOOK_VERSION" --no-default-features --features search
+fi
+
 if [ -f package.json ]; then
   if [ ! -d node_modules ] || ! npm ls --depth=0 >/dev/null 2>&1; then
     log "npm ci"
@@ -77,4 +85,4 @@ if [ -n "$APT_PID" ]; then
   wait "$APT_PID" || { cat "${TMPDIR:-/tmp}/cspace-apt.log" >&2; rm -f "${TMPDIR:-/tmp}/cspace-apt.log"; log "apt-get failed"; exit 1; }
   rm -f "${TMPDIR:-/tmp}/cspace-apt.log"
 fi
-log "ready in ${SECONDS}s (wasm-bindgen $(version_of wasm-bindgen), wasm-pack $(version_of wasm-pack), geckodriver $(version_of geckodriver))"
+log "ready in ${SECONDS}s (wasm-bindgen $(version_of wasm-bindgen), wasm-pack $(version_of wasm-pack), geckodriver $(version_of geckodriver), mdbook $(version_of mdbook))"

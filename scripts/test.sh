@@ -2,7 +2,8 @@
 # npm test: installs what is missing, then runs every test of every layer — what CI runs (.ci/run calls this).
 #   formatting and lints; native tests (debug, and the chapter contract again in release); the no_std build;
 #   the release site; wasm-bindgen tests under node and in headless Chromium and Firefox; JS unit tests; end-to-end
-#   tests in Chromium (Playwright) and in Firefox ESR and WebKitGTK (W3C WebDriver).
+#   tests in Chromium (Playwright; the mdBook example among them) and in Firefox ESR and WebKitGTK (W3C WebDriver);
+#   the Python package in its own virtual environment, and the example notebook in a real JupyterLab.
 # Ends with one "N passed, N failed" line summing every runner.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -55,6 +56,8 @@ step "native tests (debug)" cargo test --workspace --tests -q
 step "chapter contract (release)" cargo test --release -p cspace --test chapter_contract -q
 step "no_std build (thumbv7em-none-eabihf)" cargo build -p cspace --no-default-features --target thumbv7em-none-eabihf -q
 step "release site" bash scripts/build.sh
+step "mdBook example (dist/book)" bash scripts/book.sh
+step "Python package and its environment" bash scripts/python.sh
 step "wasm tests under node" bash -c "cd crates/cspace-wasm && wasm-pack test --node --release"
 step "wasm tests in headless Chromium" bash -c "cd crates/cspace-wasm && wasm-pack test --headless --chrome --release"
 step "wasm tests in headless Firefox" bash -c "cd crates/cspace-wasm && wasm-pack test --headless --firefox --release"
@@ -64,6 +67,7 @@ export CSPACE_CLI=target/debug/cspace
 step "cspace command (debug)" cargo build -p cspace-cli -q
 step "end-to-end (Chromium)" node tests/e2e/run.mjs dist
 step "end-to-end (Firefox ESR, WebKitGTK)" node tests/webdriver/run.mjs dist
+step "notebook (Python, nbclient, JupyterLab in Chromium)" node tests/notebook/run.mjs "${CSPACE_VENV:-$HOME/.cache/cspace/venv}"
 echo
 column -t -s $'\t' "$counts" 2>/dev/null || cat "$counts"
 passed=$(awk -F'\t' 'NR > 1 {s+=$2} END {print s+0}' "$counts")

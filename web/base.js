@@ -354,6 +354,7 @@ export class CspaceElement extends HTMLElement {
     this.applyAttrs();
     this.wire();
     this.wireChange();
+    this.keepOwnKeys();
     this.afterMount?.();
   }
 
@@ -365,6 +366,16 @@ export class CspaceElement extends HTMLElement {
       if (e.target === this) return;
       e.stopPropagation();
       this.emitChange();
+    });
+  }
+
+  /** The keys a control of the widget uses (a slider's arrows, a canvas's moves) stop at the widget: a host page's
+   * shortcuts (mdBook turns the page on ← and →, from anywhere) must not act on them as well. */
+  keepOwnKeys() {
+    this.listen(this, 'keydown', (e) => {
+      if (!KEYS.has(e.key) || e.ctrlKey || e.metaKey || e.altKey) return;
+      const t = e.target;
+      if (e.defaultPrevented || t.matches?.('input, select, textarea, canvas, [role="slider"]')) e.stopPropagation();
     });
   }
 

@@ -1,0 +1,26 @@
+"""The configuration-space widgets of Chapter 4 in Jupyter (and any anywidget host: JupyterLab, Notebook 7,
+VS Code, Colab, marimo).
+
+    from cspace_widgets import Morph
+    w = Morph(preset="lab")
+    w                                   # the widget
+    w.scene = {...}                     # a scene in the scene format: the widget recomputes
+    w.readout["freeComponents"]         # its numbers, synced back after every change
+
+Each widget is the page's custom element (the same wasm, the same readout); an attribute set from Python is
+checked first by the element's own handle (a native build of it ships in the package), so a refused value raises
+`WidgetError` with the message the widget's error box would show, and the widget keeps its state.
+"""
+
+from ._elements import (
+    Doorway,
+    HeadingPlanner,
+    Lens,
+    Morph,
+    Studio,
+    TorusSlices,
+    WidgetError,
+)
+
+__all__ = ["Morph", "Studio", "Doorway", "Lens", "TorusSlices", "HeadingPlanner", "WidgetError"]
+__version__ = "0.5.0"

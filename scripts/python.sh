@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The Python package (python/) and the environment its tests run in; idempotent, and prints the environment's
+# folder. Writes python/src/cspace_widgets/static/: the notebook front end (web/anywidget.js with the elements and
+# the wasm glue, bundled into one module: anywidget inlines it, so it cannot import its siblings), the stylesheet
+# in one file, the release wasm and the native attribute check (crates/cspace-py). Then a virtual environment
+# (CSPACE_VENV, default ~/.cache/cspace/venv) with the pinned python/requirements-test.txt, made again only when
+# that file changes, and the package installed into it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="${TOOLS_ROOT:-$HOME/.cargo}/bin:$PWD/node_modules/.bin:$PATH"
+[ -f dist/cspace-widgets.js ] || bash scripts/build.sh
+static=python/src/cspace_widgets/static
+rm -rf "$static"
+mkdir -p "$static"
+esbuild dist/anywidget.js --bundle --format=esm --log-level=warning --outfile="$static/cspace_anywidget.js"
+# anywidget puts the CSS in a <style>, where the stylesheet's @import of the palette would not resolve.
+{ cat dist/cspace-palette.css; grep -v '^@import' dist/cspace-widgets.css; } >"$static/cspace-widgets.css"
+cp dist/pkg/cspace_wasm_bg.wasm "$static/"
+cargo build -p cspace-py -q
+strip --strip-debug -o "$static/libcspace_py.so" target/debug/libcspace_py.so
+node -e "import('./web/interface.js').then(({ ELEMENTS }) => console.log(JSON.stringify(ELEMENTS, null, 1)))" >"$static/elements.json"
+
+venv="${CSPACE_VENV:-$HOME/.cache/cspace/venv}"
+if ! cmp -s python/requirements-test.txt "$venv/.requirements" 2>/dev/null; then
+  echo "[python] a virtual environment in $venv: JupyterLab, anywidget, nbclient (about a minute)" >&2
+  rm -rf "$venv"
+  python3 -m venv "$venv"
+  "$venv/bin/pip" install -q --disable-pip-version-check -r python/requirements-test.txt
+  cp python/requirements-test.txt "$venv/.requirements"
+fi
+"$venv/bin/pip" install -q --disable-pip-version-check --no-deps --no-build-isolation --force-reinstall ./python >/dev/null
+rm -rf python/build python/src/*.egg-info
+echo "$venv"

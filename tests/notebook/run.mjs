@@ -1,0 +1,221 @@
+// The notebook tier (issue 16.2): node tests/notebook/run.mjs VENV
+//   1. the Python side, in the package's virtual environment (python/tests: the attribute checks, the refusals'
+//      messages against the `cspace` command, the example notebook executed headless by nbclient);
+//   2. JupyterLab for real: a server on loopback started here (its own config, data and runtime folders, a random
+//      token), the example notebook opened in Chromium and its cells run one by one; the widget paints, refuses the
+//      bad scene in Python, and the readout the notebook prints equals `cspace raster` of the scene it set.
+// Prints one line per test and a closing "N passed, N failed" (exit 1 on failure).
+import { spawn, spawnSync } from 'node:child_process';
+import crypto from 'node:crypto';
+import fs from 'node:fs';
+import net from 'node:net';
+import os from 'node:os';
+import path from 'node:path';
+import { launch } from '../e2e/browser.mjs';
+import { assert, eq, nativeRaster, shots } from '../e2e/common.mjs';
+
+const venv = process.argv[2] || path.join(os.homedir(), '.cache/cspace/venv');
+const cli = path.resolve(process.env.CSPACE_CLI || 'target/release/cspace');
+let passed = 0;
+let failed = 0;
+
+function pythonSide() {
+  const run = spawnSync(path.join(venv, 'bin/python'), ['-m', 'unittest', 'discover', '-s', 'python/tests', '-v'], {
+    encoding: 'utf8',
+    env: { ...process.env, CSPACE_CLI: cli },
+  });
+  process.stdout.write(run.stderr.replace(/^/gm, '    '));
+  const ran = Number(/^Ran (\d+) tests?/m.exec(run.stderr)?.[1] ?? 0);
+  const bad = [...run.stderr.matchAll(/(?:failures|errors)=(\d+)/g)].reduce((s, m) => s + Number(m[1]), 0);
+  const n = run.status === 0 ? ran : Math.max(bad, 1);
+  passed += ran - (run.status === 0 ? 0 : bad);
+  failed += run.status === 0 ? 0 : n;
+  console.log(`  ${run.status === 0 ? 'ok  ' : 'FAIL'} python: ${ran} tests in the package's environment`);
+}
+
+const freePort = () => new Promise((resolve) => {
+  const s = net.createServer().listen(0, '127.0.0.1', () => {
+    const { port } = s.address();
+    s.close(() => resolve(port));
+  });
+});
+
+/** A JupyterLab server on loopback over a copy of the example notebook; resolves to { url, token, stop }. */
+async function startLab() {
+  const home = fs.mkdtempSync(path.join(os.tmpdir(), 'cspace-lab-'));
+  const root = path.join(home, 'notebooks');
+  fs.mkdirSync(root);
+  fs.copyFileSync('examples/jupyter/lab.ipynb', path.join(root, 'lab.ipynb'));
+  const [port, token] = [await freePort(), crypto.randomBytes(16).toString('hex')];
+  // No "official Jupyter news?" toast over the cells.
+  fs.mkdirSync(path.join(home, 'config/labconfig'), { recursive: true });
+  fs.writeFileSync(path.join(home, 'config/labconfig/page_config.json'),
+    JSON.stringify({ disabledExtensions: { '@jupyterlab/apputils-extension:announcements': true } }));
+  const env = { ...process.env, JUPYTER_CONFIG_DIR: path.join(home, 'config'), JUPYTER_DATA_DIR: path.join(home, 'data'),
+    JUPYTER_RUNTIME_DIR: path.join(home, 'runtime'), IPYTHONDIR: path.join(home, 'ipython'), JUPYTER_PLATFORM_DIRS: '1' };
+  const lab = spawn(path.join(venv, 'bin/jupyter-lab'), ['--no-browser', '--ServerApp.ip=127.0.0.1', `--ServerApp.port=${port}`,
+    '--ServerApp.port_retries=0', `--IdentityProvider.token=${token}`, `--ServerApp.root_dir=${root}`,
+    '--allow-root', '--LabApp.extension_manager=readonly', '--LabApp.news_url=None', '--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate'], { env, stdio: ['ignore', 'ignore', 'pipe'] });
+  let log = '';
+  lab.stderr.on('data', (d) => (log += d));
+  const url = `http://127.0.0.1:${port}/`;
+  for (let t = 0; ; t++) {
+    const ok = await fetch(`${url}api/status?token=${token}`).then((r) => r.ok, () => false);
+    if (ok) break;
+    if (t > 120 || lab.exitCode !== null) throw new Error(`JupyterLab did not start:\n${log.slice(-2000)}`);
+    await new Promise((r) => setTimeout(r, 500));
+  }
+  return { url, token, stop: () => { lab.kill(); fs.rmSync(home, { recursive: true, force: true }); }, log: () => log };
+}
+
+/** A wait that says what it waited for when it times out. */
+async function named(what, wait) {
+  try {
+    return await wait;
+  } catch (e) {
+    throw new Error(`${what}: ${e.message.split('\n')[0]}`);
+  }
+}
+
+/** Runs the notebook's cell k (a code cell) from JupyterLab's own keyboard, and waits until its run is over. A
+ * Shift+Enter that JupyterLab took before its kernel connection was up leaves the prompt at "[ ]" (or asks which
+ * kernel): pressed again. */
+async function runCell(page, k) {
+  const cell = page.locator('.jp-Notebook .jp-Cell').nth(k);
+  const prompt = () => page.evaluate((i) => document.querySelectorAll('.jp-Notebook .jp-Cell')[i].querySelector('.jp-InputPrompt').textContent.trim(), k);
+  const before = await prompt();
+  for (let attempt = 0; attempt < 4 && (await prompt()) === before; attempt++) {
+    // Pressed while the session was still connecting, JupyterLab asks for a kernel: the notebook's own, as a reader would.
+    const ask = page.locator('.jp-Dialog .jp-mod-accept');
+    if (await ask.isVisible()) await ask.click();
+    await cell.locator('.jp-InputArea-editor').click();
+    await page.keyboard.press('Shift+Enter');
+    await page.waitForFunction(([i, was]) => document.querySelectorAll('.jp-Notebook .jp-Cell')[i].querySelector('.jp-InputPrompt').textContent.trim() !== was, [k, before], { timeout: 5000 }).catch(() => {});
+  }
+  await named(`cell ${k} ran`, page.waitForFunction(([i, was]) => {
+    const p = document.querySelectorAll('.jp-Notebook .jp-Cell')[i].querySelector('.jp-InputPrompt').textContent.trim();
+    return p !== was && /\[\d+\]/.test(p);
+  }, [k, before], { timeout: 60000 }));
+}
+
+const outputText = (page, k) => page.locator('.jp-Notebook .jp-Cell').nth(k).locator('.jp-OutputArea-output').last().innerText();
+
+async function labTest(browser) {
+  const lab = await startLab();
+  const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
+  const consoleLog = [];
+  page.on('console', (m) => consoleLog.push(`console.${m.type()}: ${m.text()}`));
+  page.on('pageerror', (e) => consoleLog.push(`pageerror: ${e.message}`));
+  try {
+    await page.goto(`${lab.url}lab/tree/lab.ipynb?token=${lab.token}`);
+    await named('the notebook opens', page.waitForSelector('.jp-Notebook .jp-Cell', { timeout: 60000 }));
+    await named('the kernel is idle', page.waitForSelector('.jp-Notebook-ExecutionIndicator[data-status="idle"]', { timeout: 60000 }));
+    const nb = JSON.parse(fs.readFileSync('examples/jupyter/lab.ipynb', 'utf8'));
+    const code = nb.cells.flatMap((c, k) => (c.cell_type === 'code' ? [k] : []));
+    const scene = JSON.parse(/scene = (\{[\s\S]*?\n\})/.exec(nb.cells[code[1]].source)[1].replace(/,(\s*[\]}])/g, '$1'));
+    const want = nativeRaster(scene);
+    // The widget on the lab preset, drawn.
+    await runCell(page, code[0]);
+    await named('the widget has a readout', page.waitForFunction(() => document.querySelector('.jp-OutputArea cspace-morph')?.readout, null, { timeout: 60000 }));
+    const lab0 = await page.$eval('cspace-morph', (e) => e.readout);
+    eq([lab0.occupied, lab0.freeComponents], [nativeRaster(labScene()).occupied, 2], 'the lab preset in the notebook');
+    // The scene from Python reaches the widget, which recomputes (the readout comes back to the kernel).
+    await runCell(page, code[1]);
+    await named('the new scene reaches the widget', page.waitForFunction((n) => document.querySelector('cspace-morph').readout.occupied === n, want.occupied, { timeout: 30000 }));
+    // The bad scene is refused in Python, with the scene format's message; the widget shows no error.
+    await runCell(page, code[2]);
+    const refused = await outputText(page, code[2]);
+    assert(/^refused: /.test(refused) && refused.includes('length'), `the refusal printed: ${refused}`);
+    eq(await page.$eval('cspace-morph', (e) => [e.readout.occupied, e.querySelector('.cs-error')?.hidden ?? true]), [want.occupied, true], 'the widget kept its scene');
+    // The readout Python prints: the numbers of the scene it set.
+    await runCell(page, code[3]);
+    const printed = JSON.parse(await outputText(page, code[3]));
+    eq(printed, { occupied: want.occupied, qoComponents: want.qo_components, freeComponents: want.free_components, sameComponent: want.same_component },
+      'the readout printed in the notebook against cspace raster');
+    // A reader's drag in the browser reaches Python too: the block moved 0.3 m, the cell run again.
+    const moved = await dragBlock(page);
+    await runCell(page, code[3]);
+    const again = JSON.parse(await outputText(page, code[3]));
+    const native = nativeRaster(moved.scene);
+    eq(again, { occupied: native.occupied, qoComponents: native.qo_components, freeComponents: native.free_components, sameComponent: native.same_component },
+      'the readout printed after a drag against cspace raster of the dragged scene');
+    assert(again.occupied !== printed.occupied, `the drag changed the numbers: ${again.occupied}`);
+    const painted = await chartPixels(page);
+    assert(painted.amber > 2000, `the chart painted the C-obstacle: ${JSON.stringify(painted)}`);
+    await page.locator('cspace-morph').scrollIntoViewIfNeeded();
+    await page.screenshot({ path: `${shots}/notebook-jupyterlab.png` });
+    console.log(`    printed ${JSON.stringify(printed)}; after a drag ${JSON.stringify(again)}; chart ${painted.amber} amber pixels of ${painted.total}`);
+    // JupyterLab's dark theme: the widget follows it.
+    await page.click('.lm-MenuBar-itemLabel:text-is("Settings")');
+    await page.click('.lm-Menu-itemLabel:text-is("Theme")');
+    await page.click('.lm-Menu-itemLabel:text-is("JupyterLab Dark")');
+    await named('the dark theme', page.waitForFunction(() => document.body.dataset.jpThemeLight === 'false'));
+    await named('the widget follows it', page.waitForFunction(() => document.querySelector('.cspace-notebook')?.dataset.csTheme === 'dark'));
+    const bg = await page.$eval('cspace-morph', (el) => getComputedStyle(el).getPropertyValue('--cs-bg').trim());
+    await page.waitForTimeout(300);
+    await page.screenshot({ path: `${shots}/notebook-jupyterlab-dark.png` });
+    console.log(`    dark: --cs-bg ${bg}`);
+  } catch (e) {
+    // The evidence: what the page showed, its console, and the server's log.
+    fs.mkdirSync('target/e2e-failures', { recursive: true });
+    await page.screenshot({ path: 'target/e2e-failures/notebook.png' }).catch(() => {});
+    fs.writeFileSync('target/e2e-failures/notebook.log', `${consoleLog.join('\n')}\n--- server ---\n${lab.log()}`);
+    console.log('       kept target/e2e-failures/notebook.png and .log');
+    throw e;
+  } finally {
+    await page.close();
+    lab.stop();
+  }
+}
+
+/** Drags the Morph's block 0.3 m to the right with the mouse; resolves to the widget's readout and scene after. */
+async function dragBlock(page) {
+  const canvas = page.locator('cspace-morph canvas').first();
+  await canvas.scrollIntoViewIfNeeded();
+  const box = await canvas.boundingBox();
+  const [[x0, y0], [x1, y1]] = await page.$eval('cspace-morph', (el) => [el.worldToScreen(0.75, 0.35), el.worldToScreen(1.05, 0.35)]);
+  await page.mouse.move(box.x + x0, box.y + y0);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(box.x + x0 + ((x1 - x0) * k) / 10, box.y + y0 + ((y1 - y0) * k) / 10);
+  await page.mouse.up();
+  return page.$eval('cspace-morph', (el) => ({ readout: el.readout, scene: el.scene }));
+}
+
+/** The lab preset as a scene (the notebook's scene with the post put back). */
+function labScene() {
+  return { arm: { lengths: [1.0, 1.0], link_radius: 0.03 }, obstacles: [
+    { name: 'block', rect: [0.55, 0.15, 0.95, 0.55] }, { name: 'clamp', rect: [-0.7, 0.4, -0.4, 0.7] },
+    { name: 'post', rect: [1.35, -0.05, 1.45, 0.05] }, { name: 'shelf', rect: [-1.0, -1.5, -0.2, -1.45] }],
+  query: { start_deg: [90, 57], goal_deg: [-90, 57] } };
+}
+
+/** Pixels of the Morph's chart near its C-obstacle colour. */
+function chartPixels(page) {
+  return page.$eval('cspace-morph', (el) => {
+    const amber = getComputedStyle(el).getPropertyValue('--cs-amber').trim();
+    const probe = document.createElement('canvas').getContext('2d');
+    probe.fillStyle = amber;
+    probe.fillRect(0, 0, 1, 1);
+    const [ar, ag, ab] = probe.getImageData(0, 0, 1, 1).data;
+    const c = el.querySelectorAll('canvas')[1];
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - ar) + Math.abs(d[i + 1] - ag) + Math.abs(d[i + 2] - ab) < 60) n++;
+    return { amber: n, total: d.length / 4 };
+  });
+}
+
+pythonSide();
+const browser = await launch();
+const t0 = Date.now();
+try {
+  await labTest(browser);
+  passed++;
+  console.log(`  ok   JupyterLab: the example notebook in Chromium (${Date.now() - t0} ms)`);
+} catch (e) {
+  failed++;
+  console.log(`  FAIL JupyterLab: the example notebook in Chromium\n       ${e.message}`);
+}
+await browser.close();
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed ? 1 : 0);

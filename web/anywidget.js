@@ -1,0 +1,61 @@
+// The notebook front end (anywidget's `render({ model, el })`), bundled into one module with the elements and the
+// wasm glue for the Python package (scripts/python.sh). anywidget inlines this module, so nothing here may be found
+// relative to import.meta.url: the wasm comes as bytes in the model (`_wasm`), the stylesheet as anywidget's `_css`.
+// The model carries `_tag` (which element), `attributes` (name → text, each checked in Python by the widget's own
+// handle) and receives `readout` and `error` from the element.
+import { loadWasm } from './wasm.js';
+import { defineElements } from './elements.js';
+
+/** The wasm bytes the kernel sent (a DataView, or an ArrayBuffer), as a Uint8Array. */
+function wasmBytes(v) {
+  if (v instanceof ArrayBuffer) return new Uint8Array(v);
+  return new Uint8Array(v.buffer, v.byteOffset, v.byteLength);
+}
+
+/** Sets the element's attributes to the model's: present ones to their text, the others removed. */
+function applyAttributes(widget, attributes, names) {
+  for (const name of names) {
+    const text = attributes[name];
+    if (text === undefined || text === null) widget.removeAttribute(name);
+    else if (widget.getAttribute(name) !== text) widget.setAttribute(name, text);
+  }
+}
+
+/** JupyterLab's theme is `data-jp-theme-light` on <body>; the widgets follow `data-cs-theme`. */
+function followNotebookTheme(el) {
+  const follow = () => {
+    const light = document.body.dataset.jpThemeLight;
+    if (light === undefined) delete el.dataset.csTheme;
+    else el.dataset.csTheme = light === 'false' ? 'dark' : 'light';
+  };
+  const observer = new MutationObserver(follow);
+  observer.observe(document.body, { attributes: true, attributeFilter: ['data-jp-theme-light'] });
+  follow();
+  return () => observer.disconnect();
+}
+
+function render({ model, el }) {
+  loadWasm({ module: wasmBytes(model.get('_wasm')) });
+  defineElements();
+  const widget = document.createElement(model.get('_tag'));
+  const names = () => [...new Set([...widget.constructor.observedAttributes, ...Object.keys(model.get('attributes'))])];
+  const sync = () => applyAttributes(widget, model.get('attributes'), names());
+  sync();
+  model.on('change:attributes', sync);
+  const send = (key, value) => {
+    model.set(key, value);
+    model.save_changes();
+  };
+  widget.addEventListener('readout', (e) => send('readout', e.detail));
+  widget.addEventListener('error', (e) => send('error', e.detail.message));
+  const unfollow = followNotebookTheme(el);
+  el.classList.add('cspace-notebook');
+  el.append(widget);
+  return () => {
+    model.off('change:attributes', sync);
+    unfollow();
+    widget.remove();
+  };
+}
+
+export default { render };
