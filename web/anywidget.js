@@ -2,7 +2,7 @@
 // wasm glue for the Python package (scripts/python.sh). anywidget inlines this module, so nothing here may be found
 // relative to import.meta.url: the wasm comes as bytes in the model (`_wasm`), the stylesheet as anywidget's `_css`.
 // The model carries `_tag` (which element), `attributes` (name → text, each checked in Python by the widget's own
-// handle) and receives `readout` and `error` from the element.
+// handle) and `_wasm` (or `wasmUrl`), and receives `readout` and `error` from the element.
 import { loadWasm } from './wasm.js';
 import { defineElements } from './elements.js';
 
@@ -35,11 +35,14 @@ function followNotebookTheme(el) {
 }
 
 function render({ model, el }) {
-  loadWasm({ module: wasmBytes(model.get('_wasm')) });
+  // A kernel sends the wasm's bytes; a host with a JSON model only (MyST's {anywidget}) says where it is.
+  const bytes = model.get('_wasm');
+  loadWasm(bytes?.byteLength ? { module: wasmBytes(bytes) } : { url: model.get('wasmUrl') });
   defineElements();
   const widget = document.createElement(model.get('_tag'));
-  const names = () => [...new Set([...widget.constructor.observedAttributes, ...Object.keys(model.get('attributes'))])];
-  const sync = () => applyAttributes(widget, model.get('attributes'), names());
+  const attributes = () => model.get('attributes') ?? {};
+  const names = () => [...new Set([...(widget.constructor.observedAttributes ?? []), ...Object.keys(attributes())])];
+  const sync = () => applyAttributes(widget, attributes(), names());
   sync();
   model.on('change:attributes', sync);
   const send = (key, value) => {

@@ -11,8 +11,8 @@ import fs from 'node:fs';
 import net from 'node:net';
 import os from 'node:os';
 import path from 'node:path';
-import { launch } from '../e2e/browser.mjs';
-import { assert, eq, nativeRaster, shots } from '../e2e/common.mjs';
+import { launch, serve } from '../e2e/browser.mjs';
+import { assert, cspace, eq, nativeRaster, shots } from '../e2e/common.mjs';
 
 const venv = process.argv[2] || path.join(os.homedir(), '.cache/cspace/venv');
 const cli = path.resolve(process.env.CSPACE_CLI || 'target/release/cspace');
@@ -100,6 +100,75 @@ async function runCell(page, k) {
 
 const outputText = (page, k) => page.locator('.jp-Notebook .jp-Cell').nth(k).locator('.jp-OutputArea-output').last().innerText();
 
+const summary = (n) => ({ occupied: n.occupied, qoComponents: n.qo_components, freeComponents: n.free_components, sameComponent: n.same_component });
+
+/** The example notebook's code cells (their indices among all cells) and the scene its second code cell sets. */
+function exampleNotebook() {
+  const nb = JSON.parse(fs.readFileSync('examples/jupyter/lab.ipynb', 'utf8'));
+  const code = nb.cells.flatMap((c, k) => (c.cell_type === 'code' ? [k] : []));
+  const scene = JSON.parse(/scene = (\{[\s\S]*?\n\})/.exec(nb.cells[code[1]].source)[1].replace(/,(\s*[\]}])/g, '$1'));
+  return { code, scene };
+}
+
+/** The error box's text for a scene set on a fresh element of the page, once it is ready. */
+function errorBoxFor(page, scene) {
+  return page.evaluate(async (bad) => {
+    const m = document.createElement('cspace-morph');
+    m.setAttribute('preset', 'micro');
+    document.body.append(m);
+    await m.ready;
+    m.setAttribute('scene', bad);
+    const text = m.querySelector('.cs-error span').textContent;
+    m.remove();
+    return text;
+  }, JSON.stringify(scene));
+}
+
+/** The notebook run cell by cell: the widget drawn, the scene from Python, the refusal, the printed readout, and
+ * the readout again after a reader's drag; each against the native command. */
+async function runNotebook(page) {
+  const { code, scene } = exampleNotebook();
+  const want = nativeRaster(scene);
+  await runCell(page, code[0]);
+  await named('the widget has a readout', page.waitForFunction(() => document.querySelector('.jp-OutputArea cspace-morph')?.readout, null, { timeout: 60000 }));
+  const lab = await page.$eval('cspace-morph', (e) => e.readout);
+  eq([lab.occupied, lab.freeComponents], [cspace('raster', '--preset', 'lab').occupied, 2], 'the lab preset in the notebook');
+  // The scene from Python reaches the widget, which recomputes (and sends its readout back to the kernel).
+  await runCell(page, code[1]);
+  await named('the new scene reaches the widget', page.waitForFunction((n) => document.querySelector('cspace-morph').readout.occupied === n, want.occupied, { timeout: 30000 }));
+  // The bad scene is refused in Python with the error box's message; the widget never sees it.
+  await runCell(page, code[2]);
+  const refused = (await outputText(page, code[2])).trim();
+  eq(refused, `refused: ${await errorBoxFor(page, { arm: { lengths: [1.0, -1.0] }, obstacles: [] })}`, 'the message Python raised against the error box');
+  eq(await page.$eval('cspace-morph', (e) => [e.readout.occupied, e.querySelector('.cs-error')?.hidden ?? true]), [want.occupied, true], 'the widget kept its scene');
+  await runCell(page, code[3]);
+  const printed = JSON.parse(await outputText(page, code[3]));
+  eq(printed, summary(want), 'the readout printed in the notebook against cspace raster');
+  // A reader's drag reaches Python too: the block moved 0.3 m, the cell run again.
+  const moved = await dragBlock(page);
+  await runCell(page, code[3]);
+  const again = JSON.parse(await outputText(page, code[3]));
+  eq(again, summary(nativeRaster(moved.scene)), 'the readout printed after a drag against cspace raster of the dragged scene');
+  assert(again.occupied !== printed.occupied, `the drag changed the numbers: ${again.occupied}`);
+  return { printed, again };
+}
+
+/** JupyterLab's dark theme from its own menu: the widget follows it (its canvas background goes dark). */
+async function darkTheme(page) {
+  await page.click('.lm-MenuBar-itemLabel:text-is("Settings")');
+  await page.click('.lm-Menu-itemLabel:text-is("Theme")');
+  await page.click('.lm-Menu-itemLabel:text-is("JupyterLab Dark")');
+  await named('the dark theme', page.waitForFunction(() => document.body.dataset.jpThemeLight === 'false'));
+  await named('the widget follows it', page.waitForFunction(() => {
+    const c = document.querySelector('cspace-morph canvas');
+    const t = document.createElement('canvas');
+    t.getContext('2d').drawImage(c, -2, -2);
+    const [r, g, b] = t.getContext('2d').getImageData(0, 0, 1, 1).data;
+    return document.querySelector('.cspace-notebook').dataset.csTheme === 'dark' && r + g + b < 150;
+  }, null, { timeout: 10000 }));
+  await page.screenshot({ path: `${shots}/notebook-jupyterlab-dark.png` });
+}
+
 async function labTest(browser) {
   const lab = await startLab();
   const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
@@ -110,51 +179,13 @@ async function labTest(browser) {
     await page.goto(`${lab.url}lab/tree/lab.ipynb?token=${lab.token}`);
     await named('the notebook opens', page.waitForSelector('.jp-Notebook .jp-Cell', { timeout: 60000 }));
     await named('the kernel is idle', page.waitForSelector('.jp-Notebook-ExecutionIndicator[data-status="idle"]', { timeout: 60000 }));
-    const nb = JSON.parse(fs.readFileSync('examples/jupyter/lab.ipynb', 'utf8'));
-    const code = nb.cells.flatMap((c, k) => (c.cell_type === 'code' ? [k] : []));
-    const scene = JSON.parse(/scene = (\{[\s\S]*?\n\})/.exec(nb.cells[code[1]].source)[1].replace(/,(\s*[\]}])/g, '$1'));
-    const want = nativeRaster(scene);
-    // The widget on the lab preset, drawn.
-    await runCell(page, code[0]);
-    await named('the widget has a readout', page.waitForFunction(() => document.querySelector('.jp-OutputArea cspace-morph')?.readout, null, { timeout: 60000 }));
-    const lab0 = await page.$eval('cspace-morph', (e) => e.readout);
-    eq([lab0.occupied, lab0.freeComponents], [nativeRaster(labScene()).occupied, 2], 'the lab preset in the notebook');
-    // The scene from Python reaches the widget, which recomputes (the readout comes back to the kernel).
-    await runCell(page, code[1]);
-    await named('the new scene reaches the widget', page.waitForFunction((n) => document.querySelector('cspace-morph').readout.occupied === n, want.occupied, { timeout: 30000 }));
-    // The bad scene is refused in Python, with the scene format's message; the widget shows no error.
-    await runCell(page, code[2]);
-    const refused = await outputText(page, code[2]);
-    assert(/^refused: /.test(refused) && refused.includes('length'), `the refusal printed: ${refused}`);
-    eq(await page.$eval('cspace-morph', (e) => [e.readout.occupied, e.querySelector('.cs-error')?.hidden ?? true]), [want.occupied, true], 'the widget kept its scene');
-    // The readout Python prints: the numbers of the scene it set.
-    await runCell(page, code[3]);
-    const printed = JSON.parse(await outputText(page, code[3]));
-    eq(printed, { occupied: want.occupied, qoComponents: want.qo_components, freeComponents: want.free_components, sameComponent: want.same_component },
-      'the readout printed in the notebook against cspace raster');
-    // A reader's drag in the browser reaches Python too: the block moved 0.3 m, the cell run again.
-    const moved = await dragBlock(page);
-    await runCell(page, code[3]);
-    const again = JSON.parse(await outputText(page, code[3]));
-    const native = nativeRaster(moved.scene);
-    eq(again, { occupied: native.occupied, qoComponents: native.qo_components, freeComponents: native.free_components, sameComponent: native.same_component },
-      'the readout printed after a drag against cspace raster of the dragged scene');
-    assert(again.occupied !== printed.occupied, `the drag changed the numbers: ${again.occupied}`);
+    const { printed, again } = await runNotebook(page);
     const painted = await chartPixels(page);
     assert(painted.amber > 2000, `the chart painted the C-obstacle: ${JSON.stringify(painted)}`);
     await page.locator('cspace-morph').scrollIntoViewIfNeeded();
     await page.screenshot({ path: `${shots}/notebook-jupyterlab.png` });
+    await darkTheme(page);
     console.log(`    printed ${JSON.stringify(printed)}; after a drag ${JSON.stringify(again)}; chart ${painted.amber} amber pixels of ${painted.total}`);
-    // JupyterLab's dark theme: the widget follows it.
-    await page.click('.lm-MenuBar-itemLabel:text-is("Settings")');
-    await page.click('.lm-Menu-itemLabel:text-is("Theme")');
-    await page.click('.lm-Menu-itemLabel:text-is("JupyterLab Dark")');
-    await named('the dark theme', page.waitForFunction(() => document.body.dataset.jpThemeLight === 'false'));
-    await named('the widget follows it', page.waitForFunction(() => document.querySelector('.cspace-notebook')?.dataset.csTheme === 'dark'));
-    const bg = await page.$eval('cspace-morph', (el) => getComputedStyle(el).getPropertyValue('--cs-bg').trim());
-    await page.waitForTimeout(300);
-    await page.screenshot({ path: `${shots}/notebook-jupyterlab-dark.png` });
-    console.log(`    dark: --cs-bg ${bg}`);
   } catch (e) {
     // The evidence: what the page showed, its console, and the server's log.
     fs.mkdirSync('target/e2e-failures', { recursive: true });
@@ -181,14 +212,6 @@ async function dragBlock(page) {
   return page.$eval('cspace-morph', (el) => ({ readout: el.readout, scene: el.scene }));
 }
 
-/** The lab preset as a scene (the notebook's scene with the post put back). */
-function labScene() {
-  return { arm: { lengths: [1.0, 1.0], link_radius: 0.03 }, obstacles: [
-    { name: 'block', rect: [0.55, 0.15, 0.95, 0.55] }, { name: 'clamp', rect: [-0.7, 0.4, -0.4, 0.7] },
-    { name: 'post', rect: [1.35, -0.05, 1.45, 0.05] }, { name: 'shelf', rect: [-1.0, -1.5, -0.2, -1.45] }],
-  query: { start_deg: [90, 57], goal_deg: [-90, 57] } };
-}
-
 /** Pixels of the Morph's chart near its C-obstacle colour. */
 function chartPixels(page) {
   return page.$eval('cspace-morph', (el) => {
@@ -205,17 +228,64 @@ function chartPixels(page) {
   });
 }
 
+/** The bundled front end under a host with a JSON model only (as MyST's {anywidget}): the wasm by `wasmUrl`, under
+ * the strict CSP; a changed `attributes` reaches the element and the readout comes back through `set`. */
+async function jsonHostTest(browser) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'cspace-host-'));
+  const staticDir = 'python/src/cspace_widgets/static';
+  for (const f of ['cspace_anywidget.js', 'cspace-widgets.css', 'cspace_wasm_bg.wasm']) fs.copyFileSync(path.join(staticDir, f), path.join(dir, f));
+  fs.writeFileSync(path.join(dir, 'favicon.ico'), '');
+  fs.writeFileSync(path.join(dir, 'index.html'), '<!doctype html><meta charset="utf-8"><title>A JSON-model host</title>\n'
+    + '<link rel="stylesheet" href="cspace-widgets.css"><div id="out"></div><script type="module" src="host.js"></script>\n');
+  fs.writeFileSync(path.join(dir, 'host.js'), `import widget from './cspace_anywidget.js';
+const state = { _tag: 'disc-doorway', attributes: { radius: '0.2' }, wasmUrl: './cspace_wasm_bg.wasm' };
+const handlers = {};
+const model = { get: (k) => state[k], set: (k, v) => { state[k] = v; }, save_changes() {}, on: (e, f) => { (handlers[e] ??= []).push(f); }, off() {} };
+window.host = { state, change(attributes) { state.attributes = attributes; for (const f of handlers['change:attributes'] ?? []) f(); } };
+widget.render({ model, el: document.querySelector('#out') });
+`);
+  const srv = await serve(dir, { csp: true });
+  const page = await browser.newPage();
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });
+  page.on('pageerror', (e) => problems.push(e.message));
+  try {
+    await page.goto(srv.url + 'index.html');
+    await named('a readout through the model', page.waitForFunction(() => window.host?.state.readout?.radius === 0.2, null, { timeout: 30000 }));
+    for (const r of [0.2, 0.33]) {
+      if (r !== 0.2) {
+        await page.evaluate((t) => window.host.change({ radius: t }), String(r));
+        await page.waitForFunction((x) => window.host.state.readout.radius === x, r);
+      }
+      const got = await page.evaluate(() => window.host.state.readout);
+      const n = cspace('doorway', '--radius', String(r));
+      eq([got.freeComponents, got.pathExists], [n.free_components, n.path_exists], `the doorway at r = ${r} through a JSON model`);
+    }
+    eq(problems, [], 'console errors under the strict CSP');
+  } finally {
+    await page.close();
+    srv.close();
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+/** Runs one browser test, counting it. */
+async function run(name, fn) {
+  const t0 = Date.now();
+  try {
+    await fn();
+    passed++;
+    console.log(`  ok   ${name} (${Date.now() - t0} ms)`);
+  } catch (e) {
+    failed++;
+    console.log(`  FAIL ${name}\n       ${e.message}`);
+  }
+}
+
 pythonSide();
 const browser = await launch();
-const t0 = Date.now();
-try {
-  await labTest(browser);
-  passed++;
-  console.log(`  ok   JupyterLab: the example notebook in Chromium (${Date.now() - t0} ms)`);
-} catch (e) {
-  failed++;
-  console.log(`  FAIL JupyterLab: the example notebook in Chromium\n       ${e.message}`);
-}
+await run('JupyterLab: the example notebook in Chromium', () => labTest(browser));
+await run('the bundled front end under a JSON-model host (MyST\'s {anywidget}), strict CSP', () => jsonHostTest(browser));
 await browser.close();
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);
