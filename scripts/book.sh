@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # npm run book: the mdBook example (examples/mdbook) built into dist/book/ with the widgets of the release site.
-#   mdBook itself comes from scripts/setup.sh (cargo install at a pinned version); the site is built first unless
-#   dist/ already holds it (npm test builds it once for every tier). Prints the book's folder.
+#   mdBook itself comes from scripts/setup.sh (cargo install at a pinned version, about a second when it is there);
+#   the site is built first unless dist/ already holds it (npm test builds it once for every tier). Prints the
+#   book's folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="${TOOLS_ROOT:-$HOME/.cargo}/bin:$PATH"
+bash scripts/setup.sh
 [ -f dist/cspace-widgets.js ] || bash scripts/build.sh
-command -v mdbook >/dev/null 2>&1 || bash scripts/setup.sh
 book=examples/mdbook
 widgets=$book/src/cspace
 # The elements, the stylesheets and the content-hashed wasm and glue that dist/wasm.js loads: nothing else.

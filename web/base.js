@@ -780,7 +780,7 @@ export class CspaceElement extends HTMLElement {
   /** Save SVG: the same panels as vectors, drawn by the same painters (for print and PDF). */
   saveSvg() {
     this.guard(() => {
-      const svg = this._handle.figure(this.figureCanvases.length);
+      const svg = this._handle.figure(this.figureCanvases.length, this.figureCanvases[0].getContext('2d'));
       const url = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
       CspaceElement.download(url, `${this.figureName}.svg`);
       setTimeout(() => URL.revokeObjectURL(url), 1000);

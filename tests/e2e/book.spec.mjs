@@ -159,3 +159,13 @@ test('the book\'s search and page turns still work, and a widget keeps the arrow
   await page.waitForURL(/doorway\.html/);
   await widgetsReady(page);
 });
+
+test('the guide\'s mdBook recipe is the example\'s theme/head.hbs, word for word', async ({ browser, url }) => {
+  const page = await browser.newPage();
+  await page.goto(url + 'embed.html');
+  const shown = await page.$eval('#mdbook-head', (e) => e.textContent);
+  eq(shown, fs.readFileSync('examples/mdbook/theme/head.hbs', 'utf8').trimEnd(), 'the recipe the guide shows');
+  const built = fs.readFileSync('dist/book/arm.html', 'utf8');
+  assert(built.includes('<script type="module" src="cspace/cspace-widgets.js"></script>'), 'the built chapter loads the module by a relative path');
+  await page.close();
+});

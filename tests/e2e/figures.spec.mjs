@@ -5,13 +5,15 @@ import { assert, eq, openPage } from './common.mjs';
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 
-/** In the page: canvas k of widget `id` against its SVG rendered at the same size, as the share of pixels within
- * 48 of each other per channel and the mean difference. Both go through the same rasterizer, so they agree almost
- * to the pixel (99.9 %, mean ≤ 0.1 here); an SVG that lost only its labels scores 99.7 % and 0.46, and fails. */
+/** In the page: canvas k of widget `id` (painted afresh) against its SVG rendered at the same size, as the share of
+ * pixels within 48 of each other per channel and the mean difference. Both go through the same rasterizer and the
+ * SVG's text is measured by the page, so its labels are placed as the canvas's: they agree to the pixel (100.0 %,
+ * mean ≤ 0.1 here); an SVG that lost only its labels scores 99.7 % and 0.46, and fails. */
 function compare({ id, k }) {
   const e = document.getElementById(id);
+  e.repaint();
   const canvas = e.canvases[k];
-  const svg = e._handle.svg(k);
+  const svg = e._handle.svg(k, canvas.getContext('2d'));
   const parsed = new DOMParser().parseFromString(svg, 'image/svg+xml');
   if (parsed.querySelector('parsererror')) return { error: parsed.querySelector('parsererror').textContent };
   return new Promise((resolve) => {

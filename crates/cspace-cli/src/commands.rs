@@ -363,26 +363,26 @@ pub fn figure(a: &Args) -> Result<Value, String> {
             let mut h =
                 Morph::new(preset).map_err(|_| format!("--preset {preset}: not a scene preset"))?;
             h.resize(&sizes, 1.0);
-            (h.figure(2), 2)
+            (h.figure(2, None), 2)
         }
         "studio" => {
             accepted(&["star", "contacts_f7"])?;
             let mut h = Studio::new(preset)
                 .map_err(|_| format!("--preset {preset}: not a Studio preset"))?;
             h.resize(&sizes, 1.0);
-            (h.figure(2), 2)
+            (h.figure(2, None), 2)
         }
         "doorway" => {
             accepted(&["doorway"])?;
             let mut h = Doorway::new();
             h.resize(&sizes, 1.0);
-            (h.figure(1), 1)
+            (h.figure(1, None), 1)
         }
         "lens" => {
             accepted(&["jacobian"])?;
             let mut h = Lens::new();
             h.resize(&sizes, 1.0);
-            (h.figure(2), 2)
+            (h.figure(2, None), 2)
         }
         other => {
             return Err(format!(

@@ -211,10 +211,14 @@ macro_rules! export_widget {
     ($t:ty) => {
         impl $t {
             /// Canvas k painted into an SVG surface: the document and its size in CSS pixels.
-            fn svg_panel(&mut self, k: usize) -> (String, f64, f64) {
+            fn svg_panel(
+                &mut self,
+                k: usize,
+                measure: Option<$crate::draw::svg::Measure>,
+            ) -> (String, f64, f64) {
                 let mut look = core::mem::take(&mut self.look);
                 look.svg = true;
-                let mut s = $crate::draw::svg::SvgSurface::new();
+                let mut s = $crate::draw::svg::SvgSurface::measured_by(measure);
                 $crate::widget::Widget::paint(self, k, &mut s, &look);
                 look.svg = false;
                 self.look = look;
@@ -258,14 +262,28 @@ macro_rules! export_widget {
                 self.look = look;
                 done
             }
-            /// Canvas k as an SVG document, painted by the same painter as the canvas (print figures).
-            pub fn svg(&mut self, k: usize) -> String {
-                self.svg_panel(k).0
+            /// Canvas k as an SVG document, painted by the same painter as the canvas (print figures); text
+            /// measured by `measure` (a canvas context of the page), so labels sit where the canvas puts them.
+            pub fn svg(
+                &mut self,
+                k: usize,
+                measure: Option<web_sys::CanvasRenderingContext2d>,
+            ) -> String {
+                self.svg_panel(k, measure.map($crate::draw::canvas::measure_with))
+                    .0
             }
-            /// The first `canvases` canvases side by side as one SVG document (Save SVG, `cspace figure`).
-            pub fn figure(&mut self, canvases: usize) -> String {
-                let panels: Vec<(String, f64, f64)> =
-                    (0..canvases).map(|k| self.svg_panel(k)).collect();
+            /// The first `canvases` canvases side by side as one SVG document (Save SVG, `cspace figure`); text
+            /// measured as in [`Self::svg`] (`None`: 0.56 em per character, as with no page).
+            pub fn figure(
+                &mut self,
+                canvases: usize,
+                measure: Option<web_sys::CanvasRenderingContext2d>,
+            ) -> String {
+                let panels: Vec<(String, f64, f64)> = (0..canvases)
+                    .map(|k| {
+                        self.svg_panel(k, measure.clone().map($crate::draw::canvas::measure_with))
+                    })
+                    .collect();
                 $crate::draw::svg::SvgSurface::side_by_side(&panels, 16.0)
             }
             /// Whether something draggable lies under (x, y) on canvas k (nothing changes).

@@ -63,6 +63,17 @@ impl Offscreen {
     }
 }
 
+/// Text measured by a canvas context (its `measureText`, in the surface's fonts): an SVG written in the page places
+/// its labels exactly where the canvas does.
+pub fn measure_with(ctx: Ctx) -> super::svg::Measure {
+    Box::new(move |t: &str, font: Font| {
+        ctx.set_font(&font.css());
+        ctx.measure_text(t)
+            .map(|m| m.width())
+            .unwrap_or(0.56 * font.size * t.chars().count() as f64)
+    })
+}
+
 /// A canvas 2-D context as a [`Surface`], in CSS pixels.
 pub struct CanvasSurface<'a> {
     ctx: &'a Ctx,

@@ -1,9 +1,27 @@
 //! A surface that writes SVG: the print figures of `cspace figure` and the widgets' "Save SVG". Text is set in
-//! the page's font stack and measured at 0.56 em per character; images are embedded as PNG data URLs.
+//! the page's font stack and measured by the page when there is one ([`SvgSurface::measured_by`], so labels are
+//! placed as on the canvas), else at 0.56 em per character; images are embedded as PNG data URLs.
 use std::fmt::Write;
 
 use super::palette::Rgba;
 use super::surface::{Align, Cap, Font, Stroke, Surface, TextStyle};
+
+/// A text's width in CSS pixels in a font: how a page measures (a canvas context's `measureText`).
+pub type Measure = Box<dyn FnMut(&str, Font) -> f64>;
+
+/// The page's measure, when the SVG is written in one.
+#[derive(Default)]
+struct MeasureBy(Option<Measure>);
+
+impl core::fmt::Debug for MeasureBy {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(if self.0.is_some() {
+            "the page's measure"
+        } else {
+            "0.56 em per character"
+        })
+    }
+}
 
 /// An SVG document being written.
 #[derive(Debug, Default)]
@@ -17,6 +35,7 @@ pub struct SvgSurface {
     /// Clip groups opened since each unmatched save, and before any.
     open: Vec<usize>,
     base: usize,
+    measure: MeasureBy,
 }
 
 fn colour(c: Rgba, alpha: f64) -> String {
@@ -43,6 +62,13 @@ impl SvgSurface {
         SvgSurface {
             alpha: 1.0,
             ..Default::default()
+        }
+    }
+    /// A surface whose text is measured by `measure` (the page's fonts), else as [`SvgSurface::new`].
+    pub fn measured_by(measure: Option<Measure>) -> SvgSurface {
+        SvgSurface {
+            measure: MeasureBy(measure),
+            ..SvgSurface::new()
         }
     }
     /// The document: an `<svg>` of the frame's size in CSS pixels.
@@ -88,7 +114,7 @@ impl SvgSurface {
 
 impl Surface for SvgSurface {
     fn begin_frame(&mut self, w: f64, h: f64, bg: Rgba) {
-        *self = SvgSurface::new();
+        *self = SvgSurface::measured_by(self.measure.0.take());
         (self.w, self.h) = (w, h);
         let _ = write!(
             self.body,
@@ -215,7 +241,10 @@ impl Surface for SvgSurface {
         );
     }
     fn measure(&mut self, t: &str, font: Font) -> f64 {
-        0.56 * font.size * t.chars().count() as f64
+        match &mut self.measure.0 {
+            Some(m) => m(t, font),
+            None => 0.56 * font.size * t.chars().count() as f64,
+        }
     }
     fn image(&mut self, pixels: &[u32], w: usize, h: usize, m: [f64; 6]) {
         if pixels.len() < w * h || w == 0 || h == 0 {
