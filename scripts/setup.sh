@@ -11,6 +11,7 @@ cd "$(dirname "$0")/.."
 WASM_PACK_VERSION="${WASM_PACK_VERSION:-0.15.1}"
 TOOLS_ROOT="${TOOLS_ROOT:-$HOME/.cargo}"
 NEED_BROWSER="${NEED_BROWSER:-1}"
+NEED_MDBOOK="${NEED_MDBOOK:-1}"
 export PATH="$TOOLS_ROOT/bin:$PATH"
 log() { printf '[setup] %s\n' "$*" >&2; }
 version_of() { "$1" --version 2>/dev/null | head -1 | awk '{print $2}'; }
@@ -69,7 +70,7 @@ fi
 # mdBook for the book example (npm run book): only the search feature; the book is served by the project's server,
 # so mdBook's own server and file watcher (two thirds of its build time) are left out.
 MDBOOK_VERSION="${MDBOOK_VERSION:-0.4.52}"
-if [ "$(mdbook --version 2>/dev/null | awk '{print $2}')" != "v$MDBOOK_VERSION" ]; then
+if [ "$NEED_MDBOOK" = 1 ] && [ "$(mdbook --version 2>/dev/null | awk '{print $2}')" != "v$MDBOOK_VERSION" ]; then
   log "cargo install mdbook $MDBOOK_VERSION (about 2 minutes)"
   cargo install --locked --force --root "$TOOLS_ROOT" mdbook --version "$MDBOOK_VERSION" --no-default-features --features search
 fi

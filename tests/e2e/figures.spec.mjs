@@ -42,6 +42,9 @@ function compare({ id, k }) {
 
 test('every panel of every widget as SVG parses and matches its canvas to within a small pixel difference', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
+  // At rest: the Studio plays its first merge step for 450 ms after it is ready, and mid-play its figure has the
+  // moving scan hand's extra element (34 against 33) and does not match the canvas as closely.
+  await page.waitForTimeout(700);
   for (const [id, n] of [['morph-lab', 2], ['morph-micro', 2], ['studio', 2], ['studio-f7', 2], ['doorway', 1], ['lens', 2], ['t3', 3], ['planner', 2]]) {
     for (let k = 0; k < n; k++) {
       const r = await page.evaluate(compare, { id, k });

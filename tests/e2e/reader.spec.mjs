@@ -271,16 +271,25 @@ test('the star merge plays as one scene, and hovering a row of the step list lig
   const ink = (k) => page.$eval(`${S} .cs-studio-${k === 0 ? 'plane' : 'aux'}`, (c) => c.toDataURL());
   await page.$eval(S, (e) => e.act((h) => h.act('step', [0])));
   await page.waitForTimeout(100);
-  await page.click(`${S} .cs-next`);
-  // Mid-animation the robot copy and the scan hand are on their way: frames differ from the rest frame.
-  const frames = new Set();
-  for (let i = 0; i < 6; i++) {
-    frames.add(await ink(1));
-    await page.waitForTimeout(60);
-  }
-  await page.waitForTimeout(500);
+  // Mid-animation the robot copy slides and the scan hand shows on the circle (for step 1 it has no previous entry
+  // to sweep from, so it stands at the entry until the step ends): frames differ from the rest frame. The frames are
+  // read in the page, one per animation frame for 600 ms after Next (reads from the test between waits can all fall
+  // on one side of the 450 ms scene on a loaded machine).
+  const frames = await page.$eval(S, (e) => new Promise((resolve) => {
+    const aux = e.querySelector('.cs-studio-aux');
+    const seen = new Set();
+    e.querySelector('.cs-next').click();
+    const t0 = performance.now();
+    const grab = () => {
+      seen.add(aux.toDataURL());
+      if (performance.now() - t0 < 600) requestAnimationFrame(grab);
+      else resolve(seen.size);
+    };
+    requestAnimationFrame(grab);
+  }));
+  await page.waitForTimeout(200);
   const rest = [await ink(0), await ink(1)];
-  assert(frames.size >= 2, `the normal circle animates during the step (${frames.size} distinct frames)`);
+  assert(frames >= 2, `the normal circle animates during the step (${frames} distinct frames)`);
   eq(await page.$eval(S, (e) => e._handle && e.readout.step), 1, 'one step taken');
   await page.hover(`${S} .cs-studio-merged li[data-step="5"]`);
   const lit = [await ink(0), await ink(1)];
