@@ -2,7 +2,7 @@
 // Every widget is ready with the native command's numbers, takes the book's theme (Light, Coal, Navy) with legible
 // text, and the book's own search, navigation and arrow-key page turns still work beside the widgets' keys.
 import fs from 'node:fs';
-import { assert, close, cspace, eq, isProblem, shots } from './common.mjs';
+import { assert, close, cspace, eq, isProblem, nativeRaster, shots } from './common.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -168,4 +168,24 @@ test('the guide\'s mdBook recipe is the example\'s theme/head.hbs, word for word
   const built = fs.readFileSync('dist/book/arm.html', 'utf8');
   assert(built.includes('<script type="module" src="cspace/cspace-widgets.js"></script>'), 'the built chapter loads the module by a relative path');
   await page.close();
+});
+
+test('a mouse drag in the book: the lab block moved, the readout is the native command\'s for the dragged scene', async ({ browser, url }) => {
+  const { page, problems } = await openBook(browser, url, 'arm.html', { theme: 'coal' });
+  const canvas = page.locator('#lab canvas').first();
+  await canvas.scrollIntoViewIfNeeded();
+  const box = await canvas.boundingBox();
+  const [[x0, y0], [x1, y1]] = await page.$eval('#lab', (e) => [e.worldToScreen(0.75, 0.35), e.worldToScreen(0.75, -0.25)]);
+  const before = await page.$eval('#lab', (e) => e.readout.occupied);
+  await page.mouse.move(box.x + x0, box.y + y0);
+  await page.mouse.down();
+  for (let k = 1; k <= 12; k++) await page.mouse.move(box.x + x0 + ((x1 - x0) * k) / 12, box.y + y0 + ((y1 - y0) * k) / 12);
+  await page.mouse.up();
+  const { r, scene } = await page.$eval('#lab', (e) => ({ r: e.readout, scene: e.scene }));
+  const n = nativeRaster(scene);
+  eq([r.occupied, r.qoComponents, r.freeComponents, r.sameComponent], [n.occupied, n.qo_components, n.free_components, n.same_component], 'after the drag');
+  assert(r.occupied !== before, `the drag changed the C-obstacle: ${before} → ${r.occupied}`);
+  assert(/arm\.html/.test(page.url()), 'still on the chapter');
+  await page.screenshot({ path: `${shots}/book-coal-dragged.png` });
+  eq(problems, [], 'console problems');
 });
