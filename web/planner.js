@@ -78,7 +78,24 @@ export class HeadingPlanner extends CspaceElement {
     this._raf = requestAnimationFrame(tick);
   }
 
+  /** After a drag step the strip is redone a chunk per animation frame (readout `stripPending`) until it holds. */
+  refineStrip() {
+    if (this._refineRaf || !this._readout?.stripPending) return;
+    this._refineRaf = requestAnimationFrame(() => {
+      this._refineRaf = 0;
+      if (!this._handle) return;
+      this.quietly(() => this.act((m) => m.act('refine', [])));
+      this.refineStrip();
+    });
+  }
+
+  stopLoop() {
+    cancelAnimationFrame(this._refineRaf);
+    this._refineRaf = 0;
+  }
+
   renderReadout(r) {
+    if (r.stripPending) queueMicrotask(() => this.refineStrip());
     const names = [...r.obstacles.filter((o) => o.movable).map((o) => o.name), 'start', 'goal'];
     CspaceElement.syncPicker(this.pick, names, Math.max(0, names.indexOf(r.pick)));
     if (document.activeElement !== this.thetaInput) this.thetaInput.value = String(r.theta);
@@ -110,7 +127,8 @@ export class HeadingPlanner extends CspaceElement {
       lines.push(['Start and goal lie in different components: no translation at this heading joins them.']);
     }
     const runs = r.headingIntervals.map(([a, b]) => (a === b ? deg(a) : `${deg(a)} to ${deg(b)}`)).join(', ');
-    lines.push([`Of the 360 whole-degree headings, ${count(r.headingsWithPath)} have a path${runs ? ` (${runs})` : ''}; exactly, the verdict changes at ${r.boundaryHeadings.map((b) => deg(b, 3)).join(', ') || 'no heading'}.`]);
+    const redoing = r.stripPending ? ' (as before the last move: the strip is being redone)' : '';
+    lines.push([`Of the 360 whole-degree headings, ${count(r.headingsWithPath)} have a path${runs ? ` (${runs})` : ''}; exactly, the verdict changes at ${r.boundaryHeadings.map((b) => deg(b, 3)).join(', ') || 'no heading'}${redoing}.`]);
     if (r.ghost) lines.push([`Pointer at (${fmt(r.ghost[0], 2)}, ${fmt(r.ghost[1], 2)}): the robot there is ${r.ghostFree ? 'free' : 'in collision'}.`, null, true]);
     if (r.playing) lines.push(['Playing: the robot translates along the path at this heading.', null, true]);
     return lines;

@@ -232,6 +232,8 @@ impl Widget for HeadingPlanner {
         match name {
             "play" => Ok(self.model.set_playing(arg(name, args, 0)? != 0.0)),
             "step" => Ok(self.model.step(arg(name, args, 0)?)),
+            // An animation frame after a drag step: the next chunk of the strip.
+            "refine" => Ok(self.model.refine_strip(crate::planner::model::STRIP_CHUNK)),
             "pick" => {
                 let items = self.model.items();
                 let k = arg(name, args, 0)?.max(0.0) as usize;
@@ -246,7 +248,11 @@ impl Widget for HeadingPlanner {
                     .model
                     .move_to(it, v2(arg(name, args, 1)?, arg(name, args, 2)?)))
             }
-            _ => Err(unknown("action", name, &["play", "step", "pick", "move"])),
+            _ => Err(unknown(
+                "action",
+                name,
+                &["play", "step", "refine", "pick", "move"],
+            )),
         }
     }
     fn to_screen(&self, k: usize, x: f64, y: f64) -> (f64, f64) {

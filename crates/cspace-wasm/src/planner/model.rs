@@ -2,7 +2,7 @@
 //! the decomposition, the start's component, a path) and the strip of every whole-degree heading with its verdict
 //! and the exact boundary headings, recomputed when an obstacle moves. Plain Rust over the core, tested natively.
 use cspace::math::{deg, norm, rad};
-use cspace::translate::{sweep, Decomposition, Sweep, TranslationScene, Verdict};
+use cspace::translate::{summarize, sweep, Decomposition, Sweep, TranslationScene, Verdict};
 use cspace::{presets, v2, Vec2};
 
 /// The preset of the exercise.
@@ -30,6 +30,20 @@ pub enum Grab {
     Strip,
 }
 
+/// How many headings of the strip a drag step (or an animation frame after it) brings up to date: the strip's 360
+/// verdicts cost about 13 ms in wasm, too much for every pointer move on a phone (issue 12), so during a drag they
+/// are redone 45 at a time, going round the strip, until all 360 hold for the scene as it now is.
+pub const STRIP_CHUNK: usize = 45;
+
+/// The strip being brought up to date during a drag: the verdicts so far, where the next one is, and how many
+/// must still be redone for the current scene (each move of the drag sets all 360 again).
+#[derive(Debug, Clone)]
+struct StripPass {
+    verdicts: Vec<(f64, bool)>,
+    cursor: usize,
+    remaining: usize,
+}
+
 /// The planner's state.
 #[derive(Debug, Clone)]
 pub struct PlannerModel {
@@ -37,6 +51,8 @@ pub struct PlannerModel {
     verdict: Verdict,
     decomposition: Decomposition,
     strip: Sweep,
+    /// During a drag: the strip's verdicts being redone (`strip` is the last complete sweep until they all are).
+    strip_pass: Option<StripPass>,
     pub pick: Item,
     pub hovered: Option<Item>,
     /// The reference point under the pointer on the plane.
@@ -53,6 +69,7 @@ impl PlannerModel {
             verdict: scene.verdict(scene.theta),
             decomposition: scene.decompose(scene.theta),
             strip: sweep(&scene, 1.0).expect("1° is a valid step"),
+            strip_pass: None,
             scene,
             pick: Item::Obstacle(0),
             hovered: None,
@@ -126,10 +143,48 @@ impl PlannerModel {
         self.decomposition = self.scene.decompose(self.scene.theta);
     }
 
-    /// Everything again: the heading's verdict and the strip (an obstacle moved).
+    /// Everything again: the heading's verdict and the strip (an obstacle moved). During a drag the strip is
+    /// redone a chunk at a time ([`PlannerModel::refine_strip`]); otherwise at once.
     fn recompute_all(&mut self) {
         self.recompute_heading();
-        self.strip = sweep(&self.scene, 1.0).expect("1° is a valid step");
+        if matches!(self.grab, Grab::Item(..) | Grab::Vertex(..)) {
+            let verdicts = &self.strip.headings;
+            let pass = self.strip_pass.get_or_insert_with(|| StripPass {
+                verdicts: verdicts.clone(),
+                cursor: 0,
+                remaining: 0,
+            });
+            pass.remaining = pass.verdicts.len();
+            self.refine_strip(STRIP_CHUNK);
+        } else {
+            self.strip_pass = None;
+            self.strip = sweep(&self.scene, 1.0).expect("1° is a valid step");
+        }
+    }
+
+    /// Redoes up to `n` of the strip's verdicts still owed to the current scene; once none is owed, the strip is
+    /// the sweep of the scene as it is (bit for bit what [`sweep`] gives). True when it did something.
+    pub fn refine_strip(&mut self, n: usize) -> bool {
+        let Some(pass) = self.strip_pass.as_mut() else {
+            return false;
+        };
+        for _ in 0..n.min(pass.remaining) {
+            let t = pass.verdicts[pass.cursor].0;
+            pass.verdicts[pass.cursor].1 = self.scene.path_exists(rad(t));
+            pass.cursor = (pass.cursor + 1) % pass.verdicts.len();
+            pass.remaining -= 1;
+        }
+        if pass.remaining == 0 {
+            let verdicts = core::mem::take(&mut pass.verdicts);
+            self.strip = summarize(&self.scene, 1.0, verdicts);
+            self.strip_pass = None;
+        }
+        true
+    }
+
+    /// Whether the strip still owes verdicts to the scene (it shows the last complete sweep meanwhile).
+    pub fn strip_pending(&self) -> bool {
+        self.strip_pass.is_some()
     }
 
     /// An item's centre: an obstacle's centroid, the start or the goal.
@@ -304,7 +359,9 @@ impl PlannerModel {
         path.last().copied()
     }
 
+    /// The end of a drag: the strip catches up at once.
     pub fn release(&mut self) {
         self.grab = Grab::None;
+        self.refine_strip(usize::MAX);
     }
 }

@@ -165,8 +165,10 @@ pub fn strip(m: &PlannerModel, st: &Strip, pen: &mut Pen) {
         pen.s.fill(c, false);
     };
     bar(pen, st.left, st.right, pen.pal.free);
-    // Each run of whole-degree headings with a path, as one bar half a degree beyond its first and last heading.
+    // Each run of whole-degree headings with a path, as one bar half a degree beyond its first and last heading;
+    // faded while a drag has the strip being redone (it shows the last complete sweep).
     let step = m.strip().step_deg / 2.0;
+    pen.s.set_alpha(if m.strip_pending() { 0.45 } else { 1.0 });
     for &[a, b] in &m.strip().intervals {
         bar(
             pen,
@@ -175,6 +177,7 @@ pub fn strip(m: &PlannerModel, st: &Strip, pen: &mut Pen) {
             pen.pal.tint_start,
         );
     }
+    pen.s.set_alpha(1.0);
     pen.trace_px(
         &[
             (st.left, top),

@@ -22,6 +22,9 @@ pub struct PlannerReadout {
     pub heading_intervals: Vec<[f64; 2]>,
     /// Where the verdict changes, to 1e−6°.
     pub boundary_headings: Vec<f64>,
+    /// Whether the strip (the three keys above) is still being redone for a scene changed by a drag: it shows the
+    /// last complete sweep until then, and is exact again within a few frames or when the drag ends.
+    pub strip_pending: bool,
     pub start: [f64; 2],
     pub goal: [f64; 2],
     pub obstacles: Vec<ObstacleReadout>,
@@ -74,6 +77,7 @@ impl PlannerModel {
             headings_with_path: s.with_path(),
             heading_intervals: s.intervals.clone(),
             boundary_headings: s.boundaries.clone(),
+            strip_pending: self.strip_pending(),
             start: xy(self.scene.start),
             goal: xy(self.scene.goal),
             obstacles: self

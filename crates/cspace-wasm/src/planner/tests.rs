@@ -144,3 +144,65 @@ fn a_corner_drag_reshapes_a_wall_or_is_refused() {
     assert!(e.contains("Edit refused") && e.contains("kept"), "{e}");
     assert_eq!(m.scene.obstacles[1].polygon, shape);
 }
+
+/// During a drag the strip is redone a chunk per step, going round, and is the core's sweep bit for bit once it has
+/// caught up: after a pause of a few frames, or at once when the drag ends. Other edits redo it at once.
+#[test]
+fn a_drag_redoes_the_strip_a_chunk_at_a_time_and_ends_exact() {
+    use super::model::{Grab, STRIP_CHUNK};
+    let mut m = rod();
+    let before = m.strip().clone();
+    let c = m.position(Item::Obstacle(1)).unwrap();
+    m.grab = Grab::Item(Item::Obstacle(1), v2(0.0, 0.0));
+    for k in 1..=5 {
+        assert!(m.move_to(Item::Obstacle(1), c + v2(0.06 * k as f64, 0.0)));
+        assert!(
+            m.strip_pending(),
+            "step {k}: 45 of 360 headings redone, the strip still owes the rest"
+        );
+        assert!(m.readout().strip_pending);
+        assert_eq!(
+            m.strip().intervals,
+            before.intervals,
+            "the last complete sweep is shown meanwhile"
+        );
+    }
+    // A pause: frames refine until the strip holds for the scene as it is now.
+    let mut frames = 0;
+    while m.refine_strip(STRIP_CHUNK) {
+        frames += 1;
+    }
+    assert_eq!(
+        frames,
+        360 / STRIP_CHUNK - 1,
+        "the first chunk came with the last move"
+    );
+    let want = sweep(&m.scene, 1.0).unwrap();
+    assert_eq!(
+        (
+            &m.strip().headings,
+            &m.strip().intervals,
+            &m.strip().boundaries
+        ),
+        (&want.headings, &want.intervals, &want.boundaries)
+    );
+    assert!(!m.readout().strip_pending);
+    // Another move, then the drag ends: exact at once.
+    assert!(m.move_to(Item::Obstacle(1), c + v2(0.5, 0.0)));
+    assert!(m.strip_pending());
+    m.release();
+    let want = sweep(&m.scene, 1.0).unwrap();
+    assert!(!m.strip_pending());
+    assert_eq!(
+        (&m.strip().intervals, &m.strip().boundaries),
+        (&want.intervals, &want.boundaries)
+    );
+    assert!(
+        m.strip().with_path() > before.with_path(),
+        "a wider gap passes more headings"
+    );
+    // A keyboard move (nothing held) redoes the strip at once.
+    assert!(m.move_to(Item::Obstacle(1), c));
+    assert!(!m.strip_pending());
+    assert_eq!(m.strip().intervals, before.intervals);
+}

@@ -170,14 +170,25 @@ pub fn sweep(scene: &TranslationScene, step_deg: f64) -> Result<Sweep, String> {
             "--sweep {step_deg} is not accepted; give a step between 0.1 and 90 degrees"
         ));
     }
-    let count = crate::math::round(360.0 / step_deg) as usize;
-    let headings: Vec<(f64, bool)> = (0..count)
-        .map(|k| {
-            let t = -180.0 + k as f64 * step_deg;
-            (t, scene.path_exists(rad(t)))
-        })
-        .filter(|(t, _)| *t < 180.0)
+    let headings = sweep_headings(step_deg)
+        .into_iter()
+        .map(|t| (t, scene.path_exists(rad(t))))
         .collect();
+    Ok(summarize(scene, step_deg, headings))
+}
+
+/// The headings a sweep at `step_deg` visits: −180° + k·step, below 180°.
+pub fn sweep_headings(step_deg: f64) -> Vec<f64> {
+    let count = crate::math::round(360.0 / step_deg) as usize;
+    (0..count)
+        .map(|k| -180.0 + k as f64 * step_deg)
+        .filter(|t| *t < 180.0)
+        .collect()
+}
+
+/// The sweep of `scene` from its verdict at every heading of [`sweep_headings`]: the runs with a path, and each
+/// change of verdict bisected to 1e−6° (a caller that computes the verdicts a few at a time ends here).
+pub fn summarize(scene: &TranslationScene, step_deg: f64, headings: Vec<(f64, bool)>) -> Sweep {
     let mut intervals: Vec<[f64; 2]> = Vec::new();
     for (k, &(t, ok)) in headings.iter().enumerate() {
         match (ok, k > 0 && headings[k - 1].1) {
@@ -198,15 +209,14 @@ pub fn sweep(scene: &TranslationScene, step_deg: f64) -> Result<Sweep, String> {
             boundaries.push(crate::math::round(bisect(scene, a.0, a.1, hi) * 1e6) / 1e6);
         }
     }
-    Ok(Sweep {
+    Sweep {
         step_deg,
         headings,
         intervals,
         boundaries,
-    })
+    }
 }
 
-/// The heading in (lo, hi] degrees where the verdict first differs from `at_lo`, to 1e−7°.
 fn bisect(scene: &TranslationScene, mut lo: f64, at_lo: bool, mut hi: f64) -> f64 {
     while hi - lo > 1e-7 {
         let mid = (lo + hi) / 2.0;
