@@ -22,6 +22,19 @@ export function setText(el, text) {
   if (el.textContent !== text) el.textContent = text;
 }
 
+/** Sets properties (and, for names with a dash, attributes) only where they differ: a write of the same value on
+ * every drag step still invalidates style and layout (a range input's value, a button's aria-pressed), which costs
+ * a phone milliseconds a step. `update(input, { value: '3', hidden: false, 'aria-pressed': 'true' })`. */
+export function update(el, changes) {
+  for (const [k, v] of Object.entries(changes)) {
+    if (!k.includes('-')) {
+      if (el[k] !== v) el[k] = v;
+    } else if (el.getAttribute(k) !== String(v)) {
+      el.setAttribute(k, String(v));
+    }
+  }
+}
+
 /** Makes `els` the children of `box`, replacing only those that differ from what is there (compared as nodes). */
 export function syncChildren(box, els) {
   els.forEach((el, i) => {

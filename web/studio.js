@@ -1,7 +1,7 @@
 // <minkowski-studio>: the Minkowski Studio. A convex robot and a convex obstacle; the C-obstacle QO(θ) built by the
 // star algorithm one merge step at a time, the exact SE(2) slices stacked along θ, and GJK on the Minkowski
 // difference with its certificate; a live table of the Type A / Type B contacts. All geometry runs in wasm.
-import { CspaceElement, h, reflect, setText, syncChildren } from './base.js';
+import { CspaceElement, h, reflect, setText, syncChildren, update } from './base.js';
 import { observed } from './interface.js';
 import { fmt, plural } from './format.js';
 
@@ -219,36 +219,33 @@ export class MinkowskiStudio extends CspaceElement {
   renderReadout(r) {
     const mode = r.mode;
     if (mode === 'star') queueMicrotask(() => this.animateStep(r.step));
-    for (const b of this.modeButtons) b.setAttribute('aria-pressed', String(b.dataset.mode === mode));
-    this.dataset.mode = mode;
+    for (const b of this.modeButtons) update(b, { 'aria-pressed': b.dataset.mode === mode });
+    update(this, { 'data-mode': mode });
     const [cp, ca] = CAPTIONS[mode];
     setText(this.planeCap, cp);
     setText(this.auxCap, ca);
     setText(this.note, NOTES[mode]);
     // Steppers.
     const [v, lo, hi] = r.stepper;
-    this.stepRange.min = String(lo);
-    this.stepRange.max = String(hi);
-    this.stepRange.value = String(v);
+    update(this.stepRange, { min: String(lo), max: String(hi), value: String(v) });
     setText(this.stepLabel, `${STEP_WORD[mode]} `);
     // In the stack the slices are headings: the heading slider (and Previous/Next) choose them, so the step
     // slider would only duplicate it.
-    this.stepRange.parentElement.hidden = mode === 'stack';
+    update(this.stepRange.parentElement, { hidden: mode === 'stack' });
     setText(this.stepOut, mode === 'stack' ? `${v + 1} of ${hi + 1}` : `${v} of ${hi}`);
-    this.prevBtn.disabled = mode !== 'stack' && v <= lo;
-    this.nextBtn.disabled = mode !== 'stack' && v >= hi;
-    this.thetaRange.value = String(Math.round(r.theta));
+    update(this.prevBtn, { disabled: mode !== 'stack' && v <= lo });
+    update(this.nextBtn, { disabled: mode !== 'stack' && v >= hi });
+    update(this.thetaRange, { value: String(Math.round(r.theta)) });
     setText(this.thetaOut, degs(r.theta));
-    this.bruteBtn.hidden = mode !== 'star';
-    this.bruteBtn.setAttribute('aria-pressed', String(r.showBruteForce));
-    this.yawWrap.hidden = mode !== 'stack';
-    this.yaw.value = String(Math.round(r.yaw));
-    this.atWrap.hidden = r.preset !== 'contacts_f7';
-    this.qaBtn.setAttribute('aria-pressed', String(r.at === 'qa'));
-    this.qbBtn.setAttribute('aria-pressed', String(r.at === 'qb'));
-    this.merged.hidden = mode !== 'star';
-    this.plane.style.cursor = r.hover === 'vertex' ? 'grab' : r.hover === 'robot' ? 'move' : '';
-    this.aux.style.cursor = mode === 'stack' ? 'grab' : '';
+    update(this.bruteBtn, { hidden: mode !== 'star', 'aria-pressed': r.showBruteForce });
+    update(this.yawWrap, { hidden: mode !== 'stack' });
+    update(this.yaw, { value: String(Math.round(r.yaw)) });
+    update(this.atWrap, { hidden: r.preset !== 'contacts_f7' });
+    update(this.qaBtn, { 'aria-pressed': r.at === 'qa' });
+    update(this.qbBtn, { 'aria-pressed': r.at === 'qb' });
+    update(this.merged, { hidden: mode !== 'star' });
+    update(this.plane.style, { cursor: r.hover === 'vertex' ? 'grab' : r.hover === 'robot' ? 'move' : '' });
+    update(this.aux.style, { cursor: mode === 'stack' ? 'grab' : '' });
     CspaceElement.syncPicker(this.pick, r.picks, r.pick);
     // The merged list.
     syncChildren(this.merged, r.merged.map((e, k) => {
