@@ -16,7 +16,8 @@ async function openBook(browser, url, file, { theme = 'light', width = 1100, hei
   const problems = [];
   page.on('console', (m) => { if (isProblem(m)) problems.push(`console.${m.type()}: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`requestfailed: ${r.url()}`));
+  // A request cut short by the next navigation (the favicon, say) is aborted, not missing: a missing file is a 404.
+  page.on('requestfailed', (r) => { if (r.failure()?.errorText !== 'net::ERR_ABORTED') problems.push(`requestfailed: ${r.url()}`); });
   page.on('response', (r) => { if (r.status() >= 400) problems.push(`${r.status()} ${r.url()}`); });
   await page.addInitScript((t) => localStorage.setItem('mdbook-theme', t), theme);
   await page.goto(`${url}book/${file}`);
