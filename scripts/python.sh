@@ -24,7 +24,7 @@ venv="${CSPACE_VENV:-$HOME/.cache/cspace/venv}"
 if ! cmp -s python/requirements-test.txt "$venv/.requirements" 2>/dev/null; then
   echo "[python] a virtual environment in $venv: JupyterLab, anywidget, nbclient (about a minute)" >&2
   rm -rf "$venv"
-  python3 -m venv "$venv"
+  python3 -m venv "$venv" || { echo "[python] python3 -m venv failed: a Python 3.9+ with its venv module is needed (Debian: python3-venv)" >&2; exit 1; }
   "$venv/bin/pip" install -q --disable-pip-version-check -r python/requirements-test.txt
   cp python/requirements-test.txt "$venv/.requirements"
 fi

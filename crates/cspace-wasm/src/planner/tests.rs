@@ -187,7 +187,16 @@ fn a_drag_redoes_the_strip_a_chunk_at_a_time_and_ends_exact() {
         (&want.headings, &want.intervals, &want.boundaries)
     );
     assert!(!m.readout().strip_pending);
-    // Another move, then the drag ends: exact at once.
+}
+
+/// The end of a drag redoes the strip at once, and so does an edit with nothing held (a key).
+#[test]
+fn the_end_of_a_drag_and_a_key_redo_the_strip_at_once() {
+    use super::model::Grab;
+    let mut m = rod();
+    let before = m.strip().clone();
+    let c = m.position(Item::Obstacle(1)).unwrap();
+    m.grab = Grab::Item(Item::Obstacle(1), v2(0.0, 0.0));
     assert!(m.move_to(Item::Obstacle(1), c + v2(0.5, 0.0)));
     assert!(m.strip_pending());
     m.release();
