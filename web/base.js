@@ -227,6 +227,8 @@ export class CspaceElement extends HTMLElement {
     this._offCrash?.();
     if (this._raf) cancelAnimationFrame(this._raf);
     this._raf = 0;
+    cancelAnimationFrame(this._refineRaf);
+    this._refineRaf = 0;
     this.stopLoop?.();
     try {
       this._handle?.free();
@@ -494,9 +496,26 @@ export class CspaceElement extends HTMLElement {
     renderLegend(this._legend, keys);
   }
 
+  /** Work a drag step left for later (the widget's `refinePending(readout)` says there is some: the planner's
+   * strip, the T³ component counts): one `refine` action per animation frame until there is none. The canvases
+   * are repainted only when the action says the picture changed; the readout is published either way. */
+  refineLater() {
+    if (this._refineRaf) return;
+    this._refineRaf = requestAnimationFrame(() => {
+      this._refineRaf = 0;
+      if (!this._handle) return;
+      this.quietly(() => this.guard(() => {
+        if (this._handle.act('refine', [])) this.repaint();
+        else this.publish(this._handle.readout());
+      }));
+      if (this.refinePending?.(this._readout)) this.refineLater();
+    });
+  }
+
   /** Publishes a new readout: DOM text and a `readout` event (and, with `permalink`, the URL fragment). */
   publish(readout) {
     this._readout = readout;
+    if (this.refinePending?.(readout)) this.refineLater();
     this.updateLegend();
     this.renderReadout(readout);
     this.updateCanvasTexts(readout);

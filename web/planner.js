@@ -78,24 +78,12 @@ export class HeadingPlanner extends CspaceElement {
     this._raf = requestAnimationFrame(tick);
   }
 
-  /** After a drag step the strip is redone a chunk per animation frame (readout `stripPending`) until it holds. */
-  refineStrip() {
-    if (this._refineRaf || !this._readout?.stripPending) return;
-    this._refineRaf = requestAnimationFrame(() => {
-      this._refineRaf = 0;
-      if (!this._handle) return;
-      this.quietly(() => this.act((m) => m.act('refine', [])));
-      this.refineStrip();
-    });
-  }
-
-  stopLoop() {
-    cancelAnimationFrame(this._refineRaf);
-    this._refineRaf = 0;
+  /** After a drag step the strip is redone a chunk per animation frame until it holds (base.js refineLater). */
+  refinePending(r) {
+    return r?.stripPending;
   }
 
   renderReadout(r) {
-    if (r.stripPending) queueMicrotask(() => this.refineStrip());
     const names = [...r.obstacles.filter((o) => o.movable).map((o) => o.name), 'start', 'goal'];
     CspaceElement.syncPicker(this.pick, names, Math.max(0, names.indexOf(r.pick)));
     if (document.activeElement !== this.thetaInput) this.thetaInput.value = String(r.theta);

@@ -1,7 +1,7 @@
 // <torus-slices>: Exercise 5 live. The Workbench arm with a third link; its configuration space is the 3-torus T³.
 // K θ3-slices side by side as torus charts, and a stacked view of T³ that turns. Every number and every cell comes
 // from the wasm core; this file only wires events and words.
-import { CspaceElement, h, reflect, sceneProperty, setText, syncChildren } from './base.js';
+import { CspaceElement, h, reflect, sceneProperty, setText, syncChildren, update } from './base.js';
 import { observed } from './interface.js';
 import { deg, fmt, pct, plural } from './format.js';
 
@@ -81,19 +81,21 @@ export class TorusSlices extends CspaceElement {
     this.listen(this.savePngBtn, 'click', () => this.savePng());
   }
 
+  /** After a drag step the T³ component counts come on the next animation frame (base.js refineLater). */
+  refinePending(r) {
+    return r?.componentsPending;
+  }
+
   renderReadout(r) {
     CspaceElement.syncPicker(this.pick, r.obstacles.map((o) => o.name), r.pick);
-    if (document.activeElement !== this.l3Input) this.l3Input.value = String(r.l3);
+    if (document.activeElement !== this.l3Input) update(this.l3Input, { value: String(r.l3) });
     setText(this.l3Out, `${fmt(r.l3, 2)} m`);
-    this.t3Input.step = String(r.resolutionDeg);
-    this.t3Input.max = String(180 - r.resolutionDeg);
-    this.t3Input.value = String(r.q[2]);
-    this.t3Input.setAttribute('aria-valuetext', `θ3 ${deg(r.q[2])}`);
+    update(this.t3Input, { step: String(r.resolutionDeg), max: String(180 - r.resolutionDeg), value: String(r.q[2]), 'aria-valuetext': `θ3 ${deg(r.q[2])}` });
     setText(this.t3Out, deg(r.q[2]));
-    this.yawInput.value = String(r.yawDeg);
-    this.resInputs.forEach((b, i) => (b.checked = r.resolutionDeg === i + 1));
-    this.ws.style.cursor = r.dragging === 'obstacle' ? 'grabbing' : r.hoveredObstacle ? 'grab' : '';
-    this.stack.style.cursor = r.dragging === 'stack' ? 'grabbing' : 'ew-resize';
+    update(this.yawInput, { value: String(r.yawDeg) });
+    this.resInputs.forEach((b, i) => update(b, { checked: r.resolutionDeg === i + 1 }));
+    update(this.ws.style, { cursor: r.dragging === 'obstacle' ? 'grabbing' : r.hoveredObstacle ? 'grab' : '' });
+    update(this.stack.style, { cursor: r.dragging === 'stack' ? 'grabbing' : 'ew-resize' });
     // The slice canvas is as tall as its rows of charts (the handle says how many fit side by side).
     const rows = Math.ceil(r.slices.length / Math.max(1, r.sliceColumns));
     const ratio = `${r.sliceColumns} / ${rows}`;
@@ -116,7 +118,7 @@ export class TorusSlices extends CspaceElement {
   /** The readout in words, each with an optional class. */
   static sentences(r) {
     const lines = [];
-    lines.push([`T³ at ${deg(r.resolutionDeg)} per cell, ${plural(r.cells, 'cell')}: C-obstacle ${plural(r.occupied, 'cell')} (${pct(r.percent, 2)}) in ${plural(r.qoComponents, 'piece')}; free space in ${plural(r.freeComponents, 'component')} (cells that share a face are neighbours; all three angles wrap).`]);
+    lines.push([`T³ at ${deg(r.resolutionDeg)} per cell, ${plural(r.cells, 'cell')}: C-obstacle ${plural(r.occupied, 'cell')} (${pct(r.percent, 2)}) in ${plural(r.qoComponents, 'piece')}; free space in ${plural(r.freeComponents, 'component')}${r.componentsPending ? ' (as before the last move: being recounted)' : ''} (cells that share a face are neighbours; all three angles wrap).`]);
     const per = r.slices.map((s) => `θ3 = ${deg(s.theta3Deg)}: ${plural(s.occupied, 'cell')}, free space in ${plural(s.freeComponents, 'component')}`);
     lines.push([`Slices drawn (${r.slices.length} of ${r.n}): ${per.join('; ')}.`]);
     const where = `Arm at (${r.q.map((x) => deg(x)).join(', ')}), third link ${fmt(r.l3, 2)} m`;

@@ -249,9 +249,21 @@ impl Readout3 {
     /// The numbers of a raster on an n³ grid (n = `raster.n3`) with its first `slices` evenly spaced θ3 slices:
     /// components face-adjacent with all three axes wrapping; each slice's free components on T².
     pub fn of(raster: &Raster3, l3: f64, slices: usize, c: &mut Components) -> Readout3 {
-        let n = raster.n3;
         let qo = raster.components(true, c);
         let free = raster.components(false, c);
+        Readout3::with_components(raster, l3, slices, c, (qo, free))
+    }
+
+    /// [`Readout3::of`] with the two T³ component counts given (QO's, free space's) instead of counted: for a widget
+    /// that counts them a frame later while a block is dragged.
+    pub fn with_components(
+        raster: &Raster3,
+        l3: f64,
+        slices: usize,
+        c: &mut Components,
+        (qo, free): (usize, usize),
+    ) -> Readout3 {
+        let n = raster.n3;
         let slices = (0..slices.min(n))
             .map(|s| {
                 let k = slice_index(n, s, slices);

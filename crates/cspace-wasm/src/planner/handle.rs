@@ -232,8 +232,10 @@ impl Widget for HeadingPlanner {
         match name {
             "play" => Ok(self.model.set_playing(arg(name, args, 0)? != 0.0)),
             "step" => Ok(self.model.step(arg(name, args, 0)?)),
-            // An animation frame after a drag step: the next chunk of the strip.
-            "refine" => Ok(self.model.refine_strip(crate::planner::model::STRIP_CHUNK)),
+            // An animation frame after a drag step: the next chunk of the strip; true when the strip is complete
+            // again (only then does its picture change).
+            "refine" => Ok(self.model.refine_strip(crate::planner::model::STRIP_CHUNK)
+                && !self.model.strip_pending()),
             "pick" => {
                 let items = self.model.items();
                 let k = arg(name, args, 0)?.max(0.0) as usize;

@@ -330,10 +330,16 @@ impl Widget for TorusSlices {
                 m.set_q([q[0], q[1], t3]);
                 Ok(m.q != q)
             }
+            // An animation frame after a drag step: the T³ component counts it left for later. They are in the
+            // readout only, so the picture never changes (false).
+            "refine" => {
+                m.refine_components();
+                Ok(false)
+            }
             _ => Err(unknown(
                 "action",
                 name,
-                &["pick", "move-obstacle", "theta3"],
+                &["pick", "move-obstacle", "theta3", "refine"],
             )),
         }
     }

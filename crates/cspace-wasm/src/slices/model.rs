@@ -41,9 +41,14 @@ pub struct SlicesModel {
     /// How many θ3-slices are drawn side by side (K).
     pub slices: usize,
     per_obstacle: Vec<Raster3>,
+    /// While obstacle k is dragged: the union of every other obstacle's raster, so a step unites two, not all.
+    others: Option<(usize, Raster3)>,
     raster: Raster3,
     components: Components,
     numbers: Readout3,
+    /// While a block is dragged the two T³ component counts wait for the next animation frame (they are the
+    /// priciest part of a step on a phone, issue 12); `numbers` holds the last ones counted meanwhile.
+    components_pending: bool,
     slice_grids: Vec<BitGrid>,
     /// The arm's configuration (radians, on cell centres).
     pub q: [f64; 3],
@@ -78,9 +83,11 @@ impl SlicesModel {
             n: 180,
             slices: 3,
             per_obstacle: Vec::new(),
+            others: None,
             raster: Raster3::new(1, 1, 1),
             components: Components::new(),
             numbers: Readout3::of(&Raster3::new(1, 1, 1), l3, 0, &mut Components::new()),
+            components_pending: false,
             slice_grids: Vec::new(),
             q: [rad(90.0), rad(-60.0), 0.0],
             hover: None,
@@ -220,6 +227,7 @@ impl SlicesModel {
 
     /// Rasterize every obstacle, unite and relabel.
     pub fn recompute_all(&mut self) {
+        self.others = None;
         let n = [self.n; 3];
         let (arm, r) = (&self.scene.arm, self.scene.arm.radius());
         self.per_obstacle = self
@@ -240,7 +248,59 @@ impl SlicesModel {
         if let Some(g) = rasterize3_obstacle(arm, r, &p.polygon, n) {
             self.per_obstacle[k] = g;
         }
-        self.unite();
+        if matches!(self.grab, Grab::Obstacle(d, _) if d == k) && self.raster.n1 == self.n {
+            self.unite_dragged(k);
+        } else {
+            self.unite();
+        }
+    }
+
+    /// During a drag of obstacle k: the raster is the others' union (made once per drag) with k's, and the T³
+    /// component counts wait for [`SlicesModel::refine_components`].
+    fn unite_dragged(&mut self, k: usize) {
+        if self.others.as_ref().map(|o| o.0) != Some(k) {
+            let n = self.n;
+            let mut others = Raster3::new(n, n, n);
+            for (_, g) in self
+                .per_obstacle
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != k)
+            {
+                others.union_with(g);
+            }
+            self.others = Some((k, others));
+        }
+        let others = &self.others.as_ref().expect("made above").1;
+        self.raster
+            .bits
+            .set_union(&others.bits, &self.per_obstacle[k].bits);
+        let counted = (self.numbers.qo_components, self.numbers.free_components);
+        self.numbers = Readout3::with_components(
+            &self.raster,
+            self.l3,
+            self.slices,
+            &mut self.components,
+            counted,
+        );
+        self.components_pending = true;
+        self.slice_grids_again();
+    }
+
+    /// Counts the T³ components a drag step left for later; true when there were any to count.
+    pub fn refine_components(&mut self) -> bool {
+        if !self.components_pending {
+            return false;
+        }
+        self.numbers.qo_components = self.raster.components(true, &mut self.components);
+        self.numbers.free_components = self.raster.components(false, &mut self.components);
+        self.components_pending = false;
+        true
+    }
+
+    /// Whether the T³ component counts in the numbers are the last ones counted, not yet this raster's.
+    pub fn components_pending(&self) -> bool {
+        self.components_pending
     }
 
     fn unite(&mut self) {
@@ -258,6 +318,11 @@ impl SlicesModel {
 
     fn relabel(&mut self) {
         self.numbers = Readout3::of(&self.raster, self.l3, self.slices, &mut self.components);
+        self.components_pending = false;
+        self.slice_grids_again();
+    }
+
+    fn slice_grids_again(&mut self) {
         let n = self.n;
         self.slice_grids = (0..self.slices)
             .map(|s| self.raster.slice(slice_index(n, s, self.slices)))
@@ -384,8 +449,11 @@ impl SlicesModel {
         Ok(changed)
     }
 
+    /// The end of a drag: the T³ counts catch up at once.
     pub fn release(&mut self) {
         self.grab = Grab::None;
+        self.others = None;
+        self.refine_components();
     }
 }
 

@@ -19,6 +19,9 @@ pub struct SlicesReadout {
     /// Components of the C-obstacle and of free space on T³ (face-adjacent, all three axes wrapping).
     pub qo_components: usize,
     pub free_components: usize,
+    /// Whether the two counts above are still being redone for a block being dragged (they hold the last ones
+    /// counted; exact again on the next animation frame, or when the drag ends).
+    pub components_pending: bool,
     /// The K θ3-slices drawn side by side (slice s at θ3 index s·n/K).
     pub slices: Vec<SliceReadout>,
     /// The arm's configuration in degrees (cell centres).
@@ -100,6 +103,7 @@ impl SlicesModel {
             percent: r.percent,
             qo_components: r.qo_components,
             free_components: r.free_components,
+            components_pending: self.components_pending(),
             slices: r
                 .slices
                 .iter()

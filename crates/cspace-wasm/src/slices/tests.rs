@@ -61,6 +61,65 @@ fn a_drag_keeps_the_raster_equal_to_the_whole_scene() {
     }
 }
 
+/// Held by the pointer, a block unites with the others' union and leaves the T³ component counts for the next
+/// frame: the raster and the slice numbers are the whole scene's at every step; the counts catch up on `refine`
+/// and at the end of the drag.
+#[test]
+fn a_held_block_defers_only_the_component_counts() {
+    use super::model::Grab;
+    let mut m = exercise();
+    m.set_resolution(3.0).unwrap();
+    let start = m.scene.obstacles[0].polygon.centroid();
+    let core = |m: &SlicesModel| {
+        let mut moved = m.scene.clone();
+        moved.arm = cspace::Arm::try_new(m.scene.arm.lengths()[..2].to_vec(), m.scene.arm.radius())
+            .unwrap();
+        cspace::raster3::readout(&moved, m.l3, 120, 3).unwrap()
+    };
+    m.grab = Grab::Obstacle(0, v2(0.0, 0.0));
+    for step in 1..=4 {
+        assert!(m.move_obstacle_to(0, start + v2(-0.15 * step as f64, 0.06 * step as f64)));
+        let whole = cspace::raster3::rasterize3_fast(
+            &m.scene.arm,
+            m.scene.arm.radius(),
+            &m.scene,
+            [120; 3],
+        )
+        .unwrap();
+        assert_eq!(m.raster(), &whole, "step {step}");
+        let (r, want) = (m.readout(), core(&m));
+        assert!(r.components_pending, "step {step}");
+        assert_eq!(
+            (r.occupied, r.slices.len()),
+            (want.occupied, 3),
+            "step {step}"
+        );
+        let slices: Vec<(usize, usize)> = r
+            .slices
+            .iter()
+            .map(|s| (s.occupied, s.free_components))
+            .collect();
+        let wanted: Vec<(usize, usize)> = want.slices.iter().map(|s| (s.1, s.2)).collect();
+        assert_eq!(slices, wanted, "step {step}: every slice's numbers at once");
+        if step == 2 {
+            assert!(m.refine_components());
+            let r = m.readout();
+            assert!(!r.components_pending);
+            assert_eq!(
+                (r.qo_components, r.free_components),
+                (want.qo_components, want.free_components)
+            );
+        }
+    }
+    m.release();
+    let (r, want) = (m.readout(), core(&m));
+    assert!(!r.components_pending && !m.refine_components());
+    assert_eq!(
+        (r.occupied, r.qo_components, r.free_components),
+        (want.occupied, want.qo_components, want.free_components)
+    );
+}
+
 /// The arm's verdict is the exact test at q, and the raster marks q's cell the same way, over a sweep of cells.
 #[test]
 fn the_verdict_at_q_is_the_rasters_cell() {

@@ -127,6 +127,12 @@ impl BitGrid {
         self.bits[i * self.wpr..(i + 1) * self.wpr].fill(0);
     }
     /// self ← self ∪ other (QO(A ∪ B) = QO(A) ∪ QO(B), Choset problem 3.5).
+    /// This grid ← a ∪ b (all three the same size), reusing its storage.
+    pub fn set_union(&mut self, a: &BitGrid, b: &BitGrid) {
+        for ((o, x), y) in self.bits.iter_mut().zip(&a.bits).zip(&b.bits) {
+            *o = *x | *y;
+        }
+    }
     pub fn union_with(&mut self, other: &BitGrid) {
         for (a, b) in self.bits.iter_mut().zip(&other.bits) {
             *a |= *b;
