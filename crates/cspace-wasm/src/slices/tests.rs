@@ -31,6 +31,20 @@ fn the_exercise_readout_is_the_pinned_one_and_the_cores() {
     }
 }
 
+/// The whole scene's T³ raster at 3° (what a drag's united raster must equal).
+fn whole_raster(m: &SlicesModel) -> cspace::raster3::Raster3 {
+    cspace::raster3::rasterize3_fast(&m.scene.arm, m.scene.arm.radius(), &m.scene, [120; 3])
+        .unwrap()
+}
+
+/// What `cspace raster3` prints for the model's scene and l3 at 3° with three slices.
+fn command_numbers(m: &SlicesModel) -> cspace::raster3::Readout3 {
+    let mut two = m.scene.clone();
+    two.arm =
+        cspace::Arm::try_new(m.scene.arm.lengths()[..2].to_vec(), m.scene.arm.radius()).unwrap();
+    cspace::raster3::readout(&two, m.l3, 120, 3).unwrap()
+}
+
 /// A dragged block re-rasterizes only itself; the united raster stays equal to the whole scene's, step by step.
 #[test]
 fn a_drag_keeps_the_raster_equal_to_the_whole_scene() {
@@ -40,19 +54,8 @@ fn a_drag_keeps_the_raster_equal_to_the_whole_scene() {
     for step in 1..=6 {
         let c = start + v2(-0.12 * step as f64, 0.05 * step as f64);
         assert!(m.move_obstacle_to(0, c));
-        let whole = cspace::raster3::rasterize3_fast(
-            &m.scene.arm,
-            m.scene.arm.radius(),
-            &m.scene,
-            [120; 3],
-        )
-        .unwrap();
-        assert_eq!(m.raster(), &whole, "step {step}");
-        let mut moved = m.scene.clone();
-        moved.arm = cspace::Arm::try_new(m.scene.arm.lengths()[..2].to_vec(), m.scene.arm.radius())
-            .unwrap();
-        let core = cspace::raster3::readout(&moved, m.l3, 120, 3).unwrap();
-        let r = m.readout();
+        assert_eq!(m.raster(), &whole_raster(&m), "step {step}");
+        let (r, core) = (m.readout(), command_numbers(&m));
         assert_eq!(
             (r.occupied, r.qo_components, r.free_components),
             (core.occupied, core.qo_components, core.free_components),
@@ -70,24 +73,11 @@ fn a_held_block_defers_only_the_component_counts() {
     let mut m = exercise();
     m.set_resolution(3.0).unwrap();
     let start = m.scene.obstacles[0].polygon.centroid();
-    let core = |m: &SlicesModel| {
-        let mut moved = m.scene.clone();
-        moved.arm = cspace::Arm::try_new(m.scene.arm.lengths()[..2].to_vec(), m.scene.arm.radius())
-            .unwrap();
-        cspace::raster3::readout(&moved, m.l3, 120, 3).unwrap()
-    };
     m.grab = Grab::Obstacle(0, v2(0.0, 0.0));
     for step in 1..=4 {
         assert!(m.move_obstacle_to(0, start + v2(-0.15 * step as f64, 0.06 * step as f64)));
-        let whole = cspace::raster3::rasterize3_fast(
-            &m.scene.arm,
-            m.scene.arm.radius(),
-            &m.scene,
-            [120; 3],
-        )
-        .unwrap();
-        assert_eq!(m.raster(), &whole, "step {step}");
-        let (r, want) = (m.readout(), core(&m));
+        assert_eq!(m.raster(), &whole_raster(&m), "step {step}");
+        let (r, want) = (m.readout(), command_numbers(&m));
         assert!(r.components_pending, "step {step}");
         assert_eq!(
             (r.occupied, r.slices.len()),
@@ -112,7 +102,7 @@ fn a_held_block_defers_only_the_component_counts() {
         }
     }
     m.release();
-    let (r, want) = (m.readout(), core(&m));
+    let (r, want) = (m.readout(), command_numbers(&m));
     assert!(!r.components_pending && !m.refine_components());
     assert_eq!(
         (r.occupied, r.qo_components, r.free_components),
