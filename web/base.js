@@ -497,13 +497,15 @@ export class CspaceElement extends HTMLElement {
   }
 
   /** Work a drag step left for later (the widget's `refinePending(readout)` says there is some: the planner's
-   * strip, the T³ component counts): one `refine` action per animation frame until there is none. The canvases
-   * are repainted only when the action says the picture changed; the readout is published either way. */
+   * strip, the T³ component counts): one `refine` action per animation frame once the pointer has rested a frame
+   * (a frame with a drag step in it does only the step), until there is none. The canvases are repainted only
+   * when the action says the picture changed; the readout is published either way. */
   refineLater() {
     if (this._refineRaf) return;
     this._refineRaf = requestAnimationFrame(() => {
       this._refineRaf = 0;
       if (!this._handle) return;
+      if (performance.now() - (this._editedAt ?? 0) < 12) return this.refineLater();
       this.quietly(() => this.guard(() => {
         if (this._handle.act('refine', [])) this.repaint();
         else this.publish(this._handle.readout());
@@ -616,6 +618,8 @@ export class CspaceElement extends HTMLElement {
       }
       if (changed !== false) this.repaint();
     });
+    // When the last step ended: refineLater waits for a frame without one.
+    this._editedAt = performance.now();
   }
 
   /** One drag controller and one key map for every canvas of every widget. A mouse or pen that goes down on
