@@ -2,11 +2,12 @@
 // pointer path of each widget's main handle (pointer event → wasm → readout → paint → layout, on the main thread), timed
 // in the page around each dispatched pointermove. Prints one JSON line per widget and a summary line; the same run
 // without throttling is the baseline, so the ratio is measured in this process. Not a test: machines are noisy.
-//   node scripts/bench-drag.mjs [dist] [moves]
+//   node scripts/bench-drag.mjs [dist] [moves] [only: a substring of the handles' names, e.g. "doorway"]
 import { launch, serve } from '../tests/e2e/browser.mjs';
 
 const dir = process.argv[2] || 'dist';
 const moves = Number(process.argv[3] || 60);
+const only = process.argv[4] || '';
 const HANDLES = [
   { id: 'morph-lab', canvas: '.cs-ws', at: [0.75, 0.35], what: 'block' },
   { id: 'doorway', canvas: '.cs-room', at: [2, 3.75], what: 'crate' },
@@ -61,7 +62,7 @@ for (const rate of [1, 4]) {
   await page.waitForFunction(() => [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')].every((e) => e.readout));
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('Emulation.setCPUThrottlingRate', { rate });
-  for (const h of HANDLES) {
+  for (const h of HANDLES.filter((x) => `${x.id} ${x.what}`.includes(only))) {
     const times = await page.evaluate(dragInPage, { ...h, moves });
     const key = `${h.id} ${h.what}`;
     const r = { median_ms: +quantile(times, 0.5).toFixed(2), p95_ms: +quantile(times, 0.95).toFixed(2), moves };

@@ -11,9 +11,12 @@ export function fmt(x, digits = 2) {
   return (/^-0(\.0+)?$/.test(s) ? s.slice(1) : s).replace('-', '−');
 }
 
+// One formatter for every count (toLocaleString builds a new one per call: a fifth of a millisecond per readout).
+const GROUPED = new Intl.NumberFormat('en');
+
 /** An integer with thousands separators and a true minus sign: "9,004", "−6". */
 export function count(n) {
-  const s = Math.abs(Number(n)).toLocaleString('en');
+  const s = GROUPED.format(Math.abs(Number(n)));
   return Number(n) < 0 ? `−${s}` : s;
 }
 

@@ -90,10 +90,12 @@ pub fn deg_clean(rad: f64) -> f64 {
 pub fn cross(a: Vec2, b: Vec2) -> f64 {
     a.x * b.y - a.y * b.x
 }
-/// Euclidean length, through libm.
+/// Euclidean length: √(x² + y²) by the correctly rounded square root, so native and wasm agree to the bit (libm's
+/// hypot takes a software square root in wasm: a tenth of the doorway's drag step). Coordinates here are at most
+/// metres to kilometres, far from where the squares would overflow or underflow.
 #[inline]
 pub fn norm(a: Vec2) -> f64 {
-    hypot(a.x, a.y)
+    sqrt(a.x * a.x + a.y * a.y)
 }
 /// (cos θ, sin θ).
 #[inline]

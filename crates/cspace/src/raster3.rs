@@ -45,15 +45,56 @@ impl Raster3 {
     }
     /// The θ3 = θ3_k slice as a 2-D (θ1, θ2) grid.
     pub fn slice(&self, k: usize) -> BitGrid {
-        let mut g = BitGrid::new(self.n1, self.n2);
-        for i in 0..self.n1 {
-            for j in 0..self.n2 {
-                if self.get(i, j, k) {
-                    g.set(i, j, true);
-                }
+        let (n1, n2) = (self.n1, self.n2);
+        let mut g = BitGrid::new(n1, n2);
+        for i in 0..n1 {
+            for w in 0..n2.div_ceil(64) {
+                let word = (w * 64..((w + 1) * 64).min(n2)).fold(0u64, |a, j| {
+                    a | (self.bits.get(i * n2 + j, k) as u64) << (j % 64)
+                });
+                g.set_word(i, w, word);
             }
         }
         g
+    }
+    /// Several θ3-slices in one pass over the raster: a slice is one bit of every row, so each row is read once for
+    /// all of them, and rows that are empty or full (most of them: link 1's slabs, link 2's rows, out of reach) are
+    /// settled by one comparison.
+    pub fn slices(&self, ks: &[usize]) -> Vec<BitGrid> {
+        let (n1, n2) = (self.n1, self.n2);
+        let mut out: Vec<BitGrid> = ks.iter().map(|_| BitGrid::new(n1, n2)).collect();
+        let at: Vec<(usize, u32)> = ks.iter().map(|&k| (k / 64, (k % 64) as u32)).collect();
+        let mut full = BitGrid::new(1, self.n3);
+        full.fill_row(0);
+        let full = full.row_words(0);
+        let mut acc = alloc::vec![0u64; ks.len()];
+        for i in 0..n1 {
+            for w in 0..n2.div_ceil(64) {
+                acc.fill(0);
+                for j in w * 64..((w + 1) * 64).min(n2) {
+                    let words = self.bits.row_words(i * n2 + j);
+                    let bit = 1u64 << (j % 64);
+                    let (any, diff) = words
+                        .iter()
+                        .zip(full)
+                        .fold((0, 0), |(a, d), (&x, &f)| (a | x, d | (x ^ f)));
+                    if any == 0 {
+                        continue;
+                    }
+                    if diff == 0 {
+                        acc.iter_mut().for_each(|a| *a |= bit);
+                        continue;
+                    }
+                    for (a, &(wk, sk)) in acc.iter_mut().zip(&at) {
+                        *a |= (words[wk] >> sk & 1) << (j % 64);
+                    }
+                }
+                for (g, &a) in out.iter_mut().zip(&acc) {
+                    g.set_word(i, w, a);
+                }
+            }
+        }
+        out
     }
     /// Components of the occupied (or free) cells, 6-connected, all three axes periodic.
     pub fn components(&self, occupied: bool, labels: &mut Components) -> usize {
@@ -120,6 +161,7 @@ fn rasterize3_polygons<'a>(
     let [n1, n2, n3] = n;
     let (l1, l2, l3) = (arm.lengths()[0], arm.lengths()[1], arm.lengths()[2]);
     let trig = RowTrig::new(n1);
+    let trig2 = RowTrig::new(n2);
     let preps: Vec<Prepared> = polygons.map(Prepared::new).collect();
     let mut out = Raster3::new(n1, n2, n3);
     let mut exact: Vec<usize> = Vec::new();
@@ -177,7 +219,10 @@ fn rasterize3_polygons<'a>(
                 continue;
             }
             let t2 = cell_angle(n2, j);
-            let w = link_end(e, l2, t1 + t2);
+            // Link 2's heading t1 + t2 by the angle-addition formulas from the two tables (no trig per row): w is off
+            // by a few ulps, far inside the tolerance that sends interval ends to the exact test.
+            let (c1, s1, c2, s2) = (trig.cos[i], trig.sin[i], trig2.cos[j], trig2.sin[j]);
+            let w = e + Vec2::new(c1 * c2 - s1 * s2, s1 * c2 + c1 * s2) * l2;
             for p in &preps {
                 row.clear();
                 apply_sweep(
@@ -264,14 +309,31 @@ impl Readout3 {
         (qo, free): (usize, usize),
     ) -> Readout3 {
         let n = raster.n3;
-        let slices = (0..slices.min(n))
-            .map(|s| {
-                let k = slice_index(n, s, slices);
-                let g = raster.slice(k);
+        let ks: Vec<usize> = (0..slices.min(n))
+            .map(|s| slice_index(n, s, slices))
+            .collect();
+        let grids = raster.slices(&ks);
+        let cut: Vec<(usize, &BitGrid)> = ks.iter().copied().zip(&grids).collect();
+        Readout3::with_slices(raster, l3, &cut, c, (qo, free))
+    }
+
+    /// [`Readout3::with_components`] with the slices already cut, as (θ3 index, slice) pairs (a widget that
+    /// draws them cuts them once).
+    pub fn with_slices(
+        raster: &Raster3,
+        l3: f64,
+        cut: &[(usize, &BitGrid)],
+        c: &mut Components,
+        (qo, free): (usize, usize),
+    ) -> Readout3 {
+        let n = raster.n3;
+        let slices = cut
+            .iter()
+            .map(|&(k, g)| {
                 (
                     crate::math::deg(cell_angle(n, k)),
                     g.count(),
-                    c.compute(&g, false, true, true).count(),
+                    c.compute(g, false, true, true).count(),
                 )
             })
             .collect();

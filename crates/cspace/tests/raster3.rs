@@ -81,3 +81,34 @@ fn per_obstacle_rasters_unite_to_the_scene_raster() {
         assert_eq!(union, whole, "{name}: QO(A ∪ B) = QO(A) ∪ QO(B)");
     }
 }
+
+#[test]
+fn slices_cut_in_one_pass_equal_the_cells() {
+    // Rows longer than a word on both axes (n2 = 130, n3 = 150), with empty, full and mixed rows.
+    let s = presets::scene("lab").unwrap();
+    let arm = Arm::try_new(vec![1.0, 1.0, 0.5], 0.03).unwrap();
+    let n = [70, 130, 150];
+    let t3 = rasterize3_fast(&arm, 0.03, &s, n).unwrap();
+    let rows = |full: bool| {
+        (0..n[0] * n[1])
+            .filter(|&r| (0..n[2]).all(|k| t3.bits.get(r, k) == full))
+            .count()
+    };
+    assert!(
+        rows(true) > 0 && rows(false) > 0,
+        "the raster has full and empty rows"
+    );
+    let ks = [0, 1, 63, 64, 65, 100, 127, 128, 149, 64];
+    let cut = t3.slices(&ks);
+    for (&k, g) in ks.iter().zip(&cut) {
+        let mut want = cspace::raster::BitGrid::new(n[0], n[1]);
+        for i in 0..n[0] {
+            for j in 0..n[1] {
+                want.set(i, j, t3.get(i, j, k));
+            }
+        }
+        assert_eq!(g, &want, "slice {k} cut with the others");
+        assert_eq!(t3.slice(k), want, "slice {k} alone");
+        assert!(want.count() > 0, "slice {k} is not empty");
+    }
+}

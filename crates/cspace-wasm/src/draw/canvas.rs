@@ -79,8 +79,21 @@ pub struct CanvasSurface<'a> {
     ctx: &'a Ctx,
     dpr: f64,
     offscreen: &'a mut Offscreen,
-    font: String,
+    set: Set,
     error: Option<JsValue>,
+}
+
+/// What the context was last given, so a repeated style is not sent again (every call crosses into JS, and a
+/// colour is a string to decode). `restore` returns the context to an earlier state, so it forgets everything.
+#[derive(Debug, Default)]
+struct Set {
+    font: String,
+    fill: Option<Rgba>,
+    stroke: Option<Rgba>,
+    width: Option<f64>,
+    cap: Option<Cap>,
+    dash: Option<Option<(f64, f64)>>,
+    align: Option<Align>,
 }
 
 impl<'a> CanvasSurface<'a> {
@@ -89,7 +102,7 @@ impl<'a> CanvasSurface<'a> {
             ctx,
             dpr: sane_dpr(dpr),
             offscreen,
-            font: String::new(),
+            set: Set::default(),
             error: None,
         }
     }
@@ -110,12 +123,32 @@ impl<'a> CanvasSurface<'a> {
     }
     fn set_font(&mut self, f: Font) {
         let css = f.css();
-        if css != self.font {
+        if css != self.set.font {
             self.ctx.set_font(&css);
-            self.font = css;
+            self.set.font = css;
+        }
+    }
+    fn fill_style(&mut self, c: Rgba) {
+        if self.set.fill != Some(c) {
+            self.ctx.set_fill_style_str(&c.css());
+            self.set.fill = Some(c);
+        }
+    }
+    fn stroke_style(&mut self, c: Rgba, width: f64) {
+        if self.set.stroke != Some(c) {
+            self.ctx.set_stroke_style_str(&c.css());
+            self.set.stroke = Some(c);
+        }
+        if self.set.width != Some(width) {
+            self.ctx.set_line_width(width);
+            self.set.width = Some(width);
         }
     }
     fn dash(&mut self, d: Option<(f64, f64)>) {
+        if self.set.dash == Some(d) {
+            return;
+        }
+        self.set.dash = Some(d);
         let r = match d {
             Some((on, off)) => self
                 .ctx
@@ -132,10 +165,13 @@ impl Surface for CanvasSurface<'_> {
         let r = self.ctx.set_transform(d, 0.0, 0.0, d, 0.0, 0.0);
         self.keep(r);
         self.ctx.set_global_alpha(1.0);
+        self.set = Set::default();
         self.dash(None);
         self.ctx.set_line_join("round");
+        // Always cleared, opaque background or not: a full clear lets the browser drop the last frame's recorded
+        // drawing (without it every frame piles onto the last: five times slower, measured).
         self.ctx.clear_rect(0.0, 0.0, w, h);
-        self.ctx.set_fill_style_str(&bg.css());
+        self.fill_style(bg);
         self.ctx.fill_rect(0.0, 0.0, w, h);
     }
     fn set_alpha(&mut self, a: f64) {
@@ -160,7 +196,7 @@ impl Surface for CanvasSurface<'_> {
         self.ctx.close_path();
     }
     fn fill(&mut self, color: Rgba, even_odd: bool) {
-        self.ctx.set_fill_style_str(&color.css());
+        self.fill_style(color);
         if even_odd {
             self.ctx
                 .fill_with_canvas_winding_rule(web_sys::CanvasWindingRule::Evenodd);
@@ -169,17 +205,16 @@ impl Surface for CanvasSurface<'_> {
         }
     }
     fn stroke(&mut self, s: &Stroke) {
-        self.ctx.set_stroke_style_str(&s.color.css());
-        self.ctx.set_line_width(s.width);
-        self.ctx.set_line_cap(match s.cap {
-            Cap::Round => "round",
-            Cap::Butt => "butt",
-        });
+        self.stroke_style(s.color, s.width);
+        if self.set.cap != Some(s.cap) {
+            self.ctx.set_line_cap(match s.cap {
+                Cap::Round => "round",
+                Cap::Butt => "butt",
+            });
+            self.set.cap = Some(s.cap);
+        }
         self.dash(s.dash);
         self.ctx.stroke();
-        if s.dash.is_some() {
-            self.dash(None);
-        }
     }
     fn clip(&mut self) {
         self.ctx.clip();
@@ -189,14 +224,18 @@ impl Surface for CanvasSurface<'_> {
     }
     fn restore(&mut self) {
         self.ctx.restore();
+        self.set = Set::default();
     }
     fn text(&mut self, t: &str, x: f64, y: f64, st: &TextStyle) {
         self.set_font(st.font);
-        self.ctx.set_text_align(match st.align {
-            Align::Left => "left",
-            Align::Center => "center",
-            Align::Right => "right",
-        });
+        if self.set.align != Some(st.align) {
+            self.ctx.set_text_align(match st.align {
+                Align::Left => "left",
+                Align::Center => "center",
+                Align::Right => "right",
+            });
+            self.set.align = Some(st.align);
+        }
         let rotated = st.rotate != 0.0;
         let (mut x, mut y) = (x, y);
         let mut r = Ok(());
@@ -209,15 +248,14 @@ impl Surface for CanvasSurface<'_> {
             (x, y) = (0.0, 0.0);
         }
         if let Some(h) = st.halo {
-            self.ctx.set_stroke_style_str(&h.css());
-            self.ctx.set_line_width(3.5);
+            self.stroke_style(h, 3.5);
             self.dash(None);
             r = r.and_then(|_| self.ctx.stroke_text(t, x, y));
         }
-        self.ctx.set_fill_style_str(&st.color.css());
+        self.fill_style(st.color);
         r = r.and_then(|_| self.ctx.fill_text(t, x, y));
         if rotated {
-            self.ctx.restore();
+            self.restore();
         }
         self.keep(r);
     }
@@ -243,7 +281,7 @@ impl Surface for CanvasSurface<'_> {
             self.ctx
                 .set_transform(m[0] * d, m[1] * d, m[2] * d, m[3] * d, m[4] * d, m[5] * d);
         r = r.and_then(|_| self.ctx.draw_image_with_html_canvas_element(&off, 0.0, 0.0));
-        self.ctx.restore();
+        self.restore();
         self.keep(r);
     }
 }

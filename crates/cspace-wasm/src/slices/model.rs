@@ -31,6 +31,37 @@ pub enum Grab {
     Turn(f64, f64),
 }
 
+/// The numbers of the θ3-slice the arm's configuration lies on.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ArmSlice {
+    /// Its θ3 index.
+    pub k: usize,
+    pub occupied: usize,
+    pub free_components: usize,
+    /// Occupied cells in each θ1 row.
+    pub row_counts: Vec<usize>,
+}
+
+impl ArmSlice {
+    fn of(k: usize, g: &BitGrid, c: &mut Components) -> ArmSlice {
+        ArmSlice {
+            k,
+            occupied: g.count(),
+            free_components: c.compute(g, false, true, true).count(),
+            row_counts: g.row_counts(),
+        }
+    }
+}
+
+/// While obstacle k is dragged: the union of every other obstacle's raster and the slices of it the widget shows
+/// (made once per drag), so a step cuts its slices from k's raster alone, whose rows are mostly empty.
+#[derive(Debug, Clone)]
+struct Others {
+    k: usize,
+    raster: Raster3,
+    cut: (Vec<usize>, Vec<BitGrid>),
+}
+
 /// The state of `<torus-slices>`.
 #[derive(Debug, Clone)]
 pub struct SlicesModel {
@@ -41,15 +72,18 @@ pub struct SlicesModel {
     /// How many θ3-slices are drawn side by side (K).
     pub slices: usize,
     per_obstacle: Vec<Raster3>,
-    /// While obstacle k is dragged: the union of every other obstacle's raster, so a step unites two, not all.
-    others: Option<(usize, Raster3)>,
+    /// While an obstacle is dragged: the union of the others, so a step unites two, not all.
+    others: Option<Others>,
     raster: Raster3,
     components: Components,
     numbers: Readout3,
     /// While a block is dragged the two T³ component counts wait for the next animation frame (they are the
     /// priciest part of a step on a phone, issue 12); `numbers` holds the last ones counted meanwhile.
     components_pending: bool,
-    slice_grids: Vec<BitGrid>,
+    /// Every slice drawn or counted (the K side by side, the stack's, the arm's) as (θ3 index, slice), sorted.
+    cut: Vec<(usize, BitGrid)>,
+    /// The θ3-slice through the arm's configuration, counted.
+    arm_slice: ArmSlice,
     /// The arm's configuration (radians, on cell centres).
     pub q: [f64; 3],
     /// The configuration under the pointer on a slice chart.
@@ -88,7 +122,8 @@ impl SlicesModel {
             components: Components::new(),
             numbers: Readout3::of(&Raster3::new(1, 1, 1), l3, 0, &mut Components::new()),
             components_pending: false,
-            slice_grids: Vec::new(),
+            cut: Vec::new(),
+            arm_slice: ArmSlice::default(),
             q: [rad(90.0), rad(-60.0), 0.0],
             hover: None,
             hovered_obstacle: None,
@@ -220,7 +255,8 @@ impl SlicesModel {
         }
         if k as usize != self.slices {
             self.slices = k as usize;
-            self.relabel();
+            let counts = (self.numbers.qo_components, self.numbers.free_components);
+            self.cut_slices(counts);
         }
         Ok(())
     }
@@ -255,36 +291,39 @@ impl SlicesModel {
         }
     }
 
-    /// During a drag of obstacle k: the raster is the others' union (made once per drag) with k's, and the T³
-    /// component counts wait for [`SlicesModel::refine_components`].
+    /// During a drag of obstacle k: the raster is the others' union (made once per drag) with k's, so are its
+    /// slices, and the T³ component counts wait for [`SlicesModel::refine_components`].
     fn unite_dragged(&mut self, k: usize) {
-        if self.others.as_ref().map(|o| o.0) != Some(k) {
+        if self.others.as_ref().map(|o| o.k) != Some(k) {
             let n = self.n;
-            let mut others = Raster3::new(n, n, n);
+            let mut raster = Raster3::new(n, n, n);
             for (_, g) in self
                 .per_obstacle
                 .iter()
                 .enumerate()
                 .filter(|&(j, _)| j != k)
             {
-                others.union_with(g);
+                raster.union_with(g);
             }
-            self.others = Some((k, others));
+            let cut = (Vec::new(), Vec::new());
+            self.others = Some(Others { k, raster, cut });
         }
-        let others = &self.others.as_ref().expect("made above").1;
+        let ks = self.shown_ks();
+        let others = self.others.as_mut().expect("made above");
         self.raster
             .bits
-            .set_union(&others.bits, &self.per_obstacle[k].bits);
+            .set_union(&others.raster.bits, &self.per_obstacle[k].bits);
+        if others.cut.0 != ks {
+            others.cut = (ks.clone(), others.raster.slices(&ks));
+        }
+        let mut grids = self.per_obstacle[k].slices(&ks);
+        grids
+            .iter_mut()
+            .zip(&others.cut.1)
+            .for_each(|(g, o)| g.union_with(o));
         let counted = (self.numbers.qo_components, self.numbers.free_components);
-        self.numbers = Readout3::with_components(
-            &self.raster,
-            self.l3,
-            self.slices,
-            &mut self.components,
-            counted,
-        );
+        self.set_cut(ks, grids, counted);
         self.components_pending = true;
-        self.slice_grids_again();
     }
 
     /// Counts the T³ components a drag step left for later; true when there were any to count.
@@ -317,16 +356,54 @@ impl SlicesModel {
     }
 
     fn relabel(&mut self) {
-        self.numbers = Readout3::of(&self.raster, self.l3, self.slices, &mut self.components);
+        let qo = self.raster.components(true, &mut self.components);
+        let free = self.raster.components(false, &mut self.components);
         self.components_pending = false;
-        self.slice_grids_again();
+        self.cut_slices((qo, free));
     }
 
-    fn slice_grids_again(&mut self) {
+    /// The θ3 indices of every slice the widget draws or counts, sorted: the K side by side, the stack's
+    /// [`STACK`], the arm's.
+    fn shown_ks(&self) -> Vec<usize> {
         let n = self.n;
-        self.slice_grids = (0..self.slices)
-            .map(|s| self.raster.slice(slice_index(n, s, self.slices)))
+        let mut ks: Vec<usize> = (0..self.slices).map(|s| self.slice_k(s)).collect();
+        ks.extend((0..STACK).map(|s| s * n / STACK));
+        ks.push(self.cell_of(self.q[2]));
+        ks.sort_unstable();
+        ks.dedup();
+        ks
+    }
+
+    /// Cuts every slice shown in one pass over the raster ([`Raster3::slices`]) and counts them, with the two T³
+    /// component counts given.
+    fn cut_slices(&mut self, counts: (usize, usize)) {
+        let ks = self.shown_ks();
+        let grids = self.raster.slices(&ks);
+        self.set_cut(ks, grids, counts);
+    }
+
+    /// Keeps the slices cut (grids[s] at θ3 index ks[s]) and counts the K side by side and the arm's.
+    fn set_cut(&mut self, ks: Vec<usize>, grids: Vec<BitGrid>, counts: (usize, usize)) {
+        self.cut = ks.into_iter().zip(grids).collect();
+        let kq = self.cell_of(self.q[2]);
+        let side_ks: Vec<usize> = (0..self.slices).map(|s| self.slice_k(s)).collect();
+        let (cut, c) = (&self.cut, &mut self.components);
+        self.arm_slice = ArmSlice::of(kq, find(cut, kq).expect("the arm's slice is cut"), c);
+        let side: Vec<(usize, &BitGrid)> = side_ks
+            .into_iter()
+            .filter_map(|k| find(cut, k).map(|g| (k, g)))
             .collect();
+        self.numbers = Readout3::with_slices(&self.raster, self.l3, &side, c, counts);
+    }
+
+    /// The θ3-slice at index k, if the widget shows it (one of the K, the stack's or the arm's).
+    pub fn slice_at(&self, k: usize) -> Option<&BitGrid> {
+        find(&self.cut, k)
+    }
+
+    /// The θ3-slice the arm is on, counted.
+    pub fn arm_slice(&self) -> &ArmSlice {
+        &self.arm_slice
     }
 
     /// The numbers `cspace raster3` prints for this scene, l3, n and K.
@@ -338,7 +415,7 @@ impl SlicesModel {
     }
     /// Slice s of the K drawn side by side, as a (θ1, θ2) grid.
     pub fn slice_grid(&self, s: usize) -> Option<&BitGrid> {
-        self.slice_grids.get(s)
+        (s < self.slices).then(|| self.slice_at(self.slice_k(s)))?
     }
     /// The θ3 index of slice s of K.
     pub fn slice_k(&self, s: usize) -> usize {
@@ -365,7 +442,12 @@ impl SlicesModel {
     /// Set q, snapped to the nearest cell centre on every axis.
     pub fn set_q(&mut self, q: [f64; 3]) {
         if q.iter().all(|t| t.is_finite()) {
-            self.q = self.cells_of(q).map(|i| cell_angle(self.n, i));
+            let cells = self.cells_of(q);
+            self.q = cells.map(|i| cell_angle(self.n, i));
+            if cells[2] != self.arm_slice.k && self.raster.n3 == self.n {
+                let counts = (self.numbers.qo_components, self.numbers.free_components);
+                self.cut_slices(counts);
+            }
         }
     }
 
@@ -455,6 +537,13 @@ impl SlicesModel {
         self.others = None;
         self.refine_components();
     }
+}
+
+/// The slice at θ3 index k in a sorted list of cut slices.
+fn find(cut: &[(usize, BitGrid)], k: usize) -> Option<&BitGrid> {
+    cut.binary_search_by_key(&k, |c| c.0)
+        .ok()
+        .map(|i| &cut[i].1)
 }
 
 fn check_l3(l3: f64) -> Result<(), String> {

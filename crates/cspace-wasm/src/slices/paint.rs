@@ -170,6 +170,7 @@ pub fn stack(m: &SlicesModel, pen: &mut Pen, cells: &mut Cells) {
     }
     let colours = CellColours::of(pen);
     for &k in &ks {
+        let Some(g) = m.slice_at(k) else { continue };
         let strong = k == kq;
         let c = CellColours {
             occupied: colours.occupied.a(if strong { 0.9 } else { 0.22 }),
@@ -180,8 +181,7 @@ pub fn stack(m: &SlicesModel, pen: &mut Pen, cells: &mut Cells) {
             },
             hot: colours.occupied,
         };
-        let g = m.raster().slice(k);
-        let px = cells.paint(&g, None, c, None);
+        let px = cells.paint(g, None, c, None);
         pen.s
             .image(px, n, n, stack_image_map(&ob, n, cell_angle(n, k)));
         stack_frame(pen, &ob, cell_angle(n, k), strong);

@@ -1,7 +1,6 @@
 //! The T³ widget's readout: the core's numbers ([`cspace::raster3::Readout3`], what `cspace raster3` prints) and
 //! the arm, the pointer and the obstacles around them. camelCase on the JS side.
 use cspace::math::deg_clean;
-use cspace::raster::Components;
 use serde::Serialize;
 
 use super::model::{Grab, SlicesModel};
@@ -92,8 +91,7 @@ impl SlicesModel {
                 obstacle: name(k),
             })
             .collect::<Vec<_>>();
-        let k = self.cell_of(self.q[2]);
-        let arm_slice = self.raster().slice(k);
+        let arm = self.arm_slice();
         SlicesReadout {
             n: r.n,
             resolution_deg: self.resolution_deg(),
@@ -116,14 +114,12 @@ impl SlicesModel {
                 })
                 .collect(),
             arm_slice: SliceReadout {
-                theta3_deg: deg_clean(cspace::raster::cell_angle(r.n, k)),
-                index: k,
-                occupied: arm_slice.count(),
-                free_components: Components::new()
-                    .compute(&arm_slice, false, true, true)
-                    .count(),
+                theta3_deg: deg_clean(cspace::raster::cell_angle(r.n, arm.k)),
+                index: arm.k,
+                occupied: arm.occupied,
+                free_components: arm.free_components,
             },
-            arm_slice_row_counts: arm_slice.row_counts(),
+            arm_slice_row_counts: arm.row_counts.clone(),
             q: self.q.map(deg_clean),
             cell: self.cells_of(self.q),
             on_slice: self.on_slice(),

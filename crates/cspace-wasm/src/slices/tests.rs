@@ -91,6 +91,27 @@ fn a_held_block_defers_only_the_component_counts() {
             .collect();
         let wanted: Vec<(usize, usize)> = want.slices.iter().map(|s| (s.1, s.2)).collect();
         assert_eq!(slices, wanted, "step {step}: every slice's numbers at once");
+        // The slices drawn (cut from the held block's raster and united with the others', cut once per drag) are
+        // the whole raster's: the K side by side, the stack's and the arm's.
+        let n = m.n();
+        let stack = (0..super::model::STACK).map(|s| s * n / super::model::STACK);
+        for k in stack
+            .chain((0..3).map(|s| m.slice_k(s)))
+            .chain([r.arm_slice.index])
+        {
+            assert_eq!(
+                m.slice_at(k),
+                Some(&m.raster().slice(k)),
+                "step {step}: slice {k}"
+            );
+        }
+        if step == 3 {
+            // The keyboard moves the arm to another θ3 mid-drag: its slice is cut and counted at once.
+            assert!(m.step_q([0, 0, 1]));
+            let arm = m.readout().arm_slice;
+            let g = m.raster().slice(arm.index);
+            assert_eq!((arm.occupied, Some(&g)), (g.count(), m.slice_at(arm.index)));
+        }
         if step == 2 {
             assert!(m.refine_components());
             let r = m.readout();
