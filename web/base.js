@@ -35,14 +35,31 @@ export function update(el, changes) {
   }
 }
 
-/** Makes `els` the children of `box`, replacing only those that differ from what is there (compared as nodes). */
+/** Makes `els` the children of `box`, changing only what differs from what is there: where an element has the
+ * same shape as its new version (tags and numbers of children), its words and attributes are written in place; a new
+ * element costs style and layout objects of its own on every drag step, and loses a reader's place. */
 export function syncChildren(box, els) {
   els.forEach((el, i) => {
     const old = box.children[i];
     if (!old) box.append(el);
-    else if (!old.isEqualNode(el)) old.replaceWith(el);
+    else morph(old, el);
   });
   while (box.children.length > els.length) box.lastElementChild.remove();
+}
+
+/** Makes `old` equal to `el` (as `isEqualNode` compares), in place where their shapes agree, else by replacing it. */
+function morph(old, el) {
+  if (old.isEqualNode(el)) return;
+  if (old.nodeType !== el.nodeType || old.nodeName !== el.nodeName || old.childNodes.length !== el.childNodes.length) {
+    old.replaceWith(el);
+  } else if (old.nodeType === Node.TEXT_NODE) {
+    old.data = el.data;
+  } else {
+    for (const at of [...old.attributes]) if (!el.hasAttribute(at.name)) old.removeAttribute(at.name);
+    for (const at of el.attributes) if (old.getAttribute(at.name) !== at.value) old.setAttribute(at.name, at.value);
+    const kids = [...el.childNodes];
+    [...old.childNodes].forEach((c, i) => morph(c, kids[i]));
+  }
 }
 
 /** Properties that read the readout and set the attribute of the same name (strings as they are, anything else as

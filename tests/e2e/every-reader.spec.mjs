@@ -258,3 +258,42 @@ test('dark mode: every canvas, the page and the controls follow the dark palette
   eq(problems, [], 'page errors');
   await page.close();
 });
+
+test('a drag rewrites readouts in place: the same paragraphs and table rows, with the new words and nothing else', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  // syncChildren itself: words, attributes and shapes that change, against a box built afresh.
+  const unit = await page.evaluate(async () => {
+    const { h, syncChildren } = await import('./base.js');
+    const box = h('div');
+    syncChildren(box, [h('p', { text: 'one' }), h('p', { class: 'a', text: 'two' }), h('ul', {}, h('li', { text: 'x' })), h('p', { text: 'gone' })]);
+    const kept = [...box.children];
+    const next = () => [h('p', { text: 'one!' }), h('p', { 'data-quiet': true, text: 'two' }), h('ul', {}, h('li', { text: 'x' }), h('li', { text: 'y' }))];
+    syncChildren(box, next());
+    const fresh = h('div', {}, ...next());
+    return { equal: box.isEqualNode(fresh), html: box.innerHTML, same: [box.children[0] === kept[0], box.children[1] === kept[1], box.children[2] === kept[2]] };
+  });
+  eq(unit.equal, true, `syncChildren leaves what a fresh box holds (${unit.html})`);
+  eq(unit.same, [true, true, false], 'words and attributes change in place; a new shape (a second item) is a new element');
+  // The Studio's robot dragged in GJK mode: its sentences and contact rows stay the same elements.
+  const S = '#studio';
+  await page.$eval(S, (e) => { e.mode = 'gjk'; });
+  await page.$eval(`${S} .cs-studio-plane`, (c) => c.scrollIntoView({ block: 'center' }));
+  const mark = () => page.$eval(S, (e) => ['.cs-readout p', 'tbody tr'].map((sel) => [...e.querySelectorAll(sel)].map((n) => { n.__mark ??= Math.random(); return [n.__mark, n.textContent]; })));
+  const [pBefore, rowsBefore] = await mark();
+  const box = await page.locator(`${S} .cs-studio-plane`).boundingBox();
+  const [x, y] = await page.$eval(S, (e) => e.worldToScreen(...e.readout.pose.slice(0, 2)));
+  await page.mouse.move(box.x + x, box.y + y);
+  await page.mouse.down();
+  for (let k = 1; k <= 6; k++) await page.mouse.move(box.x + x + 3 * k, box.y + y - 2 * k);
+  await page.mouse.up();
+  const [pAfter, rowsAfter] = await mark();
+  eq(pAfter.map((m) => m[0]), pBefore.map((m) => m[0]), 'the same paragraphs');
+  assert(pAfter.filter((m, i) => m[1] !== pBefore[i][1]).length >= 1, `their words changed: ${JSON.stringify(pAfter.map((m) => m[1]))}`);
+  // (The number of applicable contacts may change with the pose: the rows that remain are the ones there were.)
+  const both = Math.min(rowsBefore.length, rowsAfter.length);
+  assert(both >= 3, `rows before and after: ${rowsBefore.length}, ${rowsAfter.length}`);
+  eq(rowsAfter.slice(0, both).map((m) => m[0]), rowsBefore.slice(0, both).map((m) => m[0]), 'the same rows');
+  assert(rowsAfter.slice(0, both).some((m, i) => m[1] !== rowsBefore[i][1]), 'a row\'s numbers changed');
+  eq(problems, [], 'console problems');
+  await page.close();
+});

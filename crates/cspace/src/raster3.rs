@@ -3,6 +3,7 @@
 //! (row i·n2 + j) and whose columns are θ3.
 use alloc::vec::Vec;
 
+use crate::math::{ceil, floor, PI, TAU};
 use crate::polygon::ConvexPolygon;
 use crate::raster::{
     apply_sweep, capsule_hits, cell_angle, cell_hits_q, sweep, BitGrid, Components, Prepared,
@@ -149,6 +150,14 @@ pub fn rasterize3_obstacle(
     rasterize3_polygons(arm, r, core::iter::once(obstacle), n)
 }
 
+/// The cells j of an axis of n whose centres lie within [lo, lo + span] (mod 2π), with a cell to spare at each end.
+fn cells_spanned(n: usize, lo: f64, span: f64) -> impl Iterator<Item = usize> {
+    let step = TAU / n as f64;
+    let first = floor((lo + PI) / step - 0.5) as i64 - 1;
+    let count = (ceil(span / step) as i64 + 3).min(n as i64).max(0);
+    (0..count).map(move |m| (first + m).rem_euclid(n as i64) as usize)
+}
+
 fn rasterize3_polygons<'a>(
     arm: &Arm,
     r: f64,
@@ -212,18 +221,23 @@ fn rasterize3_polygons<'a>(
             }
             full.iter_mut().zip(&mine).for_each(|(f, m)| *f |= *m);
         }
-        for j in 0..n2 {
-            let rw = i * n2 + j;
-            if full[j] {
-                out.bits.fill_row(rw);
+        for j in (0..n2).filter(|&j| full[j]) {
+            out.bits.fill_row(i * n2 + j);
+        }
+        // Link 3: one heading interval per row, walked only where the wrist can reach the obstacle.
+        for p in &preps {
+            let Some((lo, span)) = p.headings_within(e, l2, l3 + r) else {
                 continue;
-            }
-            let t2 = cell_angle(n2, j);
-            // Link 2's heading t1 + t2 by the angle-addition formulas from the two tables (no trig per row): w is off
-            // by a few ulps, far inside the tolerance that sends interval ends to the exact test.
-            let (c1, s1, c2, s2) = (trig.cos[i], trig.sin[i], trig2.cos[j], trig2.sin[j]);
-            let w = e + Vec2::new(c1 * c2 - s1 * s2, s1 * c2 + c1 * s2) * l2;
-            for p in &preps {
+            };
+            for j in cells_spanned(n2, lo - t1, span).filter(|&j| !full[j]) {
+                let rw = i * n2 + j;
+                let t2 = cell_angle(n2, j);
+                // Link 2's heading t1 + t2 by the angle-addition formulas from the two tables (no trig per row): w
+                // is off by a few ulps, far inside the tolerance that sends interval ends to the exact test.
+                let (c1, s1, c2, s2) = (trig.cos[i], trig.sin[i], trig2.cos[j], trig2.sin[j]);
+                let w = e + Vec2::new(c1 * c2 - s1 * s2, s1 * c2 + c1 * s2) * l2;
+                // This obstacle's cells in a row of their own (an exact test may clear an interval's end), then
+                // united with the others'.
                 row.clear();
                 apply_sweep(
                     sweep(w, l3, r, p),
@@ -233,11 +247,8 @@ fn rasterize3_polygons<'a>(
                     |k| exact.push(k),
                 );
                 for k in exact.drain(..) {
-                    row.set(
-                        0,
-                        k,
-                        cell_hits_q(arm, r, p.poly, &[t1, t2, cell_angle(n3, k)]),
-                    );
+                    let hit = cell_hits_q(arm, r, p.poly, &[t1, t2, cell_angle(n3, k)]);
+                    row.set(0, k, hit);
                 }
                 out.bits.or_row_from(rw, &row, 0);
             }

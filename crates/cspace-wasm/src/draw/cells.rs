@@ -48,6 +48,7 @@ pub struct Tints<'a> {
 pub struct Cells {
     pixels: Vec<u32>,
     rows: [Vec<u32>; 6],
+    tiles: Vec<u32>,
 }
 
 impl Cells {
@@ -61,6 +62,21 @@ impl Cells {
             }
         }
         &self.pixels
+    }
+
+    /// Several grids of one size painted one after another into one buffer, each in its colours, for
+    /// [`super::Surface::load_tiles`].
+    pub fn paint_tiles<'g>(
+        &mut self,
+        grids: impl IntoIterator<Item = (&'g BitGrid, CellColours)>,
+    ) -> &[u32] {
+        let mut tiles = core::mem::take(&mut self.tiles);
+        tiles.clear();
+        for (g, c) in grids {
+            tiles.extend_from_slice(self.paint(g, None, c, None));
+        }
+        self.tiles = tiles;
+        &self.tiles
     }
 
     /// The pixels last painted (empty before the first paint).

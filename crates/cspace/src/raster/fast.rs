@@ -67,6 +67,30 @@ impl<'a> Prepared<'a> {
             scale,
         }
     }
+
+    /// The headings φ at which the far end of a segment from e of length l comes within `reach` (and a margin
+    /// a thousand times [`sweep`]'s tolerance) of the polygon's bounding circle, as (first, span) with span ≤ 2π;
+    /// `None` when none does. Outside them a capsule of length + radius ≤ reach hung from that end is out of
+    /// [`sweep`]'s reach (T³'s link 3 on its wrist, found before the rows are walked).
+    /// |e − c + l·u(φ)|² ≤ R² ⇔ cos(φ − ψ) ≤ (R² − |e − c|² − l²) / (2 l |e − c|), ψ the heading of e − c.
+    pub(crate) fn headings_within(&self, e: Vec2, l: f64, reach: f64) -> Option<(f64, f64)> {
+        let d = e - self.centre;
+        let margin = 1e-6 * (self.scale + sqrt(e.dot(&e)) + l + reach);
+        let big = reach + self.bound + margin;
+        let dn = sqrt(d.dot(&d));
+        if l == 0.0 || dn == 0.0 {
+            return (dn + l <= big).then_some((0.0, TAU));
+        }
+        let k = (big * big - dn * dn - l * l) / (2.0 * l * dn);
+        if k >= 1.0 {
+            return Some((0.0, TAU));
+        }
+        if k < -1.0 {
+            return None;
+        }
+        let a = crate::math::acos_clamped(k);
+        Some((crate::math::atan2(d.y, d.x) + a, TAU - 2.0 * a))
+    }
 }
 
 /// Angular tolerance: cells whose centre lies this close to an interval end are decided by the exact test.

@@ -75,7 +75,9 @@ impl BitGrid {
     }
     /// Sets word w of row i (cells 64·w…64·w + 63); bits past the row's end must be 0.
     pub fn set_word(&mut self, i: usize, w: usize, word: u64) {
-        debug_assert!(w + 1 < self.wpr || self.n2.is_multiple_of(64) || word >> (self.n2 % 64) == 0);
+        debug_assert!(
+            w + 1 < self.wpr || self.n2.is_multiple_of(64) || word >> (self.n2 % 64) == 0
+        );
         self.bits[i * self.wpr + w] = word;
     }
     #[inline]
