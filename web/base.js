@@ -757,10 +757,12 @@ export class CspaceElement extends HTMLElement {
 
   /** Fills a picker `<select>` with names (only when they changed) and selects entry k. */
   static syncPicker(select, names, k) {
-    if (select.options.length !== names.length || [...select.options].some((o, i) => o.text !== names[i])) {
+    const key = JSON.stringify(names);
+    if (select._names !== key) {
       select.replaceChildren(...names.map((t, i) => h('option', { value: i, text: t })));
+      select._names = key;
     }
-    if (!select.matches(':focus')) select.value = String(k);
+    if (select.value !== String(k) && !select.matches(':focus')) select.value = String(k);
   }
 
   /** A pointer event's position in CSS pixels relative to an element. */

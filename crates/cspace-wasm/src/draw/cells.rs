@@ -73,7 +73,9 @@ impl Cells {
         let mut tiles = core::mem::take(&mut self.tiles);
         tiles.clear();
         for (g, c) in grids {
-            tiles.extend_from_slice(self.paint(g, None, c, None));
+            let at = tiles.len();
+            tiles.resize(at + g.n1() * g.n2(), 0);
+            paint_into(&mut tiles[at..], &mut self.rows, g, None, c, None);
         }
         self.tiles = tiles;
         &self.tiles
@@ -92,39 +94,50 @@ impl Cells {
         c: CellColours,
         tints: Option<Tints>,
     ) -> &[u32] {
-        let (n1, n2) = (grid.n1(), grid.n2());
-        self.pixels.resize(n1 * n2, 0);
-        let t = tints.map(|t| t.colours).unwrap_or([c.free; 3]);
-        for (row, colour) in self
-            .rows
-            .iter_mut()
-            .zip([c.free, c.occupied, c.hot, t[0], t[1], t[2]])
-        {
-            row.clear();
-            row.resize(n2, colour.packed());
-        }
-        let [free, occ, hot, ts, tg, to] = &self.rows;
-        for (i, row) in self.pixels.chunks_exact_mut(n2.max(1)).enumerate().take(n1) {
-            row.copy_from_slice(free);
-            if let Some(t) = tints {
-                for run in t.components.row_runs(i) {
-                    let tint = if Some(run.label) == t.start {
-                        ts
-                    } else if Some(run.label) == t.goal {
-                        tg
-                    } else {
-                        to
-                    };
-                    let (a, b) = (run.j0 as usize, run.j1 as usize);
-                    row[a..=b].copy_from_slice(&tint[a..=b]);
-                }
-            }
-            grid.for_each_run(i, true, |a, b| row[a..=b].copy_from_slice(&occ[a..=b]));
-            if let Some(h) = highlight {
-                h.for_each_run(i, true, |a, b| row[a..=b].copy_from_slice(&hot[a..=b]));
-            }
-        }
+        self.pixels.resize(grid.n1() * grid.n2(), 0);
+        paint_into(&mut self.pixels, &mut self.rows, grid, highlight, c, tints);
         &self.pixels
+    }
+}
+
+/// [`Cells::paint`] into `out` (n1 × n2 pixels), copying runs from the template `rows`.
+fn paint_into(
+    out: &mut [u32],
+    rows: &mut [Vec<u32>; 6],
+    grid: &BitGrid,
+    highlight: Option<&BitGrid>,
+    c: CellColours,
+    tints: Option<Tints>,
+) {
+    let (n1, n2) = (grid.n1(), grid.n2());
+    let t = tints.map(|t| t.colours).unwrap_or([c.free; 3]);
+    for (row, colour) in rows
+        .iter_mut()
+        .zip([c.free, c.occupied, c.hot, t[0], t[1], t[2]])
+    {
+        row.clear();
+        row.resize(n2, colour.packed());
+    }
+    let [free, occ, hot, ts, tg, to] = &*rows;
+    for (i, row) in out.chunks_exact_mut(n2.max(1)).enumerate().take(n1) {
+        row.copy_from_slice(free);
+        if let Some(t) = tints {
+            for run in t.components.row_runs(i) {
+                let tint = if Some(run.label) == t.start {
+                    ts
+                } else if Some(run.label) == t.goal {
+                    tg
+                } else {
+                    to
+                };
+                let (a, b) = (run.j0 as usize, run.j1 as usize);
+                row[a..=b].copy_from_slice(&tint[a..=b]);
+            }
+        }
+        grid.for_each_run(i, true, |a, b| row[a..=b].copy_from_slice(&occ[a..=b]));
+        if let Some(h) = highlight {
+            h.for_each_run(i, true, |a, b| row[a..=b].copy_from_slice(&hot[a..=b]));
+        }
     }
 }
 

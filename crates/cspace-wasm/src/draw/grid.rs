@@ -46,10 +46,19 @@ pub fn chart_frame(pen: &mut Pen, ch: &Chart) {
     pen.s.stroke(&Stroke::new(ink, 1.0).butt());
     let font = Font::new(11.0);
     let bottom = ch.top + ch.size;
-    let tick = Stroke::new(ink, 1.0).butt();
+    // The ten ticks in one path, one stroke.
+    pen.s.begin_path();
     for d in [-180.0, -90.0, 0.0, 90.0, 180.0] {
         let (x, _) = ch.to_screen(d, 0.0);
-        pen.seg_px((x, bottom), (x, bottom + 4.0), tick);
+        let (_, y) = ch.to_screen(0.0, d);
+        pen.s.move_to(x, bottom);
+        pen.s.line_to(x, bottom + 4.0);
+        pen.s.move_to(ch.left - 4.0, y);
+        pen.s.line_to(ch.left, y);
+    }
+    pen.s.stroke(&Stroke::new(ink, 1.0).butt());
+    for d in [-180.0, -90.0, 0.0, 90.0, 180.0] {
+        let (x, _) = ch.to_screen(d, 0.0);
         pen.label(
             &format!("{}°", fmt_num(d, 0)),
             font,
@@ -57,7 +66,6 @@ pub fn chart_frame(pen: &mut Pen, ch: &Chart) {
             &[(x, bottom + 16.0, Align::Center)],
         );
         let (_, y) = ch.to_screen(0.0, d);
-        pen.seg_px((ch.left - 4.0, y), (ch.left, y), tick);
         pen.label(
             &fmt_num(d, 0),
             font,
