@@ -110,3 +110,24 @@ test('phone: a swipe on empty plane scrolls; a finger on the start drags it', as
   await page.locator('#planner').screenshot({ path: `${shots}/planner-phone.png` });
   await page.close();
 });
+
+test('the caption sits on a plate of the background, not on the wall it overlaps, in light and dark', async ({ browser, url }) => {
+  for (const scheme of ['light', 'dark']) {
+    const page = await browser.newPage({ viewport: { width: 1100, height: 900 }, colorScheme: scheme });
+    await page.goto(url + 'index.html');
+    await page.waitForFunction(() => document.getElementById('planner')?.readout);
+    // In the plate just above the caption's letters (its baseline is 8 px from the bottom, the plate reaches 3 px
+    // past its 12 px type), over the bottom wall; for contrast the same wall past the caption's end, and the room.
+    const [plate, wall, bg] = await page.$eval('#planner .cs-plane', (c) => {
+      const ctx = c.getContext('2d');
+      const k = c.width / c.clientWidth;
+      const lum = (x, y) => { const d = ctx.getImageData(Math.round(x * k), Math.round(y * k), 1, 1).data; return (0.2126 * d[0] + 0.7152 * d[1] + 0.0722 * d[2]) / 255; };
+      const y = c.clientHeight - 19;
+      return [lum(40, y), lum(c.clientWidth - 60, y), lum(c.clientWidth / 2, c.clientHeight / 4)];
+    });
+    const dark = scheme === 'dark';
+    assert(Math.abs(plate - bg) < 0.12 && Math.abs(wall - bg) > 0.3, `${scheme}: plate ${plate.toFixed(2)} like the background ${bg.toFixed(2)}, unlike the wall ${wall.toFixed(2)}`);
+    assert(dark ? plate < 0.3 : plate > 0.7, `${scheme}: the plate is the ${scheme} background (${plate.toFixed(2)})`);
+    await page.close();
+  }
+});

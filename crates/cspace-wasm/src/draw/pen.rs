@@ -248,6 +248,18 @@ impl<'a> Pen<'a> {
         self.pinned.push((t.to_string(), x + dx, y, st));
         [b[0] + dx, b[1], b[2], b[3]]
     }
+    /// A plate of the background behind every text pinned so far, for a picture drawn to the canvas's edges (the
+    /// planner's walls): its caption then reads as a label on the figure, not as ink on a wall.
+    pub fn plate_pinned(&mut self) {
+        let plate = self.pal.bg.a(0.9);
+        for (t, x, y, st) in self.pinned.clone() {
+            let w = self.s.measure(&t, st.font);
+            let b = super::surface::text_box(x, y, w, st.font, st.align);
+            let (x0, y0, x1, y1) = (b[0] - 4.0, b[1] - 3.0, b[0] + b[2] + 4.0, b[1] + b[3] + 3.0);
+            self.trace_px(&[(x0, y0), (x1, y0), (x1, y1), (x0, y1)], true);
+            self.s.fill(plate, false);
+        }
+    }
     /// A caption along the bottom left in the muted ink (the scale, or what the picture shows), pinned. A caption
     /// wider than the canvas breaks at its " · " separators into lines stacked upward.
     pub fn caption(&mut self, t: &str) {

@@ -79,6 +79,7 @@ pub fn plane(m: &PlannerModel, pen: &mut Pen) {
     }
     path(m, pen);
     robots(m, pen);
+    pen.plate_pinned();
     pen.role(Focus::All);
 }
 
