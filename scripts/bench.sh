@@ -7,4 +7,4 @@ cd "$(dirname "$0")/.."
 cargo bench -q -p cspace-wasm --bench raster 2>/dev/null | tee target/bench-native.jsonl
 node scripts/bench.mjs target/bench-native.jsonl
 # Every widget's main drag at 360 px, CPU ×1 and ×4 in Chromium (issue 12): one JSON line per handle and a summary.
-node scripts/bench-drag.mjs dist 60
+node scripts/bench-drag.mjs dist 120

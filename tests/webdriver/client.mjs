@@ -15,10 +15,11 @@ export function freePort() {
   });
 }
 
-/** Starts a driver process and waits until its /status says ready; resolves to { url, stop }. */
-export async function startDriver(cmd, args) {
+/** Starts a driver process (with `env` added to ours) and waits until its /status says ready; resolves to
+ * { url, stop }. */
+export async function startDriver(cmd, args, env = {}) {
   const port = await freePort();
-  const p = spawn(cmd, args(port), { stdio: ['ignore', 'ignore', 'pipe'], detached: true });
+  const p = spawn(cmd, args(port), { stdio: ['ignore', 'ignore', 'pipe'], detached: true, env: { ...process.env, ...env } });
   let stderr = '';
   p.stderr.on('data', (d) => (stderr += d));
   const url = `http://127.0.0.1:${port}`;

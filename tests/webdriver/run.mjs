@@ -39,6 +39,12 @@ const ENGINES = {
   },
   webkit: {
     driver: ['xvfb-run', (port) => ['-a', '-s', '-screen 0 1280x1024x24', 'WebKitWebDriver', `--port=${port}`]],
+    // Under Xvfb, WebKit's GPU painting and compositing run on Mesa's software GL, and about one run in ten its web
+    // process died mid-test (dmesg: segfaults in swrast_dri.so from SkiaGPUWorker and the compositor thread, and a
+    // trap in libwebkit2gtk's compositor, the same instruction each time). Skia's CPU painting without compositing
+    // draws the same page: 14 runs in a row without a crash. (WebKit here had no WebGL2 either way: the glued torus
+    // is its canvas-2D fallback.) A reader's WebKit paints on a real GPU.
+    env: { WEBKIT_SKIA_ENABLE_CPU_RENDERING: '1', WEBKIT_DISABLE_COMPOSITING_MODE: '1' },
     capabilities: { browserName: 'MiniBrowser', 'webkitgtk:browserOptions': { binary: '/usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser', args: ['--automation'] } },
   },
 };
@@ -215,7 +221,7 @@ for (const [engine, spec] of Object.entries(ENGINES).filter(([e]) => !only.lengt
   let driver;
   let s;
   try {
-    driver = await startDriver(spec.driver[0], spec.driver[1]);
+    driver = await startDriver(spec.driver[0], spec.driver[1], spec.env);
     s = await Session.create(driver, spec.capabilities);
     await s.cmd('POST', '/timeouts', { script: 60000, pageLoad: 60000 });
   } catch (e) {

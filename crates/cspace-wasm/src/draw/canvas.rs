@@ -15,12 +15,10 @@ pub fn sane_dpr(dpr: f64) -> f64 {
     }
 }
 
-/// Offscreen canvases holding the last uploaded RGBA image and the last tiles, created on first use and resized
-/// as needed.
+/// An offscreen canvas holding the last uploaded RGBA image, created on first use and resized as needed.
 #[derive(Debug, Default)]
 pub struct Offscreen {
     canvas: Option<HtmlCanvasElement>,
-    tiles: Option<(HtmlCanvasElement, usize, usize)>,
 }
 
 impl Offscreen {
@@ -34,64 +32,35 @@ impl Offscreen {
         w: usize,
         h: usize,
     ) -> Result<HtmlCanvasElement, JsValue> {
-        upload_into(&mut self.canvas, pixels, w, h)
-    }
-
-    /// Uploads images of `w × h` pixels stacked in one buffer, for [`Offscreen::tile`].
-    ///
-    /// # Errors
-    /// As [`Offscreen::upload`].
-    pub fn upload_tiles(&mut self, pixels: &[u32], w: usize, h: usize) -> Result<(), JsValue> {
-        let count = pixels.len().checked_div(w * h).unwrap_or(0);
-        let mut slot = self.tiles.take().map(|t| t.0);
-        let c = upload_into(&mut slot, pixels, w, h * count)?;
-        self.tiles = Some((c, w, h));
-        Ok(())
-    }
-
-    /// The canvas of the last tiles and the source rectangle (x, y, w, h) of tile t in it.
-    pub fn tile(&self, t: usize) -> Option<(&HtmlCanvasElement, [f64; 4])> {
-        let (c, w, h) = self.tiles.as_ref()?;
-        let y = t * h;
-        (y + h <= c.height() as usize).then_some((c, [0.0, y as f64, *w as f64, *h as f64]))
-    }
-}
-
-/// `w × h` pixels into the canvas in `slot` (made or resized as needed).
-fn upload_into(
-    slot: &mut Option<HtmlCanvasElement>,
-    pixels: &[u32],
-    w: usize,
-    h: usize,
-) -> Result<HtmlCanvasElement, JsValue> {
-    if pixels.len() < w * h || w == 0 || h == 0 {
-        return Err("image buffer smaller than its size".into());
-    }
-    let canvas = match slot {
-        Some(c) if c.width() as usize == w && c.height() as usize == h => c.clone(),
-        _ => {
-            let doc = web_sys::window()
-                .and_then(|win| win.document())
-                .ok_or("no document")?;
-            let c: HtmlCanvasElement = doc.create_element("canvas")?.dyn_into()?;
-            c.set_width(w as u32);
-            c.set_height(h as u32);
-            *slot = Some(c.clone());
-            c
+        if pixels.len() < w * h || w == 0 || h == 0 {
+            return Err("image buffer smaller than its size".into());
         }
-    };
-    let ctx: Ctx = canvas
-        .get_context("2d")?
-        .ok_or("no 2d context")?
-        .dyn_into()?;
-    let bytes: &[u8] = bytemuck::cast_slice(&pixels[..w * h]);
-    let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
-        wasm_bindgen::Clamped(bytes),
-        w as u32,
-        h as u32,
-    )?;
-    ctx.put_image_data(&img, 0.0, 0.0)?;
-    Ok(canvas)
+        let canvas = match &self.canvas {
+            Some(c) if c.width() as usize == w && c.height() as usize == h => c.clone(),
+            _ => {
+                let doc = web_sys::window()
+                    .and_then(|win| win.document())
+                    .ok_or("no document")?;
+                let c: HtmlCanvasElement = doc.create_element("canvas")?.dyn_into()?;
+                c.set_width(w as u32);
+                c.set_height(h as u32);
+                self.canvas = Some(c.clone());
+                c
+            }
+        };
+        let ctx: Ctx = canvas
+            .get_context("2d")?
+            .ok_or("no 2d context")?
+            .dyn_into()?;
+        let bytes: &[u8] = bytemuck::cast_slice(&pixels[..w * h]);
+        let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+            wasm_bindgen::Clamped(bytes),
+            w as u32,
+            h as u32,
+        )?;
+        ctx.put_image_data(&img, 0.0, 0.0)?;
+        Ok(canvas)
+    }
 }
 
 /// Text measured by a canvas context (its `measureText`, in the surface's fonts): an SVG written in the page places
@@ -176,24 +145,6 @@ impl<'a> CanvasSurface<'a> {
             self.ctx.set_line_width(width);
             self.set.width = Some(width);
         }
-    }
-    /// Draws the source rectangle [x, y, w, h] of a canvas by the affine map m (its top left at the map's origin),
-    /// without smoothing.
-    fn draw_mapped(&mut self, from: &HtmlCanvasElement, src: [f64; 4], m: [f64; 6]) {
-        let d = self.dpr;
-        self.ctx.save();
-        self.ctx.set_image_smoothing_enabled(false);
-        let mut r =
-            self.ctx
-                .set_transform(m[0] * d, m[1] * d, m[2] * d, m[3] * d, m[4] * d, m[5] * d);
-        r = r.and_then(|_| {
-            self.ctx
-                .draw_image_with_html_canvas_element_and_sw_and_sh_and_dx_and_dy_and_dw_and_dh(
-                    from, src[0], src[1], src[2], src[3], 0.0, 0.0, src[2], src[3],
-                )
-        });
-        self.restore();
-        self.keep(r);
     }
     fn dash(&mut self, d: Option<(f64, f64)>) {
         if self.set.dash == Some(d) {
@@ -327,19 +278,18 @@ impl Surface for CanvasSurface<'_> {
         }
     }
     fn image(&mut self, pixels: &[u32], w: usize, h: usize, m: [f64; 6]) {
-        match self.offscreen.upload(pixels, w, h) {
-            Ok(off) => self.draw_mapped(&off, [0.0, 0.0, w as f64, h as f64], m),
-            Err(e) => self.keep(Err(e)),
-        }
-    }
-    fn load_tiles(&mut self, pixels: &[u32], w: usize, h: usize) {
-        let r = self.offscreen.upload_tiles(pixels, w, h);
+        let off = match self.offscreen.upload(pixels, w, h) {
+            Ok(c) => c,
+            Err(e) => return self.keep(Err(e)),
+        };
+        let d = self.dpr;
+        self.ctx.save();
+        self.ctx.set_image_smoothing_enabled(false);
+        let mut r =
+            self.ctx
+                .set_transform(m[0] * d, m[1] * d, m[2] * d, m[3] * d, m[4] * d, m[5] * d);
+        r = r.and_then(|_| self.ctx.draw_image_with_html_canvas_element(&off, 0.0, 0.0));
+        self.restore();
         self.keep(r);
-    }
-    fn tile(&mut self, t: usize, m: [f64; 6]) {
-        if let Some((c, src)) = self.offscreen.tile(t) {
-            let c = c.clone();
-            self.draw_mapped(&c, src, m);
-        }
     }
 }

@@ -48,7 +48,6 @@ pub struct Tints<'a> {
 pub struct Cells {
     pixels: Vec<u32>,
     rows: [Vec<u32>; 6],
-    tiles: Vec<u32>,
 }
 
 impl Cells {
@@ -62,23 +61,6 @@ impl Cells {
             }
         }
         &self.pixels
-    }
-
-    /// Several grids of one size painted one after another into one buffer, each in its colours, for
-    /// [`super::Surface::load_tiles`].
-    pub fn paint_tiles<'g>(
-        &mut self,
-        grids: impl IntoIterator<Item = (&'g BitGrid, CellColours)>,
-    ) -> &[u32] {
-        let mut tiles = core::mem::take(&mut self.tiles);
-        tiles.clear();
-        for (g, c) in grids {
-            let at = tiles.len();
-            tiles.resize(at + g.n1() * g.n2(), 0);
-            paint_into(&mut tiles[at..], &mut self.rows, g, None, c, None);
-        }
-        self.tiles = tiles;
-        &self.tiles
     }
 
     /// The pixels last painted (empty before the first paint).

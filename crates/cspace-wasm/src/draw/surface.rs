@@ -140,34 +140,6 @@ pub trait Surface {
     /// An RGBA image of `w × h` pixels (row-major, [`Rgba::packed`]) mapped onto the surface by the affine map
     /// m = [a, b, c, d, e, f] (x' = a x + c y + e, y' = b x + d y + f) without smoothing.
     fn image(&mut self, pixels: &[u32], w: usize, h: usize, m: [f64; 6]);
-    /// Takes images of `w × h` pixels stacked in one buffer (image t in rows t·h…) for [`Surface::tile`]: one
-    /// upload for many pictures (the T³ stack's slices).
-    fn load_tiles(&mut self, pixels: &[u32], w: usize, h: usize);
-    /// Draws image t of the last [`Surface::load_tiles`] as [`Surface::image`] would; nothing if there is none.
-    fn tile(&mut self, t: usize, m: [f64; 6]);
-}
-
-/// The images of the last [`Surface::load_tiles`], kept by surfaces that draw each as an image of its own.
-#[derive(Debug, Clone, Default)]
-pub struct Tiles {
-    pixels: Vec<u32>,
-    w: usize,
-    h: usize,
-}
-
-impl Tiles {
-    pub fn load(&mut self, pixels: &[u32], w: usize, h: usize) {
-        self.pixels.clear();
-        self.pixels.extend_from_slice(pixels);
-        (self.w, self.h) = (w, h);
-    }
-    /// Draws image t on `s` by [`Surface::image`] (nothing if there is no such image).
-    pub fn draw(&self, s: &mut dyn Surface, t: usize, m: [f64; 6]) {
-        let n = self.w * self.h;
-        if let Some(px) = self.pixels.get(t * n..(t + 1) * n).filter(|_| n > 0) {
-            s.image(px, self.w, self.h, m);
-        }
-    }
 }
 
 /// A text as it was set on a surface, with its box in CSS pixels (x, y of the top left, width, height).
@@ -203,7 +175,6 @@ pub struct Recorder {
     /// Every stroked polyline (arcs left out) in CSS pixels, with its stroke.
     pub lines: Vec<(Vec<(f64, f64)>, Stroke)>,
     current: Vec<Vec<(f64, f64)>>,
-    tiles: Tiles,
 }
 
 impl Surface for Recorder {
@@ -251,14 +222,6 @@ impl Surface for Recorder {
     }
     fn measure(&mut self, t: &str, font: Font) -> f64 {
         0.56 * font.size * t.chars().count() as f64
-    }
-    fn load_tiles(&mut self, pixels: &[u32], w: usize, h: usize) {
-        self.tiles.load(pixels, w, h);
-    }
-    fn tile(&mut self, t: usize, m: [f64; 6]) {
-        let tiles = core::mem::take(&mut self.tiles);
-        tiles.draw(self, t, m);
-        self.tiles = tiles;
     }
     fn image(&mut self, pixels: &[u32], _w: usize, _h: usize, _m: [f64; 6]) {
         self.images += 1;

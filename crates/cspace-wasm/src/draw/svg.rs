@@ -36,7 +36,6 @@ pub struct SvgSurface {
     open: Vec<usize>,
     base: usize,
     measure: MeasureBy,
-    tiles: super::surface::Tiles,
 }
 
 fn colour(c: Rgba, alpha: f64) -> String {
@@ -246,14 +245,6 @@ impl Surface for SvgSurface {
             Some(m) => m(t, font),
             None => 0.56 * font.size * t.chars().count() as f64,
         }
-    }
-    fn load_tiles(&mut self, pixels: &[u32], w: usize, h: usize) {
-        self.tiles.load(pixels, w, h);
-    }
-    fn tile(&mut self, t: usize, m: [f64; 6]) {
-        let tiles = core::mem::take(&mut self.tiles);
-        tiles.draw(self, t, m);
-        self.tiles = tiles;
     }
     fn image(&mut self, pixels: &[u32], w: usize, h: usize, m: [f64; 6]) {
         if pixels.len() < w * h || w == 0 || h == 0 {

@@ -84,11 +84,10 @@ fn obstacles_and_arm(m: &SlicesModel, pen: &mut Pen) {
 pub fn slices(m: &SlicesModel, layout: &SliceLayout, pen: &mut Pen, cells: &mut Cells) {
     let n = m.n();
     let colours = CellColours::of(pen);
-    let grids = (0..layout.charts.len()).map_while(|s| m.slice_grid(s));
-    pen.s
-        .load_tiles(cells.paint_tiles(grids.map(|g| (g, colours))), n, n);
     for (s, ch) in layout.charts.iter().enumerate() {
-        pen.s.tile(s, chart_image_map(ch, n, n));
+        let Some(g) = m.slice_grid(s) else { continue };
+        let px = cells.paint(g, None, colours, None);
+        pen.s.image(px, n, n, chart_image_map(ch, n, n));
         chart_frame(pen, ch);
         let t3 = deg_clean(m.slice_theta3(s));
         let here = m.on_slice() == Some(s);
@@ -170,11 +169,8 @@ pub fn stack(m: &SlicesModel, pen: &mut Pen, cells: &mut Cells) {
         ks.sort_unstable();
     }
     let colours = CellColours::of(pen);
-    let ks: Vec<usize> = ks
-        .into_iter()
-        .filter(|&k| m.slice_at(k).is_some())
-        .collect();
-    let tiles = ks.iter().filter_map(|&k| {
+    for &k in &ks {
+        let Some(g) = m.slice_at(k) else { continue };
         let strong = k == kq;
         let c = CellColours {
             occupied: colours.occupied.a(if strong { 0.9 } else { 0.22 }),
@@ -185,13 +181,10 @@ pub fn stack(m: &SlicesModel, pen: &mut Pen, cells: &mut Cells) {
             },
             hot: colours.occupied,
         };
-        m.slice_at(k).map(|g| (g, c))
-    });
-    // One upload for every slice; each then drawn in turn under its own frame, bottom up.
-    pen.s.load_tiles(cells.paint_tiles(tiles), n, n);
-    for (t, &k) in ks.iter().enumerate() {
-        pen.s.tile(t, stack_image_map(&ob, n, cell_angle(n, k)));
-        stack_frame(pen, &ob, cell_angle(n, k), k == kq);
+        let px = cells.paint(g, None, c, None);
+        pen.s
+            .image(px, n, n, stack_image_map(&ob, n, cell_angle(n, k)));
+        stack_frame(pen, &ob, cell_angle(n, k), strong);
     }
     stack_axis(pen, &ob);
     pen.role(Focus::Robot);
