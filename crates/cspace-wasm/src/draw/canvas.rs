@@ -171,7 +171,7 @@ impl Surface for CanvasSurface<'_> {
         self.dash(None);
         self.ctx.set_line_join("round");
         // Always cleared, opaque background or not: a full clear lets the browser drop the last frame's recorded
-        // drawing (without it every frame piles onto the last: five times slower, measured).
+        // drawing (without it the T³ stack's paint went from 1.4 to 5.2 ms a drag step, measured).
         self.ctx.clear_rect(0.0, 0.0, w, h);
         self.fill_style(bg);
         self.ctx.fill_rect(0.0, 0.0, w, h);
