@@ -60,7 +60,8 @@ console.log(JSON.stringify({ summary }));
 // the 1° recompute, with the wasm memory it needs.
 {
   const two = new SlicesKernel(2);
-  const drag = median(15, () => two.drag_step());
+  const drag = median(40, () => two.drag_step());
+  const key = median(15, () => two.key_step());
   const whole2 = median(9, () => two.recompute());
   const pixels = median(15, () => two.pixels());
   two.free();
@@ -68,12 +69,12 @@ console.log(JSON.stringify({ summary }));
   const whole1 = median(3, () => one.recompute());
   const memory = wasmMemoryBytes();
   one.free();
-  for (const [what, n, ms, runs] of [['t3-drag-step', 180, drag, 15], ['t3-recompute', 180, whole2, 9], ['t3-pixels', 180, pixels, 15], ['t3-recompute', 360, whole1, 3]]) {
+  for (const [what, n, ms, runs] of [['t3-drag-step', 180, drag, 40], ['t3-key-step', 180, key, 15], ['t3-recompute', 180, whole2, 9], ['t3-pixels', 180, pixels, 15], ['t3-recompute', 360, whole1, 3]]) {
     console.log(JSON.stringify({ target: 'wasm', scene: 'workbench3', n, engine: 'fast', what, median_ms: Number(ms.toFixed(3)), runs }));
   }
   console.log(JSON.stringify({ summary_t3: {
     drag_step_2deg_ms: Number(drag.toFixed(2)), max_ms: 16, met: drag <= 16,
-    drag_vs_recompute: Number((whole2 / drag).toFixed(2)),
+    drag_vs_recompute: Number((whole2 / drag).toFixed(2)), key_vs_drag: Number((key / drag).toFixed(2)),
     recompute_1deg_ms: Number(whole1.toFixed(1)), recompute_1deg_max_ms: 250, recompute_met: whole1 <= 250,
     wasm_memory_mb_at_1deg: Number((memory / 1048576).toFixed(1)),
   } }));

@@ -345,6 +345,7 @@ export class CspaceElement extends HTMLElement {
 
   /** The readout's sentences a screen reader may hear (not the hover's). */
   spokenSentences() {
+    this.flushSentences();
     return [...(this.readoutBox?.querySelectorAll('p:not([data-quiet])') ?? [])].map((p) => p.textContent);
   }
 
@@ -537,6 +538,8 @@ export class CspaceElement extends HTMLElement {
     if (this.refinePending?.(readout)) this.refineLater();
     this.updateLegend();
     this.renderReadout(readout);
+    if (this._drag?.away.has('readout')) this._drag.stale.add('readout');
+    else this.flushSentences();
     this.updateCanvasTexts(readout);
     this.scheduleAnnouncement();
     this.dispatchEvent(new CustomEvent('readout', { detail: readout }));
@@ -600,13 +603,54 @@ export class CspaceElement extends HTMLElement {
     this._handle.resize(new Float64Array(fits.flatMap(([w, hgt]) => [w, hgt])), fits[0]?.[2] ?? 1);
   }
 
-  /** Paints every canvas through the handle and publishes its readout. */
+  /** Paints every canvas through the handle and publishes its readout. While a drag is in progress a canvas
+   * wholly outside the viewport waits (on a phone most of a tall widget is off screen while a finger holds a
+   * handle): a scroll that brings it in paints it, and the drag's end paints every canvas. */
   repaint() {
     if (!this._handle) return;
     this.guard(() => {
-      this.canvases.forEach((c, k) => this._handle.paintCanvas(k, c.getContext('2d')));
+      this.canvases.forEach((c, k) => {
+        if (this._drag?.away.has(k)) this._drag.stale.add(k);
+        else this._handle.paintCanvas(k, c.getContext('2d'));
+      });
       this.publish(this._handle.readout());
     });
+  }
+
+  /** What lies wholly outside the viewport: the indices of such canvases, and 'readout' for the readout box. */
+  partsAway() {
+    const [w, hgt] = [window.innerWidth, window.innerHeight];
+    const outside = (el) => {
+      const b = el.getBoundingClientRect();
+      return b.bottom <= 0 || b.top >= hgt || b.right <= 0 || b.left >= w;
+    };
+    const away = new Set();
+    this.canvases.forEach((c, k) => outside(c) && away.add(k));
+    if (this.readoutBox && outside(this.readoutBox)) away.add('readout');
+    return away;
+  }
+
+  /** A scroll during a drag: the waiting canvases and sentences that came into view are brought up to date. */
+  paintArrived() {
+    const d = this._drag;
+    if (!d?.stale.size) return;
+    d.away = this.partsAway();
+    const arrived = [...d.stale].filter((k) => !d.away.has(k));
+    arrived.forEach((k) => d.stale.delete(k));
+    this.guard(() => arrived.forEach((k) => (k === 'readout' ? this.flushSentences() : this._handle.paintCanvas(k, this.canvases[k].getContext('2d')))));
+  }
+
+  /** The readout's new sentences (`make()` builds their elements), which `publish` writes into the readout box.
+   * While a drag holds a handle and the box is wholly off screen they wait, since each rewrite costs the page a
+   * layout: they are built and written when the box comes into view, before an announcement reads them, and when
+   * the drag ends. */
+  writeSentences(make) {
+    this._sentences = make;
+  }
+
+  flushSentences() {
+    if (this._sentences) syncChildren(this.readoutBox, this._sentences());
+    this._sentences = null;
   }
 
   /** Runs a handle call and repaints unless it reports no change (returns false). */
@@ -714,6 +758,7 @@ export class CspaceElement extends HTMLElement {
       if (this._drag && e.pointerId !== this._drag.id) this.endDrag();
     });
     this.listen(window, 'blur', () => this.endDrag());
+    this.listen(document, 'scroll', () => this.paintArrived(), { capture: true, passive: true });
   }
 
   /** A pointer went down on canvas k at (x, y): the handle decides what it grabbed. */
@@ -722,7 +767,7 @@ export class CspaceElement extends HTMLElement {
     if (grabbed && grabbed !== 'none') {
       e.preventDefault();
       canvas.focus({ preventScroll: true });
-      this._drag = { k, canvas, id: e.pointerId, w: canvas.clientWidth, h: canvas.clientHeight };
+      this._drag = { k, canvas, id: e.pointerId, w: canvas.clientWidth, h: canvas.clientHeight, away: this.partsAway(), stale: new Set() };
       this.onGrab?.(k, grabbed);
     }
     this.repaint();
@@ -730,10 +775,12 @@ export class CspaceElement extends HTMLElement {
 
   /** Ends the drag in progress, if any, leaving the last valid state. */
   endDrag() {
-    if (!this._drag) return;
+    const d = this._drag;
+    if (!d) return;
     this._drag = null;
     this.errorBox?.classList.remove('cs-floating');
-    this.act((m) => m.release());
+    // What waited off screen is brought up to date even when the release itself changes nothing.
+    this.act((m) => m.release() || d.stale.size > 0);
     this.emitChange();
   }
 

@@ -1,7 +1,7 @@
 // <disc-doorway>: Choset's figure 3.5 with numbers. A 4 × 5 m room with a 0.6 m doorway, one crate, three discs;
 // the grown map (C-obstacle) for the selected disc, the shortest path when there is one, the free components when
 // there is not. Every number and every shape comes from the wasm core; this file only wires events and words.
-import { CspaceElement, h, reflect, syncChildren, update } from './base.js';
+import { CspaceElement, h, reflect, update } from './base.js';
 import { observed } from './interface.js';
 import { fmt, metres as m, plural } from './format.js';
 
@@ -99,7 +99,7 @@ export class DiscDoorway extends CspaceElement {
     if (document.activeElement !== this.number) update(this.number, { value: shown });
     update(this.pick, { value: r.selected });
     update(this.canvas.style, { cursor: r.dragging ? 'grabbing' : r.hovered ? 'grab' : '' });
-    syncChildren(this.readoutBox, DiscDoorway.sentences(r).map((t) => h('p', { text: t })));
+    this.writeSentences(() => DiscDoorway.sentences(r).map((t) => h('p', { text: t })));
   }
 
   /** What the canvas shows now, for screen readers. */

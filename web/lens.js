@@ -1,7 +1,7 @@
 // <jacobian-lens>: the Jacobian Lens. Reach at q with its velocity ellipse (the unit circle of joint speeds pushed
 // through J), the columns of J at the tip, the force map τ = Jᵀ f, and a torus chart with the singular lines.
 // Every number and every drawn point comes from the wasm handle (cspace::jacobian); this file only wires events.
-import { CspaceElement, h, reflect, syncChildren } from './base.js';
+import { CspaceElement, h, reflect } from './base.js';
 import { observed } from './interface.js';
 import { fmt } from './format.js';
 
@@ -119,7 +119,7 @@ export class JacobianLens extends CspaceElement {
     const force = r.transpose
       ? `Unit tip force f = ${pair(r.force, 3)} N, pointing at ${deg(r.forceAngleDeg)}: the joints must supply ${tau}. Power agrees: τ·q̇ = ${num(r.power[0], 3)} W = f·(J q̇) = ${num(r.power[1], 3)} W. The dashed force ellipse is longest (1/σ2 = ${r.forceEllipse.long == null ? '∞' : num(r.forceEllipse.long, 2)} N per N·m) where the velocity ellipse is thinnest.`
       : `For the chosen unit force f = ${pair(r.force, 3)} N: ${tau}. Press Jᵀ to draw the force and drag its direction.`;
-    syncChildren(this.readoutBox, [
+    this.writeSentences(() => [
       h('p', { text: `Arm at θ1 = ${deg(r.q[0])}, θ2 = ${deg(r.q[1])} (elbow ${r.elbowUp ? 'up' : 'down'}), lengths L1 = ${num(r.lengths[0], 2)} m, L2 = ${num(r.lengths[1], 2)} m; tip at ${pair(r.tip, 3)} m.` }),
       h('div', { class: 'cs-lens-jline' },
         h('span', { text: 'J(q) =' }), matrix,

@@ -1,6 +1,6 @@
 // <cspace-morph>: the C-Space Morph. A workspace with Reach and its obstacles beside the torus chart of joint
 // angles; drag an obstacle and its C-obstacle changes on every pointer move. All geometry runs in wasm.
-import { CspaceElement, h, reflect, sceneProperty, setText, syncChildren } from './base.js';
+import { CspaceElement, h, reflect, sceneProperty, setText } from './base.js';
 import { observed } from './interface.js';
 import { deg, fmt, pct, plural } from './format.js';
 import { TorusGl } from './torus-gl.js';
@@ -218,7 +218,7 @@ export class CspaceMorph extends CspaceElement {
     if (!this.glue.matches(':active')) this.glue.value = String(r.torus.roll);
     this.glue.setAttribute('aria-valuetext', CspaceMorph.stageWords(r.torus));
     const lines = CspaceMorph.sentences(r);
-    syncChildren(this.readoutBox, lines.map(([t, cls, quiet]) => h('p', { text: t, class: cls, 'data-quiet': quiet })));
+    this.writeSentences(() => lines.map(([t, cls, quiet]) => h('p', { text: t, class: cls, 'data-quiet': quiet })));
     this.syncAngles(r.q, r.collides ? `collides: ${r.contacts.map((c) => `link ${c.link} meets ${c.obstacle}`).join(', ')}` : 'free');
   }
 

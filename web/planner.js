@@ -1,7 +1,7 @@
 // <heading-planner>: Exercise 6 live. A convex robot translating at a fixed heading among convex obstacles; the
 // C-obstacles QO(θ) of the star algorithm, the start's free component, a path, and the strip of every heading at
 // which a path exists. Every shape and number comes from the wasm core; this file only wires events and words.
-import { CspaceElement, h, reflect, sceneProperty, setText, syncChildren } from './base.js';
+import { CspaceElement, h, reflect, sceneProperty, setText } from './base.js';
 import { observed } from './interface.js';
 import { count, deg, fmt, metres, plural } from './format.js';
 
@@ -93,7 +93,7 @@ export class HeadingPlanner extends CspaceElement {
     this.play.setAttribute('aria-pressed', String(r.playing));
     this.play.disabled = !r.pathExists;
     this.plane.style.cursor = r.dragging === 'item' ? 'grabbing' : r.hovered ? 'grab' : '';
-    syncChildren(this.readoutBox, HeadingPlanner.sentences(r).map(([t, cls, quiet]) => h('p', { text: t, class: cls, 'data-quiet': quiet })));
+    this.writeSentences(() => HeadingPlanner.sentences(r).map(([t, cls, quiet]) => h('p', { text: t, class: cls, 'data-quiet': quiet })));
   }
 
   canvasTexts(r) {

@@ -1,7 +1,7 @@
 // <torus-slices>: Exercise 5 live. The Workbench arm with a third link; its configuration space is the 3-torus T³.
 // K θ3-slices side by side as torus charts, and a stacked view of T³ that turns. Every number and every cell comes
 // from the wasm core; this file only wires events and words.
-import { CspaceElement, h, reflect, sceneProperty, setText, syncChildren, update } from './base.js';
+import { CspaceElement, h, reflect, sceneProperty, setText, update } from './base.js';
 import { observed } from './interface.js';
 import { deg, fmt, pct, plural } from './format.js';
 
@@ -100,7 +100,7 @@ export class TorusSlices extends CspaceElement {
     const rows = Math.ceil(r.slices.length / Math.max(1, r.sliceColumns));
     const ratio = `${r.sliceColumns} / ${rows}`;
     if (this.sliceCanvas.style.aspectRatio !== ratio) this.sliceCanvas.style.aspectRatio = ratio;
-    syncChildren(this.readoutBox, TorusSlices.sentences(r).map(([t, cls, quiet]) => h('p', { text: t, class: cls, 'data-quiet': quiet })));
+    this.writeSentences(() => TorusSlices.sentences(r).map(([t, cls, quiet]) => h('p', { text: t, class: cls, 'data-quiet': quiet })));
   }
 
   /** What each canvas shows now, for screen readers. */

@@ -297,7 +297,7 @@ export class MinkowskiStudio extends CspaceElement {
     const said = lines.join('\n');
     if (said !== this._said) {
       this._said = said;
-      syncChildren(this.readoutBox, lines.map((t) => h('p', { text: t })));
+      this.writeSentences(() => lines.map((t) => h('p', { text: t })));
     }
   }
 }

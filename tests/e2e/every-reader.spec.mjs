@@ -107,6 +107,51 @@ test('phone: a drag that starts on a handle moves it and does not scroll; the re
   await page.close();
 });
 
+test('phone: what a drag leaves off screen waits, and is brought up to date when it comes into view or the drag ends', async ({ browser, url }) => {
+  const { page, problems, cdp } = await phone(browser, url);
+  const T = '#t3';
+  const box = await centre(page, `${T} .cs-ws`);
+  // A digest of every pixel of a canvas, and what the widget shows: the slice charts (below, off screen on a
+  // phone), the stack (half in view), the sentences and the readout itself.
+  const look = () => page.$eval(T, (e) => {
+    const digest = (c) => {
+      const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      let hsh = 0;
+      for (let i = 0; i < d.length; i += 7) hsh = (hsh * 31 + d[i]) | 0;
+      return hsh;
+    };
+    const away = (el) => el.getBoundingClientRect().top >= innerHeight;
+    return { charts: digest(e.querySelector('.cs-slice-charts')), stack: digest(e.querySelector('.cs-stack')), text: e.querySelector('.cs-readout').textContent, occupied: e.readout.occupied, away: [away(e.querySelector('.cs-slice-charts')), away(e.querySelector('.cs-readout'))] };
+  });
+  const before = await look();
+  eq(before.away, [true, true], 'on a phone the slice charts and the sentences are below the viewport while the workspace is in the middle');
+  const [hx, hy] = await page.$eval(T, (e) => e.worldToScreen(...e.readout.obstacles[0].centre));
+  const at = (k) => ({ x: box.x + hx - 6 * k, y: box.y + hy + 4 * k });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [at(0)] });
+  for (let k = 1; k <= 6; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [at(k)] });
+  const held = await look();
+  assert(held.occupied !== before.occupied, `the readout follows the finger (${before.occupied} → ${held.occupied} occupied cells)`);
+  assert(held.stack !== before.stack, 'the stack, half in view, is repainted at every step');
+  eq([held.charts, held.text], [before.charts, before.text], 'the charts and the sentences off screen wait');
+  // Brought into view mid-drag (a scroll by other means than the finger): painted and written at once.
+  await page.$eval(`${T} .cs-slice-charts`, (c) => c.scrollIntoView({ block: 'start' }));
+  await page.waitForFunction(() => document.querySelector('#t3')._drag?.stale.has(1) === false);
+  const seen = await look();
+  assert(seen.charts !== before.charts, 'the charts are painted when they come into view');
+  eq(await page.$eval(T, (e) => { e.repaint(); return null; }), null, 'repaint');
+  eq((await look()).charts, seen.charts, 'and show the scene as it is (a fresh paint changes nothing)');
+  await page.$eval(`${T} .cs-ws`, (c) => c.scrollIntoView({ block: 'center' }));
+  await page.waitForTimeout(50);
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  const after = await look();
+  const words = await page.$eval(T, (e) => e.constructor.sentences(e.readout).map((l) => l[0]).join(''));
+  eq(after.text, words, 'the drag ended: the sentences are the readout\'s');
+  assert(after.text.includes(after.occupied.toLocaleString('en-US')), `they give its count (${after.occupied})`);
+  eq(await page.$eval(T, (e) => e._drag ?? null), null, 'nothing stays stuck to the finger');
+  eq(problems, [], 'console problems');
+  await page.close();
+});
+
 test('phone: a tap on a chart sets the configuration; a second finger or a touchcancel ends a drag cleanly', async ({ browser, url }) => {
   const { page, problems, cdp } = await phone(browser, url);
   const box = await centre(page, '#morph-lab .cs-chart');

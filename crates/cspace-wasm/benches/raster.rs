@@ -87,6 +87,20 @@ fn main() {
         });
         line("workbench-3link", n, "fast", "components3", ms, runs);
     }
+    // Exercise 5's widget at 2°: a held block's step and a key's (components counted) against the whole recompute.
+    let mut k = cspace_wasm::bench::SlicesKernel::new(2.0).unwrap();
+    for (what, runs) in [
+        ("t3-drag-step", 40),
+        ("t3-key-step", 15),
+        ("t3-recompute", 9),
+    ] {
+        let ms = match what {
+            "t3-drag-step" => median_ms(runs, || k.drag_step()),
+            "t3-key-step" => median_ms(runs, || k.key_step()),
+            _ => median_ms(runs, || k.recompute()),
+        };
+        line("workbench3", 180, "fast", what, ms, runs);
+    }
     // Exercise 6: the rod preset, one heading (decomposition and path) and the 1° strip.
     let k = cspace_wasm::bench::TranslateKernel::default();
     line(

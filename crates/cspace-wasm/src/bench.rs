@@ -80,9 +80,9 @@ fn colours() -> CellColours {
     }
 }
 
-/// Exercise 5's widget (`<torus-slices>`) for the benchmark: a drag step at 2° (re-rasterize the dragged block,
-/// unite, label T³ and its slices, and colour the K slices and the stack's slices into pixels) and a whole
-/// recompute, at the current resolution.
+/// Exercise 5's widget (`<torus-slices>`) for the benchmark: a step of a held block at 2° (the block rasterized
+/// again in place, united, cut and counted where it was or is; the T³ components wait for the next frame), a
+/// keyboard nudge (the same with the components counted), the pixels a frame colours, and a whole recompute.
 #[wasm_bindgen]
 pub struct SlicesKernel {
     model: crate::slices::SlicesModel,
@@ -104,19 +104,29 @@ impl SlicesKernel {
             flip: false,
         })
     }
-    /// One drag step of the first block (1 cm, back and forth) and the pixels a frame paints.
+    /// One drag step of the first block, held (1 cm, back and forth), and the pixels a frame colours.
     pub fn drag_step(&mut self) -> usize {
+        self.model.grab = crate::slices::model::Grab::Obstacle(0, cspace::v2(0.0, 0.0));
+        self.nudge() + self.pixels()
+    }
+    /// The first block moved by a key (1 cm, back and forth): everything counted at once.
+    pub fn key_step(&mut self) -> usize {
+        self.model.release();
+        self.nudge()
+    }
+    fn nudge(&mut self) -> usize {
         self.flip = !self.flip;
         let d = if self.flip { 0.01 } else { -0.01 };
         self.model.nudge_obstacle(0, d, 0.0);
-        self.model.readout().occupied + self.pixels()
+        self.model.readout().occupied
     }
     /// Every block rasterized again, united and labelled (a new resolution or third link).
     pub fn recompute(&mut self) -> usize {
+        self.model.release();
         self.model.recompute_all();
         self.model.numbers().occupied
     }
-    /// The pixels of one frame: the K slices and the stack's slices.
+    /// The pixels of one frame: the K slices, and the stack's faint slices at half the resolution.
     pub fn pixels(&mut self) -> usize {
         let (m, n) = (&self.model, self.model.n());
         let k3 = (0..crate::slices::model::STACK).map(|s| s * n / crate::slices::model::STACK);
@@ -126,9 +136,11 @@ impl SlicesKernel {
                 bit ^= self.cells.paint(g, None, colours(), None)[0] as usize & 1;
             }
         }
-        for k in k3 {
-            let g = m.raster().slice(k);
-            bit ^= self.cells.paint(&g, None, colours(), None)[0] as usize & 1;
+        for g in k3.filter_map(|k| m.slice_at(k)) {
+            bit ^= self
+                .cells
+                .paint_halved(g, colours().occupied)
+                .map_or(0, |p| p.0[0] as usize & 1);
         }
         bit
     }

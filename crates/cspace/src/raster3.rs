@@ -97,6 +97,38 @@ impl Raster3 {
         }
         out
     }
+    /// [`Raster3::slices`] of a raster whose occupied cells all lie in the (θ1, θ2) rows listed (row i·n2 + j,
+    /// ascending): the other rows are not read (a held block's raster, mostly empty).
+    pub fn slices_in_rows(&self, ks: &[usize], rows: &[usize]) -> Vec<BitGrid> {
+        let n2 = self.n2;
+        let mut out: Vec<BitGrid> = ks.iter().map(|_| BitGrid::new(self.n1, n2)).collect();
+        let at: Vec<(usize, u32)> = ks.iter().map(|&k| (k / 64, (k % 64) as u32)).collect();
+        let mut acc = alloc::vec![0u64; ks.len()];
+        // Rows come in (θ1 row, word of θ2) groups: each group's bits are gathered, then written as one word.
+        let mut group = None;
+        for &rw in rows {
+            let (i, j) = (rw / n2, rw % n2);
+            if group != Some((i, j / 64)) {
+                if let Some((gi, gw)) = group {
+                    out.iter_mut()
+                        .zip(&acc)
+                        .for_each(|(g, &a)| g.set_word(gi, gw, a));
+                }
+                acc.fill(0);
+                group = Some((i, j / 64));
+            }
+            let words = self.bits.row_words(rw);
+            for (a, &(wk, sk)) in acc.iter_mut().zip(&at) {
+                *a |= (words[wk] >> sk & 1) << (j % 64);
+            }
+        }
+        if let Some((gi, gw)) = group {
+            out.iter_mut()
+                .zip(&acc)
+                .for_each(|(g, &a)| g.set_word(gi, gw, a));
+        }
+        out
+    }
     /// Components of the occupied (or free) cells, 6-connected, all three axes periodic.
     pub fn components(&self, occupied: bool, labels: &mut Components) -> usize {
         let (n1, n2) = (self.n1, self.n2);
@@ -158,25 +190,104 @@ fn cells_spanned(n: usize, lo: f64, span: f64) -> impl Iterator<Item = usize> {
     (0..count).map(move |m| (first + m).rem_euclid(n as i64) as usize)
 }
 
+/// [`rasterize3_obstacle`] written into `out` at a cost in proportion to what the obstacle occupies, for a widget
+/// that re-rasterizes a held block on every drag step. `rows` lists the (θ1, θ2) rows of `out` that may hold cells
+/// (all others must be empty, as the last call left them): they are cleared, and `rows` becomes the rows this call
+/// occupies, ascending. Returns false, changing nothing, for an arm of other than three links.
+pub fn rasterize3_obstacle_into(
+    arm: &Arm,
+    r: f64,
+    obstacle: &ConvexPolygon,
+    out: &mut Raster3,
+    rows: &mut Vec<usize>,
+) -> bool {
+    if arm.links() != 3 {
+        return false;
+    }
+    rows.drain(..).for_each(|rw| out.bits.clear_row(rw));
+    rasterize3_into(arm, r, core::iter::once(obstacle), out, rows);
+    true
+}
+
 fn rasterize3_polygons<'a>(
     arm: &Arm,
     r: f64,
     polygons: impl Iterator<Item = &'a ConvexPolygon>,
-    n: [usize; 3],
+    [n1, n2, n3]: [usize; 3],
 ) -> Option<Raster3> {
     if arm.links() != 3 {
         return None;
     }
-    let [n1, n2, n3] = n;
-    let (l1, l2, l3) = (arm.lengths()[0], arm.lengths()[1], arm.lengths()[2]);
-    let trig = RowTrig::new(n1);
-    let trig2 = RowTrig::new(n2);
-    let preps: Vec<Prepared> = polygons.map(Prepared::new).collect();
     let mut out = Raster3::new(n1, n2, n3);
+    rasterize3_into(arm, r, polygons, &mut out, &mut Vec::new());
+    Some(out)
+}
+
+/// The three-link arm's C-obstacle of `polygons` united into `out` (empty on entry), the rows it occupies pushed on
+/// `rows`, ascending. Link 1 fills whole θ1 slabs, link 2 whole (θ1, θ2) rows, and link 3 one heading interval per
+/// row, walked only where the wrist can reach the obstacle.
+fn rasterize3_into<'a>(
+    arm: &Arm,
+    r: f64,
+    polygons: impl Iterator<Item = &'a ConvexPolygon>,
+    out: &mut Raster3,
+    rows: &mut Vec<usize>,
+) {
+    let [n1, n2, n3] = [out.n1, out.n2, out.n3];
+    let (l1, l2, l3) = (arm.lengths()[0], arm.lengths()[1], arm.lengths()[2]);
+    let (trig, trig2) = (RowTrig::new(n1), RowTrig::new(n2));
+    let preps: Vec<Prepared> = polygons.map(Prepared::new).collect();
     let mut exact: Vec<usize> = Vec::new();
-    // Link 1: θ1 slabs, per obstacle, united.
+    let slab = link1_slabs(&preps, l1, r, &trig, &mut exact);
+    let (mut full, mut mine, mut wrote) = (
+        alloc::vec![false; n2],
+        alloc::vec![false; n2],
+        alloc::vec![false; n2],
+    );
+    let mut row = BitGrid::new(1, n3);
+    for i in 0..n1 {
+        if slab[i] {
+            (i * n2..(i + 1) * n2).for_each(|rw| out.bits.fill_row(rw));
+            rows.extend(i * n2..(i + 1) * n2);
+            continue;
+        }
+        let t1 = cell_angle(n1, i);
+        let e = Vec2::new(l1 * trig.cos[i], l1 * trig.sin[i]);
+        link2_rows(&preps, (e, t1), l2, r, &mut full, &mut mine, &mut exact);
+        for j in (0..n2).filter(|&j| full[j]) {
+            out.bits.fill_row(i * n2 + j);
+        }
+        wrote.copy_from_slice(&full);
+        for p in &preps {
+            let Some((lo, span)) = p.headings_within(e, l2, l3 + r) else {
+                continue;
+            };
+            for j in cells_spanned(n2, lo - t1, span).filter(|&j| !full[j]) {
+                // Link 2's heading t1 + t2 by the angle-addition formulas from the two tables (no trig per row): w
+                // is off by a few ulps, far inside the tolerance that sends interval ends to the exact test.
+                let (c1, s1, c2, s2) = (trig.cos[i], trig.sin[i], trig2.cos[j], trig2.sin[j]);
+                let w = e + Vec2::new(c1 * c2 - s1 * s2, s1 * c2 + c1 * s2) * l2;
+                if link3_row(arm, r, p, w, (t1, cell_angle(n2, j)), &mut row, &mut exact) {
+                    out.bits.or_row_from(i * n2 + j, &row, 0);
+                    wrote[j] = true;
+                }
+            }
+        }
+        rows.extend((0..n2).filter(|&j| wrote[j]).map(|j| i * n2 + j));
+    }
+}
+
+/// Link 1 alone: for each θ1 cell, whether the first link meets an obstacle (whatever θ2 and θ3 are).
+fn link1_slabs(
+    preps: &[Prepared],
+    l1: f64,
+    r: f64,
+    trig: &RowTrig,
+    exact: &mut Vec<usize>,
+) -> Vec<bool> {
+    let n1 = trig.cos.len();
     let mut slab = alloc::vec![false; n1];
-    for p in &preps {
+    for p in preps {
         let mut mine = alloc::vec![false; n1];
         apply_sweep(
             sweep(Vec2::zeros(), l1, r, p),
@@ -186,75 +297,68 @@ fn rasterize3_polygons<'a>(
             |i| exact.push(i),
         );
         for i in exact.drain(..) {
-            mine[i] = capsule_hits(
-                Vec2::zeros(),
-                Vec2::new(l1 * trig.cos[i], l1 * trig.sin[i]),
-                r,
-                p.poly,
-            );
+            let end = Vec2::new(l1 * trig.cos[i], l1 * trig.sin[i]);
+            mine[i] = capsule_hits(Vec2::zeros(), end, r, p.poly);
         }
         slab.iter_mut().zip(&mine).for_each(|(s, m)| *s |= *m);
     }
-    let mut full = alloc::vec![false; n2];
-    let mut mine = alloc::vec![false; n2];
-    let mut row = BitGrid::new(1, n3);
-    for i in 0..n1 {
-        if slab[i] {
-            (i * n2..(i + 1) * n2).for_each(|rw| out.bits.fill_row(rw));
-            continue;
+    slab
+}
+
+/// Link 2 from the elbow e at θ1 = t1: `full[j]` becomes whether the second link meets an obstacle at θ2 cell j
+/// (whatever θ3 is); `mine` is scratch of the same length.
+fn link2_rows(
+    preps: &[Prepared],
+    (e, t1): (Vec2, f64),
+    l2: f64,
+    r: f64,
+    full: &mut [bool],
+    mine: &mut [bool],
+    exact: &mut Vec<usize>,
+) {
+    let n2 = full.len();
+    full.fill(false);
+    for p in preps {
+        mine.fill(false);
+        apply_sweep(
+            sweep(e, l2, r, p),
+            n2,
+            t1,
+            |a, b| mine[a..=b].fill(true),
+            |j| exact.push(j),
+        );
+        for j in exact.drain(..) {
+            mine[j] = capsule_hits(e, link_end(e, l2, t1 + cell_angle(n2, j)), r, p.poly);
         }
-        let t1 = cell_angle(n1, i);
-        let e = Vec2::new(l1 * trig.cos[i], l1 * trig.sin[i]);
-        // Link 2: whole (θ1, θ2) rows.
-        full.fill(false);
-        for p in &preps {
-            mine.fill(false);
-            apply_sweep(
-                sweep(e, l2, r, p),
-                n2,
-                t1,
-                |a, b| mine[a..=b].fill(true),
-                |j| exact.push(j),
-            );
-            for j in exact.drain(..) {
-                mine[j] = capsule_hits(e, link_end(e, l2, t1 + cell_angle(n2, j)), r, p.poly);
-            }
-            full.iter_mut().zip(&mine).for_each(|(f, m)| *f |= *m);
-        }
-        for j in (0..n2).filter(|&j| full[j]) {
-            out.bits.fill_row(i * n2 + j);
-        }
-        // Link 3: one heading interval per row, walked only where the wrist can reach the obstacle.
-        for p in &preps {
-            let Some((lo, span)) = p.headings_within(e, l2, l3 + r) else {
-                continue;
-            };
-            for j in cells_spanned(n2, lo - t1, span).filter(|&j| !full[j]) {
-                let rw = i * n2 + j;
-                let t2 = cell_angle(n2, j);
-                // Link 2's heading t1 + t2 by the angle-addition formulas from the two tables (no trig per row): w
-                // is off by a few ulps, far inside the tolerance that sends interval ends to the exact test.
-                let (c1, s1, c2, s2) = (trig.cos[i], trig.sin[i], trig2.cos[j], trig2.sin[j]);
-                let w = e + Vec2::new(c1 * c2 - s1 * s2, s1 * c2 + c1 * s2) * l2;
-                // This obstacle's cells in a row of their own (an exact test may clear an interval's end), then
-                // united with the others'.
-                row.clear();
-                apply_sweep(
-                    sweep(w, l3, r, p),
-                    n3,
-                    t1 + t2,
-                    |a, b| row.set_run(0, a, b),
-                    |k| exact.push(k),
-                );
-                for k in exact.drain(..) {
-                    let hit = cell_hits_q(arm, r, p.poly, &[t1, t2, cell_angle(n3, k)]);
-                    row.set(0, k, hit);
-                }
-                out.bits.or_row_from(rw, &row, 0);
-            }
-        }
+        full.iter_mut().zip(mine.iter()).for_each(|(f, m)| *f |= *m);
     }
-    Some(out)
+}
+
+/// Link 3 from the wrist w at (θ1, θ2) = (t1, t2) against one obstacle: its θ3 cells written into `row` (cleared
+/// first; an exact test may clear an interval's end); true when there are any.
+fn link3_row(
+    arm: &Arm,
+    r: f64,
+    p: &Prepared,
+    w: Vec2,
+    (t1, t2): (f64, f64),
+    row: &mut BitGrid,
+    exact: &mut Vec<usize>,
+) -> bool {
+    let n3 = row.n2();
+    row.clear();
+    apply_sweep(
+        sweep(w, arm.lengths()[2], r, p),
+        n3,
+        t1 + t2,
+        |a, b| row.set_run(0, a, b),
+        |k| exact.push(k),
+    );
+    for k in exact.drain(..) {
+        let hit = cell_hits_q(arm, r, p.poly, &[t1, t2, cell_angle(n3, k)]);
+        row.set(0, k, hit);
+    }
+    row.row_words(0).iter().any(|&w| w != 0)
 }
 
 /// What `cspace raster3` prints.
@@ -269,6 +373,14 @@ pub struct Readout3 {
     pub free_components: usize,
     /// (θ3 in degrees, occupied cells of that slice, free components of that slice on T²).
     pub slices: Vec<(f64, usize, usize)>,
+}
+
+/// What a [`Readout3`] takes whole from the raster: its occupied cells and its components (QO's, free space's).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Counts3 {
+    pub occupied: usize,
+    pub qo_components: usize,
+    pub free_components: usize,
 }
 
 /// The scene's first two links plus a third of length `l3`.
@@ -325,17 +437,22 @@ impl Readout3 {
             .collect();
         let grids = raster.slices(&ks);
         let cut: Vec<(usize, &BitGrid)> = ks.iter().copied().zip(&grids).collect();
-        Readout3::with_slices(raster, l3, &cut, c, (qo, free))
+        let counts = Counts3 {
+            occupied: raster.count(),
+            qo_components: qo,
+            free_components: free,
+        };
+        Readout3::with_slices(raster, l3, &cut, c, counts)
     }
 
-    /// [`Readout3::with_components`] with the slices already cut, as (θ3 index, slice) pairs (a widget that
-    /// draws them cuts them once).
+    /// [`Readout3::with_components`] with the slices already cut, as (θ3 index, slice) pairs, and the raster's
+    /// occupied cells counted (a widget that draws the slices cuts them once, and counts a held block's rows).
     pub fn with_slices(
         raster: &Raster3,
         l3: f64,
         cut: &[(usize, &BitGrid)],
         c: &mut Components,
-        (qo, free): (usize, usize),
+        counts: Counts3,
     ) -> Readout3 {
         let n = raster.n3;
         let slices = cut
@@ -352,10 +469,10 @@ impl Readout3 {
             n,
             l3,
             cells: raster.cells(),
-            occupied: raster.count(),
-            percent: 100.0 * raster.count() as f64 / raster.cells() as f64,
-            qo_components: qo,
-            free_components: free,
+            occupied: counts.occupied,
+            percent: 100.0 * counts.occupied as f64 / raster.cells() as f64,
+            qo_components: counts.qo_components,
+            free_components: counts.free_components,
             slices,
         }
     }

@@ -112,3 +112,46 @@ fn slices_cut_in_one_pass_equal_the_cells() {
         assert!(want.count() > 0, "slice {k} is not empty");
     }
 }
+
+#[test]
+fn a_block_rasterized_again_in_place_is_the_fresh_raster_and_lists_its_rows() {
+    use cspace::raster3::{rasterize3_obstacle, rasterize3_obstacle_into, Raster3};
+    let s = presets::scene("workbench").unwrap();
+    let arm = cspace::raster3::arm3(&s, 0.5).unwrap();
+    let n = [40, 70, 130];
+    let block = s.obstacles[0].polygon.clone();
+    let (mut held, mut rows) = (Raster3::new(n[0], n[1], n[2]), Vec::new());
+    // A block carried across the arm's reach: near the base (link 1's slabs), mid-way, at the wrist's reach.
+    for step in 0..8 {
+        let d = cspace::v2(-0.2 * step as f64, 0.1 * step as f64);
+        let moved = block.translated(d);
+        assert!(rasterize3_obstacle_into(
+            &arm,
+            arm.radius(),
+            &moved,
+            &mut held,
+            &mut rows
+        ));
+        let fresh = rasterize3_obstacle(&arm, arm.radius(), &moved, n).unwrap();
+        assert_eq!(held, fresh, "step {step}");
+        let occupied: Vec<usize> = (0..n[0] * n[1])
+            .filter(|&r| held.bits.row_count(r) > 0)
+            .collect();
+        assert_eq!(
+            rows, occupied,
+            "step {step}: the rows listed are the rows occupied, ascending"
+        );
+        let ks = [0, 1, 63, 64, 65, 129];
+        assert_eq!(
+            held.slices_in_rows(&ks, &rows),
+            fresh.slices(&ks),
+            "step {step}: slices"
+        );
+    }
+    let two = Arm::try_new(vec![1.0, 1.0], 0.03).unwrap();
+    let before = held.clone();
+    assert!(!rasterize3_obstacle_into(
+        &two, 0.03, &block, &mut held, &mut rows
+    ));
+    assert_eq!(held, before, "a two-link arm changes nothing");
+}

@@ -15,11 +15,16 @@ pub fn sane_dpr(dpr: f64) -> f64 {
     }
 }
 
-/// An offscreen canvas holding the last uploaded RGBA image, created on first use and resized as needed.
+/// Offscreen canvases holding the last uploaded RGBA image of each size, with their contexts; created on first use.
+/// A frame may draw images of two sizes (the stack's faint and strong slices): a canvas per size, since resizing
+/// one reallocates it.
 #[derive(Debug, Default)]
 pub struct Offscreen {
-    canvas: Option<HtmlCanvasElement>,
+    canvases: Vec<(HtmlCanvasElement, Ctx)>,
 }
+
+/// Sizes kept at once; beyond them the oldest canvas is resized.
+const OFFSCREEN_SIZES: usize = 3;
 
 impl Offscreen {
     /// Uploads `w × h` pixels (row-major, packed RGBA) and returns the canvas to draw from.
@@ -35,23 +40,7 @@ impl Offscreen {
         if pixels.len() < w * h || w == 0 || h == 0 {
             return Err("image buffer smaller than its size".into());
         }
-        let canvas = match &self.canvas {
-            Some(c) if c.width() as usize == w && c.height() as usize == h => c.clone(),
-            _ => {
-                let doc = web_sys::window()
-                    .and_then(|win| win.document())
-                    .ok_or("no document")?;
-                let c: HtmlCanvasElement = doc.create_element("canvas")?.dyn_into()?;
-                c.set_width(w as u32);
-                c.set_height(h as u32);
-                self.canvas = Some(c.clone());
-                c
-            }
-        };
-        let ctx: Ctx = canvas
-            .get_context("2d")?
-            .ok_or("no 2d context")?
-            .dyn_into()?;
+        let (canvas, ctx) = self.sized(w as u32, h as u32)?;
         let bytes: &[u8] = bytemuck::cast_slice(&pixels[..w * h]);
         let img = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
             wasm_bindgen::Clamped(bytes),
@@ -59,7 +48,36 @@ impl Offscreen {
             h as u32,
         )?;
         ctx.put_image_data(&img, 0.0, 0.0)?;
-        Ok(canvas)
+        Ok(canvas.clone())
+    }
+    /// The canvas of size w × h and its context, made (or an old one resized) when there is none.
+    fn sized(&mut self, w: u32, h: u32) -> Result<&(HtmlCanvasElement, Ctx), JsValue> {
+        let found = self
+            .canvases
+            .iter()
+            .position(|(c, _)| c.width() == w && c.height() == h);
+        let k = match found {
+            Some(k) => k,
+            None if self.canvases.len() >= OFFSCREEN_SIZES => {
+                let (c, _) = &self.canvases[0];
+                c.set_width(w);
+                c.set_height(h);
+                self.canvases.rotate_left(1);
+                self.canvases.len() - 1
+            }
+            None => {
+                let doc = web_sys::window()
+                    .and_then(|win| win.document())
+                    .ok_or("no document")?;
+                let c: HtmlCanvasElement = doc.create_element("canvas")?.dyn_into()?;
+                c.set_width(w);
+                c.set_height(h);
+                let ctx: Ctx = c.get_context("2d")?.ok_or("no 2d context")?.dyn_into()?;
+                self.canvases.push((c, ctx));
+                self.canvases.len() - 1
+            }
+        };
+        Ok(&self.canvases[k])
     }
 }
 

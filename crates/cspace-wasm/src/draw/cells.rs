@@ -67,6 +67,30 @@ impl Cells {
     pub fn pixels(&self) -> &[u32] {
         &self.pixels
     }
+    /// A faint layer at half the resolution, for a grid of even sides: one pixel per 2 × 2 cells in `colour`, its
+    /// alpha scaled by the share of the four that are occupied (a box filter: free cells are transparent, so the
+    /// pixel is their average). Returns the pixels and their width and height; `None` for an odd side.
+    pub fn paint_halved(&mut self, grid: &BitGrid, colour: Rgba) -> Option<(&[u32], usize, usize)> {
+        let (n1, n2) = (grid.n1(), grid.n2());
+        if n1 % 2 == 1 || n2 % 2 == 1 {
+            return None;
+        }
+        let (h, w) = (n1 / 2, n2 / 2);
+        let shades: [u32; 5] = core::array::from_fn(|c| colour.a(c as f64 / 4.0).packed());
+        self.pixels.clear();
+        self.pixels.resize(w * h, 0);
+        let mut count = vec![0usize; w];
+        for (r, out) in self.pixels.chunks_exact_mut(w.max(1)).enumerate() {
+            count.fill(0);
+            for i in [2 * r, 2 * r + 1] {
+                grid.for_each_run(i, true, |a, b| (a..=b).for_each(|j| count[j / 2] += 1));
+            }
+            for (px, &c) in out.iter_mut().zip(&count) {
+                *px = shades[c];
+            }
+        }
+        Some((&self.pixels, w, h))
+    }
     /// One packed RGBA pixel per cell, row i of the image = row i of the grid (θ1), column j = θ2; free cells in
     /// their component's tint when `tints` is given.
     pub fn paint(
@@ -128,4 +152,39 @@ fn paint_into(
 pub fn chart_image_map(ch: &Chart, n1: usize, n2: usize) -> [f64; 6] {
     let (sx, sy) = (ch.size / n1 as f64, ch.size / n2 as f64);
     [0.0, -sy, sx, 0.0, ch.left, ch.top + ch.size]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each pixel of the halved layer is the average of its 2 × 2 cells: the colour at a quarter of its alpha per
+    /// occupied cell, transparent where all four are free; an odd side is refused.
+    #[test]
+    fn a_halved_layer_is_the_box_filter_of_its_cells() {
+        let mut g = BitGrid::new(4, 6);
+        for (i, j) in [
+            (0, 0),
+            (0, 1),
+            (1, 0),
+            (1, 1),
+            (2, 3),
+            (0, 5),
+            (1, 4),
+            (1, 5),
+        ] {
+            g.set(i, j, true);
+        }
+        let amber = Rgba(200, 120, 20, 200);
+        let mut cells = Cells::default();
+        let (px, w, h) = cells.paint_halved(&g, amber).unwrap();
+        assert_eq!((w, h), (3, 2));
+        let alpha: Vec<u8> = px.iter().map(|p| (p >> 24) as u8).collect();
+        assert_eq!(alpha, [200, 0, 150, 0, 50, 0]);
+        assert!(px
+            .iter()
+            .filter(|&&p| p != 0)
+            .all(|p| p & 0xff_ffff == amber.packed() & 0xff_ffff));
+        assert!(cells.paint_halved(&BitGrid::new(5, 6), amber).is_none());
+    }
 }

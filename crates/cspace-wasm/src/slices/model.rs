@@ -5,7 +5,9 @@
 use cspace::math::rad;
 use cspace::raster::TorusGrid;
 use cspace::raster::{cell_angle, BitGrid, Components};
-use cspace::raster3::{arm3, rasterize3_obstacle, slice_index, Raster3, Readout3};
+use cspace::raster3::{
+    arm3, rasterize3_obstacle, rasterize3_obstacle_into, slice_index, Counts3, Raster3, Readout3,
+};
 use cspace::{presets, v2, Scene, Vec2, T2};
 
 /// The third link's longest length the widget takes, m.
@@ -54,12 +56,17 @@ impl ArmSlice {
 }
 
 /// While obstacle k is dragged: the union of every other obstacle's raster and the slices of it the widget shows
-/// (made once per drag), so a step cuts its slices from k's raster alone, whose rows are mostly empty.
+/// (made once per drag), so a step re-rasterizes k in place and unites, cuts and counts only the (θ1, θ2) rows k
+/// occupied before or occupies now: a block's rows are mostly empty.
 #[derive(Debug, Clone)]
 struct Others {
     k: usize,
     raster: Raster3,
     cut: (Vec<usize>, Vec<BitGrid>),
+    /// The rows k's raster occupies, once a step has rasterized it in place (before, its raster is a whole one).
+    rows: Option<Vec<usize>>,
+    /// The united raster's occupied cells.
+    occupied: usize,
 }
 
 /// The state of `<torus-slices>`.
@@ -274,56 +281,95 @@ impl SlicesModel {
         self.unite();
     }
 
-    /// Rasterize only obstacle k, unite and relabel.
+    /// Rasterize only obstacle k, unite and relabel (while k is held: in place, relabelled a frame later).
     pub fn recompute_obstacle(&mut self, k: usize) {
         let n = [self.n; 3];
         let (arm, r) = (&self.scene.arm, self.scene.arm.radius());
         let (Some(p), true) = (self.scene.obstacles.get(k), k < self.per_obstacle.len()) else {
             return self.recompute_all();
         };
+        if matches!(self.grab, Grab::Obstacle(d, _) if d == k) && self.raster.n1 == self.n {
+            return self.unite_dragged(k);
+        }
         if let Some(g) = rasterize3_obstacle(arm, r, &p.polygon, n) {
             self.per_obstacle[k] = g;
         }
-        if matches!(self.grab, Grab::Obstacle(d, _) if d == k) && self.raster.n1 == self.n {
-            self.unite_dragged(k);
-        } else {
-            self.unite();
-        }
+        self.unite();
     }
 
-    /// During a drag of obstacle k: the raster is the others' union (made once per drag) with k's, so are its
-    /// slices, and the T³ component counts wait for [`SlicesModel::refine_components`].
+    /// During a drag of obstacle k: k's raster is made again in place and united with the others' union (made once
+    /// per drag) row by row where k was or is; so are the slices shown, and the T³ component counts wait for
+    /// [`SlicesModel::refine_components`].
     fn unite_dragged(&mut self, k: usize) {
         if self.others.as_ref().map(|o| o.k) != Some(k) {
-            let n = self.n;
-            let mut raster = Raster3::new(n, n, n);
-            for (_, g) in self
-                .per_obstacle
-                .iter()
-                .enumerate()
-                .filter(|&(j, _)| j != k)
-            {
-                raster.union_with(g);
-            }
-            let cut = (Vec::new(), Vec::new());
-            self.others = Some(Others { k, raster, cut });
+            self.others = Some(self.others_than(k));
         }
         let ks = self.shown_ks();
+        let (arm, r) = (&self.scene.arm, self.scene.arm.radius());
         let others = self.others.as_mut().expect("made above");
-        self.raster
-            .bits
-            .set_union(&others.raster.bits, &self.per_obstacle[k].bits);
+        let held = &mut self.per_obstacle[k];
+        let before = others.rows.take();
+        let mut rows = match &before {
+            Some(rows) => rows.clone(),
+            None => {
+                held.bits.clear();
+                Vec::new()
+            }
+        };
+        rasterize3_obstacle_into(arm, r, &self.scene.obstacles[k].polygon, held, &mut rows);
+        match &before {
+            None => {
+                self.raster.bits.set_union(&others.raster.bits, &held.bits);
+                others.occupied = self.raster.count();
+            }
+            Some(before) => {
+                for rw in merged(before, &rows) {
+                    let was = self.raster.bits.row_count(rw);
+                    let (a, b) = (others.raster.bits.row_words(rw), held.bits.row_words(rw));
+                    for (w, (x, y)) in a.iter().zip(b).enumerate() {
+                        self.raster.bits.set_word(rw, w, x | y);
+                    }
+                    others.occupied = others.occupied + self.raster.bits.row_count(rw) - was;
+                }
+            }
+        }
         if others.cut.0 != ks {
             others.cut = (ks.clone(), others.raster.slices(&ks));
         }
-        let mut grids = self.per_obstacle[k].slices(&ks);
+        let mut grids = held.slices_in_rows(&ks, &rows);
         grids
             .iter_mut()
             .zip(&others.cut.1)
             .for_each(|(g, o)| g.union_with(o));
-        let counted = (self.numbers.qo_components, self.numbers.free_components);
-        self.set_cut(ks, grids, counted);
+        others.rows = Some(rows);
+        let counts = Counts3 {
+            occupied: others.occupied,
+            qo_components: self.numbers.qo_components,
+            free_components: self.numbers.free_components,
+        };
+        self.set_cut(ks, grids, counts);
         self.components_pending = true;
+    }
+
+    /// The union of every obstacle's raster but k's, for a drag of k.
+    fn others_than(&self, k: usize) -> Others {
+        let n = self.n;
+        let mut raster = Raster3::new(n, n, n);
+        for (_, g) in self
+            .per_obstacle
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| j != k)
+        {
+            raster.union_with(g);
+        }
+        Others {
+            k,
+            raster,
+            cut: (Vec::new(), Vec::new()),
+            rows: None,
+            occupied: 0,
+        }
     }
 
     /// Counts the T³ components a drag step left for later; true when there were any to count.
@@ -376,14 +422,19 @@ impl SlicesModel {
 
     /// Cuts every slice shown in one pass over the raster ([`Raster3::slices`]) and counts them, with the two T³
     /// component counts given.
-    fn cut_slices(&mut self, counts: (usize, usize)) {
+    fn cut_slices(&mut self, (qo, free): (usize, usize)) {
         let ks = self.shown_ks();
         let grids = self.raster.slices(&ks);
+        let counts = Counts3 {
+            occupied: self.raster.count(),
+            qo_components: qo,
+            free_components: free,
+        };
         self.set_cut(ks, grids, counts);
     }
 
     /// Keeps the slices cut (grids[s] at θ3 index ks[s]) and counts the K side by side and the arm's.
-    fn set_cut(&mut self, ks: Vec<usize>, grids: Vec<BitGrid>, counts: (usize, usize)) {
+    fn set_cut(&mut self, ks: Vec<usize>, grids: Vec<BitGrid>, counts: Counts3) {
         self.cut = ks.into_iter().zip(grids).collect();
         let kq = self.cell_of(self.q[2]);
         let side_ks: Vec<usize> = (0..self.slices).map(|s| self.slice_k(s)).collect();
@@ -537,6 +588,24 @@ impl SlicesModel {
         self.others = None;
         self.refine_components();
     }
+}
+
+/// The union of two ascending lists, ascending, each value once.
+fn merged(a: &[usize], b: &[usize]) -> Vec<usize> {
+    let mut out = Vec::with_capacity(a.len() + b.len());
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() || j < b.len() {
+        let next = match (a.get(i), b.get(j)) {
+            (Some(&x), Some(&y)) => x.min(y),
+            (Some(&x), None) => x,
+            (None, Some(&y)) => y,
+            (None, None) => break,
+        };
+        i += usize::from(a.get(i) == Some(&next));
+        j += usize::from(b.get(j) == Some(&next));
+        out.push(next);
+    }
+    out
 }
 
 /// The slice at θ3 index k in a sorted list of cut slices.

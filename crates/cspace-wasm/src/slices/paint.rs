@@ -2,7 +2,7 @@
 //! arm), the K θ3-slices as torus charts side by side, and the stacked oblique view of T³ with the arm's slice
 //! strong. Painters read the model; they never build a readout.
 use cspace::math::{deg_clean, rad, PI, TAU};
-use cspace::raster::cell_angle;
+use cspace::raster::{cell_angle, BitGrid};
 use cspace::{v2, Vec2};
 
 use super::model::{Grab, SlicesModel, STACK};
@@ -168,23 +168,22 @@ pub fn stack(m: &SlicesModel, pen: &mut Pen, cells: &mut Cells) {
         ks.push(kq);
         ks.sort_unstable();
     }
+    // Bottom to top: the faint slices below the arm's, their outlines in one stroke, the arm's slice, then the
+    // faint ones above it and theirs.
     let colours = CellColours::of(pen);
-    for &k in &ks {
-        let Some(g) = m.slice_at(k) else { continue };
-        let strong = k == kq;
-        let c = CellColours {
-            occupied: colours.occupied.a(if strong { 0.9 } else { 0.22 }),
-            free: if strong {
-                colours.free.a(0.9)
-            } else {
-                Rgba(0, 0, 0, 0)
-            },
-            hot: colours.occupied,
-        };
-        let px = cells.paint(g, None, c, None);
-        pen.s
-            .image(px, n, n, stack_image_map(&ob, n, cell_angle(n, k)));
-        stack_frame(pen, &ob, cell_angle(n, k), strong);
+    let split = ks.partition_point(|&k| k < kq);
+    for (layer, strong) in [
+        (&ks[..split], false),
+        (&ks[split..=split], true),
+        (&ks[split + 1..], false),
+    ] {
+        for &k in layer {
+            if let Some(g) = m.slice_at(k) {
+                stack_slice(pen, cells, &ob, (n, k, g), colours, strong);
+            }
+        }
+        let t3s: Vec<f64> = layer.iter().map(|&k| cell_angle(n, k)).collect();
+        stack_frames(pen, &ob, &t3s, strong);
     }
     stack_axis(pen, &ob);
     pen.role(Focus::Robot);
@@ -201,7 +200,8 @@ pub fn stack(m: &SlicesModel, pen: &mut Pen, cells: &mut Cells) {
     pen.role(Focus::All);
 }
 
-/// The affine map that draws an n × n cell image (x = θ2 column, y = θ1 row) onto the stack's slice at height θ3.
+/// The affine map that draws an n × n pixel image of a slice (x = θ2 column, y = θ1 row) onto the stack's slice at
+/// height θ3.
 fn stack_image_map(ob: &Oblique, n: usize, t3: f64) -> [f64; 6] {
     let d = TAU / n as f64;
     let o = ob.project(v2(-PI, -PI), t3);
@@ -210,13 +210,51 @@ fn stack_image_map(ob: &Oblique, n: usize, t3: f64) -> [f64; 6] {
     [e2.0 - o.0, e2.1 - o.1, e1.0 - o.0, e1.1 - o.1, o.0, o.1]
 }
 
-/// A slice's outline in the stack: faint, or in the arm's colour for the arm's slice.
-fn stack_frame(pen: &mut Pen, ob: &Oblique, t3: f64, strong: bool) {
-    let px: Vec<(f64, f64)> = [v2(-PI, -PI), v2(PI, -PI), v2(PI, PI), v2(-PI, PI)]
-        .iter()
-        .map(|&p| ob.project(p, t3))
-        .collect();
-    pen.trace_px(&px, true);
+/// One slice's cells in the stack (slice k of n, grid g): faint, at half the resolution (a thin band on screen looks
+/// the same for a quarter of the upload), or strong for the arm's slice.
+fn stack_slice(
+    pen: &mut Pen,
+    cells: &mut Cells,
+    ob: &Oblique,
+    (n, k, g): (usize, usize, &BitGrid),
+    colours: CellColours,
+    strong: bool,
+) {
+    let c = CellColours {
+        occupied: colours.occupied.a(if strong { 0.9 } else { 0.22 }),
+        free: if strong {
+            colours.free.a(0.9)
+        } else {
+            Rgba(0, 0, 0, 0)
+        },
+        hot: colours.occupied,
+    };
+    let t3 = cell_angle(n, k);
+    match (!strong)
+        .then(|| cells.paint_halved(g, c.occupied))
+        .flatten()
+    {
+        Some((px, w, h)) => pen.s.image(px, w, h, stack_image_map(ob, w, t3)),
+        None => {
+            let px = cells.paint(g, None, c, None);
+            pen.s.image(px, n, n, stack_image_map(ob, n, t3));
+        }
+    }
+}
+
+/// The outlines of slices at the heights `t3s` in one stroke: faint, or in the arm's colour for the arm's slice.
+fn stack_frames(pen: &mut Pen, ob: &Oblique, t3s: &[f64], strong: bool) {
+    if t3s.is_empty() {
+        return;
+    }
+    pen.s.begin_path();
+    for &t3 in t3s {
+        let px: Vec<(f64, f64)> = [v2(-PI, -PI), v2(PI, -PI), v2(PI, PI), v2(-PI, PI)]
+            .iter()
+            .map(|&p| ob.project(p, t3))
+            .collect();
+        pen.extend_px(&px, true);
+    }
     let st = if strong {
         Stroke::new(pen.pal.robot, 2.0)
     } else {
