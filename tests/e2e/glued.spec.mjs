@@ -63,7 +63,19 @@ test('the glued torus in WebGL2: the raster in its colours, changed by a block d
   r = await readout(page, sel);
   eq(r.torus.pitchDeg, -10, 'four ArrowDown tilt it 40° down');
   await page.locator(`${sel} .cs-torus-fig`).screenshot({ path: `${shots}/torus-below.png` });
-  eq(problems, [], 'console problems');
+
+  // The turn travels in the lab's permalink: a reload shows the torus as it was left; Reset turns it back.
+  await page.waitForFunction(() => decodeURIComponent(location.hash).includes('"view":{"yaw":5,"pitch":-10,"roll":2}'));
+  await page.reload();
+  await page.waitForFunction((s) => document.querySelector(s).readout, sel);
+  r = await readout(page, sel);
+  eq([r.torus.yawDeg, r.torus.pitchDeg], [5, -10], 'the permalink brought the turn back');
+  await page.click(`${sel} .cs-reset`);
+  r = await readout(page, sel);
+  eq([r.torus.yawDeg, r.torus.pitchDeg], [-25, 30], 'Reset: the camera as the page opens');
+  await page.waitForTimeout(400);
+  assert(!(await page.evaluate(() => location.hash)).includes('morph-lab='), 'Reset took the lab out of the address');
+  eq(problems.filter((p) => !p.includes('favicon')), [], 'console problems');
   await page.close();
 });
 

@@ -98,8 +98,13 @@ impl GluedView {
 
     /// Turns the camera by (yaw, pitch) degrees.
     pub fn turn(&mut self, dyaw: f64, dpitch: f64) -> bool {
-        let yaw = (self.yaw + dyaw + 180.0).rem_euclid(360.0) - 180.0;
-        let pitch = (self.pitch + dpitch).clamp(-89.0, 89.0);
+        self.set_camera(self.yaw + dyaw, self.pitch + dpitch)
+    }
+
+    /// Puts the camera at (yaw, pitch) degrees: yaw wrapped to [−180, 180), pitch clamped to [−89, 89].
+    pub fn set_camera(&mut self, yaw: f64, pitch: f64) -> bool {
+        let yaw = (yaw + 180.0).rem_euclid(360.0) - 180.0;
+        let pitch = pitch.clamp(-89.0, 89.0);
         if !(yaw.is_finite() && pitch.is_finite()) || (yaw, pitch) == (self.yaw, self.pitch) {
             return false;
         }

@@ -42,6 +42,7 @@ pub const PROPERTIES: &[&str] = &[
     "q",
     "centres",
     "torus",
+    "view",
 ];
 /// The actions `act` runs.
 pub const ACTIONS: &[&str] = &[
@@ -176,6 +177,33 @@ impl Morph {
                 ))
             }
         };
+        Ok(())
+    }
+    /// The `view` property: the glued torus's camera and roll, `{"yaw": degrees, "pitch": −89…89, "roll": 0…2}`
+    /// (any of the three; roll 0 is the square, 1 the cylinder, 2 the torus). All or nothing.
+    fn set_view_text(&mut self, text: &str) -> Result<(), String> {
+        let bad = || {
+            format!(
+                "view \"{text}\" is not accepted; give {{\"yaw\": degrees, \"pitch\": −89 to 89 degrees, \"roll\": 0 (the square) to 2 (the torus)}}"
+            )
+        };
+        let v: serde_json::Value = serde_json::from_str(text).map_err(|_| bad())?;
+        let obj = v.as_object().filter(|o| !o.is_empty()).ok_or_else(bad)?;
+        let view = &self.model.torus.view;
+        let (mut yaw, mut pitch, mut roll) =
+            (view.yaw, view.pitch, view.rolling_to.unwrap_or(view.roll));
+        for (key, x) in obj {
+            let x = x.as_f64().filter(|x| x.is_finite()).ok_or_else(bad)?;
+            match key.as_str() {
+                "yaw" if x.abs() <= 1e6 => yaw = x,
+                "pitch" if (-89.0..=89.0).contains(&x) => pitch = x,
+                "roll" if (0.0..=2.0).contains(&x) => roll = x,
+                _ => return Err(bad()),
+            }
+        }
+        let view = &mut self.model.torus.view;
+        view.set_camera(yaw, pitch);
+        view.set_roll(roll);
         Ok(())
     }
     /// The chart point in front at (x, y) on the torus canvas, in degrees.
@@ -351,7 +379,8 @@ impl Widget for Morph {
             ("centres", Some(v)) => self.set_centres_text(v)?,
             ("centres", None) => {}
             ("torus", v) => self.set_torus_text(v)?,
-            ("scene" | "resolution" | "thickness", None) => {}
+            ("view", Some(v)) => self.set_view_text(v)?,
+            ("scene" | "resolution" | "thickness" | "view", None) => {}
             _ => return Err(unknown("property", name, PROPERTIES)),
         }
         self.refit();
@@ -430,9 +459,15 @@ impl Widget for Morph {
     }
     fn state(&self) -> String {
         let (a, b) = (deg_clean(self.model.q.th1()), deg_clean(self.model.q.th2()));
+        // The camera to a hundredth of a degree: the same text after a permalink's round trip.
+        let hundredth = |x: f64| libm::round(x * 100.0) / 100.0 + 0.0;
+        let view = &self.model.torus.view;
         format!(
-            "{{\"scene\":{},\"q\":[{a},{b}]}}",
-            self.model.scene.to_json()
+            "{{\"scene\":{},\"q\":[{a},{b}],\"view\":{{\"yaw\":{},\"pitch\":{},\"roll\":{}}}}}",
+            self.model.scene.to_json(),
+            hundredth(view.yaw),
+            hundredth(view.pitch),
+            hundredth(view.rolling_to.unwrap_or(view.roll)),
         )
     }
 }

@@ -225,3 +225,38 @@ fn a_wrapping_path_is_drawn_in_pieces_meeting_the_glued_edges() {
         1 + n[0] + n[1]
     );
 }
+
+/// The glued torus's camera and roll travel in the permalink's state (to a hundredth of a degree) and come back
+/// whole in a fresh widget; a bad view is refused, saying what is accepted, and the state stays.
+#[test]
+fn the_glued_torus_view_travels_in_the_state() {
+    use super::handle::Morph;
+    use crate::widget::testing::{apply_state, refuses};
+    use crate::widget::Widget;
+    let mut a = Morph::new("lab").unwrap();
+    let fresh = Widget::state(&a);
+    assert!(
+        fresh.contains(r#""view":{"yaw":-25,"pitch":30,"roll":2}"#),
+        "{fresh}"
+    );
+    assert!(Widget::act(&mut a, "turn", &[123.456, -10.0]).unwrap());
+    assert!(Widget::act(&mut a, "set-roll", &[1.0]).unwrap());
+    let turned = Widget::state(&a);
+    assert!(
+        turned.contains(r#""view":{"yaw":98.46,"pitch":20,"roll":1}"#),
+        "{turned}"
+    );
+    let mut b = Morph::new("lab").unwrap();
+    apply_state(&mut b, &turned);
+    assert_eq!(Widget::state(&b), turned);
+    refuses(
+        &mut b,
+        &[
+            ("view", r#"{"pitch": 90}"#, "−89 to 89"),
+            ("view", r#"{"zoom": 2}"#, "\"yaw\""),
+            ("view", "[1, 2]", "\"roll\""),
+            ("view", r#"{"roll": -1}"#, "the square"),
+            ("view", r#"{"yaw": "north"}"#, "degrees"),
+        ],
+    );
+}
