@@ -536,10 +536,9 @@ export class CspaceElement extends HTMLElement {
   publish(readout) {
     this._readout = readout;
     if (this.refinePending?.(readout)) this.refineLater();
-    this.updateLegend();
+    this.whenInView('legend', () => this.updateLegend());
     this.renderReadout(readout);
-    if (this._drag?.away.has('readout')) this._drag.stale.add('readout');
-    else this.flushSentences();
+    this.whenInView('readout', () => this.flushSentences());
     this.updateCanvasTexts(readout);
     this.scheduleAnnouncement();
     this.dispatchEvent(new CustomEvent('readout', { detail: readout }));
@@ -609,15 +608,13 @@ export class CspaceElement extends HTMLElement {
   repaint() {
     if (!this._handle) return;
     this.guard(() => {
-      this.canvases.forEach((c, k) => {
-        if (this._drag?.away.has(k)) this._drag.stale.add(k);
-        else this._handle.paintCanvas(k, c.getContext('2d'));
-      });
+      this.canvases.forEach((c, k) => this.whenInView(k, () => this._handle.paintCanvas(k, c.getContext('2d'))));
       this.publish(this._handle.readout());
     });
   }
 
-  /** What lies wholly outside the viewport: the indices of such canvases, and 'readout' for the readout box. */
+  /** What lies wholly outside the viewport: the indices of such canvases, 'readout' for the readout box and
+   * 'legend' for the legend. */
   partsAway() {
     const [w, hgt] = [window.innerWidth, window.innerHeight];
     const outside = (el) => {
@@ -627,17 +624,26 @@ export class CspaceElement extends HTMLElement {
     const away = new Set();
     this.canvases.forEach((c, k) => outside(c) && away.add(k));
     if (this.readoutBox && outside(this.readoutBox)) away.add('readout');
+    if (this._legend && outside(this._legend)) away.add('legend');
     return away;
   }
 
-  /** A scroll during a drag: the waiting canvases and sentences that came into view are brought up to date. */
+  /** Brings part k (a canvas index, 'readout' or 'legend') up to date with `fn`, or, while a drag leaves it off
+   * screen, marks it to be brought up to date later. */
+  whenInView(k, fn) {
+    if (this._drag?.away.has(k)) this._drag.stale.add(k);
+    else fn();
+  }
+
+  /** A scroll during a drag: the waiting canvases, sentences and legend that came into view are brought up to date. */
   paintArrived() {
     const d = this._drag;
     if (!d?.stale.size) return;
     d.away = this.partsAway();
     const arrived = [...d.stale].filter((k) => !d.away.has(k));
     arrived.forEach((k) => d.stale.delete(k));
-    this.guard(() => arrived.forEach((k) => (k === 'readout' ? this.flushSentences() : this._handle.paintCanvas(k, this.canvases[k].getContext('2d')))));
+    const update = { readout: () => this.flushSentences(), legend: () => this.updateLegend() };
+    this.guard(() => arrived.forEach((k) => (update[k] ?? (() => this._handle.paintCanvas(k, this.canvases[k].getContext('2d'))))()));
   }
 
   /** The readout's new sentences (`make()` builds their elements), which `publish` writes into the readout box.

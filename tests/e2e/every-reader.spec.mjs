@@ -121,23 +121,24 @@ test('phone: what a drag leaves off screen waits, and is brought up to date when
       return hsh;
     };
     const away = (el) => el.getBoundingClientRect().top >= innerHeight;
-    return { charts: digest(e.querySelector('.cs-slice-charts')), stack: digest(e.querySelector('.cs-stack')), text: e.querySelector('.cs-readout').textContent, occupied: e.readout.occupied, away: [away(e.querySelector('.cs-slice-charts')), away(e.querySelector('.cs-readout'))] };
+    return { charts: digest(e.querySelector('.cs-slice-charts')), stack: digest(e.querySelector('.cs-stack')), text: e.querySelector('.cs-readout').textContent, occupied: e.readout.occupied, away: [away(e.querySelector('.cs-slice-charts')), away(e.querySelector('.cs-readout')), away(e.querySelector('.cs-legend'))] };
   });
   const before = await look();
-  eq(before.away, [true, true], 'on a phone the slice charts and the sentences are below the viewport while the workspace is in the middle');
+  eq(before.away, [true, true, true], 'on a phone the slice charts, the sentences and the legend are below the viewport while the workspace is in the middle');
   const [hx, hy] = await page.$eval(T, (e) => e.worldToScreen(...e.readout.obstacles[0].centre));
   const at = (k) => ({ x: box.x + hx - 6 * k, y: box.y + hy + 4 * k });
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [at(0)] });
+  const grabbed = await look(); // the grab itself paints everything once (the block is ringed, the legend says so)
   for (let k = 1; k <= 6; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [at(k)] });
   const held = await look();
-  assert(held.occupied !== before.occupied, `the readout follows the finger (${before.occupied} → ${held.occupied} occupied cells)`);
-  assert(held.stack !== before.stack, 'the stack, half in view, is repainted at every step');
-  eq([held.charts, held.text], [before.charts, before.text], 'the charts and the sentences off screen wait');
+  assert(held.occupied !== grabbed.occupied, `the readout follows the finger (${grabbed.occupied} → ${held.occupied} occupied cells)`);
+  assert(held.stack !== grabbed.stack, 'the stack, half in view, is repainted at every step');
+  eq([held.charts, held.text], [grabbed.charts, grabbed.text], 'the charts and the sentences off screen wait');
   // Brought into view mid-drag (a scroll by other means than the finger): painted and written at once.
   await page.$eval(`${T} .cs-slice-charts`, (c) => c.scrollIntoView({ block: 'start' }));
   await page.waitForFunction(() => document.querySelector('#t3')._drag?.stale.has(1) === false);
   const seen = await look();
-  assert(seen.charts !== before.charts, 'the charts are painted when they come into view');
+  assert(seen.charts !== grabbed.charts, 'the charts are painted when they come into view');
   eq(await page.$eval(T, (e) => { e.repaint(); return null; }), null, 'repaint');
   eq((await look()).charts, seen.charts, 'and show the scene as it is (a fresh paint changes nothing)');
   await page.$eval(`${T} .cs-ws`, (c) => c.scrollIntoView({ block: 'center' }));

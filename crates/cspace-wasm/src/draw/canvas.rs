@@ -185,6 +185,7 @@ impl Surface for CanvasSurface<'_> {
         let r = self.ctx.set_transform(d, 0.0, 0.0, d, 0.0, 0.0);
         self.keep(r);
         self.ctx.set_global_alpha(1.0);
+        self.ctx.set_image_smoothing_enabled(false);
         self.set = Set::default();
         self.dash(None);
         self.ctx.set_line_join("round");
@@ -300,14 +301,14 @@ impl Surface for CanvasSurface<'_> {
             Ok(c) => c,
             Err(e) => return self.keep(Err(e)),
         };
+        // No save and restore: a restore forgets every style the frame has sent. Smoothing is off for the whole
+        // frame (begin_frame), and the transform goes back to the pixel ratio's, the only other one the surface sets.
         let d = self.dpr;
-        self.ctx.save();
-        self.ctx.set_image_smoothing_enabled(false);
         let mut r =
             self.ctx
                 .set_transform(m[0] * d, m[1] * d, m[2] * d, m[3] * d, m[4] * d, m[5] * d);
         r = r.and_then(|_| self.ctx.draw_image_with_html_canvas_element(&off, 0.0, 0.0));
-        self.restore();
+        r = r.and_then(|_| self.ctx.set_transform(d, 0.0, 0.0, d, 0.0, 0.0));
         self.keep(r);
     }
 }
