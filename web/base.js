@@ -604,7 +604,8 @@ export class CspaceElement extends HTMLElement {
 
   /** Paints every canvas through the handle and publishes its readout. While a drag is in progress a canvas
    * wholly outside the viewport waits (on a phone most of a tall widget is off screen while a finger holds a
-   * handle): a scroll that brings it in paints it, and the drag's end paints every canvas. */
+   * handle), as the sentences and the legend do: a scroll that brings it in paints it (`updateArrived`), and the
+   * drag's end paints every canvas. */
   repaint() {
     if (!this._handle) return;
     this.guard(() => {
@@ -636,14 +637,17 @@ export class CspaceElement extends HTMLElement {
   }
 
   /** A scroll during a drag: the waiting canvases, sentences and legend that came into view are brought up to date. */
-  paintArrived() {
+  updateArrived() {
     const d = this._drag;
     if (!d?.stale.size) return;
     d.away = this.partsAway();
     const arrived = [...d.stale].filter((k) => !d.away.has(k));
     arrived.forEach((k) => d.stale.delete(k));
-    const update = { readout: () => this.flushSentences(), legend: () => this.updateLegend() };
-    this.guard(() => arrived.forEach((k) => (update[k] ?? (() => this._handle.paintCanvas(k, this.canvases[k].getContext('2d'))))()));
+    this.guard(() => arrived.forEach((k) => {
+      if (k === 'readout') this.flushSentences();
+      else if (k === 'legend') this.updateLegend();
+      else this._handle.paintCanvas(k, this.canvases[k].getContext('2d'));
+    }));
   }
 
   /** The readout's new sentences (`make()` builds their elements), which `publish` writes into the readout box.
@@ -764,7 +768,7 @@ export class CspaceElement extends HTMLElement {
       if (this._drag && e.pointerId !== this._drag.id) this.endDrag();
     });
     this.listen(window, 'blur', () => this.endDrag());
-    this.listen(document, 'scroll', () => this.paintArrived(), { capture: true, passive: true });
+    this.listen(document, 'scroll', () => this.updateArrived(), { capture: true, passive: true });
   }
 
   /** A pointer went down on canvas k at (x, y): the handle decides what it grabbed. */
