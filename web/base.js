@@ -636,10 +636,11 @@ export class CspaceElement extends HTMLElement {
     else fn();
   }
 
-  /** A scroll during a drag: the waiting canvases, sentences and legend that came into view are brought up to date. */
+  /** A scroll during a drag: what is off screen now is what waits from here on, and the waiting canvases, sentences
+   * and legend that came into view are brought up to date. */
   updateArrived() {
     const d = this._drag;
-    if (!d?.stale.size) return;
+    if (!d) return;
     d.away = this.partsAway();
     const arrived = [...d.stale].filter((k) => !d.away.has(k));
     arrived.forEach((k) => d.stale.delete(k));

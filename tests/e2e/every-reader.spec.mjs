@@ -121,7 +121,7 @@ test('phone: what a drag leaves off screen waits, and is brought up to date when
       return hsh;
     };
     const away = (el) => el.getBoundingClientRect().top >= innerHeight;
-    return { charts: digest(e.querySelector('.cs-slice-charts')), stack: digest(e.querySelector('.cs-stack')), text: e.querySelector('.cs-readout').textContent, occupied: e.readout.occupied, away: [away(e.querySelector('.cs-slice-charts')), away(e.querySelector('.cs-readout')), away(e.querySelector('.cs-legend'))] };
+    return { ws: digest(e.querySelector('.cs-ws')), charts: digest(e.querySelector('.cs-slice-charts')), stack: digest(e.querySelector('.cs-stack')), text: e.querySelector('.cs-readout').textContent, occupied: e.readout.occupied, away: [away(e.querySelector('.cs-slice-charts')), away(e.querySelector('.cs-readout')), away(e.querySelector('.cs-legend'))] };
   });
   const before = await look();
   eq(before.away, [true, true, true], 'on a phone the slice charts, the sentences and the legend are below the viewport while the workspace is in the middle');
@@ -141,8 +141,15 @@ test('phone: what a drag leaves off screen waits, and is brought up to date when
   assert(seen.charts !== grabbed.charts, 'the charts are painted when they come into view');
   eq(await page.$eval(T, (e) => { e.repaint(); return null; }), null, 'repaint');
   eq((await look()).charts, seen.charts, 'and show the scene as it is (a fresh paint changes nothing)');
+  // The workspace has gone off the top. Even with nothing left waiting (as when every waiting part has been
+  // brought up to date), a scroll that brings it back makes it follow the finger again.
+  eq(await page.$eval(T, (e) => { e._drag.stale.clear(); return e._drag.away.has(0); }), true, 'the workspace is off screen');
   await page.$eval(`${T} .cs-ws`, (c) => c.scrollIntoView({ block: 'center' }));
-  await page.waitForTimeout(50);
+  await page.waitForFunction(() => !document.querySelector('#t3')._drag?.away.has(0));
+  const back = await look();
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [at(8)] });
+  const moved = await look();
+  assert(moved.occupied !== back.occupied && moved.ws !== back.ws, 'the workspace, back in view, is repainted at the next step');
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   const after = await look();
   const words = await page.$eval(T, (e) => e.constructor.sentences(e.readout).map((l) => l[0]).join(''));

@@ -462,10 +462,15 @@ impl Widget for Morph {
         // The camera to a hundredth of a degree: the same text after a permalink's round trip.
         let hundredth = |x: f64| libm::round(x * 100.0) / 100.0 + 0.0;
         let view = &self.model.torus.view;
+        // Yaw lives in [−180, 180): one that rounds up to 180 is written as −180, as it reads back.
+        let yaw = match hundredth(view.yaw) {
+            y if y >= 180.0 => y - 360.0,
+            y => y,
+        };
         format!(
             "{{\"scene\":{},\"q\":[{a},{b}],\"view\":{{\"yaw\":{},\"pitch\":{},\"roll\":{}}}}}",
             self.model.scene.to_json(),
-            hundredth(view.yaw),
+            yaw,
             hundredth(view.pitch),
             hundredth(view.rolling_to.unwrap_or(view.roll)),
         )

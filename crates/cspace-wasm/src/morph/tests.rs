@@ -249,6 +249,12 @@ fn the_glued_torus_view_travels_in_the_state() {
     let mut b = Morph::new("lab").unwrap();
     apply_state(&mut b, &turned);
     assert_eq!(Widget::state(&b), turned);
+    // At the seam: a yaw that rounds to 180 is written as −180, and reads back as written.
+    Widget::set(&mut a, "view", Some(r#"{"yaw": 179.996}"#)).unwrap();
+    let seam = Widget::state(&a);
+    assert!(seam.contains(r#""yaw":-180,"#), "{seam}");
+    apply_state(&mut a, &seam);
+    assert_eq!(Widget::state(&a), seam);
     refuses(
         &mut b,
         &[

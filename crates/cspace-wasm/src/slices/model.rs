@@ -291,6 +291,8 @@ impl SlicesModel {
         if matches!(self.grab, Grab::Obstacle(d, _) if d == k) && self.raster.n1 == self.n {
             return self.unite_dragged(k);
         }
+        // Another block moved (a key while one is held): the held block's union of the others is out of date.
+        self.others = None;
         if let Some(g) = rasterize3_obstacle(arm, r, &p.polygon, n) {
             self.per_obstacle[k] = g;
         }

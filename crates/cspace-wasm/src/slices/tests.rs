@@ -291,3 +291,28 @@ fn pointer_on_a_slice_sets_q_and_on_the_stack_turns() {
     assert!(Widget::pointer_move(&mut w, STACKED, 140.0, 100.0).unwrap());
     assert_eq!(w.model_readout().yaw_deg, yaw + 20.0);
 }
+
+/// A key moves another block while one is held: the held block's next steps, and the release, still give the whole
+/// scene's raster and count (the union of the others is made again).
+#[test]
+fn another_block_moved_mid_drag_is_in_the_next_step() {
+    use super::model::Grab;
+    let mut m = exercise();
+    m.set_resolution(3.0).unwrap();
+    let (a, b) = (m.scene.obstacles[0].polygon.centroid(), 1);
+    m.grab = Grab::Obstacle(0, v2(0.0, 0.0));
+    assert!(m.move_obstacle_to(0, a + v2(-0.1, 0.05)));
+    assert!(m.nudge_obstacle(b, -0.3, 0.2));
+    for step in 2..=3 {
+        assert!(m.move_obstacle_to(0, a + v2(-0.1 * step as f64, 0.05)));
+        assert_eq!(m.raster(), &whole_raster(&m), "step {step}");
+        assert_eq!(
+            m.readout().occupied,
+            whole_raster(&m).count(),
+            "step {step}"
+        );
+    }
+    m.release();
+    assert_eq!(m.raster(), &whole_raster(&m));
+    assert_eq!(m.readout().occupied, command_numbers(&m).occupied);
+}
