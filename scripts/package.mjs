@@ -7,7 +7,7 @@
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
-import { ELEMENTS } from '../web/interface.js';
+import { ELEMENTS, WIDGET_TAGS } from '../web/interface.js';
 import { hashAssets } from './hash-assets.mjs';
 
 const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..');
@@ -39,6 +39,9 @@ const SAMPLES = {
     (() => { const p = new w.HeadingPlanner('rod'); p.set('theta', '90'); p.resize(new Float64Array([400, 400, 600, 76]), 1); p.pointerMove(0, 100, 100); return p; })()],
 };
 
+/** A property name as TypeScript writes it: quoted unless it is an identifier (`"force-angle"`). */
+const key = (k) => (/^[A-Za-z_$][\w$]*$/.test(k) ? k : JSON.stringify(k));
+
 /** The TypeScript type of a sampled value; `null` seen in one sample and a value in another makes `T | null`. */
 function typeOf(values, indent = '  ') {
   const seen = values.filter((v) => v !== null && v !== undefined);
@@ -53,20 +56,20 @@ function typeOf(values, indent = '  ') {
   }
   if (typeof v === 'object') {
     const keys = [...new Set(seen.flatMap((o) => Object.keys(o)))];
-    const body = keys.map((k) => `${indent}  ${k}: ${typeOf(seen.map((o) => o[k]), `${indent}  `)};`).join('\n');
+    const body = keys.map((k) => `${indent}  ${key(k)}: ${typeOf(seen.map((o) => o[k]), `${indent}  `)};`).join('\n');
     return `{\n${body}\n${indent}}${nullable}`;
   }
   return `${typeof v}${nullable}`;
 }
 
-/** Every widget's readout samples and default state, from the handles under node. */
+/** Every widget's readout samples and its bare state, from the handles under node. */
 async function sampleWidgets() {
   const glue = await import(path.join(dist, 'pkg/cspace_wasm.js'));
   glue.initSync({ module: fs.readFileSync(path.join(dist, 'pkg/cspace_wasm_bg.wasm')) });
   const found = {};
   for (const [tag, make] of Object.entries(SAMPLES)) {
     const handles = make(glue);
-    found[tag] = { readouts: handles.map((h) => h.readout()), state: JSON.parse(handles[0].state()) };
+    found[tag] = { readouts: handles.map((h) => h.readout()), states: handles.map((h) => JSON.parse(h.state())) };
     handles.forEach((h) => h.free());
   }
   return found;
@@ -74,59 +77,120 @@ async function sampleWidgets() {
 
 const pascal = (tag) => ELEMENTS[tag].className;
 
-/** The Custom Elements Manifest (schema 2.0.0): one module per element, attributes with types and defaults,
- * events with their detail, and the palette's CSS custom properties. */
-function manifest(samples, cssProperties) {
+/** A member's type with the element's own names for R (readout), S (state) and E (element). */
+function memberType(tag, m) {
+  const name = pascal(tag);
+  return m.type.replace(/\bR\b/g, `${name}Readout`).replace(/\bS\b/g, `${name}State`).replace(/\bE\b/g, `${ELEMENTS[tag].className}Element`);
+}
+
+/** What an event's detail is, by element. */
+const detailOf = (tag, ev) => (ev.detail === 'Readout' ? `${pascal(tag)}Readout` : ev.detail);
+
+/** The Custom Elements Manifest (schema 2.0.0): one module per element, attributes with types and the defaults the
+ * interface states, members, slots, events with their detail, and the palette's CSS custom properties. */
+function manifest(cssProperties) {
   const modules = Object.entries(ELEMENTS).map(([tag, e]) => ({
     kind: 'javascript-module',
     path: 'cspace-widgets.js',
     declarations: [{
       kind: 'class', name: e.className, tagName: tag, customElement: true, description: e.summary,
-      attributes: [...e.attributes, ...e.flags].map((a) => ({ name: a.name, type: { text: a.type }, description: a.description,
-        ...(defaultOf(samples, tag, a) != null ? { default: defaultOf(samples, tag, a) } : {}) })),
-      members: samples[tag] ? [
-        { kind: 'field', name: 'readout', type: { text: `${pascal(tag)}Readout | null` }, readonly: true, description: 'The widget\'s numbers, or null before the first.' },
-        { kind: 'field', name: 'state', type: { text: `${pascal(tag)}State | null` }, description: 'The permalink\'s state; assigning it sets the widget.' },
-        { kind: 'field', name: 'ready', type: { text: `Promise<${e.className}Element>` }, readonly: true },
-        { kind: 'method', name: 'destroy', description: 'Frees the wasm handle and every listener.' },
-        { kind: 'method', name: 'refreshTheme', description: 'Re-reads the --cs-… colours.' },
-      ] : [],
-      events: e.events.map((ev) => ({ name: ev.name, type: { text: `CustomEvent<${ev.detail === 'Readout' ? `${pascal(tag)}Readout` : ev.detail}>` }, description: ev.description })),
-      cssProperties: samples[tag] ? cssProperties.map((name) => ({ name, description: 'A palette colour (web/cspace-palette.css).' })) : [],
+      attributes: [...e.attributes, ...e.flags].map((a) => ({ name: a.name, fieldName: a.name, type: { text: a.type }, description: a.description,
+        ...(a.default != null ? { default: JSON.stringify(a.default) } : {}) })),
+      members: [
+        ...[...e.attributes, ...e.flags].map((a) => ({ kind: 'field', name: a.name, attribute: a.name, type: { text: a.type }, description: a.description })),
+        ...e.members.map((m) => (/^\(.*\) =>/.test(m.type)
+          ? { kind: 'method', name: m.name, description: m.description, signature: memberType(tag, m) }
+          : { kind: 'field', name: m.name, type: { text: memberType(tag, m) }, description: m.description, ...(m.readonly ? { readonly: true } : {}) })),
+      ],
+      ...(e.slots ? { slots: e.slots } : {}),
+      events: e.events.map((ev) => ({ name: ev.name, type: { text: `CustomEvent<${detailOf(tag, ev)}>` }, description: ev.description })),
+      cssProperties: WIDGET_TAGS.includes(tag) ? cssProperties.map((name) => ({ name, description: 'A palette colour (web/cspace-palette.css).' })) : [],
     }],
     exports: [{ kind: 'custom-element-definition', name: tag, declaration: { name: e.className, module: 'cspace-widgets.js' } }],
   }));
   return { schemaVersion: '2.0.0', readme: 'README.md', modules };
 }
 
-/** An attribute's default: the widget's own state when it carries the property, else the interface's. */
-function defaultOf(samples, tag, a) {
-  const s = samples[tag]?.state;
-  if (s && a.name in s && typeof s[a.name] !== 'object') return JSON.stringify(s[a.name]);
-  return a.default == null ? null : JSON.stringify(a.default);
+/** An attribute's property type: what it reads (a number for a number, the JSON value for a list). */
+function propertyType(a) {
+  if (a.type === 'boolean') return 'boolean';
+  if (a.name === 'scene') return null; // a member with the scene's own type
+  if (/^\[|\bstring\b/.test(a.type) && /^'\[|\[\d/.test(String(a.default ?? ''))) return 'number[] | string | null';
+  return `${a.type} | null`;
 }
 
-/** TypeScript declarations: the readouts and states as sampled, the elements, the tag map and the events. */
+/** The scene formats (docs/scene-format.md) as types, so `el.scene = {...}` and `el.state = { scene }` check. */
+const SCENE_TYPES = `/** A Workbench scene (docs/scene-format.md): an arm, obstacles, an optional raster and query. */
+export interface WorkbenchScene {
+  arm: { lengths: number[]; link_radius?: number };
+  obstacles: Array<{ name?: string; rect?: [number, number, number, number]; polygon?: Array<[number, number]> }>;
+  raster?: { n1?: number; n2?: number };
+  query?: { start_deg?: [number, number]; goal_deg?: [number, number] };
+  about?: string;
+}
+
+/** A translation scene (docs/scene-format.md, Exercise 6). */
+export interface TranslationScene {
+  robot: Array<[number, number]>;
+  obstacles: Array<{ name?: string; rect?: [number, number, number, number]; polygon?: Array<[number, number]> }>;
+  bounds: [number, number, number, number];
+  theta_deg?: number;
+  start: [number, number];
+  goal: [number, number];
+  about?: string;
+}
+
+/** What <cspace-predict>'s check event and result carry. */
+export interface PredictResult {
+  guess: number | string | null;
+  value: unknown;
+  answer: unknown;
+  correct: boolean | null;
+  shown: boolean;
+}
+`;
+
+/** A widget's state type: the sampled keys (the scene typed by its format), any of them, plus the properties the
+ * handle takes that its state does not carry (`centres`, the attributes). */
+function stateType(tag, samples) {
+  const name = pascal(tag);
+  const sampled = samples[tag].states;
+  const keys = [...new Set(sampled.flatMap((s) => Object.keys(s)))];
+  const scene = tag === 'heading-planner' ? 'TranslationScene' : 'WorkbenchScene';
+  const body = keys.map((k) => `  ${key(k)}?: ${k === 'scene' ? scene : typeOf(sampled.map((s) => s[k]), '  ')};`);
+  const extra = ELEMENTS[tag].attributes.filter((a) => !keys.includes(a.name)).map((a) => `  ${key(a.name)}?: ${a.name === 'scene' ? scene : propertyType(a)};`);
+  if (['cspace-morph', 'torus-slices'].includes(tag) && !keys.includes('centres')) extra.push('  /** Obstacle centroids by name, in metres. */', '  centres?: Record<string, [number, number]>;');
+  return [`/** The state of <${tag}>: what a permalink carries and el.state gets and sets (any part of it). */`,
+    `export interface ${name}State {`, ...body, ...extra, '}', ''];
+}
+
+/** TypeScript declarations: the scene formats, the readouts and states as sampled, every element with its
+ * attribute properties and members, the tag map and typed events. */
 function declarations(samples) {
-  const lines = ['// Generated by scripts/package.mjs from web/interface.js and the widgets\' readouts; do not edit.', ''];
+  const lines = ['// Generated by scripts/package.mjs from web/interface.js and the widgets\' readouts; do not edit.', '', SCENE_TYPES];
   for (const [tag, e] of Object.entries(ELEMENTS)) {
     const name = pascal(tag);
     if (samples[tag]) {
       lines.push(`/** The readout of <${tag}> (el.readout, the readout and change events' detail). */`);
       lines.push(`export interface ${name}Readout ${typeOf(samples[tag].readouts, '')}`, '');
-      lines.push(`/** The state of <${tag}>: what a permalink carries and el.state gets and sets. */`);
-      lines.push(`export type ${name}State = Partial<${typeOf([samples[tag].state], '')}>;`, '');
+      lines.push(...stateType(tag, samples));
     }
-    const events = e.events.map((ev) => `  ${JSON.stringify(ev.name)}: CustomEvent<${ev.detail === 'Readout' ? `${name}Readout` : ev.detail}>;`);
-    lines.push(`export interface ${e.className}EventMap extends HTMLElementEventMap {`, ...events, '}', '');
+    const events = e.events.map((ev) => `  ${JSON.stringify(ev.name)}: CustomEvent<${detailOf(tag, ev)}>;`);
+    const own = e.events.map((ev) => JSON.stringify(ev.name)).join(' | ');
+    lines.push(`export interface ${e.className}EventMap extends Omit<HTMLElementEventMap, ${own}> {`, ...events, '}', '');
     lines.push(`/** <${tag}>: ${e.summary} */`);
     lines.push(`export interface ${e.className}Element extends HTMLElement {`);
-    if (samples[tag]) {
-      lines.push(`  readonly readout: ${name}Readout | null;`, `  state: ${name}State | null;`, `  readonly ready: Promise<${e.className}Element>;`,
-        '  destroy(): void;', '  refreshTheme(): void;');
+    for (const a of [...e.attributes, ...e.flags]) {
+      const ty = propertyType(a);
+      if (ty) lines.push(`  /** ${a.description.replace(/\*\//g, '* /')} */`, `  ${key(a.name)}: ${ty};`);
+    }
+    for (const m of e.members) {
+      lines.push(`  /** ${m.description.replace(/\*\//g, '* /')} */`, `  ${m.readonly ? 'readonly ' : ''}${key(m.name)}: ${memberType(tag, m)};`);
     }
     lines.push(`  addEventListener<K extends keyof ${e.className}EventMap>(type: K, listener: (this: ${e.className}Element, ev: ${e.className}EventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;`);
     lines.push('  addEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | AddEventListenerOptions): void;');
+    lines.push(`  removeEventListener<K extends keyof ${e.className}EventMap>(type: K, listener: (this: ${e.className}Element, ev: ${e.className}EventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;`);
+    lines.push('  removeEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | EventListenerOptions): void;');
     lines.push('}', '');
   }
   lines.push('declare global {', '  interface HTMLElementTagNameMap {');
@@ -134,6 +198,8 @@ function declarations(samples) {
   lines.push('  }', '}', '');
   lines.push('/** Loads the wasm once (the first call\'s options win): `url` where the .wasm is, or `module` its bytes. */');
   lines.push('export function loadWasm(options?: { url?: string | URL; module?: WebAssembly.Module | BufferSource }): Promise<unknown>;', '');
+  lines.push('/** Defines every element (done on import; a second call keeps the first definitions). */');
+  lines.push('export function defineElements(): void;', '');
   return lines.join('\n');
 }
 
@@ -164,7 +230,7 @@ const files = copyAssets();
 const samples = await sampleWidgets();
 const css = fs.readFileSync(path.join(root, 'web/cspace-palette.css'), 'utf8');
 const cssProperties = [...new Set([...css.matchAll(/(--cs-[a-z0-9-]+):/g)].map((m) => m[1]))];
-fs.writeFileSync(path.join(out, 'custom-elements.json'), `${JSON.stringify(manifest(samples, cssProperties), null, 2)}\n`);
+fs.writeFileSync(path.join(out, 'custom-elements.json'), `${JSON.stringify(manifest(cssProperties), null, 2)}\n`);
 fs.writeFileSync(path.join(out, 'cspace-widgets.d.ts'), declarations(samples));
 fs.copyFileSync(path.join(root, 'docs/package-readme.md'), path.join(out, 'README.md'));
 fs.writeFileSync(path.join(out, 'package.json'), `${JSON.stringify(packageJson(files), null, 2)}\n`);

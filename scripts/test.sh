@@ -56,6 +56,7 @@ step "native tests (debug)" cargo test --workspace --tests -q
 step "chapter contract (release)" cargo test --release -p cspace --test chapter_contract -q
 step "no_std build (thumbv7em-none-eabihf)" cargo build -p cspace --no-default-features --target thumbv7em-none-eabihf -q
 step "release site" bash scripts/build.sh
+step "TypeScript consumer (tsc --strict)" node tests/types/check.mjs
 step "mdBook example (dist/book)" bash scripts/book.sh
 step "Python package and its environment" bash scripts/python.sh
 step "wasm tests under node" bash -c "cd crates/cspace-wasm && wasm-pack test --node --release"

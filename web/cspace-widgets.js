@@ -4,6 +4,7 @@
 import { defineElements } from './elements.js';
 
 export { loadWasm } from './wasm.js';
+export { defineElements };
 
 // A page that links the stylesheet itself (with data-cspace-widgets) gets the reserved space before this script runs.
 if (!document.querySelector('link[data-cspace-widgets]')) {

@@ -1,8 +1,8 @@
 // <disc-doorway>: Choset's figure 3.5 with numbers. A 4 × 5 m room with a 0.6 m doorway, one crate, three discs;
 // the grown map (C-obstacle) for the selected disc, the shortest path when there is one, the free components when
 // there is not. Every number and every shape comes from the wasm core; this file only wires events and words.
-import { CspaceElement, h, reflect, update } from './base.js';
-import { observed } from './interface.js';
+import { CspaceElement, h, update } from './base.js';
+import { installProperties } from './properties.js';
 import { fmt, metres as m, plural } from './format.js';
 
 const DISCS = ['point', 'rusty', 'custom'];
@@ -11,8 +11,11 @@ const ITEMS = ['crate', 'start', 'goal'];
 export class DiscDoorway extends CspaceElement {
   /** `radius` selects your disc; `disc` picks one: at mount an explicit `disc` wins (it is applied second); later
    * the attribute set last wins. */
-  static get attrs() {
-    return observed('disc-doorway');
+  static tag = 'disc-doorway';
+
+  /** Removing `radius` goes back to Rusty; a `disc` attribute still there wins again. */
+  afterAttr(name) {
+    if (name === 'radius' && !this.hasAttribute('radius') && this.hasAttribute('disc')) this.applyAttrs(['disc']);
   }
 
   build() {
@@ -32,7 +35,7 @@ export class DiscDoorway extends CspaceElement {
       'aria-describedby': `${id}-rnote` });
     this.number = h('input', { type: 'number', min: 0, max: 0.5, step: 0.001, id: `${id}-rn`, class: 'cs-radius-n',
       inputmode: 'decimal' });
-    this.pick = h('select', { id: `${id}-pick`, class: 'cs-pick' },
+    this.picker = h('select', { id: `${id}-pick`, class: 'cs-pick' },
       ...ITEMS.map((it) => h('option', { value: it, text: it })));
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
     this.readoutBox = h('div', { class: 'cs-readout' });
@@ -49,7 +52,7 @@ export class DiscDoorway extends CspaceElement {
               h('label', { for: `${id}-rn`, class: 'cs-vh', text: 'Your radius in metres' }), this.number,
               h('span', { 'aria-hidden': 'true', text: ' m' })),
             h('span', { class: 'cs-rctl' },
-              h('label', { for: `${id}-pick`, text: 'Arrow keys move the ' }), this.pick),
+              h('label', { for: `${id}-pick`, text: 'Arrow keys move the ' }), this.picker),
             this.savePngBtn),
           h('p', { class: 'cs-note', id: `${id}-rnote`, text: 'Moving the slider selects your disc. The doorway is 0.6 m wide: watch what happens near 0.30 m.' }),
           this.readoutBox, this.errorBox)));
@@ -78,7 +81,7 @@ export class DiscDoorway extends CspaceElement {
 
   wire() {
     this.wireCanvases();
-    this.listen(this.pick, 'change', () => this.act((hd) => hd.act('pick', [ITEMS.indexOf(this.pick.value)])));
+    this.listen(this.picker, 'change', () => this.act((hd) => hd.act('pick', [ITEMS.indexOf(this.picker.value)])));
     for (const d of DISCS) {
       this.listen(this.radios[d], 'change', () => {
         if (!this.radios[d].checked) return;
@@ -97,7 +100,7 @@ export class DiscDoorway extends CspaceElement {
     const shown = String(r.radius);
     update(this.slider, { value: shown });
     if (document.activeElement !== this.number) update(this.number, { value: shown });
-    update(this.pick, { value: r.selected });
+    update(this.picker, { value: r.selected });
     update(this.canvas.style, { cursor: r.dragging ? 'grabbing' : r.hovered ? 'grab' : '' });
     this.writeSentences(() => DiscDoorway.sentences(r).map((t) => h('p', { text: t })));
   }
@@ -142,4 +145,4 @@ export class DiscDoorway extends CspaceElement {
     return lines;
   }
 }
-reflect(DiscDoorway, { radius: 'radius', disc: 'disc' });
+installProperties(DiscDoorway, 'disc-doorway', { radius: (r) => r.radius, disc: (r) => r.disc });

@@ -1,8 +1,8 @@
 // <jacobian-lens>: the Jacobian Lens. Reach at q with its velocity ellipse (the unit circle of joint speeds pushed
 // through J), the columns of J at the tip, the force map τ = Jᵀ f, and a torus chart with the singular lines.
 // Every number and every drawn point comes from the wasm handle (cspace::jacobian); this file only wires events.
-import { CspaceElement, h, reflect } from './base.js';
-import { observed } from './interface.js';
+import { CspaceElement, h } from './base.js';
+import { installProperties } from './properties.js';
 import { fmt } from './format.js';
 
 /** A number for the readout; values that round to zero print without a minus sign. */
@@ -11,9 +11,7 @@ const deg = (x) => `${num(x, 1)}°`;
 const pair = (v, d) => `(${num(v[0], d)}, ${num(v[1], d)})`;
 
 export class JacobianLens extends CspaceElement {
-  static get attrs() {
-    return observed('jacobian-lens');
-  }
+  static tag = 'jacobian-lens';
 
   build() {
     const id = `cs-lens-${Math.random().toString(36).slice(2, 8)}`;
@@ -130,4 +128,4 @@ export class JacobianLens extends CspaceElement {
       h('p', { class: 'cs-lens-status', 'data-state': state, text: r.status.charAt(0).toUpperCase() + r.status.slice(1) + '.' })]);
   }
 }
-reflect(JacobianLens, { theta1: (r) => r.q[0], theta2: (r) => r.q[1], lengths: 'lengths', qdot: 'qdot' });
+installProperties(JacobianLens, 'jacobian-lens', { theta1: (r) => r.q[0], theta2: (r) => r.q[1], lengths: (r) => r.lengths, qdot: (r) => r.qdot });

@@ -4,8 +4,11 @@
 // widget showed before. `expect` (optional) is the readout the sentence states; after following, the link says
 // whether it holds (data-holds, the `holds` property and the `follow` event), so a test can hold every claim.
 import { bringIntoView, disagreements, jsonAttr, setState, widgetFor } from './claims.js';
+import { installProperties } from './properties.js';
 
 export class CspaceLink extends HTMLElement {
+  static tag = 'cspace-link';
+
   connectedCallback() {
     if (this._a) return;
     this._a = document.createElement('a');
@@ -66,3 +69,5 @@ export class CspaceLink extends HTMLElement {
     this.after(chip);
   }
 }
+
+installProperties(CspaceLink, 'cspace-link');

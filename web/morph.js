@@ -1,14 +1,13 @@
 // <cspace-morph>: the C-Space Morph. A workspace with Reach and its obstacles beside the torus chart of joint
 // angles; drag an obstacle and its C-obstacle changes on every pointer move. All geometry runs in wasm.
-import { CspaceElement, h, reflect, sceneProperty, setText } from './base.js';
-import { observed } from './interface.js';
+import { syncPicker } from './dom.js';
+import { CspaceElement, h, setText } from './base.js';
+import { installProperties, sceneProperty } from './properties.js';
 import { deg, fmt, pct, plural } from './format.js';
 import { TorusGl } from './torus-gl.js';
 
 export class CspaceMorph extends CspaceElement {
-  static get attrs() {
-    return observed('cspace-morph');
-  }
+  static tag = 'cspace-morph';
 
   build() {
     const id = `cs-morph-${Math.random().toString(36).slice(2, 8)}`;
@@ -16,7 +15,7 @@ export class CspaceMorph extends CspaceElement {
       'data-how': 'Workspace: the arm Reach and the obstacles. Drag an obstacle, or focus here and move the selected obstacle with the arrow keys; drag the arm tip to move it by inverse kinematics.' });
     this.chart = h('canvas', { class: 'cs-canvas cs-chart', tabindex: 0,
       'data-how': 'Torus chart of the joint angles, theta 1 across and theta 2 up, both from −180° to 180°; the C-obstacle in amber. Click to set the arm, or drag the start or goal marker; focus here and use the arrow keys to move the configuration, and n to move the start or the goal instead.' });
-    this.torus = h('canvas', { class: 'cs-canvas cs-torus', tabindex: 0,
+    this.torusCanvas = h('canvas', { class: 'cs-canvas cs-torus', tabindex: 0,
       'data-how': 'The same raster glued into a torus: theta 1 goes around the axis of the ring, theta 2 around the tube. Drag to turn it, or focus here and use the arrow keys; hover or tap a point to see the arm there.' });
     // The WebGL2 picture of the surface, handed here as an ImageBitmap by the page's one WebGL2 context (web/torus-gl.js).
     this.torusGlCanvas = h('canvas', { class: 'cs-torus-gl', 'aria-hidden': 'true', role: 'presentation' });
@@ -24,7 +23,7 @@ export class CspaceMorph extends CspaceElement {
       title: 'Roll the square chart into a cylinder (gluing θ2’s edges) and then into the torus (gluing θ1’s), or back.' });
     this.glue = h('input', { type: 'range', min: 0, max: 2, step: 0.05, id: `${id}-glue`, class: 'cs-glue' });
     this.torusFig = h('figure', { class: 'cs-fig cs-torus-fig' },
-      h('div', { class: 'cs-torus-stack' }, this.torusGlCanvas, this.torus),
+      h('div', { class: 'cs-torus-stack' }, this.torusGlCanvas, this.torusCanvas),
       h('figcaption', { text: 'The chart glued: θ1 around the ring’s axis, θ2 around the tube; dashed lines are the glued edges. The surface wears the raster’s cells (their centres), nothing more.' }),
       h('div', { class: 'cs-controls cs-local' },
         this.rollBtn, h('label', { for: `${id}-glue`, text: 'Glue ' }), this.glue));
@@ -37,7 +36,7 @@ export class CspaceMorph extends CspaceElement {
     this.playPath = h('button', { type: 'button', class: 'cs-play-path', 'aria-pressed': 'false', text: 'Play path', disabled: true,
       title: 'Play path walks the arm along the shortest path over free cells from the start to the goal.' });
     this.elbow = h('button', { type: 'button', class: 'cs-elbow', text: 'Flip elbow' });
-    this.pick = h('select', { id: `${id}-pick`, class: 'cs-pick' });
+    this.picker = h('select', { id: `${id}-pick`, class: 'cs-pick' });
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
     this.readoutBox = h('div', { class: 'cs-readout' });
     this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
@@ -50,7 +49,7 @@ export class CspaceMorph extends CspaceElement {
         h('label', { for: `${id}-thick`, text: 'Link radius ' }), this.thick, this.thickOut,
         h('fieldset', { class: 'cs-res' }, h('legend', { text: 'Raster' }),
           this.res1, h('label', { for: `${id}-r1`, text: '1°' }), this.res2, h('label', { for: `${id}-r2`, text: '2°' })),
-        h('span', { class: 'cs-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.pick),
+        h('span', { class: 'cs-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.picker),
         this.buildAngleSliders(),
         this.play, this.playPath, this.elbow, this.savePngBtn),
       h('p', { class: 'cs-note', text: 'A raster tests cell centres only, so a free cell is a sample, not a proof. A thicker link makes a free cell vouch for the real arm near that configuration too: the raster is then conservative (what it calls free is free) and resolution complete (fine enough cells find any path with some clearance), but not complete (a passage narrower than a cell can be missed).' }),
@@ -76,6 +75,13 @@ export class CspaceMorph extends CspaceElement {
     if (this.hasAttribute('autoplay') && !reduced) this.setPlaying(true);
   }
 
+  /** `autoplay` set or removed after start: play starts (not under prefers-reduced-motion) or stops. */
+  flagChanged(name, on) {
+    if (name !== 'autoplay') return super.flagChanged(name, on);
+    const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
+    this.setPlaying(on && !reduced);
+  }
+
   /** A new preset keeps the resolution and thickness the attributes ask for. */
   afterAttr(name) {
     if (name === 'preset') this.applyAttrs(['resolution', 'thickness', 'torus']);
@@ -87,7 +93,7 @@ export class CspaceMorph extends CspaceElement {
   }
 
   get canvases() {
-    return [this.ws, this.chart, this.torus];
+    return [this.ws, this.chart, this.torusCanvas];
   }
 
   /** The figure's panels: the glued torus only when it shows (it is the last canvas). */
@@ -97,7 +103,7 @@ export class CspaceMorph extends CspaceElement {
 
   /** The torus panel in a saved figure: its WebGL2 layer, then the canvas over it. */
   drawPanel(ctx, c, x) {
-    if (c === this.torus && this.gl) ctx.drawImage(this.torusGlCanvas, x, 0, c.width, c.height);
+    if (c === this.torusCanvas && this.gl) ctx.drawImage(this.torusGlCanvas, x, 0, c.width, c.height);
     ctx.drawImage(c, x, 0);
   }
 
@@ -117,7 +123,7 @@ export class CspaceMorph extends CspaceElement {
     this._glFrame = 0;
     const r = this._readout;
     if (!this.gl || !this._handle || !r?.torus.shown) return;
-    if (this.guard(() => this.gl.draw(this._handle, r, this.torus)) === false) {
+    if (this.guard(() => this.gl.draw(this._handle, r, this.torusCanvas)) === false) {
       // The page's WebGL2 context is gone: the canvas paints the surface from now on.
       this.gl = null;
       this.act((m) => m.act('torus-renderer', [0]));
@@ -134,7 +140,7 @@ export class CspaceMorph extends CspaceElement {
 
   wire() {
     this.wireCanvases();
-    this.listen(this.pick, 'change', () => this.act((m) => m.act('pick', [Number(this.pick.value)])));
+    this.listen(this.picker, 'change', () => this.act((m) => m.act('pick', [Number(this.picker.value)])));
     this.listen(this.thick, 'input', () => {
       this.clearError();
       this.act((m) => m.set('thickness', this.thick.value));
@@ -200,7 +206,7 @@ export class CspaceMorph extends CspaceElement {
   }
 
   renderReadout(r) {
-    CspaceElement.syncPicker(this.pick, r.obstacles.map((o) => o.name), r.pick);
+    syncPicker(this.picker, r.obstacles.map((o) => o.name), r.pick);
     setText(this.play, r.playing ? 'Stop' : 'Play');
     this.play.setAttribute('aria-pressed', String(r.playing));
     setText(this.playPath, r.playingPath ? 'Stop path' : 'Play path');
@@ -298,5 +304,5 @@ export class CspaceMorph extends CspaceElement {
     return lines;
   }
 }
-reflect(CspaceMorph, { thickness: 'thickness', resolution: 'resolutionDeg', preset: (r, el) => el.getAttribute('preset') });
+installProperties(CspaceMorph, 'cspace-morph', { thickness: (r) => r.thickness, resolution: (r) => r.resolutionDeg, torus: (r) => (r.torus.shown ? 'on' : 'off') });
 sceneProperty(CspaceMorph);

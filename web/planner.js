@@ -1,14 +1,13 @@
 // <heading-planner>: Exercise 6 live. A convex robot translating at a fixed heading among convex obstacles; the
 // C-obstacles QO(θ) of the star algorithm, the start's free component, a path, and the strip of every heading at
 // which a path exists. Every shape and number comes from the wasm core; this file only wires events and words.
-import { CspaceElement, h, reflect, sceneProperty, setText } from './base.js';
-import { observed } from './interface.js';
+import { syncPicker } from './dom.js';
+import { CspaceElement, h, setText } from './base.js';
+import { installProperties, sceneProperty } from './properties.js';
 import { count, deg, fmt, metres, plural } from './format.js';
 
 export class HeadingPlanner extends CspaceElement {
-  static get attrs() {
-    return observed('heading-planner');
-  }
+  static tag = 'heading-planner';
 
   build() {
     const id = `cs-hp-${Math.random().toString(36).slice(2, 8)}`;
@@ -21,7 +20,7 @@ export class HeadingPlanner extends CspaceElement {
     this.thetaOut = h('output', { for: `${id}-theta` });
     this.play = h('button', { type: 'button', class: 'cs-play', 'aria-pressed': 'false', text: 'Play', disabled: true,
       title: 'Play moves the robot along the path at the fixed heading.' });
-    this.pick = h('select', { id: `${id}-pick`, class: 'cs-pick' });
+    this.picker = h('select', { id: `${id}-pick`, class: 'cs-pick' });
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
     this.readoutBox = h('div', { class: 'cs-readout' });
     this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
@@ -32,7 +31,7 @@ export class HeadingPlanner extends CspaceElement {
           h('figcaption', { text: 'Headings from −180° to 180°: filled where a path exists' }))),
       h('div', { class: 'cs-controls' },
         h('label', { for: `${id}-theta`, text: 'Heading ' }), this.thetaInput, this.thetaOut,
-        h('span', { class: 'cs-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.pick),
+        h('span', { class: 'cs-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.picker),
         this.play, this.savePngBtn),
       this.readoutBox, this.errorBox);
   }
@@ -57,7 +56,7 @@ export class HeadingPlanner extends CspaceElement {
   wire() {
     this.wireCanvases();
     this.listen(this.thetaInput, 'input', () => this.act((m) => m.set('theta', this.thetaInput.value)));
-    this.listen(this.pick, 'change', () => this.act((m) => m.act('pick', [Number(this.pick.value)])));
+    this.listen(this.picker, 'change', () => this.act((m) => m.act('pick', [Number(this.picker.value)])));
     this.listen(this.play, 'click', () => this.setPlaying(!this._readout?.playing));
     this.listen(this.savePngBtn, 'click', () => this.savePng());
   }
@@ -85,7 +84,7 @@ export class HeadingPlanner extends CspaceElement {
 
   renderReadout(r) {
     const names = [...r.obstacles.filter((o) => o.movable).map((o) => o.name), 'start', 'goal'];
-    CspaceElement.syncPicker(this.pick, names, Math.max(0, names.indexOf(r.pick)));
+    syncPicker(this.picker, names, Math.max(0, names.indexOf(r.pick)));
     if (document.activeElement !== this.thetaInput) this.thetaInput.value = String(r.theta);
     setText(this.thetaOut, deg(r.theta, 1));
     this.thetaInput.setAttribute('aria-valuetext', `heading ${deg(r.theta, 1)}, ${r.pathExists ? 'a path exists' : 'no path'}`);
@@ -123,5 +122,5 @@ export class HeadingPlanner extends CspaceElement {
   }
 }
 
-reflect(HeadingPlanner, { theta: 'theta', preset: (r, el) => el.getAttribute('preset') });
+installProperties(HeadingPlanner, 'heading-planner', { theta: (r) => r.theta });
 sceneProperty(HeadingPlanner);

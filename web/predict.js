@@ -17,6 +17,7 @@
 // Events: `check` with detail {guess, value, correct, shown}. Property: `result` (that detail, or null).
 import { bringIntoView, jsonAttr, readPath, setState, widgetFor } from './claims.js';
 import { count, fmt } from './format.js';
+import { installProperties } from './properties.js';
 
 /** A readout number as the prose writes it: whole counts grouped by thousands (9,004), others to `digits`. */
 const written = (v, digits) => (digits === 0 && Number.isInteger(v) ? count(v) : fmt(v, digits));
@@ -36,6 +37,8 @@ function el(tag, attrs = {}, ...children) {
 }
 
 export class CspacePredict extends HTMLElement {
+  static tag = 'cspace-predict';
+
   connectedCallback() {
     if (this._built) return;
     this._built = true;
@@ -118,7 +121,7 @@ export class CspacePredict extends HTMLElement {
 
   /** Slides the obstacle from where it is to its target, the widget computing every frame (instant when motion is
    * reduced); the exact state follows. */
-  async slide(w) {
+  async slideThere(w) {
     const to = this.slideTarget();
     const from = w.readout?.obstacles?.find((o) => o.name === this.slideName)?.centre;
     const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
@@ -158,7 +161,7 @@ export class CspacePredict extends HTMLElement {
     try {
       if (this.choices && this.choices.length < 2) throw new Error('choices must name two answers or more, separated by |, such as "yes|no"');
       const w = await this.widget();
-      if (this.slideName) await this.slide(w);
+      if (this.slideName) await this.slideThere(w);
       const value = this.measure(w);
       const answer = this.choices ? this.choices[value ? 0 : 1] : value;
       const correct = guess == null ? null : this.choices ? guess === answer : this.close(guess, value);
@@ -254,3 +257,5 @@ export class CspacePredict extends HTMLElement {
     this.dispatchEvent(new CustomEvent('check', { detail: result }));
   }
 }
+
+installProperties(CspacePredict, 'cspace-predict');

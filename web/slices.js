@@ -1,14 +1,13 @@
 // <torus-slices>: Exercise 5 live. The Workbench arm with a third link; its configuration space is the 3-torus T³.
 // K θ3-slices side by side as torus charts, and a stacked view of T³ that turns. Every number and every cell comes
 // from the wasm core; this file only wires events and words.
-import { CspaceElement, h, reflect, sceneProperty, setText, update } from './base.js';
-import { observed } from './interface.js';
+import { syncPicker } from './dom.js';
+import { CspaceElement, h, setText, update } from './base.js';
+import { installProperties, sceneProperty } from './properties.js';
 import { deg, fmt, pct, plural } from './format.js';
 
 export class TorusSlices extends CspaceElement {
-  static get attrs() {
-    return observed('torus-slices');
-  }
+  static tag = 'torus-slices';
 
   build() {
     const id = `cs-t3-${Math.random().toString(36).slice(2, 8)}`;
@@ -25,7 +24,7 @@ export class TorusSlices extends CspaceElement {
     this.t3Out = h('output', { for: `${id}-t3` });
     this.yawInput = h('input', { type: 'range', min: -180, max: 180, step: 5, id: `${id}-yaw`, class: 'cs-yaw' });
     this.resInputs = [1, 2, 3].map((d) => h('input', { type: 'radio', name: `${id}-res`, value: d, id: `${id}-r${d}` }));
-    this.pick = h('select', { id: `${id}-pick`, class: 'cs-pick' });
+    this.picker = h('select', { id: `${id}-pick`, class: 'cs-pick' });
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
     this.readoutBox = h('div', { class: 'cs-readout' });
     this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
@@ -42,7 +41,7 @@ export class TorusSlices extends CspaceElement {
         h('label', { for: `${id}-t3`, text: 'Arm θ3 ' }), this.t3Input, this.t3Out,
         h('label', { for: `${id}-yaw`, text: 'Turn the stack ' }), this.yawInput,
         resBox,
-        h('span', { class: 'cs-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.pick),
+        h('span', { class: 'cs-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.picker),
         this.savePngBtn),
       h('p', { class: 'cs-note', text: '2° cells are live while you drag (180³ = 5.8 million cells); 1° (360³ = 46.7 million) is computed when you ask for it.' }),
       this.readoutBox, this.errorBox);
@@ -68,7 +67,7 @@ export class TorusSlices extends CspaceElement {
 
   wire() {
     this.wireCanvases();
-    this.listen(this.pick, 'change', () => this.act((m) => m.act('pick', [Number(this.pick.value)])));
+    this.listen(this.picker, 'change', () => this.act((m) => m.act('pick', [Number(this.picker.value)])));
     this.listen(this.l3Input, 'input', () => {
       this.clearError();
       this.act((m) => m.set('l3', this.l3Input.value));
@@ -87,7 +86,7 @@ export class TorusSlices extends CspaceElement {
   }
 
   renderReadout(r) {
-    CspaceElement.syncPicker(this.pick, r.obstacles.map((o) => o.name), r.pick);
+    syncPicker(this.picker, r.obstacles.map((o) => o.name), r.pick);
     if (document.activeElement !== this.l3Input) update(this.l3Input, { value: String(r.l3) });
     setText(this.l3Out, `${fmt(r.l3, 2)} m`);
     update(this.t3Input, { step: String(r.resolutionDeg), max: String(180 - r.resolutionDeg), value: String(r.q[2]), 'aria-valuetext': `θ3 ${deg(r.q[2])}` });
@@ -135,5 +134,5 @@ export class TorusSlices extends CspaceElement {
     return lines;
   }
 }
-reflect(TorusSlices, { l3: 'l3', resolution: 'resolutionDeg', slices: (r) => r.slices.length, preset: (r, el) => el.getAttribute('preset') });
+installProperties(TorusSlices, 'torus-slices', { l3: (r) => r.l3, resolution: (r) => r.resolutionDeg, slices: (r) => r.slices.length });
 sceneProperty(TorusSlices);

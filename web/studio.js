@@ -1,8 +1,9 @@
 // <minkowski-studio>: the Minkowski Studio. A convex robot and a convex obstacle; the C-obstacle QO(θ) built by the
 // star algorithm one merge step at a time, the exact SE(2) slices stacked along θ, and GJK on the Minkowski
 // difference with its certificate; a live table of the Type A / Type B contacts. All geometry runs in wasm.
-import { CspaceElement, h, reflect, setText, syncChildren, update } from './base.js';
-import { observed } from './interface.js';
+import { syncPicker } from './dom.js';
+import { CspaceElement, h, setText, syncChildren, update } from './base.js';
+import { installProperties } from './properties.js';
 import { fmt, plural } from './format.js';
 
 const MODES = [
@@ -31,9 +32,7 @@ const degs = (x) => `${num(x, Number.isInteger(Math.round(x * 1e9) / 1e9) ? 0 : 
 const signed = (x, d = 3) => (x > 0 ? `+${num(x, d)}` : num(x, d));
 
 export class MinkowskiStudio extends CspaceElement {
-  static get attrs() {
-    return observed('minkowski-studio');
-  }
+  static tag = 'minkowski-studio';
 
   build() {
     const id = `cs-studio-${Math.random().toString(36).slice(2, 8)}`;
@@ -61,7 +60,7 @@ export class MinkowskiStudio extends CspaceElement {
     this.qbBtn = h('button', { type: 'button', class: 'cs-qb', 'aria-pressed': 'false', text: 'qb' });
     this.atWrap = h('span', { class: 'cs-studio-group', role: 'group', 'aria-label': 'Figure F.7 poses' },
       h('span', { text: 'F.7 pose ' }), this.qaBtn, this.qbBtn);
-    this.pick = h('select', { id: `${id}-pick`, class: 'cs-pick' });
+    this.picker = h('select', { id: `${id}-pick`, class: 'cs-pick' });
     this.saveBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
     this.note = h('p', { class: 'cs-note' });
     this.merged = h('ol', { class: 'cs-studio-merged', 'aria-label': 'The merged normal list, one step per entry' });
@@ -85,7 +84,7 @@ export class MinkowskiStudio extends CspaceElement {
         h('span', { class: 'cs-studio-group' }, this.stepLabel, this.stepRange, this.stepOut),
         h('span', { class: 'cs-studio-group' }, h('label', { for: `${id}-theta`, text: 'Heading θ ' }), this.thetaRange, this.thetaOut),
         this.bruteBtn, this.yawWrap, this.atWrap,
-        h('span', { class: 'cs-studio-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.pick),
+        h('span', { class: 'cs-studio-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.picker),
         this.saveBtn),
       this.note, this.readoutBox, this.errorBox, this.merged, this.table);
   }
@@ -134,7 +133,7 @@ export class MinkowskiStudio extends CspaceElement {
   wire() {
     this.wireCanvases();
     for (const b of this.modeButtons) this.listen(b, 'click', () => this.setAttribute('mode', b.dataset.mode));
-    this.listen(this.pick, 'change', () => this.act((m) => m.act('pick', [Number(this.pick.value)])));
+    this.listen(this.picker, 'change', () => this.act((m) => m.act('pick', [Number(this.picker.value)])));
     // A row of the step list under the pointer lights its edge, vertex and arrow.
     this.listen(this.merged, 'pointerover', (e) => {
       const li = e.target.closest('li[data-step]');
@@ -246,7 +245,7 @@ export class MinkowskiStudio extends CspaceElement {
     update(this.merged, { hidden: mode !== 'star' });
     update(this.plane.style, { cursor: r.hover === 'vertex' ? 'grab' : r.hover === 'robot' ? 'move' : '' });
     update(this.aux.style, { cursor: mode === 'stack' ? 'grab' : '' });
-    CspaceElement.syncPicker(this.pick, r.picks, r.pick);
+    syncPicker(this.picker, r.picks, r.pick);
     // The merged list.
     syncChildren(this.merged, r.merged.map((e, k) => {
       const s = r.scan[k];
@@ -301,4 +300,4 @@ export class MinkowskiStudio extends CspaceElement {
     }
   }
 }
-reflect(MinkowskiStudio, { robot: 'robot', obstacle: 'obstacle', theta: 'theta', mode: 'mode', preset: 'preset', at: 'at' });
+installProperties(MinkowskiStudio, 'minkowski-studio', { robot: (r) => r.robot, obstacle: (r) => r.obstacle, theta: (r) => r.theta, mode: (r) => r.mode, preset: (r) => r.preset, at: (r) => r.at ?? null });

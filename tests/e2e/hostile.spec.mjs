@@ -50,7 +50,7 @@ test('the sweep covers every attribute of every widget in the interface (web/int
   const { page } = await openPage(browser, url + 'index.html');
   const declared = await page.evaluate((tags) => Object.fromEntries(tags.map((t) => [t, customElements.get(t).observedAttributes])), WIDGET_TAGS);
   for (const [tag, attrs] of Object.entries(declared)) {
-    eq(attrs.filter((a) => !(a in table[tag].sweep)), [], `${tag}: observed attributes without hostile values`);
+    eq(attrs.filter((a) => !(a in table[tag].sweep) && !ELEMENTS[tag].flags.some((f) => f.name === a)), [], `${tag}: observed attributes without hostile values (flags take any text)`);
   }
   eq(ELEMENTS['cspace-predict'].attributes.map((a) => a.name).filter((a) => !PREDICT_CASES.some(([k]) => k === a) && !['embed', 'unit'].includes(a)), [],
     'cspace-predict: attributes without hostile values (embed and unit take any text)');

@@ -50,6 +50,17 @@ fn number(name: &str, s: &str, lo: f64, hi: f64) -> Result<f64, String> {
     Ok(x)
 }
 
+/// A whole number option in [lo, hi]: `--n 8.9` is refused, not run as 8.
+fn count(name: &str, s: &str, lo: usize, hi: usize) -> Result<usize, String> {
+    let x = number(name, s, lo as f64, hi as f64)?;
+    if x.fract() != 0.0 {
+        return Err(format!(
+            "--{name} {s} is not a whole number; give an integer in [{lo}, {hi}]"
+        ));
+    }
+    Ok(x as usize)
+}
+
 fn numbers<const N: usize>(name: &str, s: &str, lo: f64, hi: f64) -> Result<[f64; N], String> {
     let parts: Vec<&str> = s.split(',').collect();
     if parts.len() != N {
@@ -134,14 +145,14 @@ pub fn raster3(a: &Args) -> Result<Value, String> {
         .unwrap_or(0.5);
     let n = a
         .get("n")
-        .map(|s| number("n", s, 8.0, 360.0))
+        .map(|s| count("n", s, 8, 360))
         .transpose()?
-        .unwrap_or(180.0) as usize;
+        .unwrap_or(180);
     let slices = a
         .get("slices")
-        .map(|s| number("slices", s, 0.0, 16.0))
+        .map(|s| count("slices", s, 0, 16))
         .transpose()?
-        .unwrap_or(3.0) as usize;
+        .unwrap_or(3);
     let t = std::time::Instant::now();
     let r = cspace::raster3::readout(&scene, l3, n, slices)?;
     Ok(json!({

@@ -149,6 +149,14 @@ fn bad_input_is_one_line_and_status_two() {
             "cannot read",
         ),
         (
+            vec!["raster3".into(), "--n".into(), "8.9".into()],
+            "not a whole number",
+        ),
+        (
+            vec!["raster3".into(), "--slices".into(), "2.5".into()],
+            "not a whole number",
+        ),
+        (
             vec![
                 "raster".into(),
                 "--preset".into(),

@@ -3,7 +3,7 @@
 use cspace::{v2, Vec2};
 use wasm_bindgen::prelude::*;
 
-use super::model::{Disc, DoorwayModel, Item};
+use super::model::{Disc, DoorwayModel, Item, CUSTOM_DEFAULT};
 use super::paint;
 use crate::draw::{Surface, View};
 use crate::input;
@@ -99,10 +99,19 @@ impl Widget for Doorway {
     }
     fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String> {
         let Some(v) = value else {
-            return if PROPERTIES.contains(&name) {
-                Ok(())
-            } else {
-                Err(unknown("property", name, PROPERTIES))
+            return match name {
+                // Back to a bare doorway's: your disc's default radius, and Rusty moving.
+                "radius" => {
+                    self.model.set_custom_radius(CUSTOM_DEFAULT)?;
+                    self.model.set_disc(Disc::Rusty);
+                    Ok(())
+                }
+                "disc" => {
+                    self.model.set_disc(Disc::Rusty);
+                    Ok(())
+                }
+                _ if PROPERTIES.contains(&name) => Ok(()),
+                _ => Err(unknown("property", name, PROPERTIES)),
             };
         };
         let m = &mut self.model;

@@ -15,6 +15,8 @@ pub const MESH: (usize, usize) = (90, 45);
 pub const GL_MESH: (usize, usize) = (60, 30);
 /// The pick buffer's pixel, in CSS pixels.
 const PICK_PX: f64 = 2.0;
+/// The most pick pixels along a side of the pick buffer (a 2,000 px canvas still gets 2 px pick pixels).
+const PICK_MAX: f64 = 1024.0;
 /// Seconds for a whole roll, square to torus.
 pub const ROLL_SECONDS: f64 = 2.0;
 
@@ -46,6 +48,9 @@ pub struct GluedView {
     seams: Vec<Vec<(f64, f64)>>,
     /// The nearest quad at each pick pixel (u32::MAX: none), pw × ph.
     pick: Vec<u32>,
+    /// The pick pixel's side in CSS pixels: PICK_PX, or more on a canvas so large that the buffer would pass
+    /// PICK_MAX cells a side (a 50,000 px canvas once asked for gigabytes).
+    pick_px: f64,
     pw: usize,
     ph: usize,
 }
@@ -76,6 +81,7 @@ impl GluedView {
             order: Vec::new(),
             seams: Vec::new(),
             pick: Vec::new(),
+            pick_px: PICK_PX,
             pw: 0,
             ph: 0,
         };
@@ -307,8 +313,9 @@ impl GluedView {
 
     /// Paints each quad's screen box into the pick buffer in painter's order, so each pixel keeps the nearest.
     fn fill_pick(&mut self) {
-        self.pw = (self.w / PICK_PX).ceil() as usize;
-        self.ph = (self.h / PICK_PX).ceil() as usize;
+        self.pick_px = PICK_PX.max(self.w / PICK_MAX).max(self.h / PICK_MAX);
+        self.pw = (self.w / self.pick_px).ceil() as usize;
+        self.ph = (self.h / self.pick_px).ceil() as usize;
         self.pick.clear();
         self.pick.resize(self.pw * self.ph, u32::MAX);
         for k in 0..self.order.len() {
@@ -344,10 +351,10 @@ impl GluedView {
         let (i0, i1) = (self.cell(x0, self.pw), self.cell(x1, self.pw));
         let (j0, j1) = (self.cell(y0, self.ph), self.cell(y1, self.ph));
         for j in j0..=j1 {
-            let y = (j as f64 + 0.5) * PICK_PX;
+            let y = (j as f64 + 0.5) * self.pick_px;
             let row = j * self.pw;
             for i in i0..=i1 {
-                let x = (i as f64 + 0.5) * PICK_PX;
+                let x = (i as f64 + 0.5) * self.pick_px;
                 if e.iter().all(|&(a, b, c)| a * x + b * y + c >= -1e-9) {
                     self.pick[row + i] = q;
                 }
@@ -356,7 +363,7 @@ impl GluedView {
     }
 
     fn cell(&self, x: f64, n: usize) -> usize {
-        ((x / PICK_PX).floor().max(0.0) as usize).min(n.saturating_sub(1))
+        ((x / self.pick_px).floor().max(0.0) as usize).min(n.saturating_sub(1))
     }
 
     /// The chart point (u, v) in front at CSS pixel (x, y), if the surface is there.
@@ -667,5 +674,19 @@ mod tests {
             assert!((y - (1.0 - clip(1)) / 2.0 * 280.0).abs() < 1e-3);
             assert!(clip(2).abs() <= 1.0 && (clip(2) + near / (1.1 * v.radius)).abs() < 1e-5);
         }
+    }
+
+    /// A canvas of 50,000 px or more keeps a bounded pick buffer (it overflowed, and the panic showed the crash
+    /// card on every widget) and still picks the point in front.
+    #[test]
+    fn a_huge_canvas_keeps_a_bounded_pick_buffer() {
+        let mut v = GluedView::new(1.3);
+        v.resize(50_000.0, 60_000.0);
+        assert!(v.pw <= 1024 && v.ph <= 1024, "{} × {}", v.pw, v.ph);
+        let hits = (1..20)
+            .flat_map(|i| (1..20).map(move |j| (i as f64 * 2_500.0, j as f64 * 3_000.0)))
+            .filter(|&(x, y)| v.pick(x, y).is_some())
+            .count();
+        assert!(hits > 20, "{hits} of 361 points pick the surface");
     }
 }

@@ -91,6 +91,10 @@ pub fn linear(v: u8) -> f64 {
 }
 
 fn parse_hex(h: &str) -> Option<Rgba> {
+    // Hex digits only: byte slices below are then char boundaries ("#é0" is refused, not sliced mid-character).
+    if !h.bytes().all(|b| b.is_ascii_hexdigit()) {
+        return None;
+    }
     let v = |s: &str| u8::from_str_radix(s, 16).ok();
     match h.len() {
         3 => {
@@ -358,6 +362,17 @@ mod tests {
     fn amber_slate_and_free_stay_distinct_under_colour_vision_deficiencies() {
         check(&Palette::light(), "light");
         check(&Palette::dark(), "dark");
+    }
+
+    /// A colour with a non-ASCII character where a hex digit belongs is refused, not sliced mid-character (the
+    /// panic that showed the crash card on every widget).
+    #[test]
+    fn hex_colours_are_read_by_characters() {
+        for bad in ["#é0", "#éé", "#0é00", "#aé", "#12345é", "#ééé", "#ffé"] {
+            assert_eq!(Rgba::parse(bad), None, "{bad}");
+        }
+        assert_eq!(Rgba::parse("#fa0"), Some(Rgba(0xff, 0xaa, 0, 0xff)));
+        assert_eq!(Rgba::parse("#ffaa0080"), Some(Rgba(0xff, 0xaa, 0, 0x80)));
     }
 
     /// The style sheet the page loads is the one this palette writes (regenerate it with the example).

@@ -148,7 +148,8 @@ impl Widget for Lens {
             }
             ("theta1", Some(v)) => m.set_theta_text(0, v)?,
             ("theta2", Some(v)) => m.set_theta_text(1, v)?,
-            ("theta1" | "theta2", None) => {}
+            ("theta1", None) => m.set_theta_text(0, "45")?,
+            ("theta2", None) => m.set_theta_text(1, "90")?,
             ("transpose", v) => m.set_transpose_text(v)?,
             ("qdot", v) => m.set_qdot_text(v.unwrap_or("[1, 0]"))?,
             ("q", v) => {

@@ -380,7 +380,9 @@ impl Widget for Morph {
             ("centres", None) => {}
             ("torus", v) => self.set_torus_text(v)?,
             ("view", Some(v)) => self.set_view_text(v)?,
-            ("scene" | "resolution" | "thickness" | "view", None) => {}
+            ("resolution", None) => self.model.set_resolution(self.model.written.0)?,
+            ("thickness", None) => self.model.set_thickness(self.model.written.1)?,
+            ("scene" | "view", None) => {}
             _ => return Err(unknown("property", name, PROPERTIES)),
         }
         self.refit();

@@ -111,6 +111,9 @@ pub struct MorphModel {
     pub torus: TorusPanel,
     /// The preset the scene came from, if it came from one.
     pub preset: Option<String>,
+    /// The resolution (degrees per cell) and link radius the scene was written with: what removing the
+    /// `resolution` or `thickness` attribute goes back to.
+    pub written: (f64, f64),
     /// The cells the naive edge-crossing test calls free although the capsule test collides ([`cspace::naive`]),
     /// kept only for a scene that asks for the comparison (the `buried` preset).
     misses: Option<cspace::BitGrid>,
@@ -152,8 +155,10 @@ impl MorphModel {
             window: 1.0,
             torus: TorusPanel::default(),
             preset: None,
+            written: (0.0, 0.0),
             misses: None,
         };
+        m.written = (360.0 / m.scene.n1.max(1) as f64, m.thickness);
         m.window = m.scene.view_half_width();
         let mut rng = SplitMix64::new(2026);
         m.play.phase = [rng.range(0.0, TAU), rng.range(0.0, TAU)];

@@ -190,10 +190,10 @@ impl Widget for Studio {
             return Ok(());
         }
         let Some(v) = value else {
-            return if PROPERTIES.contains(&name) {
-                Ok(())
-            } else {
-                Err(unknown("property", name, PROPERTIES))
+            return match name {
+                "theta" => self.model.set_theta_deg(0.0),
+                _ if PROPERTIES.contains(&name) => Ok(()),
+                _ => Err(unknown("property", name, PROPERTIES)),
             };
         };
         match name {

@@ -1,0 +1,200 @@
+// The drag controller and key map every canvas of every widget shares: mouse, pen and touch (a finger drags only
+// what the handle says is draggable; elsewhere the page scrolls), taps, a second finger, and while a drag holds a
+// handle, the parts of the widget off screen wait. Installed on CspaceElement by base.js.
+import { pointerAt } from './dom.js';
+
+/** The keys a focused canvas hands to its widget (the widget says whether it used one). */
+export const KEYS = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Home', 'End', 'PageUp', 'PageDown', 'n', 'N']);
+
+export class DragMethods {
+  /** What lies wholly outside the viewport: the indices of such canvases, 'readout' for the readout box and
+   * 'legend' for the legend. */
+  partsAway() {
+    const [w, hgt] = [window.innerWidth, window.innerHeight];
+    const outside = (el) => {
+      const b = el.getBoundingClientRect();
+      return b.bottom <= 0 || b.top >= hgt || b.right <= 0 || b.left >= w;
+    };
+    const away = new Set();
+    this.canvases.forEach((c, k) => outside(c) && away.add(k));
+    if (this.readoutBox && outside(this.readoutBox)) away.add('readout');
+    if (this._legend && outside(this._legend)) away.add('legend');
+    return away;
+  }
+
+  /** Brings part k (a canvas index, 'readout' or 'legend') up to date with `fn`, or, while a drag leaves it off
+   * screen, marks it to be brought up to date later. */
+  whenInView(k, fn) {
+    if (this._drag?.away.has(k)) this._drag.stale.add(k);
+    else fn();
+  }
+
+  /** A scroll during a drag: what is off screen now is what waits from here on, and the waiting canvases, sentences
+   * and legend that came into view are brought up to date. */
+  updateArrived() {
+    const d = this._drag;
+    if (!d) return;
+    d.away = this.partsAway();
+    const arrived = [...d.stale].filter((k) => !d.away.has(k));
+    arrived.forEach((k) => d.stale.delete(k));
+    this.guard(() => arrived.forEach((k) => {
+      if (k === 'readout') this.flushSentences();
+      else if (k === 'legend') this.updateLegend();
+      else this._handle.paintCanvas(k, this.canvases[k].getContext('2d'));
+    }));
+  }
+
+  /** One drag controller and one key map for every canvas of every widget. A mouse or pen that goes down on
+   * something draggable drags it (listening on the document, so the drag survives leaving the canvas); elsewhere it
+   * hovers, and a click acts (the chart sets the configuration). A finger drags only what `hit` says is draggable:
+   * any other touch scrolls or zooms the page, and a tap (a touch that barely moves) acts as a click. A second
+   * finger, a pointercancel, a lost focus or a resize ends a drag cleanly. `onGrab(k, what)` lets an element react. */
+  wireCanvases() {
+    this.canvases.forEach((canvas, k) => {
+      const at = (e) => pointerAt(e, canvas);
+      this.listen(canvas, 'pointerdown', (e) => {
+        const touch = e.pointerType === 'touch';
+        if (this._drag || (touch && this._touches?.size)) {
+          this.endDrag();
+          this._tap = null;
+          this._touches?.add(e.pointerId);
+          return;
+        }
+        const [x, y] = at(e);
+        if (touch) {
+          (this._touches ??= new Set()).add(e.pointerId);
+          if (!this.guard(() => this._handle.hit(k, x, y))) {
+            this._tap = { k, x, y, id: e.pointerId };
+            return;
+          }
+        }
+        this.grab(k, canvas, x, y, e);
+      });
+      // A touch that starts on a handle must not scroll: cancel its touchstart (the pointerdown came first).
+      this.listen(canvas, 'touchstart', (e) => this._drag && e.cancelable && e.preventDefault(), { passive: false });
+      this.listen(canvas, 'touchmove', (e) => this._drag && e.cancelable && e.preventDefault(), { passive: false });
+      this.listen(canvas, 'pointermove', (e) => {
+        if (this._drag || e.pointerType === 'touch') return;
+        const [x, y] = at(e);
+        this.quietly(() => this.act((m) => m.pointerMove(k, x, y)));
+      });
+      this.listen(canvas, 'pointerup', (e) => {
+        const tap = this._tap;
+        if (!tap || tap.id !== e.pointerId) return;
+        this._tap = null;
+        const [x, y] = at(e);
+        if (Math.hypot(x - tap.x, y - tap.y) > 10) return;
+        this.guard(() => this._handle.pointerDown(k, x, y));
+        this.act((m) => m.release());
+      });
+      this.listen(canvas, 'pointerleave', (e) => e.pointerType !== 'touch' && !this._drag && this.quietly(() => this.act((m) => m.pointerLeave(k))));
+      this.listen(canvas, 'keydown', (e) => {
+        if (!KEYS.has(e.key) || e.ctrlKey || e.metaKey || e.altKey) return;
+        let used = false;
+        this.edit((m) => (used = m.key(k, e.key, e.shiftKey)));
+        if (used) {
+          e.preventDefault();
+          this.emitChange();
+        }
+      });
+      this.listen(canvas, 'focus', () => this.act((m) => m.setKeyboardFocus(k, true)));
+      this.listen(canvas, 'blur', () => this.act((m) => m.setKeyboardFocus(k, false)));
+    });
+    this.listen(document, 'pointermove', (e) => {
+      if (!this._drag || e.pointerId !== this._drag.id) return;
+      // The canvas's box is read on every move: content above it can change height during a drag (no scroll event
+      // says so), and a stale box would put the pointer somewhere else.
+      const [x, y] = pointerAt(e, this._drag.canvas);
+      this.edit((m) => m.pointerMove(this._drag.k, x, y));
+    });
+    const up = (e) => {
+      this._touches?.delete(e.pointerId);
+      if (this._tap?.id === e.pointerId && e.type === 'pointercancel') this._tap = null;
+      if (this._drag?.id === e.pointerId) this.endDrag();
+    };
+    this.listen(document, 'pointerup', up);
+    this.listen(document, 'pointercancel', up);
+    // A second finger anywhere on the page ends a drag (the first finger's own pointerdown was on the canvas).
+    this.listen(document, 'pointerdown', (e) => {
+      if (this._drag && e.pointerId !== this._drag.id) this.endDrag();
+    });
+    this.listen(window, 'blur', () => this.endDrag());
+    this.listen(document, 'scroll', () => this.updateArrived(), { capture: true, passive: true });
+  }
+
+  /** A pointer went down on canvas k at (x, y): the handle decides what it grabbed. */
+  grab(k, canvas, x, y, e) {
+    const grabbed = this.guard(() => this._handle.pointerDown(k, x, y));
+    if (grabbed && grabbed !== 'none') {
+      e.preventDefault();
+      canvas.focus({ preventScroll: true });
+      this._drag = { k, canvas, id: e.pointerId, w: canvas.clientWidth, h: canvas.clientHeight, away: this.partsAway(), stale: new Set() };
+      this.onGrab?.(k, grabbed);
+    }
+    this.repaint();
+  }
+
+  /** Ends the drag in progress, if any, leaving the last valid state. */
+  endDrag() {
+    const d = this._drag;
+    if (!d) return;
+    this._drag = null;
+    this.errorBox?.classList.remove('cs-floating');
+    // What waited off screen is brought up to date even when the release itself changes nothing.
+    this.act((m) => m.release() || d.stale.size > 0);
+    this.emitChange();
+  }
+
+  /** Work a drag step left for later (the widget's `refinePending(readout)` says there is some: the planner's
+   * strip, the T³ component counts): one `refine` action per animation frame once the pointer has rested a frame
+   * (a frame with a drag step in it does only the step), until there is none. The canvases are repainted only
+   * when the action says the picture changed; the readout is published either way. */
+  refineLater() {
+    if (this._refineRaf) return;
+    this._refineRaf = requestAnimationFrame(() => {
+      this._refineRaf = 0;
+      if (!this._handle) return;
+      if (performance.now() - (this._editedAt ?? 0) < 12) return this.refineLater();
+      this.quietly(() => this.guard(() => {
+        if (this._handle.act('refine', [])) this.repaint();
+        else this.publish(this._handle.readout());
+      }));
+      if (this.refinePending?.(this._readout)) this.refineLater();
+    });
+  }
+
+  /** Where a world point (metres) is on the first canvas, in CSS pixels relative to the canvas. */
+  worldToScreen(x, y) {
+    return this._handle ? Array.from(this._handle.toScreen(0, x, y)) : null;
+  }
+
+  /** Where a configuration (degrees) is on the chart (the second canvas), in CSS pixels relative to it. */
+  chartToScreen(d1, d2) {
+    return this._handle ? Array.from(this._handle.toScreen(1, d1, d2)) : null;
+  }
+
+  /** One `change` event (bubbling, detail: the readout) for each edit the reader commits: a drag's end, a key, a
+   * control's change. The controls' own change events stop at the widget, so a page hears the widget, not its
+   * inputs; `readout` still fires on every step. */
+  wireChange() {
+    this.listen(this, 'change', (e) => {
+      if (e.target === this) return;
+      e.stopPropagation();
+      this.emitChange();
+    });
+  }
+
+  /** The keys a control of the widget uses (a slider's arrows, a canvas's moves) stop at the widget: a host page's
+   * shortcuts (mdBook turns the page on ← and →, from anywhere) must not act on them as well. */
+  keepOwnKeys() {
+    this.listen(this, 'keydown', (e) => {
+      if (!KEYS.has(e.key) || e.ctrlKey || e.metaKey || e.altKey) return;
+      const t = e.target;
+      if (e.defaultPrevented || t.matches?.('input, select, textarea, canvas, [role="slider"]')) e.stopPropagation();
+    });
+  }
+
+  emitChange() {
+    queueMicrotask(() => this.dispatchEvent(new CustomEvent('change', { bubbles: true, detail: this._readout })));
+  }
+}
