@@ -135,13 +135,14 @@ export class CspaceElement extends HTMLElement {
     this.layoutAndPaint();
   }
 
-  /** A boolean attribute went on or off: `permalink` off forgets this widget's part of the address (on, the next
-   * change writes it); a widget with other flags (the Morph's `autoplay`) overrides and calls this. */
+  /** A boolean attribute went on or off: `permalink` on restores what the address carries for this widget, as a
+   * mount would (and the next change writes it); off forgets this widget's part of the address. A widget with other
+   * flags (the Morph's `autoplay`) overrides and calls this. */
   flagChanged(name, on) {
-    if (name === 'permalink') {
-      if (on) this.writeLink();
-      else this.forgetLink();
-    }
+    if (name !== 'permalink') return;
+    if (!on) return this.forgetLink();
+    this.restoreFromLink();
+    this.layoutAndPaint();
   }
 
   /** Sets one property from attribute text (absent: `null`); a refusal is reported. True when it was accepted. */

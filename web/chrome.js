@@ -3,10 +3,18 @@
 import { download, h } from './dom.js';
 import { applyTheme, keysHelp, renderLegend } from './theme.js';
 
+/** A message of at most about 400 characters: a refusal that quotes a huge value (a 1 MB scene) keeps its start, which
+ * says what is wrong, and its end, which says what is accepted. */
+export function shortened(message, max = 400) {
+  if (message.length <= max) return message;
+  const keep = Math.floor((max - 40) / 2);
+  return `${message.slice(0, keep)} … (${message.length - 2 * keep} characters left out) … ${message.slice(-keep)}`;
+}
+
 export class ChromeMethods {
   /** Shows a message in the error box and dispatches `error`; the previous valid state stays. */
   fail(e) {
-    let message = (e && e.message) || String(e);
+    let message = shortened((e && e.message) || String(e));
     // A bad attribute at start-up: say what the widget shows instead.
     if (this._mounting && this._handle && this.fallbackNote) message += ` The widget shows ${this.fallbackNote} instead.`;
     this._lastError = message;

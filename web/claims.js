@@ -44,7 +44,8 @@ export function setState(w, state) {
 
 /** The value at a dotted path of a readout: "ratio", "gjk.distance", "rowCounts.180", "fullRowBandsDeg.length". */
 export function readPath(obj, path) {
-  return path.split('.').reduce((v, k) => (v == null ? undefined : v[k]), obj);
+  // Own data only: a path such as "constructor" or "__proto__" reads nothing, not a function's source.
+  return path.split('.').reduce((v, k) => (v != null && typeof v === 'object' && Object.hasOwn(v, k) ? v[k] : undefined), obj);
 }
 
 /** The decimals a number is written with (0.015 → 3). */

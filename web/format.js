@@ -7,7 +7,9 @@ const NBSP = '\u00a0';
 export function fmt(x, digits = 2) {
   if (x == null || Number.isNaN(Number(x))) return '—';
   if (!Number.isFinite(Number(x))) return Number(x) > 0 ? '∞' : '−∞';
-  const s = Number(x).toFixed(digits);
+  // Any digits an author writes (NaN, 200, −1) are held to what toFixed takes: 0 to 20.
+  const d = Number.isFinite(Number(digits)) ? Math.min(20, Math.max(0, Math.round(Number(digits)))) : 2;
+  const s = Number(x).toFixed(d);
   return (/^-0(\.0+)?$/.test(s) ? s.slice(1) : s).replace('-', '−');
 }
 

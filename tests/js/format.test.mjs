@@ -30,3 +30,9 @@ test('a small positive share is never printed as zero, and the sign stays with i
   assert.equal(pct(0, 1), '0.0\u00a0%');
   assert.equal(metres(0.38, 3), '0.380\u00a0m');
 });
+
+test('any digits an author writes are held to what toFixed takes (no RangeError in a predict box)', () => {
+  assert.equal(fmt(1.5, 200), (1.5).toFixed(20));
+  assert.equal(fmt(1.5, -3), '2');
+  assert.equal(fmt(1.25, Number('abc')), '1.25');
+});

@@ -95,7 +95,7 @@ pub fn applicable_contacts(
 
 /// Whether vertex k of a polygon can touch an edge of normal n: both its edges turn away from n, so the vertex is
 /// extreme along −n (App. F.2, the applicability condition).
-fn faces(poly: &ConvexPolygon, k: usize, n: crate::Vec2) -> bool {
+fn faces(poly: &ConvexPolygon, k: usize, n: crate::math::Vec2) -> bool {
     let v = poly.vertex(k);
     let (prev, next) = (poly.vertex(k + poly.len() - 1), poly.vertex(k + 1));
     (prev - v).dot(&n) >= 0.0 && (next - v).dot(&n) >= 0.0

@@ -3,9 +3,9 @@
 //! (capsule = segment + radius, disc = point + radius) and a brute-force oracle for polygons.
 use alloc::vec::Vec;
 
+use crate::math::Vec2;
 use crate::math::{cross, norm};
 use crate::polygon::ConvexPolygon;
-use crate::Vec2;
 
 /// Relative termination tolerance: stop when ‖x‖² − x·z ≤ `GAP_REL_TOL`·‖x‖².
 pub const GAP_REL_TOL: f64 = 1e-12;
@@ -479,7 +479,7 @@ pub fn polygon_distance_bruteforce(a: &ConvexPolygon, b: &ConvexPolygon) -> f64 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::v2;
+    use crate::math::v2;
 
     fn unit_square() -> ConvexPolygon {
         ConvexPolygon::try_rect(0.0, 0.0, 1.0, 1.0).unwrap()

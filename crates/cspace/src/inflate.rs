@@ -2,9 +2,9 @@
 //! polygon that draws it. The doorway's crate and the chapter's inflation example both use these.
 use alloc::vec::Vec;
 
+use crate::math::Vec2;
 use crate::math::{atan2, ceil, unit, PI, TAU};
 use crate::polygon::{angle_between, signed_area, ConvexPolygon, MAX_COORD};
-use crate::Vec2;
 
 /// NaN and negative radii become 0; radii above 1e6 m become 1e6 m.
 pub fn sane_radius(r: f64) -> f64 {

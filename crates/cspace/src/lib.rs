@@ -49,11 +49,4 @@ pub use raster::{BitGrid, Components, TorusGrid};
 pub use robot::{Arm, T2};
 pub use scene::{Obstacle, Scene, SceneError};
 
-/// A point or a vector of the plane, in metres.
-pub type Vec2 = nalgebra::Vector2<f64>;
-
-/// The vector (x, y).
-#[inline]
-pub const fn v2(x: f64, y: f64) -> Vec2 {
-    Vec2::new(x, y)
-}
+pub use math::{v2, Vec2};

@@ -1,6 +1,14 @@
 //! One arithmetic path: every transcendental function through `libm`, natively and in wasm alike, so "29 cells"
 //! is the same bit pattern in `cargo test`, in node and in Chromium (docs/conventions.md, "One arithmetic path").
-use crate::Vec2;
+
+/// A point or a vector of the plane, in metres.
+pub type Vec2 = nalgebra::Vector2<f64>;
+
+/// The vector (x, y).
+#[inline]
+pub const fn v2(x: f64, y: f64) -> Vec2 {
+    Vec2::new(x, y)
+}
 
 pub use core::f64::consts::{FRAC_PI_2, PI, TAU};
 

@@ -12,8 +12,9 @@
 use alloc::vec::Vec;
 
 use crate::math::{cos, sin, TAU};
+use crate::math::{v2, Vec2};
 use crate::raster::{BitGrid, TorusGrid};
-use crate::{v2, Scene, Vec2, T2};
+use crate::{Scene, T2};
 
 /// Chords a round end of a link's outline is drawn with.
 pub const ARC_CHORDS: usize = 8;

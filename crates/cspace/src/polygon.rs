@@ -2,8 +2,8 @@
 use alloc::vec::Vec;
 use core::fmt;
 
+use crate::math::Vec2;
 use crate::math::{atan2, cross, norm, rotate, PI, TAU};
-use crate::Vec2;
 
 /// Why a vertex list is not a convex counterclockwise polygon.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -373,7 +373,7 @@ pub fn angle_between(a: Vec2, b: Vec2) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::v2;
+    use crate::math::v2;
 
     #[test]
     fn constructor_reasons() {

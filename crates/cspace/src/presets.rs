@@ -2,10 +2,10 @@
 use alloc::string::ToString;
 use alloc::vec::Vec;
 
+use crate::math::{v2, Vec2};
 use crate::polygon::ConvexPolygon;
 use crate::robot::{Arm, T2};
 use crate::scene::{Obstacle, Query, Scene};
-use crate::{v2, Vec2};
 
 /// The names `Scene` presets answer to.
 pub const SCENE_PRESETS: [&str; 4] = ["micro", "workbench", "lab", "buried"];

@@ -3,6 +3,7 @@
 //! (row i·n2 + j) and whose columns are θ3.
 use alloc::vec::Vec;
 
+use crate::math::Vec2;
 use crate::math::{ceil, floor, PI, TAU};
 use crate::polygon::ConvexPolygon;
 use crate::raster::{
@@ -11,7 +12,6 @@ use crate::raster::{
 };
 use crate::robot::{link_end, Arm};
 use crate::scene::Scene;
-use crate::Vec2;
 
 /// The occupancy of T³ = (θ1, θ2, θ3) on an n1 × n2 × n3 grid of cell centres.
 #[derive(Debug, Clone, PartialEq, Eq)]

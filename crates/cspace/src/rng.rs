@@ -33,14 +33,14 @@ impl SplitMix64 {
 impl SplitMix64 {
     /// A random convex counterclockwise polygon: the hull of 3–9 points at random angles, at 0.3…1 × `size` from
     /// `centre` (tests, fuzzing and benchmarks share this one generator).
-    pub fn convex_polygon(&mut self, centre: crate::Vec2, size: f64) -> crate::ConvexPolygon {
+    pub fn convex_polygon(&mut self, centre: crate::math::Vec2, size: f64) -> crate::ConvexPolygon {
         loop {
             let n = self.int(3, 9);
-            let pts: alloc::vec::Vec<crate::Vec2> = (0..n)
+            let pts: alloc::vec::Vec<crate::math::Vec2> = (0..n)
                 .map(|_| {
                     let a = self.range(0.0, crate::math::TAU);
                     let r = size * self.range(0.3, 1.0);
-                    centre + crate::v2(r * crate::math::cos(a), r * crate::math::sin(a))
+                    centre + crate::math::v2(r * crate::math::cos(a), r * crate::math::sin(a))
                 })
                 .collect();
             if let Ok(p) = crate::polygon::convex_hull(&pts) {

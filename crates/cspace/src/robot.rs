@@ -2,8 +2,8 @@
 use alloc::vec::Vec;
 use core::fmt;
 
+use crate::math::Vec2;
 use crate::math::{acos_clamped, atan2, cos, norm, sin, wrap_pi};
-use crate::Vec2;
 
 /// A configuration of a two-joint arm on the torus T² = S¹ × S¹ (Choset §3.1, figure 3.2).
 /// Both angles are kept wrapped into [−π, π): the chart the widgets draw.

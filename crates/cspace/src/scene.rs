@@ -4,9 +4,9 @@ use alloc::string::{String, ToString};
 use alloc::vec::Vec;
 use core::fmt;
 
+use crate::math::Vec2;
 use crate::polygon::{ConvexPolygon, PolygonError};
 use crate::robot::{Arm, T2};
-use crate::Vec2;
 
 /// A named convex obstacle.
 #[derive(Debug, Clone, PartialEq)]

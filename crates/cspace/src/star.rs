@@ -3,9 +3,9 @@
 use alloc::vec::Vec;
 
 use crate::contact::ContactKind;
+use crate::math::Vec2;
 use crate::math::{angle_0_tau, PI};
 use crate::polygon::{convex_hull, remove_collinear, ConvexPolygon, PolygonError};
-use crate::Vec2;
 
 /// Whose edge an entry of the merged normal list is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -183,7 +183,7 @@ pub fn se2_slices(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::v2;
+    use crate::math::v2;
 
     #[test]
     fn parallel_edges_emit_collinear_points() {

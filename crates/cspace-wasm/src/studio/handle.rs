@@ -192,6 +192,7 @@ impl Widget for Studio {
         let Some(v) = value else {
             return match name {
                 "theta" => self.model.set_theta_deg(0.0),
+                "mode" => self.model.set_mode("star"),
                 _ if PROPERTIES.contains(&name) => Ok(()),
                 _ => Err(unknown("property", name, PROPERTIES)),
             };

@@ -7,8 +7,8 @@ use super::field::Field;
 use super::Room;
 use crate::inflate::sane_radius;
 use crate::math::{atan2, cos, cross, floor, norm, sin, sqrt, unit, PI, TAU};
+use crate::math::{v2, Vec2};
 use crate::polygon::{angle_between, ConvexPolygon};
-use crate::{v2, Vec2};
 
 /// A boundary primitive of F: a segment a → b or a counterclockwise arc t0 → t0 + span.
 #[derive(Debug, Clone, Copy, PartialEq)]

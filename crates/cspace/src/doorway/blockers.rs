@@ -7,7 +7,7 @@ use alloc::vec::Vec;
 use super::field::{clearance, Field};
 use super::Room;
 use crate::math::{closest_on_segment, cross, norm, orient, point_segment_dist_sq, segments_meet};
-use crate::{v2, Vec2};
+use crate::math::{v2, Vec2};
 
 /// The convex blockers: the four room sides as half-planes (left, bottom, right, top), each wall, the crate; and for
 /// every pair its distance with a closest pair of points (a common point when they meet).

@@ -5,7 +5,7 @@ use alloc::vec::Vec;
 use super::Room;
 use crate::inflate::sane_radius;
 use crate::math::{orient, point_segment_dist_sq, segment_segment_dist_sq, sqrt};
-use crate::{v2, Vec2};
+use crate::math::{v2, Vec2};
 
 /// Distances to the room's obstacles for one radius.
 pub(crate) struct Field<'a> {

@@ -8,8 +8,8 @@ use super::field::Field;
 use super::{Room, MAX_GRID_NODES, READOUT_CELL};
 use crate::inflate::sane_radius;
 use crate::math::{floor, sqrt};
+use crate::math::{v2, Vec2};
 use crate::unionfind::{find, union};
-use crate::{v2, Vec2};
 
 /// Free lattice nodes labelled by 4-connected component. Node (i, j) sits at origin + (i, j)·cell and stands for the
 /// cell of side `cell` centred on it; labels are row-major (index j·nx + i), 0 = not free, 1..=count otherwise,

@@ -12,8 +12,8 @@ use alloc::vec;
 use alloc::vec::Vec;
 use core::fmt;
 
+use crate::math::{v2, Vec2};
 use crate::polygon::ConvexPolygon;
-use crate::{v2, Vec2};
 
 pub mod area;
 pub mod blockers;

@@ -9,8 +9,8 @@ use super::field::Field;
 use super::Room;
 use crate::inflate::sane_radius;
 use crate::math::{atan2, ceil, cos, norm, sin, unit, FRAC_PI_2, PI, TAU};
+use crate::math::{v2, Vec2};
 use crate::polygon::angle_between;
-use crate::{v2, Vec2};
 
 /// A collision-free polyline from start to goal and its Euclidean length, m.
 #[derive(Debug, Clone, PartialEq)]

@@ -5,8 +5,8 @@
 use alloc::vec::Vec;
 
 use crate::math::{atan2, sqrt, wrap_pi};
+use crate::math::{v2, Vec2};
 use crate::polygon::ConvexPolygon;
-use crate::{v2, Vec2};
 
 /// The closed θ1 interval [from, to] (radians, from ≤ to, from in [−π, π)) at which a zero-thickness link of length
 /// `l1` from the origin meets `poly`; None when the obstacle is out of reach, or holds the base (then every θ1 hits).

@@ -5,6 +5,7 @@ use alloc::vec::Vec;
 
 use super::grid::{cell_angle, BitGrid, TorusGrid};
 use super::oracle::{cell_hits, rasterize_cells};
+use crate::math::Vec2;
 use crate::math::{
     ceil, closest_on_segment, cos, cross, floor, round, sin, sqrt, wrap_pi, PI, TAU,
 };
@@ -12,7 +13,6 @@ use crate::polygon::capsule_hits;
 use crate::polygon::ConvexPolygon;
 use crate::robot::Arm;
 use crate::scene::Scene;
-use crate::Vec2;
 
 /// The headings at which a capsule (from `e`, length l, radius r) meets a convex polygon P.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,10 +1,10 @@
 //! The exact contact test and the per-cell rasterizer: one capsule–polygon query per cell centre, the oracle the
 //! fast rasterizer is held to bit for bit.
 use super::grid::{BitGrid, TorusGrid};
+use crate::math::Vec2;
 use crate::polygon::{capsule_hits, ConvexPolygon};
 use crate::robot::{link_end, Arm};
 use crate::scene::Scene;
-use crate::Vec2;
 
 /// The exact per-cell test for one obstacle: does any link of the arm (radius r) meet it at joint angles
 /// (θ1, θ2, 0, …)? Later joints of a longer arm are held at 0 on the T² chart.

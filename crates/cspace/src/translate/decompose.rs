@@ -9,9 +9,9 @@
 //! polygon with a vertical edge on it, closes what it covers).
 use alloc::vec::Vec;
 
+use crate::math::Vec2;
 use crate::polygon::ConvexPolygon;
 use crate::unionfind::{find, union};
-use crate::Vec2;
 
 /// One free cell: the open trapezoid over the slab (x0, x1) between its floor and its ceiling.
 #[derive(Debug, Clone, Copy, PartialEq)]

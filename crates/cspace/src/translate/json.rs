@@ -8,9 +8,9 @@ use serde::{Deserialize, Serialize};
 
 use super::TranslationScene;
 use crate::math::rad;
+use crate::math::Vec2;
 use crate::scene::json::{obstacles_from, polygon_from, ObstacleJson};
 use crate::scene::{check_number, field, SceneError};
-use crate::Vec2;
 
 #[derive(Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]

@@ -10,11 +10,11 @@ mod json;
 use alloc::string::String;
 use alloc::vec::Vec;
 
+use crate::math::Vec2;
 use crate::math::{norm, rad};
 use crate::polygon::ConvexPolygon;
 use crate::scene::Obstacle;
 use crate::star::star;
-use crate::Vec2;
 pub use decompose::{Cell, Decomposition, Portal};
 
 /// A translation scene: one convex robot (counterclockwise, its reference point the origin of its vertex list),
