@@ -26,7 +26,8 @@ export class ChromeMethods {
       this.errorBox.classList.toggle('cs-floating', !!this._drag);
       this.errorBox.hidden = false;
     }
-    this.dispatchEvent(new CustomEvent('error', { detail: { message }, bubbles: true, composed: true }));
+    // It does not bubble: a page's window 'error' handlers (error reporters, test harnesses) must not take it for a script error.
+    this.dispatchEvent(new CustomEvent('error', { detail: { message } }));
   }
 
   clearError() {

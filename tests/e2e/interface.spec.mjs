@@ -2,7 +2,7 @@
 // attribute: the property of the same name exists and reflects it, nothing internal is reachable by an attribute's
 // name, the default the table (and so the manifest) states is what a bare element reads, an example value set by
 // attribute or by property reads back, and removing it (or assigning null) restores the default and the bare
-// element's whole state. Events: readout, error and ready bubble out of a shadow root; el.readout is frozen.
+// element's whole state. Events: readout and ready bubble out of a shadow root (error does not: it would reach window error handlers); el.readout is frozen.
 import { ELEMENTS, WIDGET_TAGS } from '../../web/interface.js';
 import { assert, eq } from './common.mjs';
 
@@ -87,7 +87,7 @@ for (const tag of WIDGET_TAGS) {
   });
 }
 
-test('readout, error and ready bubble out of a shadow root; el.readout is a frozen snapshot', async ({ browser, url }) => {
+test('readout and ready bubble out of a shadow root, error does not; el.readout is a frozen snapshot', async ({ browser, url }) => {
   const { page } = await blankPage(browser, url);
   const got = await page.evaluate(async () => {
     const host = document.createElement('div');
@@ -110,7 +110,7 @@ test('readout, error and ready bubble out of a shadow root; el.readout is a froz
     }
     return { heard: [...new Set(heard)].sort(), frozen: Object.isFrozen(r) && Object.isFrozen(r.q), q0: el.readout.q[0], threw };
   });
-  eq(got.heard, ['error:jacobian-lens', 'readout:jacobian-lens', 'ready:jacobian-lens'], 'the events a host outside the shadow root hears');
+  eq(got.heard, ['readout:jacobian-lens', 'ready:jacobian-lens'], 'the events a host outside the shadow root hears (error stays on the element: window error handlers must not take it for a script error)');
   assert(got.frozen, 'the readout and its lists are frozen');
   eq(got.q0, 45, 'a write to the snapshot changes nothing');
   await page.close();
