@@ -51,6 +51,11 @@ async function startLab() {
   fs.mkdirSync(path.join(home, 'config/labconfig'), { recursive: true });
   fs.writeFileSync(path.join(home, 'config/labconfig/page_config.json'),
     JSON.stringify({ disabledExtensions: { '@jupyterlab/apputils-extension:announcements': true } }));
+  // Every cell in the DOM: JupyterLab 4 draws a long notebook's cells lazily ("windowing"), and a cell not yet drawn
+  // has no prompt to read.
+  const tracker = path.join(home, 'config/lab/user-settings/@jupyterlab/notebook-extension');
+  fs.mkdirSync(tracker, { recursive: true });
+  fs.writeFileSync(path.join(tracker, 'tracker.jupyterlab-settings'), JSON.stringify({ windowingMode: 'none' }));
   const env = { ...process.env, JUPYTER_CONFIG_DIR: path.join(home, 'config'), JUPYTER_DATA_DIR: path.join(home, 'data'),
     JUPYTER_RUNTIME_DIR: path.join(home, 'runtime'), IPYTHONDIR: path.join(home, 'ipython'), JUPYTER_PLATFORM_DIRS: '1' };
   const lab = spawn(path.join(venv, 'bin/jupyter-lab'), ['--no-browser', '--ServerApp.ip=127.0.0.1', `--ServerApp.port=${port}`,
@@ -82,7 +87,8 @@ async function named(what, wait) {
  * kernel): pressed again. */
 async function runCell(page, k) {
   const cell = page.locator('.jp-Notebook .jp-Cell').nth(k);
-  const prompt = () => page.evaluate((i) => document.querySelectorAll('.jp-Notebook .jp-Cell')[i].querySelector('.jp-InputPrompt').textContent.trim(), k);
+  await named(`cell ${k} is drawn`, page.waitForFunction((i) => document.querySelectorAll('.jp-Notebook .jp-Cell')[i]?.querySelector('.jp-InputPrompt'), k, { timeout: 30000 }));
+  const prompt = () => page.evaluate((i) => document.querySelectorAll('.jp-Notebook .jp-Cell')[i]?.querySelector('.jp-InputPrompt')?.textContent.trim() ?? '', k);
   const before = await prompt();
   for (let attempt = 0; attempt < 4 && (await prompt()) === before; attempt++) {
     // Pressed while the session was still connecting, JupyterLab asks for a kernel: the notebook's own, as a reader would.
@@ -90,10 +96,10 @@ async function runCell(page, k) {
     if (await ask.isVisible()) await ask.click();
     await cell.locator('.jp-InputArea-editor').click();
     await page.keyboard.press('Shift+Enter');
-    await page.waitForFunction(([i, was]) => document.querySelectorAll('.jp-Notebook .jp-Cell')[i].querySelector('.jp-InputPrompt').textContent.trim() !== was, [k, before], { timeout: 5000 }).catch(() => {});
+    await page.waitForFunction(([i, was]) => (document.querySelectorAll('.jp-Notebook .jp-Cell')[i]?.querySelector('.jp-InputPrompt')?.textContent.trim() ?? was) !== was, [k, before], { timeout: 5000 }).catch(() => {});
   }
   await named(`cell ${k} ran`, page.waitForFunction(([i, was]) => {
-    const p = document.querySelectorAll('.jp-Notebook .jp-Cell')[i].querySelector('.jp-InputPrompt').textContent.trim();
+    const p = document.querySelectorAll('.jp-Notebook .jp-Cell')[i]?.querySelector('.jp-InputPrompt')?.textContent.trim() ?? was;
     return p !== was && /\[\d+\]/.test(p);
   }, [k, before], { timeout: 60000 }));
 }
