@@ -4,6 +4,7 @@
 // without throttling is the baseline, so the ratio is measured in this process. Not a test: machines are noisy.
 //   node scripts/bench-drag.mjs [dist] [moves] [only: a substring of the handles' names, e.g. "doorway"]
 import { launch, serve } from '../tests/e2e/browser.mjs';
+import { WIDGET_SELECTOR } from '../web/interface.js';
 
 const dir = process.argv[2] || 'dist';
 const moves = Number(process.argv[3] || 60);
@@ -59,7 +60,7 @@ const results = {};
 for (const rate of [1, 4]) {
   const page = await browser.newPage({ viewport: { width: 360, height: 740 }, deviceScaleFactor: 2, hasTouch: true, isMobile: true });
   await page.goto(srv.url + 'index.html');
-  await page.waitForFunction(() => [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')].every((e) => e.readout));
+  await page.waitForFunction((sel) => [...document.querySelectorAll(sel)].every((e) => e.readout), WIDGET_SELECTOR);
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('Emulation.setCPUThrottlingRate', { rate });
   for (const h of HANDLES.filter((x) => `${x.id} ${x.what}`.includes(only))) {

@@ -1,9 +1,9 @@
-// The wasm half of the benchmark: the same kernels (crates/cspace-wasm/src/bench.rs) compiled to wasm, timed under
-// node. Reads the native lines from argv[2] and ends with the summary line of fast/per-cell ratios.
+// The wasm half of the benchmark: the same kernels (crates/cspace-wasm/src/bench.rs, the `bench` feature; scripts/bench.sh
+// builds them into target/pkg-bench) compiled to wasm, timed under node. Reads the native lines from argv[2] and ends with the summary line of fast/per-cell ratios.
 import fs from 'node:fs';
-import { initSync, BenchKernel, GluedKernel, SlicesKernel, TranslateKernel } from '../dist/pkg/cspace_wasm.js';
+import { initSync, BenchKernel, GluedKernel, SlicesKernel, TranslateKernel } from '../target/pkg-bench/cspace_wasm.js';
 
-const wasmExports = initSync({ module: fs.readFileSync(new URL('../dist/pkg/cspace_wasm_bg.wasm', import.meta.url)) });
+const wasmExports = initSync({ module: fs.readFileSync(new URL('../target/pkg-bench/cspace_wasm_bg.wasm', import.meta.url)) });
 const wasmMemoryBytes = () => wasmExports.memory.buffer.byteLength;
 const lines = fs.existsSync(process.argv[2] || '') ? fs.readFileSync(process.argv[2], 'utf8').trim().split('\n').map((l) => JSON.parse(l)) : [];
 

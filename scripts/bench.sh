@@ -4,7 +4,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -f dist/pkg/cspace_wasm_bg.wasm ] || bash scripts/build.sh
-cargo bench -q -p cspace-wasm --bench raster 2>/dev/null | tee target/bench-native.jsonl
+export PATH="${TOOLS_ROOT:-$HOME/.cargo}/bin:$PWD/node_modules/.bin:$PATH"
+# The kernels live behind the `bench` feature (the product's wasm leaves them out): a release wasm with them.
+wasm-pack build crates/cspace-wasm --target web --release --no-opt --no-pack --no-typescript --out-dir ../../target/pkg-bench \
+  -- --features bench >/dev/null 2>target/wasm-pack-bench.log || { cat target/wasm-pack-bench.log >&2; exit 1; }
+node_modules/.bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
+  target/pkg-bench/cspace_wasm_bg.wasm -o target/pkg-bench/cspace_wasm_bg.wasm
+cargo bench -q -p cspace-wasm --features bench --bench raster 2>/dev/null | tee target/bench-native.jsonl
 node scripts/bench.mjs target/bench-native.jsonl
 # Every widget's main drag at 360 px, CPU ×1 and ×4 in Chromium (issue 12): one JSON line per handle and a summary.
 node scripts/bench-drag.mjs dist 120

@@ -50,7 +50,7 @@ step() {
   rm -f "$out"
 }
 step "rustfmt" cargo fmt --all -- --check
-step "clippy (host)" cargo clippy --workspace --all-targets -q -- -D warnings
+step "clippy (host)" cargo clippy --workspace --all-targets --features cspace-wasm/bench -q -- -D warnings
 step "clippy (wasm32)" cargo clippy -p cspace-wasm -p cspace --target wasm32-unknown-unknown -q -- -D warnings
 step "native tests (debug)" cargo test --workspace --tests -q
 step "chapter contract (release)" cargo test --release -p cspace --test chapter_contract -q

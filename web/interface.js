@@ -1,5 +1,5 @@
 // The elements' interface, written once: every element's attributes (with their type, default and what they
-// accept), its events and its summary. The elements read their observed attributes from here, the package's
+// accept), its events, its summary and (for a widget) its Python class's name. The elements read their observed attributes from here, the package's
 // custom-elements.json and TypeScript declarations are generated from it (scripts/package.mjs, which adds the
 // readout types from the widgets' own readouts), and the hostile-input sweep checks it covers every attribute.
 
@@ -36,6 +36,7 @@ const SCENE_MEMBER = member('scene', 'WorkbenchScene | null', 'The scene as an o
 export const ELEMENTS = {
   'cspace-morph': {
     className: 'CspaceMorph',
+    python: 'Morph',
     summary: 'The C-Space Morph: a two-link arm among obstacles beside its torus chart of joint angles (§3.2.2).',
     attributes: [
       attr('preset', "'micro' | 'workbench' | 'lab' | 'buried'", 'lab', 'A scene preset (buried: blocks a thick link can swallow whole, where an edge-crossing test goes wrong).', 'micro'),
@@ -50,6 +51,7 @@ export const ELEMENTS = {
   },
   'minkowski-studio': {
     className: 'MinkowskiStudio',
+    python: 'Studio',
     summary: 'The Minkowski Studio: the star algorithm, the SE(2) stack of C-obstacle slices and GJK (App. F).',
     attributes: [
       attr('preset', "'star' | 'contacts_f7'", 'star', 'A pair of polygons from the chapter.', 'contacts_f7'),
@@ -65,6 +67,7 @@ export const ELEMENTS = {
   },
   'disc-doorway': {
     className: 'DiscDoorway',
+    python: 'Doorway',
     summary: 'The disc doorway: a room, a doorway, a crate and three discs; the grown map and the path (§3.2.1).',
     attributes: [
       attr('radius', 'number', '0.11', 'Your disc\'s radius in metres, 0 to 0.5 (setting it selects your disc; removing it goes back to Rusty).', '0.3'),
@@ -76,6 +79,7 @@ export const ELEMENTS = {
   },
   'jacobian-lens': {
     className: 'JacobianLens',
+    python: 'Lens',
     summary: 'The Jacobian Lens: the velocity ellipse, the force map Jᵀ and the singular configurations (§3.8).',
     attributes: [
       attr('lengths', 'string', '[1, 1]', 'A JSON pair of positive link lengths.', '[1, 0.5]'),
@@ -90,6 +94,7 @@ export const ELEMENTS = {
   },
   'torus-slices': {
     className: 'TorusSlices',
+    python: 'TorusSlices',
     summary: 'A three-link arm on T³ (Exercise 5): θ3-slices side by side and a stacked view that turns.',
     attributes: [
       attr('preset', "'workbench3' | 'micro' | 'workbench' | 'lab'", 'workbench3', 'A scene preset with a third link.', 'micro'),
@@ -106,6 +111,7 @@ export const ELEMENTS = {
   },
   'heading-planner': {
     className: 'HeadingPlanner',
+    python: 'HeadingPlanner',
     summary: 'A convex robot translating at a fixed heading (Exercise 6): QO(θ), its free space, a path, and the headings with a path.',
     attributes: [
       attr('preset', "'rod'", 'rod', 'A translation scene preset.'),
@@ -156,3 +162,5 @@ export const observed = (tag) => ELEMENTS[tag].attributes.map((a) => a.name);
 
 /** The widgets (elements with a wasm handle and a readout). */
 export const WIDGET_TAGS = Object.keys(ELEMENTS).filter((t) => ELEMENTS[t].events === WIDGET_EVENTS);
+/** A CSS selector for every widget element (defined or not yet). */
+export const WIDGET_SELECTOR = WIDGET_TAGS.join(', ');

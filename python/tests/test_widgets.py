@@ -13,7 +13,7 @@ import nbformat
 from nbclient import NotebookClient
 
 import cspace_widgets
-from cspace_widgets import Doorway, HeadingPlanner, Lens, Morph, Studio, TorusSlices, WidgetError
+from cspace_widgets import WIDGETS, Doorway, HeadingPlanner, Lens, Morph, Studio, TorusSlices, WidgetError
 from cspace_widgets._check import STATIC
 from cspace_widgets._elements import _EVERY_ATTRIBUTE
 
@@ -50,6 +50,10 @@ class Attributes(unittest.TestCase):
             for name in cls._names:
                 self.assertIn(name, cls.class_trait_names(), f"{tag}.{name}")
         self.assertEqual(set(_EVERY_ATTRIBUTE), {n for cls in CLASSES for n in cls._names})
+        widgets = [t for t, e in elements.items() if e["events"] == elements["cspace-morph"]["events"]]
+        self.assertEqual([cls._tag.default_value for cls in WIDGETS.values()], widgets, "a class for every widget")
+        self.assertEqual(Morph.__doc__, elements["cspace-morph"]["summary"])
+        self.assertIn("0.03", Morph.class_traits()["thickness"].help, "the help states the default")
 
     def test_values_become_the_attribute_text_the_element_reads(self):
         scene = {"arm": {"lengths": [1.0, 1.0]}, "obstacles": [{"name": "b", "rect": [1.4, -0.1, 1.6, 0.1]}]}

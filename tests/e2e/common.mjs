@@ -3,6 +3,7 @@ import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
+import { WIDGET_SELECTOR } from '../../web/interface.js';
 
 export const shots = 'target/e2e-shots';
 fs.mkdirSync(shots, { recursive: true });
@@ -46,7 +47,7 @@ export async function openPage(browser, url, { width = 1100, height = 900 } = {}
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`requestfailed: ${r.url()}`));
   await page.goto(url);
-  await page.waitForFunction(() => [...document.querySelectorAll('.cspace-widget, cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')].every((e) => e.readout));
+  await page.waitForFunction((sel) => [...document.querySelectorAll(`.cspace-widget, ${sel}`)].every((e) => e.readout), WIDGET_SELECTOR);
   return { page, problems };
 }
 

@@ -1,6 +1,7 @@
 // Every reader (issue 12): phones and touch, screen readers, Reset, dark and forced colours, in Chromium. The
 // WebDriver runner (tests/webdriver/) repeats the reader essentials in Firefox and WebKit.
 import { assert, close, cspace, eq, nativeRaster, openPage, readout, shots } from './common.mjs';
+import { WIDGET_SELECTOR } from '../../web/interface.js';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -13,7 +14,7 @@ async function phone(browser, url) {
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
   await page.goto(url + 'index.html');
-  await page.waitForFunction(() => [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')].every((e) => e.readout));
+  await page.waitForFunction((sel) => [...document.querySelectorAll(sel)].every((e) => e.readout), WIDGET_SELECTOR);
   const cdp = await page.context().newCDPSession(page);
   return { page, problems, cdp };
 }
@@ -281,7 +282,7 @@ test('dark mode: every canvas, the page and the controls follow the dark palette
   const problems = [];
   page.on('pageerror', (e) => problems.push(e.message));
   await page.goto(url + 'index.html');
-  await page.waitForFunction(() => [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')].every((e) => e.readout));
+  await page.waitForFunction((sel) => [...document.querySelectorAll(sel)].every((e) => e.readout), WIDGET_SELECTOR);
   const dark = await corners(page);
   assert(dark.length >= 11 && dark.every((c) => lum(c) < 0.15), `every canvas background is dark: ${JSON.stringify(dark)}`);
   const body = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);

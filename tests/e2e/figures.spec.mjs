@@ -1,6 +1,7 @@
 // Print figures (issue 15.3): each widget's SVG, painted by the same painters as its canvases, parses and looks like
 // the canvas it stands for; Save PNG is one image of every panel; Save SVG downloads the combined figure.
 import { assert, eq, openPage } from './common.mjs';
+import { WIDGET_SELECTOR } from '../../web/interface.js';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -82,7 +83,7 @@ test('Save PNG is one image of every panel, and Save SVG downloads the combined 
 test('printed, a widget keeps its figures, legend and readout together and drops its controls', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
   await page.emulateMedia({ media: 'print' });
-  const seen = await page.$$eval('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner', (ws) => ws.map((w) => ({
+  const seen = await page.$$eval(WIDGET_SELECTOR, (ws) => ws.map((w) => ({
     id: w.id,
     avoid: getComputedStyle(w).breakInside,
     controls: [...w.querySelectorAll('.cs-controls')].every((c) => getComputedStyle(c).display === 'none'),

@@ -2,6 +2,7 @@
 // no network beyond the widgets' own files.
 import { assert, eq, openPage, readout } from './common.mjs';
 import { serve } from './browser.mjs';
+import { WIDGET_SELECTOR, WIDGET_TAGS } from '../../web/interface.js';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -137,7 +138,7 @@ test('a page in another directory includes the bundle; dist/ works from a plain 
   }
 });
 
-const TAGS = ['cspace-morph', 'minkowski-studio', 'disc-doorway', 'jacobian-lens', 'torus-slices', 'heading-planner'];
+const TAGS = WIDGET_TAGS;
 
 test('ten of each widget on one page load the wasm once; 100 mount/unmount cycles of each free everything', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
@@ -175,12 +176,16 @@ test('ten of each widget on one page load the wasm once; 100 mount/unmount cycle
 
 test('a panic shows "this widget crashed" on every widget instead of freezing the page', async ({ browser, url }) => {
   const { page } = await openPage(browser, url + 'index.html');
-  const cards = await page.evaluate(async () => {
+  const cards = await page.evaluate(async (sel) => {
     const el = document.querySelector('#morph-micro');
-    el.guard(() => el.wasm.debugPanic());
-    const widgets = [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')];
+    // A trap, as a Rust panic is in wasm (`unreachable`), from a one-function module made here: the product's wasm
+    // has no hook that panics on purpose, and no reachable input makes it panic.
+    const trap = new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 1, 4, 1, 96, 0, 0, 3, 2, 1, 0, 7, 5, 1, 1, 102, 0, 0, 10, 5, 1, 3, 0, 0, 11]);
+    const { f } = new WebAssembly.Instance(new WebAssembly.Module(trap)).exports;
+    el.guard(() => f());
+    const widgets = [...document.querySelectorAll(sel)];
     return { widgets: widgets.length, cards: widgets.filter((w) => w.querySelector('.cs-crash')?.textContent.includes('crashed')).length };
-  });
+  }, WIDGET_SELECTOR);
   assert(cards.widgets >= 5, `widgets on the page: ${cards.widgets}`);
   eq(cards.cards, cards.widgets, 'every widget shows the crash card');
   await page.close();

@@ -33,6 +33,35 @@ test('the registry defines every element of the interface table, each class nami
   await page.close();
 });
 
+test('every handle\'s property table (Rust) has the attributes and the defaults the interface table states', async ({ browser, url }) => {
+  const { page } = await blankPage(browser, url);
+  const tables = await page.evaluate(async (tags) => {
+    const out = {};
+    for (const tag of tags) {
+      const el = document.createElement(tag);
+      document.querySelector('main').append(el);
+      await el.ready;
+      out[tag] = { props: el._handle.properties(), state: Object.keys(el.state) };
+      el.remove();
+    }
+    return out;
+  }, WIDGET_TAGS);
+  const parsed = (t) => { try { return JSON.parse(t); } catch { return t; } };
+  for (const tag of WIDGET_TAGS) {
+    const attrs = ELEMENTS[tag].attributes;
+    const { props, state } = tables[tag];
+    const names = props.map((p) => p.name);
+    eq(attrs.filter((a) => !names.includes(a.name)).map((a) => a.name), [], `${tag}: every attribute is a property of the handle`);
+    // The others are what a permalink or an exercise's state sets (q, centres, a camera …); the state's every key is one.
+    eq(state.filter((k) => !names.includes(k)), [], `${tag}: every key of the state is a property of the handle`);
+    for (const p of props.filter((p) => p.default != null)) {
+      const a = attrs.find((a) => a.name === p.name);
+      if (a) eq(JSON.stringify(parsed(a.default)), JSON.stringify(parsed(p.default)), `${tag} ${p.name}: the interface's default is the handle's`);
+    }
+  }
+  await page.close();
+});
+
 for (const tag of WIDGET_TAGS) {
   test(`${tag}: every attribute is a property; removing it restores the stated default and the bare state`, async ({ browser, url }) => {
     const { page, problems } = await blankPage(browser, url);

@@ -9,6 +9,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { KEY, Session, startDriver } from './client.mjs';
 import { torusPicture } from '../e2e/torus-picture.mjs';
+import { WIDGET_SELECTOR, WIDGET_TAGS } from '../../web/interface.js';
 
 const dir = process.argv[2] || 'dist';
 const only = process.argv.slice(3);
@@ -75,8 +76,8 @@ function serve() {
 async function openChapter(s, url) {
   await s.go(url + 'index.html');
   await s.runAsync(`
-    for (const tag of ['cspace-morph', 'minkowski-studio', 'disc-doorway', 'jacobian-lens', 'torus-slices', 'heading-planner']) await customElements.whenDefined(tag);
-    const ws = [...document.querySelectorAll('cspace-morph, minkowski-studio, disc-doorway, jacobian-lens, torus-slices, heading-planner')];
+    for (const tag of ${JSON.stringify(WIDGET_TAGS)}) await customElements.whenDefined(tag);
+    const ws = [...document.querySelectorAll(${JSON.stringify(WIDGET_SELECTOR)})];
     await Promise.all(ws.map((w) => w.ready));
     window.__problems = [];
     addEventListener('error', (e) => __problems.push('error: ' + e.message));

@@ -332,78 +332,48 @@ pub fn jacobian(a: &Args) -> Result<Value, String> {
     }))
 }
 
-/// The widget a preset opens in, for `cspace figure`.
-fn widget_of(preset: &str) -> &'static str {
-    match preset {
-        "star" | "contacts_f7" => "studio",
-        "doorway" => "doorway",
-        "jacobian" => "lens",
-        _ => "morph",
-    }
-}
-
 /// `cspace figure`: a widget's panels at a preset, painted natively by the widget's own painters into SVG (the
-/// print figure; the browser's Save SVG writes the same document).
+/// print figure; the browser's Save SVG writes the same document). Every widget of the registry; without
+/// `--widget`, the first that opens the preset.
 pub fn figure(a: &Args) -> Result<Value, String> {
-    use cspace_wasm::{doorway::Doorway, lens::Lens, morph::Morph, studio::Studio};
+    use cspace_wasm::registry;
     let out = a.get("out").ok_or("--out FILE.svg is required")?;
     if !out.ends_with(".svg") {
         return Err(format!("--out {out:?}: give a file name ending in .svg (the figure is vector; a browser or any SVG tool makes a PNG of it)"));
     }
-    let preset = a.get("preset").unwrap_or("lab");
-    let widget = a.get("widget").unwrap_or(widget_of(preset));
+    let names = || registry::WIDGETS.map(|e| e.name).join(", ");
+    let entry = match (a.get("widget"), a.get("preset")) {
+        (Some(w), _) => {
+            registry::by_name(w).ok_or_else(|| format!("--widget {w:?}: use one of {}", names()))?
+        }
+        (None, Some(p)) => registry::for_preset(p).ok_or_else(|| {
+            format!(
+                "--preset {p}: no widget opens it; presets: {}",
+                presets::ALL_PRESETS.join(", ")
+            )
+        })?,
+        (None, None) => registry::WIDGETS[0],
+    };
+    let preset = a.get("preset").unwrap_or(entry.preset);
+    if !entry.presets.contains(&preset) {
+        return Err(format!(
+            "--preset {preset}: the {} widget opens {}",
+            entry.name,
+            entry.presets.join(", ")
+        ));
+    }
     let size = a
         .get("size")
         .map(|s| number("size", s, 200.0, 2000.0))
         .transpose()?
         .unwrap_or(460.0);
-    let sizes = [size, size, size, size];
-    let accepted = |names: &[&str]| -> Result<(), String> {
-        if names.contains(&preset) {
-            Ok(())
-        } else {
-            Err(format!(
-                "--preset {preset}: the {widget} widget opens {}",
-                names.join(", ")
-            ))
-        }
-    };
-    let (svg, panels) = match widget {
-        "morph" => {
-            accepted(&presets::SCENE_PRESETS)?;
-            let mut h =
-                Morph::new(preset).map_err(|_| format!("--preset {preset}: not a scene preset"))?;
-            h.resize(&sizes, 1.0);
-            (h.figure(2, None), 2)
-        }
-        "studio" => {
-            accepted(&["star", "contacts_f7"])?;
-            let mut h = Studio::new(preset)
-                .map_err(|_| format!("--preset {preset}: not a Studio preset"))?;
-            h.resize(&sizes, 1.0);
-            (h.figure(2, None), 2)
-        }
-        "doorway" => {
-            accepted(&["doorway"])?;
-            let mut h = Doorway::new();
-            h.resize(&sizes, 1.0);
-            (h.figure(1, None), 1)
-        }
-        "lens" => {
-            accepted(&["jacobian"])?;
-            let mut h = Lens::new();
-            h.resize(&sizes, 1.0);
-            (h.figure(2, None), 2)
-        }
-        other => {
-            return Err(format!(
-                "--widget {other:?}: use morph, studio, doorway or lens"
-            ))
-        }
-    };
+    let mut h = (entry.open)(preset)?;
+    h.set_sizes(&[size; 6]);
+    let panels = entry.figure_canvases;
+    let svg = h.figure_svg(panels);
     std::fs::write(out, &svg).map_err(|e| format!("--out {out:?}: cannot write it ({e})"))?;
     Ok(
-        json!({ "widget": widget, "preset": preset, "out": out, "panels": panels, "bytes": svg.len() }),
+        json!({ "widget": entry.name, "preset": preset, "out": out, "panels": panels, "bytes": svg.len() }),
     )
 }
 

@@ -275,7 +275,7 @@ fn well_formed(doc: &str) -> Result<usize, String> {
     }
 }
 
-/// Issue 15.3: `cspace figure` paints a widget's panels with the widgets' own painters into one SVG file.
+/// Issue 15.3, issue 27: `cspace figure` paints every widget's panels with the widgets' own painters into one SVG file.
 #[test]
 fn figure_writes_each_widget_as_one_well_formed_svg() {
     let dir = std::env::temp_dir();
@@ -286,6 +286,8 @@ fn figure_writes_each_widget_as_one_well_formed_svg() {
         ("contacts_f7", "studio", 2),
         ("doorway", "doorway", 1),
         ("jacobian", "lens", 2),
+        ("workbench3", "slices", 3),
+        ("rod", "planner", 2),
     ] {
         let out = dir.join(format!("cspace-figure-{preset}-{}.svg", std::process::id()));
         let v = json(&["figure", "--preset", preset, "--out", out.to_str().unwrap()]);
@@ -351,7 +353,11 @@ fn figure_refuses_what_it_cannot_write() {
         ),
         (
             vec!["figure", "--widget", "torus", "--out", "x.svg"],
-            "use morph, studio, doorway or lens",
+            "use one of morph, studio, doorway, lens, slices, planner",
+        ),
+        (
+            vec!["figure", "--preset", "nowhere", "--out", "x.svg"],
+            "--preset nowhere: no widget opens it",
         ),
         (
             vec!["figure", "--out", "/nonexistent-dir/x.svg"],

@@ -5,43 +5,18 @@
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use cspace_wasm::doorway::Doorway;
-use cspace_wasm::lens::Lens;
-use cspace_wasm::morph::Morph;
-use cspace_wasm::planner::HeadingPlanner;
-use cspace_wasm::slices::TorusSlices;
-use cspace_wasm::studio::Studio;
-use cspace_wasm::widget::Widget;
+use cspace_wasm::registry::{self, Handle};
 
-/// The elements with a handle, as the page names them.
-pub const TAGS: [&str; 6] = [
-    "cspace-morph",
-    "minkowski-studio",
-    "disc-doorway",
-    "jacobian-lens",
-    "torus-slices",
-    "heading-planner",
-];
-
-/// A handle as the element creates it, before its attributes (`createHandle` in web/*.js).
-fn handle(tag: &str) -> Result<Box<dyn Widget>, String> {
-    let preset = |p: &str| format!("the {p} preset did not load");
-    Ok(match tag {
-        "cspace-morph" => Box::new(Morph::new("lab").map_err(|_| preset("lab"))?),
-        "minkowski-studio" => Box::new(Studio::new("star").map_err(|_| preset("star"))?),
-        "disc-doorway" => Box::new(Doorway::new()),
-        "jacobian-lens" => Box::new(Lens::new()),
-        "torus-slices" => {
-            Box::new(TorusSlices::new("workbench3").map_err(|_| preset("workbench3"))?)
-        }
-        "heading-planner" => Box::new(HeadingPlanner::new("rod").map_err(|_| preset("rod"))?),
-        _ => {
-            return Err(format!(
-                "unknown element \"{tag}\"; one of {}",
-                TAGS.join(", ")
-            ))
-        }
-    })
+/// A handle as the element creates it, before its attributes (`createHandle` in web/*.js): the registry's entry
+/// for the tag, on the preset a bare element opens.
+fn handle(tag: &str) -> Result<Box<dyn Handle>, String> {
+    let entry = registry::by_tag(tag).ok_or_else(|| {
+        format!(
+            "unknown element \"{tag}\"; one of {}",
+            registry::tags().join(", ")
+        )
+    })?;
+    (entry.open)(entry.preset)
 }
 
 /// Whether the element `tag`, holding the attributes `current` (a JSON list of `[name, text]` pairs, in the
@@ -132,7 +107,7 @@ mod tests {
 
     #[test]
     fn every_tag_has_a_handle_and_an_unknown_one_says_which_exist() {
-        for tag in TAGS {
+        for tag in registry::tags() {
             assert!(handle(tag).is_ok(), "{tag}");
         }
         let e = check("cspace-nothing", "[]", "x", None).unwrap_err();

@@ -1,7 +1,9 @@
 //! The chapter's widgets over the `cspace` core. Every widget has the same shape, a folder with its `model`
 //! (plain Rust, tested natively), its `readout` (the serde types the element receives), its painting over the
 //! [`draw`] kit, and its `handle` (the `#[wasm_bindgen]` type, forwarding in a few lines). [`widget`] writes the
-//! handle contract down once; [`input`] parses attribute text. Geometry happens in the core, never here or in JS.
+//! handle contract down once, [`property`] the shape of a widget's property table; [`input`] parses attribute
+//! text. Geometry happens in the core, never here or in JS.
+#[cfg(feature = "bench")]
 pub mod bench;
 pub mod doorway;
 pub mod draw;
@@ -9,6 +11,8 @@ pub mod input;
 pub mod lens;
 pub mod morph;
 pub mod planner;
+pub mod property;
+pub mod registry;
 pub mod slices;
 pub mod studio;
 pub mod widget;
@@ -42,11 +46,4 @@ pub fn colour_properties() -> Vec<JsValue> {
         .iter()
         .map(|s| JsValue::from_str(s))
         .collect()
-}
-
-/// Test hook: panics on purpose, so that the page's "this widget crashed" card can be tested end to end.
-/// No widget calls it; every reachable input is handled without a panic.
-#[wasm_bindgen(js_name = debugPanic)]
-pub fn debug_panic() {
-    panic!("debugPanic: a deliberate panic to test the crash card");
 }

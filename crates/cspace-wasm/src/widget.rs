@@ -21,6 +21,7 @@
 //! | `setTermFocus(role)` | mute every role but `cobstacle`, `robot` or `obstacle` (`""`: none) |
 //! | `setColour(property, css)` | one `--cs-…` colour of the palette; `false` for an unknown property or colour |
 //! | `set(name, text)` | one property from its attribute text (`undefined`: back to its default); a bad value throws why |
+//! | `properties()` | the property table: `[{name, default}]`, default the attribute text a removal restores (`null`: the widget's own) |
 //! | `act(name, args)` | one action (a button, a control, a step of play) with numeric arguments; `true` when it changed something |
 //! | `state()` | the state a permalink carries: JSON of property names and values that `set` takes back |
 //! | `toScreen(k, x, y)` | where a point of canvas k's world (metres, or degrees on a chart) is, in CSS pixels |
@@ -87,6 +88,8 @@ pub trait Widget {
     /// # Errors
     /// An unknown name, or a value that is refused (with what is accepted); the previous state stays.
     fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String>;
+    /// The property table's names and defaults ([`crate::property::info`] of the widget's `PROPS`).
+    fn properties(&self) -> Vec<crate::property::PropInfo>;
     /// Runs one named action with numeric arguments; true when something changed.
     ///
     /// # Errors
@@ -227,6 +230,15 @@ macro_rules! export_widget {
             }
         }
 
+        impl $crate::registry::Figure for $t {
+            fn set_sizes(&mut self, css: &[f64]) {
+                self.resize(css, 1.0);
+            }
+            fn figure_svg(&mut self, canvases: usize) -> String {
+                self.figure(canvases, None)
+            }
+        }
+
         #[wasm_bindgen::prelude::wasm_bindgen]
         impl $t {
             /// The readout as a plain object (camelCase keys; missing values are null).
@@ -340,6 +352,10 @@ macro_rules! export_widget {
                 value: Option<String>,
             ) -> Result<(), wasm_bindgen::JsError> {
                 $crate::widget::Widget::set(self, name, value.as_deref()).map_err($crate::js_err)
+            }
+            /// The property table: `[{name, default}]` in the order an element applies them.
+            pub fn properties(&self) -> Result<wasm_bindgen::JsValue, wasm_bindgen::JsError> {
+                $crate::widget::to_js(&$crate::widget::Widget::properties(self))
             }
             /// One named action with numeric arguments: true when it changed something.
             pub fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, wasm_bindgen::JsError> {

@@ -141,23 +141,22 @@ fn det_is_l1_l2_sin_theta2() {
 // 3. Singular exactly when sin θ2 = 0; singular values
 // ---------------------------------------------------------------------------------------------------------------
 
-#[test]
-fn singular_exactly_when_sin_theta2_is_zero() {
-    const TOL: f64 = 1e-12;
-    let mut rng = SplitMix64::new(0x00A1_0003);
+/// The tolerance of §3 (singularity and the singular values).
+const SINGULAR_TOL: f64 = 1e-12;
 
-    // (a) The predicate at the chosen θ2.
+/// (a) The predicate at the chosen θ2: max |det| where singular, min |det| where not.
+fn singular_predicate(rng: &mut SplitMix64) -> (f64, f64) {
     let singular_th2 = [0.0, PI, -PI];
     let regular_th2 = [1e-3, -1e-3, FRAC_PI_2, -FRAC_PI_2, rad(179.0), rad(-179.0)];
     let mut max_det_singular = 0.0f64;
     let mut min_det_regular = f64::INFINITY;
     for _ in 0..200 {
-        let arm = random_arm(&mut rng, 2);
+        let arm = random_arm(rng, 2);
         let th1 = rng.range(-PI, PI);
         for &t2 in &singular_th2 {
             let j = jacobian2(&arm, [th1, t2]);
             assert!(
-                is_singular(&j, TOL),
+                is_singular(&j, SINGULAR_TOL),
                 "{:?} at θ = ({th1}, {t2}): det {:e}",
                 arm.lengths(),
                 det(&j)
@@ -167,7 +166,7 @@ fn singular_exactly_when_sin_theta2_is_zero() {
         for &t2 in &regular_th2 {
             let j = jacobian2(&arm, [th1, t2]);
             assert!(
-                !is_singular(&j, TOL),
+                !is_singular(&j, SINGULAR_TOL),
                 "{:?} at θ = ({th1}, {t2}): det {:e}",
                 arm.lengths(),
                 det(&j)
@@ -175,12 +174,16 @@ fn singular_exactly_when_sin_theta2_is_zero() {
             min_det_regular = min_det_regular.min(det(&j).abs());
         }
     }
+    (max_det_singular, min_det_regular)
+}
 
-    // (b) σ2 → 0 monotonically as θ2 → 0 (from both sides), σ1 stays away from 0.
+/// (b) σ2 → 0 monotonically as θ2 → 0 (from both sides), σ1 stays away from 0: the smallest halving ratio and the
+/// largest σ2 at θ2 = 0.
+fn sigma2_halves_towards_zero(rng: &mut SplitMix64) -> (f64, f64) {
     let mut smallest_ratio = f64::INFINITY; // min over steps of σ2(θ) / σ2(θ/2): ≈ 2 for a clean halving
     let mut max_s2_at_zero = 0.0f64;
     for _ in 0..100 {
-        let arm = random_arm(&mut rng, 2);
+        let arm = random_arm(rng, 2);
         let th1 = rng.range(-PI, PI);
         for sign in [1.0, -1.0] {
             let mut prev = f64::INFINITY;
@@ -202,20 +205,24 @@ fn singular_exactly_when_sin_theta2_is_zero() {
             assert!(prev < 1e-11, "σ2 at θ2 = ±2⁻⁴⁰ is {prev:e}");
             let (_, s2_zero) = singular_values(&jacobian2(&arm, [th1, 0.0]));
             assert!(
-                s2_zero < prev && s2_zero <= TOL,
+                s2_zero < prev && s2_zero <= SINGULAR_TOL,
                 "σ2 at θ2 = 0 is {s2_zero:e}"
             );
             max_s2_at_zero = max_s2_at_zero.max(s2_zero);
         }
     }
+    (smallest_ratio, max_s2_at_zero)
+}
 
-    // (c) σ1 σ2 = |det J| and σ1² + σ2² = ‖J‖_F² on seeded arms (including near-singular and near-isotropic ones).
+/// (c) σ1 σ2 = |det J| and σ1² + σ2² = ‖J‖_F² on seeded arms (including near-singular and near-isotropic ones): the
+/// largest error of each.
+fn sigma_identities(rng: &mut SplitMix64) -> (f64, f64) {
     let mut max_prod = 0.0f64;
     let mut max_sum = 0.0f64;
     let mut max_control = 0.0f64; // negative control: swapping σ2 for σ1 / 2
     for i in 0..1000 {
-        let arm = random_arm(&mut rng, 2);
-        let mut q = random_q(&mut rng, 2);
+        let arm = random_arm(rng, 2);
+        let mut q = random_q(rng, 2);
         if i % 10 == 0 {
             q[1] = [0.0, PI, -PI, 1e-9, -1e-9][i / 10 % 5];
         }
@@ -225,12 +232,12 @@ fn singular_exactly_when_sin_theta2_is_zero() {
         let e_prod = (s1 * s2 - det(&j).abs()).abs();
         let e_sum = (s1 * s1 + s2 * s2 - frob2(&j)).abs();
         assert!(
-            e_prod <= TOL,
+            e_prod <= SINGULAR_TOL,
             "{:?} q {q:?}: σ1σ2 − |det| = {e_prod:e}",
             arm.lengths()
         );
         assert!(
-            e_sum <= TOL,
+            e_sum <= SINGULAR_TOL,
             "{:?} q {q:?}: σ1² + σ2² − ‖J‖_F² = {e_sum:e}",
             arm.lengths()
         );
@@ -238,10 +245,19 @@ fn singular_exactly_when_sin_theta2_is_zero() {
         max_sum = max_sum.max(e_sum);
         max_control = max_control.max((s1 * s1 + 0.25 * s1 * s1 - frob2(&j)).abs());
     }
-    assert!(max_control > TOL);
+    assert!(max_control > SINGULAR_TOL);
+    (max_prod, max_sum)
+}
+
+#[test]
+fn singular_exactly_when_sin_theta2_is_zero() {
+    let mut rng = SplitMix64::new(0x00A1_0003);
+    let (max_det_singular, min_det_regular) = singular_predicate(&mut rng);
+    let (smallest_ratio, max_s2_at_zero) = sigma2_halves_towards_zero(&mut rng);
+    let (max_prod, max_sum) = sigma_identities(&mut rng);
     eprintln!(
         "singular_exactly_when_sin_theta2_is_zero: max |det| at θ2 ∈ {{0, ±π}} = {max_det_singular:.3e}, \
-         min |det| at θ2 ∈ {{±1e-3, ±π/2, ±179°}} = {min_det_regular:.3e} (tol {TOL:e}); σ2 halving ratio min {smallest_ratio:.6}, \
+         min |det| at θ2 ∈ {{±1e-3, ±π/2, ±179°}} = {min_det_regular:.3e} (tol {SINGULAR_TOL:e}); σ2 halving ratio min {smallest_ratio:.6}, \
          max σ2 at θ2 = 0: {max_s2_at_zero:.3e}; max |σ1σ2 − |det J|| = {max_prod:.3e}, max |σ1² + σ2² − ‖J‖_F²| = {max_sum:.3e}"
     );
 }

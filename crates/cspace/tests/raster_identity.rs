@@ -101,152 +101,130 @@ fn scene_with(lengths: [f64; 2], radius: f64, obstacles: Vec<Obstacle>, n: usize
     .unwrap()
 }
 
-#[test]
-fn adversarial_scenes_are_identical() {
-    let mut cases: Vec<(String, Scene)> = Vec::new();
-    for r in [0.0, 0.03] {
-        cases.push((
-            format!("touching the base r={r}"),
-            scene_with([1.0, 1.0], r, vec![rect("b", [0.0, 0.0, 0.3, 0.3])], 360),
-        ));
-        cases.push((
-            format!("containing the base r={r}"),
-            scene_with([1.0, 1.0], r, vec![rect("b", [-0.1, -0.1, 0.1, 0.1])], 360),
-        ));
-        cases.push((
-            format!("containing the elbow circle r={r}"),
-            scene_with([1.0, 1.0], r, vec![rect("b", [-1.5, -1.5, 1.5, 1.5])], 180),
-        ));
-        cases.push((
-            format!("tangent to the reach circle r={r}"),
-            scene_with(
-                [1.0, 1.0],
-                r,
-                vec![rect("b", [2.0 + r, -0.2, 2.4, 0.2])],
-                360,
-            ),
-        ));
-        cases.push((
-            format!("tangent inside the reach r={r}"),
-            scene_with(
-                [1.0, 1.0],
-                r,
-                vec![rect("b", [-0.2, 2.0 + r, 0.2, 2.5])],
-                360,
-            ),
-        ));
-        cases.push((
-            format!("edge at elbow radius r={r}"),
-            scene_with(
-                [1.0, 1.0],
-                r,
-                vec![rect("b", [1.0 + r, -0.3, 1.3, 0.3])],
-                360,
-            ),
-        ));
-        // A vertex exactly on a cell-centre ray from the base, and from an elbow.
-        for n in [90usize, 360, 720] {
-            let t = cell_angle(n, n / 2 + n / 36);
-            let v = v2(1.5 * cos(t), 1.5 * sin(t));
-            let tri = ConvexPolygon::try_new(vec![v, v + v2(0.3, 0.05), v + v2(0.1, 0.3)]).unwrap();
-            cases.push((
-                format!("vertex on a cell ray n={n} r={r}"),
-                scene_with(
-                    [1.0, 1.0],
-                    r,
-                    vec![Obstacle {
-                        name: "t".into(),
-                        polygon: tri.clone(),
-                    }],
-                    n,
-                ),
-            ));
-            let e = v2(cos(cell_angle(n, n / 2)), sin(cell_angle(n, n / 2)));
-            let t2 = cell_angle(n, n / 2 + n / 24);
-            let w = e + v2(0.7 * cos(t2), 0.7 * sin(t2));
-            let tri2 = ConvexPolygon::try_new(vec![w, w + v2(0.2, 0.0), w + v2(0.0, 0.2)]).unwrap();
-            cases.push((
-                format!("vertex on an elbow cell ray n={n} r={r}"),
-                scene_with(
-                    [1.0, 1.0],
-                    r,
-                    vec![Obstacle {
-                        name: "t".into(),
-                        polygon: tri2,
-                    }],
-                    n,
-                ),
-            ));
-        }
+/// A scene of one obstacle `t` with links [1, 1] of radius r at n × n.
+fn one(polygon: ConvexPolygon, r: f64, n: usize) -> Scene {
+    scene_with(
+        [1.0, 1.0],
+        r,
+        vec![Obstacle {
+            name: "t".into(),
+            polygon,
+        }],
+        n,
+    )
+}
+
+/// A triangle, counterclockwise whichever way its vertices came.
+fn ccw_triangle(mut vs: Vec<Vec2>) -> ConvexPolygon {
+    if cspace::polygon::signed_area(&vs) < 0.0 {
+        vs.reverse();
     }
-    // A polygon whose extreme vertex sits exactly on a cell-centre ray (from the base, and from an elbow), so the
-    // closed-form interval ends exactly at a cell centre: only the exact tie-break keeps the engines equal.
+    ConvexPolygon::try_new(vs).unwrap()
+}
+
+/// Blocks touching or containing the base, the elbow circle, the reach circle, at link radius r.
+fn boundary_cases(r: f64) -> Vec<(String, Scene)> {
+    let arm = |b: [f64; 4], n: usize| scene_with([1.0, 1.0], r, vec![rect("b", b)], n);
+    vec![
+        (
+            format!("touching the base r={r}"),
+            arm([0.0, 0.0, 0.3, 0.3], 360),
+        ),
+        (
+            format!("containing the base r={r}"),
+            arm([-0.1, -0.1, 0.1, 0.1], 360),
+        ),
+        (
+            format!("containing the elbow circle r={r}"),
+            arm([-1.5, -1.5, 1.5, 1.5], 180),
+        ),
+        (
+            format!("tangent to the reach circle r={r}"),
+            arm([2.0 + r, -0.2, 2.4, 0.2], 360),
+        ),
+        (
+            format!("tangent inside the reach r={r}"),
+            arm([-0.2, 2.0 + r, 0.2, 2.5], 360),
+        ),
+        (
+            format!("edge at elbow radius r={r}"),
+            arm([1.0 + r, -0.3, 1.3, 0.3], 360),
+        ),
+    ]
+}
+
+/// A vertex exactly on a cell-centre ray from the base, and from an elbow, at link radius r.
+fn cell_ray_cases(r: f64) -> Vec<(String, Scene)> {
+    let mut cases = Vec::new();
+    for n in [90usize, 360, 720] {
+        let t = cell_angle(n, n / 2 + n / 36);
+        let v = v2(1.5 * cos(t), 1.5 * sin(t));
+        let tri = ConvexPolygon::try_new(vec![v, v + v2(0.3, 0.05), v + v2(0.1, 0.3)]).unwrap();
+        cases.push((format!("vertex on a cell ray n={n} r={r}"), one(tri, r, n)));
+        let e = v2(cos(cell_angle(n, n / 2)), sin(cell_angle(n, n / 2)));
+        let t2 = cell_angle(n, n / 2 + n / 24);
+        let w = e + v2(0.7 * cos(t2), 0.7 * sin(t2));
+        let tri2 = ConvexPolygon::try_new(vec![w, w + v2(0.2, 0.0), w + v2(0.0, 0.2)]).unwrap();
+        cases.push((
+            format!("vertex on an elbow cell ray n={n} r={r}"),
+            one(tri2, r, n),
+        ));
+    }
+    cases
+}
+
+/// A polygon whose extreme vertex sits exactly on a cell-centre ray (from the base, and from an elbow), so the
+/// closed-form interval ends exactly at a cell centre: only the exact tie-break keeps the engines equal.
+fn extreme_vertex_cases() -> Vec<(String, Scene)> {
+    let mut cases = Vec::new();
     for n in [90usize, 180, 360, 720, 1440] {
         for k in [1usize, 7, 13, 29] {
             let t = cell_angle(n, n / 2 + k);
             let u = v2(cos(t), sin(t));
+            let at = |a: f64, rho: f64| v2(cos(t + a), sin(t + a)) * rho;
             for (rho, side) in [(0.9, 1.0), (0.6, -1.0), (1.7, 1.0)] {
-                let v = u * rho;
-                let w = v2(cos(t + side * 0.4), sin(t + side * 0.4)) * (rho + 0.15);
-                let x = v2(cos(t + side * 0.2), sin(t + side * 0.2)) * (rho + 0.3);
-                let mut vs = vec![v, w, x];
-                if cspace::polygon::signed_area(&vs) < 0.0 {
-                    vs.reverse();
-                }
-                let poly = ConvexPolygon::try_new(vs).unwrap();
+                let tri = ccw_triangle(vec![
+                    u * rho,
+                    at(side * 0.4, rho + 0.15),
+                    at(side * 0.2, rho + 0.3),
+                ]);
                 cases.push((
                     format!("extreme vertex on base ray n={n} k={k} rho={rho}"),
-                    scene_with(
-                        [1.0, 1.0],
-                        0.0,
-                        vec![Obstacle {
-                            name: "t".into(),
-                            polygon: poly,
-                        }],
-                        n,
-                    ),
+                    one(tri, 0.0, n),
                 ));
             }
             // From the elbow of row n/2 (θ1 = 0, elbow (1, 0)): link 2's heading equals θ2.
             let e = v2(1.0, 0.0);
-            let v = e + u * 0.7;
-            let w = e + v2(cos(t + 0.3), sin(t + 0.3)) * 0.9;
-            let x = e + v2(cos(t + 0.15), sin(t + 0.15)) * 1.0;
-            let mut vs = vec![v, w, x];
-            if cspace::polygon::signed_area(&vs) < 0.0 {
-                vs.reverse();
-            }
-            let poly = ConvexPolygon::try_new(vs).unwrap();
+            let tri = ccw_triangle(vec![e + u * 0.7, e + at(0.3, 0.9), e + at(0.15, 1.0)]);
             cases.push((
                 format!("extreme vertex on elbow ray n={n} k={k}"),
-                scene_with(
-                    [1.0, 1.0],
-                    0.0,
-                    vec![Obstacle {
-                        name: "t".into(),
-                        polygon: poly,
-                    }],
-                    n,
-                ),
+                one(tri, 0.0, n),
             ));
         }
     }
-    cases.push((
-        "micro at 1440".into(),
-        Scene {
-            n1: 1440,
-            n2: 1440,
-            ..presets::scene("micro").unwrap()
-        },
-    ));
-    cases.push((
-        "lab at 90 x 720".into(),
-        Scene {
-            n1: 90,
-            n2: 720,
-            ..presets::scene("lab").unwrap()
-        },
-    ));
+    cases
+}
+
+#[test]
+fn adversarial_scenes_are_identical() {
+    let mut cases: Vec<(String, Scene)> = Vec::new();
+    for r in [0.0, 0.03] {
+        cases.extend(boundary_cases(r));
+        cases.extend(cell_ray_cases(r));
+    }
+    cases.extend(extreme_vertex_cases());
+    let at = |name: &str, n1: usize, n2: usize| Scene {
+        n1,
+        n2,
+        ..presets::scene(name).unwrap()
+    };
+    cases.push(("micro at 1440".into(), at("micro", 1440, 1440)));
+    cases.push(("lab at 90 x 720".into(), at("lab", 90, 720)));
+    assert_eq!(
+        cases.len(),
+        2 * (6 + 6) + 5 * 4 * 4 + 2,
+        "every case is run"
+    );
     for (what, s) in &cases {
         assert_identical(s, what);
     }

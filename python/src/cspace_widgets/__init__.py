@@ -12,15 +12,8 @@ checked first by the element's own handle (a native build of it ships in the pac
 `WidgetError` with the message the widget's error box would show, and the widget keeps its state.
 """
 
-from ._elements import (
-    Doorway,
-    HeadingPlanner,
-    Lens,
-    Morph,
-    Studio,
-    TorusSlices,
-    WidgetError,
-)
+from ._elements import WIDGETS, WidgetError
 
-__all__ = ["Morph", "Studio", "Doorway", "Lens", "TorusSlices", "HeadingPlanner", "WidgetError"]
+globals().update(WIDGETS)
+__all__ = [*WIDGETS, "WidgetError"]
 __version__ = "0.5.0"

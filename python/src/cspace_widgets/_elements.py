@@ -28,11 +28,13 @@ def _attribute(default=None, help=""):
     return traitlets.Any(default, allow_none=True, help=help)
 
 
-#: Every attribute of every element below (a class checks and sends the ones it has).
-_EVERY_ATTRIBUTE = (
-    "preset", "scene", "resolution", "thickness", "torus", "robot", "obstacle", "theta", "at", "mode", "radius",
-    "disc", "lengths", "theta1", "theta2", "transpose", "qdot", "l3", "slices", "q", "yaw", "pick",
-)
+#: The elements' interface (web/interface.js, written into the package as static/elements.json): each widget's
+#: tag, Python class name, summary and attributes. The classes below are made from it, so they cannot drift.
+_INTERFACE = json.loads((STATIC / "elements.json").read_text())
+_WIDGET_TAGS = [tag for tag, e in _INTERFACE.items() if e.get("python")]
+
+#: Every attribute of every widget (a class checks and sends the ones it has).
+_EVERY_ATTRIBUTE = tuple(dict.fromkeys(a["name"] for t in _WIDGET_TAGS for a in _INTERFACE[t]["attributes"]))
 
 
 class _Element(anywidget.AnyWidget):
@@ -83,72 +85,21 @@ def _wasm_bytes():
     return _WASM
 
 
-class Morph(_Element):
-    """The C-Space Morph (§3.2.2): a two-link arm among blocks beside its torus of joint angles."""
-
-    _tag = traitlets.Unicode("cspace-morph").tag(sync=True)
-    _names = ("preset", "scene", "resolution", "thickness", "torus")
-    preset = _attribute(help="micro, workbench, lab or buried")
-    scene = _attribute(help="a Workbench scene (a dict in the scene format); wins over preset")
-    resolution = _attribute(help="degrees per cell: 1 or 2")
-    thickness = _attribute(help="the link radius in metres, 0 to 0.1")
-    torus = _attribute(help="the glued torus panel: on or off")
-
-
-class Studio(_Element):
-    """The Minkowski Studio (App. F): the star algorithm, the SE(2) stack of slices and GJK."""
-
-    _tag = traitlets.Unicode("minkowski-studio").tag(sync=True)
-    _names = ("preset", "robot", "obstacle", "theta", "at", "mode")
-    preset = _attribute(help="star or contacts_f7")
-    robot = _attribute(help="a convex counterclockwise vertex list [[x, y], ...]")
-    obstacle = _attribute(help="a vertex list, as robot")
-    theta = _attribute(help="the robot's heading in degrees")
-    at = _attribute(help="with contacts_f7: qa or qb")
-    mode = _attribute(help="star, stack or gjk")
+def _widget_class(tag):
+    """The class of the widget element `tag`: its attributes as traits, in the element's order."""
+    e = _INTERFACE[tag]
+    body = {
+        "__doc__": e["summary"],
+        "__module__": "cspace_widgets",
+        "_tag": traitlets.Unicode(tag).tag(sync=True),
+        "_names": tuple(a["name"] for a in e["attributes"]),
+    }
+    for a in e["attributes"]:
+        default = a["default"]
+        body[a["name"]] = _attribute(help=a["description"] + (f" (default: {default})" if default else ""))
+    return type(e["python"], (_Element,), body)
 
 
-class Doorway(_Element):
-    """The disc doorway (§3.2.1): a room, a doorway, a crate and three discs; the grown map and the path."""
-
-    _tag = traitlets.Unicode("disc-doorway").tag(sync=True)
-    _names = ("radius", "disc")
-    radius = _attribute(help="your disc's radius in metres, 0 to 0.5")
-    disc = _attribute(help="point, rusty or custom")
-
-
-class Lens(_Element):
-    """The Jacobian Lens (§3.8): the velocity ellipse, the force map and the singular configurations."""
-
-    _tag = traitlets.Unicode("jacobian-lens").tag(sync=True)
-    _names = ("lengths", "theta1", "theta2", "transpose", "qdot")
-    lengths = _attribute(help="a pair of positive link lengths")
-    theta1 = _attribute(help="joint angle θ1 in degrees")
-    theta2 = _attribute(help="joint angle θ2 in degrees")
-    transpose = _attribute(help="show the force map Jᵀ")
-    qdot = _attribute(help="a pair of joint speeds in rad/s")
-
-
-class TorusSlices(_Element):
-    """A three-link arm on T³ (Exercise 5): θ3-slices side by side and a stacked view."""
-
-    _tag = traitlets.Unicode("torus-slices").tag(sync=True)
-    _names = ("preset", "scene", "l3", "resolution", "slices", "q", "yaw")
-    preset = _attribute(help="workbench3, micro, workbench or lab")
-    scene = _attribute(help="a Workbench scene; the third link is l3")
-    l3 = _attribute(help="the third link's length, 0 to 0.8 m")
-    resolution = _attribute(help="degrees per cell: 1, 2 or 3")
-    slices = _attribute(help="how many θ3-slices side by side, 1 to 6")
-    q = _attribute(help="[θ1, θ2, θ3] in degrees")
-    yaw = _attribute(help="the stacked view's turn in degrees")
-
-
-class HeadingPlanner(_Element):
-    """A convex robot translating at a fixed heading (Exercise 6): QO(θ), a path, the headings with a path."""
-
-    _tag = traitlets.Unicode("heading-planner").tag(sync=True)
-    _names = ("preset", "scene", "theta", "pick")
-    preset = _attribute(help="rod")
-    scene = _attribute(help="a translation scene (a dict)")
-    theta = _attribute(help="the heading in degrees")
-    pick = _attribute(help="what the arrow keys move: an obstacle's name, start or goal")
+#: Every widget class by its name (Morph, Studio, …), in the chapter's order.
+WIDGETS = {cls.__name__: cls for cls in map(_widget_class, _WIDGET_TAGS)}
+globals().update(WIDGETS)

@@ -7,7 +7,10 @@ use super::model::{Disc, DoorwayModel, Item, CUSTOM_DEFAULT};
 use super::paint;
 use crate::draw::{Surface, View};
 use crate::input;
+use crate::property::{self, nums, prop, Num, Prop, PropInfo};
+use crate::registry::{self, Entry};
 use crate::widget::{arg, arrow, cycle, help, size, unknown, KeyHelp, Look, Widget, ARROWS};
+use serde::Serialize;
 
 /// The doorway handle.
 #[wasm_bindgen]
@@ -25,6 +28,18 @@ impl Default for Doorway {
 }
 
 impl Doorway {
+    /// The `crate`, `start` and `goal` properties: the item moved to `[x, y]` metres (a removal leaves it).
+    fn place(&mut self, it: Item, v: Option<&str>) -> Result<(), String> {
+        let Some(t) = v else { return Ok(()) };
+        let [x, y] = input::pair(t).ok_or_else(|| {
+            format!(
+                "{} \"{t}\" is not accepted; give [x, y] in metres",
+                it.name()
+            )
+        })?;
+        self.model.move_to(it, v2(x, y));
+        Ok(())
+    }
     fn slack(&self) -> f64 {
         6.0 / self.view.scale()
     }
@@ -98,39 +113,10 @@ impl Widget for Doorway {
         true
     }
     fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String> {
-        let Some(v) = value else {
-            return match name {
-                // Back to a bare doorway's: your disc's default radius, and Rusty moving.
-                "radius" => {
-                    self.model.set_custom_radius(CUSTOM_DEFAULT)?;
-                    self.model.set_disc(Disc::Rusty);
-                    Ok(())
-                }
-                "disc" => {
-                    self.model.set_disc(Disc::Rusty);
-                    Ok(())
-                }
-                _ if PROPERTIES.contains(&name) => Ok(()),
-                _ => Err(unknown("property", name, PROPERTIES)),
-            };
-        };
-        let m = &mut self.model;
-        match name {
-            "radius" => {
-                m.set_custom_radius(input::number(v).unwrap_or(f64::NAN))?;
-                m.set_disc(Disc::Custom);
-            }
-            "disc" => m.set_disc(Disc::parse(v)?),
-            "crate" | "start" | "goal" => {
-                let [x, y] = input::pair(v).ok_or_else(|| {
-                    format!("{name} \"{v}\" is not accepted; give [x, y] in metres")
-                })?;
-                let it = Item::parse(name).unwrap_or(Item::Crate);
-                m.move_to(it, v2(x, y));
-            }
-            _ => return Err(unknown("property", name, PROPERTIES)),
-        }
-        Ok(())
+        property::set(self, PROPS, name, value)
+    }
+    fn properties(&self) -> Vec<PropInfo> {
+        property::info(PROPS)
     }
     fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, String> {
         match name {
@@ -167,24 +153,71 @@ impl Widget for Doorway {
         let m = &self.model;
         let p = |it: Item| {
             let q = m.position(it);
-            format!("[{},{}]", q.x, q.y)
+            nums([q.x, q.y])
         };
-        format!(
-            "{{\"radius\":{},\"disc\":\"{}\",\"crate\":{},\"start\":{},\"goal\":{}}}",
-            m.custom_radius(),
-            m.disc().name(),
-            p(Item::Crate),
-            p(Item::Start),
-            p(Item::Goal)
-        )
+        property::json(&DoorwayState {
+            radius: Num(m.custom_radius()),
+            disc: m.disc().name(),
+            crate_: p(Item::Crate),
+            start: p(Item::Start),
+            goal: p(Item::Goal),
+        })
     }
 }
 
 crate::export_widget!(Doorway);
 
+/// The Doorway in the registry of widgets.
+pub const ENTRY: Entry = Entry {
+    tag: "disc-doorway",
+    name: "doorway",
+    preset: "doorway",
+    presets: &["doorway"],
+    figure_canvases: 1,
+    open: |p| {
+        registry::only(p, &["doorway"])?;
+        Ok(Box::new(Doorway::new()))
+    },
+};
+
 /// The properties `set` takes, in the order an element applies them (`radius` selects your disc; a `disc` after it
 /// wins).
-pub const PROPERTIES: &[&str] = &["radius", "disc", "crate", "start", "goal"];
+/// The doorway's properties, in the order an element applies them. A removed `radius` is a bare doorway's: the
+/// custom disc's default radius, and Rusty moving.
+pub const PROPS: &[Prop<Doorway>] = &[
+    prop("radius", None, |w, v| {
+        let m = &mut w.model;
+        match v {
+            Some(t) => {
+                m.set_custom_radius(property::number(t))?;
+                m.set_disc(Disc::Custom);
+            }
+            None => {
+                m.set_custom_radius(CUSTOM_DEFAULT)?;
+                m.set_disc(Disc::Rusty);
+            }
+        }
+        Ok(())
+    }),
+    prop("disc", Some("rusty"), |w, v| {
+        w.model.set_disc(Disc::parse(v.unwrap_or_default())?);
+        Ok(())
+    }),
+    prop("crate", None, |w, v| w.place(Item::Crate, v)),
+    prop("start", None, |w, v| w.place(Item::Start, v)),
+    prop("goal", None, |w, v| w.place(Item::Goal, v)),
+];
+
+/// What a doorway permalink carries.
+#[derive(Serialize)]
+struct DoorwayState {
+    radius: Num,
+    disc: &'static str,
+    #[serde(rename = "crate")]
+    crate_: [Num; 2],
+    start: [Num; 2],
+    goal: [Num; 2],
+}
 
 #[wasm_bindgen]
 impl Doorway {

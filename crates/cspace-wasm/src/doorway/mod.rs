@@ -6,6 +6,6 @@ pub mod model;
 pub mod paint;
 pub mod readout;
 
-pub use handle::Doorway;
+pub use handle::{Doorway, ENTRY};
 pub use model::{Disc, DoorwayModel, Item, RADIUS_MAX};
 pub use readout::RoomReadout;

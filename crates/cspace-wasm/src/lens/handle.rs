@@ -7,7 +7,10 @@ use super::model::{chart_q, LensGrab, LensModel};
 use super::paint;
 use crate::draw::{ArmViews, Surface};
 use crate::input;
+use crate::property::{self, nums, prop, Num, Prop, PropInfo};
+use crate::registry::{self, Entry};
 use crate::widget::{arg, arrow, help, near_px, size, unknown, KeyHelp, Look, Widget, ARROWS};
+use serde::Serialize;
 
 /// The Jacobian Lens handle.
 #[wasm_bindgen]
@@ -139,34 +142,10 @@ impl Widget for Lens {
         false
     }
     fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String> {
-        let m = &mut self.model;
-        match (name, value) {
-            ("lengths", v) => {
-                m.set_lengths_text(v.unwrap_or("[1, 1]"))?;
-                let half = self.half();
-                self.v.refit(half);
-            }
-            ("theta1", Some(v)) => m.set_theta_text(0, v)?,
-            ("theta2", Some(v)) => m.set_theta_text(1, v)?,
-            ("theta1", None) => m.set_theta_text(0, "45")?,
-            ("theta2", None) => m.set_theta_text(1, "90")?,
-            ("transpose", v) => m.set_transpose_text(v)?,
-            ("qdot", v) => m.set_qdot_text(v.unwrap_or("[1, 0]"))?,
-            ("q", v) => {
-                let t = v.unwrap_or("[45, 90]");
-                let [a, b] = input::pair(t).ok_or_else(|| {
-                    format!("q \"{t}\" is not accepted; give [θ1, θ2] in degrees, such as [45, 90]")
-                })?;
-                m.set_q_deg(a, b)?;
-            }
-            ("force-angle", v) => {
-                let t = v.unwrap_or("0");
-                let a = input::number(t).ok_or_else(|| format!("force-angle \"{t}\" is not accepted; give the force's direction in degrees"))?;
-                m.set_force_angle(rad(a));
-            }
-            _ => return Err(unknown("property", name, PROPERTIES)),
-        }
-        Ok(())
+        property::set(self, PROPS, name, value)
+    }
+    fn properties(&self) -> Vec<PropInfo> {
+        property::info(PROPS)
     }
     fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, String> {
         match name {
@@ -201,24 +180,75 @@ impl Widget for Lens {
     }
     fn state(&self) -> String {
         let r = self.model.readout();
-        format!(
-            "{{\"lengths\":[{},{}],\"q\":[{},{}],\"transpose\":{},\"force-angle\":{},\"qdot\":[{},{}]}}",
-            r.lengths[0], r.lengths[1], r.q[0], r.q[1], r.transpose, r.force_angle_deg, r.qdot[0], r.qdot[1]
-        )
+        property::json(&LensState {
+            lengths: nums(r.lengths),
+            q: nums(r.q),
+            transpose: r.transpose,
+            force_angle: Num(r.force_angle_deg),
+            qdot: nums(r.qdot),
+        })
     }
+}
+
+/// What a Lens permalink carries.
+#[derive(Serialize)]
+struct LensState {
+    lengths: [Num; 2],
+    q: [Num; 2],
+    transpose: bool,
+    #[serde(rename = "force-angle")]
+    force_angle: Num,
+    qdot: [Num; 2],
 }
 
 crate::export_widget!(Lens);
 
-/// The properties `set` takes, in the order an element applies them.
-pub const PROPERTIES: &[&str] = &[
-    "lengths",
-    "theta1",
-    "theta2",
-    "transpose",
-    "qdot",
-    "q",
-    "force-angle",
+/// The Lens in the registry of widgets.
+pub const ENTRY: Entry = Entry {
+    tag: "jacobian-lens",
+    name: "lens",
+    preset: "jacobian",
+    presets: &["jacobian"],
+    figure_canvases: 2,
+    open: |p| {
+        registry::only(p, &["jacobian"])?;
+        Ok(Box::new(Lens::new()))
+    },
+};
+
+/// The Lens's properties, in the order an element applies them.
+pub const PROPS: &[Prop<Lens>] = &[
+    prop("lengths", Some("[1, 1]"), |w, v| {
+        w.model.set_lengths_text(v.unwrap_or_default())?;
+        let half = w.half();
+        w.v.refit(half);
+        Ok(())
+    }),
+    prop("theta1", Some("45"), |w, v| {
+        w.model.set_theta_text(0, v.unwrap_or_default())
+    }),
+    prop("theta2", Some("90"), |w, v| {
+        w.model.set_theta_text(1, v.unwrap_or_default())
+    }),
+    prop("transpose", None, |w, v| w.model.set_transpose_text(v)),
+    prop("qdot", Some("[1, 0]"), |w, v| {
+        w.model.set_qdot_text(v.unwrap_or_default())
+    }),
+    prop("q", Some("[45, 90]"), |w, v| {
+        let t = v.unwrap_or_default();
+        let [a, b] = input::pair(t).ok_or_else(|| {
+            format!("q \"{t}\" is not accepted; give [θ1, θ2] in degrees, such as [45, 90]")
+        })?;
+        w.model.set_q_deg(a, b)
+    }),
+    prop("force-angle", Some("0"), |w, v| {
+        let t = v.unwrap_or_default();
+        let a = input::number(t).ok_or_else(|| {
+            format!("force-angle \"{t}\" is not accepted; give the force's direction in degrees")
+        })?;
+        w.model.set_force_angle(rad(a));
+        Ok(())
+    }),
 ];
 
 #[wasm_bindgen]

@@ -6,7 +6,7 @@ pub mod model;
 pub mod paint;
 pub mod readout;
 
-pub use handle::Lens;
+pub use handle::{Lens, ENTRY};
 pub use model::{chart_q, LensGrab, LensModel};
 pub use readout::LensReadout;
 

@@ -9,10 +9,13 @@ use super::model::{ChartItem, End, Grab, MorphModel};
 use super::paint;
 use crate::draw::cells::Cells;
 use crate::draw::{ArmViews, Key, Surface};
+use crate::property::{self, nums, prop, Num, Prop, PropInfo};
+use crate::registry::Entry;
 use crate::widget::{
     arg, arrow, cycle, help, near_px, size, unknown, KeyHelp, Look, Widget, ARROWS,
 };
 use crate::{input, js_err};
+use serde::Serialize;
 
 /// The C-Space Morph handle.
 #[wasm_bindgen]
@@ -33,16 +36,37 @@ const TORUS: usize = 2;
 /// Degrees the torus turns per CSS pixel of a drag.
 const TURN_PER_PX: f64 = 0.5;
 
-/// The properties `set` takes, in the order an element applies them.
-pub const PROPERTIES: &[&str] = &[
-    "preset",
-    "scene",
-    "resolution",
-    "thickness",
-    "q",
-    "centres",
-    "torus",
-    "view",
+/// The Morph's properties, in the order an element applies them. A removed `resolution` or `thickness` goes back
+/// to what the preset or scene wrote.
+pub const PROPS: &[Prop<Morph>] = &[
+    prop("preset", Some("lab"), |w, v| {
+        let mut m = MorphModel::from_preset(v.unwrap_or_default())?;
+        m.torus.view = core::mem::take(&mut w.model.torus.view);
+        m.torus.gl = w.model.torus.gl;
+        w.model = m;
+        Ok(())
+    }),
+    prop("scene", None, |w, v| {
+        v.map_or(Ok(()), |json| w.model.set_scene_json(json))
+    }),
+    prop("resolution", None, |w, v| {
+        let x = v.map_or(w.model.written.0, property::number);
+        w.model.set_resolution(x)
+    }),
+    prop("thickness", None, |w, v| {
+        let x = v.map_or(w.model.written.1, property::number);
+        w.model.set_thickness(x)
+    }),
+    prop("q", Some("[90, -60]"), |w, v| {
+        w.set_q_text(v.unwrap_or_default())
+    }),
+    prop("centres", None, |w, v| {
+        v.map_or(Ok(()), |t| w.set_centres_text(t))
+    }),
+    prop("torus", None, Morph::set_torus_text),
+    prop("view", None, |w, v| {
+        v.map_or(Ok(()), |t| w.set_view_text(t))
+    }),
 ];
 /// The actions `act` runs.
 pub const ACTIONS: &[&str] = &[
@@ -211,15 +235,6 @@ impl Morph {
         let (u, v) = self.model.torus.view.pick(x, y)?;
         Some((u * 360.0 - 180.0, v * 360.0 - 180.0))
     }
-    /// `resolution` or `thickness` from attribute text.
-    fn set_number(&mut self, name: &str, text: &str) -> Result<(), String> {
-        let x = input::number(text).unwrap_or(f64::NAN);
-        if name == "resolution" {
-            self.model.set_resolution(x)
-        } else {
-            self.model.set_thickness(x)
-        }
-    }
 }
 
 impl Widget for Morph {
@@ -366,27 +381,12 @@ impl Widget for Morph {
         true
     }
     fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String> {
-        match (name, value.map(str::trim)) {
-            ("preset", v) => {
-                let mut m = MorphModel::from_preset(v.unwrap_or("lab"))?;
-                m.torus.view = core::mem::take(&mut self.model.torus.view);
-                m.torus.gl = self.model.torus.gl;
-                self.model = m;
-            }
-            ("scene", Some(json)) => self.model.set_scene_json(json)?,
-            ("resolution" | "thickness", Some(t)) => self.set_number(name, t)?,
-            ("q", v) => self.set_q_text(v.unwrap_or("[90, -60]"))?,
-            ("centres", Some(v)) => self.set_centres_text(v)?,
-            ("centres", None) => {}
-            ("torus", v) => self.set_torus_text(v)?,
-            ("view", Some(v)) => self.set_view_text(v)?,
-            ("resolution", None) => self.model.set_resolution(self.model.written.0)?,
-            ("thickness", None) => self.model.set_thickness(self.model.written.1)?,
-            ("scene" | "view", None) => {}
-            _ => return Err(unknown("property", name, PROPERTIES)),
-        }
+        property::set(self, PROPS, name, value)?;
         self.refit();
         Ok(())
+    }
+    fn properties(&self) -> Vec<PropInfo> {
+        property::info(PROPS)
     }
     fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, String> {
         let m = &mut self.model;
@@ -460,26 +460,53 @@ impl Widget for Morph {
         ]
     }
     fn state(&self) -> String {
-        let (a, b) = (deg_clean(self.model.q.th1()), deg_clean(self.model.q.th2()));
         // The camera to a hundredth of a degree: the same text after a permalink's round trip.
-        let hundredth = |x: f64| libm::round(x * 100.0) / 100.0 + 0.0;
+        let hundredth = |x: f64| Num(libm::round(x * 100.0) / 100.0 + 0.0);
         let view = &self.model.torus.view;
         // Yaw lives in [−180, 180): one that rounds up to 180 is written as −180, as it reads back.
         let yaw = match hundredth(view.yaw) {
-            y if y >= 180.0 => y - 360.0,
+            Num(y) if y >= 180.0 => Num(y - 360.0),
             y => y,
         };
-        format!(
-            "{{\"scene\":{},\"q\":[{a},{b}],\"view\":{{\"yaw\":{},\"pitch\":{},\"roll\":{}}}}}",
-            self.model.scene.to_json(),
-            yaw,
-            hundredth(view.pitch),
-            hundredth(view.rolling_to.unwrap_or(view.roll)),
-        )
+        property::json(&MorphState {
+            scene: property::raw(&self.model.scene.to_json()),
+            q: nums([self.model.q.th1(), self.model.q.th2()].map(deg_clean)),
+            view: ViewState {
+                yaw,
+                pitch: hundredth(view.pitch),
+                roll: hundredth(view.rolling_to.unwrap_or(view.roll)),
+            },
+        })
     }
 }
 
+/// What a Morph permalink carries.
+#[derive(Serialize)]
+struct MorphState {
+    scene: serde_json::Value,
+    q: [Num; 2],
+    view: ViewState,
+}
+
+/// The glued torus's camera, in degrees (roll: 0 the square, 2 the torus).
+#[derive(Serialize)]
+struct ViewState {
+    yaw: Num,
+    pitch: Num,
+    roll: Num,
+}
+
 crate::export_widget!(Morph);
+
+/// The Morph in the registry of widgets.
+pub const ENTRY: Entry = Entry {
+    tag: "cspace-morph",
+    name: "morph",
+    preset: "lab",
+    presets: &cspace::presets::SCENE_PRESETS,
+    figure_canvases: 2,
+    open: |p| Ok(Box::new(Morph::wrap(MorphModel::from_preset(p)?))),
+};
 
 #[wasm_bindgen]
 impl Morph {

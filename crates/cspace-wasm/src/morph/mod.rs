@@ -6,7 +6,7 @@ pub mod model;
 pub mod paint;
 pub mod readout;
 
-pub use handle::Morph;
+pub use handle::{Morph, ENTRY};
 pub use model::{ChartItem, End, Grab, MorphModel};
 pub use readout::MorphReadout;
 

@@ -6,17 +6,46 @@ use wasm_bindgen::prelude::*;
 use super::model::{Grab, Item, PlannerModel, PRESET};
 use super::paint::{self, Strip};
 use crate::draw::{Surface, View};
+use crate::js_err;
+use crate::property::{self, prop, Num, Prop, PropInfo};
+use crate::registry::Entry;
 use crate::widget::{
     arg, arrow, cycle, help, near_px, size, unknown, KeyHelp, Look, Widget, ARROWS,
 };
-use crate::{input, js_err};
+use serde::Serialize;
 
 /// Canvas 0: the plane; 1: the heading strip.
 pub const PLANE: usize = 0;
 pub const STRIP: usize = 1;
 
 /// The properties `set` takes, in the order an element applies them.
-pub const PROPERTIES: &[&str] = &["preset", "scene", "theta", "pick"];
+/// The planner's properties, in the order an element applies them. A preset set by its attribute keeps the heading;
+/// a removed one starts over at the default preset's.
+pub const PROPS: &[Prop<HeadingPlanner>] = &[
+    prop("preset", None, |w, v| {
+        let theta = w.model.theta_deg();
+        w.model = PlannerModel::from_preset(v.unwrap_or(PRESET))?;
+        match v {
+            Some(_) => w.model.set_theta_deg(theta),
+            None => Ok(()),
+        }
+    }),
+    prop("scene", None, |w, v| {
+        v.map_or(Ok(()), |json| w.model.set_scene_json(json))
+    }),
+    prop("theta", Some("0"), |w, v| {
+        w.model
+            .set_theta_deg(property::number(v.unwrap_or_default()))
+    }),
+    prop("pick", None, |w, v| v.map_or(Ok(()), |p| w.set_pick(p))),
+];
+
+/// What a planner permalink carries.
+#[derive(Serialize)]
+struct PlannerState {
+    scene: serde_json::Value,
+    theta: Num,
+}
 
 /// The heading planner handle.
 #[wasm_bindgen]
@@ -39,6 +68,19 @@ impl HeadingPlanner {
         h
     }
     /// The bounds letterboxed with a small margin.
+    /// The `pick` property: the item the keys move, by its name.
+    fn set_pick(&mut self, p: &str) -> Result<(), String> {
+        let items = self.model.items();
+        let names: Vec<String> = items.iter().map(|&it| self.model.item_name(it)).collect();
+        let k = names.iter().position(|n| n == p).ok_or_else(|| {
+            format!(
+                "pick \"{p}\" is not accepted; use one of: {}",
+                names.join(", ")
+            )
+        })?;
+        self.model.pick = items[k];
+        Ok(())
+    }
     fn fit(&mut self, w: f64, h: f64) {
         let [x0, y0, x1, y1] = self.model.scene.bounds;
         let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
@@ -197,36 +239,13 @@ impl Widget for HeadingPlanner {
         true
     }
     fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String> {
-        match (name, value.map(str::trim)) {
-            ("preset", v) => {
-                let theta = self.model.theta_deg();
-                self.model = PlannerModel::from_preset(v.unwrap_or(PRESET))?;
-                if value.is_some() {
-                    self.model.set_theta_deg(theta)?;
-                }
-            }
-            ("scene", Some(json)) => self.model.set_scene_json(json)?,
-            ("theta", Some(t)) => self
-                .model
-                .set_theta_deg(input::number(t).unwrap_or(f64::NAN))?,
-            ("theta", None) => self.model.set_theta_deg(0.0)?,
-            ("pick", Some(p)) => {
-                let items = self.model.items();
-                let names: Vec<String> = items.iter().map(|&it| self.model.item_name(it)).collect();
-                let k = names.iter().position(|n| n == p).ok_or_else(|| {
-                    format!(
-                        "pick \"{p}\" is not accepted; use one of: {}",
-                        names.join(", ")
-                    )
-                })?;
-                self.model.pick = items[k];
-            }
-            ("scene" | "pick", None) => {}
-            _ => return Err(unknown("property", name, PROPERTIES)),
-        }
+        property::set(self, PROPS, name, value)?;
         let (w, h) = (self.view.w, self.view.h);
         self.fit(w, h);
         Ok(())
+    }
+    fn properties(&self) -> Vec<PropInfo> {
+        property::info(PROPS)
     }
     fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, String> {
         match name {
@@ -286,15 +305,28 @@ impl Widget for HeadingPlanner {
         ]
     }
     fn state(&self) -> String {
-        format!(
-            "{{\"scene\":{},\"theta\":{}}}",
-            self.model.scene.to_json(),
-            self.model.theta_deg()
-        )
+        property::json(&PlannerState {
+            scene: property::raw(&self.model.scene.to_json()),
+            theta: Num(self.model.theta_deg()),
+        })
     }
 }
 
 crate::export_widget!(HeadingPlanner);
+
+/// The HeadingPlanner in the registry of widgets.
+pub const ENTRY: Entry = Entry {
+    tag: "heading-planner",
+    name: "planner",
+    preset: super::model::PRESET,
+    presets: &[super::model::PRESET],
+    figure_canvases: 2,
+    open: |p| {
+        Ok(Box::new(HeadingPlanner::wrap(PlannerModel::from_preset(
+            p,
+        )?)))
+    },
+};
 
 #[wasm_bindgen]
 impl HeadingPlanner {

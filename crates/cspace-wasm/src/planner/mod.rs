@@ -9,6 +9,6 @@ pub mod readout;
 #[cfg(test)]
 mod tests;
 
-pub use handle::HeadingPlanner;
+pub use handle::{HeadingPlanner, ENTRY};
 pub use model::PlannerModel;
 pub use readout::PlannerReadout;

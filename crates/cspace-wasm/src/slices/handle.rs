@@ -8,26 +8,55 @@ use super::model::{Grab, SlicesModel, PRESET};
 use super::paint::{self, SliceLayout};
 use crate::draw::cells::Cells;
 use crate::draw::{Surface, View};
+use crate::property::{self, nums, prop, Num, Prop, PropInfo};
+use crate::registry::Entry;
 use crate::widget::{
     arg, arrow, cycle, help, near_px, size, unknown, KeyHelp, Look, Widget, ARROWS,
 };
 use crate::{input, js_err};
+use serde::Serialize;
 
 /// Canvas 0: the workspace; 1: the slices side by side; 2: the stacked view.
 pub const WORKSPACE: usize = 0;
 pub const SLICES: usize = 1;
 pub const STACKED: usize = 2;
 
-/// The properties `set` takes, in the order an element applies them.
-pub const PROPERTIES: &[&str] = &[
-    "preset",
-    "scene",
-    "l3",
-    "resolution",
-    "slices",
-    "q",
-    "yaw",
-    "centres",
+/// The T³ widget's properties, in the order an element applies them. A new preset keeps the resolution, yaw and
+/// layout the reader chose.
+pub const PROPS: &[Prop<TorusSlices>] = &[
+    prop("preset", Some(PRESET), |w, v| {
+        let keep = (w.model.n(), w.model.yaw_deg);
+        let mut m = SlicesModel::from_preset(v.unwrap_or_default())?;
+        m.set_resolution(360.0 / keep.0 as f64)?;
+        m.yaw_deg = keep.1;
+        m.columns = w.model.columns;
+        w.model = m;
+        Ok(())
+    }),
+    prop("scene", None, |w, v| {
+        v.map_or(Ok(()), |json| w.model.set_scene_json(json))
+    }),
+    prop("l3", Some("0.5"), |w, v| {
+        w.model.set_l3(property::number(v.unwrap_or_default()))
+    }),
+    prop("resolution", Some("2"), |w, v| {
+        w.model
+            .set_resolution(property::number(v.unwrap_or_default()))
+    }),
+    prop("slices", Some("3"), |w, v| {
+        w.model.set_slices(property::number(v.unwrap_or_default()))
+    }),
+    prop("q", Some("[90, -60, 0]"), |w, v| {
+        w.set_q_text(v.unwrap_or_default())
+    }),
+    prop("yaw", Some("-30"), |w, v| {
+        w.model
+            .set_yaw_deg(property::number(v.unwrap_or_default()))
+            .map(|_| ())
+    }),
+    prop("centres", None, |w, v| {
+        v.map_or(Ok(()), |t| w.set_centres_text(t))
+    }),
 ];
 
 /// The T³ handle.
@@ -131,15 +160,6 @@ impl TorusSlices {
             self.model.move_obstacle_to(k, v2(x, y));
         }
         Ok(())
-    }
-    fn set_number(&mut self, name: &str, text: &str) -> Result<(), String> {
-        let x = input::number(text).unwrap_or(f64::NAN);
-        match name {
-            "l3" => self.model.set_l3(x),
-            "resolution" => self.model.set_resolution(x),
-            "slices" => self.model.set_slices(x),
-            _ => self.model.set_yaw_deg(x).map(|_| ()),
-        }
     }
     fn slice_keys(&mut self, key: &str, shift: bool) -> bool {
         let cells = if shift { 10 } else { 1 };
@@ -285,30 +305,12 @@ impl Widget for TorusSlices {
         true
     }
     fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String> {
-        match (name, value.map(str::trim)) {
-            ("preset", v) => {
-                let keep = (self.model.n(), self.model.yaw_deg);
-                let mut m = SlicesModel::from_preset(v.unwrap_or(PRESET))?;
-                m.set_resolution(360.0 / keep.0 as f64)?;
-                m.yaw_deg = keep.1;
-                m.columns = self.model.columns;
-                self.model = m;
-            }
-            ("scene", Some(json)) => self.model.set_scene_json(json)?,
-            ("l3" | "resolution" | "slices" | "yaw", Some(t)) => self.set_number(name, t)?,
-            ("l3", None) => self.model.set_l3(0.5)?,
-            ("resolution", None) => self.model.set_resolution(2.0)?,
-            ("slices", None) => self.model.set_slices(3.0)?,
-            ("yaw", None) => {
-                self.model.set_yaw_deg(-30.0)?;
-            }
-            ("q", v) => self.set_q_text(v.unwrap_or("[90, -60, 0]"))?,
-            ("centres", Some(v)) => self.set_centres_text(v)?,
-            ("scene" | "centres", None) => {}
-            _ => return Err(unknown("property", name, PROPERTIES)),
-        }
+        property::set(self, PROPS, name, value)?;
         self.refit();
         Ok(())
+    }
+    fn properties(&self) -> Vec<PropInfo> {
+        property::info(PROPS)
     }
     fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, String> {
         let m = &mut self.model;
@@ -395,22 +397,39 @@ impl Widget for TorusSlices {
     }
     fn state(&self) -> String {
         let m = &self.model;
-        let q = m.q.map(deg_clean);
-        format!(
-            "{{\"scene\":{},\"l3\":{},\"resolution\":{},\"slices\":{},\"q\":[{},{},{}],\"yaw\":{}}}",
-            m.scene_json(),
-            m.l3,
-            m.resolution_deg(),
-            m.slices,
-            q[0],
-            q[1],
-            q[2],
-            m.yaw_deg
-        )
+        property::json(&SlicesState {
+            scene: property::raw(&m.scene_json()),
+            l3: Num(m.l3),
+            resolution: Num(m.resolution_deg()),
+            slices: m.slices,
+            q: nums(m.q.map(deg_clean)),
+            yaw: Num(m.yaw_deg),
+        })
     }
 }
 
+/// What a T³ permalink carries.
+#[derive(Serialize)]
+struct SlicesState {
+    scene: serde_json::Value,
+    l3: Num,
+    resolution: Num,
+    slices: usize,
+    q: [Num; 3],
+    yaw: Num,
+}
+
 crate::export_widget!(TorusSlices);
+
+/// The TorusSlices in the registry of widgets.
+pub const ENTRY: Entry = Entry {
+    tag: "torus-slices",
+    name: "slices",
+    preset: super::model::PRESET,
+    presets: &super::model::PRESETS,
+    figure_canvases: 3,
+    open: |p| Ok(Box::new(TorusSlices::wrap(SlicesModel::from_preset(p)?))),
+};
 
 #[wasm_bindgen]
 impl TorusSlices {

@@ -8,6 +8,6 @@ pub mod readout;
 #[cfg(test)]
 mod tests;
 
-pub use handle::TorusSlices;
+pub use handle::{TorusSlices, ENTRY};
 pub use model::SlicesModel;
 pub use readout::SlicesReadout;

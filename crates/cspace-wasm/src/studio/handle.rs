@@ -7,8 +7,11 @@ use wasm_bindgen::prelude::*;
 use super::model::{Body, Grab, Mode, StudioModel};
 use super::{paint_aux, paint_plane};
 use crate::draw::{Surface, View};
+use crate::property::{self, nums, prop, Num, Prop, PropInfo};
+use crate::registry::Entry;
 use crate::widget::{arg, arrow, cycle, help, size, unknown, KeyHelp, Look, Widget, ARROWS};
 use crate::{input, js_err};
+use serde::Serialize;
 
 const PLANE: usize = 0;
 const AUX: usize = 1;
@@ -183,40 +186,10 @@ impl Widget for Studio {
         true
     }
     fn set(&mut self, name: &str, value: Option<&str>) -> Result<(), String> {
-        if name == "preset" {
-            let model = StudioModel::from_preset(value.unwrap_or("star"))?;
-            self.model = model;
-            self.refit();
-            return Ok(());
-        }
-        let Some(v) = value else {
-            return match name {
-                "theta" => self.model.set_theta_deg(0.0),
-                "mode" => self.model.set_mode("star"),
-                _ if PROPERTIES.contains(&name) => Ok(()),
-                _ => Err(unknown("property", name, PROPERTIES)),
-            };
-        };
-        match name {
-            "robot" => self.model.set_robot(&input::vertices("robot", v)?)?,
-            "obstacle" => self.model.set_obstacle(&input::vertices("obstacle", v)?)?,
-            "theta" => self
-                .model
-                .set_theta_deg(input::number(v).unwrap_or(f64::NAN))?,
-            "at" => self.model.set_at(v)?,
-            "mode" => self.model.set_mode(v)?,
-            "pose" => {
-                let [x, y] = input::pair(v).ok_or_else(|| {
-                    format!("pose \"{v}\" is not accepted; give [x, y] in metres")
-                })?;
-                self.model.set_pose(x, y);
-            }
-            _ => return Err(unknown("property", name, PROPERTIES)),
-        }
-        if name == "robot" || name == "obstacle" {
-            self.refit();
-        }
-        Ok(())
+        property::set(self, PROPS, name, value)
+    }
+    fn properties(&self) -> Vec<PropInfo> {
+        property::info(PROPS)
     }
     fn act(&mut self, name: &str, args: &[f64]) -> Result<bool, String> {
         let m = &mut self.model;
@@ -294,28 +267,75 @@ impl Widget for Studio {
     }
     fn state(&self) -> String {
         let r = self.model.readout();
-        let list = |v: &[[f64; 2]]| {
-            v.iter()
-                .map(|p| format!("[{},{}]", p[0], p[1]))
-                .collect::<Vec<_>>()
-                .join(",")
-        };
-        format!(
-            "{{\"robot\":[{}],\"obstacle\":[{}],\"theta\":{},\"pose\":[{},{}],\"mode\":\"{}\"}}",
-            list(&r.robot),
-            list(&r.obstacle),
-            r.theta,
-            r.pose[0],
-            r.pose[1],
-            r.mode
-        )
+        let list = |v: &[[f64; 2]]| v.iter().map(|&p| nums(p)).collect::<Vec<_>>();
+        property::json(&StudioState {
+            robot: list(&r.robot),
+            obstacle: list(&r.obstacle),
+            theta: Num(r.theta),
+            pose: nums(r.pose),
+            mode: r.mode,
+        })
     }
 }
 
 crate::export_widget!(Studio);
 
+/// The Studio in the registry of widgets.
+pub const ENTRY: Entry = Entry {
+    tag: "minkowski-studio",
+    name: "studio",
+    preset: "star",
+    presets: &["star", "contacts_f7"],
+    figure_canvases: 2,
+    open: |p| Ok(Box::new(Studio::wrap(StudioModel::from_preset(p)?))),
+};
+
 /// The properties `set` takes, in the order an element applies them.
-pub const PROPERTIES: &[&str] = &["preset", "robot", "obstacle", "theta", "at", "mode", "pose"];
+/// The Studio's properties, in the order an element applies them.
+pub const PROPS: &[Prop<Studio>] = &[
+    prop("preset", Some("star"), |w, v| {
+        w.model = StudioModel::from_preset(v.unwrap_or_default())?;
+        w.refit();
+        Ok(())
+    }),
+    prop("robot", None, |w, v| {
+        let Some(t) = v else { return Ok(()) };
+        w.model.set_robot(&input::vertices("robot", t)?)?;
+        w.refit();
+        Ok(())
+    }),
+    prop("obstacle", None, |w, v| {
+        let Some(t) = v else { return Ok(()) };
+        w.model.set_obstacle(&input::vertices("obstacle", t)?)?;
+        w.refit();
+        Ok(())
+    }),
+    prop("theta", Some("0"), |w, v| {
+        w.model
+            .set_theta_deg(property::number(v.unwrap_or_default()))
+    }),
+    prop("at", None, |w, v| v.map_or(Ok(()), |t| w.model.set_at(t))),
+    prop("mode", Some("star"), |w, v| {
+        w.model.set_mode(v.unwrap_or_default())
+    }),
+    prop("pose", None, |w, v| {
+        let Some(t) = v else { return Ok(()) };
+        let [x, y] = input::pair(t)
+            .ok_or_else(|| format!("pose \"{t}\" is not accepted; give [x, y] in metres"))?;
+        w.model.set_pose(x, y);
+        Ok(())
+    }),
+];
+
+/// What a Studio permalink carries.
+#[derive(Serialize)]
+struct StudioState {
+    robot: Vec<[Num; 2]>,
+    obstacle: Vec<[Num; 2]>,
+    theta: Num,
+    pose: [Num; 2],
+    mode: &'static str,
+}
 /// The actions `act` runs (`move-vertex`: body 0 for the robot or 1 for the obstacle, vertex k, world x, y).
 pub const ACTIONS: &[&str] = &[
     "next",

@@ -11,7 +11,7 @@ pub mod paint_plane;
 pub mod readout;
 pub mod stepper;
 
-pub use handle::Studio;
+pub use handle::{Studio, ENTRY};
 pub use model::{Body, Grab, Mode, Pick, Preset, StudioModel};
 pub use readout::StudioReadout;
 
