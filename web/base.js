@@ -160,21 +160,6 @@ export class CspaceElement extends HTMLElement {
     }
   }
 
-  /** Sets a property from code (a control, a permalink, `el.state`): strings as they are, anything else as JSON. */
-  setProperty(name, value) {
-    this._handle.set(name, typeof value === 'string' ? value : JSON.stringify(value));
-  }
-
-  /** The state a permalink carries: the handle's properties and their values. */
-  linkState() {
-    return JSON.parse(this._handle.state());
-  }
-
-  /** Restores a permalink's state, property by property (a bad one stops with its message). */
-  applyLinkState(state) {
-    for (const [name, value] of Object.entries(state)) this.setProperty(name, value);
-  }
-
   disconnectedCallback() {
     this.destroy();
   }
@@ -228,19 +213,6 @@ export class CspaceElement extends HTMLElement {
     this.wireChange();
     this.keepOwnKeys();
     this.afterMount?.();
-  }
-
-  /** The widget's state in the permalink's format (property → value, e.g. {"q": [90, 57]}); null before ready.
-   * Setting it applies each property as an attribute would (a refused one shows in the error box, and what was
-   * applied before it stays). */
-  get state() {
-    return this._handle ? this.linkState() : null;
-  }
-  set state(obj) {
-    if (!this._handle) return;
-    this.clearError();
-    this.guard(() => this.applyLinkState(obj && typeof obj === 'object' ? obj : JSON.parse(String(obj))));
-    this.layoutAndPaint();
   }
 
   /** Back to the state the attributes describe: a fresh handle with the attributes applied, the look kept, and
@@ -345,7 +317,6 @@ export class CspaceElement extends HTMLElement {
       this.repaint();
     });
   }
-
 }
 
 /** Copies each concern's methods and accessors onto the element class (a subclass's own still win). */

@@ -14,7 +14,8 @@ use alloc::vec::Vec;
 use crate::math::{cos, sin, TAU};
 use crate::math::{v2, Vec2};
 use crate::raster::{BitGrid, TorusGrid};
-use crate::{Scene, T2};
+use crate::robot::T2;
+use crate::scene::Scene;
 
 /// Chords a round end of a link's outline is drawn with.
 pub const ARC_CHORDS: usize = 8;

@@ -202,7 +202,7 @@ type StaticKey = (f64, [f64; 4], Vec<(Vec2, Vec2)>);
 pub struct LatticeCache {
     /// Radius, bounds and walls of `clear`, and the crate it was computed with.
     key: Option<StaticKey>,
-    crate_: Option<crate::ConvexPolygon>,
+    crate_: Option<crate::polygon::ConvexPolygon>,
     clear: Vec<f64>,
     components: Rc<LatticeComponents>,
 }

@@ -57,7 +57,7 @@ pub struct Link1Band {
 
 /// The exact link-1 band of every obstacle the first link reaches, for a scene whose links are thin (radius 0);
 /// empty otherwise (a capsule's band has no polygonal closed form, and the raster's full rows are then the measure).
-pub fn link1_bands(scene: &crate::Scene) -> Vec<Link1Band> {
+pub fn link1_bands(scene: &crate::scene::Scene) -> Vec<Link1Band> {
     let l1 = scene.arm.lengths().first().copied().unwrap_or(0.0);
     if scene.arm.radius() != 0.0 {
         return Vec::new();
