@@ -154,13 +154,10 @@ pub fn raster3(a: &Args) -> Result<Value, String> {
         .transpose()?
         .unwrap_or(3);
     let t = std::time::Instant::now();
-    let r = cspace::raster3::readout(&scene, l3, n, slices)?;
-    Ok(json!({
-        "n": r.n, "l3": r.l3, "cells": r.cells, "occupied": r.occupied, "percent": r.percent,
-        "qo_components": r.qo_components, "free_components": r.free_components,
-        "slices": r.slices.iter().map(|(t3, occ, free)| json!({ "theta3_deg": t3, "occupied": occ, "free_components": free })).collect::<Vec<_>>(),
-        "seconds": t.elapsed().as_secs_f64(),
-    }))
+    let r = cspace::raster3::readout(&scene, l3, n, slices).map_err(|e| e.to_string())?;
+    let mut v = serde_json::to_value(&r).map_err(|e| e.to_string())?;
+    v["seconds"] = json!(t.elapsed().as_secs_f64());
+    Ok(v)
 }
 
 fn two_polygons(
@@ -418,7 +415,7 @@ pub fn translate(a: &Args) -> Result<Value, String> {
         "cobstacles": v.cobstacles.iter().map(poly).collect::<Vec<_>>(),
     });
     if let Some(step) = a.get("sweep") {
-        let sw = sweep(&scene, number("sweep", step, 0.1, 90.0)?)?;
+        let sw = sweep(&scene, number("sweep", step, 0.1, 90.0)?).map_err(|e| e.to_string())?;
         out["headings_with_path"] = json!(sw.intervals);
         out["headings_with_path_count"] = json!(sw.with_path());
         out["headings_swept"] = json!(sw.headings.len());

@@ -1,6 +1,7 @@
 //! Every widget's model and the `cspace` command print the same numbers: for each preset (and a few more states),
 //! every key the widget's readout shares with the command's output (camelCase there, snake_case here) is equal to
 //! the last bit. Both come from one core function, so a disagreement is a widget computing a number itself.
+use cspace_wasm::editor::BlockEditor;
 use std::process::Command;
 
 use cspace_wasm::doorway::{Disc, DoorwayModel};

@@ -4,6 +4,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::draw::cells::{CellColours, Cells};
 use crate::draw::Palette;
+use crate::editor::BlockEditor;
 
 /// One scene's raster, labelling and pixels, reusable between runs.
 #[wasm_bindgen]

@@ -7,6 +7,7 @@
 pub mod bench;
 pub mod doorway;
 pub mod draw;
+pub mod editor;
 pub mod input;
 pub mod lens;
 pub mod morph;

@@ -57,12 +57,15 @@ fn same_as_core(r: &Readout, core: &cspace::raster3::Readout3, what: &str) {
         "{what}"
     );
     for (s, c) in r.slices.iter().zip(&core.slices) {
-        assert!((s.theta3_deg - c.0).abs() < 1e-9, "{what}: slice θ3");
+        assert!(
+            (s.theta3_deg - c.theta3_deg).abs() < 1e-9,
+            "{what}: slice θ3"
+        );
         assert_eq!(
             (s.occupied, s.free_components),
-            (c.1, c.2),
+            (c.occupied, c.free_components),
             "{what}: slice at {}°",
-            c.0
+            c.theta3_deg
         );
     }
 }

@@ -304,7 +304,11 @@ mod tests {
                     let q = g.point(i, j);
                     let (u, v) = chart_uv(q.th1(), q.th2());
                     let (t1, t2) = torus_angles(surface(u, v, TORUS));
-                    assert_eq!(g.nearest_cell(crate::robot::T2::new(t1, t2)), (i, j), "n {n}");
+                    assert_eq!(
+                        g.nearest_cell(crate::robot::T2::new(t1, t2)),
+                        (i, j),
+                        "n {n}"
+                    );
                 }
             }
         }

@@ -10,7 +10,7 @@ use crate::raster::{
     apply_sweep, capsule_hits, cell_angle, cell_hits_q, sweep, BitGrid, Components, Prepared,
     RowTrig,
 };
-use crate::robot::{link_end, Arm};
+use crate::robot::{link_end, Arm, ArmError};
 use crate::scene::Scene;
 
 /// The occupancy of T³ = (θ1, θ2, θ3) on an n1 × n2 × n3 grid of cell centres.
@@ -361,8 +361,9 @@ fn link3_row(
     row.row_words(0).iter().any(|&w| w != 0)
 }
 
-/// What `cspace raster3` prints.
+/// What `cspace raster3` prints (snake_case keys, as the command writes them).
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Readout3 {
     pub n: usize,
     pub l3: f64,
@@ -371,8 +372,20 @@ pub struct Readout3 {
     pub percent: f64,
     pub qo_components: usize,
     pub free_components: usize,
-    /// (θ3 in degrees, occupied cells of that slice, free components of that slice on T²).
-    pub slices: Vec<(f64, usize, usize)>,
+    /// The evenly spaced θ3-slices, in order.
+    pub slices: Vec<Slice3>,
+}
+
+/// One θ3-slice of a [`Readout3`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct Slice3 {
+    /// θ3 of the slice's cells, degrees.
+    pub theta3_deg: f64,
+    /// Its occupied cells.
+    pub occupied: usize,
+    /// Its free space's components on T².
+    pub free_components: usize,
 }
 
 /// What a [`Readout3`] takes whole from the raster: its occupied cells and its components (QO's, free space's).
@@ -383,28 +396,56 @@ pub struct Counts3 {
     pub free_components: usize,
 }
 
+/// Why a T³ raster was not made.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Raster3Error {
+    /// The third link's length is not finite, or outside 0…1000 m.
+    ThirdLink { l3: f64 },
+    /// The cells per axis are outside 8…360.
+    Cells { n: usize },
+    /// The three links are not an arm (a length or the radius refused).
+    Arm(ArmError),
+}
+
+impl core::fmt::Display for Raster3Error {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Raster3Error::ThirdLink { l3 } => write!(
+                f,
+                "l3 {l3} is not accepted; give the third link's length, a finite number between 0 and 1000 m"
+            ),
+            Raster3Error::Cells { n } => write!(
+                f,
+                "n {n} is not accepted; give between 8 and 360 cells per axis"
+            ),
+            Raster3Error::Arm(e) => write!(f, "the three-link arm is refused: {e}"),
+        }
+    }
+}
+
 /// The scene's first two links plus a third of length `l3`.
 ///
 /// # Errors
 /// When `l3` is not a finite length between 0 and 1000 m.
-pub fn arm3(scene: &Scene, l3: f64) -> Result<Arm, &'static str> {
+pub fn arm3(scene: &Scene, l3: f64) -> Result<Arm, Raster3Error> {
     if !(0.0..=1e3).contains(&l3) {
-        return Err("--l3 must be a finite length between 0 and 1000 m");
+        return Err(Raster3Error::ThirdLink { l3 });
     }
     let ls = scene.arm.lengths();
-    Arm::try_new(alloc::vec![ls[0], ls[1], l3], scene.arm.radius()).map_err(|_| "bad arm")
+    Arm::try_new(alloc::vec![ls[0], ls[1], l3], scene.arm.radius()).map_err(Raster3Error::Arm)
 }
 
 /// The scene's first two links plus a third of length `l3`, rasterized on an n³ grid.
 ///
 /// # Errors
-/// When `l3` is not a finite length ≥ 0 or n is outside 8…360.
-pub fn readout(scene: &Scene, l3: f64, n: usize, slices: usize) -> Result<Readout3, &'static str> {
+/// When `l3` is not a finite length in 0…1000 m, or n is outside 8…360.
+pub fn readout(scene: &Scene, l3: f64, n: usize, slices: usize) -> Result<Readout3, Raster3Error> {
     let arm = arm3(scene, l3)?;
     if !(8..=360).contains(&n) {
-        return Err("--n must be between 8 and 360 cells per axis");
+        return Err(Raster3Error::Cells { n });
     }
-    let raster = rasterize3_fast(&arm, arm.radius(), scene, [n, n, n]).ok_or("bad arm")?;
+    let raster =
+        rasterize3_fast(&arm, arm.radius(), scene, [n, n, n]).ok_or(Raster3Error::Cells { n })?;
     Ok(Readout3::of(&raster, l3, slices, &mut Components::new()))
 }
 
@@ -457,12 +498,10 @@ impl Readout3 {
         let n = raster.n3;
         let slices = cut
             .iter()
-            .map(|&(k, g)| {
-                (
-                    crate::math::deg(cell_angle(n, k)),
-                    g.count(),
-                    c.compute(g, false, true, true).count(),
-                )
+            .map(|&(k, g)| Slice3 {
+                theta3_deg: crate::math::deg(cell_angle(n, k)),
+                occupied: g.count(),
+                free_components: c.compute(g, false, true, true).count(),
             })
             .collect();
         Readout3 {

@@ -33,7 +33,11 @@ impl SplitMix64 {
 impl SplitMix64 {
     /// A random convex counterclockwise polygon: the hull of 3–9 points at random angles, at 0.3…1 × `size` from
     /// `centre` (tests, fuzzing and benchmarks share this one generator).
-    pub fn convex_polygon(&mut self, centre: crate::math::Vec2, size: f64) -> crate::polygon::ConvexPolygon {
+    pub fn convex_polygon(
+        &mut self,
+        centre: crate::math::Vec2,
+        size: f64,
+    ) -> crate::polygon::ConvexPolygon {
         loop {
             let n = self.int(3, 9);
             let pts: alloc::vec::Vec<crate::math::Vec2> = (0..n)

@@ -62,7 +62,13 @@ fn t3_components_wrap_all_three_axes() {
     assert_eq!(g.components(false, &mut c), 1);
     let r = cspace::raster3::readout(&s, 0.5, 36, 3).unwrap();
     assert_eq!(r.cells, 36 * 36 * 36);
-    assert!(cspace::raster3::readout(&s, f64::NAN, 36, 3).is_err());
+    use cspace::raster3::{readout, Raster3Error};
+    let e = readout(&s, f64::NAN, 36, 3).unwrap_err();
+    assert!(matches!(e, Raster3Error::ThirdLink { .. }), "{e:?}");
+    assert!(e.to_string().contains("between 0 and 1000 m"), "{e}");
+    let e = readout(&s, 0.5, 400, 3).unwrap_err();
+    assert_eq!(e, Raster3Error::Cells { n: 400 });
+    assert!(e.to_string().contains("8 and 360"), "{e}");
 }
 
 #[test]

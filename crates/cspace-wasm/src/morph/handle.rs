@@ -9,6 +9,7 @@ use super::model::{ChartItem, End, Grab, MorphModel};
 use super::paint;
 use crate::draw::cells::Cells;
 use crate::draw::{ArmViews, Key, Surface};
+use crate::editor::BlockEditor;
 use crate::property::{self, nums, prop, Num, Prop, PropInfo};
 use crate::registry::Entry;
 use crate::widget::{
@@ -61,7 +62,7 @@ pub const PROPS: &[Prop<Morph>] = &[
         w.set_q_text(v.unwrap_or_default())
     }),
     prop("centres", None, |w, v| {
-        v.map_or(Ok(()), |t| w.set_centres_text(t))
+        v.map_or(Ok(()), |t| w.model.set_centres_text(t))
     }),
     prop("torus", None, Morph::set_torus_text),
     prop("view", None, |w, v| {
@@ -172,21 +173,6 @@ impl Morph {
             format!("q \"{text}\" is not accepted; give [θ1, θ2] in degrees, such as [90, 57]")
         })?;
         self.chart_q(a, b);
-        Ok(())
-    }
-    /// The `centres` property: `{"block": [x, y], …}` moves each named obstacle's centroid there (kept inside the
-    /// window, as a drag is). All or nothing: one bad entry and no obstacle moves.
-    fn set_centres_text(&mut self, text: &str) -> Result<(), String> {
-        let names: Vec<&str> = self
-            .model
-            .scene
-            .obstacles
-            .iter()
-            .map(|o| o.name.as_str())
-            .collect();
-        for (k, [x, y]) in input::centres(text, &names)? {
-            self.model.move_obstacle_to(k, v2(x, y));
-        }
         Ok(())
     }
     /// The `torus` property: "on" (or empty) shows the panel, "off" hides it; no value, the preset's default.

@@ -9,6 +9,7 @@ use cspace::robot::elbow_up_at;
 use cspace::{presets, v2, Scene, Vec2, T2};
 
 use crate::draw::glued::GluedView;
+use crate::editor::BlockEditor;
 
 /// What a pointer grabbed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -380,13 +381,6 @@ impl MorphModel {
         self.elbow_up = elbow_up_at(q, self.elbow_up);
     }
 
-    /// The obstacle under a world point (topmost last), if any.
-    pub fn obstacle_at(&self, p: Vec2, slack: f64) -> Option<usize> {
-        (0..self.scene.obstacles.len())
-            .rev()
-            .find(|&k| self.scene.obstacles[k].polygon.dist_sq_to_point(p) <= slack * slack)
-    }
-
     /// A pointer went down on the workspace at world point p; `slack` is a few pixels in metres.
     pub fn workspace_down(&mut self, p: Vec2, slack: f64) -> Grab {
         self.interrupt_play();
@@ -419,33 +413,6 @@ impl MorphModel {
 
     pub fn release(&mut self) {
         self.grab = Grab::None;
-    }
-
-    /// Half the side of the workspace's window, m.
-    pub fn window(&self) -> f64 {
-        self.window
-    }
-
-    /// Move obstacle k so its centroid is at c, kept wholly inside the window (so it cannot be lost), re-rasterizing
-    /// only it.
-    pub fn move_obstacle_to(&mut self, k: usize, c: Vec2) -> bool {
-        if self.scene.move_obstacle_within(k, c, self.window) {
-            self.recompute_obstacle(k);
-            true
-        } else {
-            false
-        }
-    }
-
-    /// Move obstacle k by (dx, dy) metres (arrow keys).
-    pub fn nudge_obstacle(&mut self, k: usize, dx: f64, dy: f64) -> bool {
-        match self.scene.obstacles.get(k) {
-            Some(o) => {
-                let c = o.polygon.centroid() + v2(dx, dy);
-                self.move_obstacle_to(k, c)
-            }
-            None => false,
-        }
     }
 
     /// Move the tip toward p by the core's clamped inverse kinematics on the current elbow branch.
@@ -544,4 +511,19 @@ fn along(g: TorusGrid, cells: &[[usize; 2]], s: f64) -> T2 {
         a.th1() + t * d(a.th1(), b.th1()),
         a.th2() + t * d(a.th2(), b.th2()),
     )
+}
+
+impl BlockEditor for MorphModel {
+    fn scene(&self) -> &Scene {
+        &self.scene
+    }
+    fn scene_mut(&mut self) -> &mut Scene {
+        &mut self.scene
+    }
+    fn window(&self) -> f64 {
+        self.window
+    }
+    fn obstacle_moved(&mut self, k: usize) {
+        self.recompute_obstacle(k);
+    }
 }

@@ -1,4 +1,5 @@
 //! The Morph model against what a reader does to it: flip the elbow, drag the tip, drag a block away, play and stop.
+use crate::editor::BlockEditor;
 use cspace::math::{deg, norm, rad};
 use cspace::{v2, T2};
 

@@ -8,6 +8,7 @@ use super::model::{Grab, SlicesModel, PRESET};
 use super::paint::{self, SliceLayout};
 use crate::draw::cells::Cells;
 use crate::draw::{Surface, View};
+use crate::editor::BlockEditor;
 use crate::property::{self, nums, prop, Num, Prop, PropInfo};
 use crate::registry::Entry;
 use crate::widget::{
@@ -55,7 +56,7 @@ pub const PROPS: &[Prop<TorusSlices>] = &[
             .map(|_| ())
     }),
     prop("centres", None, |w, v| {
-        v.map_or(Ok(()), |t| w.set_centres_text(t))
+        v.map_or(Ok(()), |t| w.model.set_centres_text(t))
     }),
 ];
 
@@ -146,20 +147,6 @@ impl TorusSlices {
                 "q \"{v}\" is not accepted; give [θ1, θ2, θ3] in degrees (each within ±1e6), e.g. [90, -60, 0]"
             )),
         }
-    }
-    /// `centres` from attribute text: {"name": [x, y], …}, every named obstacle moved (kept inside the window).
-    fn set_centres_text(&mut self, text: &str) -> Result<(), String> {
-        let names: Vec<&str> = self
-            .model
-            .scene
-            .obstacles
-            .iter()
-            .map(|o| o.name.as_str())
-            .collect();
-        for (k, [x, y]) in input::centres(text, &names)? {
-            self.model.move_obstacle_to(k, v2(x, y));
-        }
-        Ok(())
     }
     fn slice_keys(&mut self, key: &str, shift: bool) -> bool {
         let cells = if shift { 10 } else { 1 };

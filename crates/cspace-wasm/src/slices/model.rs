@@ -8,7 +8,9 @@ use cspace::raster::{cell_angle, BitGrid, Components};
 use cspace::raster3::{
     arm3, rasterize3_obstacle, rasterize3_obstacle_into, slice_index, Counts3, Raster3, Readout3,
 };
-use cspace::{presets, v2, Scene, Vec2, T2};
+use cspace::{presets, Scene, Vec2, T2};
+
+use crate::editor::BlockEditor;
 
 /// The third link's longest length the widget takes, m.
 pub const L3_MAX: f64 = 0.8;
@@ -116,7 +118,7 @@ impl SlicesModel {
     /// When `l3` is outside 0…[`L3_MAX`].
     pub fn new(scene: Scene, l3: f64) -> Result<Self, String> {
         check_l3(l3)?;
-        let arm = arm3(&scene, l3).map_err(str::to_string)?;
+        let arm = arm3(&scene, l3).map_err(|e| e.to_string())?;
         let scene = Scene { arm, ..scene };
         let mut m = SlicesModel {
             scene,
@@ -242,7 +244,7 @@ impl SlicesModel {
     pub fn set_l3(&mut self, l3: f64) -> Result<(), String> {
         check_l3(l3)?;
         if l3 != self.l3 {
-            self.scene.arm = arm3(&self.scene, l3).map_err(str::to_string)?;
+            self.scene.arm = arm3(&self.scene, l3).map_err(|e| e.to_string())?;
             self.l3 = l3;
             self.window = self.scene.view_half_width();
             self.recompute_all();
@@ -535,39 +537,6 @@ impl SlicesModel {
         self.scene.arm.joints(&q)
     }
 
-    /// The obstacle under a world point (topmost last), if any.
-    pub fn obstacle_at(&self, p: Vec2, slack: f64) -> Option<usize> {
-        (0..self.scene.obstacles.len())
-            .rev()
-            .find(|&k| self.scene.obstacles[k].polygon.dist_sq_to_point(p) <= slack * slack)
-    }
-
-    /// Half the side of the workspace's window, m.
-    pub fn window(&self) -> f64 {
-        self.window
-    }
-
-    /// Move obstacle k so its centroid is at c, kept wholly inside the window, re-rasterizing only it.
-    pub fn move_obstacle_to(&mut self, k: usize, c: Vec2) -> bool {
-        if self.scene.move_obstacle_within(k, c, self.window) {
-            self.recompute_obstacle(k);
-            true
-        } else {
-            false
-        }
-    }
-
-    /// Move obstacle k by (dx, dy) metres (arrow keys).
-    pub fn nudge_obstacle(&mut self, k: usize, dx: f64, dy: f64) -> bool {
-        match self.scene.obstacles.get(k) {
-            Some(o) => {
-                let c = o.polygon.centroid() + v2(dx, dy);
-                self.move_obstacle_to(k, c)
-            }
-            None => false,
-        }
-    }
-
     /// The stacked view's turn, wrapped to −180…180°.
     ///
     /// # Errors
@@ -624,5 +593,20 @@ fn check_l3(l3: f64) -> Result<(), String> {
         Err(format!(
             "l3 {l3} is not accepted; give the third link's length between 0 and {L3_MAX} m"
         ))
+    }
+}
+
+impl BlockEditor for SlicesModel {
+    fn scene(&self) -> &Scene {
+        &self.scene
+    }
+    fn scene_mut(&mut self) -> &mut Scene {
+        &mut self.scene
+    }
+    fn window(&self) -> f64 {
+        self.window
+    }
+    fn obstacle_moved(&mut self, k: usize) {
+        self.recompute_obstacle(k);
     }
 }

@@ -106,11 +106,11 @@ impl SlicesModel {
                 .slices
                 .iter()
                 .enumerate()
-                .map(|(s, &(t3, occupied, free))| SliceReadout {
-                    theta3_deg: deg_clean(cspace::math::rad(t3)),
+                .map(|(s, c)| SliceReadout {
+                    theta3_deg: deg_clean(cspace::math::rad(c.theta3_deg)),
                     index: self.slice_k(s),
-                    occupied,
-                    free_components: free,
+                    occupied: c.occupied,
+                    free_components: c.free_components,
                 })
                 .collect(),
             arm_slice: SliceReadout {

@@ -1,4 +1,5 @@
 //! `<torus-slices>` against the core and against what a reader does to it (Exercise 5).
+use crate::editor::BlockEditor;
 use cspace::math::rad;
 use cspace::raster::{cell_angle, Engine, Rasterizer};
 use cspace::{presets, v2, Scene};
@@ -26,8 +27,11 @@ fn the_exercise_readout_is_the_pinned_one_and_the_cores() {
         cspace::raster3::readout(&presets::scene("workbench").unwrap(), 0.5, 180, 3).unwrap();
     assert_eq!(core.occupied, r.occupied);
     for (a, b) in core.slices.iter().zip(&r.slices) {
-        assert_eq!((a.1, a.2), (b.occupied, b.free_components));
-        assert!((a.0 - b.theta3_deg).abs() < 1e-9);
+        assert_eq!(
+            (a.occupied, a.free_components),
+            (b.occupied, b.free_components)
+        );
+        assert!((a.theta3_deg - b.theta3_deg).abs() < 1e-9);
     }
 }
 
@@ -89,7 +93,11 @@ fn a_held_block_defers_only_the_component_counts() {
             .iter()
             .map(|s| (s.occupied, s.free_components))
             .collect();
-        let wanted: Vec<(usize, usize)> = want.slices.iter().map(|s| (s.1, s.2)).collect();
+        let wanted: Vec<(usize, usize)> = want
+            .slices
+            .iter()
+            .map(|s| (s.occupied, s.free_components))
+            .collect();
         assert_eq!(slices, wanted, "step {step}: every slice's numbers at once");
         // The slices drawn (cut from the held block's raster and united with the others', cut once per drag) are
         // the whole raster's: the K side by side, the stack's and the arm's.

@@ -70,7 +70,8 @@ impl TranslationScene {
 impl TranslationScene {
     /// The scene as JSON in the same format (obstacles as polygons).
     pub fn to_json(&self) -> String {
-        let pts = |p: &crate::polygon::ConvexPolygon| p.vertices().iter().map(|v| [v.x, v.y]).collect();
+        let pts =
+            |p: &crate::polygon::ConvexPolygon| p.vertices().iter().map(|v| [v.x, v.y]).collect();
         let raw = TranslationJson {
             robot: pts(&self.robot),
             obstacles: self

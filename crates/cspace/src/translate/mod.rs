@@ -7,7 +7,6 @@ pub mod decompose;
 #[cfg(feature = "serde")]
 mod json;
 
-use alloc::string::String;
 use alloc::vec::Vec;
 
 use crate::math::Vec2;
@@ -160,15 +159,29 @@ impl Sweep {
     }
 }
 
+/// A sweep step outside 0.1° … 90° (or not a number).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SweepError {
+    pub step_deg: f64,
+}
+
+impl core::fmt::Display for SweepError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(
+            f,
+            "--sweep {} is not accepted; give a step between 0.1 and 90 degrees",
+            self.step_deg
+        )
+    }
+}
+
 /// Sweeps the headings at `step_deg` (0.1° … 90°).
 ///
 /// # Errors
 /// A step outside that range.
-pub fn sweep(scene: &TranslationScene, step_deg: f64) -> Result<Sweep, String> {
+pub fn sweep(scene: &TranslationScene, step_deg: f64) -> Result<Sweep, SweepError> {
     if !(0.1..=90.0).contains(&step_deg) {
-        return Err(alloc::format!(
-            "--sweep {step_deg} is not accepted; give a step between 0.1 and 90 degrees"
-        ));
+        return Err(SweepError { step_deg });
     }
     let headings = sweep_headings(step_deg)
         .into_iter()
