@@ -161,3 +161,53 @@ fn a_block_rasterized_again_in_place_is_the_fresh_raster_and_lists_its_rows() {
     ));
     assert_eq!(held, before, "a two-link arm changes nothing");
 }
+
+/// The rasterizer a widget keeps: a held obstacle's in-place steps, a moved one's update and a release each leave
+/// the raster, the slices it cuts and (after refining) the counts equal to rasterizing the moved scene whole.
+#[test]
+fn the_kept_rasterizer_equals_a_whole_raster_after_every_move() {
+    use cspace::raster3::{arm3, Raster3, Rasterizer3, Readout3};
+    let mut scene = presets::scene("workbench").unwrap();
+    scene.arm = arm3(&scene, 0.5).unwrap();
+    let (n, half) = (36, scene.view_half_width());
+    let whole = |s: &Scene| rasterize3_fast(&s.arm, s.arm.radius(), s, [n; 3]).unwrap();
+    let counted = |r: &Raster3| Readout3::of(r, 0.5, 0, &mut Components::new());
+    let mut t = Rasterizer3::default();
+    t.rasterize(&scene.arm, scene.polygons(), n);
+    assert_eq!(t.raster(), &whole(&scene));
+    let start = scene.obstacles[0].polygon.centroid();
+    let ks = [0, 9, 20];
+    for step in 1..=4 {
+        let c = start + cspace::v2(-0.12 * step as f64, 0.05 * step as f64);
+        assert!(scene.move_obstacle_within(0, c, half));
+        let grids = t
+            .update_held(&scene.arm, 0, &scene.obstacles[0].polygon, &ks)
+            .unwrap();
+        let want = whole(&scene);
+        assert_eq!(t.raster(), &want, "held step {step}");
+        assert_eq!(grids, want.slices(&ks), "held step {step}: the slices cut");
+        assert!(t.components_pending());
+        assert_eq!(
+            t.counts().occupied,
+            want.count(),
+            "held step {step}: occupied counted row by row"
+        );
+    }
+    t.release();
+    assert!(t.refine_components() && !t.refine_components());
+    let (r, want) = (t.counts(), counted(t.raster()));
+    assert_eq!(
+        (r.qo_components, r.free_components),
+        (want.qo_components, want.free_components)
+    );
+    // A key on another obstacle: only it is rasterized again.
+    let c = scene.obstacles[1].polygon.centroid() + cspace::v2(0.1, -0.1);
+    assert!(scene.move_obstacle_within(1, c, half));
+    assert!(t.update(&scene.arm, 1, &scene.obstacles[1].polygon));
+    assert_eq!(t.raster(), &whole(&scene));
+    assert!(!t.components_pending());
+    assert!(
+        !t.update(&scene.arm, 99, &scene.obstacles[1].polygon),
+        "no raster for index 99"
+    );
+}

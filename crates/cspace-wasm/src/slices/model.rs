@@ -5,9 +5,7 @@
 use cspace::math::rad;
 use cspace::raster::TorusGrid;
 use cspace::raster::{cell_angle, BitGrid, Components};
-use cspace::raster3::{
-    arm3, rasterize3_obstacle, rasterize3_obstacle_into, slice_index, Counts3, Raster3, Readout3,
-};
+use cspace::raster3::{arm3, slice_index, Counts3, Raster3, Rasterizer3, Readout3};
 use cspace::{presets, Scene, Vec2, T2};
 
 use crate::editor::BlockEditor;
@@ -57,20 +55,6 @@ impl ArmSlice {
     }
 }
 
-/// While obstacle k is dragged: the union of every other obstacle's raster and the slices of it the widget shows
-/// (made once per drag), so a step re-rasterizes k in place and unites, cuts and counts only the (θ1, θ2) rows k
-/// occupied before or occupies now: a block's rows are mostly empty.
-#[derive(Debug, Clone)]
-struct Others {
-    k: usize,
-    raster: Raster3,
-    cut: (Vec<usize>, Vec<BitGrid>),
-    /// The rows k's raster occupies, once a step has rasterized it in place (before, its raster is a whole one).
-    rows: Option<Vec<usize>>,
-    /// The united raster's occupied cells.
-    occupied: usize,
-}
-
 /// The state of `<torus-slices>`.
 #[derive(Debug, Clone)]
 pub struct SlicesModel {
@@ -80,15 +64,12 @@ pub struct SlicesModel {
     n: usize,
     /// How many θ3-slices are drawn side by side (K).
     pub slices: usize,
-    per_obstacle: Vec<Raster3>,
-    /// While an obstacle is dragged: the union of the others, so a step unites two, not all.
-    others: Option<Others>,
-    raster: Raster3,
+    /// The T³ C-obstacle, obstacle by obstacle. While a block is dragged its two component counts wait for the
+    /// next animation frame (the priciest part of a step on a phone, issue 12); `numbers` holds the last counted.
+    t3: Rasterizer3,
+    /// Scratch labels for the slices' components on T².
     components: Components,
     numbers: Readout3,
-    /// While a block is dragged the two T³ component counts wait for the next animation frame (they are the
-    /// priciest part of a step on a phone, issue 12); `numbers` holds the last ones counted meanwhile.
-    components_pending: bool,
     /// Every slice drawn or counted (the K side by side, the stack's, the arm's) as (θ3 index, slice), sorted.
     cut: Vec<(usize, BitGrid)>,
     /// The θ3-slice through the arm's configuration, counted.
@@ -125,12 +106,9 @@ impl SlicesModel {
             l3,
             n: 180,
             slices: 3,
-            per_obstacle: Vec::new(),
-            others: None,
-            raster: Raster3::new(1, 1, 1),
+            t3: Rasterizer3::default(),
             components: Components::new(),
             numbers: Readout3::of(&Raster3::new(1, 1, 1), l3, 0, &mut Components::new()),
-            components_pending: false,
             cut: Vec::new(),
             arm_slice: ArmSlice::default(),
             q: [rad(90.0), rad(-60.0), 0.0],
@@ -264,152 +242,49 @@ impl SlicesModel {
         }
         if k as usize != self.slices {
             self.slices = k as usize;
-            let counts = (self.numbers.qo_components, self.numbers.free_components);
-            self.cut_slices(counts);
+            self.cut_slices();
         }
         Ok(())
     }
 
     /// Rasterize every obstacle, unite and relabel.
     pub fn recompute_all(&mut self) {
-        self.others = None;
-        let n = [self.n; 3];
-        let (arm, r) = (&self.scene.arm, self.scene.arm.radius());
-        self.per_obstacle = self
-            .scene
-            .polygons()
-            .filter_map(|p| rasterize3_obstacle(arm, r, p, n))
-            .collect();
-        self.unite();
+        self.t3
+            .rasterize(&self.scene.arm, self.scene.polygons(), self.n);
+        self.cut_slices();
     }
 
     /// Rasterize only obstacle k, unite and relabel (while k is held: in place, relabelled a frame later).
     pub fn recompute_obstacle(&mut self, k: usize) {
-        let n = [self.n; 3];
-        let (arm, r) = (&self.scene.arm, self.scene.arm.radius());
-        let (Some(p), true) = (self.scene.obstacles.get(k), k < self.per_obstacle.len()) else {
+        let Some(p) = self.scene.obstacles.get(k) else {
             return self.recompute_all();
         };
-        if matches!(self.grab, Grab::Obstacle(d, _) if d == k) && self.raster.n1 == self.n {
-            return self.unite_dragged(k);
-        }
-        // Another block moved (a key while one is held): the held block's union of the others is out of date.
-        self.others = None;
-        if let Some(g) = rasterize3_obstacle(arm, r, &p.polygon, n) {
-            self.per_obstacle[k] = g;
-        }
-        self.unite();
-    }
-
-    /// During a drag of obstacle k: k's raster is made again in place and united with the others' union (made once
-    /// per drag) row by row where k was or is; so are the slices shown, and the T³ component counts wait for
-    /// [`SlicesModel::refine_components`].
-    fn unite_dragged(&mut self, k: usize) {
-        if self.others.as_ref().map(|o| o.k) != Some(k) {
-            self.others = Some(self.others_than(k));
-        }
-        let ks = self.shown_ks();
-        let (arm, r) = (&self.scene.arm, self.scene.arm.radius());
-        let others = self.others.as_mut().expect("made above");
-        let held = &mut self.per_obstacle[k];
-        let before = others.rows.take();
-        let mut rows = match &before {
-            Some(rows) => rows.clone(),
-            None => {
-                held.bits.clear();
-                Vec::new()
+        let held = matches!(self.grab, Grab::Obstacle(d, _) if d == k) && self.t3.n() == self.n;
+        if held {
+            let ks = self.shown_ks();
+            if let Some(grids) = self.t3.update_held(&self.scene.arm, k, &p.polygon, &ks) {
+                return self.set_cut(ks, grids, self.t3.counts());
             }
-        };
-        rasterize3_obstacle_into(arm, r, &self.scene.obstacles[k].polygon, held, &mut rows);
-        match &before {
-            None => {
-                self.raster.bits.set_union(&others.raster.bits, &held.bits);
-                others.occupied = self.raster.count();
-            }
-            Some(before) => {
-                for rw in merged(before, &rows) {
-                    let was = self.raster.bits.row_count(rw);
-                    let (a, b) = (others.raster.bits.row_words(rw), held.bits.row_words(rw));
-                    for (w, (x, y)) in a.iter().zip(b).enumerate() {
-                        self.raster.bits.set_word(rw, w, x | y);
-                    }
-                    others.occupied = others.occupied + self.raster.bits.row_count(rw) - was;
-                }
-            }
+        } else if self.t3.update(&self.scene.arm, k, &p.polygon) {
+            return self.cut_slices();
         }
-        if others.cut.0 != ks {
-            others.cut = (ks.clone(), others.raster.slices(&ks));
-        }
-        let mut grids = held.slices_in_rows(&ks, &rows);
-        grids
-            .iter_mut()
-            .zip(&others.cut.1)
-            .for_each(|(g, o)| g.union_with(o));
-        others.rows = Some(rows);
-        let counts = Counts3 {
-            occupied: others.occupied,
-            qo_components: self.numbers.qo_components,
-            free_components: self.numbers.free_components,
-        };
-        self.set_cut(ks, grids, counts);
-        self.components_pending = true;
-    }
-
-    /// The union of every obstacle's raster but k's, for a drag of k.
-    fn others_than(&self, k: usize) -> Others {
-        let n = self.n;
-        let mut raster = Raster3::new(n, n, n);
-        for (_, g) in self
-            .per_obstacle
-            .iter()
-            .enumerate()
-            .filter(|&(j, _)| j != k)
-        {
-            raster.union_with(g);
-        }
-        Others {
-            k,
-            raster,
-            cut: (Vec::new(), Vec::new()),
-            rows: None,
-            occupied: 0,
-        }
+        self.recompute_all();
     }
 
     /// Counts the T³ components a drag step left for later; true when there were any to count.
     pub fn refine_components(&mut self) -> bool {
-        if !self.components_pending {
+        if !self.t3.refine_components() {
             return false;
         }
-        self.numbers.qo_components = self.raster.components(true, &mut self.components);
-        self.numbers.free_components = self.raster.components(false, &mut self.components);
-        self.components_pending = false;
+        let c = self.t3.counts();
+        self.numbers.qo_components = c.qo_components;
+        self.numbers.free_components = c.free_components;
         true
     }
 
     /// Whether the T³ component counts in the numbers are the last ones counted, not yet this raster's.
     pub fn components_pending(&self) -> bool {
-        self.components_pending
-    }
-
-    fn unite(&mut self) {
-        let n = self.n;
-        let mut all = core::mem::replace(&mut self.raster, Raster3::new(1, 1, 1));
-        if all.n1 != n {
-            all = Raster3::new(n, n, n);
-        } else {
-            all.bits.clear();
-        }
-        self.per_obstacle.iter().for_each(|g| all.union_with(g));
-        self.raster = all;
-        self.relabel();
-    }
-
-    fn relabel(&mut self) {
-        let qo = self.raster.components(true, &mut self.components);
-        let free = self.raster.components(false, &mut self.components);
-        self.components_pending = false;
-        self.cut_slices((qo, free));
+        self.t3.components_pending()
     }
 
     /// The θ3 indices of every slice the widget draws or counts, sorted: the K side by side, the stack's
@@ -424,17 +299,12 @@ impl SlicesModel {
         ks
     }
 
-    /// Cuts every slice shown in one pass over the raster ([`Raster3::slices`]) and counts them, with the two T³
-    /// component counts given.
-    fn cut_slices(&mut self, (qo, free): (usize, usize)) {
+    /// Cuts every slice shown in one pass over the raster ([`Raster3::slices`]) and counts them, with the T³
+    /// counts the rasterizer holds.
+    fn cut_slices(&mut self) {
         let ks = self.shown_ks();
-        let grids = self.raster.slices(&ks);
-        let counts = Counts3 {
-            occupied: self.raster.count(),
-            qo_components: qo,
-            free_components: free,
-        };
-        self.set_cut(ks, grids, counts);
+        let grids = self.t3.raster().slices(&ks);
+        self.set_cut(ks, grids, self.t3.counts());
     }
 
     /// Keeps the slices cut (grids[s] at θ3 index ks[s]) and counts the K side by side and the arm's.
@@ -448,7 +318,7 @@ impl SlicesModel {
             .into_iter()
             .filter_map(|k| find(cut, k).map(|g| (k, g)))
             .collect();
-        self.numbers = Readout3::with_slices(&self.raster, self.l3, &side, c, counts);
+        self.numbers = Readout3::with_slices(self.t3.raster(), self.l3, &side, c, counts);
     }
 
     /// The θ3-slice at index k, if the widget shows it (one of the K, the stack's or the arm's).
@@ -466,7 +336,7 @@ impl SlicesModel {
         &self.numbers
     }
     pub fn raster(&self) -> &Raster3 {
-        &self.raster
+        self.t3.raster()
     }
     /// Slice s of the K drawn side by side, as a (θ1, θ2) grid.
     pub fn slice_grid(&self, s: usize) -> Option<&BitGrid> {
@@ -499,9 +369,8 @@ impl SlicesModel {
         if q.iter().all(|t| t.is_finite()) {
             let cells = self.cells_of(q);
             self.q = cells.map(|i| cell_angle(self.n, i));
-            if cells[2] != self.arm_slice.k && self.raster.n3 == self.n {
-                let counts = (self.numbers.qo_components, self.numbers.free_components);
-                self.cut_slices(counts);
+            if cells[2] != self.arm_slice.k && self.t3.n() == self.n {
+                self.cut_slices();
             }
         }
     }
@@ -529,7 +398,7 @@ impl SlicesModel {
     /// Whether the raster marks the cell of q occupied (equal to the exact test at the cell centre).
     pub fn occupied_at(&self, q: [f64; 3]) -> bool {
         let [i, j, k] = self.cells_of(q);
-        self.raster.get(i, j, k)
+        self.t3.raster().get(i, j, k)
     }
 
     /// Joints (base, elbow, wrist, tip) at q.
@@ -556,27 +425,9 @@ impl SlicesModel {
     /// The end of a drag: the T³ counts catch up at once.
     pub fn release(&mut self) {
         self.grab = Grab::None;
-        self.others = None;
+        self.t3.release();
         self.refine_components();
     }
-}
-
-/// The union of two ascending lists, ascending, each value once.
-fn merged(a: &[usize], b: &[usize]) -> Vec<usize> {
-    let mut out = Vec::with_capacity(a.len() + b.len());
-    let (mut i, mut j) = (0, 0);
-    while i < a.len() || j < b.len() {
-        let next = match (a.get(i), b.get(j)) {
-            (Some(&x), Some(&y)) => x.min(y),
-            (Some(&x), None) => x,
-            (None, Some(&y)) => y,
-            (None, None) => break,
-        };
-        i += usize::from(a.get(i) == Some(&next));
-        j += usize::from(b.get(j) == Some(&next));
-        out.push(next);
-    }
-    out
 }
 
 /// The slice at θ3 index k in a sorted list of cut slices.

@@ -3,6 +3,9 @@
 //! (row i·n2 + j) and whose columns are θ3.
 use alloc::vec::Vec;
 
+mod rasterizer;
+pub use rasterizer::Rasterizer3;
+
 use crate::math::Vec2;
 use crate::math::{ceil, floor, PI, TAU};
 use crate::polygon::ConvexPolygon;

@@ -1,0 +1,231 @@
+//! The T³ raster a widget keeps, mirroring [`crate::raster::Rasterizer`]: one raster per obstacle (since
+//! QO(A ∪ B) = QO(A) ∪ QO(B)), their union, and its components. A moved obstacle is rasterized again alone; a held
+//! one (dragged) in place, united row by row with the union of the others (made once per hold), and its component
+//! counts wait for [`Rasterizer3::refine_components`]: they are the priciest part of a drag step on a phone.
+use alloc::vec::Vec;
+
+use super::{rasterize3_obstacle, rasterize3_obstacle_into, Counts3, Raster3};
+use crate::polygon::ConvexPolygon;
+use crate::raster::{BitGrid, Components};
+use crate::robot::Arm;
+
+/// While obstacle k is held: the union of every other obstacle's raster, the slices of it last asked for, and the
+/// (θ1, θ2) rows k's raster occupies (a block's rows are mostly empty).
+#[derive(Debug, Clone)]
+struct Others {
+    k: usize,
+    raster: Raster3,
+    cut: (Vec<usize>, Vec<BitGrid>),
+    /// The rows k's raster occupies, once a step has rasterized it in place (before, it is a whole raster).
+    rows: Option<Vec<usize>>,
+}
+
+/// A scene's T³ C-obstacle, kept up to date obstacle by obstacle.
+#[derive(Debug, Clone)]
+pub struct Rasterizer3 {
+    per_obstacle: Vec<Raster3>,
+    others: Option<Others>,
+    raster: Raster3,
+    components: Components,
+    counts: Counts3,
+    pending: bool,
+}
+
+impl Default for Rasterizer3 {
+    fn default() -> Self {
+        Rasterizer3 {
+            per_obstacle: Vec::new(),
+            others: None,
+            raster: Raster3::new(1, 1, 1),
+            components: Components::new(),
+            counts: Counts3 {
+                occupied: 0,
+                qo_components: 0,
+                free_components: 0,
+            },
+            pending: false,
+        }
+    }
+}
+
+impl Rasterizer3 {
+    /// The united raster.
+    pub fn raster(&self) -> &Raster3 {
+        &self.raster
+    }
+
+    /// Cells per axis of the raster (1 before the first [`Rasterizer3::rasterize`]).
+    pub fn n(&self) -> usize {
+        self.raster.n1
+    }
+
+    /// The occupied cells and the two component counts (while a held obstacle's counts wait, the last counted).
+    pub fn counts(&self) -> Counts3 {
+        self.counts
+    }
+
+    /// Whether the component counts are the last ones counted, not yet this raster's.
+    pub fn components_pending(&self) -> bool {
+        self.pending
+    }
+
+    /// Every obstacle rasterized for a three-link arm (its own radius) on an n³ grid, united and counted.
+    pub fn rasterize<'a>(
+        &mut self,
+        arm: &Arm,
+        obstacles: impl Iterator<Item = &'a ConvexPolygon>,
+        n: usize,
+    ) {
+        self.others = None;
+        self.per_obstacle = obstacles
+            .filter_map(|p| rasterize3_obstacle(arm, arm.radius(), p, [n; 3]))
+            .collect();
+        self.unite(n);
+    }
+
+    /// Obstacle k moved (not held): only it is rasterized again, then the union is made and counted. An index
+    /// without a raster changes nothing and returns false (the caller rasterizes the whole scene).
+    pub fn update(&mut self, arm: &Arm, k: usize, obstacle: &ConvexPolygon) -> bool {
+        if k >= self.per_obstacle.len() {
+            return false;
+        }
+        // Another obstacle than a held one moved (a key while one is held): the union of the others is stale.
+        self.others = None;
+        let n = self.n();
+        if let Some(g) = rasterize3_obstacle(arm, arm.radius(), obstacle, [n; 3]) {
+            self.per_obstacle[k] = g;
+        }
+        self.unite(n);
+        true
+    }
+
+    /// Held obstacle k moved: its raster is made again in place and united with the others' union row by row,
+    /// where it was or is now. Returns the slices at θ3 indices `ks` of the united raster (cut only in those rows);
+    /// the component counts wait. False for an index without a raster.
+    pub fn update_held(
+        &mut self,
+        arm: &Arm,
+        k: usize,
+        obstacle: &ConvexPolygon,
+        ks: &[usize],
+    ) -> Option<Vec<BitGrid>> {
+        if k >= self.per_obstacle.len() {
+            return None;
+        }
+        if self.others.as_ref().map(|o| o.k) != Some(k) {
+            self.others = Some(self.others_than(k));
+        }
+        let others = self.others.as_mut()?;
+        let held = &mut self.per_obstacle[k];
+        let before = others.rows.take();
+        let mut rows = match &before {
+            Some(rows) => rows.clone(),
+            None => {
+                held.bits.clear();
+                Vec::new()
+            }
+        };
+        rasterize3_obstacle_into(arm, arm.radius(), obstacle, held, &mut rows);
+        match &before {
+            None => {
+                self.raster.bits.set_union(&others.raster.bits, &held.bits);
+                self.counts.occupied = self.raster.count();
+            }
+            Some(before) => {
+                for rw in merged(before, &rows) {
+                    let was = self.raster.bits.row_count(rw);
+                    let (a, b) = (others.raster.bits.row_words(rw), held.bits.row_words(rw));
+                    for (w, (x, y)) in a.iter().zip(b).enumerate() {
+                        self.raster.bits.set_word(rw, w, x | y);
+                    }
+                    self.counts.occupied =
+                        self.counts.occupied + self.raster.bits.row_count(rw) - was;
+                }
+            }
+        }
+        if others.cut.0 != ks {
+            others.cut = (ks.to_vec(), others.raster.slices(ks));
+        }
+        let mut grids = held.slices_in_rows(ks, &rows);
+        grids
+            .iter_mut()
+            .zip(&others.cut.1)
+            .for_each(|(g, o)| g.union_with(o));
+        others.rows = Some(rows);
+        self.pending = true;
+        Some(grids)
+    }
+
+    /// The hold ended: the union of the others is let go (the counts catch up on the next
+    /// [`Rasterizer3::refine_components`]).
+    pub fn release(&mut self) {
+        self.others = None;
+    }
+
+    /// Counts the components a held step left for later; true when there were any to count.
+    pub fn refine_components(&mut self) -> bool {
+        if !self.pending {
+            return false;
+        }
+        self.count_components();
+        true
+    }
+
+    fn count_components(&mut self) {
+        self.counts.qo_components = self.raster.components(true, &mut self.components);
+        self.counts.free_components = self.raster.components(false, &mut self.components);
+        self.pending = false;
+    }
+
+    /// The union of every obstacle's raster but k's.
+    fn others_than(&self, k: usize) -> Others {
+        let n = self.n();
+        let mut raster = Raster3::new(n, n, n);
+        for (_, g) in self
+            .per_obstacle
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| j != k)
+        {
+            raster.union_with(g);
+        }
+        Others {
+            k,
+            raster,
+            cut: (Vec::new(), Vec::new()),
+            rows: None,
+        }
+    }
+
+    /// The union of every obstacle's raster on an n³ grid, counted.
+    fn unite(&mut self, n: usize) {
+        let mut all = core::mem::replace(&mut self.raster, Raster3::new(1, 1, 1));
+        if all.n1 != n {
+            all = Raster3::new(n, n, n);
+        } else {
+            all.bits.clear();
+        }
+        self.per_obstacle.iter().for_each(|g| all.union_with(g));
+        self.raster = all;
+        self.counts.occupied = self.raster.count();
+        self.count_components();
+    }
+}
+
+/// Two ascending lists merged, each value once.
+fn merged(a: &[usize], b: &[usize]) -> Vec<usize> {
+    let mut out = Vec::with_capacity(a.len() + b.len());
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() || j < b.len() {
+        let next = match (a.get(i), b.get(j)) {
+            (Some(&x), Some(&y)) => x.min(y),
+            (Some(&x), None) => x,
+            (None, Some(&y)) => y,
+            (None, None) => break,
+        };
+        i += usize::from(a.get(i) == Some(&next));
+        j += usize::from(b.get(j) == Some(&next));
+        out.push(next);
+    }
+    out
+}
