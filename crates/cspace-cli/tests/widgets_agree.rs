@@ -73,7 +73,8 @@ fn agree(what: &str, widget: &Map<String, Value>, command: &Value) -> usize {
 fn the_morph_and_cspace_raster_agree_on_every_preset() {
     for preset in ["micro", "workbench", "lab", "buried"] {
         let w = snake_keys(
-            &serde_json::to_value(MorphModel::from_preset(preset).unwrap().readout()).unwrap(),
+            &serde_json::to_value(cspace_wasm::morph::Morph::new(preset).unwrap().numbers())
+                .unwrap(),
         );
         let edge = if preset == "buried" { "on" } else { "off" };
         let c = cli(&["raster", "--preset", preset, "--edge-test", edge]);
@@ -112,7 +113,7 @@ fn the_morph_path_and_cspace_raster_path_moves_agree() {
         std::fs::write(&file, m.scene.to_json()).unwrap();
         let c = cli(&["raster", file.to_str().unwrap()]);
         let _ = std::fs::remove_file(&file);
-        let w = serde_json::to_value(m.readout()).unwrap();
+        let w = serde_json::to_value(m.readout_with(Default::default())).unwrap();
         assert_eq!(
             w["path"]["moves"].as_u64(),
             c["path_moves"].as_u64(),

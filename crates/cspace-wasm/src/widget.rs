@@ -208,10 +208,14 @@ pub fn cycle(key: &str, k: usize, count: usize) -> Option<usize> {
     }
 }
 
-/// Gives a handle type that implements [`Widget`] the shared `#[wasm_bindgen]` methods of the contract.
+/// Gives a handle type that implements [`Widget`] the shared `#[wasm_bindgen]` methods of the contract; its readout
+/// is its model's `readout()`, or what a second argument (a function of the handle) returns.
 #[macro_export]
 macro_rules! export_widget {
     ($t:ty) => {
+        $crate::export_widget!($t, |h: &$t| h.model.readout());
+    };
+    ($t:ty, $readout:expr) => {
         impl $t {
             /// Canvas k painted into an SVG surface: the document and its size in CSS pixels.
             fn svg_panel(
@@ -243,7 +247,7 @@ macro_rules! export_widget {
         impl $t {
             /// The readout as a plain object (camelCase keys; missing values are null).
             pub fn readout(&self) -> Result<wasm_bindgen::JsValue, wasm_bindgen::JsError> {
-                $crate::widget::to_js(&self.model.readout())
+                $crate::widget::to_js(&($readout)(self))
             }
             /// CSS sizes `[w0, h0, w1, h1, …]` of the canvases and the device pixel ratio.
             pub fn resize(&mut self, sizes: &[f64], dpr: f64) {

@@ -23,7 +23,7 @@ fn hovering_a_point_of_the_surface_ghosts_the_arm_at_that_cell() {
         for b in (-160..=160).step_by(40) {
             // A cell centre at 1° per cell (centres on whole degrees).
             let (d1, d2) = (a as f64, b as f64);
-            let view = &m.model().torus.view;
+            let view = m.torus_view();
             let (t1, t2) = (d1.to_radians(), d2.to_radians());
             // Where the surface faces the viewer (edge-on, one pixel spans several degrees).
             if !view.visible(t1, t2) || view.facing(t1, t2) < 0.3 {
@@ -31,18 +31,14 @@ fn hovering_a_point_of_the_surface_ghosts_the_arm_at_that_cell() {
             }
             let (x, y) = Widget::to_screen(&m, TORUS, d1, d2);
             Widget::pointer_move(&mut m, TORUS, x, y).unwrap();
-            let hover = m
-                .model()
-                .readout()
-                .hover
-                .expect("the surface is under the pointer");
+            let hover = m.numbers().hover.expect("the surface is under the pointer");
             assert_eq!(hover.q, [d1, d2], "hovered at ({x:.1}, {y:.1})");
             checked += 1;
         }
     }
     assert!(checked > 40, "{checked} visible cells checked");
     assert!(Widget::pointer_leave(&mut m, TORUS));
-    assert!(m.model().readout().hover.is_none());
+    assert!(m.numbers().hover.is_none());
 }
 
 #[test]
@@ -56,55 +52,52 @@ fn a_drag_turns_the_torus_and_a_tap_ghosts_the_arm() {
     );
     assert_eq!(Widget::pointer_down(&mut m, TORUS, x, y), "turn");
     assert_eq!(
-        m.model().readout().hover.map(|h| h.q),
+        m.numbers().hover.map(|h| h.q),
         Some([0.0, 0.0]),
         "a tap ghosts the arm there"
     );
-    let before = m.model().readout().torus;
+    let before = m.numbers().torus;
     Widget::pointer_move(&mut m, TORUS, x + 40.0, y - 20.0).unwrap();
-    let after = m.model().readout().torus;
+    let after = m.numbers().torus;
     assert_eq!(after.yaw_deg, before.yaw_deg + 20.0);
     assert_eq!(after.pitch_deg, before.pitch_deg - 10.0);
-    assert!(
-        m.model().readout().hover.is_none(),
-        "no ghost while turning"
-    );
+    assert!(m.numbers().hover.is_none(), "no ghost while turning");
     Widget::release(&mut m);
     // The keyboard turns it too.
     assert_eq!(Widget::key(&mut m, TORUS, "ArrowLeft", false), Ok(true));
-    assert_eq!(m.model().readout().torus.yaw_deg, after.yaw_deg - 10.0);
+    assert_eq!(m.numbers().torus.yaw_deg, after.yaw_deg - 10.0);
 }
 
 #[test]
 fn roll_goes_to_the_square_and_back_and_stops_at_each_end() {
     let mut m = lab();
-    assert_eq!(m.model().readout().torus.stage, "torus");
+    assert_eq!(m.numbers().torus.stage, "torus");
     let run = |m: &mut Morph| {
         Widget::act(m, "roll", &[]).unwrap();
         let mut seen = Vec::new();
         for _ in 0..400 {
-            if !m.model().readout().torus.rolling {
+            if !m.numbers().torus.rolling {
                 break;
             }
             Widget::act(m, "step", &[1.0 / 60.0]).unwrap();
-            seen.push(m.model().readout().torus.stage);
+            seen.push(m.numbers().torus.stage);
         }
         seen
     };
     let down = run(&mut m);
-    assert_eq!(m.model().readout().torus.stage, "square");
+    assert_eq!(m.numbers().torus.stage, "square");
     assert!(down.contains(&"cylinder") || down.contains(&"rolling"));
     assert!((100..=130).contains(&down.len()), "{} frames", down.len());
     run(&mut m);
-    assert_eq!(m.model().readout().torus.stage, "torus");
+    assert_eq!(m.numbers().torus.stage, "torus");
     // Roll pressed again while rolling stops where it is.
     Widget::act(&mut m, "roll", &[]).unwrap();
     Widget::act(&mut m, "step", &[0.3]).unwrap();
     Widget::act(&mut m, "roll", &[]).unwrap();
-    let r = m.model().readout().torus;
+    let r = m.numbers().torus;
     assert!(!r.rolling && r.stage == "rolling", "{r:?}");
     assert_eq!(Widget::act(&mut m, "set-roll", &[1.0]), Ok(true));
-    assert_eq!(m.model().readout().torus.stage, "cylinder");
+    assert_eq!(m.numbers().torus.stage, "cylinder");
     assert!(
         Widget::act(&mut m, "set-roll", &[f64::NAN]).is_err(),
         "a roll must be a finite number"
@@ -114,24 +107,21 @@ fn roll_goes_to_the_square_and_back_and_stops_at_each_end() {
 #[test]
 fn the_torus_property_shows_hides_and_explains_a_bad_value() {
     let mut m = lab();
-    assert!(m.model().readout().torus.shown, "on by default on the lab");
+    assert!(m.numbers().torus.shown, "on by default on the lab");
     Widget::set(&mut m, "torus", Some("off")).unwrap();
-    assert!(!m.model().readout().torus.shown);
+    assert!(!m.numbers().torus.shown);
     let e = Widget::set(&mut m, "torus", Some("maybe")).unwrap_err();
     assert!(
         e.contains("torus \"maybe\" is not accepted") && e.contains("off"),
         "{e}"
     );
-    assert!(
-        !m.model().readout().torus.shown,
-        "a refused value changes nothing"
-    );
+    assert!(!m.numbers().torus.shown, "a refused value changes nothing");
     Widget::set(&mut m, "torus", None).unwrap();
-    assert!(m.model().readout().torus.shown);
+    assert!(m.numbers().torus.shown);
     Widget::set(&mut m, "preset", Some("workbench")).unwrap();
-    assert!(!m.model().readout().torus.shown, "off by default elsewhere");
+    assert!(!m.numbers().torus.shown, "off by default elsewhere");
     Widget::set(&mut m, "torus", Some("on")).unwrap();
-    assert!(m.model().readout().torus.shown);
+    assert!(m.numbers().torus.shown);
 }
 
 #[test]
@@ -146,7 +136,7 @@ fn the_canvas_paints_the_surface_unless_a_webgl_layer_draws_it() {
     };
     let with_surface = paint(&mut m);
     Widget::act(&mut m, "torus-renderer", &[1.0]).unwrap();
-    assert_eq!(m.model().readout().torus.renderer, "webgl2");
+    assert_eq!(m.numbers().torus.renderer, "webgl2");
     let overlay_only = paint(&mut m);
     assert!(
         with_surface > overlay_only + 100,
@@ -163,9 +153,6 @@ fn the_canvas_paints_the_surface_unless_a_webgl_layer_draws_it() {
         "unchanged texels are not sent again"
     );
     assert_eq!(m.torus_texture(true).len(), 360 * 360 * 4, "unless asked");
-    assert_eq!(
-        m.torus_indices().len(),
-        3 * m.model().readout().torus.triangles
-    );
+    assert_eq!(m.torus_indices().len(), 3 * m.numbers().torus.triangles);
     assert_eq!(m.torus_vertices().len(), 8 * 61 * 31);
 }

@@ -7,7 +7,9 @@ use wasm_bindgen::prelude::*;
 
 use super::model::{ChartItem, End, Grab, MorphModel};
 use super::paint;
+use super::readout::{MorphReadout, TorusReadout};
 use crate::draw::cells::Cells;
+use crate::draw::glued::GluedView;
 use crate::draw::{ArmViews, Key, Surface};
 use crate::editor::BlockEditor;
 use crate::property::{self, nums, prop, Num, Prop, PropInfo};
@@ -18,11 +20,42 @@ use crate::widget::{
 use crate::{input, js_err};
 use serde::Serialize;
 
-/// The C-Space Morph handle.
+/// The third panel: the raster glued into the torus (§3.2.2), its camera and roll, and whether a WebGL2 layer
+/// under the canvas draws the surface (the canvas then paints only what lies on it).
+#[derive(Debug, Clone, Default)]
+pub struct TorusPanel {
+    pub shown: bool,
+    pub gl: bool,
+    pub view: GluedView,
+}
+
+impl TorusPanel {
+    /// What the readout says of the panel.
+    fn readout(&self) -> TorusReadout {
+        let v = &self.view;
+        let mesh = if self.gl { v.gl_mesh() } else { v.mesh() };
+        TorusReadout {
+            shown: self.shown,
+            renderer: if self.gl { "webgl2" } else { "canvas2d" },
+            roll: v.roll,
+            stage: cspace::glued::stage(v.roll),
+            rolling: v.rolling_to.is_some(),
+            yaw_deg: v.yaw,
+            pitch_deg: v.pitch,
+            triangles: 2 * mesh.m1 * mesh.m2,
+        }
+    }
+}
+
+/// The C-Space Morph handle: the model, and what lives in pixels (the screen maps, the glued torus's camera and
+/// projection, a turn under way).
 #[wasm_bindgen]
 pub struct Morph {
     model: MorphModel,
     v: ArmViews,
+    torus: TorusPanel,
+    /// A drag turning the torus: the last pointer position, CSS pixels.
+    turning: Option<(f64, f64)>,
     look: Look,
     cells: Cells,
     /// The texels last sent to a WebGL2 layer (so an unchanged raster is not sent again).
@@ -41,10 +74,8 @@ const TURN_PER_PX: f64 = 0.5;
 /// to what the preset or scene wrote.
 pub const PROPS: &[Prop<Morph>] = &[
     prop("preset", Some("lab"), |w, v| {
-        let mut m = MorphModel::from_preset(v.unwrap_or_default())?;
-        m.torus.view = core::mem::take(&mut w.model.torus.view);
-        m.torus.gl = w.model.torus.gl;
-        w.model = m;
+        w.model = MorphModel::from_preset(v.unwrap_or_default())?;
+        w.torus.shown = w.model.torus_by_default();
         Ok(())
     }),
     prop("scene", None, |w, v| {
@@ -86,9 +117,15 @@ pub const ACTIONS: &[&str] = &[
 impl Morph {
     fn wrap(model: MorphModel) -> Morph {
         let half = Self::half(&model);
+        let torus = TorusPanel {
+            shown: model.torus_by_default(),
+            ..TorusPanel::default()
+        };
         Morph {
             model,
             v: ArmViews::new(half),
+            torus,
+            turning: None,
             look: Look::new(3),
             cells: Cells::default(),
             sent: Vec::new(),
@@ -97,6 +134,14 @@ impl Morph {
     /// The workspace shows the model's window about the base.
     fn half(m: &MorphModel) -> f64 {
         m.window()
+    }
+    /// The readout: the model's numbers and the torus panel's.
+    pub fn numbers(&self) -> MorphReadout {
+        self.model.readout_with(self.torus.readout())
+    }
+    /// The glued torus's camera and projection (native tests use it).
+    pub fn torus_view(&self) -> &GluedView {
+        &self.torus.view
     }
     /// The model (native tests and the bench use it).
     pub fn model(&self) -> &MorphModel {
@@ -177,7 +222,7 @@ impl Morph {
     }
     /// The `torus` property: "on" (or empty) shows the panel, "off" hides it; no value, the preset's default.
     fn set_torus_text(&mut self, v: Option<&str>) -> Result<(), String> {
-        self.model.torus.shown = match v {
+        self.torus.shown = match v {
             None => self.model.torus_by_default(),
             Some("" | "on" | "true") => true,
             Some("off" | "false") => false,
@@ -199,7 +244,7 @@ impl Morph {
         };
         let v: serde_json::Value = serde_json::from_str(text).map_err(|_| bad())?;
         let obj = v.as_object().filter(|o| !o.is_empty()).ok_or_else(bad)?;
-        let view = &self.model.torus.view;
+        let view = &self.torus.view;
         let (mut yaw, mut pitch, mut roll) =
             (view.yaw, view.pitch, view.rolling_to.unwrap_or(view.roll));
         for (key, x) in obj {
@@ -211,14 +256,14 @@ impl Morph {
                 _ => return Err(bad()),
             }
         }
-        let view = &mut self.model.torus.view;
+        let view = &mut self.torus.view;
         view.set_camera(yaw, pitch);
         view.set_roll(roll);
         Ok(())
     }
     /// The chart point in front at (x, y) on the torus canvas, in degrees.
     fn torus_deg(&self, x: f64, y: f64) -> Option<(f64, f64)> {
-        let (u, v) = self.model.torus.view.pick(x, y)?;
+        let (u, v) = self.torus.view.pick(x, y)?;
         Some((u * 360.0 - 180.0, v * 360.0 - 180.0))
     }
 }
@@ -229,24 +274,30 @@ impl Widget for Morph {
         self.v
             .resize(ws, size(sizes, 1, ws), Self::half(&self.model));
         let (w, h) = size(sizes, TORUS, ws);
-        self.model.torus.view.resize(w, h);
+        self.torus.view.resize(w, h);
     }
     fn paint(&mut self, k: usize, s: &mut dyn Surface, look: &Look) {
         match k {
             WORKSPACE => paint::workspace(&self.model, &mut look.pen(s, self.v.ws)),
-            TORUS if !self.model.torus.shown => {
+            TORUS if !self.torus.shown => {
                 look.pen_clear(s, crate::draw::View::new(1.0, 1.0, 0.0, 0.0, 1.0));
             }
             TORUS => {
-                let (w, h) = self.model.torus.view.size();
+                let (w, h) = self.torus.view.size();
                 let view = crate::draw::View::new(w, h, 0.0, 0.0, 1.0);
-                let surface = !self.model.torus.gl || look.svg;
+                let surface = !self.torus.gl || look.svg;
                 let mut pen = if surface {
                     look.pen(s, view)
                 } else {
                     look.pen_clear(s, view)
                 };
-                paint::torus(&self.model, &mut pen, &mut self.cells, surface)
+                paint::torus(
+                    &self.model,
+                    &self.torus.view,
+                    &mut pen,
+                    &mut self.cells,
+                    surface,
+                )
             }
             _ => {
                 let mut pen = look.pen(s, self.v.chart.canvas());
@@ -279,7 +330,7 @@ impl Widget for Morph {
         if k == TORUS {
             // A drag turns the torus; a tap (or a click) ghosts the arm at the point, as hovering does.
             self.model.hover_chart(self.torus_deg(x, y));
-            self.model.grab = Grab::Turn(x, y);
+            self.turning = Some((x, y));
             return "turn";
         }
         if let Some(e) = self.end_at(x, y) {
@@ -303,15 +354,14 @@ impl Widget for Morph {
             return Ok(self.model.workspace_move(p, slack));
         }
         if k == TORUS {
-            if let Grab::Turn(x0, y0) = self.model.grab {
-                self.model.grab = Grab::Turn(x, y);
+            if let Some((x0, y0)) = self.turning.replace((x, y)) {
                 self.model.hover = None;
                 return Ok(self
-                    .model
                     .torus
                     .view
                     .turn((x - x0) * TURN_PER_PX, (y - y0) * TURN_PER_PX));
             }
+            self.turning = None;
             self.model.hover_chart(self.torus_deg(x, y));
             return Ok(true);
         }
@@ -329,13 +379,14 @@ impl Widget for Morph {
     fn pointer_leave(&mut self, k: usize) -> bool {
         if k == WORKSPACE {
             self.model.hovered_obstacle.take().is_some()
-        } else if k == TORUS && matches!(self.model.grab, Grab::Turn(..)) {
+        } else if k == TORUS && self.turning.is_some() {
             false
         } else {
             self.model.hover.take().is_some()
         }
     }
     fn release(&mut self) -> bool {
+        self.turning = None;
         self.model.release();
         true
     }
@@ -351,7 +402,7 @@ impl Widget for Morph {
                 .is_some()),
             (TORUS, Some((dx, dy))) => {
                 let s = if shift { 45.0 } else { 10.0 };
-                Ok(self.model.torus.view.turn(dx * s, dy * s))
+                Ok(self.torus.view.turn(dx * s, dy * s))
             }
             (TORUS, None) => Ok(false),
             (_, Some((dx, dy))) => {
@@ -383,17 +434,22 @@ impl Widget for Morph {
             "step" => {
                 let dt = arg(name, args, 0)?;
                 let played = m.step_play(dt);
-                return Ok(m.torus.view.step(dt) || played);
+                return Ok(self.torus.view.step(dt) || played);
             }
             "roll" => {
                 // Roll to the other end, or stop a roll under way where it is.
-                if m.torus.view.rolling_to.take().is_none() {
-                    m.torus.view.start_roll();
+                if self.torus.view.rolling_to.take().is_none() {
+                    self.torus.view.start_roll();
                 }
             }
-            "set-roll" => return Ok(m.torus.view.set_roll(arg(name, args, 0)?)),
-            "turn" => return Ok(m.torus.view.turn(arg(name, args, 0)?, arg(name, args, 1)?)),
-            "torus-renderer" => m.torus.gl = arg(name, args, 0)? != 0.0,
+            "set-roll" => return Ok(self.torus.view.set_roll(arg(name, args, 0)?)),
+            "turn" => {
+                return Ok(self
+                    .torus
+                    .view
+                    .turn(arg(name, args, 0)?, arg(name, args, 1)?))
+            }
+            "torus-renderer" => self.torus.gl = arg(name, args, 0)? != 0.0,
             "pick" => {
                 let k = arg(name, args, 0)?.max(0.0) as usize;
                 m.pick = if k < m.scene.obstacles.len() {
@@ -413,7 +469,6 @@ impl Widget for Morph {
     fn to_screen(&self, k: usize, x: f64, y: f64) -> (f64, f64) {
         if k == TORUS {
             let (px, py, _) = self
-                .model
                 .torus
                 .view
                 .project_angles(x.to_radians(), y.to_radians());
@@ -422,7 +477,7 @@ impl Widget for Morph {
         self.v.to_screen(k, x, y)
     }
     fn legend(&self) -> Vec<Key> {
-        paint::legend(&self.model)
+        paint::legend(&self.model, self.torus.shown)
     }
     fn keys(&self) -> Vec<KeyHelp> {
         vec![
@@ -448,7 +503,7 @@ impl Widget for Morph {
     fn state(&self) -> String {
         // The camera to a hundredth of a degree: the same text after a permalink's round trip.
         let hundredth = |x: f64| Num(libm::round(x * 100.0) / 100.0 + 0.0);
-        let view = &self.model.torus.view;
+        let view = &self.torus.view;
         // Yaw lives in [−180, 180): one that rounds up to 180 is written as −180, as it reads back.
         let yaw = match hundredth(view.yaw) {
             Num(y) if y >= 180.0 => Num(y - 360.0),
@@ -482,7 +537,7 @@ struct ViewState {
     roll: Num,
 }
 
-crate::export_widget!(Morph);
+crate::export_widget!(Morph, Morph::numbers);
 
 /// The Morph in the registry of widgets.
 pub const ENTRY: Entry = Entry {
@@ -500,7 +555,7 @@ impl Morph {
     /// t = θ1's chart coordinate), at the current roll.
     #[wasm_bindgen(js_name = torusVertices)]
     pub fn torus_vertices(&self) -> Vec<f32> {
-        let mesh = self.model.torus.view.gl_mesh();
+        let mesh = self.torus.view.gl_mesh();
         let mut out = Vec::with_capacity(8 * mesh.positions.len());
         for a in 0..=mesh.m1 {
             for b in 0..=mesh.m2 {
@@ -520,12 +575,12 @@ impl Morph {
     /// The mesh's triangles (vertex indices, three a triangle).
     #[wasm_bindgen(js_name = torusIndices)]
     pub fn torus_indices(&self) -> Vec<u32> {
-        self.model.torus.view.gl_mesh().triangles()
+        self.torus.view.gl_mesh().triangles()
     }
     /// The world-to-clip matrix (column-major 4 × 4) and the camera's rotation (3 × 3), 25 floats.
     #[wasm_bindgen(js_name = torusMatrices)]
     pub fn torus_matrices(&self) -> Vec<f32> {
-        self.model.torus.view.gl_matrices().to_vec()
+        self.torus.view.gl_matrices().to_vec()
     }
     /// The raster's colours as last painted on the chart, RGBA bytes, n1 rows (θ1) of n2 pixels (θ2): the texture.
     /// Empty when they are the ones last sent, unless `always` (a turn or a roll repaints without new texels).

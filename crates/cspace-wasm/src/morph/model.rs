@@ -8,7 +8,6 @@ use cspace::rng::SplitMix64;
 use cspace::robot::elbow_up_at;
 use cspace::{presets, v2, Scene, Vec2, T2};
 
-use crate::draw::glued::GluedView;
 use crate::editor::BlockEditor;
 
 /// What a pointer grabbed.
@@ -23,8 +22,6 @@ pub enum Grab {
     Chart,
     /// The query's start or goal on the chart.
     End(End),
-    /// The glued torus, turned by dragging; the last pointer position in CSS pixels.
-    Turn(f64, f64),
 }
 
 /// An end of the query.
@@ -70,15 +67,6 @@ struct Play {
     on: bool,
 }
 
-/// The third panel: the raster glued into the torus (§3.2.2), its camera and roll, and whether a WebGL2 layer
-/// under the canvas draws the surface (the canvas then paints only what lies on it).
-#[derive(Debug, Clone, Default)]
-pub struct TorusPanel {
-    pub shown: bool,
-    pub gl: bool,
-    pub view: GluedView,
-}
-
 /// The Morph's state.
 #[derive(Debug, Clone)]
 pub struct MorphModel {
@@ -108,8 +96,6 @@ pub struct MorphModel {
     path_play: Option<f64>,
     /// Half the side of the square window the workspace shows (and keeps every obstacle inside), m.
     window: f64,
-    /// The glued torus panel.
-    pub torus: TorusPanel,
     /// The preset the scene came from, if it came from one.
     pub preset: Option<String>,
     /// The resolution (degrees per cell) and link radius the scene was written with: what removing the
@@ -154,7 +140,6 @@ impl MorphModel {
                 on: false,
             },
             window: 1.0,
-            torus: TorusPanel::default(),
             preset: None,
             written: (0.0, 0.0),
             misses: None,
@@ -179,7 +164,6 @@ impl MorphModel {
             )
         })?;
         m.preset = Some(name.to_string());
-        m.torus.shown = m.torus_by_default();
         if name == "buried" {
             m.misses = Some(cspace::BitGrid::new(0, 0));
             m.relabel();
@@ -204,10 +188,8 @@ impl MorphModel {
     pub fn set_scene_json(&mut self, json: &str) -> Result<(), String> {
         let scene = Scene::from_json(json).map_err(|e| e.to_string())?;
         let q = self.q;
-        let torus = core::mem::take(&mut self.torus);
         let compare = self.misses.is_some();
         *self = MorphModel::new(scene);
-        self.torus = torus;
         if compare {
             self.misses = Some(cspace::BitGrid::new(0, 0));
             self.relabel();
@@ -401,7 +383,7 @@ impl MorphModel {
         match self.grab {
             Grab::Obstacle(k, off) => self.move_obstacle_to(k, p - off),
             Grab::Tip => self.move_tip_to(p),
-            Grab::Chart | Grab::End(_) | Grab::Turn(..) => false,
+            Grab::Chart | Grab::End(_) => false,
             Grab::None => {
                 let h = self.obstacle_at(p, slack);
                 let changed = h != self.hovered_obstacle;

@@ -6,6 +6,7 @@ use cspace::v2;
 
 use super::model::{Grab, MorphModel};
 use crate::draw::cells::{chart_image_map, CellColours, Cells, Tints};
+use crate::draw::glued::GluedView;
 use crate::draw::grid::{chart_frame, metre_grid};
 use crate::draw::workbench;
 use crate::draw::{key, Align, Chart, Focus, Font, Key, Mark, Pen, Stroke};
@@ -22,7 +23,7 @@ pub fn workspace(m: &MorphModel, pen: &mut Pen) {
 }
 
 /// What the Morph's colours mean now.
-pub fn legend(m: &MorphModel) -> Vec<Key> {
+pub fn legend(m: &MorphModel, torus_shown: bool) -> Vec<Key> {
     let mut keys = vec![
         key("--cs-slate", Mark::Fill, "block (a workspace obstacle)"),
         key(
@@ -104,7 +105,7 @@ pub fn legend(m: &MorphModel) -> Vec<Key> {
         Mark::Line,
         "chevrons: edges glued together (the chart is a torus)",
     ));
-    keys.extend(torus_keys(m));
+    keys.extend(torus_keys(torus_shown));
     keys
 }
 
@@ -120,8 +121,8 @@ fn edge_test_keys(m: &MorphModel) -> Option<Key> {
 }
 
 /// With the torus panel: its dashed glued edges, and which circle is which.
-fn torus_keys(m: &MorphModel) -> Option<Key> {
-    m.torus.shown.then(|| {
+fn torus_keys(shown: bool) -> Option<Key> {
+    shown.then(|| {
         key(
             "--cs-ink",
             Mark::Dash,
@@ -237,8 +238,7 @@ fn raster_pixels<'c>(m: &MorphModel, pen: &Pen, cells: &'c mut Cells) -> &'c [u3
 
 /// The glued torus (§3.2.2): the raster on the surface (unless a WebGL2 layer under the canvas draws it), the
 /// glued edges, the path, the query's ends, q and the hovered cell, each drawn where it faces the viewer.
-pub fn torus(m: &MorphModel, pen: &mut Pen, cells: &mut Cells, surface: bool) {
-    let v = &m.torus.view;
+pub fn torus(m: &MorphModel, v: &GluedView, pen: &mut Pen, cells: &mut Cells, surface: bool) {
     if surface {
         let g = m.grid();
         let px = raster_pixels(m, pen, cells);

@@ -59,7 +59,7 @@ pub struct MorphReadout {
 }
 
 /// The glued torus panel: what it shows and from where.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct TorusReadout {
     pub shown: bool,
@@ -133,8 +133,14 @@ fn degrees(q: T2) -> [f64; 2] {
 }
 
 impl MorphModel {
-    /// The readout.
+    /// The readout without the glued torus panel (the model's numbers; unit tests read them).
+    #[cfg(test)]
     pub fn readout(&self) -> MorphReadout {
+        self.readout_with(TorusReadout::default())
+    }
+
+    /// The readout, with the glued torus panel's part (which the handle keeps: [`crate::morph::Morph::numbers`]).
+    pub fn readout_with(&self, torus: TorusReadout) -> MorphReadout {
         let bits = self.raster().combined();
         let core = raster::readout_with_path(
             bits,
@@ -210,7 +216,7 @@ impl MorphModel {
             playing: self.playing(),
             playing_path: self.playing_path(),
             chart_pick: self.chart_pick.name(),
-            torus: self.torus_readout(),
+            torus,
             edge_test_misses: self.misses().map(|m| m.count()),
             swallowed: if self.misses().is_some() {
                 (0..self.scene.arm.links())
@@ -226,22 +232,6 @@ impl MorphModel {
             } else {
                 Vec::new()
             },
-        }
-    }
-
-    fn torus_readout(&self) -> TorusReadout {
-        let t = &self.torus;
-        let v = &t.view;
-        let mesh = if t.gl { v.gl_mesh() } else { v.mesh() };
-        TorusReadout {
-            shown: t.shown,
-            renderer: if t.gl { "webgl2" } else { "canvas2d" },
-            roll: v.roll,
-            stage: cspace::glued::stage(v.roll),
-            rolling: v.rolling_to.is_some(),
-            yaw_deg: v.yaw,
-            pitch_deg: v.pitch,
-            triangles: 2 * mesh.m1 * mesh.m2,
         }
     }
 
