@@ -2,8 +2,8 @@
 // `error`/`reset` events, a visible error box, attributes that configure, properties that reflect, and `destroy()`
 // on removal (wasm freed, listeners removed). The concerns beside the lifecycle live in their own modules and are
 // installed on the class at the end of this file: drag.js (pointer, touch, keys), permalink.js, announce.js
-// (screen readers), chrome.js (error box, buttons, legend, saved figures), angles.js (θ sliders); dom.js and
-// terms.js hold what needs no element.
+// (screen readers), chrome.js (error box, buttons, legend, saved figures), angles.js (θ sliders), frames.js (the
+// page's one animation loop); dom.js and terms.js hold what needs no element.
 //
 // What a widget's element provides (the hooks this base calls):
 //   required  build()                  its DOM: canvases, controls, `readoutBox`, `errorBox`
@@ -30,6 +30,7 @@ import { AnnounceMethods } from './announce.js';
 import { ChromeMethods } from './chrome.js';
 import { DragMethods, KEYS } from './drag.js';
 import { PermalinkMethods } from './permalink.js';
+import { AnimationMethods } from './frames.js';
 import { ELEMENTS } from './interface.js';
 
 export { h, setText, update, syncChildren } from './dom.js';
@@ -171,11 +172,8 @@ export class CspaceElement extends HTMLElement {
     this._resize?.disconnect();
     this._resize = null;
     this._offCrash?.();
-    if (this._raf) cancelAnimationFrame(this._raf);
-    this._raf = 0;
-    cancelAnimationFrame(this._refineRaf);
-    this._refineRaf = 0;
     this.stopLoop?.();
+    this.stopAnimations();
     try {
       this._handle?.free();
     } catch (e) {
@@ -320,7 +318,7 @@ export class CspaceElement extends HTMLElement {
 }
 
 /** Copies each concern's methods and accessors onto the element class (a subclass's own still win). */
-for (const part of [DragMethods, PermalinkMethods, AnnounceMethods, ChromeMethods, AngleMethods]) {
+for (const part of [DragMethods, PermalinkMethods, AnnounceMethods, ChromeMethods, AngleMethods, AnimationMethods]) {
   const { constructor, ...members } = Object.getOwnPropertyDescriptors(part.prototype);
   Object.defineProperties(CspaceElement.prototype, members);
 }

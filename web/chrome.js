@@ -71,6 +71,7 @@ export class ChromeMethods {
     if (!this._legend) {
       this._legend = h('ul', { class: 'cs-legend', 'aria-label': 'What the colours mean' });
       (this.querySelector('.cs-figs') ?? this.firstElementChild)?.after(this._legend);
+      this.watchPart?.(this._legend, 'legend');
     }
     renderLegend(this._legend, keys);
   }

@@ -7,35 +7,47 @@ import { pointerAt } from './dom.js';
 export const KEYS = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Home', 'End', 'PageUp', 'PageDown', 'n', 'N']);
 
 export class DragMethods {
-  /** What lies wholly outside the viewport: the indices of such canvases, 'readout' for the readout box and
-   * 'legend' for the legend. */
-  partsAway() {
-    const [w, hgt] = [window.innerWidth, window.innerHeight];
-    const outside = (el) => {
-      const b = el.getBoundingClientRect();
-      return b.bottom <= 0 || b.top >= hgt || b.right <= 0 || b.left >= w;
-    };
-    const away = new Set();
-    this.canvases.forEach((c, k) => outside(c) && away.add(k));
-    if (this.readoutBox && outside(this.readoutBox)) away.add('readout');
-    if (this._legend && outside(this._legend)) away.add('legend');
-    return away;
+  /** Watches which of the widget's parts lie wholly outside the viewport (its canvases by index, 'readout' for
+   * the readout box, 'legend' for the legend) with one IntersectionObserver: nothing is measured on a scroll or a
+   * drag step. Until the observer first reports, every part counts as in view. */
+  watchParts() {
+    this._away = new Set();
+    this._partKeys = new Map();
+    this._parts = new IntersectionObserver((entries) => {
+      for (const e of entries) {
+        const k = this._partKeys.get(e.target);
+        if (k === undefined) continue;
+        if (e.isIntersecting) this._away.delete(k);
+        else this._away.add(k);
+      }
+      this.updateArrived();
+    });
+    this.signal.addEventListener('abort', () => this._parts.disconnect());
+    this.canvases.forEach((c, k) => this.watchPart(c, k));
+    if (this.readoutBox) this.watchPart(this.readoutBox, 'readout');
+    if (this._legend) this.watchPart(this._legend, 'legend');
   }
 
-  /** Brings part k (a canvas index, 'readout' or 'legend') up to date with `fn`, or, while a drag leaves it off
-   * screen, marks it to be brought up to date later. */
+  /** Part k (a canvas index, 'readout' or 'legend') is watched from now on. */
+  watchPart(el, k) {
+    if (!this._parts || this._partKeys.get(el) === k) return;
+    this._partKeys.set(el, k);
+    this._parts.observe(el);
+  }
+
+  /** Brings part k up to date with `fn`, or, while a drag holds a handle and the part is off screen, marks it to be
+   * brought up to date when it comes into view (or the drag ends). */
   whenInView(k, fn) {
-    if (this._drag?.away.has(k)) this._drag.stale.add(k);
+    if (this._drag && this._away?.has(k)) this._drag.stale.add(k);
     else fn();
   }
 
-  /** A scroll during a drag: what is off screen now is what waits from here on, and the waiting canvases, sentences
-   * and legend that came into view are brought up to date. */
+  /** Parts came into view (or left it) during a drag: the waiting canvases, sentences and legend now in view are
+   * brought up to date. */
   updateArrived() {
     const d = this._drag;
     if (!d) return;
-    d.away = this.partsAway();
-    const arrived = [...d.stale].filter((k) => !d.away.has(k));
+    const arrived = [...d.stale].filter((k) => !this._away.has(k));
     arrived.forEach((k) => d.stale.delete(k));
     this.guard(() => arrived.forEach((k) => {
       if (k === 'readout') this.flushSentences();
@@ -50,6 +62,7 @@ export class DragMethods {
    * any other touch scrolls or zooms the page, and a tap (a touch that barely moves) acts as a click. A second
    * finger, a pointercancel, a lost focus or a resize ends a drag cleanly. `onGrab(k, what)` lets an element react. */
   wireCanvases() {
+    this.watchParts();
     this.canvases.forEach((canvas, k) => {
       const at = (e) => pointerAt(e, canvas);
       this.listen(canvas, 'pointerdown', (e) => {
@@ -119,7 +132,6 @@ export class DragMethods {
       if (this._drag && e.pointerId !== this._drag.id) this.endDrag();
     });
     this.listen(window, 'blur', () => this.endDrag());
-    this.listen(document, 'scroll', () => this.updateArrived(), { capture: true, passive: true });
   }
 
   /** A pointer went down on canvas k at (x, y): the handle decides what it grabbed. */
@@ -128,7 +140,7 @@ export class DragMethods {
     if (grabbed && grabbed !== 'none') {
       e.preventDefault();
       canvas.focus({ preventScroll: true });
-      this._drag = { k, canvas, id: e.pointerId, w: canvas.clientWidth, h: canvas.clientHeight, away: this.partsAway(), stale: new Set() };
+      this._drag = { k, canvas, id: e.pointerId, w: canvas.clientWidth, h: canvas.clientHeight, stale: new Set() };
       this.onGrab?.(k, grabbed);
     }
     this.repaint();
@@ -150,16 +162,15 @@ export class DragMethods {
    * (a frame with a drag step in it does only the step), until there is none. The canvases are repainted only
    * when the action says the picture changed; the readout is published either way. */
   refineLater() {
-    if (this._refineRaf) return;
-    this._refineRaf = requestAnimationFrame(() => {
-      this._refineRaf = 0;
-      if (!this._handle) return;
-      if (performance.now() - (this._editedAt ?? 0) < 12) return this.refineLater();
+    if (this.isAnimating('refine')) return;
+    this.animate('refine', () => {
+      if (!this._handle) return false;
+      if (performance.now() - (this._editedAt ?? 0) < 12) return true;
       this.quietly(() => this.guard(() => {
         if (this._handle.act('refine', [])) this.repaint();
         else this.publish(this._handle.readout());
       }));
-      if (this.refinePending?.(this._readout)) this.refineLater();
+      return !!this.refinePending?.(this._readout);
     });
   }
 

@@ -187,22 +187,17 @@ export class CspaceMorph extends CspaceElement {
   syncLoop() {
     const playing = () => !!(this._readout?.playing || this._readout?.playingPath || this._readout?.torus.rolling);
     this._playing = playing();
-    if (!this._playing || this._raf) return;
-    let last = performance.now();
-    const tick = (now) => {
-      this._raf = 0;
-      if (!this._playing || !this._handle) return;
-      const dt = (now - last) / 1000;
-      last = now;
+    if (!this._playing || this.isAnimating('play')) return;
+    this.animate('play', (dt) => {
+      if (!this._playing || !this._handle) return false;
       this.act((m) => m.act('step', [dt]));
-      this._playing = playing();
-      if (this._playing) this._raf = requestAnimationFrame(tick);
-    };
-    this._raf = requestAnimationFrame(tick);
+      return (this._playing = playing());
+    });
   }
 
   stopLoop() {
     this._playing = false;
+    this.stopAnimation('play');
   }
 
   renderReadout(r) {

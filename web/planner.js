@@ -64,17 +64,12 @@ export class HeadingPlanner extends CspaceElement {
   /** Play moves the robot along the path; it stops at the goal, or when the reader takes hold of something. */
   setPlaying(on) {
     this.act((m) => m.act('play', [on ? 1 : 0]));
-    if (!this._readout?.playing || this._raf) return;
-    let last = performance.now();
-    const tick = (now) => {
-      this._raf = 0;
-      if (!this._handle || !this._readout?.playing) return;
-      const dt = (now - last) / 1000;
-      last = now;
+    if (!this._readout?.playing || this.isAnimating('play')) return;
+    this.animate('play', (dt) => {
+      if (!this._handle || !this._readout?.playing) return false;
       this.quietly(() => this.act((m) => m.act('step', [dt])));
-      if (this._readout?.playing) this._raf = requestAnimationFrame(tick);
-    };
-    this._raf = requestAnimationFrame(tick);
+      return !!this._readout?.playing;
+    });
   }
 
   /** After a drag step the strip is redone a chunk per animation frame until it holds (base.js refineLater). */

@@ -17,6 +17,7 @@
 // Events: `check` with detail {guess, value, correct, shown}. Property: `result` (that detail, or null).
 import { bringIntoView, jsonAttr, readPath, setState, widgetFor } from './claims.js';
 import { count, fmt } from './format.js';
+import { animate } from './frames.js';
 import { installProperties } from './properties.js';
 
 /** A readout number as the prose writes it: whole counts grouped by thousands (9,004), others to `digits`. */
@@ -130,14 +131,19 @@ export class CspacePredict extends HTMLElement {
     const ms = 700;
     const t0 = performance.now();
     await new Promise((done) => {
-      const frame = (now) => {
+      animate(this, (dt, now) => {
         const t = Math.min(1, (now - t0) / ms);
         const e = t * t * (3 - 2 * t);
-        setState(w, { centres: { [this.slideName]: [from[0] + (to[0] - from[0]) * e, from[1] + (to[1] - from[1]) * e] } });
-        if (t < 1) requestAnimationFrame(frame);
-        else done();
-      };
-      requestAnimationFrame(frame);
+        try {
+          setState(w, { centres: { [this.slideName]: [from[0] + (to[0] - from[0]) * e, from[1] + (to[1] - from[1]) * e] } });
+        } catch (err) {
+          done();
+          throw err;
+        }
+        if (t < 1) return true;
+        done();
+        return false;
+      });
     });
   }
 

@@ -165,23 +165,27 @@ export class MinkowskiStudio extends CspaceElement {
     this._playing = on;
     this.playBtn.textContent = on ? 'Pause' : 'Play';
     this.playBtn.setAttribute('aria-pressed', String(on));
-    clearTimeout(this._timer);
+    this.stopAnimation('play');
     if (!on) return;
     if (this._readout?.atEnd) this.act((m) => m.act('step', [this._readout.stepper[1]]));
-    const tick = () => {
-      if (!this._playing || !this._handle) return;
+    // One step every 0.7 s, on the page's animation loop.
+    let waited = 0;
+    this.animate('play', (dt) => {
+      if (!this._playing || !this._handle) return false;
+      if ((waited += dt) < 0.7) return true;
+      waited = 0;
       let moved = false;
       this.act((m) => (moved = m.act('next', [])));
-      if (moved && !this._readout?.atEnd) this._timer = setTimeout(tick, 700);
-      else this.setPlaying(false);
-    };
-    this._timer = setTimeout(tick, 700);
+      if (moved && !this._readout?.atEnd) return true;
+      this.setPlaying(false);
+      return false;
+    });
   }
 
   stopLoop() {
     this._playing = false;
-    clearTimeout(this._timer);
-    cancelAnimationFrame(this._tweenRaf);
+    this.stopAnimation('play');
+    this.stopAnimation('tween');
   }
 
   /** Plays a new star step as one scene: the robot copy slides along its edge while the scan hand on the normal
@@ -189,18 +193,17 @@ export class MinkowskiStudio extends CspaceElement {
   animateStep(step) {
     if (step === this._shownStep) return;
     this._shownStep = step;
-    cancelAnimationFrame(this._tweenRaf);
+    this.stopAnimation('tween');
     const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
     if (reduced || !step) return;
     const t0 = performance.now();
-    const frame = (now) => {
-      if (!this._handle) return;
+    this.act((m) => m.act('tween', [0]));
+    this.animate('tween', (dt, now) => {
+      if (!this._handle) return false;
       const t = Math.min(1, (now - t0) / 450);
       this.act((m) => m.act('tween', [t]));
-      if (t < 1) this._tweenRaf = requestAnimationFrame(frame);
-    };
-    this.act((m) => m.act('tween', [0]));
-    this._tweenRaf = requestAnimationFrame(frame);
+      return t < 1;
+    });
   }
 
   /** What each canvas shows now, for screen readers. */

@@ -144,9 +144,9 @@ test('phone: what a drag leaves off screen waits, and is brought up to date when
   eq((await look()).charts, seen.charts, 'and show the scene as it is (a fresh paint changes nothing)');
   // The workspace has gone off the top. Even with nothing left waiting (as when every waiting part has been
   // brought up to date), a scroll that brings it back makes it follow the finger again.
-  eq(await page.$eval(T, (e) => { e._drag.stale.clear(); return e._drag.away.has(0); }), true, 'the workspace is off screen');
+  eq(await page.$eval(T, (e) => { e._drag.stale.clear(); return e._away.has(0); }), true, 'the workspace is off screen');
   await page.$eval(`${T} .cs-ws`, (c) => c.scrollIntoView({ block: 'center' }));
-  await page.waitForFunction(() => !document.querySelector('#t3')._drag?.away.has(0));
+  await page.waitForFunction(() => !document.querySelector('#t3')._away.has(0));
   const back = await look();
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [at(8)] });
   const moved = await look();

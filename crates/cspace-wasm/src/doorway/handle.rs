@@ -180,10 +180,8 @@ pub const ENTRY: Entry = Entry {
     },
 };
 
-/// The properties `set` takes, in the order an element applies them (`radius` selects your disc; a `disc` after it
-/// wins).
-/// The doorway's properties, in the order an element applies them. A removed `radius` is a bare doorway's: the
-/// custom disc's default radius, and Rusty moving.
+/// The doorway's properties, in the order an element applies them (`radius` selects your disc; a `disc` after it
+/// wins). A removed `radius` is a bare doorway's: the custom disc's default radius, and Rusty moving.
 pub const PROPS: &[Prop<Doorway>] = &[
     prop("radius", None, |w, v| {
         let m = &mut w.model;

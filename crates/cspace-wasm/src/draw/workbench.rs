@@ -3,7 +3,7 @@
 //! joints, tip and base) and a collision said in words at the top left.
 use cspace::{v2, Scene, Vec2};
 
-use super::{Align, Focus, Font, Pen, Stroke};
+use super::{key, Align, Focus, Font, Key, Mark, Pen, Stroke};
 
 /// The obstacles, the `hot` one darker (under the pointer or dragged), the `ringed` one outlined in amber (the one
 /// the arrow keys move while the canvas has the keyboard), each named above itself (or below, if that is taken).
@@ -101,4 +101,18 @@ pub fn collision_banner(pen: &mut Pen, scene: &Scene, contacts: &[(usize, usize)
         pen.pal.danger,
         (10.0, 20.0, Align::Left),
     );
+}
+
+/// The legend's line for the block under the pointer.
+pub fn hot_block_key() -> Key {
+    key("--cs-slate-hot", Mark::Fill, "the block under the pointer")
+}
+
+/// The legend's line for the ring around the block the arrow keys move.
+pub fn picked_block_key() -> Key {
+    key(
+        "--cs-amber",
+        Mark::Ring,
+        "outline: the block the arrow keys move",
+    )
 }

@@ -273,13 +273,8 @@ impl LensModel {
     /// Move the tip toward p by the core's clamped inverse kinematics on the current branch: beyond the reach the
     /// arm stretches straight toward p (θ2 = 0 exactly); inside the inner radius |L1 − L2| it folds (θ2 = 180°).
     pub fn move_tip_to(&mut self, p: Vec2) -> bool {
-        match self.arm.reach_toward(p, self.elbow_up, self.q.th1()) {
-            Some(q) => {
-                self.q = q;
-                true
-            }
-            None => false,
-        }
+        let reached = self.arm.reach_toward(p, self.elbow_up, self.q.th1());
+        reached.map(|q| self.q = q).is_some()
     }
 
     /// Switch to the other inverse-kinematics branch, keeping the tip (straight and folded arms have only one).

@@ -399,13 +399,8 @@ impl MorphModel {
 
     /// Move the tip toward p by the core's clamped inverse kinematics on the current elbow branch.
     pub fn move_tip_to(&mut self, p: Vec2) -> bool {
-        match self.scene.arm.reach_toward(p, self.elbow_up, self.q.th1()) {
-            Some(q) => {
-                self.q = q;
-                true
-            }
-            None => false,
-        }
+        let reached = self.scene.arm.reach_toward(p, self.elbow_up, self.q.th1());
+        reached.map(|q| self.q = q).is_some()
     }
 
     /// Switch to the other inverse-kinematics branch, keeping the tip (a straight or folded arm is its own mirror).

@@ -34,11 +34,7 @@ pub fn legend(m: &MorphModel, torus_shown: bool) -> Vec<Key> {
     ];
     let highlight = highlighted(m).is_some();
     if highlight {
-        keys.push(key(
-            "--cs-slate-hot",
-            Mark::Fill,
-            "the block under the pointer",
-        ));
+        keys.push(workbench::hot_block_key());
     }
     if !m.contacts(m.q).is_empty() {
         keys.push(key(
@@ -62,11 +58,7 @@ pub fn legend(m: &MorphModel, torus_shown: bool) -> Vec<Key> {
         keys.push(key(c, Mark::Dash, text));
     }
     if m.keyboard {
-        keys.push(key(
-            "--cs-amber",
-            Mark::Ring,
-            "outline: the block the arrow keys move",
-        ));
+        keys.push(workbench::picked_block_key());
     }
     keys.push(key(
         "--cs-amber",

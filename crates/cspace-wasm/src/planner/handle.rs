@@ -18,7 +18,6 @@ use serde::Serialize;
 pub const PLANE: usize = 0;
 pub const STRIP: usize = 1;
 
-/// The properties `set` takes, in the order an element applies them.
 /// The planner's properties, in the order an element applies them. A preset set by its attribute keeps the heading;
 /// a removed one starts over at the default preset's.
 pub const PROPS: &[Prop<HeadingPlanner>] = &[

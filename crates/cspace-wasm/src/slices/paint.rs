@@ -321,11 +321,7 @@ pub fn legend(m: &SlicesModel) -> Vec<Key> {
         ),
     ];
     if hot(m).is_some() {
-        keys.push(key(
-            "--cs-slate-hot",
-            Mark::Fill,
-            "the block under the pointer",
-        ));
+        keys.push(workbench::hot_block_key());
     }
     let colliding = !m.contacts(m.q).is_empty();
     let hover_hits = m.hover.is_some_and(|h| !m.contacts(h).is_empty());
@@ -344,11 +340,7 @@ pub fn legend(m: &SlicesModel) -> Vec<Key> {
         ));
     }
     if m.keyboard == Some(0) {
-        keys.push(key(
-            "--cs-amber",
-            Mark::Ring,
-            "outline: the block the arrow keys move",
-        ));
+        keys.push(workbench::picked_block_key());
     }
     keys.push(key(
         "--cs-amber",

@@ -290,7 +290,6 @@ pub const ENTRY: Entry = Entry {
     open: |p| Ok(Box::new(Studio::wrap(StudioModel::from_preset(p)?))),
 };
 
-/// The properties `set` takes, in the order an element applies them.
 /// The Studio's properties, in the order an element applies them.
 pub const PROPS: &[Prop<Studio>] = &[
     prop("preset", Some("star"), |w, v| {
