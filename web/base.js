@@ -3,7 +3,7 @@
 // on removal (wasm freed, listeners removed). The concerns beside the lifecycle live in their own modules and are
 // installed on the class at the end of this file: drag.js (pointer, touch, keys), permalink.js, announce.js
 // (screen readers), chrome.js (error box, buttons, legend, saved figures), angles.js (θ sliders), frames.js (the
-// page's one animation loop); dom.js and terms.js hold what needs no element.
+// page's one animation loop), history.js (Undo, Redo); dom.js and terms.js hold what needs no element.
 //
 // What a widget's element provides (the hooks this base calls):
 //   required  build()                  its DOM: canvases, controls, `readoutBox`, `errorBox`
@@ -31,6 +31,7 @@ import { ChromeMethods } from './chrome.js';
 import { DragMethods, KEYS } from './drag.js';
 import { PermalinkMethods } from './permalink.js';
 import { AnimationMethods } from './frames.js';
+import { HistoryMethods } from './history.js';
 import { ELEMENTS } from './interface.js';
 
 export { h, setText, update, syncChildren } from './dom.js';
@@ -113,6 +114,7 @@ export class CspaceElement extends HTMLElement {
         signal.addEventListener('abort', offTheme);
         this.noteWrittenState();
         this.restoreFromLink();
+        this.noteCommitted();
         this.settleAnnouncements();
         this.layoutAndPaint();
         this._resolveReady(this);
@@ -134,6 +136,7 @@ export class CspaceElement extends HTMLElement {
     this.clearError();
     if (this.applyAttr(name, value)) this.afterAttr?.(name);
     this.layoutAndPaint();
+    this.noteCommitted();
   }
 
   /** A boolean attribute went on or off: `permalink` on restores what the address carries for this widget, as a
@@ -235,6 +238,7 @@ export class CspaceElement extends HTMLElement {
     this._resetting = false;
     this.noteWrittenState();
     this.forgetLink();
+    this.recordStep();
     this.dispatchEvent(new CustomEvent('reset', { bubbles: true, composed: true }));
   }
 
@@ -318,7 +322,7 @@ export class CspaceElement extends HTMLElement {
 }
 
 /** Copies each concern's methods and accessors onto the element class (a subclass's own still win). */
-for (const part of [DragMethods, PermalinkMethods, AnnounceMethods, ChromeMethods, AngleMethods, AnimationMethods]) {
+for (const part of [DragMethods, PermalinkMethods, AnnounceMethods, ChromeMethods, AngleMethods, AnimationMethods, HistoryMethods]) {
   const { constructor, ...members } = Object.getOwnPropertyDescriptors(part.prototype);
   Object.defineProperties(CspaceElement.prototype, members);
 }

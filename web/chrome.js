@@ -51,6 +51,7 @@ export class ChromeMethods {
     this.listen(this._svgBtn, 'click', () => this.saveSvg());
     controls.querySelector('.cs-save')?.after(this._svgBtn) ?? controls.append(this._svgBtn);
     controls.append(this._resetBtn);
+    this.addHistoryButtons(this._resetBtn);
   }
 
   /** The keyboard help, once, after the controls (or at the end). */

@@ -27,8 +27,9 @@ export function jsonAttr(el, name) {
   return v;
 }
 
-/** Sets `state` on widget `w` and repaints; a refused property shows in the widget's error box and throws. */
-export function setState(w, state) {
+/** Sets `state` on widget `w` and repaints, one step for its Undo (`step: false` for the frames of an animation,
+ * whose end is the step); a refused property shows in the widget's error box and throws. */
+export function setState(w, state, { step = true } = {}) {
   let failed = null;
   w.guard(() => {
     try {
@@ -39,6 +40,7 @@ export function setState(w, state) {
     }
   });
   w.layoutAndPaint();
+  if (step) w.recordStep?.();
   if (failed) throw failed;
 }
 

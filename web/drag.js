@@ -111,8 +111,9 @@ export class DragMethods {
         }
       });
       this.listen(canvas, 'focus', () => this.act((m) => m.setKeyboardFocus(k, true)));
-      this.listen(canvas, 'blur', () => this.act((m) => m.setKeyboardFocus(k, false)));
+      this.listen(canvas, 'blur', () => this.afterPress(() => this.act((m) => m.setKeyboardFocus(k, false))));
     });
+    this.wirePress();
     this.listen(document, 'pointermove', (e) => {
       if (!this._drag || e.pointerId !== this._drag.id) return;
       // The canvas's box is read on every move: content above it can change height during a drag (no scroll event
@@ -132,6 +133,32 @@ export class DragMethods {
       if (this._drag && e.pointerId !== this._drag.id) this.endDrag();
     });
     this.listen(window, 'blur', () => this.endDrag());
+  }
+
+  /** A press inside the widget (a button, a slider) that takes the focus from a canvas must not move what it
+   * pressed: the canvas's focus ring leaves the legend, which sits above the controls, so the layout would shift
+   * between pointerdown and pointerup and the click land beside the button (Reset did nothing). What a press would
+   * shift waits until its click is over. */
+  wirePress() {
+    this.listen(this, 'pointerdown', () => (this._pressing = true), { capture: true });
+    const released = () => {
+      if (!this._pressing) return;
+      // After the click this release makes (it is dispatched right after pointerup, in the same task).
+      setTimeout(() => {
+        this._pressing = false;
+        const waiting = this._afterPress ?? [];
+        this._afterPress = null;
+        waiting.forEach((f) => f());
+      }, 0);
+    };
+    this.listen(document, 'pointerup', released, { capture: true });
+    this.listen(document, 'pointercancel', released, { capture: true });
+  }
+
+  /** Runs `fn` now, or once the press in progress inside the widget has made its click. */
+  afterPress(fn) {
+    if (this._pressing) (this._afterPress ??= []).push(fn);
+    else fn();
   }
 
   /** A pointer went down on canvas k at (x, y): the handle decides what it grabbed. */
@@ -206,6 +233,7 @@ export class DragMethods {
   }
 
   emitChange() {
+    this.recordStep();
     queueMicrotask(() => this.dispatchEvent(new CustomEvent('change', { bubbles: true, detail: this._readout })));
   }
 }

@@ -135,7 +135,7 @@ export class CspacePredict extends HTMLElement {
         const t = Math.min(1, (now - t0) / ms);
         const e = t * t * (3 - 2 * t);
         try {
-          setState(w, { centres: { [this.slideName]: [from[0] + (to[0] - from[0]) * e, from[1] + (to[1] - from[1]) * e] } });
+          setState(w, { centres: { [this.slideName]: [from[0] + (to[0] - from[0]) * e, from[1] + (to[1] - from[1]) * e] } }, { step: t >= 1 });
         } catch (err) {
           done();
           throw err;
@@ -211,7 +211,7 @@ export class CspacePredict extends HTMLElement {
     let value;
     if (prop) {
       const seen = values.map((v) => {
-        setState(w, { ...state, [prop]: v });
+        setState(w, { ...state, [prop]: v }, { step: false });
         return readPath(w.readout, key);
       });
       value = seen.some((v) => !this.close(v, seen[0]));
