@@ -59,9 +59,13 @@ step "release site" bash scripts/build.sh
 step "TypeScript consumer (tsc --strict)" node tests/types/check.mjs
 step "mdBook example (dist/book)" bash scripts/book.sh
 step "Python package and its environment" bash scripts/python.sh
+# The wasm test binaries are optimized without the product's fat LTO: each binary links in seconds instead of a
+# minute (the tier took 4 min; the product's LTO wasm is what the end-to-end tiers test).
+export CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16
 step "wasm tests under node" bash -c "cd crates/cspace-wasm && wasm-pack test --node --release"
 step "wasm tests in headless Chromium" bash -c "cd crates/cspace-wasm && wasm-pack test --headless --chrome --release"
 step "wasm tests in headless Firefox" bash -c "cd crates/cspace-wasm && wasm-pack test --headless --firefox --release"
+unset CARGO_PROFILE_RELEASE_LTO CARGO_PROFILE_RELEASE_CODEGEN_UNITS
 step "JS unit tests" node --test tests/js
 # The end-to-end tiers compare with the native command; the debug build the native tests made is fast enough.
 export CSPACE_CLI=target/debug/cspace

@@ -36,3 +36,12 @@ export function pct(x, digits = 2) {
 export const metres = (x, d = 2) => `${fmt(x, d)}${NBSP}m`;
 export const deg = (x, d = 0) => `${fmt(x, d)}°`;
 export const pair = (v, d = 2) => `(${fmt(v[0], d)}, ${fmt(v[1], d)})`;
+
+/** The arm's pose in words from θ2 in degrees and the elbow flag: straight (θ2 = 0) and folded (θ2 = ±180°) arms
+ * have no elbow side. */
+export function elbowWords(theta2Deg, elbowUp) {
+  const t = Math.abs(((((theta2Deg + 180) % 360) + 360) % 360) - 180);
+  if (t < 1e-9) return 'arm straight';
+  if (t > 180 - 1e-9) return 'arm folded';
+  return `elbow ${elbowUp ? 'up' : 'down'}`;
+}

@@ -3,7 +3,7 @@
 // Every number and every drawn point comes from the wasm handle (cspace::jacobian); this file only wires events.
 import { CspaceElement, h } from './base.js';
 import { installProperties } from './properties.js';
-import { fmt } from './format.js';
+import { elbowWords, fmt } from './format.js';
 
 /** A number for the readout; values that round to zero print without a minus sign. */
 const num = (x, d) => (x == null || Number.isNaN(x) ? '—' : fmt(Math.abs(x) < 0.5 * 10 ** -d ? 0 : x, d));
@@ -118,7 +118,7 @@ export class JacobianLens extends CspaceElement {
       ? `Unit tip force f = ${pair(r.force, 3)} N, pointing at ${deg(r.forceAngleDeg)}: the joints must supply ${tau}. Power agrees: τ·q̇ = ${num(r.power[0], 3)} W = f·(J q̇) = ${num(r.power[1], 3)} W. The dashed force ellipse is longest (1/σ2 = ${r.forceEllipse.long == null ? '∞' : num(r.forceEllipse.long, 2)} N per N·m) where the velocity ellipse is thinnest.`
       : `For the chosen unit force f = ${pair(r.force, 3)} N: ${tau}. Press Jᵀ to draw the force and drag its direction.`;
     this.writeSentences(() => [
-      h('p', { text: `Arm at θ1 = ${deg(r.q[0])}, θ2 = ${deg(r.q[1])} (elbow ${r.elbowUp ? 'up' : 'down'}), lengths L1 = ${num(r.lengths[0], 2)} m, L2 = ${num(r.lengths[1], 2)} m; tip at ${pair(r.tip, 3)} m.` }),
+      h('p', { text: `Arm at θ1 = ${deg(r.q[0])}, θ2 = ${deg(r.q[1])} (${elbowWords(r.q[1], r.elbowUp)}), lengths L1 = ${num(r.lengths[0], 2)} m, L2 = ${num(r.lengths[1], 2)} m; tip at ${pair(r.tip, 3)} m.` }),
       h('div', { class: 'cs-lens-jline' },
         h('span', { text: 'J(q) =' }), matrix,
         h('span', { text: `det J = ${num(r.det, 4)}, and L1 L2 sin θ2 = ${num(r.l1l2SinTheta2, 4)}.` })),

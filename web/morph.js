@@ -3,7 +3,7 @@
 import { syncPicker } from './dom.js';
 import { CspaceElement, h, setText } from './base.js';
 import { installProperties, sceneProperty } from './properties.js';
-import { deg, fmt, pct, plural } from './format.js';
+import { deg, elbowWords, fmt, pair, pct, plural } from './format.js';
 import { TorusGl } from './torus-gl.js';
 
 export class CspaceMorph extends CspaceElement {
@@ -275,13 +275,16 @@ export class CspaceMorph extends CspaceElement {
     lines.push([`C-obstacle: ${plural(r.occupied, 'cell')} of ${plural(r.cells, 'cell')} (${pct(r.percent, 2)}) in ${plural(r.qoComponents, 'piece')}; ${seam}.`]);
     lines.push([`Free space: ${plural(r.freeComponents, 'component')} on the torus.`]);
     if (r.fullRowBandsDeg.length) lines.push([CspaceMorph.bandSentence(r)]);
-    const where = `Arm at (${deg(r.q[0])}, ${deg(r.q[1])}), elbow ${r.elbowUp ? 'up' : 'down'}`;
+    const where = `Arm at (${deg(r.q[0])}, ${deg(r.q[1])}), ${elbowWords(r.q[1], r.elbowUp)}`;
     if (r.collides) {
       const contact = r.contacts.map((c) => `link ${c.link} meets ${c.obstacle}`).join(', ');
       lines.push([`${where}: collision (${contact}).`, 'cs-collision']);
     } else {
       lines.push([`${where}: free.`]);
     }
+    // Where each block is: the exercises name their places ("drag it to (0.95, 0)").
+    const blocks = r.obstacles.map((o) => `${o.name} centre ${pair(o.centre)}`).join(', ');
+    lines.push([`${r.obstacles.length === 1 ? 'Block' : 'Blocks'}: ${blocks} m.`]);
     if (r.hover) {
       lines.push([`Cursor at (${deg(r.hover.q[0])}, ${deg(r.hover.q[1])}): ${r.hover.collides ? 'in the C-obstacle' : 'free'}; its θ1 column holds ${plural(r.hover.rowCount, 'occupied cell')}.`, null, true]);
     }

@@ -6,6 +6,11 @@ import { CspaceElement, h, setText } from './base.js';
 import { installProperties, sceneProperty } from './properties.js';
 import { count, deg, fmt, metres, plural } from './format.js';
 
+/** Where the verdict changes, in words (to `d` decimals), or that it never does. */
+const changes = (headings, d) => (headings.length
+  ? `the verdict changes at ${headings.map((b) => deg(b, d)).join(', ')}`
+  : 'every heading has the same verdict');
+
 export class HeadingPlanner extends CspaceElement {
   static tag = 'heading-planner';
 
@@ -93,7 +98,7 @@ export class HeadingPlanner extends CspaceElement {
   canvasTexts(r) {
     return [
       `Plane at heading ${deg(r.theta, 1)}: free space in ${plural(r.freeComponents, 'component')}; ${r.pathExists ? `a path of ${metres(r.pathLength, 2)}` : 'no path'}; the arrow keys move the ${r.pick}.`,
-      `Heading strip: ${plural(r.headingsWithPath, 'whole-degree heading')} of 360 have a path; the verdict changes at ${r.boundaryHeadings.map((b) => deg(b, 2)).join(', ') || 'no heading'}.`,
+      `Heading strip: ${plural(r.headingsWithPath, 'whole-degree heading')} of 360 have a path; ${changes(r.boundaryHeadings, 2)}.`,
     ];
   }
 
@@ -110,7 +115,7 @@ export class HeadingPlanner extends CspaceElement {
     }
     const runs = r.headingIntervals.map(([a, b]) => (a === b ? deg(a) : `${deg(a)} to ${deg(b)}`)).join(', ');
     const redoing = r.stripPending ? ' (as before the last move: the strip is being redone)' : '';
-    lines.push([`Of the 360 whole-degree headings, ${count(r.headingsWithPath)} have a path${runs ? ` (${runs})` : ''}; exactly, the verdict changes at ${r.boundaryHeadings.map((b) => deg(b, 3)).join(', ') || 'no heading'}${redoing}.`]);
+    lines.push([`Of the 360 whole-degree headings, ${count(r.headingsWithPath)} have a path${runs ? ` (${runs})` : ''}; exactly, ${changes(r.boundaryHeadings, 3)}${redoing}.`]);
     if (r.ghost) lines.push([`Pointer at (${fmt(r.ghost[0], 2)}, ${fmt(r.ghost[1], 2)}): the robot there is ${r.ghostFree ? 'free' : 'in collision'}.`, null, true]);
     if (r.playing) lines.push(['Playing: the robot translates along the path at this heading.', null, true]);
     return lines;

@@ -36,3 +36,13 @@ test('any digits an author writes are held to what toFixed takes (no RangeError 
   assert.equal(fmt(1.5, -3), '2');
   assert.equal(fmt(1.25, Number('abc')), '1.25');
 });
+
+test('a straight or folded arm has no elbow side (issue 33.15: "(elbow up)" at θ2 = 0)', async () => {
+  const { elbowWords } = await import('../../web/format.js');
+  assert.equal(elbowWords(0, true), 'arm straight');
+  assert.equal(elbowWords(360, false), 'arm straight');
+  assert.equal(elbowWords(180, true), 'arm folded');
+  assert.equal(elbowWords(-180, false), 'arm folded');
+  assert.equal(elbowWords(90, true), 'elbow up');
+  assert.equal(elbowWords(-60, false), 'elbow down');
+});

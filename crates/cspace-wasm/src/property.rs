@@ -103,6 +103,25 @@ pub fn number(text: &str) -> f64 {
     crate::input::number(text).unwrap_or(f64::NAN)
 }
 
+/// Applies a number property's text through `apply`; a text that is not a number is refused with `apply`'s own
+/// message for it, the text quoted (`radius "" is not accepted; give …`, never `radius NaN …`).
+///
+/// # Errors
+/// `apply`'s refusal.
+pub fn with_number<T>(
+    text: &str,
+    apply: impl FnOnce(f64) -> Result<T, String>,
+) -> Result<T, String> {
+    let x = number(text);
+    apply(x).map_err(|e| {
+        if x.is_nan() {
+            e.replacen("NaN", &format!("\"{text}\""), 1)
+        } else {
+            e
+        }
+    })
+}
+
 /// A scene's JSON text as a value inside a state (`null` if it were not JSON).
 pub fn raw(json: &str) -> serde_json::Value {
     serde_json::from_str(json).unwrap_or(serde_json::Value::Null)
@@ -149,5 +168,21 @@ mod tests {
                 default: Some("7")
             }]
         );
+    }
+
+    #[test]
+    fn a_text_that_is_not_a_number_is_quoted_in_the_refusal() {
+        let refuse = |x: f64| -> Result<(), String> {
+            Err(format!("radius {x} is not accepted; give metres, 0 to 0.5"))
+        };
+        assert_eq!(
+            with_number("", refuse).unwrap_err(),
+            "radius \"\" is not accepted; give metres, 0 to 0.5"
+        );
+        assert_eq!(
+            with_number("0.9", refuse).unwrap_err(),
+            "radius 0.9 is not accepted; give metres, 0 to 0.5"
+        );
+        assert_eq!(with_number("2", |x| Ok::<f64, String>(x * 2.0)), Ok(4.0));
     }
 }

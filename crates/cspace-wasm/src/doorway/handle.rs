@@ -187,7 +187,7 @@ pub const PROPS: &[Prop<Doorway>] = &[
         let m = &mut w.model;
         match v {
             Some(t) => {
-                m.set_custom_radius(property::number(t))?;
+                property::with_number(t, |x| m.set_custom_radius(x))?;
                 m.set_disc(Disc::Custom);
             }
             None => {

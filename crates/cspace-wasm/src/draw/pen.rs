@@ -311,11 +311,25 @@ impl<'a> Pen<'a> {
         );
         self.s.fill(c, false);
     }
-    /// An arm's base: a square in ink.
+    /// An arm's base, drawn as the mechanism symbol for a fixed pivot (not a filled square, which read as one more
+    /// obstacle): a triangle in the robot's colour under the joint, on a hatched ground line.
     pub fn base(&mut self, p: Vec2) {
         let (x, y) = self.px(p);
-        self.square_px(x, y, 6.0, self.pal.ink);
-        self.labels.keep_clear(x, y, 7.0);
+        let (robot, ink) = (self.pal.robot, self.pal.ink);
+        self.trace_px(&[(x, y), (x + 7.0, y + 11.0), (x - 7.0, y + 11.0)], true);
+        self.s.fill(self.pal.bg, false);
+        self.s.stroke(&Stroke::new(robot, 2.0));
+        self.seg_px(
+            (x - 10.0, y + 11.0),
+            (x + 10.0, y + 11.0),
+            Stroke::new(ink, 1.5),
+        );
+        for k in 0..4 {
+            let hx = x - 8.0 + 5.0 * k as f64;
+            self.seg_px((hx, y + 11.0), (hx - 3.5, y + 15.0), Stroke::new(ink, 1.0));
+        }
+        self.dot(p, 3.5, robot);
+        self.labels.keep_clear(x, y + 6.0, 11.0);
     }
     /// A label beside a world point: to its upper right, else lower right, upper left, lower left.
     pub fn label_near(&mut self, p: Vec2, t: &str, font: Font, c: Rgba) -> [f64; 4] {

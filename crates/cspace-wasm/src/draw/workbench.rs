@@ -116,3 +116,12 @@ pub fn picked_block_key() -> Key {
         "outline: the block the arrow keys move",
     )
 }
+
+/// The legend's line for the arm's base symbol.
+pub fn base_key() -> Key {
+    key(
+        "--cs-robot",
+        Mark::Dot,
+        "triangle on hatching: the arm's base, its fixed first joint",
+    )
+}

@@ -37,6 +37,7 @@ pub fn legend(m: &LensModel) -> Vec<Key> {
             Mark::Line,
             "the arm; on the chart, its configuration q",
         ),
+        crate::draw::workbench::base_key(),
         key(
             "--cs-teal",
             Mark::Fill,

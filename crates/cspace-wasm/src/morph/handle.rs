@@ -81,13 +81,13 @@ pub const PROPS: &[Prop<Morph>] = &[
     prop("scene", None, |w, v| {
         v.map_or(Ok(()), |json| w.model.set_scene_json(json))
     }),
-    prop("resolution", None, |w, v| {
-        let x = v.map_or(w.model.written.0, property::number);
-        w.model.set_resolution(x)
+    prop("resolution", None, |w, v| match v {
+        Some(t) => property::with_number(t, |x| w.model.set_resolution(x)),
+        None => w.model.set_resolution(w.model.written.0),
     }),
-    prop("thickness", None, |w, v| {
-        let x = v.map_or(w.model.written.1, property::number);
-        w.model.set_thickness(x)
+    prop("thickness", None, |w, v| match v {
+        Some(t) => property::with_number(t, |x| w.model.set_thickness(x)),
+        None => w.model.set_thickness(w.model.written.1),
     }),
     prop("q", Some("[90, -60]"), |w, v| {
         w.set_q_text(v.unwrap_or_default())

@@ -31,6 +31,7 @@ pub fn legend(m: &MorphModel, torus_shown: bool) -> Vec<Key> {
             Mark::Line,
             "the arm Reach; on the chart, its configuration q",
         ),
+        workbench::base_key(),
     ];
     let highlight = highlighted(m).is_some();
     if highlight {

@@ -33,8 +33,7 @@ pub const PROPS: &[Prop<HeadingPlanner>] = &[
         v.map_or(Ok(()), |json| w.model.set_scene_json(json))
     }),
     prop("theta", Some("0"), |w, v| {
-        w.model
-            .set_theta_deg(property::number(v.unwrap_or_default()))
+        property::with_number(v.unwrap_or_default(), |x| w.model.set_theta_deg(x))
     }),
     prop("pick", None, |w, v| v.map_or(Ok(()), |p| w.set_pick(p))),
 ];

@@ -38,22 +38,19 @@ pub const PROPS: &[Prop<TorusSlices>] = &[
         v.map_or(Ok(()), |json| w.model.set_scene_json(json))
     }),
     prop("l3", Some("0.5"), |w, v| {
-        w.model.set_l3(property::number(v.unwrap_or_default()))
+        property::with_number(v.unwrap_or_default(), |x| w.model.set_l3(x))
     }),
     prop("resolution", Some("2"), |w, v| {
-        w.model
-            .set_resolution(property::number(v.unwrap_or_default()))
+        property::with_number(v.unwrap_or_default(), |x| w.model.set_resolution(x))
     }),
     prop("slices", Some("3"), |w, v| {
-        w.model.set_slices(property::number(v.unwrap_or_default()))
+        property::with_number(v.unwrap_or_default(), |x| w.model.set_slices(x))
     }),
     prop("q", Some("[90, -60, 0]"), |w, v| {
         w.set_q_text(v.unwrap_or_default())
     }),
     prop("yaw", Some("-30"), |w, v| {
-        w.model
-            .set_yaw_deg(property::number(v.unwrap_or_default()))
-            .map(|_| ())
+        property::with_number(v.unwrap_or_default(), |x| w.model.set_yaw_deg(x)).map(|_| ())
     }),
     prop("centres", None, |w, v| {
         v.map_or(Ok(()), |t| w.model.set_centres_text(t))

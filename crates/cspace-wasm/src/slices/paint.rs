@@ -319,6 +319,7 @@ pub fn legend(m: &SlicesModel) -> Vec<Key> {
             Mark::Line,
             "the three-link arm; on the charts, its configuration q and its θ3-slice",
         ),
+        workbench::base_key(),
     ];
     if hot(m).is_some() {
         keys.push(workbench::hot_block_key());

@@ -310,8 +310,7 @@ pub const PROPS: &[Prop<Studio>] = &[
         Ok(())
     }),
     prop("theta", Some("0"), |w, v| {
-        w.model
-            .set_theta_deg(property::number(v.unwrap_or_default()))
+        property::with_number(v.unwrap_or_default(), |x| w.model.set_theta_deg(x))
     }),
     prop("at", None, |w, v| v.map_or(Ok(()), |t| w.model.set_at(t))),
     prop("mode", Some("star"), |w, v| {

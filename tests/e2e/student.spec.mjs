@@ -1,0 +1,60 @@
+// What a student found (issue 33), item by item where a fix landed: each check failed before its fix.
+import { assert, eq } from './common.mjs';
+
+export const tests = [];
+const test = (name, fn) => tests.push({ name, fn });
+
+/** A blank page of the served site that loads the elements; `make(tag, attrs)` mounts one and waits for it. */
+async function blankPage(browser, url) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  await page.route(`${url}student-test.html`, (r) => r.fulfill({ contentType: 'text/html',
+    body: '<!doctype html><meta charset="utf-8"><title>student</title><script type="module" src="cspace-widgets.js"></script><main></main>' }));
+  await page.goto(`${url}student-test.html`);
+  await page.waitForFunction(() => customElements.get('cspace-morph'));
+  await page.evaluate(() => {
+    window.make = async (tag, attrs = {}) => {
+      const el = document.createElement(tag);
+      for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+      document.querySelector('main').append(el);
+      await el.ready;
+      return el;
+    };
+  });
+  return { page, problems };
+}
+
+test('33.2: the Morph says where each block is, as the exercises name places', async ({ browser, url }) => {
+  const { page, problems } = await blankPage(browser, url);
+  const text = await page.evaluate(async () => {
+    const el = await make('cspace-morph', { preset: 'lab' });
+    el.flushSentences?.();
+    return el.querySelector('.cs-readout').textContent;
+  });
+  assert(/block centre \(0\.75, 0\.35\)/.test(text), `the lab's block centre in the sentences: ${text.slice(0, 400)}`);
+  eq(problems, [], 'page errors');
+  await page.close();
+});
+
+test('33.15: a cleared number box is refused in words, a straight arm has no elbow side, a strip with one verdict says so', async ({ browser, url }) => {
+  const { page, problems } = await blankPage(browser, url);
+  const seen = await page.evaluate(async () => {
+    const door = await make('disc-doorway');
+    door.setAttribute('radius', '');
+    const refusal = door.querySelector('.cs-error span')?.textContent ?? '';
+    const lens = await make('jacobian-lens', { theta2: '0' });
+    const lensText = lens.textContent;
+    const planner = await make('heading-planner');
+    planner.scene = { robot: [[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05]], obstacles: [], bounds: [0, 0, 4, 4], theta_deg: 0, start: [1, 1], goal: [3, 3] };
+    await new Promise((r) => setTimeout(r, 50));
+    planner.flushSentences?.();
+    return { refusal, lensText, plannerText: planner.textContent, headings: planner.readout.headingsWithPath };
+  });
+  assert(!seen.refusal.includes('NaN') && seen.refusal.includes('radius ""'), `the doorway's refusal quotes the empty text: ${seen.refusal}`);
+  assert(seen.lensText.includes('arm straight') && !seen.lensText.includes('elbow up'), 'θ2 = 0 is a straight arm');
+  eq(seen.headings, 360, 'an empty room: every heading has a path');
+  assert(seen.plannerText.includes('every heading has the same verdict') && !seen.plannerText.includes('no heading'), 'the strip says the verdict never changes');
+  eq(problems, [], 'page errors');
+  await page.close();
+});
