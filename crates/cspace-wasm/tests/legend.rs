@@ -17,3 +17,22 @@ fn every_arm_widget_names_its_base_in_the_legend() {
         );
     }
 }
+
+/// Issue 33.3: the Studio's reference point (×), which in the star preset is vertex r1, is drawn over the vertex
+/// handles, not under r1's.
+#[test]
+fn the_studio_draws_its_reference_point_over_the_handles() {
+    let e = registry::by_name("studio").unwrap();
+    let mut h = (e.open)(e.preset).unwrap();
+    h.set_sizes(&[400.0; 6]);
+    let svg = h.figure_svg(1);
+    let last_handle = svg
+        .rfind("A4.00 4.00")
+        .expect("vertex handles are circles of 4 px");
+    let (x, y) = h.to_screen(0, 0.5, 1.3);
+    let cross = format!("M{:.2} {:.2}L{:.2} {:.2}", x - 8.0, y, x + 8.0, y);
+    let at = svg
+        .rfind(&cross)
+        .unwrap_or_else(|| panic!("no × at the pose ({x:.2}, {y:.2})"));
+    assert!(at > last_handle, "the × is drawn before the last handle");
+}

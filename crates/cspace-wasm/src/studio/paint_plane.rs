@@ -43,6 +43,17 @@ pub fn plane(m: &StudioModel, pen: &mut Pen) {
     }
     separating(m, pen);
     handles(m, pen);
+    reference_point(m, pen);
+}
+
+/// The robot's reference point, the point that lies in QO(θ) exactly when the robot meets the obstacle: an ×
+/// drawn over the vertex handles (in the star preset it is vertex r1, whose handle hid it), haloed so it reads on
+/// the robot's fill and on the amber C-obstacle.
+fn reference_point(m: &StudioModel, pen: &mut Pen) {
+    pen.role(Focus::Robot);
+    let (x, y) = pen.px(m.pose());
+    pen.cross_px(x, y, 8.0, Stroke::new(pen.pal.bg, 4.0).butt());
+    pen.cross_px(x, y, 8.0, Stroke::new(pen.pal.ink, 1.8).butt());
 }
 
 /// What the Studio's colours mean now, on both canvases.
@@ -155,10 +166,8 @@ fn bodies(m: &StudioModel, pen: &mut Pen) {
     let robot = pen.pal.robot;
     pen.fill_poly(rb.vertices(), robot.a(0.22));
     pen.stroke_poly(rb.vertices(), true, Stroke::new(robot, 2.0));
-    pen.dot(m.pose(), 3.0, robot);
     let (x, y) = pen.px(m.pose());
-    pen.cross_px(x, y, 7.0, Stroke::new(robot, 1.2).butt());
-    pen.labels.keep_clear(x, y, 4.0);
+    pen.labels.keep_clear(x, y, 9.0);
     pen.keep_clear_path(&closed(ob.vertices()), 1.0);
     pen.keep_clear_path(&closed(rb.vertices()), 1.0);
     pen.role(Focus::Obstacle);
