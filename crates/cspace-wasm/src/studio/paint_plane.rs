@@ -58,16 +58,26 @@ fn reference_point(m: &StudioModel, pen: &mut Pen) {
 
 /// What the Studio's colours mean now, on both canvases.
 pub fn legend(m: &StudioModel) -> Vec<Key> {
+    // The normal circle is drawn in star mode only: the bodies' lines name their normals there alone.
+    let star = m.mode == Mode::Star;
     let mut keys = vec![
         key(
             "--cs-slate",
             Mark::Fill,
-            "obstacle WO, vertices o1, o2, …; on the circle, its normals n_jW",
+            if star {
+                "obstacle WO, vertices o1, o2, …; on the circle, its normals n_jW"
+            } else {
+                "obstacle WO, vertices o1, o2, …"
+            },
         ),
         key(
             "--cs-robot",
             Mark::Fill,
-            "robot R at its pose (× is its reference point), vertices r1, …; its normals −n_iR",
+            if star {
+                "robot R at its pose p (× is its reference point), vertices r1, …; its normals −n_iR"
+            } else {
+                "robot R at its pose p (× is its reference point), vertices r1, …"
+            },
         ),
     ];
     match m.mode {
@@ -107,7 +117,7 @@ pub fn legend(m: &StudioModel) -> Vec<Key> {
             keys.push(key(
                 "--cs-difference",
                 Mark::Fill,
-                "Z = robot ⊖ obstacle = −QO: the C-obstacle turned through the origin",
+                "Z = robot ⊖ obstacle = p − QO(θ): the C-obstacle mirrored through the origin and moved by p; the bodies meet exactly when Z holds the origin",
             ));
             keys.push(key(
                 "--cs-robot",

@@ -249,3 +249,39 @@ fn drags_and_keys() {
     let t = contact_table(m.robot(), (0.5, 1.3, rad(90.0)), m.obstacle());
     assert_eq!(m.readout().contacts.len(), t.len());
 }
+
+/// Issue 33.8: GJK's Z = robot ⊖ obstacle is p − QO(θ) (the C-obstacle mirrored through the origin and moved by the
+/// pose), as the prose says, not −QO; and only star mode's legend speaks of the normal circle.
+#[test]
+fn z_is_the_pose_minus_the_c_obstacle_and_the_legend_says_so() {
+    let mut m = StudioModel::from_preset("star").unwrap();
+    m.set_mode("gjk").unwrap();
+    m.set_theta_deg(30.0).unwrap();
+    let z = m.minkowski_difference().expect("Z in GJK mode");
+    let p = m.pose();
+    let mirrored: Vec<Vec2> = m
+        .star_result()
+        .polygon
+        .vertices()
+        .iter()
+        .map(|&v| p - v)
+        .collect();
+    let moved = ConvexPolygon::try_new(mirrored).unwrap();
+    assert_eq!(z.len(), moved.len());
+    for &v in z.vertices() {
+        assert!(
+            moved.vertices().iter().any(|&w| (v - w).norm() < 1e-9),
+            "{v:?} of Z is not p − a vertex of QO"
+        );
+    }
+    let legend = super::paint_plane::legend(&m);
+    assert!(legend.iter().any(|k| k.text.contains("p − QO(θ)")));
+    assert!(
+        !legend.iter().any(|k| k.text.contains("circle")),
+        "no circle is drawn in GJK mode"
+    );
+    m.set_mode("star").unwrap();
+    assert!(super::paint_plane::legend(&m)
+        .iter()
+        .any(|k| k.text.contains("on the circle")));
+}
