@@ -36,3 +36,34 @@ fn the_studio_draws_its_reference_point_over_the_handles() {
         .unwrap_or_else(|| panic!("no × at the pose ({x:.2}, {y:.2})"));
     assert!(at > last_handle, "the × is drawn before the last handle");
 }
+
+/// Issue 33.14: the Studio's brute-force hull (magenta) is dotted and its separating line (red) dashed, so the two
+/// are told apart by their pattern as well as their colour.
+#[test]
+fn the_brute_force_hull_and_the_separating_line_have_different_patterns() {
+    let e = registry::by_name("studio").unwrap();
+    let mut h = (e.open)(e.preset).unwrap();
+    h.set_sizes(&[400.0; 6]);
+    assert!(h.act("brute", &[1.0]).unwrap());
+    let svg = h.figure_svg(1);
+    let pattern = |colour: &str| -> Vec<String> {
+        svg.split("<path")
+            .filter(|p| p.contains(&format!("stroke=\"{colour}\"")))
+            .filter_map(|p| p.split("stroke-dasharray=\"").nth(1))
+            .map(|d| d.split('"').next().unwrap_or("").to_string())
+            .collect()
+    };
+    let (magenta, red) = (pattern("#a21caf"), pattern("#db2777"));
+    assert!(
+        !magenta.is_empty() && !red.is_empty(),
+        "both are drawn: {magenta:?} {red:?}"
+    );
+    assert!(
+        magenta.iter().all(|d| !red.contains(d)),
+        "the same pattern: {magenta:?} and {red:?}"
+    );
+    let legend = h.legend();
+    assert!(legend
+        .iter()
+        .any(|k| k.text.starts_with("dotted, brute force")));
+}

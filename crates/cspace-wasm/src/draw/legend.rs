@@ -3,13 +3,15 @@
 //! reader must tell apart stay apart under simulated colour-vision deficiencies.
 use serde::Serialize;
 
-/// How a key's swatch is drawn: a filled area, a solid or dashed line, a dot, or a ring.
+/// How a key's swatch is drawn: a filled area, a solid, dashed or dotted line, a dot, or a ring.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Mark {
     Fill,
     Line,
     Dash,
+    /// A dotted line (the Studio's brute-force hull, beside the dashed separating line).
+    Dots,
     Dot,
     Ring,
 }

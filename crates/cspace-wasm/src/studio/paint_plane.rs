@@ -21,7 +21,7 @@ pub fn plane(m: &StudioModel, pen: &mut Pen) {
     if m.mode == Mode::Star && m.show_brute {
         let n = m.robot().len() * m.obstacle().len();
         pen.caption_in(
-            &format!("magenta dashed: hull of all {n} differences o_j − r_i"),
+            &format!("magenta dotted: hull of all {n} differences o_j − r_i"),
             pen.pal.difference,
         );
     }
@@ -96,8 +96,8 @@ pub fn legend(m: &StudioModel) -> Vec<Key> {
             if m.show_brute {
                 keys.push(key(
                     "--cs-difference",
-                    Mark::Dash,
-                    "brute force: the hull of every difference o_j − r_i",
+                    Mark::Dots,
+                    "dotted, brute force: the hull of every difference o_j − r_i",
                 ));
             }
         }
@@ -263,11 +263,12 @@ fn emitted_points(m: &StudioModel, pen: &mut Pen, upto: usize) {
     }
 }
 
-/// The brute-force hull of all the differences, dashed in magenta, and the differences themselves.
+/// The brute-force hull of all the differences, dotted in magenta (the separating line is dashed in red: a dotted
+/// line cannot be taken for it), and the differences themselves.
 fn brute_force(m: &StudioModel, pen: &mut Pen) {
     let v = pen.pal.difference;
     if let Some(b) = m.brute() {
-        pen.stroke_poly(b.vertices(), true, Stroke::new(v, 2.2).dashed(6.0, 4.0));
+        pen.stroke_poly(b.vertices(), true, Stroke::new(v, 2.6).dashed(0.1, 5.0));
     }
     let pts = differences(m.robot(), m.theta(), m.obstacle());
     for &p in &pts {
