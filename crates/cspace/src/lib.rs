@@ -24,6 +24,7 @@
 
 extern crate alloc;
 
+pub mod certify;
 pub mod contact;
 pub mod doorway;
 pub mod gjk;

@@ -1,0 +1,160 @@
+//! Certified cells (§3.2.2: a raster is a picture, not a certificate). A raster tests the centre of each cell; here
+//! a whole cell is decided. Inside a cell of half-widths h₁, h₂, … around its centre q_c, the absolute angle of link
+//! j changes by at most Hⱼ = h₁ + … + hⱼ, so a point of link i at distance t from its joint moves at most
+//! Σ_{j<i} Lⱼ·Hⱼ + t·Hᵢ, and every point of link i by at most
+//!
+//! εᵢ = Σ_{j<i} Lⱼ·Hⱼ + Lᵢ·Hᵢ  (equal half-widths h: εᵢ = (Σ_{j<i} j·Lⱼ + i·Lᵢ)·h; two links: ε₁ = L₁h, ε₂ = (L₁ + 2L₂)h).
+//!
+//! So the cell is **certified free** when the arm at q_c with link i's radius grown to r + εᵢ meets nothing (every
+//! configuration of the cell keeps its links within εᵢ of where they are at q_c), **certified occupied** when some
+//! point of link i's centre line at q_c lies at signed distance ≤ r − εᵢ from an obstacle (negative inside: that
+//! point stays within r of the obstacle throughout the cell), and **mixed** otherwise. `docs/certified-cells.md`
+//! derives the bound; `tests/certify.rs` samples inside cells to hold it.
+use alloc::vec::Vec;
+
+use crate::math::{Vec2, PI};
+use crate::polygon::ConvexPolygon;
+use crate::raster::{cell_angle, BitGrid, Components};
+use crate::robot::Arm;
+use crate::scene::Scene;
+
+/// What a whole cell is, for every configuration in it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CellKind {
+    /// Every configuration in the cell is free.
+    Free,
+    /// Every configuration in the cell collides.
+    Occupied,
+    /// Neither could be shown at this size.
+    Mixed,
+}
+
+/// The most each link's points move inside a cell of half-widths `h` (radians, one per joint): εᵢ as above.
+pub fn link_slack(lengths: &[f64], h: &[f64]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(lengths.len());
+    let (mut turn, mut carried) = (0.0, 0.0);
+    for (i, &l) in lengths.iter().enumerate() {
+        turn += h.get(i).copied().unwrap_or(0.0);
+        out.push(carried + l * turn);
+        carried += l * turn;
+    }
+    out
+}
+
+/// The least signed distance from a point of segment [a, b] to a convex polygon: the distance when they are apart,
+/// minus the greatest depth of a segment point inside when they meet (depth: the distance to the boundary).
+pub fn segment_signed_distance(a: Vec2, b: Vec2, poly: &ConvexPolygon) -> f64 {
+    let d2 = poly.segment_dist_sq(a, b);
+    if d2 > 0.0 {
+        return libm::sqrt(d2);
+    }
+    -deepest(a, b, poly)
+}
+
+/// The greatest depth inside the polygon of a point of [a, b] (they meet): the maximum over t of the concave
+/// piecewise-linear min over edges of the distance to the edge's line, attained at an end or where two edge lines'
+/// distances are equal.
+fn deepest(a: Vec2, b: Vec2, poly: &ConvexPolygon) -> f64 {
+    let n = poly.len();
+    // depth_e(t) = c_e − n_e·(a + t(b − a)) = p_e + s_e·t, with n_e the unit outward normal.
+    let lines: Vec<(f64, f64)> = (0..n)
+        .map(|e| {
+            let nv = poly.normal(e);
+            let c = nv.dot(&poly.vertex(e));
+            (c - nv.dot(&a), -nv.dot(&(b - a)))
+        })
+        .collect();
+    let depth = |t: f64| lines.iter().map(|&(p, s)| p + s * t).fold(f64::INFINITY, f64::min);
+    let mut best = depth(0.0).max(depth(1.0));
+    for (i, &(p, s)) in lines.iter().enumerate() {
+        for &(q, u) in &lines[i + 1..] {
+            if s != u {
+                let t = (q - p) / (s - u);
+                if (0.0..=1.0).contains(&t) {
+                    best = best.max(depth(t));
+                }
+            }
+        }
+    }
+    best
+}
+
+/// The kind of the cell centred at `q` for an arm (its own radius r) among obstacles, with link slacks `eps`.
+pub fn classify(arm: &Arm, obstacles: &[&ConvexPolygon], q: &[f64], eps: &[f64]) -> CellKind {
+    let joints = arm.joints(q);
+    let r = arm.radius();
+    let mut free = true;
+    for (i, &e) in eps.iter().enumerate().take(arm.links()) {
+        let (a, b) = (joints[i], joints[i + 1]);
+        for &poly in obstacles {
+            let grown = r + e;
+            if poly.segment_dist_sq(a, b) > grown * grown {
+                continue;
+            }
+            free = false;
+            if segment_signed_distance(a, b, poly) <= r - e {
+                return CellKind::Occupied;
+            }
+        }
+    }
+    if free {
+        CellKind::Free
+    } else {
+        CellKind::Mixed
+    }
+}
+
+/// A whole scene's cells, certified at its n1 × n2 resolution.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Certified {
+    /// Certified-free cells.
+    pub free: BitGrid,
+    /// Certified-occupied cells (the rest are mixed).
+    pub occupied: BitGrid,
+    /// εᵢ per link, metres.
+    pub eps: Vec<f64>,
+}
+
+impl Certified {
+    /// Certifies every cell of the scene's raster (cells centred at −π + k·2π/n on each axis).
+    pub fn of(scene: &Scene) -> Certified {
+        let (n1, n2) = (scene.n1, scene.n2);
+        let eps = link_slack(scene.arm.lengths(), &[PI / n1 as f64, PI / n2 as f64]);
+        let (mut free, mut occupied) = (BitGrid::new(n1, n2), BitGrid::new(n1, n2));
+        let polys: Vec<&ConvexPolygon> = scene.polygons().collect();
+        for i in 0..n1 {
+            let t1 = cell_angle(n1, i);
+            for j in 0..n2 {
+                let q = [t1, cell_angle(n2, j)];
+                match classify(&scene.arm, &polys, &q, &eps) {
+                    CellKind::Free => free.set(i, j, true),
+                    CellKind::Occupied => occupied.set(i, j, true),
+                    CellKind::Mixed => {}
+                }
+            }
+        }
+        Certified {
+            free,
+            occupied,
+            eps,
+        }
+    }
+
+    /// Cells neither certified free nor certified occupied.
+    pub fn mixed(&self) -> usize {
+        self.free.n1() * self.free.n2() - self.free.count() - self.occupied.count()
+    }
+
+    /// Four-neighbour components (both seams wrapping) of the certified-free cells: surely connected, since
+    /// adjacent whole cells share an edge.
+    pub fn free_components(&self, c: &mut Components) -> usize {
+        c.compute(&self.free, true, true, true).count()
+    }
+
+    /// Four-neighbour components of the cells that may hold a free configuration (all but the certified occupied):
+    /// two configurations in different ones are surely not connected (a path through free space passes only
+    /// through such cells, from each to a neighbour; the cells are closed, so a corner belongs to all four).
+    pub fn possibly_free_components(&self, c: &mut Components) -> usize {
+        c.compute(&self.occupied, false, true, true).count()
+    }
+}
