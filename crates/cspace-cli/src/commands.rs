@@ -129,7 +129,58 @@ pub fn raster(a: &Args) -> Result<Value, String> {
         }
         Some(other) => return Err(format!("--edge-test {other:?}: use on or off")),
     }
+    match (a.get("certify"), a.get("refine")) {
+        (None, None) | (Some("off"), None) => {}
+        (None | Some("on"), refine) => {
+            let depth = refine
+                .map(|d| count("refine", d, 0, 64))
+                .transpose()?
+                .unwrap_or(0);
+            v["certified"] = certified(&scene, depth as u32)?;
+        }
+        (Some(other), _) => return Err(format!("--certify {other:?}: use on or off")),
+    }
     Ok(v)
+}
+
+/// `cspace raster --certify [--refine D]`: every cell certified free, certified occupied or mixed (§3.2.2), the
+/// components on both sides, and with a query what they prove about a path.
+fn certified(scene: &cspace::Scene, depth: u32) -> Result<Value, String> {
+    use cspace::certify::{verdict, Certified, Refined, Verdict};
+    let mut c = cspace::raster::Components::new();
+    let coarse = Certified::of(scene);
+    let refined = Refined::of(scene, &coarse, depth).map_err(|e| e.to_string())?;
+    let (n1, n2) = refined.n();
+    let free = refined.free.count();
+    let possible = refined.possible.count();
+    let (v, path) = match scene
+        .query
+        .as_ref()
+        .map(|q| verdict(&refined, q.start, q.goal, &mut c))
+    {
+        Some(Verdict::PathProved) => ("proved", Some(true)),
+        Some(Verdict::NoPathProved) => ("proved", Some(false)),
+        Some(Verdict::Undecided) => ("undecided", None),
+        None => ("no query", None),
+    };
+    Ok(json!({
+        "eps": coarse.eps,
+        "certified_free": coarse.free.count(),
+        "certified_occupied": coarse.occupied.count(),
+        "mixed": coarse.mixed(),
+        "certified_free_components": coarse.free_components(&mut c),
+        "possibly_free_components": coarse.possibly_free_components(&mut c),
+        "refine": depth,
+        "refined_cells": [n1, n2],
+        "refined_free": free,
+        "refined_occupied": n1 * n2 - possible,
+        "refined_mixed": possible - free,
+        "refined_free_components": c.compute(&refined.free, true, true, true).count(),
+        "refined_possibly_free_components": c.compute(&refined.possible, true, true, true).count(),
+        "classified": refined.classified,
+        "status": v,
+        "path": path,
+    }))
 }
 
 pub fn raster3(a: &Args) -> Result<Value, String> {

@@ -91,7 +91,7 @@ fn run(args: &[String]) -> Result<Value, String> {
         "--help" | "-h" | "help" => Err("help".into()),
         "raster" => commands::raster(&Args::parse(
             rest,
-            &["preset", "engine", "thicken", "edge-test"],
+            &["preset", "engine", "thicken", "edge-test", "certify", "refine"],
         )?),
         "raster3" => commands::raster3(&Args::parse(rest, &["preset", "l3", "n", "slices"])?),
         "star" => commands::star(&Args::parse(rest, &["robot", "obstacle", "theta-deg", "preset"])?),

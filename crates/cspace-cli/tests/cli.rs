@@ -443,3 +443,86 @@ fn translate_prints_the_pinned_rod_and_refuses_bad_scenes() {
     }
     let _ = std::fs::remove_file(&file);
 }
+
+/// Issue 29: `cspace raster --certify on [--refine D]` prints the certified counts, the slack, both component
+/// bounds and what they prove; the pinned numbers hold, and a depth past the limit is refused with the limit.
+#[test]
+fn raster_certify_prints_the_pinned_counts_and_a_proved_verdict() {
+    for (preset, free, comps) in [
+        ("micro", 127_117, 1),
+        ("workbench", 114_508, 1),
+        ("lab", 83_169, 2),
+    ] {
+        let v = json(&["raster", "--preset", preset, "--certify", "on"]);
+        let c = &v["certified"];
+        assert_eq!(
+            (
+                c["certified_free"].as_u64(),
+                c["certified_free_components"].as_u64()
+            ),
+            (Some(free), Some(comps)),
+            "{preset}"
+        );
+        let eps: Vec<f64> = c["eps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| e.as_f64().unwrap())
+            .collect();
+        assert!(
+            (eps[0] - 0.008727).abs() < 5e-7 && (eps[1] - 0.026180).abs() < 5e-7,
+            "{preset}: {eps:?}"
+        );
+        let cells = c["certified_free"].as_u64().unwrap()
+            + c["certified_occupied"].as_u64().unwrap()
+            + c["mixed"].as_u64().unwrap();
+        assert_eq!(cells, 129_600, "{preset}: every cell has one kind");
+    }
+    // The lab at 2°: certification splits a free component (2 sampled, 3 certified-free).
+    let mut lab: Value =
+        serde_json::from_str(&cspace::presets::scene("lab").unwrap().to_json()).unwrap();
+    lab["raster"] = serde_json::json!({ "n1": 180, "n2": 180 });
+    let file =
+        std::env::temp_dir().join(format!("cspace-certify-lab2-{}.json", std::process::id()));
+    std::fs::write(&file, lab.to_string()).unwrap();
+    let v = json(&[
+        "raster",
+        file.to_str().unwrap(),
+        "--certify",
+        "on",
+        "--refine",
+        "2",
+    ]);
+    let _ = std::fs::remove_file(&file);
+    let c = &v["certified"];
+    assert_eq!(
+        (
+            v["free_components"].as_u64(),
+            c["certified_free"].as_u64(),
+            c["certified_free_components"].as_u64()
+        ),
+        (Some(2), Some(20_110), Some(3))
+    );
+    assert_eq!(
+        (c["status"].as_str(), c["path"].as_bool()),
+        (Some("proved"), Some(false)),
+        "the clamp separates start and goal: proved"
+    );
+    assert_eq!(c["refined_cells"], serde_json::json!([720, 720]));
+    assert_eq!(
+        (
+            c["refined_free_components"].as_u64(),
+            c["refined_possibly_free_components"].as_u64()
+        ),
+        (Some(2), Some(2)),
+        "refined, the count of two is proved"
+    );
+    let (code, _, err) = run(&["raster", "--preset", "lab", "--refine", "9"]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("refine 9 is not accepted") && err.contains("0 to 4"),
+        "{err}"
+    );
+    let (code, _, err) = run(&["raster", "--preset", "lab", "--certify", "maybe"]);
+    assert!(code == 2 && err.contains("use on or off"), "{err}");
+}

@@ -64,7 +64,12 @@ fn deepest(a: Vec2, b: Vec2, poly: &ConvexPolygon) -> f64 {
             (c - nv.dot(&a), -nv.dot(&(b - a)))
         })
         .collect();
-    let depth = |t: f64| lines.iter().map(|&(p, s)| p + s * t).fold(f64::INFINITY, f64::min);
+    let depth = |t: f64| {
+        lines
+            .iter()
+            .map(|&(p, s)| p + s * t)
+            .fold(f64::INFINITY, f64::min)
+    };
     let mut best = depth(0.0).max(depth(1.0));
     for (i, &(p, s)) in lines.iter().enumerate() {
         for &(q, u) in &lines[i + 1..] {
@@ -156,5 +161,179 @@ impl Certified {
     /// through such cells, from each to a neighbour; the cells are closed, so a corner belongs to all four).
     pub fn possibly_free_components(&self, c: &mut Components) -> usize {
         c.compute(&self.occupied, false, true, true).count()
+    }
+}
+
+/// The deepest refinement a scene's cells take (each level halves a mixed cell's sides).
+pub const REFINE_MAX: u32 = 4;
+
+/// Why a refinement was refused.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RefineError {
+    pub depth: u32,
+}
+
+impl core::fmt::Display for RefineError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "refine {} is not accepted; give a depth from 0 to {REFINE_MAX} (each level splits a mixed cell into four)", self.depth)
+    }
+}
+
+/// The cells refined: every mixed cell split into four, again and again, down to `depth` levels, on a fine grid of
+/// n·2^depth cells per axis (a coarse cell's block of fine cells; the fine grid is the coarse one subdivided, so its
+/// centres sit half a fine cell off −π + k·2π/N).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Refined {
+    pub depth: u32,
+    /// Fine cells certified free.
+    pub free: BitGrid,
+    /// Fine cells that may hold a free configuration (certified free, or still mixed at the finest level).
+    pub possible: BitGrid,
+    /// How many classifications the refinement made (its cost).
+    pub classified: usize,
+}
+
+impl Refined {
+    /// Refines the scene's mixed cells to `depth` levels.
+    ///
+    /// # Errors
+    /// A depth above [`REFINE_MAX`].
+    pub fn of(scene: &Scene, coarse: &Certified, depth: u32) -> Result<Refined, RefineError> {
+        if depth > REFINE_MAX {
+            return Err(RefineError { depth });
+        }
+        let (n1, n2) = (scene.n1, scene.n2);
+        let s = 1usize << depth;
+        let mut out = Refined {
+            depth,
+            free: BitGrid::new(n1 * s, n2 * s),
+            possible: BitGrid::new(n1 * s, n2 * s),
+            classified: 0,
+        };
+        let polys: Vec<&ConvexPolygon> = scene.polygons().collect();
+        let h = [PI / n1 as f64, PI / n2 as f64];
+        for i in 0..n1 {
+            for j in 0..n2 {
+                let block = Block {
+                    i: i * s,
+                    j: j * s,
+                    side: s,
+                };
+                if coarse.free.get(i, j) {
+                    out.fill(block, true);
+                } else if coarse.occupied.get(i, j) {
+                    continue;
+                } else if depth == 0 {
+                    out.fill(block, false);
+                } else {
+                    let c = [cell_angle(n1, i), cell_angle(n2, j)];
+                    out.split(scene, &polys, c, h, block);
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// Fine cells per axis.
+    pub fn n(&self) -> (usize, usize) {
+        (self.free.n1(), self.free.n2())
+    }
+
+    /// A mixed cell (centre c, half-widths h) covering `block` (a side of 2 or more) split into four, each classified
+    /// in turn; a quarter still mixed is split again while its block has more than one fine cell.
+    fn split(
+        &mut self,
+        scene: &Scene,
+        polys: &[&ConvexPolygon],
+        c: [f64; 2],
+        h: [f64; 2],
+        block: Block,
+    ) {
+        let half = block.side / 2;
+        let hh = [h[0] / 2.0, h[1] / 2.0];
+        let eps = link_slack(scene.arm.lengths(), &hh);
+        for (di, dj) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
+            let sub = Block {
+                i: block.i + di * half,
+                j: block.j + dj * half,
+                side: half,
+            };
+            let q = [
+                c[0] + (2.0 * di as f64 - 1.0) * hh[0],
+                c[1] + (2.0 * dj as f64 - 1.0) * hh[1],
+            ];
+            self.classified += 1;
+            match classify(&scene.arm, polys, &q, &eps) {
+                CellKind::Free => self.fill(sub, true),
+                CellKind::Occupied => {}
+                CellKind::Mixed if half == 1 => self.fill(sub, false),
+                CellKind::Mixed => self.split(scene, polys, q, hh, sub),
+            }
+        }
+    }
+
+    /// Marks a block possible, and free when `free`.
+    fn fill(&mut self, b: Block, free: bool) {
+        for i in b.i..b.i + b.side {
+            self.possible.set_run(i, b.j, b.j + b.side - 1);
+            if free {
+                self.free.set_run(i, b.j, b.j + b.side - 1);
+            }
+        }
+    }
+
+    /// The fine cell holding a configuration.
+    pub fn cell_of(&self, q: crate::robot::T2) -> (usize, usize) {
+        let (n1, n2) = self.n();
+        let at = |t: f64, n: usize| {
+            // Fine cell k spans −π − π/m + k·2π/n … (k + 1) of them, with m the coarse count n / 2^depth.
+            let m = n >> self.depth;
+            let start = -PI - PI / m as f64;
+            let x = t - start;
+            let x = x - 2.0 * PI * libm::floor(x / (2.0 * PI));
+            let k = libm::floor(x / (2.0 * PI / n as f64));
+            (k as usize).min(n - 1)
+        };
+        (at(q.th1(), n1), at(q.th2(), n2))
+    }
+}
+
+/// A square block of fine cells: its first row and column and its side.
+#[derive(Debug, Clone, Copy)]
+struct Block {
+    i: usize,
+    j: usize,
+    side: usize,
+}
+
+/// What the cells prove about a path between two configurations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verdict {
+    /// Both lie in one component of certified-free cells: a path exists (through whole free cells).
+    PathProved,
+    /// No component of the cells that may be free holds both (or one end surely collides): no path exists.
+    NoPathProved,
+    /// Neither: refine further.
+    Undecided,
+}
+
+/// The verdict for a start and a goal on refined cells (`c` is scratch).
+pub fn verdict(
+    cells: &Refined,
+    start: crate::robot::T2,
+    goal: crate::robot::T2,
+    c: &mut Components,
+) -> Verdict {
+    let (a, b) = (cells.cell_of(start), cells.cell_of(goal));
+    c.compute(&cells.free, true, true, true);
+    if let (Some(x), Some(y)) = (c.label_at(a.0, a.1), c.label_at(b.0, b.1)) {
+        if x == y {
+            return Verdict::PathProved;
+        }
+    }
+    c.compute(&cells.possible, true, true, true);
+    match (c.label_at(a.0, a.1), c.label_at(b.0, b.1)) {
+        (Some(x), Some(y)) if x == y => Verdict::Undecided,
+        _ => Verdict::NoPathProved,
     }
 }

@@ -5,7 +5,11 @@ use cspace::raster::{rasterize_fast, Components};
 use cspace::{presets, Scene};
 
 fn at(name: &str, n: usize) -> Scene {
-    Scene { n1: n, n2: n, ..presets::scene(name).unwrap() }
+    Scene {
+        n1: n,
+        n2: n,
+        ..presets::scene(name).unwrap()
+    }
 }
 
 #[test]
@@ -22,11 +26,19 @@ fn the_pinned_counts() {
         let got_free = n * n - sampled.count();
         let got_comps = c.compute(&sampled, false, true, true).count();
         let cells = Certified::of(&s);
-        let got = (got_free, cells.free.count(), got_comps, cells.free_components(&mut c));
+        let got = (
+            got_free,
+            cells.free.count(),
+            got_comps,
+            cells.free_components(&mut c),
+        );
         assert_eq!(got, (free, cert, comps, cert_comps), "{name} at {n}");
     }
     let e = link_slack(&[1.0, 1.0], &[PI / 360.0, PI / 360.0]);
-    assert!((e[0] - 0.008727).abs() < 5e-7 && (e[1] - 0.026180).abs() < 5e-7, "{e:?}");
+    assert!(
+        (e[0] - 0.008727).abs() < 5e-7 && (e[1] - 0.026180).abs() < 5e-7,
+        "{e:?}"
+    );
 }
 
 /// The bound itself: inside certified-free cells no sampled configuration collides, inside certified-occupied ones
@@ -44,7 +56,9 @@ fn sampling_inside_cells_never_contradicts_a_certificate() {
             let cells = Certified::of(&s);
             let h = PI / n as f64;
             let edge = |g: &cspace::BitGrid, i: usize, j: usize| {
-                [(1, 0), (n - 1, 0), (0, 1), (0, n - 1)].iter().any(|&(di, dj)| !g.get((i + di) % n, (j + dj) % n))
+                [(1, 0), (n - 1, 0), (0, 1), (0, n - 1)]
+                    .iter()
+                    .any(|&(di, dj)| !g.get((i + di) % n, (j + dj) % n))
             };
             let mut picked = Vec::new();
             for i in 0..n {
@@ -67,9 +81,19 @@ fn sampling_inside_cells_never_contradicts_a_certificate() {
                     };
                     let q = [c1 + u * h, c2 + v * h];
                     let hits = !s.contacts_at(&q).is_empty();
-                    assert_eq!(hits, !free, "{name} at {n}: cell ({i}, {j}) certified {} but {q:?} {}", if free { "free" } else { "occupied" }, if hits { "collides" } else { "is free" });
+                    assert_eq!(
+                        hits,
+                        !free,
+                        "{name} at {n}: cell ({i}, {j}) certified {} but {q:?} {}",
+                        if free { "free" } else { "occupied" },
+                        if hits { "collides" } else { "is free" }
+                    );
                 }
-                if free { checked.0 += 1 } else { checked.1 += 1 }
+                if free {
+                    checked.0 += 1
+                } else {
+                    checked.1 += 1
+                }
             }
         }
     }
@@ -85,7 +109,10 @@ fn half_the_slack_is_caught_by_the_same_sampling() {
     use cspace::raster::cell_angle;
     let (s, n) = (at("lab", 36), 36);
     let h = PI / n as f64;
-    let half: Vec<f64> = link_slack(s.arm.lengths(), &[h, h]).iter().map(|e| e / 2.0).collect();
+    let half: Vec<f64> = link_slack(s.arm.lengths(), &[h, h])
+        .iter()
+        .map(|e| e / 2.0)
+        .collect();
     let polys: Vec<_> = s.polygons().collect();
     let mut wrong = 0;
     for i in 0..n {
@@ -94,11 +121,126 @@ fn half_the_slack_is_caught_by_the_same_sampling() {
             if classify(&s.arm, &polys, &c, &half) != CellKind::Free {
                 continue;
             }
-            let corners = [(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0), (0.0, 1.0), (1.0, 0.0), (0.0, -1.0), (-1.0, 0.0)];
-            if corners.iter().any(|&(u, v)| !s.contacts_at(&[c[0] + u * h, c[1] + v * h]).is_empty()) {
+            let corners = [
+                (-1.0, -1.0),
+                (-1.0, 1.0),
+                (1.0, -1.0),
+                (1.0, 1.0),
+                (0.0, 1.0),
+                (1.0, 0.0),
+                (0.0, -1.0),
+                (-1.0, 0.0),
+            ];
+            if corners
+                .iter()
+                .any(|&(u, v)| !s.contacts_at(&[c[0] + u * h, c[1] + v * h]).is_empty())
+            {
                 wrong += 1;
             }
         }
     }
-    assert!(wrong > 0, "half the slack certified no colliding cell: the sampler would not notice a loose bound");
+    assert!(
+        wrong > 0,
+        "half the slack certified no colliding cell: the sampler would not notice a loose bound"
+    );
+}
+
+/// Issue 29's pocket: the Workbench with its block at (0.75, 0.35) samples two free components at 1° (the second
+/// the cells (4°, −2°) and (4°, −1°)); refined three levels (0.125°), certified-free cells inside (4°, −1°) belong to
+/// the main certified-free component: the free space is one piece, proved.
+#[test]
+fn the_pocket_refined_three_levels_is_proved_connected() {
+    use cspace::certify::{verdict, Refined, Verdict};
+    use cspace::raster::TorusGrid;
+    use cspace::T2;
+    let mut s = at("workbench", 360);
+    let k = s.obstacles.iter().position(|o| o.name == "block").unwrap();
+    assert!(s.move_obstacle_within(k, cspace::v2(0.75, 0.35), 10.0));
+    let sampled = rasterize_fast(&s, 0.0);
+    let mut c = Components::new();
+    assert_eq!(sampled.count(), 29_749);
+    c.compute(&sampled, false, true, true);
+    assert_eq!(c.count(), 2);
+    for (n, want) in [(720, 2), (1440, 1)] {
+        let fine = Scene {
+            n1: n,
+            n2: n,
+            ..s.clone()
+        };
+        assert_eq!(
+            c.compute(&rasterize_fast(&fine, 0.0), false, true, true)
+                .count(),
+            want,
+            "sampled at {n}"
+        );
+    }
+    c.compute(&sampled, false, true, true);
+    let g = TorusGrid::new(360, 360);
+    let (i, j) = g.nearest_cell(T2::from_deg(4.0, -1.0));
+    let (i2, j2) = g.nearest_cell(T2::from_deg(4.0, -2.0));
+    let pocket = c.label_at(i, j).unwrap();
+    assert_eq!(
+        c.label_at(i2, j2),
+        Some(pocket),
+        "the pocket is the two cells"
+    );
+    assert_eq!(c.sizes()[pocket as usize], 2);
+    let main = T2::from_deg(90.0, 90.0);
+    let coarse = Certified::of(&s);
+    let refined = Refined::of(&s, &coarse, 3).unwrap();
+    assert_eq!(refined.n(), (2880, 2880));
+    assert_eq!(
+        verdict(&refined, T2::from_deg(4.0, -1.0), main, &mut c),
+        Verdict::Undecided,
+        "the pocket's centre itself is not certified free"
+    );
+    // Some fine cell inside (4°, −1°) is certified free and in the main component.
+    c.compute(&refined.free, true, true, true);
+    let (mi, mj) = refined.cell_of(main);
+    let main_label = c
+        .label_at(mi, mj)
+        .expect("the main free space is certified");
+    let inside = (i * 8..i * 8 + 8).flat_map(|a| (j * 8..j * 8 + 8).map(move |b| (a, b)));
+    let joined = inside
+        .filter(|&(a, b)| c.label_at(a, b) == Some(main_label))
+        .count();
+    assert!(
+        joined > 0,
+        "no certified-free cell of (4°, −1°) joins the main component"
+    );
+    eprintln!("the pocket: {joined} of 64 fine cells of (4°, −1°) in the main certified-free component; {} classifications", refined.classified);
+}
+
+/// Refined to depth 0, the cells are the coarse ones (no cell is split); each level only turns mixed cells into
+/// free or occupied ones, never the other way.
+#[test]
+fn refinement_only_decides_mixed_cells() {
+    use cspace::certify::Refined;
+    let s = at("lab", 90);
+    let coarse = Certified::of(&s);
+    let zero = Refined::of(&s, &coarse, 0).unwrap();
+    assert_eq!(
+        (zero.free.count(), zero.classified),
+        (coarse.free.count(), 0)
+    );
+    assert_eq!(90 * 90 - zero.possible.count(), coarse.occupied.count());
+    let mut last = (
+        zero.free.count() as f64,
+        (90 * 90 - zero.possible.count()) as f64,
+        1.0,
+    );
+    for d in 1..=4 {
+        let r = Refined::of(&s, &coarse, d).unwrap();
+        let area = (1u64 << (2 * d)) as f64;
+        let (free, occ) = (
+            r.free.count() as f64 / area,
+            (r.n().0 * r.n().1 - r.possible.count()) as f64 / area,
+        );
+        assert!(
+            free >= last.0 && occ >= last.1,
+            "depth {d}: free {free} occupied {occ} (coarse-cell units) shrank"
+        );
+        last = (free, occ, area);
+    }
+    assert!(Refined::of(&s, &coarse, 5).is_err());
 }
