@@ -1,7 +1,7 @@
 // The wasm half of the benchmark: the same kernels (crates/cspace-wasm/src/bench.rs, the `bench` feature; scripts/bench.sh
 // builds them into target/pkg-bench) compiled to wasm, timed under node. Reads the native lines from argv[2] and ends with the summary line of fast/per-cell ratios.
 import fs from 'node:fs';
-import { initSync, BenchKernel, GluedKernel, SlicesKernel, TranslateKernel } from '../target/pkg-bench/cspace_wasm.js';
+import { initSync, BenchKernel, CertifyKernel, GluedKernel, SlicesKernel, TranslateKernel } from '../target/pkg-bench/cspace_wasm.js';
 
 const wasmExports = initSync({ module: fs.readFileSync(new URL('../target/pkg-bench/cspace_wasm_bg.wasm', import.meta.url)) });
 const wasmMemoryBytes = () => wasmExports.memory.buffer.byteLength;
@@ -94,6 +94,23 @@ console.log(JSON.stringify({ summary }));
     heading_ms: Number(heading.toFixed(3)), heading_max_ms: 1, heading_met: heading <= 1,
     strip_ms: Number(strip.toFixed(2)), strip_max_ms: 50, strip_met: strip <= 50,
     wasm_per_native: native('translate-strip') ? Number((strip / native('translate-strip')).toFixed(2)) : null,
+  } }));
+}
+
+// Certified cells (issue 29): the pocket scene certified at 1° and refined three levels (its proof of one free
+// component), against its plain raster in the same process; the refinement's target is 250 ms in wasm.
+{
+  const k = new CertifyKernel();
+  const raster = median(40, () => k.raster());
+  const certify = median(9, () => k.certify());
+  const refine3 = median(5, () => k.refine(3));
+  k.free();
+  for (const [what, n, ms, runs] of [['raster', 360, raster, 40], ['certify', 360, certify, 9], ['refine3', 2880, refine3, 5]]) {
+    console.log(JSON.stringify({ target: 'wasm', scene: 'pocket', n, engine: what === 'raster' ? 'fast' : 'exact', what, median_ms: Number(ms.toFixed(3)), runs }));
+  }
+  console.log(JSON.stringify({ summary_certify: {
+    certify_ms: Number(certify.toFixed(2)), refine3_ms: Number(refine3.toFixed(2)), refine3_max_ms: 250, refine3_met: refine3 <= 250,
+    certify_per_raster: Number((certify / raster).toFixed(1)), refine3_per_raster: Number((refine3 / raster).toFixed(1)),
   } }));
 }
 

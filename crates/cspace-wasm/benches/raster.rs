@@ -119,4 +119,30 @@ fn main() {
         median_ms(9, || k.strip()),
         9,
     );
+    // Issue 29: certified cells and the pocket's refinement to depth 3, against the same scene's raster.
+    let k = cspace_wasm::bench::CertifyKernel::default();
+    line(
+        "pocket",
+        360,
+        "fast",
+        "raster",
+        median_ms(40, || k.raster()),
+        40,
+    );
+    line(
+        "pocket",
+        360,
+        "exact",
+        "certify",
+        median_ms(9, || k.certify()),
+        9,
+    );
+    line(
+        "pocket",
+        2880,
+        "exact",
+        "refine3",
+        median_ms(5, || k.refine(3)),
+        5,
+    );
 }

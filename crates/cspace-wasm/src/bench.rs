@@ -259,3 +259,46 @@ impl GluedKernel {
         rec.fills.len()
     }
 }
+
+/// Certified cells for the benchmark (issue 29): the Workbench with its block at (0.75, 0.35), at 1°, certified and
+/// its mixed cells refined three levels (the pocket's proof), against the same scene's plain raster.
+#[wasm_bindgen]
+pub struct CertifyKernel {
+    scene: cspace::Scene,
+}
+
+impl Default for CertifyKernel {
+    fn default() -> Self {
+        Self::new().expect("the workbench preset exists")
+    }
+}
+
+#[wasm_bindgen]
+impl CertifyKernel {
+    /// The pocket scene.
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Result<CertifyKernel, JsError> {
+        let mut scene =
+            cspace::presets::scene("workbench").ok_or_else(|| JsError::new("no workbench"))?;
+        let k = scene
+            .obstacles
+            .iter()
+            .position(|o| o.name == "block")
+            .ok_or_else(|| JsError::new("no block"))?;
+        scene.move_obstacle_within(k, cspace::v2(0.75, 0.35), 10.0);
+        Ok(CertifyKernel { scene })
+    }
+    /// The sampled raster (the baseline); returns its occupied cells.
+    pub fn raster(&self) -> usize {
+        cspace::raster::rasterize_fast(&self.scene, 0.0).count()
+    }
+    /// Every cell certified; returns the certified-free cells.
+    pub fn certify(&self) -> usize {
+        cspace::certify::Certified::of(&self.scene).free.count()
+    }
+    /// Certified, then refined `depth` levels; returns the refined certified-free cells.
+    pub fn refine(&self, depth: u32) -> usize {
+        let coarse = cspace::certify::Certified::of(&self.scene);
+        cspace::certify::Refined::of(&self.scene, &coarse, depth).map_or(0, |r| r.free.count())
+    }
+}

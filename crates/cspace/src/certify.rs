@@ -84,15 +84,50 @@ fn deepest(a: Vec2, b: Vec2, poly: &ConvexPolygon) -> f64 {
     best
 }
 
+/// An obstacle with the circle about its centroid that holds it: a link farther than the circle's radius from its
+/// centre misses it without the polygon test.
+#[derive(Debug, Clone, Copy)]
+pub struct Bounded<'a> {
+    pub polygon: &'a ConvexPolygon,
+    centre: Vec2,
+    radius: f64,
+}
+
+impl<'a> Bounded<'a> {
+    pub fn new(polygon: &'a ConvexPolygon) -> Bounded<'a> {
+        let centre = polygon.centroid();
+        let radius = polygon
+            .vertices()
+            .iter()
+            .map(|&v| crate::math::norm(v - centre))
+            .fold(0.0, f64::max);
+        Bounded {
+            polygon,
+            centre,
+            radius,
+        }
+    }
+}
+
+/// Every obstacle of a scene, bounded.
+pub fn bounded(scene: &Scene) -> Vec<Bounded<'_>> {
+    scene.polygons().map(Bounded::new).collect()
+}
+
 /// The kind of the cell centred at `q` for an arm (its own radius r) among obstacles, with link slacks `eps`.
-pub fn classify(arm: &Arm, obstacles: &[&ConvexPolygon], q: &[f64], eps: &[f64]) -> CellKind {
+pub fn classify(arm: &Arm, obstacles: &[Bounded<'_>], q: &[f64], eps: &[f64]) -> CellKind {
     let joints = arm.joints(q);
     let r = arm.radius();
     let mut free = true;
     for (i, &e) in eps.iter().enumerate().take(arm.links()) {
         let (a, b) = (joints[i], joints[i + 1]);
-        for &poly in obstacles {
+        for ob in obstacles {
             let grown = r + e;
+            let reach = grown + ob.radius;
+            if crate::math::point_segment_dist_sq(ob.centre, a, b) > reach * reach {
+                continue;
+            }
+            let poly = ob.polygon;
             if poly.segment_dist_sq(a, b) > grown * grown {
                 continue;
             }
@@ -126,7 +161,7 @@ impl Certified {
         let (n1, n2) = (scene.n1, scene.n2);
         let eps = link_slack(scene.arm.lengths(), &[PI / n1 as f64, PI / n2 as f64]);
         let (mut free, mut occupied) = (BitGrid::new(n1, n2), BitGrid::new(n1, n2));
-        let polys: Vec<&ConvexPolygon> = scene.polygons().collect();
+        let polys = bounded(scene);
         for i in 0..n1 {
             let t1 = cell_angle(n1, i);
             for j in 0..n2 {
@@ -210,7 +245,7 @@ impl Refined {
             possible: BitGrid::new(n1 * s, n2 * s),
             classified: 0,
         };
-        let polys: Vec<&ConvexPolygon> = scene.polygons().collect();
+        let polys = bounded(scene);
         let h = [PI / n1 as f64, PI / n2 as f64];
         for i in 0..n1 {
             for j in 0..n2 {
@@ -244,7 +279,7 @@ impl Refined {
     fn split(
         &mut self,
         scene: &Scene,
-        polys: &[&ConvexPolygon],
+        polys: &[Bounded<'_>],
         c: [f64; 2],
         h: [f64; 2],
         block: Block,

@@ -105,7 +105,7 @@ fn sampling_inside_cells_never_contradicts_a_certificate() {
 /// (so the test above can fail, and the bound is not twice too generous).
 #[test]
 fn half_the_slack_is_caught_by_the_same_sampling() {
-    use cspace::certify::{classify, CellKind};
+    use cspace::certify::{bounded, classify, CellKind};
     use cspace::raster::cell_angle;
     let (s, n) = (at("lab", 36), 36);
     let h = PI / n as f64;
@@ -113,7 +113,7 @@ fn half_the_slack_is_caught_by_the_same_sampling() {
         .iter()
         .map(|e| e / 2.0)
         .collect();
-    let polys: Vec<_> = s.polygons().collect();
+    let polys = bounded(&s);
     let mut wrong = 0;
     for i in 0..n {
         for j in 0..n {
