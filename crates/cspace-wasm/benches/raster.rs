@@ -27,7 +27,8 @@ fn line(scene: &str, n: usize, engine: &str, what: &str, ms: f64, runs: usize) {
     );
 }
 
-fn main() {
+/// The two-link torus rasters: the fast and per-cell engines on micro and the lab, frames, pixels and paths.
+fn two_links() {
     for name in ["micro", "lab"] {
         let scene = presets::scene(name).unwrap();
         let n = scene.n1;
@@ -69,6 +70,9 @@ fn main() {
             }
         }
     }
+}
+
+fn three_links() {
     // Exercise 5: three links on T³ (the workbench with a third 0.5 m link), 2° and 1°.
     let scene = presets::scene("workbench").unwrap();
     let arm = Arm::try_new(vec![1.0, 1.0, 0.5], 0.03).unwrap();
@@ -101,6 +105,9 @@ fn main() {
         };
         line("workbench3", 180, "fast", what, ms, runs);
     }
+}
+
+fn translation() {
     // Exercise 6: the rod preset, one heading (decomposition and path) and the 1° strip.
     let k = cspace_wasm::bench::TranslateKernel::default();
     line(
@@ -119,6 +126,9 @@ fn main() {
         median_ms(9, || k.strip()),
         9,
     );
+}
+
+fn certified() {
     // Issue 29: certified cells and the pocket's refinement to depth 3, against the same scene's raster.
     let k = cspace_wasm::bench::CertifyKernel::default();
     line(
@@ -145,4 +155,11 @@ fn main() {
         median_ms(5, || k.refine(3)),
         5,
     );
+}
+
+fn main() {
+    two_links();
+    three_links();
+    translation();
+    certified();
 }

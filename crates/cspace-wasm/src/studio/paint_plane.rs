@@ -80,6 +80,32 @@ pub fn legend(m: &StudioModel) -> Vec<Key> {
             },
         ),
     ];
+    keys.extend(mode_keys(m));
+    if most_violated(m.contacts()).is_some() {
+        keys.push(key(
+            "--cs-separating",
+            Mark::Dash,
+            "a separating line: a contact whose value is > 0",
+        ));
+    }
+    keys.push(key(
+        "--cs-slate-hot",
+        Mark::Dot,
+        "handles: drag a vertex to reshape a body, or the robot to move it",
+    ));
+    if m.keyboard {
+        keys.push(key(
+            "--cs-amber",
+            Mark::Ring,
+            "ring: what the arrow keys move",
+        ));
+    }
+    keys
+}
+
+/// The legend lines of the mode shown: the star's steps, the stack's slices, or GJK's Z and simplex.
+fn mode_keys(m: &StudioModel) -> Vec<Key> {
+    let mut keys = Vec::new();
     match m.mode {
         Mode::Star => {
             keys.push(key(
@@ -142,25 +168,6 @@ pub fn legend(m: &StudioModel) -> Vec<Key> {
                 ));
             }
         }
-    }
-    if most_violated(m.contacts()).is_some() {
-        keys.push(key(
-            "--cs-separating",
-            Mark::Dash,
-            "a separating line: a contact whose value is > 0",
-        ));
-    }
-    keys.push(key(
-        "--cs-slate-hot",
-        Mark::Dot,
-        "handles: drag a vertex to reshape a body, or the robot to move it",
-    ));
-    if m.keyboard {
-        keys.push(key(
-            "--cs-amber",
-            Mark::Ring,
-            "ring: what the arrow keys move",
-        ));
     }
     keys
 }
