@@ -52,3 +52,16 @@ export async function openPage(browser, url, { width = 1100, height = 900 } = {}
 }
 
 export const readout = (page, sel) => page.$eval(sel, (e) => e.readout);
+
+/** A blank page of the served site that loads the elements (same origin, so the module and the wasm load), at
+ * `name`.html: for tests that make their own elements. */
+export async function blankPage(browser, url, name = 'blank') {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  await page.route(`${url}${name}.html`, (r) => r.fulfill({ contentType: 'text/html',
+    body: `<!doctype html><meta charset="utf-8"><title>${name}</title><script type="module" src="cspace-widgets.js"></script><main></main>` }));
+  await page.goto(`${url}${name}.html`);
+  await page.waitForFunction(() => customElements.get('cspace-morph'));
+  return { page, problems };
+}

@@ -98,7 +98,11 @@ test('phone: a drag that starts on a handle moves it and does not scroll; the re
   close(d.freeArea, nd.free_area, 1e-9, 'the doorway after moving the crate, against the native command');
   assert(Math.hypot(d.crate[0] - 2, d.crate[1] - 3.75) > 0.05, 'the crate moved');
   const l = await readout(page, '#lens');
-  eq([l.sigma1, l.sigma2], cspace('jacobian', '--lengths', '1,1', '--q-deg', l.q.join(',')).sigma, 'the Lens after the tip drag, against the native command');
+  // The command takes q in degrees as the readout prints them; back in radians they can differ from the widget's q in
+  // the last bit, so σ agrees to 1e−12, not bit for bit.
+  const sigma = cspace('jacobian', '--lengths', '1,1', '--q-deg', l.q.join(',')).sigma;
+  close(l.sigma1, sigma[0], 1e-12, 'the Lens after the tip drag, against the native command: σ1');
+  close(l.sigma2, sigma[1], 1e-12, 'the Lens after the tip drag, against the native command: σ2');
   const s = await readout(page, '#studio');
   assert(Math.hypot(s.obstacle[1][0] - 2, s.obstacle[1][1] - 2) > 0.05, 'the obstacle vertex o2 moved');
   const ns = cspace('star', '--robot', JSON.stringify(s.robot), '--obstacle', JSON.stringify(s.obstacle), '--theta-deg', String(s.theta));

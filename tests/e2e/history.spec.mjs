@@ -3,22 +3,11 @@
 // under the pointer and the click missed Reset), Reset after random sequences of drags, keys and states, and the
 // last 20 edits undone and redone.
 import { WIDGET_TAGS } from '../../web/interface.js';
-import { assert, eq, openPage } from './common.mjs';
+import { assert, blankPage, eq, openPage } from './common.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 
-/** A blank page of the served site that loads the elements. */
-async function blankPage(browser, url) {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-  const problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  await page.route(`${url}history-test.html`, (r) => r.fulfill({ contentType: 'text/html',
-    body: '<!doctype html><meta charset="utf-8"><title>history</title><script type="module" src="cspace-widgets.js"></script><main></main>' }));
-  await page.goto(`${url}history-test.html`);
-  await page.waitForFunction(() => customElements.get('cspace-morph'));
-  return { page, problems };
-}
 
 test('Reset pressed with the mouse right after a drag puts every widget of the chapter back as written', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
@@ -48,7 +37,7 @@ test('Reset pressed with the mouse right after a drag puts every widget of the c
 });
 
 test('Reset after 50 random sequences of drags, keys and states leaves every widget as a fresh element', async ({ browser, url }) => {
-  const { page, problems } = await blankPage(browser, url);
+  const { page, problems } = await blankPage(browser, url, 'history-test');
   const report = await page.evaluate(async (tags) => {
     const out = [];
     let seed = 0x5eed;
@@ -103,7 +92,7 @@ test('Reset after 50 random sequences of drags, keys and states leaves every wid
 });
 
 test('Undo steps back through the last 20 edits of every widget, Redo forward; a new edit ends the redo', async ({ browser, url }) => {
-  const { page, problems } = await blankPage(browser, url);
+  const { page, problems } = await blankPage(browser, url, 'history-test');
   const report = await page.evaluate(async (tags) => {
     const out = [];
     const key = (el, k, opts = {}) => el.canvases[0].dispatchEvent(new KeyboardEvent('keydown', { key: k, bubbles: true, cancelable: true, ...opts }));

@@ -4,25 +4,14 @@
 // attribute or by property reads back, and removing it (or assigning null) restores the default and the bare
 // element's whole state. Events: readout and ready bubble out of a shadow root (error does not: it would reach window error handlers); el.readout is frozen.
 import { ELEMENTS, WIDGET_TAGS } from '../../web/interface.js';
-import { assert, eq } from './common.mjs';
+import { assert, blankPage, eq } from './common.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 
-/** A blank page of the served site that loads the elements (same origin, so the module and the wasm load). */
-async function blankPage(browser, url) {
-  const page = await browser.newPage();
-  const problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  await page.route(`${url}registry-test.html`, (r) => r.fulfill({ contentType: 'text/html',
-    body: '<!doctype html><meta charset="utf-8"><title>registry</title><script type="module" src="cspace-widgets.js"></script><main></main>' }));
-  await page.goto(`${url}registry-test.html`);
-  await page.waitForFunction(() => customElements.get('cspace-morph'));
-  return { page, problems };
-}
 
 test('the registry defines every element of the interface table, each class naming its own tag', async ({ browser, url }) => {
-  const { page } = await blankPage(browser, url);
+  const { page } = await blankPage(browser, url, 'registry-test');
   const found = await page.evaluate((tags) => tags.map((t) => customElements.get(t)?.tag ?? null), Object.keys(ELEMENTS));
   eq(found, Object.keys(ELEMENTS), 'every tag defined, by a class whose static tag is that tag');
   const observed = await page.evaluate((tags) => Object.fromEntries(tags.map((t) => [t, customElements.get(t).observedAttributes ?? []])), WIDGET_TAGS);
@@ -34,7 +23,7 @@ test('the registry defines every element of the interface table, each class nami
 });
 
 test('every handle\'s property table (Rust) has the attributes and the defaults the interface table states', async ({ browser, url }) => {
-  const { page } = await blankPage(browser, url);
+  const { page } = await blankPage(browser, url, 'registry-test');
   const tables = await page.evaluate(async (tags) => {
     const out = {};
     for (const tag of tags) {
@@ -64,7 +53,7 @@ test('every handle\'s property table (Rust) has the attributes and the defaults 
 
 for (const tag of WIDGET_TAGS) {
   test(`${tag}: every attribute is a property; removing it restores the stated default and the bare state`, async ({ browser, url }) => {
-    const { page, problems } = await blankPage(browser, url);
+    const { page, problems } = await blankPage(browser, url, 'registry-test');
     const e = ELEMENTS[tag];
     const report = await page.evaluate(async ({ tag, attributes, flags }) => {
       const out = [];
@@ -117,7 +106,7 @@ for (const tag of WIDGET_TAGS) {
 }
 
 test('readout and ready bubble out of a shadow root, error does not; el.readout is a frozen snapshot', async ({ browser, url }) => {
-  const { page } = await blankPage(browser, url);
+  const { page } = await blankPage(browser, url, 'registry-test');
   const got = await page.evaluate(async () => {
     const host = document.createElement('div');
     document.querySelector('main').append(host);

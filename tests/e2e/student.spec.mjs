@@ -1,18 +1,12 @@
 // What a student found (issue 33), item by item where a fix landed: each check failed before its fix.
-import { assert, eq } from './common.mjs';
+import { assert, blankPage, eq } from './common.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 
-/** A blank page of the served site that loads the elements; `make(tag, attrs)` mounts one and waits for it. */
-async function blankPage(browser, url) {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-  const problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  await page.route(`${url}student-test.html`, (r) => r.fulfill({ contentType: 'text/html',
-    body: '<!doctype html><meta charset="utf-8"><title>student</title><script type="module" src="cspace-widgets.js"></script><main></main>' }));
-  await page.goto(`${url}student-test.html`);
-  await page.waitForFunction(() => customElements.get('cspace-morph'));
+/** A blank page that loads the elements, with `make(tag, attrs)` to mount one and wait for it. */
+async function studentPage(browser, url) {
+  const { page, problems } = await blankPage(browser, url, 'student-test');
   await page.evaluate(() => {
     window.make = async (tag, attrs = {}) => {
       const el = document.createElement(tag);
@@ -26,7 +20,7 @@ async function blankPage(browser, url) {
 }
 
 test('33.2: the Morph says where each block is, as the exercises name places', async ({ browser, url }) => {
-  const { page, problems } = await blankPage(browser, url);
+  const { page, problems } = await studentPage(browser, url);
   const text = await page.evaluate(async () => {
     const el = await make('cspace-morph', { preset: 'lab' });
     el.flushSentences?.();
@@ -38,7 +32,7 @@ test('33.2: the Morph says where each block is, as the exercises name places', a
 });
 
 test('33.15: a cleared number box is refused in words, a straight arm has no elbow side, a strip with one verdict says so', async ({ browser, url }) => {
-  const { page, problems } = await blankPage(browser, url);
+  const { page, problems } = await studentPage(browser, url);
   const seen = await page.evaluate(async () => {
     const door = await make('disc-doorway');
     door.setAttribute('radius', '');
