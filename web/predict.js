@@ -234,18 +234,30 @@ export class CspacePredict extends HTMLElement {
     return Math.abs(guess - value) <= (Number.isFinite(tol) ? tol : 0) + 1e-12;
   }
 
+  /** How far a numeric prediction missed: by how much and in which direction, the percentage to a precision that
+   * never rounds a miss to "0 %", and the tolerance it fell outside. */
+  missWords(guess, answer, say) {
+    const diff = guess - answer;
+    const off = (Math.abs(diff) / Math.abs(answer)) * 100;
+    const pctText = `${fmt(off, off >= 10 ? 0 : off >= 1 ? 1 : 2)} %`;
+    const tol = (this.getAttribute('tolerance') ?? '2%').trim();
+    const within = tol.endsWith('%') ? `${tol.slice(0, -1).trim()} %` : say(Number(tol));
+    return `is ${say(Math.abs(diff))} ${diff < 0 ? 'low' : 'high'} (${pctText}), outside the tolerance of ${within}`;
+  }
+
   /** Shows the verdict, fills the solution's numbers from the readout and brings the widget into view. */
   reveal(w, result) {
     const digits = Number(this.getAttribute('digits') ?? 3);
-    const unit = this.getAttribute('unit') ? ` ${this.getAttribute('unit')}` : '';
+    // A degree sign sits on its number (36.870°); other units follow a space (0.35 m).
+    const u = this.getAttribute('unit');
+    const unit = !u ? '' : u === '°' ? '°' : ` ${u}`;
     const say = (v) => (typeof v === 'number' ? `${written(v, Number.isInteger(v) ? 0 : digits)}${unit}` : String(v));
     const { guess, answer, correct } = result;
     let text = `The widget's answer: ${say(answer)}.`;
     if (guess != null) {
       if (correct) text += ` Your prediction, ${say(guess)}, is right.`;
       else if (typeof guess === 'number' && typeof answer === 'number' && answer !== 0) {
-        const off = ((guess - answer) / Math.abs(answer)) * 100;
-        text += ` Your prediction, ${say(guess)}, is ${fmt(Math.abs(off), 0)} % ${off < 0 ? 'low' : 'high'}.`;
+        text += ` Your prediction, ${say(guess)}, ${this.missWords(guess, answer, say)}.`;
       } else text += ` Your prediction was ${say(guess)}.`;
     } else text += ' (Shown without a prediction.)';
     this.verdict.textContent = text;

@@ -75,7 +75,7 @@ test('Exercise 4: the embedded Lens answers 28.6, says how far a prediction is o
   await ex.locator('.cs-predict-check').click();
   await page.waitForFunction(() => document.querySelector('#jacobian cspace-predict').result);
   const verdict = await ex.locator('.cs-predict-verdict').textContent();
-  assert(verdict.includes('28.6') && verdict.includes('Your prediction, 25, is 13 % low'), verdict);
+  assert(verdict.includes('28.6') && /Your prediction, 25, is 3\.6\d* low \(13 %\), outside the tolerance/.test(verdict), verdict);
   const copy = await page.$eval('#jacobian .cs-predict-copy', (e) => e.readout);
   eq([copy.q, copy.ratio.toFixed(1)], [[45, 10], '28.6'], 'the embedded Lens at θ2 = 10°');
   const n = cspace('jacobian', '--lengths', '1,1', '--q-deg', '45,10');

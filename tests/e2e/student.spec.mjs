@@ -1,5 +1,5 @@
 // What a student found (issue 33), item by item where a fix landed: each check failed before its fix.
-import { assert, blankPage, eq } from './common.mjs';
+import { assert, blankPage, eq, openPage } from './common.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -50,5 +50,18 @@ test('33.15: a cleared number box is refused in words, a straight arm has no elb
   eq(seen.headings, 360, 'an empty room: every heading has a path');
   assert(seen.plannerText.includes('every heading has the same verdict') && !seen.plannerText.includes('no heading'), 'the strip says the verdict never changes');
   eq(problems, [], 'page errors');
+  await page.close();
+});
+
+test('33.10: a near miss says by how much, never "0 % high" (Exercise 6 answered 37°, the first whole degree that passes)', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const ex = page.locator('cspace-predict[for="planner"]').first();
+  await ex.scrollIntoViewIfNeeded();
+  await ex.locator('.cs-predict-guess').fill('37');
+  await ex.locator('.cs-predict-check').click();
+  await page.waitForFunction(() => document.querySelector('cspace-predict[for="planner"]').result);
+  const verdict = await ex.locator('.cs-predict-verdict').textContent();
+  assert(!verdict.includes(' 0 %') && /is 0\.13\d*° high \(0\.35 %\), outside the tolerance of 0\.05\d*°/.test(verdict), verdict);
+  eq(problems, [], 'console problems');
   await page.close();
 });
