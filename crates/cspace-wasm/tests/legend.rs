@@ -67,3 +67,26 @@ fn the_brute_force_hull_and_the_separating_line_have_different_patterns() {
         .iter()
         .any(|k| k.text.starts_with("dotted, brute force")));
 }
+
+/// Issue 33.5: the SE(2) stack's θ labels are drawn haloed over the translucent slices, not under them.
+#[test]
+fn the_stack_labels_its_headings_over_the_slices() {
+    let e = registry::by_name("studio").unwrap();
+    let mut h = (e.open)(e.preset).unwrap();
+    h.set("mode", Some("stack")).unwrap();
+    h.set_sizes(&[400.0; 6]);
+    let svg = h.figure_svg(2);
+    let stack = &svg[svg.rfind("<g transform=\"translate(").unwrap()..];
+    let last_path = stack.rfind("<path").expect("the slices are paths");
+    for label in ["90°", "0°", "-90°"] {
+        let at = stack
+            .find(&format!(">{label}</text>"))
+            .unwrap_or_else(|| panic!("no {label} label"));
+        let open = stack[..at].rfind("<text").unwrap();
+        assert!(open > last_path, "{label} is drawn before the last slice");
+        assert!(
+            stack[open..at].contains("paint-order=\"stroke\""),
+            "{label} has no halo"
+        );
+    }
+}

@@ -205,7 +205,8 @@ pub fn stack(m: &StudioModel, pen: &mut Pen) {
     pen.caption(&text);
 }
 
-/// The θ axis through the stack's centre with its ticks, and the base directions x and y (to see the rotation).
+/// The θ axis through the stack's centre with its ticks, and the base directions x and y (to see the rotation); the
+/// ticks' labels are pinned, so they are drawn over the slices.
 fn stack_axes(pen: &mut Pen, ob: &Oblique) {
     let ink = pen.pal.ink;
     let (a0, a1) = (ob.project(ob.c, -PI), ob.project(ob.c, PI));
@@ -231,23 +232,20 @@ fn stack_axes(pen: &mut Pen, ob: &Oblique) {
     for d in [-180.0, -90.0, 0.0, 90.0, 180.0] {
         let (x, y) = ob.project(ob.c, rad(d));
         pen.seg_px((x - 4.0, y), (x + 4.0, y), Stroke::new(ink, 1.2));
-        pen.text_px(
+        // Pinned: drawn haloed over the finished stack, not under its translucent slices (issue 33.5).
+        pen.pin(
             &format!("{d}°"),
-            x - 6.0,
-            y + 4.0,
             Font::new(11.0),
             ink,
-            Align::Right,
+            (x - 6.0, y + 4.0, Align::Right),
         );
         pen.labels.keep_clear(x - 20.0, y, 12.0);
     }
-    pen.text_px(
+    pen.pin(
         "θ",
-        a1.0 + 6.0,
-        a1.1 - 6.0,
         Font::new(11.0),
         ink,
-        Align::Left,
+        (a1.0 + 6.0, a1.1 - 6.0, Align::Left),
     );
 }
 
