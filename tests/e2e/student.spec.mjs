@@ -65,3 +65,17 @@ test('33.10: a near miss says by how much, never "0 % high" (Exercise 6 answered
   eq(problems, [], 'console problems');
   await page.close();
 });
+
+test('33.7: the prose about the glued torus says what its button says and shows (it opens glued; the flat chart is a strip)', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const seen = await page.$eval('#morph-micro', (m) => {
+    const prose = m.nextElementSibling.textContent.replace(/\s+/g, ' ');
+    return { prose, button: m.querySelector('.cs-roll').textContent, stage: m.readout.torus.stage };
+  });
+  eq(seen.stage, 'torus', 'the panel opens glued');
+  assert(seen.prose.includes(seen.button), `the prose names the button as it reads: "${seen.button}"`);
+  assert(!/Press Roll and the square curls/.test(seen.prose), 'no instruction for a button the panel does not show');
+  assert(/2\.4 times/.test(seen.prose), 'the flat chart is said to be a strip, with its proportion');
+  eq(problems, [], 'console problems');
+  await page.close();
+});
