@@ -42,7 +42,7 @@ export class CspaceMorph extends CspaceElement {
     this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
     this.append(
       h('div', { class: 'cs-figs' },
-        h('figure', { class: 'cs-fig' }, this.ws, h('figcaption', { text: 'Workspace (slate obstacles, blue arm)' })),
+        h('figure', { class: 'cs-fig' }, this.ws, h('figcaption', { text: 'Workspace (grey obstacles, blue arm)' })),
         h('figure', { class: 'cs-fig' }, this.chart, h('figcaption', { text: 'Torus T² chart: θ1 across, θ2 up; arrows mark the glued edges' })),
         this.torusFig),
       h('div', { class: 'cs-controls' },

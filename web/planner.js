@@ -31,7 +31,7 @@ export class HeadingPlanner extends CspaceElement {
     this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
     this.append(
       h('div', { class: 'cs-figs' },
-        h('figure', { class: 'cs-fig' }, this.plane, h('figcaption', { text: 'The plane: obstacles in slate, their QO(θ) in amber, the robot at start and goal' })),
+        h('figure', { class: 'cs-fig' }, this.plane, h('figcaption', { text: 'The plane: obstacles in grey, their QO(θ) in amber, the robot at start and goal' })),
         h('figure', { class: 'cs-fig cs-fig-wide' }, this.stripCanvas,
           h('figcaption', { text: 'Headings from −180° to 180°: filled where a path exists' }))),
       h('div', { class: 'cs-controls' },

@@ -32,7 +32,7 @@ export class TorusSlices extends CspaceElement {
     this.resInputs.forEach((r, i) => resBox.append(r, h('label', { for: r.id, text: `${i + 1}°` })));
     this.append(
       h('div', { class: 'cs-figs' },
-        h('figure', { class: 'cs-fig' }, this.ws, h('figcaption', { text: 'Workspace (slate blocks, blue arm with three links)' })),
+        h('figure', { class: 'cs-fig' }, this.ws, h('figcaption', { text: 'Workspace (grey blocks, blue arm with three links)' })),
         h('figure', { class: 'cs-fig' }, this.stack, h('figcaption', { text: 'T³ as a stack of θ3-slices; the arm\'s slice is framed in blue' })),
         h('figure', { class: 'cs-fig cs-fig-wide' }, this.sliceCanvas,
           h('figcaption', { text: 'θ3-slices of T³: each a torus chart, θ1 across and θ2 up, at one θ3' }))),

@@ -12,8 +12,8 @@ const MODES = [
   ['gjk', 'GJK distance'],
 ];
 const CAPTIONS = {
-  star: ['Plane: slate obstacle, blue robot at its pose, amber QO(θ) growing step by step',
-    'The normal circle: negated robot normals (blue) and obstacle normals (slate), in merged order'],
+  star: ['Plane: grey obstacle, blue robot at its pose, amber QO(θ) growing step by step',
+    'The normal circle: negated robot normals (blue) and obstacle normals (grey), in merged order'],
   stack: ['Plane: the exact slice QO(θ) at the current heading',
     'SE(2): 24 exact slices stacked along a vertical θ axis; drag (or use the arrow keys) to rotate'],
   gjk: ['Plane: the robot at its pose, the obstacle, and the nearest pair GJK finds',

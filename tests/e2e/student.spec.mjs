@@ -79,3 +79,12 @@ test('33.7: the prose about the glued torus says what its button says and shows 
   eq(problems, [], 'console problems');
   await page.close();
 });
+
+test('33.13: no caption or legend names a colour that dark mode does not draw ("slate obstacles" are light grey there)', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  await page.emulateMedia({ colorScheme: 'dark' });
+  const words = await page.$$eval('figcaption, .cs-legend li, #problem p', (els) => els.map((e) => e.textContent).filter((t) => /\bslate\b/i.test(t)));
+  eq(words, [], 'captions, legends and prose that say "slate"');
+  eq(problems, [], 'console problems');
+  await page.close();
+});

@@ -26,7 +26,7 @@ pub fn normal_circle(m: &StudioModel, pen: &mut Pen) {
     );
     let s = m.star_result();
     let text = format!(
-        "blue −n_iR (robot) · slate n_jW (obstacle) · step {}/{}",
+        "blue −n_iR (robot) · grey n_jW (obstacle) · step {}/{}",
         m.step(),
         s.steps.len()
     );
