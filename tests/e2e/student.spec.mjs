@@ -88,3 +88,19 @@ test('33.13: no caption or legend names a colour that dark mode does not draw ("
   eq(problems, [], 'console problems');
   await page.close();
 });
+
+test('33.4: on a phone the Studio\'s Previous, Next and Play stay on screen while its plane is in view', async ({ browser, url }) => {
+  const page = await browser.newPage({ viewport: { width: 360, height: 740 }, hasTouch: true, isMobile: true });
+  await page.goto(url + 'index.html');
+  await page.waitForFunction(() => document.querySelector('#studio')?.readout);
+  await page.$eval('#studio .cs-studio-plane, #studio canvas', (c) => c.scrollIntoView({ block: 'start' }));
+  await page.waitForTimeout(200);
+  const seen = await page.$eval('#studio', (e) => {
+    const plane = e.querySelector('canvas').getBoundingClientRect();
+    const buttons = ['.cs-prev', '.cs-next', '.cs-play'].map((s) => e.querySelector(s).getBoundingClientRect());
+    return { plane: [plane.top, plane.bottom], buttons: buttons.map((b) => [b.top, b.bottom]), h: innerHeight };
+  });
+  assert(seen.plane[0] >= -1 && seen.plane[1] <= seen.h, `the plane is in view: ${seen.plane}`);
+  for (const [top, bottom] of seen.buttons) assert(top >= 0 && bottom <= seen.h, `a step button at ${top}–${bottom}, the screen ${seen.h} px tall`);
+  await page.close();
+});
