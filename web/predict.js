@@ -54,8 +54,10 @@ export class CspacePredict extends HTMLElement {
     let field;
     if (choices) {
       this.radios = choices.map((c, i) => el('input', { type: 'radio', name: `${id}-c`, value: c, id: `${id}-${i}` }));
+      // The choices keep to one line together ("yes" never ends a line that "no" wraps from).
       field = el('fieldset', { class: 'cs-predict-choices' }, el('legend', {}, question),
-        ...this.radios.flatMap((r, i) => [el('span', { class: 'cs-predict-choice' }, r, el('label', { for: r.id, text: choices[i] }))]));
+        el('span', { class: 'cs-predict-options' },
+          ...this.radios.map((r, i) => el('span', { class: 'cs-predict-choice' }, r, el('label', { for: r.id, text: choices[i] })))));
     } else {
       this.input = el('input', { type: 'number', step: 'any', id: `${id}-in`, inputmode: 'decimal', class: 'cs-predict-guess' });
       field = el('span', { class: 'cs-predict-field' }, el('label', { for: this.input.id }, question, ' '), this.input,

@@ -104,3 +104,18 @@ test('33.4: on a phone the Studio\'s Previous, Next and Play stay on screen whil
   for (const [top, bottom] of seen.buttons) assert(top >= 0 && bottom <= seen.h, `a step button at ${top}–${bottom}, the screen ${seen.h} px tall`);
   await page.close();
 });
+
+test('33.16: an exercise\'s choices sit on one line together, at 1280 px and on a phone', async ({ browser, url }) => {
+  for (const [width, height] of [[1280, 900], [360, 740]]) {
+    const page = await browser.newPage({ viewport: { width, height } });
+    await page.goto(url + 'index.html');
+    await page.waitForFunction(() => document.querySelector('.cs-predict-choice'));
+    const lines = await page.$$eval('.cs-predict-choices', (fs) => fs.map((f) => {
+      const tops = [...f.querySelectorAll('.cs-predict-choice')].map((c) => Math.round(c.getBoundingClientRect().top));
+      return { text: f.textContent.slice(-40), tops };
+    }));
+    assert(lines.length > 0, 'an exercise with choices');
+    for (const l of lines) assert(new Set(l.tops).size === 1, `${width} px: the choices of "…${l.text}" are on lines ${l.tops}`);
+    await page.close();
+  }
+});
