@@ -41,11 +41,13 @@ export class HistoryMethods {
 
   /** Sets the state at the end of `from`, keeping the present one at the end of `to`. */
   travel(from, to) {
-    if (!this._handle || !from.length) return false;
-    const target = from.pop();
-    to.push(this._committed);
+    if (!this._handle) return false;
+    // A drag or a Play under way ends first: its end is a step of its own (recorded now, before going back).
     this.endDrag?.();
     this.stopLoop?.();
+    if (!from.length) return false;
+    const target = from.pop();
+    to.push(this._committed);
     this.clearError();
     this.guard(() => this.applyLinkState(JSON.parse(target)));
     this.layoutAndPaint();
