@@ -104,12 +104,15 @@ console.log(JSON.stringify({ summary }));
   const raster = median(40, () => k.raster());
   const certify = median(9, () => k.certify());
   const refine3 = median(5, () => k.refine(3));
+  // The whole job the reader waits for after "Refine the pocket" (spread over frames in the page).
+  const proof3 = median(5, () => k.proof(3));
   k.free();
-  for (const [what, n, ms, runs] of [['raster', 360, raster, 40], ['certify', 360, certify, 9], ['refine3', 2880, refine3, 5]]) {
+  for (const [what, n, ms, runs] of [['raster', 360, raster, 40], ['certify', 360, certify, 9], ['refine3', 2880, refine3, 5], ['proof3', 2880, proof3, 5]]) {
     console.log(JSON.stringify({ target: 'wasm', scene: 'pocket', n, engine: what === 'raster' ? 'fast' : 'exact', what, median_ms: Number(ms.toFixed(3)), runs }));
   }
   console.log(JSON.stringify({ summary_certify: {
     certify_ms: Number(certify.toFixed(2)), refine3_ms: Number(refine3.toFixed(2)), refine3_max_ms: 250, refine3_met: refine3 <= 250,
+    proof3_ms: Number(proof3.toFixed(2)), proof3_per_raster: Number((proof3 / raster).toFixed(1)),
     certify_per_raster: Number((certify / raster).toFixed(1)), refine3_per_raster: Number((refine3 / raster).toFixed(1)),
   } }));
 }

@@ -44,6 +44,19 @@ export class AnnounceMethods {
     }, 500);
   }
 
+  /** Notes the reader's first touch of the widget (a pointer, a key, a control, a claim followed). */
+  watchReader() {
+    for (const type of ['pointerdown', 'keydown', 'input', 'change']) {
+      this.listen(this, type, () => { this._readerActed = true; }, { capture: true });
+    }
+  }
+
+  /** Deferred work has finished (a certificate): until the reader has touched the widget, what it says now is still
+   * the page as it opened, not news. */
+  deferredDone() {
+    if (!this._readerActed) this.settleAnnouncements();
+  }
+
   /** The readout's sentences a screen reader may hear (not the hover's). */
   spokenSentences() {
     this.flushSentences();

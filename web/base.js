@@ -211,6 +211,7 @@ export class CspaceElement extends HTMLElement {
     this._handle = this.createHandle(wasm);
     this.applyAttrs();
     this.wire();
+    this.watchReader();
     this.wireChange();
     this.keepOwnKeys();
     this.afterMount?.();

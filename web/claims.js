@@ -31,6 +31,7 @@ export function jsonAttr(el, name) {
  * whose end is the step); a refused property shows in the widget's error box and throws. */
 export function setState(w, state, { step = true } = {}) {
   let failed = null;
+  w._readerActed = true;
   w.guard(() => {
     try {
       w.applyLinkState(state);

@@ -197,8 +197,17 @@ export class DragMethods {
         if (this._handle.act('refine', [])) this.repaint();
         else this.publish(this._handle.readout());
       }));
-      return !!this.refinePending?.(this._readout);
+      const more = !!this.refinePending?.(this._readout);
+      if (!more) this.deferredDone();
+      return more;
     });
+  }
+
+  /** Resolves to the readout once the deferred work a readout left is done (at once when there is none): a claim
+   * about a certificate is checked against the finished one. */
+  async settled() {
+    while (this._handle && this.refinePending?.(this._readout)) await new Promise((r) => requestAnimationFrame(r));
+    return this._readout;
   }
 
   /** Where a world point (metres) is on the first canvas, in CSS pixels relative to the canvas. */

@@ -36,6 +36,7 @@ export class CspaceLink extends HTMLElement {
       const before = w.linkState();
       setState(w, state);
       this.showBack(w, before);
+      await w.settled?.();
       const wrong = disagreements(w.readout, jsonAttr(this, 'expect'));
       this._holds = wrong.length === 0;
       this.dataset.holds = String(this._holds);

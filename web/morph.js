@@ -3,7 +3,7 @@
 import { syncPicker } from './dom.js';
 import { CspaceElement, h, setText } from './base.js';
 import { installProperties, sceneProperty } from './properties.js';
-import { deg, elbowWords, fmt, pair, pct, plural } from './format.js';
+import { count, deg, elbowWords, fmt, pair, pct, plural } from './format.js';
 import { TorusGl } from './torus-gl.js';
 
 export class CspaceMorph extends CspaceElement {
@@ -37,6 +37,12 @@ export class CspaceMorph extends CspaceElement {
       title: 'Play path walks the arm along the shortest path over free cells from the start to the goal.' });
     this.elbow = h('button', { type: 'button', class: 'cs-elbow', text: 'Flip elbow' });
     this.picker = h('select', { id: `${id}-pick`, class: 'cs-pick' });
+    // The Certify control (§3.2.2): the sampled raster, its cells decided whole, or those refined 1 to 4 levels.
+    this.cellsPick = h('select', { id: `${id}-cells`, class: 'cs-cells',
+      title: 'Sampled: one test at each cell centre. Certified: every cell decided whole (free, mixed or occupied). Refined: mixed cells split into four, again and again.' },
+      ...CspaceMorph.cellViews.map(([value, text]) => h('option', { value, text })));
+    this.pocketBtn = h('button', { type: 'button', class: 'cs-refine-pocket', text: 'Refine the pocket', hidden: true,
+      title: 'Certify the cells and refine mixed ones three levels (0.125° cells on a 1° raster): is the pocket really apart?' });
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
     this.readoutBox = h('div', { class: 'cs-readout' });
     this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
@@ -50,6 +56,7 @@ export class CspaceMorph extends CspaceElement {
         h('fieldset', { class: 'cs-res' }, h('legend', { text: 'Raster' }),
           this.res1, h('label', { for: `${id}-r1`, text: '1°' }), this.res2, h('label', { for: `${id}-r2`, text: '2°' })),
         h('span', { class: 'cs-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.picker),
+        h('span', { class: 'cs-group' }, h('label', { for: `${id}-cells`, text: 'Cells ' }), this.cellsPick, this.pocketBtn),
         this.buildAngleSliders(),
         this.play, this.playPath, this.elbow, this.savePngBtn),
       h('p', { class: 'cs-note', text: 'A raster tests cell centres only, so a free cell is a sample, not a proof. A thicker link makes a free cell vouch for the real arm near that configuration too: the raster is then conservative (what it calls free is free) and resolution complete (fine enough cells find any path with some clearance), but not complete (a passage narrower than a cell can be missed).' }),
@@ -84,7 +91,7 @@ export class CspaceMorph extends CspaceElement {
 
   /** A new preset keeps the resolution and thickness the attributes ask for. */
   afterAttr(name) {
-    if (name === 'preset') this.applyAttrs(['resolution', 'thickness', 'torus']);
+    if (name === 'preset') this.applyAttrs(['resolution', 'thickness', 'torus', 'certify', 'refine']);
   }
 
   /** What the keyboard help calls each canvas. */
@@ -149,6 +156,14 @@ export class CspaceMorph extends CspaceElement {
       this.listen(r, 'change', () => r.checked && this.act((m) => m.set('resolution', r.value)));
     }
     this.listen(this.elbow, 'click', () => this.act((m) => m.act('toggle-elbow', [])));
+    this.listen(this.cellsPick, 'change', () => {
+      const [certify, refine] = this.cellsPick.value.split(':');
+      this.act((m) => {
+        m.set('certify', certify);
+        m.set('refine', refine);
+      });
+    });
+    this.listen(this.pocketBtn, 'click', () => this.act((m) => m.act('refine-pocket', [])));
     this.wireAngleSliders((a, b) => this.act((m) => m.set('q', `[${a}, ${b}]`)));
     this.listen(this.play, 'click', () => this.setPlaying(!this._readout?.playing));
     this.listen(this.playPath, 'click', () => this.setPathPlaying(!this._readout?.playingPath));
@@ -200,8 +215,22 @@ export class CspaceMorph extends CspaceElement {
     this.stopAnimation('play');
   }
 
+  /** The Certify control's choices: value "certify:refine", and the words. */
+  static cellViews = [
+    ['off:0', 'sampled'],
+    ['on:0', 'certified'],
+    ...[1, 2, 3, 4].map((d) => [`on:${d}`, `refined ${d} level${d > 1 ? 's' : ''}`]),
+  ];
+
+  /** The certificate is computed a budget per animation frame after an edit (base.js refineLater). */
+  refinePending(r) {
+    return r?.certify.pending;
+  }
+
   renderReadout(r) {
     syncPicker(this.picker, r.obstacles.map((o) => o.name), r.pick);
+    this.cellsPick.value = r.certify.on ? `on:${r.certify.depth}` : 'off:0';
+    this.pocketBtn.hidden = !r.pockets.some((p) => p.verdict !== 'joined' && p.verdict !== 'apart');
     setText(this.play, r.playing ? 'Stop' : 'Play');
     this.play.setAttribute('aria-pressed', String(r.playing));
     setText(this.playPath, r.playingPath ? 'Stop path' : 'Play path');
@@ -266,6 +295,63 @@ export class CspaceMorph extends CspaceElement {
     return `Edge-crossing test: it calls ${plural(r.edgeTestMisses, 'cell')} of the C-obstacle free (drawn in ink on the chart), where a block lies wholly inside a thick link and no edge crosses another; the capsule test counts them as collisions.${here}`;
   }
 
+  /** "0.125° cells": a raster's cells refined `depth` levels. */
+  static fineCells(resolution, depth) {
+    return `${Number((resolution / 2 ** depth).toFixed(4))}° cells`;
+  }
+
+  /** The pockets, and with a certificate what it proves of each (§3.2.2: a raster can seal a real channel). */
+  static pocketSentences(r) {
+    const fine = CspaceMorph.fineCells(r.resolutionDeg, r.certify.depth);
+    return r.pockets.map((p) => {
+      const where = `Pocket: ${plural(p.cells, 'free cell')} at (${deg(p.at[0])}, ${deg(p.at[1])}), apart from the rest of the free space on this raster`;
+      if (p.verdict === 'joined') {
+        return [`${where}. Refined to ${fine}, ${plural(p.joinedCells, 'fine cell')} inside it ${p.joinedCells === 1 ? 'is' : 'are'} certified free and in the largest certified-free piece: the pocket is joined to the rest, proved. The raster sealed a real channel.`, 'cs-proved'];
+      }
+      if (p.verdict === 'apart') return [`${where}. No cell that may be free joins it to the largest piece: it is apart, proved.`, 'cs-proved'];
+      if (p.verdict === 'undecided') return [`${where}. At ${fine} it is still undecided: refine further.`];
+      return [`${where}. A raster tests cell centres only: is the pocket sealed off, or did the raster seal a channel? Refine the pocket to decide.`];
+    });
+  }
+
+  /** The Certify control in words: the slack, the counts, the two-sided component bounds and the verdict. */
+  static certifySentences(r) {
+    const c = r.certify;
+    const lines = CspaceMorph.pocketSentences(r);
+    if (r.sampledPathCollision) {
+      const x = r.sampledPathCollision;
+      lines.push([`The sampled path is not safe: between two free cell centres it passes through (${deg(x.q[0], 2)}, ${deg(x.q[1], 2)}), where link ${x.link} meets the ${x.obstacle} (the cross on the chart, the dashed arm in the workspace).`, 'cs-collision']);
+    }
+    if (!c.on) return lines;
+    if (c.pending && !c.eps.length) return [...lines, ['Certifying the cells…', null, true]];
+    if (c.pending) lines.push(['Certifying again after the change; until then the numbers below are for the scene before it.', null, true]);
+    const eps = c.eps.map((e, k) => `ε${k + 1} = ${fmt(e, 4)} m`).join(', ');
+    lines.push([`Certified at ${deg(r.resolutionDeg)} (each link grown by the most a point of it moves inside a cell: ${eps}): ${plural(c.certifiedFree, 'cell')} certified free, ${plural(c.certifiedOccupied, 'cell')} certified occupied, ${plural(c.mixed, 'cell')} mixed.`]);
+    if (c.depth > 0) {
+      const fine = CspaceMorph.fineCells(r.resolutionDeg, c.depth);
+      lines.push([`Refined ${plural(c.depth, 'level')} to ${fine}: ${plural(c.refinedFree, 'fine cell')} certified free, ${plural(c.refinedMixed, 'fine cell')} still mixed, ${plural(c.refinedOccupied, 'fine cell')} certified occupied (${plural(c.classified, 'cell test')}).`]);
+    }
+    const [free, possible] = c.depth > 0 ? [c.refinedFreeComponents, c.refinedPossiblyFreeComponents] : [c.certifiedFreeComponents, c.possiblyFreeComponents];
+    lines.push([`Certified-free cells: ${plural(free, 'component')}, each surely connected; cells that may be free: ${plural(possible, 'component')}, and no path leaves one. So the free space has at least ${plural(c.separateAtLeast, 'separate piece')}.`]);
+    if (free > r.freeComponents) {
+      lines.push([`The price of a proof: the sampled raster has ${plural(r.freeComponents, 'free component')} but the certified-free cells ${free}, since a passage narrower than a cell holds no whole certified-free cell. Refining splits the mixed cells along it.`]);
+    }
+    if (r.start && r.goal) lines.push(CspaceMorph.verdictSentence(c));
+    return lines;
+  }
+
+  /** What the certificate proves about the query. */
+  static verdictSentence(c) {
+    if (c.path === true) {
+      const drawn = c.certifiedPathMoves !== null
+        ? ` The dashed path runs through certified-free cells (${plural(c.certifiedPathMoves, 'move')}): every configuration on it is free.`
+        : ` (A path is drawn only on grids of at most ${count(c.pathCellsMax)} fine cells.)`;
+      return [`Start and goal lie in one certified-free component: a path exists, proved.${drawn}`, 'cs-proved'];
+    }
+    if (c.path === false) return ['Start and goal lie in different components of the cells that may be free: no path exists, proved.', 'cs-proved'];
+    return ['Undecided: start and goal are joined only through mixed cells. Refine further to decide.'];
+  }
+
   /** The readout in words, each with an optional class (a collision is marked, not only coloured). */
   static sentences(r) {
     const lines = [];
@@ -297,10 +383,17 @@ export class CspaceMorph extends CspaceElement {
     }
     if (r.path) lines.push([CspaceMorph.pathSentence(r.path)]);
     if (r.edgeTestMisses !== null) lines.push([CspaceMorph.edgeSentence(r)]);
+    lines.push(...CspaceMorph.certifySentences(r));
     if (r.playingPath) lines.push(['Playing the path: the arm walks it one cell at a time and stops at the goal.', null, true]);
     if (r.playing) lines.push(['Playing: the first block slides around a loop while the arm turns. Stop puts both back.', null, true]);
     return lines;
   }
 }
-installProperties(CspaceMorph, 'cspace-morph', { thickness: (r) => r.thickness, resolution: (r) => r.resolutionDeg, torus: (r) => (r.torus.shown ? 'on' : 'off') });
+installProperties(CspaceMorph, 'cspace-morph', {
+  thickness: (r) => r.thickness,
+  resolution: (r) => r.resolutionDeg,
+  torus: (r) => (r.torus.shown ? 'on' : 'off'),
+  certify: (r) => (r.certify.on ? 'on' : 'off'),
+  refine: (r) => r.certify.depth,
+});
 sceneProperty(CspaceMorph);

@@ -118,6 +118,9 @@ export class TorusSlices extends CspaceElement {
   static sentences(r) {
     const lines = [];
     lines.push([`T³ at ${deg(r.resolutionDeg)} per cell, ${plural(r.cells, 'cell')}: C-obstacle ${plural(r.occupied, 'cell')} (${pct(r.percent, 2)}) in ${plural(r.qoComponents, 'piece')}; free space in ${plural(r.freeComponents, 'component')}${r.componentsPending ? ' (as before the last move: being recounted)' : ''} (cells that share a face are neighbours; all three angles wrap).`]);
+    if (r.freeComponents > 1) {
+      lines.push([`That count is a sampled one: each cell was tested at its centre, so a passage narrower than a ${deg(r.resolutionDeg)} cell can be sealed and split a piece in two, and a finer raster may count fewer pieces. Only whole cells decided, as the Morph's Cells control does on T², would make it a proof.`]);
+    }
     const per = r.slices.map((s) => `θ3 = ${deg(s.theta3Deg)}: ${plural(s.occupied, 'cell')}, free space in ${plural(s.freeComponents, 'component')}`);
     lines.push([`Slices drawn (${r.slices.length} of ${r.n}): ${per.join('; ')}.`]);
     const where = `Arm at (${r.q.map((x) => deg(x)).join(', ')}), third link ${fmt(r.l3, 2)} m`;

@@ -65,3 +65,28 @@ export async function blankPage(browser, url, name = 'blank') {
   await page.waitForFunction(() => customElements.get('cspace-morph'));
   return { page, problems };
 }
+
+/** A blank page (as `blankPage`) with two helpers in it: `make(tag, attrs)` mounts an element in <main> and resolves
+ * once it is ready; `settled(el)` waits (up to 20 s) until its deferred work is done and flushes its sentences. */
+export async function widgetPage(browser, url, name) {
+  const { page, problems } = await blankPage(browser, url, name);
+  await page.evaluate(() => {
+    window.make = async (tag, attrs = {}) => {
+      const el = document.createElement(tag);
+      for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+      document.querySelector('main').append(el);
+      await el.ready;
+      return el;
+    };
+    window.settled = async (el) => {
+      const t0 = performance.now();
+      while (el.readout.certify?.pending) {
+        if (performance.now() - t0 > 20000) throw new Error('the deferred work never settled');
+        await new Promise((r) => requestAnimationFrame(r));
+      }
+      el.flushSentences?.();
+      return el.readout;
+    };
+  });
+  return { page, problems };
+}

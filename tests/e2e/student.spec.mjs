@@ -1,23 +1,10 @@
 // What a student found (issue 33), item by item where a fix landed: each check failed before its fix.
-import { assert, blankPage, eq, openPage } from './common.mjs';
+import { assert, eq, openPage, widgetPage } from './common.mjs';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 
-/** A blank page that loads the elements, with `make(tag, attrs)` to mount one and wait for it. */
-async function studentPage(browser, url) {
-  const { page, problems } = await blankPage(browser, url, 'student-test');
-  await page.evaluate(() => {
-    window.make = async (tag, attrs = {}) => {
-      const el = document.createElement(tag);
-      for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
-      document.querySelector('main').append(el);
-      await el.ready;
-      return el;
-    };
-  });
-  return { page, problems };
-}
+const studentPage = (browser, url) => widgetPage(browser, url, 'student-test');
 
 test('33.2: the Morph says where each block is, as the exercises name places', async ({ browser, url }) => {
   const { page, problems } = await studentPage(browser, url);

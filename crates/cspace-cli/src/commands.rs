@@ -136,7 +136,10 @@ pub fn raster(a: &Args) -> Result<Value, String> {
                 .map(|d| count("refine", d, 0, 64))
                 .transpose()?
                 .unwrap_or(0);
-            v["certified"] = certified(&scene, depth as u32)?;
+            let c = certified(&scene, depth as u32)?;
+            for key in ["certify", "pockets", "sampled_path_collision"] {
+                v[key] = c[key].clone();
+            }
         }
         (Some(other), _) => return Err(format!("--certify {other:?}: use on or off")),
     }
@@ -144,43 +147,43 @@ pub fn raster(a: &Args) -> Result<Value, String> {
 }
 
 /// `cspace raster --certify [--refine D]`: every cell certified free, certified occupied or mixed (§3.2.2), the
-/// components on both sides, and with a query what they prove about a path.
+/// components on both sides, and with a query what they prove: the Morph's own Certify control, worked to the end,
+/// so the numbers are the widget's (its readout's `certify`, `pockets` and `sampledPathCollision`, in snake_case).
 fn certified(scene: &cspace::Scene, depth: u32) -> Result<Value, String> {
-    use cspace::certify::{verdict, Certified, Refined, Verdict};
-    let mut c = cspace::raster::Components::new();
-    let coarse = Certified::of(scene);
-    let refined = Refined::of(scene, &coarse, depth).map_err(|e| e.to_string())?;
-    let (n1, n2) = refined.n();
-    let free = refined.free.count();
-    let possible = refined.possible.count();
-    let (v, path) = match scene
-        .query
-        .as_ref()
-        .map(|q| verdict(&refined, q.start, q.goal, &mut c))
-    {
-        Some(Verdict::PathProved) => ("proved", Some(true)),
-        Some(Verdict::NoPathProved) => ("proved", Some(false)),
-        Some(Verdict::Undecided) => ("undecided", None),
-        None => ("no query", None),
-    };
+    let mut m = cspace_wasm::morph::MorphModel::new(scene.clone());
+    m.set_certify(true);
+    m.certify.set_depth(depth as f64)?;
+    m.certify.finish(&m.scene);
+    let r = m.readout_with(Default::default());
+    let v = serde_json::to_value((&r.certify, &r.pockets, &r.sampled_path_collision))
+        .map_err(|e| e.to_string())?;
     Ok(json!({
-        "eps": coarse.eps,
-        "certified_free": coarse.free.count(),
-        "certified_occupied": coarse.occupied.count(),
-        "mixed": coarse.mixed(),
-        "certified_free_components": coarse.free_components(&mut c),
-        "possibly_free_components": coarse.possibly_free_components(&mut c),
-        "refine": depth,
-        "refined_cells": [n1, n2],
-        "refined_free": free,
-        "refined_occupied": n1 * n2 - possible,
-        "refined_mixed": possible - free,
-        "refined_free_components": c.compute(&refined.free, true, true, true).count(),
-        "refined_possibly_free_components": c.compute(&refined.possible, true, true, true).count(),
-        "classified": refined.classified,
-        "status": v,
-        "path": path,
+        "certify": snake_keys(&v[0]),
+        "pockets": snake_keys(&v[1]),
+        "sampled_path_collision": snake_keys(&v[2]),
     }))
+}
+
+/// camelCase keys → snake_case, all the way down (the widgets' readouts are camelCase, the command's snake_case).
+fn snake_keys(v: &Value) -> Value {
+    match v {
+        Value::Object(o) => Value::Object(
+            o.iter()
+                .map(|(k, x)| {
+                    let mut s = String::new();
+                    for c in k.chars() {
+                        if c.is_ascii_uppercase() {
+                            s.push('_');
+                        }
+                        s.push(c.to_ascii_lowercase());
+                    }
+                    (s, snake_keys(x))
+                })
+                .collect(),
+        ),
+        Value::Array(a) => Value::Array(a.iter().map(snake_keys).collect()),
+        x => x.clone(),
+    }
 }
 
 pub fn raster3(a: &Args) -> Result<Value, String> {

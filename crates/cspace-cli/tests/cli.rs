@@ -126,7 +126,7 @@ fn other_commands_print_their_keys() {
         json(&["jacobian", "--lengths", "1,1", "--q-deg", "30,0"])["singular"],
         Value::Bool(true)
     );
-    assert_eq!(json(&["presets"])["presets"].as_array().unwrap().len(), 10);
+    assert_eq!(json(&["presets"])["presets"].as_array().unwrap().len(), 11);
 }
 
 #[test]
@@ -454,7 +454,7 @@ fn raster_certify_prints_the_pinned_counts_and_a_proved_verdict() {
         ("lab", 83_169, 2),
     ] {
         let v = json(&["raster", "--preset", preset, "--certify", "on"]);
-        let c = &v["certified"];
+        let c = &v["certify"];
         assert_eq!(
             (
                 c["certified_free"].as_u64(),
@@ -494,7 +494,7 @@ fn raster_certify_prints_the_pinned_counts_and_a_proved_verdict() {
         "2",
     ]);
     let _ = std::fs::remove_file(&file);
-    let c = &v["certified"];
+    let c = &v["certify"];
     assert_eq!(
         (
             v["free_components"].as_u64(),

@@ -290,3 +290,38 @@ fn the_heading_planner_and_cspace_translate_agree() {
         assert_eq!(w["theta"], c["theta_deg"], "{name}");
     }
 }
+
+/// Issue 29: the Morph's Certify control and `cspace raster --certify on --refine D` agree on every key, on every
+/// scene preset and on the lab at 2° refined once.
+#[test]
+fn the_morph_certificate_and_cspace_raster_certify_agree() {
+    let mut lab2 = cspace::presets::scene("lab").unwrap();
+    lab2.n1 = 180;
+    lab2.n2 = 180;
+    let file = std::env::temp_dir().join(format!("cspace-agree-lab2-{}.json", std::process::id()));
+    std::fs::write(&file, lab2.to_json()).unwrap();
+    let lab2_path = file.to_str().unwrap().to_string();
+    let mut cases: Vec<(String, Vec<String>, MorphModel, u32)> = cspace::presets::SCENE_PRESETS
+        .iter()
+        .map(|&p| {
+            let args = vec!["--preset".to_string(), p.to_string()];
+            (p.to_string(), args, MorphModel::from_preset(p).unwrap(), 0)
+        })
+        .collect();
+    cases.push(("lab 2°".into(), vec![lab2_path.clone()], MorphModel::new(lab2), 1));
+    for (what, args, mut m, depth) in cases {
+        m.set_certify(true);
+        m.certify.set_depth(depth as f64).unwrap();
+        m.certify.finish(&m.scene);
+        let w = snake_keys(&serde_json::to_value(m.readout_with(Default::default())).unwrap());
+        let d = depth.to_string();
+        let mut argv: Vec<&str> = vec!["raster"];
+        argv.extend(args.iter().map(String::as_str));
+        argv.extend(["--certify", "on", "--refine", &d]);
+        let c = cli(&argv);
+        let n = agree(&what, &w, &c);
+        assert!(n >= 30, "{what}: {n} keys compared");
+        assert!(c["certify"]["certified_free"].as_u64().unwrap() > 0, "{what}");
+    }
+    let _ = std::fs::remove_file(&file);
+}

@@ -301,4 +301,19 @@ impl CertifyKernel {
         let coarse = cspace::certify::Certified::of(&self.scene);
         cspace::certify::Refined::of(&self.scene, &coarse, depth).map_or(0, |r| r.free.count())
     }
+    /// The Morph's whole Certify job at `depth`, as "Refine the pocket" runs it over animation frames: the cells,
+    /// their components on both sides and the pocket's verdict. Returns the pocket's fine cells in the main
+    /// certified-free component.
+    pub fn proof(&self, depth: u32) -> usize {
+        let mut m = crate::morph::MorphModel::new(self.scene.clone());
+        m.set_certify(true);
+        if m.certify.set_depth(depth as f64).is_err() {
+            return 0;
+        }
+        m.certify.finish(&m.scene);
+        m.readout_with(Default::default())
+            .pockets
+            .first()
+            .map_or(0, |p| p.joined_cells)
+    }
 }

@@ -48,3 +48,25 @@ pub fn colour_properties() -> Vec<JsValue> {
         .map(|s| JsValue::from_str(s))
         .collect()
 }
+
+/// The exact contact test (the capsule test every raster is built from) of a scene at joint angles in degrees:
+/// each (link, obstacle) that meet, 0-based, flattened into pairs. Tests and authors check a configuration with it.
+///
+/// # Errors
+/// The scene parser's message, or a configuration that is not one angle per joint.
+#[wasm_bindgen(js_name = contactsAt)]
+pub fn contacts_at(scene_json: &str, q_deg: Vec<f64>) -> Result<Vec<u32>, JsError> {
+    let scene = cspace::Scene::from_json(scene_json).map_err(js_err)?;
+    if q_deg.len() != scene.arm.links() || !q_deg.iter().all(|x| x.is_finite()) {
+        return Err(js_err(format!(
+            "give {} finite joint angles in degrees, not {q_deg:?}",
+            scene.arm.links()
+        )));
+    }
+    let q: Vec<f64> = q_deg.iter().map(|d| d.to_radians()).collect();
+    Ok(scene
+        .contacts_at(&q)
+        .into_iter()
+        .flat_map(|(l, o)| [l as u32, o as u32])
+        .collect())
+}

@@ -158,25 +158,36 @@ pub struct Certified {
 impl Certified {
     /// Certifies every cell of the scene's raster (cells centred at −π + k·2π/n on each axis).
     pub fn of(scene: &Scene) -> Certified {
+        let mut c = Certified::empty(scene);
+        c.certify_rows(scene, 0..scene.n1);
+        c
+    }
+
+    /// No cell certified yet (all mixed), with the scene's εᵢ: [`Certified::certify_rows`] decides them a few rows
+    /// at a time (a widget spreads the work over animation frames).
+    pub fn empty(scene: &Scene) -> Certified {
         let (n1, n2) = (scene.n1, scene.n2);
-        let eps = link_slack(scene.arm.lengths(), &[PI / n1 as f64, PI / n2 as f64]);
-        let (mut free, mut occupied) = (BitGrid::new(n1, n2), BitGrid::new(n1, n2));
+        Certified {
+            free: BitGrid::new(n1, n2),
+            occupied: BitGrid::new(n1, n2),
+            eps: link_slack(scene.arm.lengths(), &[PI / n1 as f64, PI / n2 as f64]),
+        }
+    }
+
+    /// Certifies the cells of rows `rows` (θ1 indices; rows past the raster are ignored).
+    pub fn certify_rows(&mut self, scene: &Scene, rows: core::ops::Range<usize>) {
+        let (n1, n2) = (scene.n1, scene.n2);
         let polys = bounded(scene);
-        for i in 0..n1 {
+        for i in rows.start..rows.end.min(n1) {
             let t1 = cell_angle(n1, i);
             for j in 0..n2 {
                 let q = [t1, cell_angle(n2, j)];
-                match classify(&scene.arm, &polys, &q, &eps) {
-                    CellKind::Free => free.set(i, j, true),
-                    CellKind::Occupied => occupied.set(i, j, true),
+                match classify(&scene.arm, &polys, &q, &self.eps) {
+                    CellKind::Free => self.free.set(i, j, true),
+                    CellKind::Occupied => self.occupied.set(i, j, true),
                     CellKind::Mixed => {}
                 }
             }
-        }
-        Certified {
-            free,
-            occupied,
-            eps,
         }
     }
 
@@ -234,20 +245,36 @@ impl Refined {
     /// # Errors
     /// A depth above [`REFINE_MAX`].
     pub fn of(scene: &Scene, coarse: &Certified, depth: u32) -> Result<Refined, RefineError> {
+        let mut out = Refined::empty(scene, depth)?;
+        out.refine_rows(scene, coarse, 0..scene.n1);
+        Ok(out)
+    }
+
+    /// Nothing refined yet (every fine cell certified occupied): [`Refined::refine_rows`] fills it a few coarse rows
+    /// at a time.
+    ///
+    /// # Errors
+    /// A depth above [`REFINE_MAX`].
+    pub fn empty(scene: &Scene, depth: u32) -> Result<Refined, RefineError> {
         if depth > REFINE_MAX {
             return Err(RefineError { depth });
         }
-        let (n1, n2) = (scene.n1, scene.n2);
         let s = 1usize << depth;
-        let mut out = Refined {
+        Ok(Refined {
             depth,
-            free: BitGrid::new(n1 * s, n2 * s),
-            possible: BitGrid::new(n1 * s, n2 * s),
+            free: BitGrid::new(scene.n1 * s, scene.n2 * s),
+            possible: BitGrid::new(scene.n1 * s, scene.n2 * s),
             classified: 0,
-        };
+        })
+    }
+
+    /// Refines the coarse cells of rows `rows` (θ1 indices of the scene's raster, as certified in `coarse`).
+    pub fn refine_rows(&mut self, scene: &Scene, coarse: &Certified, rows: core::ops::Range<usize>) {
+        let (n1, n2) = (scene.n1, scene.n2);
+        let s = 1usize << self.depth;
         let polys = bounded(scene);
         let h = [PI / n1 as f64, PI / n2 as f64];
-        for i in 0..n1 {
+        for i in rows.start..rows.end.min(n1) {
             for j in 0..n2 {
                 let block = Block {
                     i: i * s,
@@ -255,18 +282,17 @@ impl Refined {
                     side: s,
                 };
                 if coarse.free.get(i, j) {
-                    out.fill(block, true);
+                    self.fill(block, true);
                 } else if coarse.occupied.get(i, j) {
                     continue;
-                } else if depth == 0 {
-                    out.fill(block, false);
+                } else if self.depth == 0 {
+                    self.fill(block, false);
                 } else {
                     let c = [cell_angle(n1, i), cell_angle(n2, j)];
-                    out.split(scene, &polys, c, h, block);
+                    self.split(scene, &polys, c, h, block);
                 }
             }
         }
-        Ok(out)
     }
 
     /// Fine cells per axis.
@@ -371,4 +397,66 @@ pub fn verdict(
         (Some(x), Some(y)) if x == y => Verdict::Undecided,
         _ => Verdict::NoPathProved,
     }
+}
+
+/// The most fine cells a certified path is searched over (720 × 720: a 1° raster refined one level, a 2° one two).
+pub const PATH_CELLS_MAX: usize = 720 * 720;
+
+/// The configuration at the centre of a fine cell (the fine grid sits half a fine cell off −π + k·2π/N).
+pub fn fine_point(cells: &Refined, i: usize, j: usize) -> crate::robot::T2 {
+    let (n1, n2) = cells.n();
+    let at = |k: usize, n: usize| {
+        let m = (n >> cells.depth) as f64;
+        -PI - PI / m + (k as f64 + 0.5) * 2.0 * PI / n as f64
+    };
+    crate::robot::T2::new(at(i, n1), at(j, n2))
+}
+
+/// A shortest path through certified-free fine cells from the cell of `start` to that of `goal` (None when they do
+/// not share a certified-free component, or the fine grid is larger than [`PATH_CELLS_MAX`]). Every configuration
+/// on the straight segments between its cell centres is free: each segment lies in the union of two closed
+/// certified-free cells.
+pub fn certified_path(
+    cells: &Refined,
+    start: crate::robot::T2,
+    goal: crate::robot::T2,
+    search: &mut crate::raster::PathSearch,
+) -> Option<crate::raster::TorusPath> {
+    let (n1, n2) = cells.n();
+    if n1 * n2 > PATH_CELLS_MAX {
+        return None;
+    }
+    let mut blocked = BitGrid::new(n1, n2);
+    for i in 0..n1 {
+        blocked.fill_row(i);
+        cells.free.for_each_run(i, true, |a, b| {
+            (a..=b).for_each(|j| blocked.set(i, j, false));
+        });
+    }
+    let (a, b) = (cells.cell_of(start), cells.cell_of(goal));
+    search.shortest(&blocked, [a.0, a.1], [b.0, b.1])
+}
+
+/// The first configuration, checked at `substeps` points along each move (the straight segment between
+/// neighbouring cell centres `point(i, j)`), where the arm collides; with the move's index. A sampled raster's
+/// path tests only its cell centres: this finds where it passes through an obstacle between them.
+pub fn path_collision(
+    scene: &Scene,
+    cells: &[[usize; 2]],
+    point: impl Fn(usize, usize) -> crate::robot::T2,
+    substeps: usize,
+) -> Option<(usize, crate::robot::T2)> {
+    let wrap = crate::math::wrap_pi;
+    for (k, m) in cells.windows(2).enumerate() {
+        let (a, b) = (point(m[0][0], m[0][1]), point(m[1][0], m[1][1]));
+        let d = [wrap(b.th1() - a.th1()), wrap(b.th2() - a.th2())];
+        for s in 0..=substeps {
+            let t = s as f64 / substeps.max(1) as f64;
+            let q = crate::robot::T2::new(a.th1() + t * d[0], a.th2() + t * d[1]);
+            if scene.collides(&q.angles()) {
+                return Some((k, q));
+            }
+        }
+    }
+    None
 }

@@ -8,13 +8,14 @@ use crate::robot::{Arm, T2};
 use crate::scene::{Obstacle, Query, Scene};
 
 /// The names `Scene` presets answer to.
-pub const SCENE_PRESETS: [&str; 4] = ["micro", "workbench", "lab", "buried"];
+pub const SCENE_PRESETS: [&str; 5] = ["micro", "workbench", "lab", "buried", "needle"];
 /// Every preset name, scenes and the other widgets' presets.
-pub const ALL_PRESETS: [&str; 10] = [
+pub const ALL_PRESETS: [&str; 11] = [
     "micro",
     "workbench",
     "lab",
     "buried",
+    "needle",
     "doorway",
     "contacts_f7",
     "star",
@@ -34,8 +35,10 @@ fn arm(lengths: [f64; 2], radius: f64) -> Arm {
     Arm::try_new(lengths.to_vec(), radius).expect("preset arms are valid")
 }
 
-/// A scene preset: `micro`, `workbench`, `lab` or `buried` (a thick arm with a short second link, and two small
-/// blocks each of which a link can swallow whole: see [`crate::naive`]).
+/// A scene preset: `micro`, `workbench`, `lab`, `buried` (a thick arm with a short second link, and two small
+/// blocks each of which a link can swallow whole: see [`crate::naive`]) or `needle` (a thin arm and a 4 mm needle
+/// whose C-obstacle is a sliver thinner than a 1° cell: the raster's shortest path slips through it between cell
+/// centres, see [`crate::certify`]).
 pub fn scene(name: &str) -> Option<Scene> {
     let post = || rect("post", [1.35, -0.05, 1.45, 0.05]);
     let shelf = || rect("shelf", [-1.0, -1.5, -0.2, -1.45]);
@@ -71,6 +74,14 @@ pub fn scene(name: &str) -> Option<Scene> {
                 rect("block", [-1.0, 0.5, -0.6, 0.9]),
             ],
             None,
+        ),
+        "needle" => (
+            arm([1.0, 1.0], 0.002),
+            alloc::vec![rect("needle", [0.98, 1.0, 0.984, 1.4])],
+            Some(Query {
+                start: T2::from_deg(30.0, 10.0),
+                goal: T2::from_deg(30.0, 90.0),
+            }),
         ),
         _ => return None,
     };

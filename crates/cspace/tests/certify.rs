@@ -50,7 +50,7 @@ fn sampling_inside_cells_never_contradicts_a_certificate() {
     use cspace::rng::SplitMix64;
     let mut rng = SplitMix64::new(0xCE27);
     let mut checked = (0, 0);
-    for name in ["micro", "workbench", "lab", "buried"] {
+    for name in presets::SCENE_PRESETS {
         for n in [36, 90, 360] {
             let s = at(name, n);
             let cells = Certified::of(&s);
@@ -243,4 +243,50 @@ fn refinement_only_decides_mixed_cells() {
         last = (free, occ, area);
     }
     assert!(Refined::of(&s, &coarse, 5).is_err());
+}
+
+/// Certifying a few rows at a time (as the Morph does over animation frames) gives the same cells as all at once.
+#[test]
+fn certifying_in_pieces_equals_certifying_at_once() {
+    use cspace::certify::Refined;
+    let s = at("lab", 90);
+    let whole = Certified::of(&s);
+    let mut pieces = Certified::empty(&s);
+    for k in (0..90).step_by(7) {
+        pieces.certify_rows(&s, k..k + 7);
+    }
+    assert_eq!(pieces, whole);
+    let refined = Refined::of(&s, &whole, 2).unwrap();
+    let mut by_rows = Refined::empty(&s, 2).unwrap();
+    for k in (0..90).step_by(11) {
+        by_rows.refine_rows(&s, &whole, k..k + 11);
+    }
+    assert_eq!(by_rows, refined);
+}
+
+/// The needle preset (issue 29): the 1° raster's shortest path passes between cell centres through the needle
+/// (found at a configuration the exact contact test confirms), and the path through certified-free cells, checked
+/// as densely, does not; the certified one is proved free besides (its segments lie in closed free cells).
+#[test]
+fn the_needle_slips_between_cell_centres() {
+    use cspace::certify::{certified_path, fine_point, path_collision, Refined};
+    use cspace::raster::readout::query_path;
+    use cspace::raster::{PathSearch, TorusGrid};
+    let s = presets::scene("needle").unwrap();
+    let bits = rasterize_fast(&s, 0.0);
+    let mut free = Components::new();
+    free.compute(&bits, false, true, true);
+    assert_eq!(free.count(), 1);
+    let mut search = PathSearch::new();
+    let sampled = query_path(&bits, &free, s.query, &mut search).expect("a sampled path");
+    let g = TorusGrid::new(360, 360);
+    let (k, q) = path_collision(&s, &sampled.cells, |i, j| g.point(i, j), 64).expect("it collides");
+    assert_eq!(s.contacts_at(&q.angles()), vec![(1, 0)], "link 2 meets the needle");
+    let (a, b) = (sampled.cells[k], sampled.cells[k + 1]);
+    assert!(!bits.get(a[0], a[1]) && !bits.get(b[0], b[1]), "both cell centres are free");
+    let cells = Refined::of(&s, &Certified::of(&s), 0).unwrap();
+    let q0 = s.query.unwrap();
+    let proved = certified_path(&cells, q0.start, q0.goal, &mut search).expect("a certified path");
+    assert!(proved.moves() > sampled.moves());
+    assert_eq!(path_collision(&s, &proved.cells, |i, j| fine_point(&cells, i, j), 256), None);
 }

@@ -173,6 +173,9 @@ palette! {
     amber_hot "amber-hot": 0x9a4a05, 0xfcd34d;
     /// Amber text and outlines (the current step, the closed form).
     amber_ink "amber-ink": 0xb45309, 0xfbbf24;
+    /// Mixed cells: neither certified free nor certified occupied (darker than amber in the light set, lighter in the
+    /// dark one, so lightness alone tells the three kinds of cell apart).
+    mixed "mixed": 0x312e81, 0xc7d2fe;
     /// The C-obstacle muted by a hovered term.
     amber_muted "amber-muted": 0xf3d9a8, 0x5c3d12;
     /// Free configurations on the torus.
@@ -355,6 +358,15 @@ mod tests {
                 "{which} {name}: amber vs slate {}",
                 a.contrast(s)
             );
+            // The certified view's three kinds of cell: free, mixed, occupied.
+            let x = simulate(p.mixed, m);
+            for (other, c) in [("amber", a), ("free", f)] {
+                assert!(
+                    x.contrast(c) >= min,
+                    "{which} {name}: mixed vs {other} {}",
+                    x.contrast(c)
+                );
+            }
         }
     }
 
@@ -452,6 +464,6 @@ mod tests {
         assert!(p.set("--cs-amber", Rgba::hex(0x123456)) && p.amber == Rgba::hex(0x123456));
         assert!(p.set("--cs-amber-hot", Rgba::hex(0x010203)) && p.amber_hot == Rgba::hex(0x010203));
         assert!(!p.set("--cs-nope", Rgba::hex(0)));
-        assert_eq!(Palette::PROPERTIES.len(), 34);
+        assert_eq!(Palette::PROPERTIES.len(), 35);
     }
 }

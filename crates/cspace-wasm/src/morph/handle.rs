@@ -5,6 +5,7 @@ use cspace::math::{deg, deg_clean};
 use cspace::v2;
 use wasm_bindgen::prelude::*;
 
+use super::certify::{POCKET_DEPTH, STEP_BUDGET};
 use super::model::{ChartItem, End, Grab, MorphModel};
 use super::paint;
 use super::readout::{MorphReadout, TorusReadout};
@@ -99,6 +100,22 @@ pub const PROPS: &[Prop<Morph>] = &[
     prop("view", None, |w, v| {
         v.map_or(Ok(()), |t| w.set_view_text(t))
     }),
+    prop("certify", Some("off"), |w, v| {
+        let on = match v.unwrap_or("off") {
+            "off" | "false" => false,
+            "" | "on" | "true" => true,
+            t => {
+                return Err(format!(
+                    "certify \"{t}\" is not accepted; use on to decide whole cells (certified free, mixed, certified occupied), off for the sampled raster"
+                ))
+            }
+        };
+        w.model.set_certify(on);
+        Ok(())
+    }),
+    prop("refine", Some("0"), |w, v| {
+        property::with_number(v.unwrap_or("0"), |d| w.model.certify.set_depth(d))
+    }),
 ];
 /// The actions `act` runs.
 pub const ACTIONS: &[&str] = &[
@@ -112,6 +129,8 @@ pub const ACTIONS: &[&str] = &[
     "set-roll",
     "turn",
     "torus-renderer",
+    "refine",
+    "refine-pocket",
 ];
 
 impl Morph {
@@ -450,6 +469,14 @@ impl Widget for Morph {
                     .turn(arg(name, args, 0)?, arg(name, args, 1)?))
             }
             "torus-renderer" => self.torus.gl = arg(name, args, 0)? != 0.0,
+            // One budget of the Certify control's deferred work; true when a new certificate holds.
+            "refine" if m.playing() => return Ok(false),
+            "refine" => return Ok(m.certify.step(&m.scene, STEP_BUDGET)),
+            // "Refine the pocket": certify, refined to 0.125° cells on a 1° raster.
+            "refine-pocket" => {
+                m.set_certify(true);
+                m.certify.set_depth(POCKET_DEPTH as f64)?;
+            }
             "pick" => {
                 let k = arg(name, args, 0)?.max(0.0) as usize;
                 m.pick = if k < m.scene.obstacles.len() {
@@ -517,6 +544,8 @@ impl Widget for Morph {
                 pitch: hundredth(view.pitch),
                 roll: hundredth(view.rolling_to.unwrap_or(view.roll)),
             },
+            certify: if self.model.certify.on { "on" } else { "off" },
+            refine: self.model.certify.depth,
         })
     }
 }
@@ -527,6 +556,8 @@ struct MorphState {
     scene: serde_json::Value,
     q: [Num; 2],
     view: ViewState,
+    certify: &'static str,
+    refine: u32,
 }
 
 /// The glued torus's camera, in degrees (roll: 0 the square, 2 the torus).

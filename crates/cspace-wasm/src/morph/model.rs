@@ -104,6 +104,10 @@ pub struct MorphModel {
     /// The cells the naive edge-crossing test calls free although the capsule test collides ([`cspace::naive`]),
     /// kept only for a scene that asks for the comparison (the `buried` preset).
     misses: Option<cspace::BitGrid>,
+    /// The Certify control: whole cells decided, refined on request (§3.2.2).
+    pub certify: super::certify::Certify,
+    /// With Certify on: where the sampled path first collides between its cell centres, with (link, obstacle).
+    sampled_hit: Option<(T2, (usize, usize))>,
 }
 
 impl MorphModel {
@@ -143,6 +147,8 @@ impl MorphModel {
             preset: None,
             written: (0.0, 0.0),
             misses: None,
+            certify: Default::default(),
+            sampled_hit: None,
         };
         m.written = (360.0 / m.scene.n1.max(1) as f64, m.thickness);
         m.window = m.scene.view_half_width();
@@ -189,7 +195,10 @@ impl MorphModel {
         let scene = Scene::from_json(json).map_err(|e| e.to_string())?;
         let q = self.q;
         let compare = self.misses.is_some();
+        let (on, depth) = (self.certify.on, self.certify.depth);
         *self = MorphModel::new(scene);
+        self.certify.depth = depth;
+        self.set_certify(on);
         if compare {
             self.misses = Some(cspace::BitGrid::new(0, 0));
             self.relabel();
@@ -218,6 +227,7 @@ impl MorphModel {
         if self.misses.is_some() {
             self.misses = Some(cspace::naive::misses(&self.scene, bits));
         }
+        self.certify.invalidate();
         self.research();
     }
 
@@ -226,6 +236,31 @@ impl MorphModel {
         let bits = self.raster.combined();
         self.path = query_path(bits, &self.free, self.scene.query, &mut self.search);
         self.path_play = None;
+        self.check_sampled_path();
+    }
+
+    /// With Certify on, find where the sampled path collides between its cell centres.
+    fn check_sampled_path(&mut self) {
+        self.sampled_hit = match (&self.path, self.certify.on) {
+            (Some(p), true) => super::certify::sampled_path_collision(&self.scene, p, self.grid()),
+            _ => None,
+        };
+    }
+
+    /// Turn the Certify control on or off.
+    pub fn set_certify(&mut self, on: bool) {
+        self.certify.set_on(on);
+        self.check_sampled_path();
+    }
+
+    /// Where the sampled path first collides between cell centres (with Certify on), with (link, obstacle).
+    pub fn sampled_hit(&self) -> Option<(T2, (usize, usize))> {
+        self.sampled_hit
+    }
+
+    /// The sampled raster's pockets: small free components beside a larger one, each as its cells.
+    pub fn pockets(&self) -> Vec<Vec<[usize; 2]>> {
+        super::certify::pockets(&self.free)
     }
 
     /// The shortest path between start and goal, when they share a free component.
@@ -253,6 +288,7 @@ impl MorphModel {
         }
         *slot = snapped;
         self.research();
+        self.certify.requery(self.scene.query);
         true
     }
 

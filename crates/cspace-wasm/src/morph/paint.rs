@@ -5,6 +5,7 @@ use cspace::raster::TorusGrid;
 use cspace::v2;
 
 use super::model::{Grab, MorphModel};
+use super::paint_certify as certified;
 use crate::draw::cells::{chart_image_map, CellColours, Cells, Tints};
 use crate::draw::glued::GluedView;
 use crate::draw::grid::{chart_frame, metre_grid};
@@ -19,6 +20,7 @@ pub fn workspace(m: &MorphModel, pen: &mut Pen) {
     workbench::collision_banner(pen, &m.scene, &m.contacts(m.q));
     reach(m, pen);
     obstacles_and_arm(m, pen);
+    certified::collision_arm(m, pen);
     pen.role(Focus::All);
 }
 
@@ -61,12 +63,16 @@ pub fn legend(m: &MorphModel, torus_shown: bool) -> Vec<Key> {
     if m.keyboard {
         keys.push(workbench::picked_block_key());
     }
-    keys.push(key(
-        "--cs-amber",
-        Mark::Fill,
-        "C-obstacle: every (θ1, θ2) at which the arm meets a block",
-    ));
-    if highlight {
+    let proof = certified::showing(m);
+    match proof {
+        Some(p) => keys.extend(certified::keys(m, p)),
+        None => keys.push(key(
+            "--cs-amber",
+            Mark::Fill,
+            "C-obstacle: every (θ1, θ2) at which the arm meets a block",
+        )),
+    }
+    if highlight && proof.is_none() {
         keys.push(key(
             "--cs-amber-hot",
             Mark::Fill,
@@ -74,7 +80,10 @@ pub fn legend(m: &MorphModel, torus_shown: bool) -> Vec<Key> {
         ));
     }
     keys.extend(edge_test_keys(m));
-    keys.extend(free_keys(m));
+    if proof.is_none() {
+        keys.extend(free_keys(m));
+    }
+    keys.extend(certified::pocket_key(m));
     if m.scene.query.is_some() {
         keys.push(key("--cs-start", Mark::Dot, "start"));
         keys.push(key("--cs-goal", Mark::Dot, "goal"));
@@ -202,8 +211,14 @@ fn obstacles_and_arm(m: &MorphModel, pen: &mut Pen) {
 pub fn chart(m: &MorphModel, ch: &Chart, pen: &mut Pen, pixels: &mut Cells) {
     cells(m, ch, pen, pixels);
     chart_frame(pen, ch);
+    if let Some(p) = certified::showing(m) {
+        certified::lens(m, p, ch, pen);
+    }
+    certified::pockets(m, ch, pen);
     pen.role(Focus::Robot);
     torus_path(m, ch, pen);
+    certified::certified_path(m, ch, pen);
+    certified::sampled_collision(m, ch, pen);
     query_ends(m, ch, pen);
     marker(m, ch, pen);
     pen.role(Focus::All);
@@ -213,12 +228,19 @@ pub fn chart(m: &MorphModel, ch: &Chart, pen: &mut Pen, pixels: &mut Cells) {
 /// focuses another role.
 fn cells(m: &MorphModel, ch: &Chart, pen: &mut Pen, cells: &mut Cells) {
     let g = m.grid();
+    // A certificate for an older scene is drawn faded until the new one holds.
+    let stale = certified::showing(m).is_some() && m.certify.stale();
+    pen.s.set_alpha(if stale { 0.45 } else { 1.0 });
     let px = raster_pixels(m, pen, cells);
     pen.s.image(px, g.n2, g.n1, chart_image_map(ch, g.n1, g.n2));
+    pen.s.set_alpha(1.0);
 }
 
 /// The raster's colours, one pixel a cell (rows θ1, columns θ2): what the chart shows and the torus wears.
 fn raster_pixels<'c>(m: &MorphModel, pen: &Pen, cells: &'c mut Cells) -> &'c [u32] {
+    if let Some(p) = certified::showing(m) {
+        return certified::cell_pixels(p, pen, cells);
+    }
     let muted = pen.focus != Focus::All && pen.focus != Focus::CObstacle;
     let colours = CellColours::of(pen);
     let hl = highlighted(m).and_then(|k| m.raster().obstacle_grid(k));

@@ -5,6 +5,7 @@ use cspace::raster::readout as raster;
 use cspace::T2;
 use serde::Serialize;
 
+use super::certify::{CertifyReadout, PocketReadout};
 use super::model::MorphModel;
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -56,6 +57,23 @@ pub struct MorphReadout {
     pub edge_test_misses: Option<usize>,
     /// With the `buried` preset: at q, which block lies wholly inside which link (the naive test cannot see it).
     pub swallowed: Vec<LinkContact>,
+    /// The Certify control's numbers (all zero and `on: false` while it is off).
+    pub certify: CertifyReadout,
+    /// Small free components beside a larger one (a pocket the raster may have sealed off).
+    pub pockets: Vec<PocketReadout>,
+    /// With Certify on: where the sampled path collides between its cell centres (null when it does not).
+    pub sampled_path_collision: Option<PathCollision>,
+    /// With Certify on: the path through certified-free cells, cell centre by cell centre, degrees.
+    pub certified_path: Vec<[f64; 2]>,
+}
+
+/// A configuration where the arm collides, with the link (1-based) and the obstacle.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PathCollision {
+    pub q: [f64; 2],
+    pub link: usize,
+    pub obstacle: String,
 }
 
 /// The glued torus panel: what it shows and from where.
@@ -232,7 +250,59 @@ impl MorphModel {
             } else {
                 Vec::new()
             },
+            certify: self.certify_readout(),
+            pockets: self.pocket_readouts(),
+            sampled_path_collision: self.sampled_collision(),
+            certified_path: self.certify.proof().map_or_else(Vec::new, |p| p.path_deg()),
         }
+    }
+
+    /// The Certify control: its proof's numbers, or (on, under way, nothing yet) only that.
+    fn certify_readout(&self) -> CertifyReadout {
+        let c = &self.certify;
+        match c.proof() {
+            Some(p) => p.readout(self.scene.query, c.stale()),
+            None => CertifyReadout {
+                on: c.on,
+                pending: c.pending(),
+                depth: c.depth,
+                ..CertifyReadout::default()
+            },
+        }
+    }
+
+    /// The sampled raster's pockets, and with a certificate how each stands.
+    fn pocket_readouts(&self) -> Vec<PocketReadout> {
+        let g = self.grid();
+        self.pockets()
+            .iter()
+            .map(|cells| {
+                let [i, j] = cells[0];
+                let (verdict, joined_cells) = match self.certify.proof() {
+                    Some(p) if !self.certify.stale() => {
+                        let (v, n) = p.pocket(cells);
+                        (Some(v), n)
+                    }
+                    _ => (None, 0),
+                };
+                PocketReadout {
+                    cells: cells.len(),
+                    at: [deg_clean(g.theta1(i)), deg_clean(g.theta2(j))],
+                    verdict,
+                    joined_cells,
+                }
+            })
+            .collect()
+    }
+
+    /// With Certify on, where the sampled path passes through an obstacle between its cell centres.
+    fn sampled_collision(&self) -> Option<PathCollision> {
+        let (q, (link, o)) = self.sampled_hit()?;
+        Some(PathCollision {
+            q: degrees(q),
+            link: link + 1,
+            obstacle: self.scene.obstacles[o].name.clone(),
+        })
     }
 
     fn obstacle_readouts(&self) -> Vec<ObstacleReadout> {

@@ -267,3 +267,80 @@ fn the_glued_torus_view_travels_in_the_state() {
         ],
     );
 }
+
+/// Issue 29: the Certify control's numbers are the core's (and so the command's), computed a budget at a time.
+#[test]
+fn certify_gives_the_pinned_counts_a_budget_at_a_time() {
+    use super::certify::STEP_BUDGET;
+    let mut m = MorphModel::from_preset("lab").unwrap();
+    assert!(!m.readout().certify.on);
+    m.set_certify(true);
+    assert!(m.readout().certify.pending && m.readout().certify.certified_free == 0);
+    let mut steps = 0;
+    while !m.certify.step(&m.scene, STEP_BUDGET) {
+        steps += 1;
+        assert!(steps < 100, "the work ends");
+    }
+    let c = m.readout().certify;
+    assert!(!c.pending && steps >= 5, "{steps} steps");
+    assert_eq!(
+        (c.certified_free, c.certified_free_components, c.possibly_free_components),
+        (83_169, 2, 2)
+    );
+    let core = cspace::certify::Certified::of(&m.scene);
+    assert_eq!((c.certified_occupied, c.mixed), (core.occupied.count(), core.mixed()));
+    assert_eq!(c.eps, core.eps);
+    // The lab's start and goal lie in different pieces: proved apart at the raster's own size.
+    assert_eq!((c.status, c.path), ("proved", Some(false)));
+    // A dragged block makes the certificate stale, not gone; the next budgets bring it up to date.
+    let k = m.pick;
+    let centre = m.scene.obstacles[k].polygon.centroid();
+    assert!(m.move_obstacle_to(k, centre + v2(0.0, 0.05)));
+    let r = m.readout().certify;
+    assert!(r.pending && r.certified_free == 83_169, "the old numbers stay, marked pending");
+    m.certify.finish(&m.scene);
+    assert!(!m.readout().certify.pending);
+}
+
+/// Issue 29: the top Morph's first drag (the Workbench block to (0.75, 0.35)) leaves a pocket of two cells; refined
+/// three levels, fine cells inside it are certified free and in the main certified-free component: joined, proved.
+#[test]
+fn the_pocket_is_marked_and_refining_it_proves_it_joined() {
+    let mut m = MorphModel::from_preset("workbench").unwrap();
+    let k = m.scene.obstacles.iter().position(|o| o.name == "block").unwrap();
+    assert!(m.move_obstacle_to(k, v2(0.75, 0.35)));
+    let r = m.readout();
+    assert_eq!(r.free_components, 2);
+    assert_eq!(r.pockets.len(), 1);
+    let p = &r.pockets[0];
+    assert_eq!((p.cells, p.verdict), (2, None));
+    assert_eq!(p.at, [4.0, -2.0]);
+    m.set_certify(true);
+    m.certify.set_depth(3.0).unwrap();
+    m.certify.finish(&m.scene);
+    let r = m.readout();
+    let p = &r.pockets[0];
+    assert_eq!(p.verdict, Some("joined"));
+    assert!(p.joined_cells > 0);
+    assert_eq!(r.certify.refined_cells, [2880, 2880]);
+    assert!(m.certify.set_depth(5.0).is_err() && m.certify.set_depth(1.5).is_err());
+}
+
+/// Issue 29: on the needle preset the sampled path collides between cell centres (where, by the exact test), and the
+/// path through certified-free cells is longer and free at every cell centre.
+#[test]
+fn the_needle_sampled_path_collides_and_the_certified_one_does_not() {
+    let mut m = MorphModel::from_preset("needle").unwrap();
+    assert_eq!(m.readout().sampled_path_collision, None, "only with Certify on");
+    m.set_certify(true);
+    m.certify.finish(&m.scene);
+    let r = m.readout();
+    let hit = r.sampled_path_collision.clone().expect("the sampled path collides");
+    assert_eq!((hit.link, hit.obstacle.as_str()), (2, "needle"));
+    assert!(m.scene.collides(&[rad(hit.q[0]), rad(hit.q[1])]));
+    let path = &r.certified_path;
+    assert_eq!(r.certify.certified_path_moves, Some(path.len() - 1));
+    assert!(path.len() - 1 > r.path.as_ref().unwrap().moves);
+    assert!(path.iter().all(|q| !m.scene.collides(&[rad(q[0]), rad(q[1])])));
+    assert_eq!((r.certify.status, r.certify.path), ("proved", Some(true)));
+}
