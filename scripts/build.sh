@@ -18,6 +18,8 @@ fi
 rm -rf dist
 mkdir -p dist/pkg
 cp www/*.html www/*.css www/*.svg www/*.js dist/
+# The chapter's TeX becomes MathML (no script, font or style sheet at run time).
+node scripts/math.mjs www/index.html dist/index.html >/dev/null
 mkdir -p dist/authors && cp www/authors/*.html dist/authors/
 cp web/*.js web/*.css dist/
 cp "$out/cspace_wasm.js" "$out/cspace_wasm_bg.wasm" dist/pkg/

@@ -79,8 +79,28 @@ export class AnnounceMethods {
   }
 
   flushSentences() {
-    if (this._sentences) syncChildren(this.readoutBox, this._sentences());
+    if (this._sentences) syncChildren(this.readoutBox, this._sentences().map((p) => this.concealed(p)));
     this._sentences = null;
+  }
+
+  /** Hides (`on`) or shows again every readout sentence that states readout key `key` (its `data-states` names it):
+   * a `<cspace-predict>` asking for that key conceals it until the reader has checked or asked to be shown. Calls
+   * nest: a key stays hidden while any predict box still asks for it. */
+  conceal(key, on) {
+    const c = (this._concealed ??= new Map());
+    const n = (c.get(key) ?? 0) + (on ? 1 : -1);
+    if (n > 0) c.set(key, n);
+    else c.delete(key);
+    this.concealChanged?.(new Set(c.keys()));
+    if (this._handle) this.repaint();
+  }
+
+  /** A sentence as the page may show it: replaced by a note while a key it states is concealed. */
+  concealed(p) {
+    const states = p.dataset?.states?.split(' ') ?? [];
+    if (!states.some((k) => this._concealed?.has(k))) return p;
+    return h('p', { class: 'cs-concealed', 'data-quiet': '',
+      text: 'Predict first: this line gives away an exercise on this figure; it comes back once you check your answer or press “Show me without guessing”.' });
   }
 
   /** Runs `fn` without a screen-reader announcement (hover, play): what changes is not the reader's doing. */

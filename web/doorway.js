@@ -54,7 +54,7 @@ export class DiscDoorway extends CspaceElement {
             h('span', { class: 'cs-rctl' },
               h('label', { for: `${id}-pick`, text: 'Arrow keys move the ' }), this.picker),
             this.savePngBtn),
-          h('p', { class: 'cs-note', id: `${id}-rnote`, text: 'Moving the slider selects your disc. The doorway is 0.6 m wide: watch what happens near 0.30 m.' }),
+          h('p', { class: 'cs-note', id: `${id}-rnote`, text: 'Moving the slider selects your disc. The doorway is 0.6 m wide: watch the grown walls as the radius grows.' }),
           this.readoutBox, this.errorBox)));
   }
 
@@ -102,7 +102,7 @@ export class DiscDoorway extends CspaceElement {
     if (document.activeElement !== this.number) update(this.number, { value: shown });
     update(this.picker, { value: r.selected });
     update(this.canvas.style, { cursor: r.dragging ? 'grabbing' : r.hovered ? 'grab' : '' });
-    this.writeSentences(() => DiscDoorway.sentences(r).map((t) => h('p', { text: t })));
+    this.writeSentences(() => DiscDoorway.sentences(r).map((t) => (Array.isArray(t) ? h('p', { text: t[0], 'data-states': t[1] }) : h('p', { text: t }))));
   }
 
   /** What the canvas shows now, for screen readers. */
@@ -140,7 +140,8 @@ export class DiscDoorway extends CspaceElement {
     const path = r.pathExists
       ? `Path from start to goal: yes, ${m(r.pathLength, 3)} long (purple).`
       : 'Path from start to goal: none. They lie in different components, so no search can join them.';
-    lines.push(`${path} Start and goal separate at r = ${m(r.closingRadius, 3)}.`);
+    lines.push(path);
+    lines.push([`Start and goal separate at r = ${m(r.closingRadius, 3)}.`, 'closingRadius']);
     lines.push(`Crate centre (${fmt(r.crate[0], 2)}, ${fmt(r.crate[1], 2)}) m; start (${fmt(r.start[0], 2)}, ${fmt(r.start[1], 2)}); goal (${fmt(r.goal[0], 2)}, ${fmt(r.goal[1], 2)}).`);
     return lines;
   }

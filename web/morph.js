@@ -248,7 +248,7 @@ export class CspaceMorph extends CspaceElement {
     if (!this.glue.matches(':active')) this.glue.value = String(r.torus.roll);
     this.glue.setAttribute('aria-valuetext', CspaceMorph.stageWords(r.torus));
     const lines = CspaceMorph.sentences(r);
-    this.writeSentences(() => lines.map(([t, cls, quiet]) => h('p', { text: t, class: cls, 'data-quiet': quiet })));
+    this.writeSentences(() => lines.map(([t, cls, quiet, states]) => h('p', { text: t, class: cls, 'data-quiet': quiet, 'data-states': states })));
     this.syncAngles(r.q, r.collides ? `collides: ${r.contacts.map((c) => `link ${c.link} meets ${c.obstacle}`).join(', ')}` : 'free');
   }
 

@@ -92,7 +92,12 @@ export class HeadingPlanner extends CspaceElement {
     this.play.setAttribute('aria-pressed', String(r.playing));
     this.play.disabled = !r.pathExists;
     this.plane.style.cursor = r.dragging === 'item' ? 'grabbing' : r.hovered ? 'grab' : '';
-    this.writeSentences(() => HeadingPlanner.sentences(r).map(([t, cls, quiet]) => h('p', { text: t, class: cls, 'data-quiet': quiet })));
+    this.writeSentences(() => HeadingPlanner.sentences(r).map(([t, cls, quiet, states]) => h('p', { text: t, class: cls, 'data-quiet': quiet, 'data-states': states })));
+  }
+
+  /** A predict box asking for the boundary headings hides the strip's numbers too (the handle paints it blank). */
+  concealChanged(keys) {
+    this._handle?.act('conceal-strip', [keys.has('boundaryHeadings') ? 1 : 0]);
   }
 
   canvasTexts(r) {
@@ -115,7 +120,7 @@ export class HeadingPlanner extends CspaceElement {
     }
     const runs = r.headingIntervals.map(([a, b]) => (a === b ? deg(a) : `${deg(a)} to ${deg(b)}`)).join(', ');
     const redoing = r.stripPending ? ' (as before the last move: the strip is being redone)' : '';
-    lines.push([`Of the 360 whole-degree headings, ${count(r.headingsWithPath)} have a path${runs ? ` (${runs})` : ''}; exactly, ${changes(r.boundaryHeadings, 3)}${redoing}.`]);
+    lines.push([`Of the 360 whole-degree headings, ${count(r.headingsWithPath)} have a path${runs ? ` (${runs})` : ''}; exactly, ${changes(r.boundaryHeadings, 3)}${redoing}.`, null, false, 'boundaryHeadings headingsWithPath']);
     if (r.ghost) lines.push([`Pointer at (${fmt(r.ghost[0], 2)}, ${fmt(r.ghost[1], 2)}): the robot there is ${r.ghostFree ? 'free' : 'in collision'}.`, null, true]);
     if (r.playing) lines.push(['Playing: the robot translates along the path at this heading.', null, true]);
     return lines;

@@ -70,6 +70,7 @@ export class CspacePredict extends HTMLElement {
       this.checkBtn.textContent = 'Slide it there and check';
       this.watchDrags();
     }
+    this.concealAnswer();
     this.verdict = el('p', { class: 'cs-predict-verdict', 'aria-live': 'polite' });
     this.stage = el('div', { class: 'cs-predict-stage' });
     this.prepend(el('div', { class: 'cs-predict-ask' }, field, this.checkBtn, this.hintBtn, this.showBtn));
@@ -86,6 +87,36 @@ export class CspacePredict extends HTMLElement {
       this.hint.hidden = false;
       this.hintBtn.hidden = true;
     });
+  }
+
+  /** Until the reader checks (or asks to be shown), what would give the answer away stays hidden: the widget's
+   * sentences that state the readout key asked for (the widget hides them, see announce.js `conceal`), and the
+   * page's passages marked `data-after="THIS-ID"` (a placeholder stands in for each). */
+  async concealAnswer() {
+    const key = this.getAttribute('key')?.split('.')[0];
+    this._after = this.id ? [...document.querySelectorAll(`[data-after="${CSS.escape(this.id)}"]`)] : [];
+    for (const a of this._after) {
+      a.hidden = true;
+      a.before(el('p', { class: 'cs-after-note', text: 'What follows gives away the exercise above: answer it (or press “Show me without guessing”) to read on.' }));
+    }
+    if (!key || this.hasAttribute('embed')) return;
+    try {
+      this._concealing = await widgetFor(this.getAttribute('for'));
+      this._concealing.conceal(key, true);
+    } catch {
+      this._concealing = null;
+    }
+  }
+
+  /** The answer is out: what concealAnswer hid comes back. */
+  unconceal() {
+    for (const a of this._after ?? []) {
+      if (a.previousElementSibling?.classList.contains('cs-after-note')) a.previousElementSibling.remove();
+      a.hidden = false;
+    }
+    this._after = [];
+    this._concealing?.conceal(this.getAttribute('key')?.split('.')[0], false);
+    this._concealing = null;
   }
 
   /** The choices ("yes|no" → ["yes", "no"]), or null for a number. */
@@ -273,6 +304,7 @@ export class CspacePredict extends HTMLElement {
     }
     this.hintBtn.hidden = true;
     this._result = result;
+    this.unconceal();
     bringIntoView(w);
     this.dispatchEvent(new CustomEvent('check', { detail: result }));
   }

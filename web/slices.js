@@ -99,7 +99,7 @@ export class TorusSlices extends CspaceElement {
     const rows = Math.ceil(r.slices.length / Math.max(1, r.sliceColumns));
     const ratio = `${r.sliceColumns} / ${rows}`;
     if (this.sliceCanvas.style.aspectRatio !== ratio) this.sliceCanvas.style.aspectRatio = ratio;
-    this.writeSentences(() => TorusSlices.sentences(r).map(([t, cls, quiet]) => h('p', { text: t, class: cls, 'data-quiet': quiet })));
+    this.writeSentences(() => TorusSlices.sentences(r).map(([t, cls, quiet, states]) => h('p', { text: t, class: cls, 'data-quiet': quiet, 'data-states': states })));
   }
 
   /** What each canvas shows now, for screen readers. */
@@ -122,7 +122,7 @@ export class TorusSlices extends CspaceElement {
       lines.push([`That count is a sampled one: each cell was tested at its centre, so a passage narrower than a ${deg(r.resolutionDeg)} cell can be sealed and split a piece in two, and a finer raster may count fewer pieces. Only whole cells decided, as the Morph's Cells control does on T², would make it a proof.`]);
     }
     const per = r.slices.map((s) => `θ3 = ${deg(s.theta3Deg)}: ${plural(s.occupied, 'cell')}, free space in ${plural(s.freeComponents, 'component')}`);
-    lines.push([`Slices drawn (${r.slices.length} of ${r.n}): ${per.join('; ')}.`]);
+    lines.push([`Slices drawn (${r.slices.length} of ${r.n}): ${per.join('; ')}.`, null, false, 'slices']);
     const where = `Arm at (${r.q.map((x) => deg(x)).join(', ')}), third link ${fmt(r.l3, 2)} m`;
     if (r.collides) {
       const contact = r.contacts.map((c) => `link ${c.link} meets ${c.obstacle}`).join(', ');

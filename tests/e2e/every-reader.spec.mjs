@@ -157,7 +157,13 @@ test('phone: what a drag leaves off screen waits, and is brought up to date when
   assert(moved.occupied !== back.occupied && moved.ws !== back.ws, 'the workspace, back in view, is repainted at the next step');
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   const after = await look();
-  const words = await page.$eval(T, (e) => e.constructor.sentences(e.readout).map((l) => l[0]).join(''));
+  // The readout's sentences, as the widget shows them (a line an exercise on the page asks about is concealed).
+  const words = await page.$eval(T, (e) => e.constructor.sentences(e.readout).map(([text, , , states]) => {
+    const p = document.createElement('p');
+    p.textContent = text;
+    if (states) p.dataset.states = states;
+    return e.concealed(p).textContent;
+  }).join(''));
   eq(after.text, words, 'the drag ended: the sentences are the readout\'s');
   assert(after.text.includes(after.occupied.toLocaleString('en-US')), `they give its count (${after.occupied})`);
   eq(await page.$eval(T, (e) => e._drag ?? null), null, 'nothing stays stuck to the finger');

@@ -307,6 +307,7 @@ test('the torus path: drawn when start and goal share a component, played, and r
   eq([r.playingPath, r.q], [false, r.goal.q], 'the walk ends at the goal');
   assert(seenFree.length > 3 && seenFree.every(Boolean), `free all the way (${seenFree.length} samples)`);
   // Drag the goal on the chart to another cell: the path is searched again, equal to the native one.
+  await page.$eval(`${sel} .cs-chart`, (c) => c.scrollIntoView({ block: 'center' }));
   const chart = await page.locator(`${sel} .cs-chart`).boundingBox();
   const [gx, gy] = await page.$eval(sel, (e) => e.chartToScreen(-90, 57));
   const [hx, hy] = await page.$eval(sel, (e) => e.chartToScreen(-160, 140));

@@ -40,7 +40,9 @@ test('every claim link on the page sets its widget to the readout its sentence s
 
 test('every section has a prediction to commit before checking, a hint, and a worked answer from the readout', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
-  const sections = await page.$$eval('main section', (ss) => ss.map((s) => [s.id, s.querySelectorAll('cspace-predict').length]));
+  // A section without a figure to check on (degrees of freedom) asks for a committed answer before a worked one;
+  // the references ask nothing.
+  const sections = await page.$$eval('main section:not(#references)', (ss) => ss.map((s) => [s.id, s.querySelectorAll('cspace-predict, details.cs-answer').length]));
   for (const [id, k] of sections) assert(k >= 1, `section #${id} has a prediction exercise`);
   const n = await page.$$eval('cspace-predict', (ps) => ps.length);
   for (let i = 0; i < n; i++) {

@@ -213,6 +213,20 @@ const checks = [
     }
     eq(await s.run('return __problems;'), [], 'page errors');
   }],
+  ['the chapter\'s formulas are MathML this engine lays out, displays as blocks, and a concealed answer stays hidden', async (s) => {
+    const res = await s.run(`
+      for (const d of document.querySelectorAll('details')) d.open = true;
+      const maths = [...document.querySelectorAll('.tex > math')];
+      const visible = maths.filter((m) => !m.closest('[hidden]'));
+      const sized = visible.filter((m) => { const b = m.getBoundingClientRect(); return b.width > 0 && b.height > 0; }).length;
+      const blocks = [...document.querySelectorAll('div.tex > math')].filter((m) => !m.closest('[hidden]') && getComputedStyle(m).display.startsWith('block')).length;
+      const displays = [...document.querySelectorAll('div.tex > math')].filter((m) => !m.closest('[hidden]')).length;
+      const strip = document.querySelector('#doorway .cs-readout')?.textContent ?? '';
+      return { n: maths.length, visible: visible.length, sized, blocks, displays, concealed: !/separate at r = 0\\.300/.test(strip) };`);
+    assert(res.n >= 40 && res.sized === res.visible, `formulas laid out: ${JSON.stringify(res)}`);
+    eq(res.blocks, res.displays, 'display formulas are blocks');
+    assert(res.concealed, 'the doorway exercise\'s answer is not in the readout before Check');
+  }],
 ];
 
 const srv = await serve();

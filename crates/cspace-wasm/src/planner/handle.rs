@@ -253,6 +253,11 @@ impl Widget for HeadingPlanner {
             // again (only then does its picture change).
             "refine" => Ok(self.model.refine_strip(crate::planner::model::STRIP_CHUNK)
                 && !self.model.strip_pending()),
+            // A predict box on the page asks for the boundary headings: hide the strip's verdicts (1) or show them (0).
+            "conceal-strip" => {
+                self.model.strip_concealed = arg(name, args, 0)? != 0.0;
+                Ok(true)
+            }
             "pick" => {
                 let items = self.model.items();
                 let k = arg(name, args, 0)?.max(0.0) as usize;
@@ -270,7 +275,7 @@ impl Widget for HeadingPlanner {
             _ => Err(unknown(
                 "action",
                 name,
-                &["play", "step", "refine", "pick", "move"],
+                &["play", "step", "refine", "conceal-strip", "pick", "move"],
             )),
         }
     }

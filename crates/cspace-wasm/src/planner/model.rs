@@ -53,6 +53,8 @@ pub struct PlannerModel {
     strip: Sweep,
     /// During a drag: the strip's verdicts being redone (`strip` is the last complete sweep until they all are).
     strip_pass: Option<StripPass>,
+    /// A predict box asks for the boundary headings: the strip is painted blank until it is answered.
+    pub strip_concealed: bool,
     pub pick: Item,
     pub hovered: Option<Item>,
     /// The reference point under the pointer on the plane.
@@ -70,6 +72,7 @@ impl PlannerModel {
             decomposition: scene.decompose(scene.theta),
             strip: sweep(&scene, 1.0).expect("1° is a valid step"),
             strip_pass: None,
+            strip_concealed: false,
             scene,
             pick: Item::Obstacle(0),
             hovered: None,

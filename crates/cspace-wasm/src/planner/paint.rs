@@ -158,6 +158,22 @@ fn robots(m: &PlannerModel, pen: &mut Pen) {
     }
 }
 
+/// The strip while a predict box asks for its boundaries: a frame and a note, no verdicts.
+fn concealed_strip(st: &Strip, pen: &mut Pen) {
+    let (top, bottom) = (st.top, st.bottom);
+    pen.trace_px(&[(st.left, top), (st.right, top), (st.right, bottom), (st.left, bottom)], true);
+    pen.s.stroke(&Stroke::new(pen.pal.ink, 1.0));
+    let ink = pen.pal.muted;
+    pen.text_px(
+        "predict first: the strip shows once you answer Exercise 6",
+        (st.left + st.right) / 2.0,
+        (top + bottom) / 2.0 + 4.0,
+        Font::new(11.0),
+        ink,
+        Align::Center,
+    );
+}
+
 /// The strip: −180° … 180°, the headings with a path filled, the boundary headings labelled, θ marked.
 pub fn strip(m: &PlannerModel, st: &Strip, pen: &mut Pen) {
     let (top, bottom) = (st.top, st.bottom);
@@ -166,6 +182,9 @@ pub fn strip(m: &PlannerModel, st: &Strip, pen: &mut Pen) {
         pen.s.fill(c, false);
     };
     bar(pen, st.left, st.right, pen.pal.free);
+    if m.strip_concealed {
+        return concealed_strip(st, pen);
+    }
     // Each run of whole-degree headings with a path, as one bar half a degree beyond its first and last heading;
     // faded while a drag has the strip being redone (it shows the last complete sweep).
     let step = m.strip().step_deg / 2.0;
