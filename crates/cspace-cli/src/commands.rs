@@ -346,6 +346,47 @@ pub fn doorway(a: &Args) -> Result<Value, String> {
     }))
 }
 
+/// `cspace linkage --lengths r1,r2,r3,r4 [--theta2-deg T]`: the four-bar's Grashof excess and class, the closed curves
+/// of its C-space on T² (θ2 and θ4 ranges in degrees, windings), the crank's limit angles, Grübler's M, and at a
+/// crank angle both assemblies (θ4 and θ3).
+pub fn linkage(a: &Args) -> Result<Value, String> {
+    use cspace::linkage::{gruebler, FourBar};
+    let r = numbers::<4>(
+        "lengths",
+        a.get("lengths")
+            .ok_or("give --lengths r1,r2,r3,r4 (ground, crank, coupler, rocker)")?,
+        -1e9,
+        1e9,
+    )?;
+    let f = FourBar::new(r).map_err(|e| e.to_string())?;
+    let deg = |x: f64| cspace::math::deg_clean(x);
+    let span = |v: [f64; 2]| [v[0].to_degrees(), v[1].to_degrees()];
+    let circuits: Vec<Value> = f
+        .circuits()
+        .iter()
+        .map(|c| json!({ "theta2_deg": c.theta2.map(span), "theta4_deg": c.theta4.map(span), "wraps": c.wraps }))
+        .collect();
+    let mut v = json!({
+        "lengths": r,
+        "grashof_excess": f.excess(),
+        "class": f.class().name(),
+        "components": circuits.len(),
+        "circuits": circuits,
+        "limits_deg": f.limits().iter().map(|l| l.0.to_degrees()).collect::<Vec<_>>(),
+        "gruebler": gruebler(4, &[1; 4]),
+    });
+    if let Some(t) = a.get("theta2-deg") {
+        let t2 = number("theta2-deg", t, -1e6, 1e6)?.to_radians();
+        v["assemblies"] =
+            match f.rocker(t2) {
+                None => json!([]),
+                Some(t4) => json!(t4
+                    .map(|x| json!({ "theta4_deg": deg(x), "theta3_deg": deg(f.coupler(t2, x)) }))),
+            };
+    }
+    Ok(v)
+}
+
 pub fn jacobian(a: &Args) -> Result<Value, String> {
     let (pl, pq, pqd, _) = presets::jacobian();
     let preset = match a.get("preset") {

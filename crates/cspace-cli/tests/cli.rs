@@ -526,3 +526,44 @@ fn raster_certify_prints_the_pinned_counts_and_a_proved_verdict() {
     let (code, _, err) = run(&["raster", "--preset", "lab", "--certify", "maybe"]);
     assert!(code == 2 && err.contains("use on or off"), "{err}");
 }
+
+/// Issue 31: `cspace linkage` prints the four-bar's class, its C-space's circuits with their windings and ranges, and
+/// both assemblies at a crank angle; bad lengths are one line and status 2.
+#[test]
+fn linkage_prints_the_pinned_classes_and_circuits() {
+    for (lengths, class, n, wraps) in [
+        ("1,0.5,1.2,0.8", "crank-rocker", 2, [true, false]),
+        ("1,0.9,0.9,0.85", "non-Grashof", 1, [false, false]),
+        ("0.5,1,1.2,0.8", "double-crank", 2, [true, true]),
+        ("1,0.8,0.5,1.2", "double-rocker", 2, [false, false]),
+        ("1,0.5,1.2,0.7", "change point", 1, [true, false]),
+    ] {
+        let v = json(&["linkage", "--lengths", lengths]);
+        assert_eq!(
+            (v["class"].as_str(), v["components"].as_u64()),
+            (Some(class), Some(n)),
+            "{lengths}"
+        );
+        for c in v["circuits"].as_array().unwrap() {
+            assert_eq!(c["wraps"], serde_json::json!(wraps), "{lengths}");
+        }
+    }
+    let v = json(&[
+        "linkage",
+        "--lengths",
+        "1,0.5,1.2,0.8",
+        "--theta2-deg",
+        "30",
+    ]);
+    let t4 = v["assemblies"][0]["theta4_deg"].as_f64().unwrap();
+    let f = cspace::linkage::FourBar::new([1.0, 0.5, 1.2, 0.8]).unwrap();
+    assert!(f.closure_error(30f64.to_radians(), t4.to_radians()).abs() < 1e-8);
+    let (code, out, err) = run(&["linkage", "--lengths", "1,0.5,0.1,3"]);
+    assert!(
+        code == 2
+            && out.is_empty()
+            && err.trim().lines().count() == 1
+            && err.contains("not accepted"),
+        "{err}"
+    );
+}

@@ -308,7 +308,12 @@ fn the_morph_certificate_and_cspace_raster_certify_agree() {
             (p.to_string(), args, MorphModel::from_preset(p).unwrap(), 0)
         })
         .collect();
-    cases.push(("lab 2°".into(), vec![lab2_path.clone()], MorphModel::new(lab2), 1));
+    cases.push((
+        "lab 2°".into(),
+        vec![lab2_path.clone()],
+        MorphModel::new(lab2),
+        1,
+    ));
     for (what, args, mut m, depth) in cases {
         m.set_certify(true);
         m.certify.set_depth(depth as f64).unwrap();
@@ -321,7 +326,10 @@ fn the_morph_certificate_and_cspace_raster_certify_agree() {
         let c = cli(&argv);
         let n = agree(&what, &w, &c);
         assert!(n >= 30, "{what}: {n} keys compared");
-        assert!(c["certify"]["certified_free"].as_u64().unwrap() > 0, "{what}");
+        assert!(
+            c["certify"]["certified_free"].as_u64().unwrap() > 0,
+            "{what}"
+        );
     }
     let _ = std::fs::remove_file(&file);
 }

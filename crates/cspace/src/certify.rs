@@ -269,7 +269,12 @@ impl Refined {
     }
 
     /// Refines the coarse cells of rows `rows` (θ1 indices of the scene's raster, as certified in `coarse`).
-    pub fn refine_rows(&mut self, scene: &Scene, coarse: &Certified, rows: core::ops::Range<usize>) {
+    pub fn refine_rows(
+        &mut self,
+        scene: &Scene,
+        coarse: &Certified,
+        rows: core::ops::Range<usize>,
+    ) {
         let (n1, n2) = (scene.n1, scene.n2);
         let s = 1usize << self.depth;
         let polys = bounded(scene);

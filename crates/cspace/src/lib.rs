@@ -14,7 +14,7 @@
 //! [`polygon`] convex polygons (App. F.1) · [`contact`] Type A/B contacts (App. F.2) · [`star`] the star algorithm
 //! (App. F.3–F.4) · [`gjk`] distance from support functions (App. F.5) · [`inflate`] growing by a disc (§3.2.1) ·
 //! [`robot`] the arm Reach and the disc · [`scene`] the Workbench and its JSON · [`raster`] torus rasters and
-//! components (§3.2.2) · [`raster3`] the three-link arm on T³ · [`jacobian`] J(q) (§3.8) · [`doorway`] the disc room
+//! components (§3.2.2) · [`raster3`] the three-link arm on T³ · [`jacobian`] J(q) (§3.8) · [`linkage`] the four-bar's C-space on T² and Grübler's formula (§3.3) · [`doorway`] the disc room
 //! (§3.2.1, figure 3.5) · [`presets`] the chapter's scenes · [`math`], [`rng`], [`unionfind`] the shared plumbing.
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
@@ -31,6 +31,7 @@ pub mod gjk;
 pub mod glued;
 pub mod inflate;
 pub mod jacobian;
+pub mod linkage;
 pub mod math;
 pub mod naive;
 pub mod polygon;

@@ -281,12 +281,22 @@ fn the_needle_slips_between_cell_centres() {
     let sampled = query_path(&bits, &free, s.query, &mut search).expect("a sampled path");
     let g = TorusGrid::new(360, 360);
     let (k, q) = path_collision(&s, &sampled.cells, |i, j| g.point(i, j), 64).expect("it collides");
-    assert_eq!(s.contacts_at(&q.angles()), vec![(1, 0)], "link 2 meets the needle");
+    assert_eq!(
+        s.contacts_at(&q.angles()),
+        vec![(1, 0)],
+        "link 2 meets the needle"
+    );
     let (a, b) = (sampled.cells[k], sampled.cells[k + 1]);
-    assert!(!bits.get(a[0], a[1]) && !bits.get(b[0], b[1]), "both cell centres are free");
+    assert!(
+        !bits.get(a[0], a[1]) && !bits.get(b[0], b[1]),
+        "both cell centres are free"
+    );
     let cells = Refined::of(&s, &Certified::of(&s), 0).unwrap();
     let q0 = s.query.unwrap();
     let proved = certified_path(&cells, q0.start, q0.goal, &mut search).expect("a certified path");
     assert!(proved.moves() > sampled.moves());
-    assert_eq!(path_collision(&s, &proved.cells, |i, j| fine_point(&cells, i, j), 256), None);
+    assert_eq!(
+        path_collision(&s, &proved.cells, |i, j| fine_point(&cells, i, j), 256),
+        None
+    );
 }

@@ -64,7 +64,12 @@ impl Cells {
     }
 
     /// One pixel per cell of an n1 × n2 grid in the colour `colour(i, j)` gives (packed).
-    pub fn paint_each(&mut self, n1: usize, n2: usize, mut colour: impl FnMut(usize, usize) -> u32) -> &[u32] {
+    pub fn paint_each(
+        &mut self,
+        n1: usize,
+        n2: usize,
+        mut colour: impl FnMut(usize, usize) -> u32,
+    ) -> &[u32] {
         self.pixels.clear();
         self.pixels.reserve(n1 * n2);
         for i in 0..n1 {

@@ -151,7 +151,9 @@ impl Certify {
         }
         let finished = job.refined.is_some() && job.row >= n1;
         if finished {
-            let Job { coarse, refined, .. } = self.job.take().expect("a job");
+            let Job {
+                coarse, refined, ..
+            } = self.job.take().expect("a job");
             let refined = refined.expect("refined cells");
             self.proof = Some(self.prove(coarse, refined, scene.query));
             self.stale = false;
@@ -242,7 +244,8 @@ impl Proof {
                     if main.is_some() && self.free.label_at(a, b) == main {
                         joined += 1;
                     }
-                    touching |= main_possible.is_some() && self.possible.label_at(a, b) == main_possible;
+                    touching |=
+                        main_possible.is_some() && self.possible.label_at(a, b) == main_possible;
                 }
             }
         }

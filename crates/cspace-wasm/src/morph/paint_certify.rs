@@ -33,7 +33,9 @@ pub fn cell_pixels<'c>(p: &Proof, pen: &Pen, cells: &'c mut Cells) -> &'c [u32] 
     let c = colours(pen);
     let shown = p.shown();
     let n2 = p.coarse.free.n2();
-    cells.paint_each(p.coarse.free.n1(), n2, |i, j| colour_of(&c, shown[i * n2 + j]))
+    cells.paint_each(p.coarse.free.n1(), n2, |i, j| {
+        colour_of(&c, shown[i * n2 + j])
+    })
 }
 
 /// Whether the chart paints the certified view (the control is on and a certificate has been finished).
@@ -97,7 +99,8 @@ pub fn lens(m: &MorphModel, p: &Proof, ch: &Chart, pen: &mut Pen) {
             ch.top + 6.0
         };
     let k = size / side as f64;
-    pen.s.image(px, side, side, [0.0, -k, k, 0.0, left, top + size]);
+    pen.s
+        .image(px, side, side, [0.0, -k, k, 0.0, left, top + size]);
     let frame = [
         (left, top),
         (left + size, top),
@@ -106,15 +109,31 @@ pub fn lens(m: &MorphModel, p: &Proof, ch: &Chart, pen: &mut Pen) {
     ];
     pen.trace_px(&frame, true);
     pen.s.stroke(&Stroke::new(pen.pal.ink, 1.5));
-    pen.labels.keep_clear(left + size / 2.0, top + size / 2.0 - head / 2.0, size * 0.75);
+    pen.labels.keep_clear(
+        left + size / 2.0,
+        top + size / 2.0 - head / 2.0,
+        size * 0.75,
+    );
     let ink = pen.pal.ink;
     let text = format!("magnified: {}° cells", fine_degrees(g.n1, depth));
-    let plate = [(left, top - head), (left + size, top - head), (left + size, top), (left, top)];
+    let plate = [
+        (left, top - head),
+        (left + size, top - head),
+        (left + size, top),
+        (left, top),
+    ];
     pen.trace_px(&plate, true);
     pen.s.fill(pen.pal.bg, false);
     pen.trace_px(&plate, true);
     pen.s.stroke(&Stroke::new(pen.pal.ink, 1.5));
-    pen.text_px(&text, left + 4.0, top - 4.0, Font::bold(10.0), ink, Align::Left);
+    pen.text_px(
+        &text,
+        left + 4.0,
+        top - 4.0,
+        Font::bold(10.0),
+        ink,
+        Align::Left,
+    );
     window_outline(g, ch, pen, (i0, j0));
     let lens = Lens {
         origin: (g.theta1(i0).to_degrees(), g.theta2(j0).to_degrees()),
@@ -173,7 +192,12 @@ fn fine_degrees(n: usize, depth: u32) -> String {
 }
 
 /// The magnified window's outline on the chart.
-fn window_outline(g: cspace::raster::TorusGrid, ch: &Chart, pen: &mut Pen, (i0, j0): (usize, usize)) {
+fn window_outline(
+    g: cspace::raster::TorusGrid,
+    ch: &Chart,
+    pen: &mut Pen,
+    (i0, j0): (usize, usize),
+) {
     let d = 360.0 / g.n1 as f64;
     let a = cspace::math::deg_clean(g.theta1(i0)) - d / 2.0;
     let b = cspace::math::deg_clean(g.theta2(j0)) - d / 2.0;
@@ -185,17 +209,14 @@ fn window_outline(g: cspace::raster::TorusGrid, ch: &Chart, pen: &mut Pen, (i0, 
 
 /// The path through certified-free cells: dashed, in the path colour, split where it crosses a glued edge.
 pub fn certified_path(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
-    let pts = m
-        .certify
-        .proof()
-        .map(|p| p.path_deg())
-        .unwrap_or_default();
+    let pts = m.certify.proof().map(|p| p.path_deg()).unwrap_or_default();
     for piece in split_at_seams(&pts) {
         let px: Vec<(f64, f64)> = piece.iter().map(|&(a, b)| ch.to_screen(a, b)).collect();
         pen.trace_px(&px, false);
         pen.s.stroke(&Stroke::new(pen.pal.bg, 4.5));
         pen.trace_px(&px, false);
-        pen.s.stroke(&Stroke::new(pen.pal.path, 2.5).dashed(6.0, 3.0));
+        pen.s
+            .stroke(&Stroke::new(pen.pal.path, 2.5).dashed(6.0, 3.0));
     }
 }
 
@@ -218,8 +239,13 @@ fn split_at_seams(pts: &[[f64; 2]]) -> Vec<Vec<(f64, f64)>> {
 
 /// Where the sampled path collides between its cell centres: a cross on the chart, labelled.
 pub fn sampled_collision(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
-    let Some((q, _)) = m.sampled_hit() else { return };
-    let (x, y) = ch.to_screen(cspace::math::deg_clean(q.th1()), cspace::math::deg_clean(q.th2()));
+    let Some((q, _)) = m.sampled_hit() else {
+        return;
+    };
+    let (x, y) = ch.to_screen(
+        cspace::math::deg_clean(q.th1()),
+        cspace::math::deg_clean(q.th2()),
+    );
     pen.cross_px(x, y, 7.0, Stroke::new(pen.pal.bg, 5.0).butt());
     pen.cross_px(x, y, 7.0, Stroke::new(pen.pal.danger, 2.5).butt());
     pen.labels.keep_clear(x, y, 8.0);
@@ -228,13 +254,18 @@ pub fn sampled_collision(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
         "collides",
         Font::new(11.0),
         ink,
-        &[(x + 9.0, y + 4.0, Align::Left), (x - 9.0, y + 4.0, Align::Right)],
+        &[
+            (x + 9.0, y + 4.0, Align::Left),
+            (x - 9.0, y + 4.0, Align::Right),
+        ],
     );
 }
 
 /// The arm where the sampled path collides, dashed in the collision colour.
 pub fn collision_arm(m: &MorphModel, pen: &mut Pen) {
-    let Some((q, _)) = m.sampled_hit() else { return };
+    let Some((q, _)) = m.sampled_hit() else {
+        return;
+    };
     let width = (2.0 * m.thickness * pen.scale()).max(3.0);
     let joints = m.joints(q);
     pen.stroke_poly(
@@ -266,7 +297,10 @@ pub fn pockets(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
             "pocket",
             Font::bold(11.0),
             ink,
-            &[(x + 12.0, y + 4.0, Align::Left), (x - 12.0, y + 4.0, Align::Right)],
+            &[
+                (x + 12.0, y + 4.0, Align::Left),
+                (x - 12.0, y + 4.0, Align::Right),
+            ],
         );
     }
 }
@@ -274,9 +308,17 @@ pub fn pockets(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
 /// The certified view's keys (they replace the sampled raster's C-obstacle and free-space keys).
 pub fn keys(m: &MorphModel, p: &Proof) -> Vec<Key> {
     let mut keys = vec![
-        key("--cs-free", Mark::Fill, "certified free: every configuration in the cell is free"),
+        key(
+            "--cs-free",
+            Mark::Fill,
+            "certified free: every configuration in the cell is free",
+        ),
         key("--cs-mixed", Mark::Fill, "mixed: not decided at this size"),
-        key("--cs-amber", Mark::Fill, "certified occupied: every configuration in the cell collides"),
+        key(
+            "--cs-amber",
+            Mark::Fill,
+            "certified occupied: every configuration in the cell collides",
+        ),
     ];
     if p.refined.depth > 0 {
         keys.push(key(
@@ -286,7 +328,11 @@ pub fn keys(m: &MorphModel, p: &Proof) -> Vec<Key> {
         ));
     }
     if !p.path_deg().is_empty() {
-        keys.push(key("--cs-path", Mark::Dash, "a path through certified-free cells: proved free"));
+        keys.push(key(
+            "--cs-path",
+            Mark::Dash,
+            "a path through certified-free cells: proved free",
+        ));
     }
     if m.sampled_hit().is_some() {
         keys.push(key(

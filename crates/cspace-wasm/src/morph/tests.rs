@@ -284,11 +284,18 @@ fn certify_gives_the_pinned_counts_a_budget_at_a_time() {
     let c = m.readout().certify;
     assert!(!c.pending && steps >= 5, "{steps} steps");
     assert_eq!(
-        (c.certified_free, c.certified_free_components, c.possibly_free_components),
+        (
+            c.certified_free,
+            c.certified_free_components,
+            c.possibly_free_components
+        ),
         (83_169, 2, 2)
     );
     let core = cspace::certify::Certified::of(&m.scene);
-    assert_eq!((c.certified_occupied, c.mixed), (core.occupied.count(), core.mixed()));
+    assert_eq!(
+        (c.certified_occupied, c.mixed),
+        (core.occupied.count(), core.mixed())
+    );
     assert_eq!(c.eps, core.eps);
     // The lab's start and goal lie in different pieces: proved apart at the raster's own size.
     assert_eq!((c.status, c.path), ("proved", Some(false)));
@@ -297,7 +304,10 @@ fn certify_gives_the_pinned_counts_a_budget_at_a_time() {
     let centre = m.scene.obstacles[k].polygon.centroid();
     assert!(m.move_obstacle_to(k, centre + v2(0.0, 0.05)));
     let r = m.readout().certify;
-    assert!(r.pending && r.certified_free == 83_169, "the old numbers stay, marked pending");
+    assert!(
+        r.pending && r.certified_free == 83_169,
+        "the old numbers stay, marked pending"
+    );
     m.certify.finish(&m.scene);
     assert!(!m.readout().certify.pending);
 }
@@ -307,7 +317,12 @@ fn certify_gives_the_pinned_counts_a_budget_at_a_time() {
 #[test]
 fn the_pocket_is_marked_and_refining_it_proves_it_joined() {
     let mut m = MorphModel::from_preset("workbench").unwrap();
-    let k = m.scene.obstacles.iter().position(|o| o.name == "block").unwrap();
+    let k = m
+        .scene
+        .obstacles
+        .iter()
+        .position(|o| o.name == "block")
+        .unwrap();
     assert!(m.move_obstacle_to(k, v2(0.75, 0.35)));
     let r = m.readout();
     assert_eq!(r.free_components, 2);
@@ -331,16 +346,25 @@ fn the_pocket_is_marked_and_refining_it_proves_it_joined() {
 #[test]
 fn the_needle_sampled_path_collides_and_the_certified_one_does_not() {
     let mut m = MorphModel::from_preset("needle").unwrap();
-    assert_eq!(m.readout().sampled_path_collision, None, "only with Certify on");
+    assert_eq!(
+        m.readout().sampled_path_collision,
+        None,
+        "only with Certify on"
+    );
     m.set_certify(true);
     m.certify.finish(&m.scene);
     let r = m.readout();
-    let hit = r.sampled_path_collision.clone().expect("the sampled path collides");
+    let hit = r
+        .sampled_path_collision
+        .clone()
+        .expect("the sampled path collides");
     assert_eq!((hit.link, hit.obstacle.as_str()), (2, "needle"));
     assert!(m.scene.collides(&[rad(hit.q[0]), rad(hit.q[1])]));
     let path = &r.certified_path;
     assert_eq!(r.certify.certified_path_moves, Some(path.len() - 1));
     assert!(path.len() - 1 > r.path.as_ref().unwrap().moves);
-    assert!(path.iter().all(|q| !m.scene.collides(&[rad(q[0]), rad(q[1])])));
+    assert!(path
+        .iter()
+        .all(|q| !m.scene.collides(&[rad(q[0]), rad(q[1])])));
     assert_eq!((r.certify.status, r.certify.path), ("proved", Some(true)));
 }

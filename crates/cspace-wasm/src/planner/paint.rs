@@ -158,11 +158,23 @@ fn robots(m: &PlannerModel, pen: &mut Pen) {
     }
 }
 
+/// The strip's outline.
+fn strip_frame(st: &Strip, pen: &mut Pen) {
+    let (top, bottom) = (st.top, st.bottom);
+    let corners = [
+        (st.left, top),
+        (st.right, top),
+        (st.right, bottom),
+        (st.left, bottom),
+    ];
+    pen.trace_px(&corners, true);
+    pen.s.stroke(&Stroke::new(pen.pal.ink, 1.0));
+}
+
 /// The strip while a predict box asks for its boundaries: a frame and a note, no verdicts.
 fn concealed_strip(st: &Strip, pen: &mut Pen) {
     let (top, bottom) = (st.top, st.bottom);
-    pen.trace_px(&[(st.left, top), (st.right, top), (st.right, bottom), (st.left, bottom)], true);
-    pen.s.stroke(&Stroke::new(pen.pal.ink, 1.0));
+    strip_frame(st, pen);
     let ink = pen.pal.muted;
     pen.text_px(
         "predict first: the strip shows once you answer Exercise 6",
@@ -198,16 +210,7 @@ pub fn strip(m: &PlannerModel, st: &Strip, pen: &mut Pen) {
         );
     }
     pen.s.set_alpha(1.0);
-    pen.trace_px(
-        &[
-            (st.left, top),
-            (st.right, top),
-            (st.right, bottom),
-            (st.left, bottom),
-        ],
-        true,
-    );
-    pen.s.stroke(&Stroke::new(pen.pal.ink, 1.0));
+    strip_frame(st, pen);
     let ink = pen.pal.ink;
     for d in [-180.0, -90.0, 0.0, 90.0, 180.0] {
         let x = st.x(d);
