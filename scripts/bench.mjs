@@ -1,7 +1,7 @@
 // The wasm half of the benchmark: the same kernels (crates/cspace-wasm/src/bench.rs, the `bench` feature; scripts/bench.sh
 // builds them into target/pkg-bench) compiled to wasm, timed under node. Reads the native lines from argv[2] and ends with the summary line of fast/per-cell ratios.
 import fs from 'node:fs';
-import { initSync, BenchKernel, CertifyKernel, GluedKernel, SlicesKernel, TranslateKernel } from '../target/pkg-bench/cspace_wasm.js';
+import { initSync, BenchKernel, CertifyKernel, GluedKernel, PlanKernel, SlicesKernel, TranslateKernel } from '../target/pkg-bench/cspace_wasm.js';
 
 const wasmExports = initSync({ module: fs.readFileSync(new URL('../target/pkg-bench/cspace_wasm_bg.wasm', import.meta.url)) });
 const wasmMemoryBytes = () => wasmExports.memory.buffer.byteLength;
@@ -115,6 +115,21 @@ console.log(JSON.stringify({ summary }));
     proof3_ms: Number(proof3.toFixed(2)), proof3_per_raster: Number((proof3 / raster).toFixed(1)),
     certify_per_raster: Number((certify / raster).toFixed(1)), refine3_per_raster: Number((refine3 / raster).toFixed(1)),
   } }));
+}
+
+// The planners (issue 30): a full A* run on the lab at 1° (clamp out of reach, 258 moves) against one frame, and a
+// PRM of 10,000 samples against 250 ms, each beside the raster it runs on, in the same process.
+{
+  const k = new PlanKernel();
+  const raster = median(20, () => k.raster());
+  const astar = median(9, () => k.astar());
+  const prm = median(5, () => k.prm());
+  k.free();
+  for (const [what, ms, runs] of [['raster', raster, 20], ['astar', astar, 9], ['prm10k', prm, 5]]) {
+    console.log(JSON.stringify({ target: 'wasm', scene: 'lab', n: 360, engine: 'plan', what, median_ms: Number(ms.toFixed(3)), runs }));
+  }
+  console.log(JSON.stringify({ summary_plan: { astar_ms: Number(astar.toFixed(2)), astar_max_ms: 16, astar_met: astar <= 16,
+    prm10k_ms: Number(prm.toFixed(2)), prm10k_max_ms: 250, prm10k_met: prm <= 250, astar_per_raster: Number((astar / raster).toFixed(1)) } }));
 }
 
 // The glued torus (issue 17): a drag step's texture update against the lab's whole frame (raster, labels, pixels)

@@ -99,10 +99,11 @@ fn run(args: &[String]) -> Result<Value, String> {
         "contacts" => commands::contacts(&Args::parse(rest, &["robot", "obstacle", "pose", "preset", "at"])?),
         "doorway" => commands::doorway(&Args::parse(rest, &["radius", "crate-at", "preset"])?),
         "jacobian" => commands::jacobian(&Args::parse(rest, &["lengths", "q-deg", "qdot", "force", "preset"])?),
+        "plan" => commands::plan(&Args::parse(rest, &["preset", "planner", "seed", "samples", "step"])?),
         "linkage" => commands::linkage(&Args::parse(rest, &["lengths", "theta2-deg"])?),
         "translate" => commands::translate(&Args::parse(rest, &["preset", "theta-deg", "sweep"])?),
         "figure" => commands::figure(&Args::parse(rest, &["preset", "widget", "out", "size"])?),
         "presets" => Ok(json!({ "presets": cspace::presets::ALL_PRESETS })),
-        other => Err(format!("unknown command `{other}`; commands: raster, raster3, star, gjk, contacts, doorway, jacobian, linkage, translate, figure, presets (see cspace --help)")),
+        other => Err(format!("unknown command `{other}`; commands: raster, raster3, star, gjk, contacts, doorway, jacobian, linkage, plan, translate, figure, presets (see cspace --help)")),
     }
 }

@@ -567,3 +567,67 @@ fn linkage_prints_the_pinned_classes_and_circuits() {
         "{err}"
     );
 }
+
+/// Issue 30: `cspace plan` on the lab: every search exhausts the start's 20,026 cells and says so, the field stalls,
+/// the roadmap stays in pieces; with the clamp out of the first link's reach A* finds the 258-move path.
+#[test]
+fn plan_prints_each_planners_verdict_on_the_lab() {
+    for planner in ["bfs", "dijkstra", "astar"] {
+        let v = json(&["plan", "--preset", "lab", "--planner", planner]);
+        assert_eq!(
+            (v["verdict"].as_str(), v["expanded"].as_u64()),
+            (Some("no path"), Some(20_026)),
+            "{planner}"
+        );
+        assert!(v["why"]
+            .as_str()
+            .unwrap()
+            .contains("20026 cells, is exhausted"));
+    }
+    assert_eq!(
+        json(&["plan", "--preset", "lab", "--planner", "field"])["verdict"],
+        "local minimum"
+    );
+    for planner in ["prm", "rrt"] {
+        let v = json(&[
+            "plan",
+            "--preset",
+            "lab",
+            "--planner",
+            planner,
+            "--seed",
+            "7",
+            "--samples",
+            "3000",
+        ]);
+        assert_eq!(v["verdict"], "not joined", "{planner}");
+    }
+    let mut lab = cspace::presets::scene("lab").unwrap();
+    let k = lab
+        .obstacles
+        .iter()
+        .position(|o| o.name == "clamp")
+        .unwrap();
+    assert!(lab.move_obstacle_within(k, cspace::v2(-1.3, 0.9), 10.0));
+    let file = std::env::temp_dir().join(format!("cspace-plan-{}.json", std::process::id()));
+    std::fs::write(&file, lab.to_json()).unwrap();
+    let v = json(&[
+        "plan",
+        file.to_str().unwrap(),
+        "--planner",
+        "astar",
+        "--step",
+        "100",
+    ]);
+    let _ = std::fs::remove_file(&file);
+    assert_eq!(
+        (v["verdict"].as_str(), v["path_moves"].as_u64()),
+        (Some("path"), Some(258))
+    );
+    assert!(v["frontier"]["cells"].as_u64().unwrap() > 0);
+    let (code, _, err) = run(&["plan", "--preset", "lab", "--planner", "dfs"]);
+    assert!(
+        code == 2 && err.contains("use bfs, dijkstra, astar, field, prm or rrt"),
+        "{err}"
+    );
+}

@@ -317,3 +317,60 @@ impl CertifyKernel {
             .map_or(0, |p| p.joined_cells)
     }
 }
+
+/// The planners for the benchmark (issue 30): A* on the lab at 1° with the clamp out of the first link's reach (the
+/// 258-move path), and a PRM of 10,000 samples on the lab as it is, against the raster they run on.
+#[wasm_bindgen]
+pub struct PlanKernel {
+    scene: cspace::Scene,
+    open: cspace::BitGrid,
+    lab: cspace::BitGrid,
+}
+
+#[wasm_bindgen]
+impl PlanKernel {
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Result<PlanKernel, JsError> {
+        let lab = cspace::presets::scene("lab").ok_or_else(|| JsError::new("no lab"))?;
+        let mut scene = lab.clone();
+        let k = scene
+            .obstacles
+            .iter()
+            .position(|o| o.name == "clamp")
+            .ok_or_else(|| JsError::new("no clamp"))?;
+        scene.move_obstacle_within(k, cspace::v2(-1.3, 0.9), 10.0);
+        Ok(PlanKernel {
+            open: cspace::raster::rasterize_fast(&scene, 0.0),
+            lab: cspace::raster::rasterize_fast(&lab, 0.0),
+            scene,
+        })
+    }
+    /// The raster (the baseline); returns its occupied cells.
+    pub fn raster(&self) -> usize {
+        cspace::raster::rasterize_fast(&self.scene, 0.0).count()
+    }
+    /// A full A* run; returns its expansions.
+    pub fn astar(&self) -> usize {
+        let g = cspace::raster::TorusGrid::new(360, 360);
+        let q = self.scene.query.unwrap_or(cspace::scene::Query {
+            start: cspace::T2::new(0.0, 0.0),
+            goal: cspace::T2::new(0.0, 0.0),
+        });
+        let (a, b) = (g.nearest_cell(q.start), g.nearest_cell(q.goal));
+        cspace::plan::search(
+            &self.open,
+            [a.0, a.1],
+            [b.0, b.1],
+            cspace::plan::Order::AStar,
+        )
+        .map_or(0, |r| r.expanded.len())
+    }
+    /// A PRM of 10,000 samples on the lab; returns its nodes.
+    pub fn prm(&self) -> usize {
+        let q = self.scene.query.unwrap_or(cspace::scene::Query {
+            start: cspace::T2::new(0.0, 0.0),
+            goal: cspace::T2::new(0.0, 0.0),
+        });
+        cspace::plan::prm(&self.lab, q.start, q.goal, 10_000, 0.1, 1).map_or(0, |m| m.nodes.len())
+    }
+}

@@ -15,7 +15,7 @@
 //! (App. F.3–F.4) · [`gjk`] distance from support functions (App. F.5) · [`inflate`] growing by a disc (§3.2.1) ·
 //! [`robot`] the arm Reach and the disc · [`scene`] the Workbench and its JSON · [`raster`] torus rasters and
 //! components (§3.2.2) · [`raster3`] the three-link arm on T³ · [`jacobian`] J(q) (§3.8) · [`linkage`] the four-bar's C-space on T² and Grübler's formula (§3.3) · [`doorway`] the disc room
-//! (§3.2.1, figure 3.5) · [`presets`] the chapter's scenes · [`math`], [`rng`], [`unionfind`] the shared plumbing.
+//! (§3.2.1, figure 3.5) · [`plan`] the planners the chapter names, on the torus raster · [`presets`] the chapter's scenes · [`math`], [`rng`], [`unionfind`] the shared plumbing.
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 // Index loops over parallel per-row arrays read better than zipped iterators here; `!(x > 0.0)` deliberately
@@ -34,6 +34,7 @@ pub mod jacobian;
 pub mod linkage;
 pub mod math;
 pub mod naive;
+pub mod plan;
 pub mod polygon;
 pub mod presets;
 pub mod raster;

@@ -97,7 +97,7 @@ impl PathSearch {
 }
 
 /// The four neighbours of cell (i, j), both axes wrapping.
-fn neighbours(i: usize, j: usize, n1: usize, n2: usize) -> [[usize; 2]; 4] {
+pub(crate) fn neighbours(i: usize, j: usize, n1: usize, n2: usize) -> [[usize; 2]; 4] {
     let before = |k: usize, n: usize| if k == 0 { n - 1 } else { k - 1 };
     let after = |k: usize, n: usize| if k + 1 == n { 0 } else { k + 1 };
     [
