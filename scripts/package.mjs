@@ -39,7 +39,10 @@ const SAMPLES = {
   'cspace-morph': (w) => [new w.Morph('lab'), (() => { const m = new w.Morph('lab'); m.resize(new Float64Array([300, 300, 300, 300]), 1); m.pointerMove(1, 150, 150); m.set('centres', '{"clamp": [-1.8, 1.8]}'); return m; })(),
     // Certified: the needle's colliding sampled path and certified path; the Workbench's pocket refined and joined.
     certified(new w.Morph('needle'), (m) => m.set('certify', 'on')),
-    certified(new w.Morph('workbench'), (m) => { m.set('centres', '{"block": [0.75, 0.35]}'); m.act('refine-pocket', new Float64Array()); })],
+    certified(new w.Morph('workbench'), (m) => { m.set('centres', '{"block": [0.75, 0.35]}'); m.act('refine-pocket', new Float64Array()); }),
+    // The planner panel mid-run and at a path's end.
+    (() => { const m = new w.Morph('lab'); m.set('centres', '{"clamp": [-1.3, 0.9]}'); m.set('planner', 'astar'); return m; })(),
+    (() => { const m = new w.Morph('lab'); m.set('planner', 'prm'); m.set('plan-step', '40'); return m; })()],
   'minkowski-studio': (w) => [new w.Studio('star'), (() => { const s = new w.Studio('contacts_f7'); s.set('mode', 'gjk'); s.set('at', 'qb'); return s; })()],
   'disc-doorway': (w) => [new w.Doorway(), (() => { const d = new w.Doorway(); d.set('radius', '0.35'); return d; })()],
   'jacobian-lens': (w) => [new w.Lens(), (() => { const l = new w.Lens(); l.set('theta2', '0'); l.set('transpose', 'true'); return l; })()],

@@ -47,6 +47,8 @@ export const ELEMENTS = {
       attr('torus', "'on' | 'off'", 'on for the lab preset, off otherwise', 'The third panel: the raster glued into a torus in 3-D, turned by dragging, with Roll (the square into a cylinder, then the torus).', 'off'),
       attr('certify', "'on' | 'off'", 'off', 'Decide whole cells: certified free, mixed or certified occupied, with what that proves about connectivity and the query (§3.2.2).', 'on'),
       attr('refine', '0 | 1 | 2 | 3 | 4', '0', 'With certify on: split mixed cells into four this many times (4 on a 1° raster: 0.0625° cells).', '3'),
+      attr('planner', "'off' | 'bfs' | 'dijkstra' | 'astar' | 'field' | 'prm' | 'rrt'", 'off', 'Run a planner on the raster between the query\'s start and goal, recorded step by step (breadth-first, Dijkstra, A*, a potential field, a PRM, an RRT).', 'astar'),
+      attr('plan-step', "number | 'end'", 'end', 'How many steps of the planner\'s run to show (expansions, cells walked, or nodes).', '100'),
     ],
     flags: [PERMALINK, attr('autoplay', 'boolean', null, 'Start the seeded play motion (not under prefers-reduced-motion).')],
     members: [...WIDGET_MEMBERS, SCENE_MEMBER, member('torusToScreen', '(d1: number, d2: number) => [number, number] | null', 'A chart point (degrees) on the glued torus, in CSS pixels.')],

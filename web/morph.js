@@ -41,6 +41,16 @@ export class CspaceMorph extends CspaceElement {
     this.cellsPick = h('select', { id: `${id}-cells`, class: 'cs-cells',
       title: 'Sampled: one test at each cell centre. Certified: every cell decided whole (free, mixed or occupied). Refined: mixed cells split into four, again and again.' },
       ...CspaceMorph.cellViews.map(([value, text]) => h('option', { value, text })));
+    // The planner panel (issue 30): a planner's recorded run, stepped, played and scrubbed.
+    this.plannerPick = h('select', { id: `${id}-planner`, class: 'cs-planner' },
+      ...CspaceMorph.planners.map(([value, text]) => h('option', { value, text })));
+    this.planSteps = [-100, -10, -1, 1, 10, 100].map((d) => h('button', { type: 'button', class: 'cs-plan-step', 'data-d': d,
+      text: d > 0 ? `+${d}` : `−${-d}`, 'aria-label': `${d > 0 ? 'forward' : 'back'} ${Math.abs(d)} step${Math.abs(d) > 1 ? 's' : ''}` }));
+    this.planEnd = h('button', { type: 'button', class: 'cs-plan-end', text: 'To the end' });
+    this.planPlay = h('button', { type: 'button', class: 'cs-plan-play', 'aria-pressed': 'false', text: 'Play run' });
+    this.planScrub = h('input', { type: 'range', min: 0, max: 0, step: 1, id: `${id}-scrub`, class: 'cs-plan-scrub', 'aria-label': 'Step of the run' });
+    this.planRow = h('div', { class: 'cs-controls cs-plan-row', hidden: true },
+      ...this.planSteps, this.planEnd, this.planPlay, this.planScrub);
     this.pocketBtn = h('button', { type: 'button', class: 'cs-refine-pocket', text: 'Refine the pocket', hidden: true,
       title: 'Certify the cells and refine mixed ones three levels (0.125° cells on a 1° raster): is the pocket really apart?' });
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
@@ -57,8 +67,10 @@ export class CspaceMorph extends CspaceElement {
           this.res1, h('label', { for: `${id}-r1`, text: '1°' }), this.res2, h('label', { for: `${id}-r2`, text: '2°' })),
         h('span', { class: 'cs-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.picker),
         h('span', { class: 'cs-group' }, h('label', { for: `${id}-cells`, text: 'Cells ' }), this.cellsPick, this.pocketBtn),
+        h('span', { class: 'cs-group' }, h('label', { for: `${id}-planner`, text: 'Planner ' }), this.plannerPick),
         this.buildAngleSliders(),
         this.play, this.playPath, this.elbow, this.savePngBtn),
+      this.planRow,
       h('p', { class: 'cs-note', text: 'A raster tests cell centres only, so a free cell is a sample, not a proof. A thicker link makes a free cell vouch for the real arm near that configuration too: the raster is then conservative (what it calls free is free) and resolution complete (fine enough cells find any path with some clearance), but not complete (a passage narrower than a cell can be missed).' }),
       this.readoutBox, this.errorBox);
   }
@@ -91,7 +103,7 @@ export class CspaceMorph extends CspaceElement {
 
   /** A new preset keeps the resolution and thickness the attributes ask for. */
   afterAttr(name) {
-    if (name === 'preset') this.applyAttrs(['resolution', 'thickness', 'torus', 'certify', 'refine']);
+    if (name === 'preset') this.applyAttrs(['resolution', 'thickness', 'torus', 'certify', 'refine', 'planner', 'plan-step']);
   }
 
   /** What the keyboard help calls each canvas. */
@@ -164,6 +176,14 @@ export class CspaceMorph extends CspaceElement {
       });
     });
     this.listen(this.pocketBtn, 'click', () => this.act((m) => m.act('refine-pocket', [])));
+    this.listen(this.plannerPick, 'change', () => this.act((m) => m.set('planner', this.plannerPick.value)));
+    for (const b of this.planSteps) this.listen(b, 'click', () => this.act((m) => m.act('plan-step', [Number(b.dataset.d)])));
+    this.listen(this.planEnd, 'click', () => this.act((m) => m.act('plan-end', [])));
+    this.listen(this.planScrub, 'input', () => this.act((m) => m.set('plan-step', this.planScrub.value)));
+    this.listen(this.planPlay, 'click', () => {
+      this.act((m) => m.act('plan-play', [this._readout?.plan.playing ? 0 : 1]));
+      this.syncLoop();
+    });
     this.wireAngleSliders((a, b) => this.act((m) => m.set('q', `[${a}, ${b}]`)));
     this.listen(this.play, 'click', () => this.setPlaying(!this._readout?.playing));
     this.listen(this.playPath, 'click', () => this.setPathPlaying(!this._readout?.playingPath));
@@ -200,7 +220,7 @@ export class CspaceMorph extends CspaceElement {
   /** One step a frame while the model plays (the block's loop or the path); the loop ends when the model stops,
    * whether at the goal, by Stop, or because the reader took hold of something. */
   syncLoop() {
-    const playing = () => !!(this._readout?.playing || this._readout?.playingPath || this._readout?.torus.rolling);
+    const playing = () => !!(this._readout?.playing || this._readout?.playingPath || this._readout?.torus.rolling || this._readout?.plan.playing);
     this._playing = playing();
     if (!this._playing || this.isAnimating('play')) return;
     this.animate('play', (dt) => {
@@ -222,6 +242,21 @@ export class CspaceMorph extends CspaceElement {
     ...[1, 2, 3, 4].map((d) => [`on:${d}`, `refined ${d} level${d > 1 ? 's' : ''}`]),
   ];
 
+  /** The planner panel's choices: the `planner` property's value, and the words. */
+  static planners = [['off', 'none'], ['bfs', 'breadth-first'], ['dijkstra', 'Dijkstra'], ['astar', 'A*'],
+    ['field', 'potential field'], ['prm', 'PRM'], ['rrt', 'RRT']];
+
+  /** The planner panel's controls from the readout. */
+  renderPlan(p) {
+    this.plannerPick.value = p.planner;
+    this.planRow.hidden = p.planner === 'off';
+    this.planScrub.max = String(p.steps);
+    if (!this.planScrub.matches(':active')) this.planScrub.value = String(p.step);
+    this.planScrub.setAttribute('aria-valuetext', `step ${p.step} of ${p.steps}`);
+    setText(this.planPlay, p.playing ? 'Stop' : 'Play run');
+    this.planPlay.setAttribute('aria-pressed', String(p.playing));
+  }
+
   /** The certificate is computed a budget per animation frame after an edit (base.js refineLater). */
   refinePending(r) {
     return r?.certify.pending;
@@ -230,6 +265,7 @@ export class CspaceMorph extends CspaceElement {
   renderReadout(r) {
     syncPicker(this.picker, r.obstacles.map((o) => o.name), r.pick);
     this.cellsPick.value = r.certify.on ? `on:${r.certify.depth}` : 'off:0';
+    this.renderPlan(r.plan);
     this.pocketBtn.hidden = !r.pockets.some((p) => p.verdict !== 'joined' && p.verdict !== 'apart');
     setText(this.play, r.playing ? 'Stop' : 'Play');
     this.play.setAttribute('aria-pressed', String(r.playing));
@@ -340,6 +376,21 @@ export class CspaceMorph extends CspaceElement {
     return lines;
   }
 
+  /** The planner panel in words: what the run has done so far, and at its end what it concluded and why. */
+  static planSentence(r) {
+    const p = r.plan;
+    const name = CspaceMorph.planners.find(([v]) => v === p.planner)?.[1] ?? p.planner;
+    if (!r.start) return [`Planner ${name}: the scene has no start and goal to plan between.`];
+    if (!p.steps && p.verdict === '') return [`Planner ${name}: the start or the goal is in collision, so it cannot start.`, 'cs-collision'];
+    const progress = { bfs: 'cells expanded', dijkstra: 'cells expanded', astar: 'cells expanded', field: 'cells walked', prm: 'nodes', rrt: 'nodes' }[p.planner];
+    const open = ['bfs', 'dijkstra', 'astar'].includes(p.planner) ? `, ${plural(p.frontier, 'cell')} on the frontier` : '';
+    const head = `Planner ${name}, step ${count(p.step)} of ${count(p.steps)}: ${count(p.done)} ${progress}${open}`;
+    if (p.verdict === 'running') return [`${head}.`, null, p.playing, 'plan'];
+    const path = p.pathMoves != null ? ` (${plural(p.pathMoves, 'move')})` : '';
+    const words = { path: 'a path', 'no path': 'no path', 'local minimum': 'stuck in a local minimum', 'not joined': 'start and goal not joined' }[p.verdict];
+    return [`${head}. It concludes: ${words}${path}; ${p.why}.`, p.verdict === 'path' ? 'cs-proved' : null, false, 'plan'];
+  }
+
   /** What the certificate proves about the query. */
   static verdictSentence(c) {
     if (c.path === true) {
@@ -384,6 +435,7 @@ export class CspaceMorph extends CspaceElement {
     if (r.path) lines.push([CspaceMorph.pathSentence(r.path)]);
     if (r.edgeTestMisses !== null) lines.push([CspaceMorph.edgeSentence(r)]);
     lines.push(...CspaceMorph.certifySentences(r));
+    if (r.plan.planner !== 'off') lines.push(CspaceMorph.planSentence(r));
     if (r.playingPath) lines.push(['Playing the path: the arm walks it one cell at a time and stops at the goal.', null, true]);
     if (r.playing) lines.push(['Playing: the first block slides around a loop while the arm turns. Stop puts both back.', null, true]);
     return lines;
@@ -395,5 +447,6 @@ installProperties(CspaceMorph, 'cspace-morph', {
   torus: (r) => (r.torus.shown ? 'on' : 'off'),
   certify: (r) => (r.certify.on ? 'on' : 'off'),
   refine: (r) => r.certify.depth,
+  planner: (r) => r.plan.planner,
 });
 sceneProperty(CspaceMorph);

@@ -113,3 +113,19 @@ test('no prediction gives itself away: before Check its answer is nowhere on the
   eq(problems, [], 'page errors');
   await page.close();
 });
+
+test('the STAR and GJK boxes mark the line each studio\'s stepper is on', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const marked = (id) => page.$eval(`#${id}`, (p) => [...p.closest('.cs-algo').querySelectorAll('li[aria-current="step"]')].map((li) => Number(li.dataset.line)));
+  await page.$eval('#studio .cs-step', (s) => { s.value = '0'; s.dispatchEvent(new Event('input', { bubbles: true })); });
+  eq(await marked('algo-star'), [2], 'star step 0: the start');
+  await page.click('#studio .cs-next');
+  const kind = await page.$eval('#studio', (e) => e.readout.current.kind);
+  eq(await marked('algo-star'), [kind === 'A' ? 4 : 5, 6], `star step 1 (Type ${kind}): its slide and the emit`);
+  // The F.7 studio is in GJK mode at qb: step to its last iteration, the answer (apart).
+  await page.$eval('#studio-f7 .cs-step', (s) => { s.value = s.max; s.dispatchEvent(new Event('input', { bubbles: true })); });
+  const g = await page.$eval('#studio-f7', (e) => e.readout.gjk);
+  eq(await marked('algo-gjk'), [g.intersecting ? 5 : 3], 'GJK at its last iteration: the answer');
+  eq(problems, [], 'page errors');
+  await page.close();
+});

@@ -26,7 +26,8 @@ const scenes = ['{', 'null', '[]', '42', '{}', '{"arm":{"lengths":[1,1]}}', '{"a
 const table = {
   'cspace-morph': { attrs: { preset: 'micro' }, sweep: { scene: scenes, preset: ['nope', '', '<img src=x onerror=alert(1)>'], resolution: ['3', '0', ...numbers], thickness: ['0.5', '-0.01', ...numbers],
     torus: ['maybe', 'ON', '1', '<img src=x onerror=alert(1)>'], certify: ['maybe', 'ON', '1', '<img src=x onerror=alert(1)>'],
-    refine: ['5', '-1', '1.5', '64', ...numbers] } },
+    refine: ['5', '-1', '1.5', '64', ...numbers], planner: ['dfs', 'A*', 'ASTAR', '<img src=x onerror=alert(1)>'],
+    'plan-step': ['-1', '1.5', '1e30', 'start', ...numbers] } },
   'minkowski-studio': { attrs: {}, sweep: { robot: polygons, obstacle: polygons, theta: numbers, mode: ['nope', ''],
     preset: ['nope', '', '<img src=x onerror=alert(1)>'], at: ['qc', 'QQ', '1'] } },
   'disc-doorway': { attrs: {}, sweep: { radius: ['-0.1', '5', ...numbers], disc: ['nope', ''] } },

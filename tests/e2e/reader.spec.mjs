@@ -64,7 +64,7 @@ test('every section has a prediction to commit before checking, a hint, and a wo
     assert(r.outputs.length > 0 && r.outputs.every((o) => o && o !== '—' && o !== 'undefined'), `exercise ${i}: the worked answer's numbers come from the readout: ${r.outputs}`);
     assert(await loc.locator('[slot="solution"]').isVisible(), `exercise ${i}: the solution shows after the check`);
   }
-  await page.locator('#lab cspace-predict').screenshot({ path: `${shots}/predict-lab.png` });
+  await page.locator('#lab cspace-predict').first().screenshot({ path: `${shots}/predict-lab.png` });
   eq(problems, [], 'console problems');
   await page.close();
 });

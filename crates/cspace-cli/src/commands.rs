@@ -350,7 +350,6 @@ pub fn doorway(a: &Args) -> Result<Value, String> {
 /// a planner on the scene's torus raster between its query's ends (§3.2.2): its verdict and why, the path's moves,
 /// the expansions (and with `--step` the frontier after K of them), or the roadmap's nodes and components.
 pub fn plan(a: &Args) -> Result<Value, String> {
-    use cspace::plan::{descend, prm, rrt, search, Order};
     let scene = scene_from(a)?;
     let q = scene.query.ok_or(
         "the scene has no query: give it a \"query\" with start and goal (the lab preset has one)",
@@ -358,12 +357,97 @@ pub fn plan(a: &Args) -> Result<Value, String> {
     let bits = cspace::raster::rasterize_fast(&scene, 0.0);
     let g = cspace::raster::TorusGrid::new(scene.n1, scene.n2);
     let (s, t) = (g.nearest_cell(q.start), g.nearest_cell(q.goal));
-    let (s, t) = ([s.0, s.1], [t.0, t.1]);
+    let ends = ([s.0, s.1], [t.0, t.1]);
     let mut comps = cspace::raster::Components::new();
     comps.compute(&bits, false, true, true);
-    let start_cells = comps
-        .label_at(s[0], s[1])
-        .map(|l| comps.sizes()[l as usize]);
+    let start_cells = comps.label_at(s.0, s.1).map(|l| comps.sizes()[l as usize]);
+    let planner = a.get("planner").unwrap_or("astar");
+    let mut v = match planner {
+        "bfs" | "dijkstra" | "astar" => plan_search(a, &bits, g, ends, planner)?,
+        "field" => plan_field(&bits, g, ends)?,
+        "prm" | "rrt" => plan_roadmap(a, &bits, q, planner)?,
+        other => {
+            return Err(format!(
+                "--planner {other:?}: use bfs, dijkstra, astar, field, prm or rrt"
+            ))
+        }
+    };
+    v["planner"] = json!(planner);
+    v["start_component_cells"] = json!(start_cells);
+    Ok(v)
+}
+
+const BLOCKED: &str = "the start or the goal is in collision: no planner can start";
+
+/// A cell's centre in degrees.
+fn cell_deg(g: cspace::raster::TorusGrid, c: [usize; 2]) -> [f64; 2] {
+    [
+        cspace::math::deg_clean(g.theta1(c[0])),
+        cspace::math::deg_clean(g.theta2(c[1])),
+    ]
+}
+
+/// `cspace plan` for the three searches, with the frontier after `--step` expansions.
+fn plan_search(
+    a: &Args,
+    bits: &cspace::BitGrid,
+    g: cspace::raster::TorusGrid,
+    (s, t): ([usize; 2], [usize; 2]),
+    planner: &str,
+) -> Result<Value, String> {
+    use cspace::plan::{search, Order};
+    let order = match planner {
+        "bfs" => Order::BreadthFirst,
+        "dijkstra" => Order::Dijkstra,
+        _ => Order::AStar,
+    };
+    let run = search(bits, s, t, order).ok_or(BLOCKED)?;
+    let mut v = json!({
+        "verdict": if run.path.is_some() { "path" } else { "no path" },
+        "why": match &run.path {
+            Some(_) => format!("the goal was reached after {} expansions", run.expanded.len()),
+            None => format!("the start's component, {} cells, is exhausted", run.expanded.len()),
+        },
+        "path_moves": run.path.as_ref().map(|p| p.moves()),
+        "expanded": run.expanded.len(),
+    });
+    if let Some(k) = a.get("step") {
+        let k = count("step", k, 0, run.expanded.len())?;
+        let f = run.frontier_at(k);
+        let deg: Vec<[f64; 2]> = f.iter().map(|&c| cell_deg(g, c)).collect();
+        v["frontier"] = json!({ "step": k, "cells": f.len(), "deg": deg });
+    }
+    Ok(v)
+}
+
+/// `cspace plan --planner field`: where the descent stopped, and why.
+fn plan_field(
+    bits: &cspace::BitGrid,
+    g: cspace::raster::TorusGrid,
+    (s, t): ([usize; 2], [usize; 2]),
+) -> Result<Value, String> {
+    let d = cspace::plan::descend(bits, s, t).ok_or(BLOCKED)?;
+    let end = cell_deg(g, *d.cells.last().unwrap_or(&s));
+    Ok(json!({
+        "verdict": if d.reached { "path" } else { "local minimum" },
+        "why": if d.reached {
+            "the descent reached the goal".to_string()
+        } else {
+            format!("no neighbour of ({}°, {}°) has a lower potential, and it is not the goal", end[0], end[1])
+        },
+        "path_moves": d.cells.len() - 1,
+        "stop_deg": end,
+        "potential": d.potential,
+    }))
+}
+
+/// `cspace plan --planner prm|rrt [--seed S] [--samples N]`: the roadmap or tree, and whether it joined the ends.
+fn plan_roadmap(
+    a: &Args,
+    bits: &cspace::BitGrid,
+    q: cspace::scene::Query,
+    planner: &str,
+) -> Result<Value, String> {
     let seed = a
         .get("seed")
         .map(|x| count("seed", x, 0, usize::MAX))
@@ -374,79 +458,26 @@ pub fn plan(a: &Args) -> Result<Value, String> {
         .map(|x| count("samples", x, 1, 100_000))
         .transpose()?
         .unwrap_or(2000);
-    let blocked = || "the start or the goal is in collision: no planner can start".to_string();
-    let deg = |c: [usize; 2]| {
-        [
-            cspace::math::deg_clean(g.theta1(c[0])),
-            cspace::math::deg_clean(g.theta2(c[1])),
-        ]
+    let map = if planner == "prm" {
+        cspace::plan::prm(bits, q.start, q.goal, samples, 0.1, seed)
+    } else {
+        cspace::plan::rrt(bits, q.start, q.goal, samples, 0.1, seed)
+    }
+    .ok_or(BLOCKED)?;
+    let why = match (map.joined, planner) {
+        (true, _) => format!("start and goal joined after {} samples", map.samples),
+        (false, "prm") => format!("after {} samples start and goal are in different components of the roadmap ({} components)", map.samples, map.components),
+        _ => format!("after {} samples the tree of {} nodes has not reached the goal", map.samples, map.nodes.len()),
     };
-    let planner = a.get("planner").unwrap_or("astar");
-    let mut v = match planner {
-        "bfs" | "dijkstra" | "astar" => {
-            let order = match planner {
-                "bfs" => Order::BreadthFirst,
-                "dijkstra" => Order::Dijkstra,
-                _ => Order::AStar,
-            };
-            let run = search(&bits, s, t, order).ok_or_else(blocked)?;
-            let mut v = json!({
-                "verdict": if run.path.is_some() { "path" } else { "no path" },
-                "why": match &run.path {
-                    Some(_) => format!("the goal was reached after {} expansions", run.expanded.len()),
-                    None => format!("the start's component, {} cells, is exhausted", run.expanded.len()),
-                },
-                "path_moves": run.path.as_ref().map(|p| p.moves()),
-                "expanded": run.expanded.len(),
-            });
-            if let Some(k) = a.get("step") {
-                let k = count("step", k, 0, run.expanded.len())?;
-                let f = run.frontier_at(k);
-                v["frontier"] = json!({ "step": k, "cells": f.len(), "deg": f.iter().map(|&c| deg(c)).collect::<Vec<_>>() });
-            }
-            v
-        }
-        "field" => {
-            let d = descend(&bits, s, t).ok_or_else(blocked)?;
-            let end = *d.cells.last().unwrap_or(&s);
-            json!({
-                "verdict": if d.reached { "path" } else { "local minimum" },
-                "why": if d.reached { "the descent reached the goal".to_string() } else { format!("no neighbour of ({}°, {}°) has a lower potential, and it is not the goal", deg(end)[0], deg(end)[1]) },
-                "path_moves": d.cells.len() - 1,
-                "stop_deg": deg(end),
-                "potential": d.potential,
-            })
-        }
-        "prm" | "rrt" => {
-            let map = if planner == "prm" {
-                prm(&bits, q.start, q.goal, samples, 0.1, seed)
-            } else {
-                rrt(&bits, q.start, q.goal, samples, 0.1, seed)
-            }
-            .ok_or_else(blocked)?;
-            json!({
-                "verdict": if map.joined { "path" } else { "not joined" },
-                "why": match (map.joined, planner) {
-                    (true, _) => format!("start and goal joined after {} samples", map.samples),
-                    (false, "prm") => format!("after {} samples start and goal are in different components of the roadmap ({} components)", map.samples, map.components),
-                    _ => format!("after {} samples the tree of {} nodes has not reached the goal", map.samples, map.nodes.len()),
-                },
-                "nodes": map.nodes.len(),
-                "edges": map.edges.len(),
-                "components": map.components,
-                "path_nodes": map.joined.then_some(map.path.len()),
-                "seed": seed,
-            })
-        }
-        other => {
-            return Err(format!(
-                "--planner {other:?}: use bfs, dijkstra, astar, field, prm or rrt"
-            ))
-        }
-    };
-    v["planner"] = json!(planner);
-    v["start_component_cells"] = json!(start_cells);
-    Ok(v)
+    Ok(json!({
+        "verdict": if map.joined { "path" } else { "not joined" },
+        "why": why,
+        "nodes": map.nodes.len(),
+        "edges": map.edges.len(),
+        "components": map.components,
+        "path_nodes": map.joined.then_some(map.path.len()),
+        "seed": seed,
+    }))
 }
 
 /// `cspace linkage --lengths r1,r2,r3,r4 [--theta2-deg T]`: the four-bar's Grashof excess and class, the closed curves

@@ -116,6 +116,25 @@ pub const PROPS: &[Prop<Morph>] = &[
     prop("refine", Some("0"), |w, v| {
         property::with_number(v.unwrap_or("0"), |d| w.model.certify.set_depth(d))
     }),
+    prop("planner", Some("off"), |w, v| {
+        w.model.set_planner(v.unwrap_or("off"))
+    }),
+    prop("plan-step", Some("end"), |w, v| match v.unwrap_or("end") {
+        "end" => {
+            w.model.plan.step = usize::MAX;
+            Ok(())
+        }
+        t => {
+            property::with_number(t, |x| {
+                if x.is_finite() && x >= 0.0 && x.fract() == 0.0 && x <= 1e7 {
+                    w.model.plan.step = x as usize;
+                    Ok(())
+                } else {
+                    Err(format!("plan-step {x} is not accepted; give a whole number of steps from 0, or end"))
+                }
+            })
+        }
+    }),
 ];
 /// The actions `act` runs.
 pub const ACTIONS: &[&str] = &[
@@ -131,6 +150,9 @@ pub const ACTIONS: &[&str] = &[
     "torus-renderer",
     "refine",
     "refine-pocket",
+    "plan-step",
+    "plan-end",
+    "plan-play",
 ];
 
 impl Morph {
@@ -452,7 +474,7 @@ impl Widget for Morph {
             "play-path" => return Ok(m.set_playing_path(arg(name, args, 0)? != 0.0)),
             "step" => {
                 let dt = arg(name, args, 0)?;
-                let played = m.step_play(dt);
+                let played = m.step_play(dt) | step_plan(m, dt);
                 return Ok(self.torus.view.step(dt) || played);
             }
             "roll" => {
@@ -470,6 +492,15 @@ impl Widget for Morph {
             }
             "torus-renderer" => self.torus.gl = arg(name, args, 0)? != 0.0,
             // One budget of the Certify control's deferred work; true when a new certificate holds.
+            "plan-step" => return Ok(m.plan.step_by(Some(arg(name, args, 0)? as i64))),
+            "plan-end" => return Ok(m.plan.step_by(None)),
+            "plan-play" => {
+                let on = arg(name, args, 0)? != 0.0;
+                if on && m.plan.shown() == m.plan.current().map_or(0, |r| r.steps()) {
+                    m.plan.step = 0;
+                }
+                m.plan.playing = on && m.plan.current().is_some();
+            }
             "refine" if m.playing() => return Ok(false),
             "refine" => return Ok(m.certify.step(&m.scene, STEP_BUDGET)),
             // "Refine the pocket": certify, refined to 0.125° cells on a 1° raster.
@@ -546,6 +577,11 @@ impl Widget for Morph {
             },
             certify: if self.model.certify.on { "on" } else { "off" },
             refine: self.model.certify.depth,
+            planner: self.model.plan.name(),
+            plan_step: match self.model.plan.step {
+                usize::MAX => serde_json::json!("end"),
+                k => serde_json::json!(k),
+            },
         })
     }
 }
@@ -558,6 +594,23 @@ struct MorphState {
     view: ViewState,
     certify: &'static str,
     refine: u32,
+    planner: &'static str,
+    #[serde(rename = "plan-step")]
+    plan_step: serde_json::Value,
+}
+
+/// A playing planner run advances so that the whole run takes about three seconds; it stops at the end.
+fn step_plan(m: &mut MorphModel, dt: f64) -> bool {
+    if !m.plan.playing || !dt.is_finite() {
+        return false;
+    }
+    let total = m.plan.current().map_or(0, |r| r.steps()) as f64;
+    let d = (total * dt.clamp(0.0, 0.25) / 3.0).ceil().max(1.0) as i64;
+    let moved = m.plan.step_by(Some(d));
+    if m.plan.shown() as f64 >= total {
+        m.plan.playing = false;
+    }
+    moved
 }
 
 /// The glued torus's camera, in degrees (roll: 0 the square, 2 the torus).

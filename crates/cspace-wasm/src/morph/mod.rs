@@ -6,6 +6,8 @@ pub mod handle;
 pub mod model;
 pub mod paint;
 pub mod paint_certify;
+pub mod paint_plan;
+pub mod plan;
 pub mod readout;
 
 pub use handle::{Morph, ENTRY};

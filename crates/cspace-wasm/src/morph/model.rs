@@ -108,6 +108,8 @@ pub struct MorphModel {
     pub certify: super::certify::Certify,
     /// With Certify on: where the sampled path first collides between its cell centres, with (link, obstacle).
     sampled_hit: Option<(T2, (usize, usize))>,
+    /// The planner panel: a planner's recorded run on this raster between the query's ends.
+    pub plan: super::plan::PlanPanel,
 }
 
 impl MorphModel {
@@ -149,6 +151,7 @@ impl MorphModel {
             misses: None,
             certify: Default::default(),
             sampled_hit: None,
+            plan: Default::default(),
         };
         m.written = (360.0 / m.scene.n1.max(1) as f64, m.thickness);
         m.window = m.scene.view_half_width();
@@ -196,9 +199,11 @@ impl MorphModel {
         let q = self.q;
         let compare = self.misses.is_some();
         let (on, depth) = (self.certify.on, self.certify.depth);
+        let planner = self.plan.name();
         *self = MorphModel::new(scene);
         self.certify.depth = depth;
         self.set_certify(on);
+        self.set_planner(planner)?;
         if compare {
             self.misses = Some(cspace::BitGrid::new(0, 0));
             self.relabel();
@@ -237,6 +242,17 @@ impl MorphModel {
         self.path = query_path(bits, &self.free, self.scene.query, &mut self.search);
         self.path_play = None;
         self.check_sampled_path();
+        self.plan.refresh(self.raster.combined(), self.scene.query);
+    }
+
+    /// Choose the planner panel's planner (by the `planner` property's names) and run it.
+    ///
+    /// # Errors
+    /// An unknown name, with the names accepted.
+    pub fn set_planner(&mut self, name: &str) -> Result<(), String> {
+        self.plan.set_planner(name)?;
+        self.plan.refresh(self.raster.combined(), self.scene.query);
+        Ok(())
     }
 
     /// With Certify on, find where the sampled path collides between its cell centres.

@@ -6,6 +6,7 @@ use cspace::v2;
 
 use super::model::{Grab, MorphModel};
 use super::paint_certify as certified;
+use super::paint_plan as planned;
 use crate::draw::cells::{chart_image_map, CellColours, Cells, Tints};
 use crate::draw::glued::GluedView;
 use crate::draw::grid::{chart_frame, metre_grid};
@@ -84,6 +85,7 @@ pub fn legend(m: &MorphModel, torus_shown: bool) -> Vec<Key> {
         keys.extend(free_keys(m));
     }
     keys.extend(certified::pocket_key(m));
+    keys.extend(planned::keys(m));
     if m.scene.query.is_some() {
         keys.push(key("--cs-start", Mark::Dot, "start"));
         keys.push(key("--cs-goal", Mark::Dot, "goal"));
@@ -219,6 +221,7 @@ pub fn chart(m: &MorphModel, ch: &Chart, pen: &mut Pen, pixels: &mut Cells) {
     torus_path(m, ch, pen);
     certified::certified_path(m, ch, pen);
     certified::sampled_collision(m, ch, pen);
+    planned::marks(m, ch, pen);
     query_ends(m, ch, pen);
     marker(m, ch, pen);
     pen.role(Focus::All);
@@ -245,10 +248,11 @@ fn raster_pixels<'c>(m: &MorphModel, pen: &Pen, cells: &'c mut Cells) -> &'c [u3
     let colours = CellColours::of(pen);
     let hl = highlighted(m).and_then(|k| m.raster().obstacle_grid(k));
     cells.paint(m.raster().combined(), hl, colours, tints(m, pen, muted));
-    match m.misses() {
-        Some(misses) => cells.overlay(misses, if muted { pen.pal.muted } else { pen.pal.ink }),
-        None => cells.pixels(),
+    if let Some(misses) = m.misses() {
+        cells.overlay(misses, if muted { pen.pal.muted } else { pen.pal.ink });
     }
+    planned::overlay(m, pen, cells);
+    cells.pixels()
 }
 
 /// The glued torus (§3.2.2): the raster on the surface (unless a WebGL2 layer under the canvas draws it), the

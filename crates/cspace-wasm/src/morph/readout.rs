@@ -65,6 +65,8 @@ pub struct MorphReadout {
     pub sampled_path_collision: Option<PathCollision>,
     /// With Certify on: the path through certified-free cells, cell centre by cell centre, degrees.
     pub certified_path: Vec<[f64; 2]>,
+    /// The planner panel at the step shown (`planner: "off"` when none runs).
+    pub plan: super::plan::PlanReadout,
 }
 
 /// A configuration where the arm collides, with the link (1-based) and the obstacle.
@@ -254,6 +256,11 @@ impl MorphModel {
             pockets: self.pocket_readouts(),
             sampled_path_collision: self.sampled_collision(),
             certified_path: self.certify.proof().map_or_else(Vec::new, |p| p.path_deg()),
+            plan: self.plan.readout(
+                core.start
+                    .and_then(|e| e.component)
+                    .map(|c| self.free_components().sizes()[c as usize]),
+            ),
         }
     }
 

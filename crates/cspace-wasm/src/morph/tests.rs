@@ -368,3 +368,41 @@ fn the_needle_sampled_path_collides_and_the_certified_one_does_not() {
         .all(|q| !m.scene.collides(&[rad(q[0]), rad(q[1])])));
     assert_eq!((r.certify.status, r.certify.path), ("proved", Some(true)));
 }
+
+/// Issue 30: the planner panel on the lab: A* exhausts the start's 20,026 cells and says so; stepping back shows the
+/// frontier growing; with the clamp out of reach A* finds the 258-move path; the field stalls; the PRM stays apart.
+#[test]
+fn the_planner_panel_runs_the_lab() {
+    let mut m = MorphModel::from_preset("lab").unwrap();
+    m.set_planner("astar").unwrap();
+    let r = m.readout().plan;
+    assert_eq!((r.verdict, r.steps, r.step), ("no path", 20_026, 20_026));
+    assert!(r.why.contains("20,026 cells, is exhausted"), "{}", r.why);
+    assert!(m.plan.step_by(Some(-20_000)));
+    let r = m.readout().plan;
+    assert_eq!((r.verdict, r.step, r.done), ("running", 26, 26));
+    assert!(r.frontier > 0);
+    assert!(m.plan.step_by(None) && m.readout().plan.verdict == "no path");
+    m.set_planner("field").unwrap();
+    assert_eq!(m.readout().plan.verdict, "local minimum");
+    m.set_planner("prm").unwrap();
+    assert_eq!(m.readout().plan.verdict, "not joined");
+    let k = m
+        .scene
+        .obstacles
+        .iter()
+        .position(|o| o.name == "clamp")
+        .unwrap();
+    m.set_planner("astar").unwrap();
+    assert!(m.move_obstacle_to(k, v2(-1.3, 0.9)));
+    let r = m.readout().plan;
+    assert_eq!(
+        (r.verdict, r.path_moves),
+        ("path", Some(258)),
+        "the run is redone when the raster changes"
+    );
+    assert!(m
+        .set_planner("dfs")
+        .unwrap_err()
+        .contains("use one of: off, bfs"));
+}
