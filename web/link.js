@@ -6,6 +6,9 @@
 import { bringIntoView, disagreements, jsonAttr, setState, widgetFor } from './claims.js';
 import { installProperties } from './properties.js';
 
+/** Each widget's back chip and the state it restores. */
+const BACK = new WeakMap();
+
 export class CspaceLink extends HTMLElement {
   static tag = 'cspace-link';
 
@@ -52,21 +55,25 @@ export class CspaceLink extends HTMLElement {
     }
   }
 
-  /** A small "back" chip after the link; pressing it restores the widget's state from before the first follow. */
+  /** A small "back" chip after the link; pressing it restores the widget's state from before the first of the
+   * claims followed on it since (one chip per widget: following another claim on the same widget moves the chip
+   * there and keeps what it goes back to, so chips never pile up or undo each other). */
   showBack(w, before) {
-    if (this._back) return;
+    const prev = BACK.get(w);
+    const original = prev ? prev.before : before;
+    prev?.chip.remove();
     const chip = document.createElement('button');
     chip.type = 'button';
     chip.className = 'cs-back';
     chip.textContent = '↩ back';
     chip.setAttribute('aria-label', `Put the ${w.localName} back as it was before “${this.textContent.trim()}”`);
     chip.addEventListener('click', () => {
-      setState(w, before);
+      setState(w, original);
       chip.remove();
-      this._back = null;
+      BACK.delete(w);
       this._a.focus();
     });
-    this._back = chip;
+    BACK.set(w, { chip, before: original });
     this.after(chip);
   }
 }

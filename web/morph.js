@@ -71,7 +71,7 @@ export class CspaceMorph extends CspaceElement {
         this.buildAngleSliders(),
         this.play, this.playPath, this.elbow, this.savePngBtn),
       this.planRow,
-      h('p', { class: 'cs-note', text: 'A raster tests cell centres only, so a free cell is a sample, not a proof. A thicker link makes a free cell vouch for the real arm near that configuration too: the raster is then conservative (what it calls free is free) and resolution complete (fine enough cells find any path with some clearance), but not complete (a passage narrower than a cell can be missed).' }),
+      h('p', { class: 'cs-note', text: 'A raster tests cell centres only: a free cell is a sample, not a proof. Cells ▸ certified decides whole cells instead.' }),
       this.readoutBox, this.errorBox);
   }
 

@@ -106,3 +106,20 @@ test('33.16: an exercise\'s choices sit on one line together, at 1280 px and on 
     await page.close();
   }
 });
+
+test('33.9: back chips do not pile up: one per widget, and it returns to the state before the first claim', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const seen = await page.evaluate(async () => {
+    const links = [...document.querySelectorAll('cspace-link[for="doorway"]')];
+    const w = document.getElementById('doorway');
+    const before = JSON.stringify(w.linkState());
+    for (const l of links.slice(0, 4)) await l.follow();
+    const chips = [...document.querySelectorAll('.cs-back')].filter((c) => c.previousElementSibling?.getAttribute('for') === 'doorway');
+    chips.at(-1)?.click();
+    return { n: links.length, chips: chips.length, restored: JSON.stringify(w.linkState()) === before, left: document.querySelectorAll('.cs-back').length };
+  });
+  assert(seen.n >= 4, `four doorway links (${seen.n})`);
+  eq([seen.chips, seen.restored, seen.left], [1, true, 0], 'one chip, back to the state before the first link');
+  eq(problems, [], 'page errors');
+  await page.close();
+});
