@@ -24,7 +24,7 @@ const scenes = ['{', 'null', '[]', '42', '{}', '{"arm":{"lengths":[1,1]}}', '{"a
 
 /** Per element: a valid starting markup and, per attribute, the hostile values. */
 const table = {
-  'cspace-morph': { attrs: { preset: 'micro' }, sweep: { scene: scenes, preset: ['nope', '', '<img src=x onerror=alert(1)>'], resolution: ['3', '0', ...numbers], thickness: ['0.5', '-0.01', ...numbers],
+  'cspace-morph': { attrs: { preset: 'micro' }, sweep: { scene: [...scenes, '{"arm":{"lengths":[1,1,1]},"obstacles":[]}', `{"arm":{"lengths":${JSON.stringify(Array(1000).fill(0.01))}},"obstacles":[]}`], preset: ['nope', '', '<img src=x onerror=alert(1)>'], resolution: ['3', '0', ...numbers], thickness: ['0.5', '-0.01', ...numbers],
     torus: ['maybe', 'ON', '1', '<img src=x onerror=alert(1)>'], certify: ['maybe', 'ON', '1', '<img src=x onerror=alert(1)>'],
     refine: ['5', '-1', '1.5', '64', ...numbers], planner: ['dfs', 'A*', 'ASTAR', '<img src=x onerror=alert(1)>'],
     'plan-step': ['-1', '1.5', '1e30', 'start', ...numbers] } },

@@ -25,16 +25,31 @@ fn scene_from(a: &Args) -> Result<Scene, String> {
     }
 }
 
-/// A file's text, or standard input for `-`.
+/// The largest scene file read (a scene within every limit is far smaller; `/dev/zero` is refused, not read until
+/// memory runs out).
+const SCENE_BYTES_MAX: u64 = 16 << 20;
+
+/// A file's text, or standard input for `-`, up to [`SCENE_BYTES_MAX`] bytes.
 fn read_text(path: &str) -> Result<String, String> {
-    if path == "-" {
-        let mut s = String::new();
-        std::io::Read::read_to_string(&mut std::io::stdin(), &mut s)
-            .map_err(|e| format!("reading standard input: {e}"))?;
-        Ok(s)
+    use std::io::Read;
+    let (what, source): (String, Box<dyn Read>) = if path == "-" {
+        ("standard input".into(), Box::new(std::io::stdin()))
     } else {
-        std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))
+        let f = std::fs::File::open(path).map_err(|e| format!("cannot read {path}: {e}"))?;
+        (path.to_string(), Box::new(f))
+    };
+    let mut bytes = Vec::new();
+    source
+        .take(SCENE_BYTES_MAX + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("cannot read {what}: {e}"))?;
+    if bytes.len() as u64 > SCENE_BYTES_MAX {
+        return Err(format!(
+            "{what} is larger than {} MiB; a scene file is at most that",
+            SCENE_BYTES_MAX >> 20
+        ));
     }
+    String::from_utf8(bytes).map_err(|_| format!("{what} is not UTF-8 text"))
 }
 
 fn number(name: &str, s: &str, lo: f64, hi: f64) -> Result<f64, String> {
@@ -73,9 +88,19 @@ fn numbers<const N: usize>(name: &str, s: &str, lo: f64, hi: f64) -> Result<[f64
     Ok(out)
 }
 
+/// The most vertices a command-line polygon may have (as a scene's obstacle: the star's brute-force check is
+/// quadratic in them).
+const POLYGON_VERTICES_MAX: usize = 1000;
+
 fn polygon(name: &str, s: &str) -> Result<ConvexPolygon, String> {
     let vs: Vec<[f64; 2]> = serde_json::from_str(s)
         .map_err(|e| format!("--{name}: not a JSON list of [x, y] pairs ({e})"))?;
+    if vs.len() > POLYGON_VERTICES_MAX {
+        return Err(format!(
+            "--{name} has {} vertices; at most {POLYGON_VERTICES_MAX}",
+            vs.len()
+        ));
+    }
     ConvexPolygon::try_new(vs.iter().map(|p| v2(p[0], p[1])).collect())
         .map_err(|e| format!("--{name} {e}"))
 }
@@ -108,6 +133,12 @@ pub fn raster_readout(scene: &Scene, thicken: f64, engine: Engine) -> Value {
 
 pub fn raster(a: &Args) -> Result<Value, String> {
     let scene = scene_from(a)?;
+    if scene.arm.links() != 2 {
+        return Err(format!(
+            "the scene's arm has {} links; raster draws the torus of two joint angles (for a third link use raster3 --l3 L on a two-link scene)",
+            scene.arm.links()
+        ));
+    }
     let engine = match a.get("engine").unwrap_or("fast") {
         "fast" => Engine::Fast,
         "per-cell" => Engine::PerCell,

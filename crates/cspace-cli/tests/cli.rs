@@ -631,3 +631,51 @@ fn plan_prints_each_planners_verdict_on_the_lab() {
         "{err}"
     );
 }
+
+/// Issue 35 (part): inputs that would cost without bound are refused in one line, naming the limit: a file that never
+/// ends, a polygon of 3,000 vertices, an arm of 1,000 links, and a three-link arm given to the two-angle raster.
+#[test]
+fn unbounded_inputs_are_refused_with_their_limit() {
+    let dir = std::env::temp_dir().join(format!("cspace-bounds-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = |lengths: Vec<f64>| {
+        serde_json::json!({ "arm": { "lengths": lengths }, "obstacles": [{ "name": "b", "rect": [0.5, 0.5, 0.6, 0.6] }], "raster": { "n1": 36, "n2": 36 } })
+            .to_string()
+    };
+    let many = dir.join("many.json");
+    std::fs::write(&many, scene(vec![0.01; 1000])).unwrap();
+    let three = dir.join("three.json");
+    std::fs::write(&three, scene(vec![1.0, 1.0, 0.5])).unwrap();
+    let ngon: Vec<[f64; 2]> = (0..3000)
+        .map(|k| {
+            let t = k as f64 * std::f64::consts::TAU / 3000.0;
+            [t.cos(), t.sin()]
+        })
+        .collect();
+    let ngon = serde_json::to_string(&ngon).unwrap();
+    for (args, want) in [
+        (vec!["raster", "/dev/zero"], "larger than 16 MiB"),
+        (vec!["raster", many.to_str().unwrap()], "at most 16 links"),
+        (vec!["raster", three.to_str().unwrap()], "use raster3"),
+        (
+            vec![
+                "star",
+                "--robot",
+                &ngon,
+                "--obstacle",
+                &ngon,
+                "--theta-deg",
+                "0",
+            ],
+            "at most 1000",
+        ),
+    ] {
+        let (code, out, err) = run(&args);
+        assert!(
+            code == 2 && out.is_empty() && err.contains(want) && err.trim().lines().count() == 1,
+            "{:?}: {err}",
+            &args[..2]
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

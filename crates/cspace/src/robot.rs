@@ -37,18 +37,33 @@ impl T2 {
     }
 }
 
+/// The most links an arm may have (the widgets draw two or three; a thousand-link scene cost 25 s per raster).
+pub const ARM_LINKS_MAX: usize = 16;
+
 /// Why arm parameters were refused.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ArmError {
-    TooFewLinks { got: usize },
-    BadLength { link: usize, value: f64 },
-    BadRadius { value: f64 },
+    TooFewLinks {
+        got: usize,
+    },
+    /// More links than [`ARM_LINKS_MAX`]: each costs every collision test of every cell.
+    TooManyLinks {
+        got: usize,
+    },
+    BadLength {
+        link: usize,
+        value: f64,
+    },
+    BadRadius {
+        value: f64,
+    },
 }
 
 impl fmt::Display for ArmError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             ArmError::TooFewLinks { got } => write!(f, "arm.lengths has {got} entries; give two or more link lengths"),
+            ArmError::TooManyLinks { got } => write!(f, "arm.lengths has {got} entries; at most {ARM_LINKS_MAX} links"),
             ArmError::BadLength { link, value } => write!(
                 f,
                 "arm.lengths[{link}] is {value}; link lengths must be finite, positive and at most 1e6 m"
@@ -78,6 +93,9 @@ impl Arm {
     pub fn try_new(lengths: Vec<f64>, radius: f64) -> Result<Self, ArmError> {
         if lengths.is_empty() {
             return Err(ArmError::TooFewLinks { got: 0 });
+        }
+        if lengths.len() > ARM_LINKS_MAX {
+            return Err(ArmError::TooManyLinks { got: lengths.len() });
         }
         for (k, &l) in lengths.iter().enumerate() {
             if !(0.0..=1e6).contains(&l) {

@@ -196,6 +196,12 @@ impl MorphModel {
     /// The scene parser's message.
     pub fn set_scene_json(&mut self, json: &str) -> Result<(), String> {
         let scene = Scene::from_json(json).map_err(|e| e.to_string())?;
+        if scene.arm.links() != 2 {
+            return Err(format!(
+                "scene: arm.lengths has {} entries; the Morph's chart is the torus of two joint angles, so give two links (three links: <torus-slices>)",
+                scene.arm.links()
+            ));
+        }
         let q = self.q;
         let compare = self.misses.is_some();
         let (on, depth) = (self.certify.on, self.certify.depth);

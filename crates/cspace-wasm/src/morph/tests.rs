@@ -406,3 +406,15 @@ fn the_planner_panel_runs_the_lab() {
         .unwrap_err()
         .contains("use one of: off, bfs"));
 }
+
+/// Issue 35 (part): a scene the Morph cannot draw (three links) is refused in words and the Morph keeps its scene.
+#[test]
+fn a_three_link_scene_is_refused_and_the_scene_kept() {
+    let mut m = MorphModel::from_preset("lab").unwrap();
+    let before = m.scene.to_json();
+    let e = m
+        .set_scene_json(r#"{"arm":{"lengths":[1,1,0.5]},"obstacles":[]}"#)
+        .unwrap_err();
+    assert!(e.contains("give two links") && e.contains("torus-slices"), "{e}");
+    assert_eq!(m.scene.to_json(), before);
+}
