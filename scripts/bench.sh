@@ -14,3 +14,6 @@ cargo bench -q -p cspace-wasm --features bench --bench raster 2>/dev/null | tee 
 node scripts/bench.mjs target/bench-native.jsonl
 # Every widget's main drag at 360 px, CPU ×1 and ×4 in Chromium (issue 12): one JSON line per handle and a summary.
 node scripts/bench-drag.mjs dist 120
+# Frames, not events (issue 34): every handle dragged with real input, one move a frame, deferred work and Long
+# Animation Frames counted for 500 ms after; the page load's longest task and time to ready; ×1 and ×4.
+node scripts/bench-frames.mjs dist 40

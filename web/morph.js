@@ -257,9 +257,10 @@ export class CspaceMorph extends CspaceElement {
     this.planPlay.setAttribute('aria-pressed', String(p.playing));
   }
 
-  /** The certificate is computed a budget per animation frame after an edit (base.js refineLater). */
+  /** Deferred work, one step per animation frame after an edit (base.js refineLater): the certificate, a budget at a
+   * time, and the buried preset's edge-test comparison, left by a drag step. */
   refinePending(r) {
-    return r?.certify.pending;
+    return !!(r?.certify.pending || r?.edgeTestPending);
   }
 
   renderReadout(r) {
@@ -328,7 +329,8 @@ export class CspaceMorph extends CspaceElement {
     const here = r.swallowed.length
       ? ` Here ${r.swallowed.map((s) => `the ${s.obstacle} lies wholly inside link ${s.link}`).join(' and ')}: a collision no edge crossing shows.`
       : '';
-    return `Edge-crossing test: it calls ${plural(r.edgeTestMisses, 'cell')} of the C-obstacle free (drawn in ink on the chart), where a block lies wholly inside a thick link and no edge crosses another; the capsule test counts them as collisions.${here}`;
+    const redo = r.edgeTestPending ? ' (as before the last move: being redone)' : '';
+    return `Edge-crossing test${redo}: it calls ${plural(r.edgeTestMisses, 'cell')} of the C-obstacle free (drawn in ink on the chart), where a block lies wholly inside a thick link and no edge crosses another; the capsule test counts them as collisions.${here}`;
   }
 
   /** "0.125° cells": a raster's cells refined `depth` levels. */

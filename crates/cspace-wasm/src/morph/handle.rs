@@ -502,6 +502,10 @@ impl Widget for Morph {
                 m.plan.playing = on && m.plan.current().is_some();
             }
             "refine" if m.playing() => return Ok(false),
+            // The edge-test comparison is one long pass: it waits for the drag's end, not for a frame between moves.
+            "refine" if m.misses_pending() && !matches!(m.grab, Grab::Obstacle(..)) => {
+                return Ok(m.refine_misses())
+            }
             "refine" => return Ok(m.certify.step(&m.scene, STEP_BUDGET)),
             // "Refine the pocket": certify, refined to 0.125° cells on a 1° raster.
             "refine-pocket" => {

@@ -104,6 +104,8 @@ pub struct MorphModel {
     /// The cells the naive edge-crossing test calls free although the capsule test collides ([`cspace::naive`]),
     /// kept only for a scene that asks for the comparison (the `buried` preset).
     misses: Option<cspace::BitGrid>,
+    /// The misses are for an older raster: a drag step left them for a later frame ([`MorphModel::refine_misses`]).
+    misses_stale: bool,
     /// The Certify control: whole cells decided, refined on request (§3.2.2).
     pub certify: super::certify::Certify,
     /// With Certify on: where the sampled path first collides between its cell centres, with (link, obstacle).
@@ -149,6 +151,7 @@ impl MorphModel {
             preset: None,
             written: (0.0, 0.0),
             misses: None,
+            misses_stale: false,
             certify: Default::default(),
             sampled_hit: None,
             plan: Default::default(),
@@ -178,6 +181,21 @@ impl MorphModel {
             m.relabel();
         }
         Ok(m)
+    }
+
+    /// Whether the naive test's misses wait for a later frame.
+    pub fn misses_pending(&self) -> bool {
+        self.misses.is_some() && self.misses_stale
+    }
+
+    /// Brings the naive test's misses up to date (one deferred step); true when they changed.
+    pub fn refine_misses(&mut self) -> bool {
+        if !self.misses_pending() {
+            return false;
+        }
+        self.misses = Some(cspace::naive::misses(&self.scene, self.raster.combined()));
+        self.misses_stale = false;
+        true
     }
 
     /// Where the naive edge-crossing test disagrees with the capsule test, when the scene compares them.
@@ -235,8 +253,15 @@ impl MorphModel {
         let bits = self.raster.combined();
         self.qo.compute(bits, true, true, true);
         self.free.compute(bits, false, true, true);
+        // The naive test's misses cost a pass over every cell and edge: a drag step leaves them for a frame without
+        // one (the buried pin's drag took 83 ms a frame with them inline).
         if self.misses.is_some() {
-            self.misses = Some(cspace::naive::misses(&self.scene, bits));
+            if matches!(self.grab, Grab::Obstacle(..)) {
+                self.misses_stale = true;
+            } else {
+                self.misses = Some(cspace::naive::misses(&self.scene, bits));
+                self.misses_stale = false;
+            }
         }
         self.certify.invalidate();
         self.research();
@@ -453,6 +478,7 @@ impl MorphModel {
 
     pub fn release(&mut self) {
         self.grab = Grab::None;
+        self.refine_misses();
     }
 
     /// Move the tip toward p by the core's clamped inverse kinematics on the current elbow branch.

@@ -55,6 +55,8 @@ pub struct MorphReadout {
     pub torus: TorusReadout,
     /// With the `buried` preset: the C-obstacle's cells that a naive edge-crossing test calls free (null otherwise).
     pub edge_test_misses: Option<usize>,
+    /// The misses are for the raster before the last drag step (they are redone on the next quiet frame).
+    pub edge_test_pending: bool,
     /// With the `buried` preset: at q, which block lies wholly inside which link (the naive test cannot see it).
     pub swallowed: Vec<LinkContact>,
     /// The Certify control's numbers (all zero and `on: false` while it is off).
@@ -238,6 +240,7 @@ impl MorphModel {
             chart_pick: self.chart_pick.name(),
             torus,
             edge_test_misses: self.misses().map(|m| m.count()),
+            edge_test_pending: self.misses_pending(),
             swallowed: if self.misses().is_some() {
                 (0..self.scene.arm.links())
                     .flat_map(|k| {

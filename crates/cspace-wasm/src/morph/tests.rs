@@ -415,6 +415,33 @@ fn a_three_link_scene_is_refused_and_the_scene_kept() {
     let e = m
         .set_scene_json(r#"{"arm":{"lengths":[1,1,0.5]},"obstacles":[]}"#)
         .unwrap_err();
-    assert!(e.contains("give two links") && e.contains("torus-slices"), "{e}");
+    assert!(
+        e.contains("give two links") && e.contains("torus-slices"),
+        "{e}"
+    );
     assert_eq!(m.scene.to_json(), before);
+}
+
+/// Issue 34: the buried preset's edge-test comparison is left out of a drag step (it made the pin's drag 83 ms a
+/// frame) and brought up to date by the deferred step or the release, equal to computing it at once.
+#[test]
+fn the_edge_test_waits_for_a_quiet_frame() {
+    let mut m = MorphModel::from_preset("buried").unwrap();
+    let pin = m.scene.obstacles[0].polygon.centroid();
+    assert!(matches!(m.workspace_down(pin, 0.01), Grab::Obstacle(0, _)));
+    assert!(m.workspace_move(pin + v2(0.05, 0.02), 0.01));
+    assert!(
+        m.readout().edge_test_pending,
+        "a drag step leaves the comparison for later"
+    );
+    assert!(m.refine_misses() && !m.readout().edge_test_pending);
+    let deferred = m.readout().edge_test_misses;
+    let fresh = cspace::naive::misses(&m.scene, m.raster().combined()).count();
+    assert_eq!(deferred, Some(fresh));
+    assert!(m.workspace_move(pin + v2(0.1, 0.0), 0.01));
+    m.release();
+    assert!(
+        !m.readout().edge_test_pending,
+        "the release brings it up to date"
+    );
 }
