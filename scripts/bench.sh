@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# npm run bench: the native benchmark, then the same kernels in wasm under node with a summary line, then the drag
+# npm run bench: the native benchmark, then the same kernels in wasm under node with a summary line, then the frame
 # benchmark in Chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,8 +12,6 @@ node_modules/.bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-t
   target/pkg-bench/cspace_wasm_bg.wasm -o target/pkg-bench/cspace_wasm_bg.wasm
 cargo bench -q -p cspace-wasm --features bench --bench raster 2>/dev/null | tee target/bench-native.jsonl
 node scripts/bench.mjs target/bench-native.jsonl
-# Every widget's main drag at 360 px, CPU ×1 and ×4 in Chromium (issue 12): one JSON line per handle and a summary.
-node scripts/bench-drag.mjs dist 120
 # Frames, not events (issue 34): every handle dragged with real input, one move a frame, deferred work and Long
 # Animation Frames counted for 500 ms after; the page load's longest task and time to ready; ×1 and ×4.
 node scripts/bench-frames.mjs dist 40
