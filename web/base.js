@@ -39,6 +39,15 @@ export { installTermHighlighting } from './terms.js';
 export { fmt, KEYS };
 
 
+/** Widgets start one per task, each after the one before: ten figures starting in one task made a 700 ms task while
+ * the page loaded (the frame benchmark's page-load line), during which nothing scrolled or answered. */
+let mountQueue = Promise.resolve();
+function takeTurn() {
+  const turn = mountQueue.then(() => new Promise((r) => setTimeout(r, 0)));
+  mountQueue = turn;
+  return turn;
+}
+
 export class CspaceElement extends HTMLElement {
   /** The element's tag; its attributes and flags are the interface table's (web/interface.js). */
   static tag = '';
@@ -99,7 +108,8 @@ export class CspaceElement extends HTMLElement {
     });
     this._resize.observe(this);
     loadWasm()
-      .then((wasm) => {
+      .then(async (wasm) => {
+        await takeTurn();
         if (signal.aborted) return;
         this.wasm = wasm;
         this._mounting = true;
