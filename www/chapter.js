@@ -1,6 +1,6 @@
-// The chapter page's own script: the pseudo-code boxes follow the Minkowski studios' steppers (the line the stepper
-// is on is marked, as Red Blob Games' explanations do). STAR follows whichever studio is in star mode, GJK whichever
-// is in GJK mode; each line carries data-line, and the marked one aria-current="step".
+// The chapter page's own script. The pseudo-code boxes follow the Minkowski studios' steppers: the line the stepper
+// is on is marked, as Red Blob Games' explanations do (STAR follows whichever studio is in star mode, GJK whichever is
+// in GJK mode; each line carries data-line, the marked one aria-current="step"). The worked answers open for printing.
 
 /** The STAR lines a star step is on: the start (2), a Type A slide (4) or a Type B slide (5), with the emit (6). */
 function starLines(r) {
@@ -35,3 +35,14 @@ for (const studio of document.querySelectorAll('minkowski-studio')) {
     if (r.mode === 'gjk') mark(gjk, gjkLines(r));
   });
 }
+
+// Printing: the worked answers print open (a closed <details> prints only its summary), and close again after.
+let opened = [];
+addEventListener('beforeprint', () => {
+  opened = [...document.querySelectorAll('details.cs-answer:not([open])')];
+  for (const d of opened) d.open = true;
+});
+addEventListener('afterprint', () => {
+  for (const d of opened) d.open = false;
+  opened = [];
+});

@@ -129,3 +129,19 @@ test('the STAR and GJK boxes mark the line each studio\'s stepper is on', async 
   eq(problems, [], 'page errors');
   await page.close();
 });
+
+test('printing opens the worked answers, and closes them again after', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const seen = await page.evaluate(() => {
+    const closed = () => [...document.querySelectorAll('details.cs-answer')].filter((d) => !d.open).length;
+    const before = closed();
+    dispatchEvent(new Event('beforeprint'));
+    const printing = closed();
+    dispatchEvent(new Event('afterprint'));
+    return [before, printing, closed()];
+  });
+  assert(seen[0] >= 3, `closed worked answers on the page (${seen[0]})`);
+  eq([seen[1], seen[2]], [0, seen[0]], 'all open while printing, closed again after');
+  eq(problems, [], 'page errors');
+  await page.close();
+});
