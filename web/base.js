@@ -109,8 +109,10 @@ export class CspaceElement extends HTMLElement {
     this._resize.observe(this);
     loadWasm()
       .then(async (wasm) => {
-        await takeTurn();
+        // A widget moved in the page (removed and connected again) starts at once: its `ready` has resolved already.
+        if (!this._startedOnce) await takeTurn();
         if (signal.aborted) return;
+        this._startedOnce = true;
         this.wasm = wasm;
         this._mounting = true;
         this.guard(() => this.mount(wasm));
