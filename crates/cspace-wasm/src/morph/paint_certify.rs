@@ -250,13 +250,25 @@ pub fn sampled_collision(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
     pen.cross_px(x, y, 7.0, Stroke::new(pen.pal.danger, 2.5).butt());
     pen.labels.keep_clear(x, y, 8.0);
     let ink = pen.pal.danger_ink;
+    beside(pen, "collides", Font::new(11.0), ink, (x, y), 9.0);
+}
+
+/// A label to the right of a mark, or to its left when that side is taken.
+fn beside(
+    pen: &mut Pen,
+    text: &str,
+    font: Font,
+    ink: crate::draw::Rgba,
+    (x, y): (f64, f64),
+    gap: f64,
+) {
     pen.label(
-        "collides",
-        Font::new(11.0),
+        text,
+        font,
         ink,
         &[
-            (x + 9.0, y + 4.0, Align::Left),
-            (x - 9.0, y + 4.0, Align::Right),
+            (x + gap, y + 4.0, Align::Left),
+            (x - gap, y + 4.0, Align::Right),
         ],
     );
 }
@@ -293,15 +305,7 @@ pub fn pockets(m: &MorphModel, ch: &Chart, pen: &mut Pen) {
         pen.s.stroke(&Stroke::new(pen.pal.amber_ink, 2.0));
         pen.labels.keep_clear(x, y, 10.0);
         let ink = pen.pal.amber_ink;
-        pen.label(
-            "pocket",
-            Font::bold(11.0),
-            ink,
-            &[
-                (x + 12.0, y + 4.0, Align::Left),
-                (x - 12.0, y + 4.0, Align::Right),
-            ],
-        );
+        beside(pen, "pocket", Font::bold(11.0), ink, (x, y), 12.0);
     }
 }
 

@@ -201,14 +201,7 @@ impl MorphModel {
                 .map(|b| b[1] - b[0] + 360.0 / g.n1 as f64)
                 .collect(),
             full_row_bands_deg: core.full_row_bands_deg,
-            link1_bands: cspace::raster::link1_bands(&self.scene)
-                .into_iter()
-                .map(|b| Link1BandReadout {
-                    obstacle: b.obstacle,
-                    deg: b.deg,
-                    width_deg: b.width_deg,
-                })
-                .collect(),
+            link1_bands: self.link1_band_readouts(),
             q: degrees(self.q),
             tip: [tip.x, tip.y],
             elbow_up: self.elbow_up,
@@ -241,20 +234,7 @@ impl MorphModel {
             torus,
             edge_test_misses: self.misses().map(|m| m.count()),
             edge_test_pending: self.misses_pending(),
-            swallowed: if self.misses().is_some() {
-                (0..self.scene.arm.links())
-                    .flat_map(|k| {
-                        cspace::naive::swallowed(&self.scene, self.q, k)
-                            .into_iter()
-                            .map(move |o| LinkContact {
-                                link: k + 1,
-                                obstacle: names(o),
-                            })
-                    })
-                    .collect()
-            } else {
-                Vec::new()
-            },
+            swallowed: self.swallowed(),
             certify: self.certify_readout(),
             pockets: self.pocket_readouts(),
             sampled_path_collision: self.sampled_collision(),
@@ -265,6 +245,35 @@ impl MorphModel {
                     .map(|c| self.free_components().sizes()[c as usize]),
             ),
         }
+    }
+
+    /// The exact band of each obstacle the first link reaches (thin links).
+    fn link1_band_readouts(&self) -> Vec<Link1BandReadout> {
+        cspace::raster::link1_bands(&self.scene)
+            .into_iter()
+            .map(|b| Link1BandReadout {
+                obstacle: b.obstacle,
+                deg: b.deg,
+                width_deg: b.width_deg,
+            })
+            .collect()
+    }
+
+    /// With the edge-test comparison: which block lies wholly inside which link at q.
+    fn swallowed(&self) -> Vec<LinkContact> {
+        if self.misses().is_none() {
+            return Vec::new();
+        }
+        (0..self.scene.arm.links())
+            .flat_map(|k| {
+                cspace::naive::swallowed(&self.scene, self.q, k)
+                    .into_iter()
+                    .map(move |o| LinkContact {
+                        link: k + 1,
+                        obstacle: self.scene.obstacles[o].name.clone(),
+                    })
+            })
+            .collect()
     }
 
     /// The Certify control: its proof's numbers, or (on, under way, nothing yet) only that.

@@ -25,6 +25,20 @@ pub struct Roadmap {
     pub path: Vec<u32>,
 }
 
+impl Roadmap {
+    /// A roadmap of these nodes and no edges yet.
+    fn of(nodes: Vec<T2>, samples: usize) -> Roadmap {
+        Roadmap {
+            components: nodes.len(),
+            nodes,
+            edges: Vec::new(),
+            samples,
+            joined: false,
+            path: Vec::new(),
+        }
+    }
+}
+
 /// A configuration in cell units: x = (θ + π)/δ + ½, so cell k spans [k, k + 1).
 fn to_cells(n: [usize; 2], q: T2) -> [f64; 2] {
     [
@@ -129,14 +143,7 @@ pub fn prm(
         return None;
     }
     let mut rng = SplitMix64::new(seed);
-    let mut map = Roadmap {
-        nodes: alloc::vec![start, goal],
-        edges: Vec::new(),
-        samples,
-        components: 0,
-        joined: false,
-        path: Vec::new(),
-    };
+    let mut map = Roadmap::of(alloc::vec![start, goal], samples);
     let buckets = Buckets::new(radius);
     let mut grid = buckets.empty();
     for (k, &q) in map.nodes.iter().enumerate() {
@@ -177,14 +184,7 @@ pub fn rrt(
         return None;
     }
     let mut rng = SplitMix64::new(seed);
-    let mut map = Roadmap {
-        nodes: alloc::vec![start],
-        edges: Vec::new(),
-        samples: 0,
-        components: 1,
-        joined: false,
-        path: Vec::new(),
-    };
+    let mut map = Roadmap::of(alloc::vec![start], 0);
     while map.samples < samples {
         map.samples += 1;
         let target = if rng.int(0, 19) == 0 {
