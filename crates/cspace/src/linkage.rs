@@ -12,7 +12,8 @@
 //! maximal θ2-interval of it is one closed curve, and with no limit at all the two branches are two curves round θ2.
 use alloc::vec::Vec;
 
-use crate::math::{acos_clamped, atan2, cos, sin, sqrt, wrap_pi, PI, TAU};
+use crate::math::{acos_clamped, atan2, cos, floor, hypot, sin, sqrt, v2, wrap_pi, Vec2, PI, TAU};
+use crate::polygon::{capsule_hits, ConvexPolygon};
 
 /// The four lengths: ground r1, crank r2, coupler r3, rocker r4 (metres).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -75,6 +76,48 @@ pub struct Circuit {
     /// [min, max] of θ4 along it, radians (as an interval possibly past π); None: it winds round θ4.
     pub theta4: Option<[f64; 2]>,
     pub wraps: [bool; 2],
+    /// How a parameter p walks round it ([`FourBar::walk_at`]).
+    pub walk: Walk,
+}
+
+/// How a circuit is walked by a parameter p, periodic with [`Walk::period`]: every p is one exact configuration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Walk {
+    /// Between two crank limits a and b: p ∈ [0, 1] out along branch 0, p ∈ [1, 2] back along branch 1, with
+    /// θ2 = a + (b − a)(1 − cos πs)/2 so that the rocker moves smoothly through the folds (θ4 − θ4(a) ∝ √(θ2 − a)).
+    Swing { a: f64, b: f64 },
+    /// All the way round θ2 on one branch, from θ2 = −π: p ∈ [0, 1).
+    Round { branch: usize },
+    /// A change point's two branches, joined where they touch at θ2 = `at`: branch 0 for p ∈ [0, 1), then branch 1.
+    Touching { at: f64 },
+}
+
+impl Walk {
+    /// The length of one trip round the circuit in p.
+    pub fn period(self) -> f64 {
+        match self {
+            Walk::Round { .. } => 1.0,
+            _ => 2.0,
+        }
+    }
+}
+
+/// One configuration of the chain: crank θ2, rocker θ4 (radians, in (−π, π]) and the assembly branch (0: θ4 =
+/// arg D + arccos(K/|D|), 1: minus).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Config {
+    pub theta2: f64,
+    pub theta4: f64,
+    pub branch: usize,
+}
+
+/// The joints of a configuration: the ground pivots O2 and O4, the crank tip A and the rocker tip B.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Joints {
+    pub o2: Vec2,
+    pub a: Vec2,
+    pub b: Vec2,
+    pub o4: Vec2,
 }
 
 /// Tolerance of the change-point test on the Grashof excess.
@@ -205,11 +248,17 @@ impl FourBar {
             } else {
                 2
             };
+            let touch = self.touch_angle();
             return (0..n)
                 .map(|b| Circuit {
                     theta2: None,
-                    theta4: (!wraps4).then(|| self.theta4_range(-PI, PI, Some(b))),
+                    theta4: (!wraps4).then(|| self.theta4_range(-PI, PI, (n == 2).then_some(b))),
                     wraps: [true, wraps4],
+                    walk: if n == 2 {
+                        Walk::Round { branch: b }
+                    } else {
+                        Walk::Touching { at: touch }
+                    },
                 })
                 .collect();
         }
@@ -231,6 +280,7 @@ impl FourBar {
                 theta2: Some([a, b]),
                 theta4: (!wraps4).then(|| self.theta4_range(a, b, None)),
                 wraps: [false, wraps4],
+                walk: Walk::Swing { a, b },
             });
         }
         out
@@ -273,6 +323,164 @@ impl FourBar {
     }
 }
 
+/// Walking the curve, the chain's joints, and obstacles cutting the curve into arcs.
+impl FourBar {
+    /// Where a change point's two branches touch: the crank angle of least closure margin g (a scan, then golden
+    /// section).
+    fn touch_angle(&self) -> f64 {
+        const N: usize = 720;
+        let at = |k: usize| -PI + TAU * k as f64 / N as f64;
+        let k = (0..N)
+            .min_by(|&i, &j| {
+                self.closure_margin(at(i))
+                    .total_cmp(&self.closure_margin(at(j)))
+            })
+            .unwrap_or(0);
+        let f = |t: f64| Some(-self.closure_margin(t));
+        wrap_pi(argmax(&f, at(k), TAU / N as f64))
+    }
+
+    /// θ4 on one branch at crank angle θ2, with arccos's argument clamped to [−1, 1] (at a limit rounding may
+    /// leave |K| a hair above |D|).
+    pub fn rocker_on(&self, t2: f64, branch: usize) -> f64 {
+        let (dx, dy, k) = self.dk(t2);
+        let d = sqrt(dx * dx + dy * dy).max(1e-300);
+        let a = acos_clamped(k / d);
+        wrap_pi(atan2(dy, dx) + if branch == 0 { a } else { -a })
+    }
+
+    /// The configuration at parameter p of a walk (p taken modulo the period).
+    pub fn walk_at(&self, w: Walk, p: f64) -> Config {
+        let per = w.period();
+        let p = modulo(p, per);
+        let (t2, branch) = match w {
+            Walk::Swing { a, b } => {
+                let (s, branch) = if p <= 1.0 { (p, 0) } else { (2.0 - p, 1) };
+                (a + (b - a) * 0.5 * (1.0 - cos(PI * s)), branch)
+            }
+            Walk::Round { branch } => (-PI + TAU * p, branch),
+            Walk::Touching { at } => (at + TAU * modulo(p, 1.0), usize::from(p >= 1.0)),
+        };
+        Config {
+            theta2: wrap_pi(t2),
+            theta4: self.rocker_on(t2, branch),
+            branch,
+        }
+    }
+
+    /// The point of the C-space nearest (θ2, θ4) on the torus: its circuit and parameter. Within a circuit's crank
+    /// range the nearer of the two assemblies at θ2 wins; outside every range, the nearest limit.
+    pub fn locate(&self, circuits: &[Circuit], t2: f64, t4: f64) -> Option<(usize, f64)> {
+        let mut best: Option<(f64, usize, f64)> = None;
+        for (c, circuit) in circuits.iter().enumerate() {
+            for p in candidates(circuit.walk, t2) {
+                let q = self.walk_at(circuit.walk, p);
+                let d = hypot(wrap_pi(q.theta2 - t2), wrap_pi(q.theta4 - t4));
+                if best.map_or(true, |b| d < b.0 - 1e-12) {
+                    best = Some((d, c, p));
+                }
+            }
+        }
+        best.map(|(_, c, p)| (c, p))
+    }
+
+    /// The joints at a configuration.
+    pub fn joints(&self, q: Config) -> Joints {
+        let [r1, r2, _, r4] = self.r;
+        Joints {
+            o2: v2(0.0, 0.0),
+            a: v2(r2 * cos(q.theta2), r2 * sin(q.theta2)),
+            b: v2(r1 + r4 * cos(q.theta4), r4 * sin(q.theta4)),
+            o4: v2(r1, 0.0),
+        }
+    }
+
+    /// Whether the moving links (crank, coupler, rocker: capsules of `radius` about their axes, the exact test of
+    /// [`capsule_hits`]) meet an obstacle at q.
+    pub fn hits(&self, q: Config, radius: f64, obstacles: &[ConvexPolygon]) -> bool {
+        let j = self.joints(q);
+        obstacles.iter().any(|o| {
+            capsule_hits(j.o2, j.a, radius, o)
+                || capsule_hits(j.a, j.b, radius, o)
+                || capsule_hits(j.o4, j.b, radius, o)
+        })
+    }
+
+    /// The arcs of a circuit in collision, as parameter intervals [p0, p1] within [0, period] (an arc across p = 0
+    /// is split in two): `ARC_SAMPLES` tests per unit of p, each change located by bisection to 1e−9.
+    pub fn blocked_arcs(&self, w: Walk, radius: f64, obstacles: &[ConvexPolygon]) -> Vec<[f64; 2]> {
+        let per = w.period();
+        let n = (ARC_SAMPLES as f64 * per) as usize;
+        let p_at = |k: usize| per * k as f64 / n as f64;
+        let hit = |p: f64| self.hits(self.walk_at(w, p), radius, obstacles);
+        let mut arcs = Vec::new();
+        let mut open = hit(0.0).then_some(0.0);
+        let mut prev = open.is_some();
+        for k in 1..=n {
+            let now = if k == n { hit(0.0) } else { hit(p_at(k)) };
+            if now != prev {
+                let edge = bisect(|p| hit(p) == prev, p_at(k - 1), p_at(k), true);
+                match open.take() {
+                    Some(start) => arcs.push([start, edge]),
+                    None => open = Some(edge),
+                }
+                prev = now;
+            }
+        }
+        if let Some(start) = open {
+            arcs.push([start, per]);
+        }
+        arcs
+    }
+}
+
+/// Collision tests per unit of a walk's parameter when cutting a circuit into free and blocked arcs.
+pub const ARC_SAMPLES: usize = 720;
+
+/// The parameters of a walk at crank angle θ2 (both assemblies), or its two ends when θ2 is outside its range.
+fn candidates(w: Walk, t2: f64) -> Vec<f64> {
+    match w {
+        Walk::Swing { a, b } => {
+            let u = a + modulo(wrap_pi(t2 - a), TAU);
+            let t = if u <= b {
+                u
+            } else if u - b < a + TAU - u {
+                b
+            } else {
+                a
+            };
+            let s = acos_clamped(1.0 - 2.0 * (t - a) / (b - a)) / PI;
+            vec![s, 2.0 - s]
+        }
+        Walk::Round { .. } => vec![(wrap_pi(t2) + PI) / TAU],
+        Walk::Touching { at } => {
+            let s = modulo(t2 - at, TAU) / TAU;
+            vec![s, 1.0 + s]
+        }
+    }
+}
+
+/// x modulo m, in [0, m).
+fn modulo(x: f64, m: f64) -> f64 {
+    x - m * floor(x / m)
+}
+
+/// The t within ±h of t0 where f is greatest, by golden-section search.
+fn argmax(f: &impl Fn(f64) -> Option<f64>, t0: f64, h: f64) -> f64 {
+    let g = |x: f64| f(x).unwrap_or(f64::NEG_INFINITY);
+    let (mut a, mut b) = (t0 - h, t0 + h);
+    let r = 0.5 * (sqrt(5.0) - 1.0);
+    for _ in 0..80 {
+        let (c, d) = (b - r * (b - a), a + r * (b - a));
+        if g(c) > g(d) {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    0.5 * (a + b)
+}
+
 /// The point in [a, b] where `below(t)` changes, by bisection; `starts_below` is its value at a.
 fn bisect(below: impl Fn(f64) -> bool, mut a: f64, mut b: f64, starts_below: bool) -> f64 {
     while b - a > 1e-14 {
@@ -290,17 +498,7 @@ fn bisect(below: impl Fn(f64) -> bool, mut a: f64, mut b: f64, starts_below: boo
 fn refine(f: &impl Fn(f64) -> Option<f64>, t: f64, h: f64, max: bool) -> f64 {
     let sign = if max { 1.0 } else { -1.0 };
     let g = |x: f64| f(x).map_or(f64::NEG_INFINITY, |v| sign * v);
-    let (mut a, mut b) = (t - h, t + h);
-    let r = 0.5 * (sqrt(5.0) - 1.0);
-    for _ in 0..80 {
-        let (c, d) = (b - r * (b - a), a + r * (b - a));
-        if g(c) > g(d) {
-            b = d;
-        } else {
-            a = c;
-        }
-    }
-    sign * g(0.5 * (a + b)).max(g(t))
+    sign * g(argmax(&|x| Some(g(x)), t, h)).max(g(t))
 }
 
 /// Grübler's formula for planar mechanisms: M = 3·(n − 1 − k) + Σ fᵢ for n links (the ground among them) and k joints

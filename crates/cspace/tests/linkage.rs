@@ -2,6 +2,7 @@
 //! component count on seeded random lengths; loop closure along every branch; Grübler's formula.
 use cspace::linkage::{gruebler, Class, FourBar};
 use cspace::rng::SplitMix64;
+use cspace::ConvexPolygon;
 
 const DEG: f64 = core::f64::consts::PI / 180.0;
 
@@ -193,4 +194,92 @@ fn bad_lengths_are_refused_in_words() {
             "{e}"
         );
     }
+}
+
+/// Walking each circuit: every parameter gives a configuration that closes the loop to 1e−9, consecutive points
+/// are close on the torus (the walk is continuous, through the folds too), and `locate` finds each point again.
+#[test]
+fn walks_close_the_loop_are_continuous_and_locate_back() {
+    let mut rng = SplitMix64::new(0x3A1C);
+    let mut checked = 0;
+    for _ in 0..200 {
+        let r = [
+            rng.range(0.2, 2.0),
+            rng.range(0.2, 2.0),
+            rng.range(0.2, 2.0),
+            rng.range(0.2, 2.0),
+        ];
+        let Ok(f) = FourBar::new(r) else { continue };
+        // Near the change point the curve turns sharply where the circuits almost touch.
+        if f.excess().abs() <= 0.05 {
+            continue;
+        }
+        let circuits = f.circuits();
+        for (c, circuit) in circuits.iter().enumerate() {
+            let per = circuit.walk.period();
+            let n = 1440;
+            let mut last = f.walk_at(circuit.walk, 0.0);
+            for k in 1..=n {
+                let p = per * k as f64 / n as f64;
+                let q = f.walk_at(circuit.walk, p);
+                assert!(
+                    f.closure_error(q.theta2, q.theta4).abs() < 1e-9,
+                    "{r:?} c{c} p {p}"
+                );
+                let step = wrap(q.theta2 - last.theta2).hypot(wrap(q.theta4 - last.theta4));
+                assert!(
+                    step < 0.12,
+                    "{r:?} circuit {c}: a jump of {step} rad at p {p}"
+                );
+                last = q;
+                if k % 97 == 0 {
+                    let (c2, p2) = f.locate(&circuits, q.theta2, q.theta4).unwrap();
+                    let back = f.walk_at(circuits[c2].walk, p2);
+                    let miss = wrap(back.theta2 - q.theta2).hypot(wrap(back.theta4 - q.theta4));
+                    assert!(miss < 1e-7, "{r:?}: located {c2} at {p2}, {miss} rad off");
+                    assert_eq!(c2, c, "{r:?}: located on the wrong circuit");
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 100_000, "{checked} configurations walked");
+}
+
+fn wrap(t: f64) -> f64 {
+    cspace::math::wrap_pi(t)
+}
+
+/// Obstacles cut the curve into arcs: the blocked arcs agree with a dense sampling (every sample inside an arc
+/// hits, every sample outside misses), and a block out of reach cuts nothing.
+#[test]
+fn a_block_cuts_the_curve_into_arcs() {
+    let f = bar([1.0, 0.5, 1.2, 0.8]);
+    let block = ConvexPolygon::try_rect(0.45, 0.6, 0.6, 0.75).unwrap();
+    let far = ConvexPolygon::try_rect(5.0, 5.0, 5.3, 5.3).unwrap();
+    let mut cut = 0;
+    for circuit in f.circuits() {
+        assert!(f
+            .blocked_arcs(circuit.walk, 0.02, &[far.clone()])
+            .is_empty());
+        let arcs = f.blocked_arcs(circuit.walk, 0.02, &[block.clone()]);
+        cut += arcs.len();
+        let per = circuit.walk.period();
+        for k in 0..5000 {
+            let p = per * (k as f64 + 0.5) / 5000.0;
+            let inside = arcs.iter().any(|a| a[0] <= p && p <= a[1]);
+            let near_edge = arcs
+                .iter()
+                .any(|a| (a[0] - p).abs() < 1e-6 || (a[1] - p).abs() < 1e-6);
+            let hit = f.hits(f.walk_at(circuit.walk, p), 0.02, &[block.clone()]);
+            assert!(
+                near_edge || hit == inside,
+                "p {p}: hit {hit}, inside an arc {inside}, arcs {arcs:?}"
+            );
+        }
+    }
+    assert!(
+        cut >= 1,
+        "the block beside the rocker's swing cuts the crank-rocker's curve"
+    );
 }
