@@ -50,6 +50,8 @@ const SAMPLES = {
     (() => { const t = new w.TorusSlices('workbench3'); t.set('resolution', '3'); t.resize(new Float64Array([300, 300, 660, 240, 300, 300]), 1); t.pointerMove(1, 100, 100); return t; })()],
   'heading-planner': (w) => [new w.HeadingPlanner('rod'),
     (() => { const p = new w.HeadingPlanner('rod'); p.set('theta', '90'); p.resize(new Float64Array([400, 400, 600, 76]), 1); p.pointerMove(0, 100, 100); return p; })()],
+  'four-bar-linkage': (w) => [new w.Linkage(),
+    (() => { const l = new w.Linkage(); l.set('preset', 'non-grashof'); l.set('block', '[0.5, 0.7]'); l.set('config', '[134.1, 0]'); l.act('play', new Float64Array([1])); l.act('step', new Float64Array([0.1])); l.pointerDown(0, 1, 1); return l; })()],
 };
 
 /** A property name as TypeScript writes it: quoted unless it is an identifier (`"force-angle"`). */

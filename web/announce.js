@@ -79,7 +79,7 @@ export class AnnounceMethods {
   }
 
   flushSentences() {
-    if (this._sentences) syncChildren(this.readoutBox, this._sentences().map((p) => this.concealed(p)));
+    if (this._sentences) syncChildren(this.readoutBox, mergedNotes(this._sentences().map((p) => this.concealed(p))));
     this._sentences = null;
   }
 
@@ -99,8 +99,7 @@ export class AnnounceMethods {
   concealed(p) {
     const states = p.dataset?.states?.split(' ') ?? [];
     if (!states.some((k) => this._concealed?.has(k))) return p;
-    return h('p', { class: 'cs-concealed', 'data-quiet': '',
-      text: 'Predict first: this line gives away an exercise on this figure; it comes back once you check your answer or press “Show me without guessing”.' });
+    return concealedNote(1);
   }
 
   /** Runs `fn` without a screen-reader announcement (hover, play): what changes is not the reader's doing. */
@@ -112,4 +111,23 @@ export class AnnounceMethods {
       this._quiet--;
     }
   }
+}
+
+/** The note standing in for `n` concealed sentences. */
+function concealedNote(n) {
+  const what = n === 1 ? 'this line gives' : `these ${n} lines give`;
+  return h('p', { class: 'cs-concealed', 'data-quiet': '', 'data-lines': String(n),
+    text: `Predict first: ${what} away an exercise on this figure; ${n === 1 ? 'it comes' : 'they come'} back once you check your answer or press “Show me without guessing”.` });
+}
+
+/** Sentences with each run of concealed notes merged into one note. */
+function mergedNotes(ps) {
+  const out = [];
+  for (const p of ps) {
+    const last = out[out.length - 1];
+    if (p.classList?.contains('cs-concealed') && last?.classList?.contains('cs-concealed')) {
+      out[out.length - 1] = concealedNote(Number(last.dataset.lines) + 1);
+    } else out.push(p);
+  }
+  return out;
 }

@@ -10,11 +10,12 @@ import { CspaceLink } from './link.js';
 import { CspacePredict } from './predict.js';
 import { TorusSlices } from './slices.js';
 import { HeadingPlanner } from './planner.js';
+import { FourBarLinkage } from './linkage.js';
 import { installTermHighlighting } from './terms.js';
 import { ELEMENTS } from './interface.js';
 
 /** Every element class, widgets first, in the interface table's order. */
-export const CLASSES = [CspaceMorph, MinkowskiStudio, DiscDoorway, JacobianLens, TorusSlices, HeadingPlanner, CspacePredict, CspaceLink];
+export const CLASSES = [CspaceMorph, MinkowskiStudio, DiscDoorway, JacobianLens, TorusSlices, HeadingPlanner, FourBarLinkage, CspacePredict, CspaceLink];
 
 export function defineElements() {
   for (const cls of CLASSES) if (!customElements.get(cls.tag)) customElements.define(cls.tag, cls);

@@ -71,4 +71,16 @@ export class AnimationMethods {
   stopAnimations() {
     for (const name of this._animations ?? []) this.stopAnimation(name);
   }
+
+  /** Play on or off through the handle's `play` action; while the readout says it plays, one quiet `step` a frame.
+   * The model ends it (at a goal, a toggle, a block) or the reader does, by Stop or by taking hold of something. */
+  setPlaying(on) {
+    this.act((m) => m.act('play', [on ? 1 : 0]));
+    if (!this._readout?.playing || this.isAnimating('play')) return;
+    this.animate('play', (dt) => {
+      if (!this._handle || !this._readout?.playing) return false;
+      this.quietly(() => this.act((m) => m.act('step', [dt])));
+      return !!this._readout?.playing;
+    });
+  }
 }

@@ -128,6 +128,20 @@ export const ELEMENTS = {
     members: [...WIDGET_MEMBERS, member('scene', 'TranslationScene | null', 'The translation scene as an object; assigning it replaces the scene (null: back to the preset).')],
     events: WIDGET_EVENTS,
   },
+  'four-bar-linkage': {
+    className: 'FourBarLinkage',
+    python: 'FourBar',
+    summary: 'A four-bar linkage (problem 3.7): its C-space as one closed curve or two on the torus, by Grashof\'s rule; toggles, a block cutting arcs, Grübler\'s count.',
+    attributes: [
+      attr('preset', "'crank-rocker' | 'non-grashof' | 'double-crank' | 'double-rocker' | 'change-point' | 'custom'", 'crank-rocker', 'Lengths of one Grashof class (custom: the lengths attribute\'s).', 'non-grashof'),
+      attr('lengths', 'string', null, 'A JSON list [r1, r2, r3, r4] in metres: ground, crank, coupler, rocker; each 0.01 to 100, none longer than the other three together.', '[1, 0.6, 1.1, 0.9]'),
+      attr('config', 'string', null, 'The configuration [θ2, θ4] in degrees; the nearest point of the C-space is taken.', '[0, 46.567463]'),
+      attr('block', 'string', 'none', 'A 0.16 m square block centred at [x, y] metres, or none.', '[0.5, 0.7]'),
+    ],
+    flags: [PERMALINK],
+    members: WIDGET_MEMBERS,
+    events: WIDGET_EVENTS,
+  },
   'cspace-predict': {
     className: 'CspacePredict',
     summary: 'Predict, then check: an exercise bound to a widget, with a hint and a worked answer from the readout.',

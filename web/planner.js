@@ -66,17 +66,6 @@ export class HeadingPlanner extends CspaceElement {
     this.listen(this.savePngBtn, 'click', () => this.savePng());
   }
 
-  /** Play moves the robot along the path; it stops at the goal, or when the reader takes hold of something. */
-  setPlaying(on) {
-    this.act((m) => m.act('play', [on ? 1 : 0]));
-    if (!this._readout?.playing || this.isAnimating('play')) return;
-    this.animate('play', (dt) => {
-      if (!this._handle || !this._readout?.playing) return false;
-      this.quietly(() => this.act((m) => m.act('step', [dt])));
-      return !!this._readout?.playing;
-    });
-  }
-
   /** After a drag step the strip is redone a chunk per animation frame until it holds (base.js refineLater). */
   refinePending(r) {
     return r?.stripPending;

@@ -42,6 +42,9 @@ const table = {
       `{"robot": [[0,0],[1,0],[0,1]], "obstacles": [{"polygon": ${nonConvex}}], "bounds": [-1,-1,1,1], "start": [0,0], "goal": [0,0]}`,
       '{"robot": [[0,0],[1,0],[0,1]], "obstacles": [], "bounds": [1,1,-1,-1], "start": [0,0], "goal": [0,0]}',
       `{"robot": ${ngon(10000)}, "obstacles": [], "bounds": [-1,-1,1,1], "start": [0,0], "goal": [0,0]}`] } },
+  'four-bar-linkage': { attrs: {}, sweep: { preset: ['nope', 'Crank-Rocker', '<img src=x onerror=alert(1)>'],
+    lengths: ['{', '[1]', '[1,2,3]', '[1,0.1,0.1,5]', '[0,1,1,1]', '[NaN,1,1,1]', '[1e300,1,1,1]', '[1,1,1,1,1]', '"1,1,1,1"', '{}', '[]', ...numbers],
+    config: ['[1]', '[NaN, 0]', '[1e300, 0]', '"north"', '{}', ...numbers], block: ['[1]', '[1e9, 0]', '[NaN, 0]', 'somewhere', ...numbers] } },
 };
 
 test('the sweep covers every attribute of every widget in the interface (web/interface.js) and every one it observes', async ({ browser, url }) => {

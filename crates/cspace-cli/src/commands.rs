@@ -511,11 +511,12 @@ fn plan_roadmap(
     }))
 }
 
-/// `cspace linkage --lengths r1,r2,r3,r4 [--theta2-deg T]`: the four-bar's Grashof excess and class, the closed curves
-/// of its C-space on T² (θ2 and θ4 ranges in degrees, windings), the crank's limit angles, Grübler's M, and at a
-/// crank angle both assemblies (θ4 and θ3).
+/// `cspace linkage --lengths r1,r2,r3,r4 [--theta2-deg T] [--block X,Y]`: the four-bar's Grashof excess and class,
+/// the closed curves of its C-space on T² (θ2 and θ4 ranges in degrees, windings), the crank's limit angles,
+/// Grübler's M, at a crank angle both assemblies (θ4 and θ3), and with a block (the widget's 0.16 m square) the arcs
+/// it cuts from each circuit.
 pub fn linkage(a: &Args) -> Result<Value, String> {
-    use cspace::linkage::{gruebler, FourBar};
+    use cspace::linkage::{arc_counts, gruebler, FourBar, BLOCK_HALF, LINK_RADIUS};
     let r = numbers::<4>(
         "lengths",
         a.get("lengths")
@@ -526,10 +527,32 @@ pub fn linkage(a: &Args) -> Result<Value, String> {
     let f = FourBar::new(r).map_err(|e| e.to_string())?;
     let deg = |x: f64| cspace::math::deg_clean(x);
     let span = |v: [f64; 2]| [v[0].to_degrees(), v[1].to_degrees()];
+    let block = match a.get("block") {
+        Some(t) => {
+            let [x, y] = numbers::<2>("block", t, -100.0, 100.0)?;
+            vec![cspace::ConvexPolygon::try_rect(
+                x - BLOCK_HALF,
+                y - BLOCK_HALF,
+                x + BLOCK_HALF,
+                y + BLOCK_HALF,
+            )
+            .map_err(|e| e.to_string())?]
+        }
+        None => Vec::new(),
+    };
     let circuits: Vec<Value> = f
         .circuits()
         .iter()
-        .map(|c| json!({ "theta2_deg": c.theta2.map(span), "theta4_deg": c.theta4.map(span), "wraps": c.wraps }))
+        .map(|c| {
+            let mut v = json!({ "theta2_deg": c.theta2.map(span), "theta4_deg": c.theta4.map(span), "wraps": c.wraps });
+            if !block.is_empty() {
+                let (blocked, free, share) = arc_counts(&f.blocked_arcs(c.walk, LINK_RADIUS, &block), c.walk.period());
+                v["blocked_arcs"] = json!(blocked);
+                v["free_arcs"] = json!(free);
+                v["blocked_share"] = json!(share);
+            }
+            v
+        })
         .collect();
     let mut v = json!({
         "lengths": r,

@@ -16,6 +16,7 @@ usage:
   cspace contacts --robot ... --obstacle ... --pose X,Y,THETA_DEG | --preset contacts_f7 [--at qa|qb]
   cspace doorway [--radius R] [--crate-at X,Y]
   cspace jacobian --lengths L1,L2 --q-deg A,B [--qdot A,B] [--force FX,FY] | --preset jacobian
+  cspace linkage --lengths R1,R2,R3,R4 [--theta2-deg T] [--block X,Y]
   cspace translate SCENE.json | --preset rod [--theta-deg T] [--sweep STEP_DEG]
   cspace figure --out FILE.svg [--preset NAME] [--widget morph|studio|doorway|lens] [--size PX]
   cspace presets
@@ -100,7 +101,7 @@ fn run(args: &[String]) -> Result<Value, String> {
         "doorway" => commands::doorway(&Args::parse(rest, &["radius", "crate-at", "preset"])?),
         "jacobian" => commands::jacobian(&Args::parse(rest, &["lengths", "q-deg", "qdot", "force", "preset"])?),
         "plan" => commands::plan(&Args::parse(rest, &["preset", "planner", "seed", "samples", "step"])?),
-        "linkage" => commands::linkage(&Args::parse(rest, &["lengths", "theta2-deg"])?),
+        "linkage" => commands::linkage(&Args::parse(rest, &["lengths", "theta2-deg", "block"])?),
         "translate" => commands::translate(&Args::parse(rest, &["preset", "theta-deg", "sweep"])?),
         "figure" => commands::figure(&Args::parse(rest, &["preset", "widget", "out", "size"])?),
         "presets" => Ok(json!({ "presets": cspace::presets::ALL_PRESETS })),

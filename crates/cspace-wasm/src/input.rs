@@ -55,15 +55,35 @@ fn exact_pairs(s: &str) -> Option<Vec<[f64; 2]>> {
 /// "a, b" as two JSON numbers.
 fn pair_items(s: &str) -> Option<[f64; 2]> {
     let (a, b) = s.split_once(',')?;
-    let json_number = |t: &str| {
-        let t = t.trim();
-        let ok = t
-            .bytes()
-            .all(|c| c.is_ascii_digit() || b"+-.eE".contains(&c))
-            && !t.starts_with('+');
-        ok.then(|| number(t)).flatten()
-    };
     Some([json_number(a)?, json_number(b)?])
+}
+
+/// A number as JSON writes it (no leading +), finite.
+fn json_number(t: &str) -> Option<f64> {
+    let t = t.trim();
+    let ok = t
+        .bytes()
+        .all(|c| c.is_ascii_digit() || b"+-.eE".contains(&c))
+        && !t.starts_with('+');
+    ok.then(|| number(t)).flatten()
+}
+
+/// A JSON list of exactly N finite numbers, `[a, b, …]`.
+pub fn list<const N: usize>(s: &str) -> Option<[f64; N]> {
+    let items: Vec<&str> = s
+        .trim()
+        .strip_prefix('[')?
+        .strip_suffix(']')?
+        .split(',')
+        .collect();
+    if items.len() != N {
+        return None;
+    }
+    let mut out = [0.0; N];
+    for (o, t) in out.iter_mut().zip(items) {
+        *o = json_number(t)?;
+    }
+    Some(out)
 }
 
 /// A boolean attribute: absent or "false" is off; present (empty), "true" or the attribute's own name is on.

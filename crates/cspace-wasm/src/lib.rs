@@ -10,6 +10,7 @@ pub mod draw;
 pub mod editor;
 pub mod input;
 pub mod lens;
+pub mod linkage;
 pub mod morph;
 pub mod planner;
 pub mod property;

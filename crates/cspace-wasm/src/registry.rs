@@ -33,13 +33,14 @@ pub struct Entry {
 }
 
 /// Every widget, in the order the chapter meets them.
-pub const WIDGETS: [&Entry; 6] = [
+pub const WIDGETS: [&Entry; 7] = [
     &crate::morph::ENTRY,
     &crate::studio::ENTRY,
     &crate::doorway::ENTRY,
     &crate::lens::ENTRY,
     &crate::slices::ENTRY,
     &crate::planner::ENTRY,
+    &crate::linkage::ENTRY,
 ];
 
 /// The widget of an element's tag.

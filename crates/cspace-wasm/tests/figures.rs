@@ -121,7 +121,7 @@ fn check<W: Widget>(make: impl Fn() -> W, widget: &str, cases: &[Case], sizes: &
 
 /// Canvases whose surface is lit (the Morph's glued torus, drawn in 16 steps of shade from 9/16 to 1): a fill
 /// there counts as the palette colour it is a shade of.
-const SHADED: &[(&str, usize)] = &[("morph", 2)];
+const SHADED: &[(&str, usize)] = &[("morph", 2), ("linkage", 2)];
 
 /// The palette colour `c` is a shade of (k/16 of it, k = 8 to 16, to within a byte), or `c` itself.
 fn unshade(p: &Palette, c: Rgba) -> Rgba {
@@ -463,4 +463,38 @@ fn lens_labels_keep_off_the_arrows() {
             }
         }
     }
+}
+
+#[test]
+fn linkage_labels_are_disjoint_and_inside() {
+    let cases = [
+        case("crank-rocker", &[], &[]),
+        case(
+            "non-Grashof at a toggle",
+            &[("preset", "non-grashof"), ("config", "[134.09, 0]")],
+            &[],
+        ),
+        case("double-crank", &[("preset", "double-crank")], &[]),
+        case(
+            "double-rocker with a block",
+            &[("preset", "double-rocker"), ("block", "[0.6, 0.9]")],
+            &[],
+        ),
+        case("change point", &[("preset", "change-point")], &[]),
+        case(
+            "crank-rocker with a block",
+            &[("block", "[0.52, 0.68]")],
+            &[],
+        ),
+    ];
+    let sizes = vec![
+        vec![(340.0, 280.0), (300.0, 300.0), (300.0, 300.0)],
+        vec![(460.0, 360.0), (360.0, 360.0), (360.0, 360.0)],
+    ];
+    check(
+        cspace_wasm::linkage::Linkage::new,
+        "linkage",
+        &cases,
+        &sizes,
+    );
 }

@@ -94,4 +94,10 @@ fn doorway_keys() {
         &[],
         "heading-planner",
     );
+    every_key_works(
+        cspace_wasm::linkage::Linkage::new,
+        &[("block", "[0.5, 0.7]")],
+        &[],
+        "linkage",
+    );
 }

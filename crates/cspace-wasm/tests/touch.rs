@@ -99,4 +99,19 @@ fn every_widget_says_what_a_finger_would_grab() {
             (1, 120.0, 0.0, false),
         ],
     );
+    // <four-bar-linkage>: the crank's tip A at θ2 = 60°, the pivot O4 (1, 0); on the chart q at (60°, θ4); the far
+    // corner of the workspace and an empty part of the chart hold nothing.
+    let bar = cspace::linkage::FourBar::new([1.0, 0.5, 1.2, 0.8]).unwrap();
+    let t4 = bar.rocker_on(60f64.to_radians(), 0).to_degrees();
+    check(
+        cspace_wasm::linkage::Linkage::new(),
+        "linkage",
+        &[
+            (0, 0.25, 0.5 * 60f64.to_radians().sin(), true),
+            (0, 1.0, 0.0, true),
+            (0, -0.6, -0.6, false),
+            (1, 60.0, t4, true),
+            (1, -120.0, -150.0, false),
+        ],
+    );
 }

@@ -376,7 +376,7 @@ impl FourBar {
             for p in candidates(circuit.walk, t2) {
                 let q = self.walk_at(circuit.walk, p);
                 let d = hypot(wrap_pi(q.theta2 - t2), wrap_pi(q.theta4 - t4));
-                if best.map_or(true, |b| d < b.0 - 1e-12) {
+                if best.is_none_or(|b| d < b.0 - 1e-12) {
                     best = Some((d, c, p));
                 }
             }
@@ -436,6 +436,24 @@ impl FourBar {
 
 /// Collision tests per unit of a walk's parameter when cutting a circuit into free and blocked arcs.
 pub const ARC_SAMPLES: usize = 720;
+/// The links' radius as capsules in the widget and the command, m.
+pub const LINK_RADIUS: f64 = 0.02;
+/// Half the side of the square block of the widget and the command, m.
+pub const BLOCK_HALF: f64 = 0.08;
+
+/// How a circuit's blocked arcs ([`FourBar::blocked_arcs`]) leave it: blocked arcs (one across p = 0 counted
+/// once), free arcs, and the blocked share of its parameter.
+pub fn arc_counts(blocked: &[[f64; 2]], period: f64) -> (usize, usize, f64) {
+    let length = blocked.iter().fold(0.0, |s, a| s + (a[1] - a[0]));
+    if length >= period - 1e-12 {
+        return (1, 0, 1.0);
+    }
+    let across = blocked.len() >= 2
+        && blocked.first().is_some_and(|a| a[0] == 0.0)
+        && blocked.last().is_some_and(|a| a[1] == period);
+    let n = blocked.len() - usize::from(across);
+    (n, n.max(1), length / period)
+}
 
 /// The parameters of a walk at crank angle θ2 (both assemblies), or its two ends when θ2 is outside its range.
 fn candidates(w: Walk, t2: f64) -> Vec<f64> {

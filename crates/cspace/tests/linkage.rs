@@ -260,9 +260,9 @@ fn a_block_cuts_the_curve_into_arcs() {
     let mut cut = 0;
     for circuit in f.circuits() {
         assert!(f
-            .blocked_arcs(circuit.walk, 0.02, &[far.clone()])
+            .blocked_arcs(circuit.walk, 0.02, std::slice::from_ref(&far))
             .is_empty());
-        let arcs = f.blocked_arcs(circuit.walk, 0.02, &[block.clone()]);
+        let arcs = f.blocked_arcs(circuit.walk, 0.02, std::slice::from_ref(&block));
         cut += arcs.len();
         let per = circuit.walk.period();
         for k in 0..5000 {
@@ -271,7 +271,11 @@ fn a_block_cuts_the_curve_into_arcs() {
             let near_edge = arcs
                 .iter()
                 .any(|a| (a[0] - p).abs() < 1e-6 || (a[1] - p).abs() < 1e-6);
-            let hit = f.hits(f.walk_at(circuit.walk, p), 0.02, &[block.clone()]);
+            let hit = f.hits(
+                f.walk_at(circuit.walk, p),
+                0.02,
+                std::slice::from_ref(&block),
+            );
             assert!(
                 near_edge || hit == inside,
                 "p {p}: hit {hit}, inside an arc {inside}, arcs {arcs:?}"

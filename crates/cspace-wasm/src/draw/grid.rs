@@ -33,6 +33,11 @@ pub fn metre_grid(pen: &mut Pen, step: f64, heavy_axes: bool) {
 /// single arrows mark left ≡ right (θ1 wraps), double arrows bottom ≡ top (θ2 wraps). Every text goes through the
 /// label placer, so later labels keep clear of it.
 pub fn chart_frame(pen: &mut Pen, ch: &Chart) {
+    chart_frame_named(pen, ch, ["θ1 →", "θ2 ↑"]);
+}
+
+/// [`chart_frame`] with other names for the axes (across, up): a four-bar's chart is (θ2, θ4).
+pub fn chart_frame_named(pen: &mut Pen, ch: &Chart, names: [&str; 2]) {
     let (ink, seam) = (pen.pal.ink, pen.pal.seam);
     pen.trace_px(
         &[
@@ -74,9 +79,14 @@ pub fn chart_frame(pen: &mut Pen, ch: &Chart) {
         );
     }
     let (x, _) = ch.to_screen(45.0, 0.0);
-    pen.label("θ1 →", font, ink, &[(x, bottom + 16.0, Align::Center)]);
+    pen.label(names[0], font, ink, &[(x, bottom + 16.0, Align::Center)]);
     let (_, y) = ch.to_screen(0.0, 135.0);
-    pen.label("θ2 ↑", font, ink, &[(ch.left - 6.0, y + 4.0, Align::Right)]);
+    pen.label(
+        names[1],
+        font,
+        ink,
+        &[(ch.left - 6.0, y + 4.0, Align::Right)],
+    );
     glue_arrows(pen, ch, seam);
 }
 
