@@ -22,6 +22,7 @@ const HANDLES = [
   { id: 'studio', canvas: '.cs-studio-plane', at: [2, 2], what: 'vertex' },
   { id: 't3', canvas: '.cs-ws', at: [0.75, 1.25], what: 'T³ block' },
   { id: 'planner', canvas: '.cs-plane', obstacle: 1, what: 'wall' },
+  { id: 'fourbar', canvas: '.cs-ws', at: [0.25, 0.5 * Math.sin(Math.PI / 3)], what: 'four-bar crank' },
 ];
 
 /** In the page: starts recording frame deltas and Long Animation Frames; `window.__frames.stop()` returns them. */

@@ -24,7 +24,7 @@ export class FourBarLinkage extends CspaceElement {
     const id = `cs-bar-${Math.random().toString(36).slice(2, 8)}`;
     this.classList.add('cs-linkage');
     this.ws = h('canvas', { class: 'cs-canvas cs-ws', tabindex: 0,
-      'data-how': 'The four-bar from above: ground pivots O2 and O4, the crank O2A, the coupler AB and the rocker O4B; dashed, the other assembly at the same crank angle. Drag A to turn the crank, B or the coupler\'s midpoint to pull the chain along, O4 to change the ground length, or the block. Focus here and use the arrow keys to move the linkage along its circuit (n switches to moving the block).' });
+      'data-how': 'The four-bar from above: ground pivots O2 and O4, the crank O2A, the coupler AB and the rocker O4B; dashed, the other assembly at the same crank angle. Drag A to turn the crank, B or the coupler\'s midpoint to pull the chain along, O4 to change the ground length, or the block. Focus here: the arrow keys move the linkage along its circuit, Page Up and Page Down a twelfth of the way round, and n switches the arrows to moving the block.' });
     this.chart = h('canvas', { class: 'cs-canvas cs-chart', tabindex: 0,
       'data-how': 'The C-space on the torus chart: crank angle θ2 across, rocker angle θ4 up, from −180° to 180°. Each closed curve is one circuit of configurations; diamonds mark the crank\'s limits. Drag q along its curve, or use the arrow keys.' });
     this.torus = h('canvas', { class: 'cs-canvas cs-torus', tabindex: 0,

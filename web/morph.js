@@ -383,6 +383,7 @@ export class CspaceMorph extends CspaceElement {
     const p = r.plan;
     const name = CspaceMorph.planners.find(([v]) => v === p.planner)?.[1] ?? p.planner;
     if (!r.start) return [`Planner ${name}: the scene has no start and goal to plan between.`];
+    if (p.pending) return [`Planner ${name}: it runs again when the drag ends (it samples thousands of edges, too many for every move).`, null, true, 'plan'];
     if (!p.steps && p.verdict === '') return [`Planner ${name}: the start or the goal is in collision, so it cannot start.`, 'cs-collision'];
     const progress = { bfs: 'cells expanded', dijkstra: 'cells expanded', astar: 'cells expanded', field: 'cells walked', prm: 'nodes', rrt: 'nodes' }[p.planner];
     const open = ['bfs', 'dijkstra', 'astar'].includes(p.planner) ? `, ${plural(p.frontier, 'cell')} on the frontier` : '';

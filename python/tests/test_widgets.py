@@ -13,13 +13,13 @@ import nbformat
 from nbclient import NotebookClient
 
 import cspace_widgets
-from cspace_widgets import WIDGETS, Doorway, HeadingPlanner, Lens, Morph, Studio, TorusSlices, WidgetError
+from cspace_widgets import WIDGETS, Doorway, FourBar, HeadingPlanner, Lens, Morph, Studio, TorusSlices, WidgetError
 from cspace_widgets._check import STATIC
 from cspace_widgets._elements import _EVERY_ATTRIBUTE
 
 ROOT = Path(__file__).resolve().parents[2]
 CLI = Path(os.environ.get("CSPACE_CLI", ROOT / "target/debug/cspace")).resolve()
-CLASSES = [Morph, Studio, Doorway, Lens, TorusSlices, HeadingPlanner]
+CLASSES = [Morph, Studio, Doorway, Lens, TorusSlices, HeadingPlanner, FourBar]
 BAD_SCENES = [
     {"arm": {"lengths": [1.0, -1.0]}, "obstacles": []},
     {"arm": {"lengths": [1.0, 1.0]}, "obstacles": [{"rect": [1, 0, 0, 1]}]},
@@ -93,6 +93,7 @@ class Refusals(unittest.TestCase):
             (TorusSlices, "slices", 9, "6"),
             (Studio, "mode", "orbit", "gjk"),
             (HeadingPlanner, "theta", "north", "theta"),
+            (FourBar, "lengths", [1, 0.1, 0.1, 5], "no one of them longer than the other three"),
         ]
         for cls, name, value, hint in cases:
             w = cls()

@@ -217,7 +217,7 @@ test('every widget restores its state from a permalink', async ({ browser, url }
   await page.waitForFunction(() => [...document.querySelectorAll('.cspace-widget')].every((e) => e.readout));
   const states = await page.evaluate(() => [...document.querySelectorAll('.cspace-widget')].filter((e) => e.linkState && e.id)
     .map((e) => [e.id, e.localName, JSON.stringify(e.linkState())]));
-  assert(states.length >= 5 && new Set(states.map((s) => s[1])).size === 6, `widgets with link state: ${states.map((s) => s[1])}`);
+  assert(new Set(states.map((s) => s[1])).size === WIDGET_TAGS.length, `every kind of widget has link state: ${states.map((s) => s[1])}`);
   for (const [id, tag] of states) {
     // Change the widget, link it, and load the link in a fresh page with the permalink attribute added.
     const changed = await page.evaluate(([id, tag]) => {
@@ -228,6 +228,7 @@ test('every widget restores its state from a permalink', async ({ browser, url }
       if (tag === 'disc-doorway') { m.set('crate', '[2.6, 3.9]'); m.set('radius', '0.2'); }
       if (tag === 'jacobian-lens') m.set('q', '[-30, 50]');
       if (tag === 'heading-planner') { m.set('theta', '50'); m.act('move', [1, 1.2, 0]); }
+      if (tag === 'four-bar-linkage') { m.set('preset', 'double-rocker'); m.set('block', '[0.6, 0.9]'); m.set('config', '[100, 20]'); }
       if (tag === 'torus-slices') { m.set('l3', '0.3'); m.set('q', '[30, 60, -90]'); m.act('move-obstacle', [1, 1.2, -0.3]); }
       el.repaint();
       return JSON.stringify(el.linkState());

@@ -204,6 +204,10 @@ impl Widget for Linkage {
             m.keys_move_block = !m.keys_move_block;
             return Ok(true);
         }
+        if key == "PageUp" || key == "PageDown" {
+            m.step_along_by(if key == "PageUp" { 1.0 } else { -1.0 } / 12.0);
+            return Ok(true);
+        }
         let Some((dx, dy)) = arrow(key) else {
             return Ok(false);
         };
@@ -263,7 +267,9 @@ impl Widget for Linkage {
         vec![
             help(WORKSPACE, ARROWS, "move the linkage along its circuit (→ ↑ forward, ← ↓ back; Shift: ten times as far), or the block 2 cm (Shift: 10 cm)"),
             help(WORKSPACE, &["n", "N"], "switch what the arrow keys move: the linkage or the block"),
+            help(WORKSPACE, &["PageUp", "PageDown"], "move the linkage a twelfth of the way round its circuit"),
             help(CHART, ARROWS, "move q along its circuit (Shift: ten times as far)"),
+            help(CHART, &["PageUp", "PageDown"], "move q a twelfth of the way round its circuit"),
             help(TORUS, ARROWS, "turn the torus 10°"),
         ]
     }

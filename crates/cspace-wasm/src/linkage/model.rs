@@ -462,7 +462,11 @@ impl LinkageModel {
 
     /// One arrow key along the circuit: 1/360 of a unit of p (Shift: 1/36), passing through the toggles.
     pub fn step_along(&mut self, forward: bool, big: bool) {
-        let dp = if big { 10.0 } else { 1.0 } / 360.0 * if forward { 1.0 } else { -1.0 };
+        self.step_along_by(if big { 10.0 } else { 1.0 } / 360.0 * if forward { 1.0 } else { -1.0 });
+    }
+
+    /// Along the circuit by dp (units of p), passing through the toggles.
+    pub fn step_along_by(&mut self, dp: f64) {
         let per = self.walk().period();
         let p = self.p + dp;
         self.p = p - per * floor(p / per);

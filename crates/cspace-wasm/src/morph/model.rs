@@ -273,7 +273,12 @@ impl MorphModel {
         self.path = query_path(bits, &self.free, self.scene.query, &mut self.search);
         self.path_play = None;
         self.check_sampled_path();
-        self.plan.refresh(self.raster.combined(), self.scene.query);
+        if matches!(self.grab, Grab::Obstacle(..)) {
+            self.plan
+                .refresh_during_drag(self.raster.combined(), self.scene.query);
+        } else {
+            self.plan.refresh(self.raster.combined(), self.scene.query);
+        }
     }
 
     /// Choose the planner panel's planner (by the `planner` property's names) and run it.
@@ -479,6 +484,9 @@ impl MorphModel {
     pub fn release(&mut self) {
         self.grab = Grab::None;
         self.refine_misses();
+        if self.plan.pending {
+            self.plan.refresh(self.raster.combined(), self.scene.query);
+        }
     }
 
     /// Move the tip toward p by the core's clamped inverse kinematics on the current elbow branch.

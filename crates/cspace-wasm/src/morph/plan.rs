@@ -46,6 +46,8 @@ pub struct PlanPanel {
     pub step: usize,
     /// Playing: the step advances every frame.
     pub playing: bool,
+    /// A roadmap's run waits for the drag's end (its raster changed under a drag; no stale run is shown).
+    pub pending: bool,
 }
 
 impl Default for PlanPanel {
@@ -56,6 +58,7 @@ impl Default for PlanPanel {
             run: None,
             step: usize::MAX,
             playing: false,
+            pending: false,
         }
     }
 }
@@ -87,11 +90,24 @@ impl PlanPanel {
 
     /// Runs the planner on the raster and query as they are now (the Morph calls it whenever either changes).
     pub fn refresh(&mut self, bits: &BitGrid, query: Option<Query>) {
+        self.pending = false;
         self.run = if self.planner > 0 {
             compute(self.name(), bits, query)
         } else {
             None
         };
+    }
+
+    /// [`PlanPanel::refresh`] during a drag: a search (about a millisecond) runs now; a PRM or an RRT, which samples
+    /// and tests thousands of edges, is dropped until [`PlanPanel::refresh`] at the drag's end (issue 34: on a
+    /// throttled phone it doubled the drag's frame time).
+    pub fn refresh_during_drag(&mut self, bits: &BitGrid, query: Option<Query>) {
+        if matches!(self.name(), "prm" | "rrt") {
+            self.run = None;
+            self.pending = true;
+        } else {
+            self.refresh(bits, query);
+        }
     }
 
     /// The run already computed (painters read it; the handle computes it first).
@@ -143,6 +159,8 @@ fn compute(name: &str, bits: &BitGrid, query: Option<Query>) -> Option<Run> {
 pub struct PlanReadout {
     /// The planner's name ("off" when none).
     pub planner: &'static str,
+    /// Its run waits for the drag's end.
+    pub pending: bool,
     pub step: usize,
     pub steps: usize,
     pub playing: bool,
@@ -168,6 +186,7 @@ impl PlanPanel {
         let mut r = PlanReadout {
             planner: self.name(),
             playing: self.playing,
+            pending: self.pending,
             ..PlanReadout::default()
         };
         let Some(run) = self.current() else {

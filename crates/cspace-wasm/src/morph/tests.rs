@@ -445,3 +445,43 @@ fn the_edge_test_waits_for_a_quiet_frame() {
         "the release brings it up to date"
     );
 }
+
+/// Issue 34: a PRM's run is dropped during a drag (no stale roadmap is shown) and run again at the release, equal to
+/// a fresh run on the scene as it is then; a search runs at every step still.
+#[test]
+fn a_roadmap_waits_for_the_drag_end_and_a_search_does_not() {
+    let mut m = MorphModel::from_preset("lab").unwrap();
+    m.set_planner("prm").unwrap();
+    let block = m.scene.obstacles[0].polygon.centroid();
+    assert!(matches!(
+        m.workspace_down(block, 0.01),
+        Grab::Obstacle(0, _)
+    ));
+    assert!(m.workspace_move(block + v2(0.03, 0.0), 0.01));
+    let during = m.readout().plan;
+    assert!(during.pending && during.steps == 0, "{during:?}");
+    m.release();
+    let after = m.readout().plan;
+    let mut fresh = MorphModel::from_preset("lab").unwrap();
+    fresh.scene = m.scene.clone();
+    fresh.recompute_all();
+    fresh.set_planner("prm").unwrap();
+    assert!(!after.pending);
+    assert_eq!(
+        after,
+        fresh.readout().plan,
+        "the release runs it on the moved scene"
+    );
+    m.set_planner("astar").unwrap();
+    assert!(matches!(
+        m.workspace_down(block + v2(0.03, 0.0), 0.01),
+        Grab::Obstacle(0, _)
+    ));
+    assert!(m.workspace_move(block, 0.01));
+    let astar = m.readout().plan;
+    assert!(
+        !astar.pending && astar.steps > 0,
+        "A* runs during the drag: {astar:?}"
+    );
+    m.release();
+}
