@@ -22,7 +22,8 @@ const HANDLES = [
   { id: 'studio', canvas: '.cs-studio-plane', at: [2, 2], what: 'vertex' },
   { id: 't3', canvas: '.cs-ws', at: [0.75, 1.25], what: 'T³ block' },
   { id: 'planner', canvas: '.cs-plane', obstacle: 1, what: 'wall' },
-  { id: 'fourbar', canvas: '.cs-ws', at: [0.25, 0.5 * Math.sin(Math.PI / 3)], what: 'four-bar crank' },
+  // After its two predictions are answered, so that the chart and the torus draw the curves.
+  { id: 'fourbar', canvas: '.cs-ws', at: [0.25, 0.5 * Math.sin(Math.PI / 3)], what: 'four-bar crank', reveal: ['predict-pieces', 'predict-pieces-2'] },
 ];
 
 /** In the page: starts recording frame deltas and Long Animation Frames; `window.__frames.stop()` returns them. */
@@ -77,6 +78,8 @@ const nextFrame = (page) => page.evaluate(() => new Promise((r) => requestAnimat
 
 /** One handle dragged with real mouse input, one move a frame, and 500 ms after; the page's frames. */
 async function dragFrames(page, cdp, h) {
+  for (const id of h.reveal ?? []) await page.$eval(`#${id} .cs-predict-show`, (b) => b.click());
+  if (h.reveal) await page.$eval(`#${h.id}`, (e) => { e.state = { preset: 'crank-rocker' }; });
   const [x, y] = await page.evaluate(handlePoint, h);
   await nextFrame(page);
   await page.evaluate(startRecording);

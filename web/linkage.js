@@ -134,10 +134,11 @@ export class FourBarLinkage extends CspaceElement {
       [`Ground r1 = ${r1}, crank r2 = ${r2}, coupler r3 = ${r3}, rocker r4 = ${r4} m: a ${r.class}. Grashof's excess s + l − (p + q) = ${fmt(r.excess, 3)} m, ${sign}; the shortest link is the ${r.shortest}.`, 'class excess components'],
       [FourBarLinkage.pieces(r), 'components circuits'],
       [r.limits.length ? `The crank's limits (toggles, where the coupler and the rocker fall in line): θ2 = ${r.limits.map((l) => deg(l, 3)).join(', ')}.` : 'The crank has no limits: it turns all the way round.', 'limits components'],
-      [`Now θ2 = ${deg(r.theta2)}, θ3 = ${deg(r.theta3)}, θ4 = ${deg(r.theta4)}: circuit ${r.circuit} of ${r.components}; the loop closes to ${fmt(Math.abs(r.closureError) * 1e9, 3)} nm; transmission angle ${deg(r.transmission)}${r.atToggle ? ' (a toggle)' : ''}.`, 'components circuit'],
+      [`Now θ2 = ${deg(r.theta2)}, θ3 = ${deg(r.theta3)}, θ4 = ${deg(r.theta4)}: circuit ${r.circuit} of ${r.components}; ${Math.abs(r.closureError) < 1e-9 ? 'the loop closes to within 10⁻⁹ m' : `the loop misses by ${fmt(Math.abs(r.closureError), 9)} m`}; transmission angle ${deg(r.transmission)}${r.atToggle ? ' (a toggle)' : ''}.`, 'components circuit'],
     ];
     if (r.block) {
-      lines.push([`The block at (${fmt(r.block[0], 2)}, ${fmt(r.block[1], 2)}) cuts ${plural(r.blockedArcs, 'arc')} out of the curve, leaving ${plural(r.freeArcs, 'free arc')}; a link ${r.collision ? 'meets it now' : 'is clear of it now'}.`, 'components freeArcs blockedArcs']);
+      const each = r.circuits.map((c, k) => (c.freeArcs === 0 ? `all of circuit ${k + 1}` : c.blockedArcs === 0 ? `nothing of circuit ${k + 1} (it stays one closed curve)` : `${plural(c.blockedArcs, 'arc')} of circuit ${k + 1}, leaving it ${plural(c.freeArcs, 'free arc')}`));
+      lines.push([`The block at (${fmt(r.block[0], 2)}, ${fmt(r.block[1], 2)}) cuts ${each.join('; ')}; a link ${r.collision ? 'meets it now' : 'is clear of it now'}.`, 'components freeArcs blockedArcs']);
     }
     lines.push([`M = 1 for every four-bar, whatever its lengths: the dimension counts how many numbers a configuration needs; the curves' count and their winding are the C-space's shape.`, null]);
     return lines;
