@@ -223,6 +223,7 @@ function packageJson(files) {
     name: 'cspace-widgets',
     version,
     description: 'Configuration-space widgets for robot-motion chapters: custom elements over a Rust geometry core in WebAssembly.',
+    license: 'MIT OR Apache-2.0',
     type: 'module',
     main: './cspace-widgets.js',
     module: './cspace-widgets.js',
@@ -235,7 +236,7 @@ function packageJson(files) {
       './package.json': './package.json',
       './pkg/*': './pkg/*',
     },
-    files: [...files, 'custom-elements.json', 'cspace-widgets.d.ts', 'README.md'].sort(),
+    files: [...files, 'custom-elements.json', 'cspace-widgets.d.ts', 'README.md', 'LICENSE'].sort(),
     sideEffects: true,
     keywords: ['configuration-space', 'robotics', 'custom-elements', 'webassembly', 'textbook'],
   };
@@ -248,6 +249,7 @@ const cssProperties = [...new Set([...css.matchAll(/(--cs-[a-z0-9-]+):/g)].map((
 fs.writeFileSync(path.join(out, 'custom-elements.json'), `${JSON.stringify(manifest(cssProperties), null, 2)}\n`);
 fs.writeFileSync(path.join(out, 'cspace-widgets.d.ts'), declarations(samples));
 fs.copyFileSync(path.join(root, 'docs/package-readme.md'), path.join(out, 'README.md'));
+fs.copyFileSync(path.join(root, 'LICENSE'), path.join(out, 'LICENSE'));
 fs.writeFileSync(path.join(out, 'package.json'), `${JSON.stringify(packageJson(files), null, 2)}\n`);
 console.log(out);
 if (process.argv.includes('--pack')) {

@@ -20,8 +20,14 @@ import { count, fmt } from './format.js';
 import { animate } from './frames.js';
 import { installProperties } from './properties.js';
 
-/** A readout number as the prose writes it: whole counts grouped by thousands (9,004), others to `digits`. */
-const written = (v, digits) => (digits === 0 && Number.isInteger(v) ? count(v) : fmt(v, digits));
+/** A readout number as the prose writes it: whole counts grouped by thousands (9,004), others to `digits`, or to more
+ * where `digits` would change it by more than 5% (σ2 = 0.061 to one digit read "0.1"). */
+const written = (v, digits) => {
+  if (digits === 0 && Number.isInteger(v)) return count(v);
+  let d = digits;
+  while (d < 12 && v !== 0 && Math.abs(Number(v.toFixed(d)) - v) > 0.05 * Math.abs(v)) d++;
+  return fmt(v, d);
+};
 
 const uid = () => Math.random().toString(36).slice(2, 8);
 

@@ -1,7 +1,8 @@
 // What an author's page relies on (issue 15.1, the API part): `el.state` in the permalink's format, one `change`
 // event per committed edit (not per drag step), and a wasm found where the host put it (`data-wasm-url`).
 import fs from 'node:fs';
-import { assert, eq, openPage, readout } from './common.mjs';
+import { assert, eq, openPage, readout, widgetPage } from './common.mjs';
+import { WIDGET_TAGS } from '../../web/interface.js';
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -77,4 +78,42 @@ test('data-wasm-url: a host that moves the wasm points the widgets at it', async
   eq(asked, 1, 'fetched once, from where the tag said');
   eq(errors, [], 'page errors');
   await page.close();
+});
+
+/** What a hostile course stylesheet sets on bare elements (issue 32: `button { text-transform: uppercase }` once
+ * uppercased every widget's buttons). */
+const HOSTILE_CSS = `* { box-sizing: content-box; line-height: 3; letter-spacing: 2px; }
+button, select { text-transform: uppercase; font: italic 700 22px serif; padding: 18px; border-radius: 0; background: hotpink; color: lime; box-shadow: 0 0 8px red; }
+input { font: 24px serif; padding: 12px; text-transform: uppercase; }
+p, figcaption, label, legend { font-family: serif; font-size: 21px; text-transform: uppercase; letter-spacing: 4px; text-indent: 3em; }`;
+
+test('a hostile page stylesheet does not reach the widgets\' controls and text', async ({ browser, url }) => {
+  const look = async (css) => {
+    const { page, problems } = await widgetPage(browser, url, css ? 'hostile-css' : 'plain-css');
+    if (css) await page.addStyleTag({ content: css });
+    const out = await page.evaluate(async (tags) => {
+      const props = ['text-transform', 'font-family', 'font-size', 'font-style', 'font-weight', 'letter-spacing', 'line-height', 'text-indent', 'box-sizing', 'padding-top', 'border-radius', 'background-color', 'color', 'box-shadow'];
+      const rows = {};
+      for (const tag of tags) {
+        const el = await make(tag);
+        el.flushSentences?.();
+        for (const sel of ['button', 'select', 'input[type="number"]', '.cs-readout p', 'figcaption', 'label']) {
+          const e = el.querySelector(sel);
+          if (!e) continue;
+          const cs = getComputedStyle(e);
+          rows[`${tag} ${sel}`] = [...props.map((p) => `${p}: ${cs.getPropertyValue(p)}`), `height: ${Math.round(e.getBoundingClientRect().height)}`];
+        }
+        el.remove();
+      }
+      return rows;
+    }, WIDGET_TAGS);
+    await page.close();
+    return { out, problems };
+  };
+  const plain = await look(null);
+  const hostile = await look(HOSTILE_CSS);
+  const leaks = Object.entries(plain.out).flatMap(([k, v]) => v.filter((x, i) => hostile.out[k]?.[i] !== x).map((x, i) => `${k}: ${x} → ${hostile.out[k]?.[v.indexOf(x)]}`));
+  assert(Object.keys(plain.out).length >= 20, `controls compared: ${Object.keys(plain.out).length}`);
+  eq(leaks, [], 'styles that leaked in');
+  eq([...plain.problems, ...hostile.problems], [], 'page errors');
 });

@@ -25,14 +25,14 @@ test('npm pack: a versioned tarball with the elements, the hashed wasm, the mani
   eq(path.basename(tgz), `cspace-widgets-${version}.tgz`, 'tarball name');
   const files = execFileSync('tar', ['tzf', tgz], { encoding: 'utf8' }).trim().split('\n').map((f) => f.replace(/^package\//, '')).sort();
   console.log(`    ${path.basename(tgz)}: ${files.length} files: ${files.join(', ')}`);
-  for (const f of ['package.json', 'README.md', 'cspace-widgets.js', 'cspace-widgets.css', 'cspace-palette.css', 'custom-elements.json', 'cspace-widgets.d.ts', 'wasm.js']) {
+  for (const f of ['package.json', 'README.md', 'LICENSE', 'cspace-widgets.js', 'cspace-widgets.css', 'cspace-palette.css', 'custom-elements.json', 'cspace-widgets.d.ts', 'wasm.js']) {
     assert(files.includes(f), `the tarball holds ${f}`);
   }
   const hashed = files.filter((f) => /^pkg\/cspace_wasm(_bg)?\.[0-9a-f]{10}\.(js|wasm)$/.test(f));
   eq(hashed.length, 2, `the wasm and its glue under content-hashed names: ${hashed}`);
   assert(!files.some((f) => /\.html$|^tests\/|\.rs$/.test(f)), 'no pages, tests or sources');
   const manifest = JSON.parse(execFileSync('tar', ['xzfO', tgz, 'package/package.json'], { encoding: 'utf8' }));
-  eq([manifest.name, manifest.version, manifest.types, manifest.customElements], ['cspace-widgets', version, './cspace-widgets.d.ts', './custom-elements.json'], 'package.json');
+  eq([manifest.name, manifest.version, manifest.types, manifest.customElements, manifest.license], ['cspace-widgets', version, './cspace-widgets.d.ts', './custom-elements.json', 'MIT OR Apache-2.0'], 'package.json (with its licence, issue 32)');
 });
 
 test('the package installs into an empty folder and a page importing it from node_modules works (strict CSP)', async ({ browser }) => {

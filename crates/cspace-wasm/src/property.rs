@@ -115,11 +115,29 @@ pub fn with_number<T>(
     let x = number(text);
     apply(x).map_err(|e| {
         if x.is_nan() {
-            e.replacen("NaN", &format!("\"{text}\""), 1)
+            let e = e.replacen("NaN", &format!("\"{text}\""), 1);
+            match unit_suffix(text) {
+                Some(unit) => format!("{e} (write the number alone, without \"{unit}\")"),
+                None => e,
+            }
         } else {
             e
         }
     })
+}
+
+/// The unit a reader wrote after a number ("3cm" → "cm", "30 °" → "°"), if the text is a number and a unit.
+fn unit_suffix(text: &str) -> Option<&str> {
+    let t = text.trim();
+    let split = t.find(|c: char| !(c.is_ascii_digit() || "+-.eE".contains(c)))?;
+    let (num, unit) = t.split_at(split);
+    let unit = unit.trim();
+    (crate::input::number(num).is_some()
+        && !unit.is_empty()
+        && unit
+            .chars()
+            .all(|c| c.is_alphabetic() || "°%′″".contains(c)))
+    .then_some(unit)
 }
 
 /// A scene's JSON text as a value inside a state (`null` if it were not JSON).
@@ -130,6 +148,27 @@ pub fn raw(json: &str) -> serde_json::Value {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Issue 32: "3cm" said "thickness NaN"; now the text is quoted and the unit named.
+    #[test]
+    fn a_number_with_a_unit_is_refused_naming_the_unit() {
+        let refuse = |x: f64| -> Result<(), String> {
+            Err(format!(
+                "thickness {x} is not accepted; give a link radius between 0 and 0.1 m"
+            ))
+        };
+        let e = with_number("3cm", refuse).unwrap_err();
+        assert!(
+            e.starts_with("thickness \"3cm\" is not accepted")
+                && e.ends_with("(write the number alone, without \"cm\")"),
+            "{e}"
+        );
+        assert!(with_number("30 °", refuse)
+            .unwrap_err()
+            .contains("without \"°\""));
+        assert!(!with_number("abc", refuse).unwrap_err().contains("without"));
+        assert!(!with_number("0.5", refuse).unwrap_err().contains("without"));
+    }
 
     #[test]
     fn numbers_read_as_a_reader_writes_them() {

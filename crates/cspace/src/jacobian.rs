@@ -167,7 +167,8 @@ pub fn readout(arm: &Arm, q: [f64; 2], qdot: [f64; 2], force: [f64; 2]) -> Jacob
     let d = det(&j);
     let (s1, s2, angle) = velocity_ellipse(&j);
     let singular = is_singular(&j, SINGULAR_REL * l1 * l2);
-    let ratio = (s2 > 0.0).then(|| s1 / s2);
+    // Unbounded at a singular configuration: σ2 is zero there, up to rounding (5e16 is not a ratio to print).
+    let ratio = (!singular && s2 > 0.0).then(|| s1 / s2);
     let (qd, f) = (
         Vector2::new(qdot[0], qdot[1]),
         Vector2::new(force[0], force[1]),

@@ -48,10 +48,40 @@ impl fmt::Display for PolygonError {
             ),
             PolygonError::SelfIntersecting => write!(
                 f,
-                "crosses itself (its boundary winds around more than once); give a simple convex polygon"
+                "crosses itself (two of its edges cross, or its boundary winds round more than once); give a simple convex polygon"
             ),
         }
     }
+}
+
+/// Whether every vertex lies on the line through the first vertex and the one farthest from it.
+fn collinear(vs: &[Vec2], scale: f64) -> bool {
+    let a = vs[0];
+    let b = vs
+        .iter()
+        .copied()
+        .max_by(|p, q| norm(*p - a).total_cmp(&norm(*q - a)))
+        .unwrap_or(a);
+    let len = norm(b - a).max(1e-300);
+    vs.iter()
+        .all(|&p| (cross(b - a, p - a) / len).abs() <= 1e-12 * scale)
+}
+
+/// Whether two edges that do not share a vertex cross properly (each straddles the other's line): the test run
+/// only on a polygon already refused, to name a bow tie as one (at most 1,000 vertices: half a million pairs).
+fn crosses_itself(vs: &[Vec2]) -> bool {
+    let n = vs.len();
+    let straddles = |a: Vec2, b: Vec2, c: Vec2, d: Vec2| {
+        let (d1, d2) = (cross(b - a, c - a), cross(b - a, d - a));
+        (d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)
+    };
+    (0..n).any(|i| {
+        let (a, b) = (vs[i], vs[(i + 1) % n]);
+        (i + 2..n).filter(|&j| (j + 1) % n != i).any(|j| {
+            let (c, d) = (vs[j], vs[(j + 1) % n]);
+            straddles(a, b, c, d) && straddles(c, d, a, b)
+        })
+    })
 }
 
 /// Coordinates beyond this are rejected as absurd (docs/scene-format.md).
@@ -96,10 +126,19 @@ impl ConvexPolygon {
             .max(1e-300);
         let area = signed_area(&vs);
         if area.abs() <= 1e-14 * scale * scale {
-            return Err(PolygonError::ZeroArea);
+            // A bow tie's two lobes cancel: no area, but not a line either.
+            return Err(if collinear(&vs, scale) {
+                PolygonError::ZeroArea
+            } else {
+                PolygonError::SelfIntersecting
+            });
         }
         if area < 0.0 {
-            return Err(PolygonError::Clockwise);
+            return Err(if crosses_itself(&vs) {
+                PolygonError::SelfIntersecting
+            } else {
+                PolygonError::Clockwise
+            });
         }
         let n = vs.len();
         let mut turning = 0.0;
@@ -110,7 +149,11 @@ impl ConvexPolygon {
             let (e0, e1) = (b - a, c - b);
             let z = cross(e0, e1);
             if z < -1e-12 * norm(e0) * norm(e1) {
-                return Err(PolygonError::NotConvex { vertex: k });
+                return Err(if crosses_itself(&vs) {
+                    PolygonError::SelfIntersecting
+                } else {
+                    PolygonError::NotConvex { vertex: k }
+                });
             }
             turning += atan2(z, e0.dot(&e1));
         }
@@ -374,6 +417,30 @@ pub fn angle_between(a: Vec2, b: Vec2) -> f64 {
 mod tests {
     use super::*;
     use crate::math::v2;
+
+    /// A bow tie is named as one (issue 32: it was reported "collinear"), whichever way its lobes run; a flat
+    /// polygon is still collinear.
+    #[test]
+    fn a_bow_tie_crosses_itself() {
+        let bow = |pts: &[(f64, f64)]| {
+            ConvexPolygon::try_new(pts.iter().map(|&(x, y)| v2(x, y)).collect())
+        };
+        for pts in [
+            &[(0., 0.), (1., 1.), (1., 0.), (0., 1.)][..],
+            &[(0., 0.), (2., 2.), (2., 0.), (0., 1.)][..],
+            &[(0., 0.), (1., 0.), (0., 1.), (1., 1.)][..],
+        ] {
+            assert_eq!(bow(pts), Err(PolygonError::SelfIntersecting), "{pts:?}");
+        }
+        assert_eq!(
+            bow(&[(0., 0.), (1., 0.), (2., 0.)]),
+            Err(PolygonError::ZeroArea)
+        );
+        assert_eq!(
+            bow(&[(0., 0.), (1., 1.), (2., 2.), (3., 3.)]),
+            Err(PolygonError::ZeroArea)
+        );
+    }
 
     #[test]
     fn constructor_reasons() {

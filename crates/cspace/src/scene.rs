@@ -26,6 +26,9 @@ pub struct Query {
 pub const RASTER_MIN: usize = 8;
 pub const RASTER_MAX: usize = 1440;
 
+/// The thickest link a scene may have (its radius, m): the Morph's thickness control goes as far.
+pub const LINK_RADIUS_MAX: f64 = 0.1;
+
 /// A Workbench scene.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scene {
@@ -358,10 +361,12 @@ pub(crate) mod json {
             }
         }
         let r = check_number("arm.link_radius", raw.link_radius)?;
-        if r < 0.0 {
+        if !(0.0..=LINK_RADIUS_MAX).contains(&r) {
             return Err(field(
                 "arm.link_radius",
-                alloc::format!("{r} is negative; the link radius must be ≥ 0 m"),
+                alloc::format!(
+                    "{r} is not accepted; the link radius must be 0 to {LINK_RADIUS_MAX} m (left out, it is 0: links of zero thickness)"
+                ),
             ));
         }
         Arm::try_new(lengths, r).map_err(|e| field("arm", e.to_string()))

@@ -88,6 +88,8 @@ fn singular_exactly_when_sin_theta2_is_zero() {
             format!("singular: the arm is {kind}, motion along the arm is impossible")
         );
         assert!(r.sigma2 < 1e-12);
+        // Issue 32: it was 5.26e16 at θ2 = 0, a rounding error printed as a ratio.
+        assert_eq!(r.ratio, None, "σ1/σ2 is unbounded at θ2 = {t2}");
     }
     let mut rng = SplitMix64::new(11);
     for _ in 0..2000 {

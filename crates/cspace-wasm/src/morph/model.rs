@@ -52,7 +52,7 @@ impl ChartItem {
 pub const PATH_CELLS_PER_S: f64 = 60.0;
 
 /// Link radii the thickness control accepts (metres).
-pub const THICKNESS_MAX: f64 = 0.1;
+pub const THICKNESS_MAX: f64 = cspace::scene::LINK_RADIUS_MAX;
 
 /// The seeded "play" motion: the first obstacle slides on a Lissajous curve while the arm sweeps. Stopping puts
 /// both back where they were when play began.
