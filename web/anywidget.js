@@ -45,19 +45,29 @@ function render({ model, el }) {
   const sync = () => applyAttributes(widget, attributes(), names());
   sync();
   model.on('change:attributes', sync);
+  // A host without a kernel (MyST's renderer) may implement set but throw on save_changes: the readout still
+  // reaches its model, and nothing is thrown into the element's event.
   const send = (key, value) => {
     model.set(key, value);
-    model.save_changes();
+    try {
+      model.save_changes?.();
+    } catch {
+      // Nothing to sync to.
+    }
   };
   widget.addEventListener('readout', (e) => send('readout', e.detail));
   widget.addEventListener('error', (e) => send('error', e.detail.message));
   const unfollow = followNotebookTheme(el);
   el.classList.add('cspace-notebook');
   el.append(widget);
+  // The cleanup always frees the widget, whatever the host's model lacks.
   return () => {
-    model.off('change:attributes', sync);
-    unfollow();
-    widget.remove();
+    try {
+      model.off?.('change:attributes', sync);
+    } finally {
+      unfollow();
+      widget.remove();
+    }
   };
 }
 

@@ -104,7 +104,14 @@ async function runCell(page, k) {
   }, [k, before], { timeout: 60000 }));
 }
 
-const outputText = (page, k) => page.locator('.jp-Notebook .jp-Cell').nth(k).locator('.jp-OutputArea-output').last().innerText();
+/** Cell k's last output once it has text (the prompt's number can change a moment before the output is drawn). */
+async function outputText(page, k) {
+  await named(`cell ${k}'s output`, page.waitForFunction((i) => {
+    const outs = document.querySelectorAll('.jp-Notebook .jp-Cell')[i]?.querySelectorAll('.jp-OutputArea-output');
+    return !!outs?.length && outs[outs.length - 1].innerText.trim() !== '';
+  }, k, { timeout: 30000 }));
+  return page.locator('.jp-Notebook .jp-Cell').nth(k).locator('.jp-OutputArea-output').last().innerText();
+}
 
 const summary = (n) => ({ occupied: n.occupied, qoComponents: n.qo_components, freeComponents: n.free_components, sameComponent: n.same_component });
 
@@ -235,20 +242,29 @@ function chartPixels(page) {
 }
 
 /** The bundled front end under a host with a JSON model only (as MyST's {anywidget}): the wasm by `wasmUrl`, under
- * the strict CSP; a changed `attributes` reaches the element and the readout comes back through `set`. */
+ * the strict CSP; a changed `attributes` reaches the element and the readout comes back through `set`. Like
+ * myst-theme's renderer, the model throws on `save_changes`, has no `off`, and the widget lives in a shadow root
+ * with the style sheet inside it (issue 32: the readouts threw, the cleanup threw, and the palette was lost). */
 async function jsonHostTest(browser) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'cspace-host-'));
   const staticDir = 'python/src/cspace_widgets/static';
   for (const f of ['cspace_anywidget.js', 'cspace-widgets.css', 'cspace_wasm_bg.wasm']) fs.copyFileSync(path.join(staticDir, f), path.join(dir, f));
   fs.writeFileSync(path.join(dir, 'favicon.ico'), '');
   fs.writeFileSync(path.join(dir, 'index.html'), '<!doctype html><meta charset="utf-8"><title>A JSON-model host</title>\n'
-    + '<link rel="stylesheet" href="cspace-widgets.css"><div id="out"></div><script type="module" src="host.js"></script>\n');
+    + '<div id="out"></div><script type="module" src="host.js"></script>\n');
   fs.writeFileSync(path.join(dir, 'host.js'), `import widget from './cspace_anywidget.js';
 const state = { _tag: 'disc-doorway', attributes: { radius: '0.2' }, wasmUrl: './cspace_wasm_bg.wasm' };
 const handlers = {};
-const model = { get: (k) => state[k], set: (k, v) => { state[k] = v; }, save_changes() {}, on: (e, f) => { (handlers[e] ??= []).push(f); }, off() {} };
-window.host = { state, change(attributes) { state.attributes = attributes; for (const f of handlers['change:attributes'] ?? []) f(); } };
-widget.render({ model, el: document.querySelector('#out') });
+const model = { get: (k) => state[k], set: (k, v) => { state[k] = v; }, save_changes() { throw new Error('save_changes not implemented'); },
+  on: (e, f) => { (handlers[e] ??= []).push(f); } };
+const root = document.querySelector('#out').attachShadow({ mode: 'open' });
+const link = document.createElement('link');
+link.rel = 'stylesheet';
+link.href = 'cspace-widgets.css';
+const el = document.createElement('div');
+root.append(link, el);
+const cleanup = widget.render({ model, el });
+window.host = { state, root, cleanup, change(attributes) { state.attributes = attributes; for (const f of handlers['change:attributes'] ?? []) f(); } };
 `);
   const srv = await serve(dir, { csp: true });
   const page = await browser.newPage();
@@ -267,6 +283,14 @@ widget.render({ model, el: document.querySelector('#out') });
       const n = cspace('doorway', '--radius', String(r));
       eq([got.freeComponents, got.pathExists], [n.free_components, n.path_exists], `the doorway at r = ${r} through a JSON model`);
     }
+    const palette = await page.evaluate(() => {
+      const w = window.host.root.querySelector('disc-doorway');
+      const cs = getComputedStyle(w);
+      return [cs.getPropertyValue('--cs-bg').trim(), cs.backgroundColor, getComputedStyle(w.querySelector('canvas')).backgroundColor];
+    });
+    eq(palette, ['#ffffff', 'rgb(255, 253, 249)', 'rgb(255, 255, 255)'], 'the palette inside the shadow root (--cs-bg, the panel, a canvas)');
+    const cleaned = await page.evaluate(() => { window.host.cleanup(); return window.host.root.querySelector('disc-doorway'); });
+    eq(cleaned, null, 'the cleanup frees the widget without throwing');
     eq(problems, [], 'console errors under the strict CSP');
   } finally {
     await page.close();

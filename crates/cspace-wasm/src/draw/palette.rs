@@ -227,7 +227,8 @@ palette! {
 }
 
 impl Palette {
-    /// The palette as a style sheet: the light set on `:root`, the dark set for `prefers-color-scheme: dark` and for
+    /// The palette as a style sheet: the light set on `:root` (and on `:host`, for a host that puts the widgets in a
+    /// shadow root and the style sheet with them, as MyST does), the dark set for `prefers-color-scheme: dark` and for
     /// `data-cs-theme="dark"` on any ancestor; `data-cs-theme="light"` keeps the light set. Generated into
     /// `web/cspace-palette.css` (a test keeps that file in step with this one).
     pub fn style_sheet() -> String {
@@ -242,8 +243,8 @@ impl Palette {
             "/* The widgets' colours, one custom property per role. Generated from crates/cspace-wasm/src/draw/palette.rs\n \
              * by `cargo run -p cspace-wasm --example palette-css > web/cspace-palette.css`; do not edit by hand.\n \
              * Override any of them on a page or a widget; the canvases repaint in the new colours. */\n\
-             :root, [data-cs-theme=\"light\"] {{\n  --cs-scheme: light;\n{light}}}\n\
-             @media (prefers-color-scheme: dark) {{\n  :root:not([data-cs-theme=\"light\"]) {{\n    --cs-scheme: dark;\n{}  }}\n}}\n\
+             :root, :host, [data-cs-theme=\"light\"] {{\n  --cs-scheme: light;\n{light}}}\n\
+             @media (prefers-color-scheme: dark) {{\n  :root:not([data-cs-theme=\"light\"]), :host(:not([data-cs-theme=\"light\"])) {{\n    --cs-scheme: dark;\n{}  }}\n}}\n\
              [data-cs-theme=\"dark\"] {{\n  --cs-scheme: dark;\n{dark}}}\n",
             dark.lines().map(|l| format!("  {l}\n")).collect::<String>()
         )
