@@ -11,6 +11,34 @@ export function shortened(message, max = 400) {
   return `${message.slice(0, keep)} … (${message.length - 2 * keep} characters left out) … ${message.slice(-keep)}`;
 }
 
+/** One legend key on a saved PNG: its swatch (as the page's legend draws it) and its words, centred on line y. */
+function drawKey(ctx, key, style, dpr, y) {
+  const c = style.getPropertyValue(key.colour).trim() || '#000';
+  ctx.save();
+  ctx.fillStyle = c;
+  ctx.strokeStyle = c;
+  ctx.lineWidth = 3 * dpr;
+  const [x0, x1] = [2 * dpr, 24 * dpr];
+  if (key.mark === 'fill') ctx.fillRect(x0, y - 6 * dpr, x1 - x0, 12 * dpr);
+  else if (key.mark === 'dot' || key.mark === 'ring') {
+    ctx.beginPath();
+    ctx.arc(13 * dpr, y, 5 * dpr, 0, 2 * Math.PI);
+    if (key.mark === 'dot') ctx.fill();
+    else { ctx.lineWidth = 2 * dpr; ctx.stroke(); }
+  } else {
+    ctx.setLineDash(key.mark === 'dash' ? [6 * dpr, 3 * dpr] : key.mark === 'dots' ? [2 * dpr, 3 * dpr] : []);
+    ctx.beginPath();
+    ctx.moveTo(x0, y);
+    ctx.lineTo(x1, y);
+    ctx.stroke();
+  }
+  ctx.fillStyle = style.getPropertyValue('--cs-ink').trim() || '#000';
+  ctx.font = `${12 * dpr}px system-ui, sans-serif`;
+  ctx.textBaseline = 'middle';
+  ctx.fillText(key.text, 30 * dpr, y);
+  ctx.restore();
+}
+
 export class ChromeMethods {
   /** Shows a message in the error box and dispatches `error`; the previous valid state stays. */
   fail(e) {
@@ -103,24 +131,35 @@ export class ChromeMethods {
     ctx.drawImage(c, x, 0);
   }
 
-  /** Save PNG: every panel of the widget side by side in one image, at the screen's resolution. */
-  savePng() {
-    const gap = Math.round(16 * (window.devicePixelRatio || 1));
+  /** Save PNG: every panel of the widget side by side in one image, at the screen's resolution, with the legend
+   * under them unless `legend` is false (a saved figure says what its colours mean). */
+  savePng({ legend = true } = {}) {
+    const dpr = window.devicePixelRatio || 1;
+    const gap = Math.round(16 * dpr);
     const cs = this.figureCanvases;
-    const out = h('canvas', { width: cs.reduce((w, c) => w + c.width, 0) + gap * (cs.length - 1), height: Math.max(...cs.map((c) => c.height)) });
+    const keys = legend ? this._handle.legend() : [];
+    const line = Math.round(18 * dpr);
+    const panels = Math.max(...cs.map((c) => c.height));
+    const out = h('canvas', { width: cs.reduce((w, c) => w + c.width, 0) + gap * (cs.length - 1),
+      height: panels + (keys.length ? Math.round(10 * dpr) + line * keys.length : 0) });
     const ctx = out.getContext('2d');
+    const style = getComputedStyle(this);
+    ctx.fillStyle = style.getPropertyValue('--cs-panel') || '#fff';
+    ctx.fillRect(0, 0, out.width, out.height);
     let x = 0;
     for (const c of cs) {
       this.drawPanel(ctx, c, x);
       x += c.width + gap;
     }
+    keys.forEach((k, i) => drawKey(ctx, k, style, dpr, panels + Math.round(10 * dpr) + line * i + line / 2));
     download(out.toDataURL('image/png'), `${this.figureName}.png`);
   }
 
-  /** Save SVG: the same panels as vectors, drawn by the same painters (for print and PDF). */
-  saveSvg() {
+  /** Save SVG: the same panels as vectors, drawn by the same painters (for print and PDF), with the legend unless
+   * `legend` is false. */
+  saveSvg({ legend = true } = {}) {
     this.guard(() => {
-      const svg = this._handle.figure(this.figureCanvases.length, this.figureCanvases[0].getContext('2d'));
+      const svg = this._handle.figure(this.figureCanvases.length, this.figureCanvases[0].getContext('2d'), legend);
       const url = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
       download(url, `${this.figureName}.svg`);
       setTimeout(() => URL.revokeObjectURL(url), 1000);

@@ -71,11 +71,15 @@ test('Save PNG is one image of every panel, and Save SVG downloads the combined 
   }, png.url());
   const widths = await page.$eval('#morph-lab', (e) => e.figureCanvases.map((c) => [c.width, c.height]));
   eq(widths.length, 3, 'the lab shows its glued torus');
-  eq(size, [widths.reduce((w, c) => w + c[0], 0) + 16 * (widths.length - 1), Math.max(...widths.map((c) => c[1]))], 'the three panels side by side');
+  const keys = await page.$eval('#morph-lab', (e) => e._handle.legend().length);
+  eq(size, [widths.reduce((w, c) => w + c[0], 0) + 16 * (widths.length - 1), Math.max(...widths.map((c) => c[1])) + 10 + 18 * keys], 'the three panels side by side, the legend under them (issue 32)');
   const [svg] = await Promise.all([page.waitForEvent('download'), page.click('#morph-lab .cs-save-svg')]);
   eq(svg.suggestedFilename(), 'morph-lab.svg', 'one SVG');
   const text = await (await import('node:fs')).promises.readFile(await svg.path(), 'utf8');
   assert(text.startsWith('<svg') && text.includes('translate(') && text.includes('data:image/png;base64,'), 'the SVG holds both panels and the raster');
+  const legend = await page.$$eval('#morph-lab .cs-legend li', (li) => li.map((l) => l.textContent.trim()));
+  assert(text.includes('class="cs-legend"') && legend.every((t) => text.includes(t.replace(/&/g, '&amp;'))), `the SVG carries the legend: ${legend}`);
+  assert(text.length < 150_000, `the SVG is ${text.length} bytes (it was 702 KB with the raster stored uncompressed)`);
   eq(problems, [], 'console problems');
   await page.close();
 });

@@ -239,7 +239,7 @@ macro_rules! export_widget {
                 self.resize(css, 1.0);
             }
             fn figure_svg(&mut self, canvases: usize) -> String {
-                self.figure(canvases, None)
+                self.figure(canvases, None, None)
             }
         }
 
@@ -288,19 +288,26 @@ macro_rules! export_widget {
                 self.svg_panel(k, measure.map($crate::draw::canvas::measure_with))
                     .0
             }
-            /// The first `canvases` canvases side by side as one SVG document (Save SVG, `cspace figure`); text
-            /// measured as in [`Self::svg`] (`None`: 0.56 em per character, as with no page).
+            /// The first `canvases` canvases side by side as one SVG document (Save SVG, `cspace figure`), with
+            /// the legend under them unless `legend` is false; text measured as in [`Self::svg`] (`None`: 0.56 em
+            /// per character, as with no page).
             pub fn figure(
                 &mut self,
                 canvases: usize,
                 measure: Option<web_sys::CanvasRenderingContext2d>,
+                legend: Option<bool>,
             ) -> String {
                 let panels: Vec<(String, f64, f64)> = (0..canvases)
                     .map(|k| {
                         self.svg_panel(k, measure.clone().map($crate::draw::canvas::measure_with))
                     })
                     .collect();
-                $crate::draw::svg::SvgSurface::side_by_side(&panels, 16.0)
+                let keys = if legend.unwrap_or(true) {
+                    $crate::widget::Widget::legend(self)
+                } else {
+                    Vec::new()
+                };
+                $crate::draw::svg::SvgSurface::with_legend(&panels, 16.0, &keys, &self.look.palette)
             }
             /// Whether something draggable lies under (x, y) on canvas k (nothing changes).
             pub fn hit(&self, k: usize, x: f64, y: f64) -> bool {

@@ -80,6 +80,27 @@ fn every_widget_has_a_figure_of_its_stated_panels() {
         h.set_sizes(&[320.0; 6]);
         let svg = h.figure_svg(e.figure_canvases);
         assert!(svg.starts_with("<svg"), "{}", e.tag);
+        // Issue 32: the figure says what its colours mean.
+        for key in h.legend() {
+            assert!(
+                svg.contains(
+                    &key.text
+                        .replace('&', "&amp;")
+                        .replace('<', "&lt;")
+                        .replace('>', "&gt;")
+                ),
+                "{}: the legend's \"{}\"",
+                e.tag,
+                key.text
+            );
+        }
+        // Issue 32: the Morph's was 702 KB, 519 KB of it a PNG stored without compression.
+        assert!(
+            svg.len() < 150_000,
+            "{}: the figure is {} bytes",
+            e.tag,
+            svg.len()
+        );
         assert_eq!(
             svg.matches("<g transform=\"translate(").count(),
             e.figure_canvases,
@@ -87,4 +108,26 @@ fn every_widget_has_a_figure_of_its_stated_panels() {
             e.tag
         );
     }
+}
+
+/// Issue 32: the lab Morph's Save SVG with its glued torus shown stays under 150 KB.
+#[test]
+fn the_lab_morph_with_its_torus_saves_a_small_svg() {
+    let mut h = registry::by_name("morph").unwrap();
+    let mut m = (h.open)("lab").unwrap();
+    m.set_sizes(&[320.0; 6]);
+    let svg = m.figure_svg(3);
+    assert!(
+        svg.len() < 150_000,
+        "the lab Morph's three panels are {} bytes",
+        svg.len()
+    );
+    h = registry::by_name("linkage").unwrap();
+    let mut l = (h.open)("crank-rocker").unwrap();
+    l.set_sizes(&[320.0; 6]);
+    eprintln!(
+        "lab Morph, three panels: {} bytes; the four-bar's: {} bytes",
+        svg.len(),
+        l.figure_svg(3).len()
+    );
 }

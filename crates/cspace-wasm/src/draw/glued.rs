@@ -164,6 +164,15 @@ impl GluedView {
         true
     }
 
+    /// The same camera over the coarser mesh (6° by 12° quads): for an SVG figure, where every quad is text (the
+    /// four-bar's torus panel was 176 KB of paths on the fine mesh).
+    pub fn coarse(&self) -> GluedView {
+        let mut v = self.clone();
+        v.mesh = Mesh::new(GL_MESH.0, GL_MESH.1, self.roll);
+        v.update();
+        v
+    }
+
     /// The mesh the canvas paints and picks with, as it stands.
     pub fn mesh(&self) -> &Mesh {
         &self.mesh

@@ -90,6 +90,11 @@ impl SvgSurface {
     /// Panels (whole documents from [`SvgSurface::finish`], with their widths) side by side, `gap` apart, as one
     /// document: a widget's figure for print.
     pub fn side_by_side(panels: &[(String, f64, f64)], gap: f64) -> String {
+        let (body, w, h) = SvgSurface::row(panels, gap);
+        SvgSurface::document(&body, w, h)
+    }
+    /// The panels' groups in a row, and the row's width and height.
+    fn row(panels: &[(String, f64, f64)], gap: f64) -> (String, f64, f64) {
         let mut x = 0.0;
         let mut h = 0.0f64;
         let mut body = String::new();
@@ -98,11 +103,45 @@ impl SvgSurface {
             x += w + gap;
             h = h.max(*ph);
         }
-        let w = (x - gap).max(0.0);
+        (body, (x - gap).max(0.0), h)
+    }
+    fn document(body: &str, w: f64, h: f64) -> String {
         format!(
             "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" \
              font-family=\"system-ui, -apple-system, 'Segoe UI', sans-serif\">{body}</svg>\n"
         )
+    }
+    /// [`SvgSurface::side_by_side`] with the legend under the panels (issue 32: a printed figure says what its
+    /// colours mean): one key a line, its swatch drawn as the legend on the page draws it.
+    pub fn with_legend(
+        panels: &[(String, f64, f64)],
+        gap: f64,
+        keys: &[super::Key],
+        pal: &super::Palette,
+    ) -> String {
+        let (mut body, w, h) = SvgSurface::row(panels, gap);
+        if keys.is_empty() {
+            return SvgSurface::document(&body, w, h);
+        }
+        let (top, line) = (h + 10.0, 18.0);
+        let _ = write!(
+            body,
+            "<g class=\"cs-legend\" transform=\"translate(0 {top})\" font-size=\"12\">"
+        );
+        for (k, key) in keys.iter().enumerate() {
+            let y = line * k as f64 + 12.0;
+            let c = pal.get(key.colour).unwrap_or(pal.ink).css();
+            body.push_str(&swatch(key.mark, &c, y));
+            let _ = write!(
+                body,
+                "<text x=\"30\" y=\"{}\" fill=\"{}\">{}</text>",
+                y + 4.0,
+                pal.ink.css(),
+                esc(&key.text)
+            );
+        }
+        body.push_str("</g>");
+        SvgSurface::document(&body, w, top + line * keys.len() as f64 + 4.0)
     }
     /// The document of an image at an x offset, for combining several panels side by side.
     pub fn group(svg: &str, dx: f64) -> String {
@@ -129,10 +168,10 @@ impl Surface for SvgSurface {
         self.path.clear();
     }
     fn move_to(&mut self, x: f64, y: f64) {
-        let _ = write!(self.path, "M{x:.2} {y:.2}");
+        let _ = write!(self.path, "M{} {}", Tenth(x), Tenth(y));
     }
     fn line_to(&mut self, x: f64, y: f64) {
-        let _ = write!(self.path, "L{x:.2} {y:.2}");
+        let _ = write!(self.path, "L{} {}", Tenth(x), Tenth(y));
     }
     fn arc(&mut self, x: f64, y: f64, r: f64, a0: f64, a1: f64, ccw: bool) {
         let sweep = if ccw { a0 - a1 } else { a1 - a0 };
@@ -257,5 +296,36 @@ impl Surface for SvgSurface {
              preserveAspectRatio=\"none\" href=\"data:image/png;base64,{png}\"/>",
             m[0], m[1], m[2], m[3], m[4], m[5]
         );
+    }
+}
+
+/// A legend key's swatch, 22 px wide, centred on line y.
+fn swatch(mark: super::legend::Mark, c: &str, y: f64) -> String {
+    use super::legend::Mark;
+    let stroke = |dash: &str| {
+        format!("<path d=\"M2 {y}L24 {y}\" stroke=\"{c}\" stroke-width=\"3\" fill=\"none\"{dash}/>")
+    };
+    match mark {
+        Mark::Fill => format!("<rect x=\"2\" y=\"{}\" width=\"22\" height=\"12\" fill=\"{c}\"/>", y - 6.0),
+        Mark::Line => stroke(""),
+        Mark::Dash => stroke(" stroke-dasharray=\"6 3\""),
+        Mark::Dots => stroke(" stroke-dasharray=\"2 3\""),
+        Mark::Dot => format!("<circle cx=\"13\" cy=\"{y}\" r=\"5\" fill=\"{c}\"/>"),
+        Mark::Ring => format!("<circle cx=\"13\" cy=\"{y}\" r=\"5\" fill=\"none\" stroke=\"{c}\" stroke-width=\"2\"/>"),
+    }
+}
+
+/// A path coordinate to a tenth of a CSS pixel, without a trailing ".0" (a figure's paths are most of its bytes; a
+/// tenth of a pixel is below what print resolves at the figure's size).
+struct Tenth(f64);
+
+impl std::fmt::Display for Tenth {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let t = (self.0 * 10.0).round() as i64;
+        let (sign, t) = if t < 0 { ("-", -t) } else { ("", t) };
+        match t % 10 {
+            0 => write!(f, "{sign}{}", t / 10),
+            d => write!(f, "{sign}{}.{d}", t / 10),
+        }
     }
 }

@@ -111,14 +111,16 @@ impl Widget for Linkage {
                 &self.chart,
                 &mut look.pen(s, self.chart.canvas()),
             ),
-            _ => paint::torus(
-                &self.model,
-                &self.torus,
-                &mut look.pen(
-                    s,
-                    View::new(self.torus.size().0, self.torus.size().1, 0.0, 0.0, 1.0),
-                ),
-            ),
+            _ => {
+                let (w, h) = self.torus.size();
+                let pen = &mut look.pen(s, View::new(w, h, 0.0, 0.0, 1.0));
+                // In an SVG figure every quad is text: the coarser mesh keeps the torus panel small.
+                if look.svg {
+                    paint::torus(&self.model, &self.torus.coarse(), pen);
+                } else {
+                    paint::torus(&self.model, &self.torus, pen);
+                }
+            }
         }
     }
     fn hit(&self, k: usize, x: f64, y: f64) -> bool {

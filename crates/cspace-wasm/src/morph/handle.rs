@@ -332,13 +332,10 @@ impl Widget for Morph {
                 } else {
                     look.pen_clear(s, view)
                 };
-                paint::torus(
-                    &self.model,
-                    &self.torus.view,
-                    &mut pen,
-                    &mut self.cells,
-                    surface,
-                )
+                // In an SVG figure every quad is text: the coarser mesh keeps the panel under 100 KB.
+                let coarse = look.svg.then(|| self.torus.view.coarse());
+                let view = coarse.as_ref().unwrap_or(&self.torus.view);
+                paint::torus(&self.model, view, &mut pen, &mut self.cells, surface)
             }
             _ => {
                 let mut pen = look.pen(s, self.v.chart.canvas());
