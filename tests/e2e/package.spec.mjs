@@ -68,6 +68,68 @@ test('the package installs into an empty folder and a page importing it from nod
   }
 });
 
+/** The packed tarball installed into a fresh folder (offline, from the tarball alone): the folder. */
+function installed(prefix) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), prefix));
+  fs.writeFileSync(path.join(dir, 'package.json'), JSON.stringify({ name: 'my-chapter', private: true, type: 'module' }));
+  execFileSync('npm', ['install', '--offline', '--no-audit', '--no-fund', '--ignore-scripts', pack()], { cwd: dir, stdio: 'pipe' });
+  return dir;
+}
+
+/** Serves `dir` under the strict CSP and waits until the page's two widgets are ready: their readouts, the files
+ * that failed, and the page's problems. */
+async function readyIn(browser, dir, page = 'index.html') {
+  const srv = await serve(dir, { csp: true });
+  const tab = await browser.newPage();
+  const problems = [];
+  tab.on('console', (m) => { if (isProblem(m)) problems.push(m.text()); });
+  tab.on('pageerror', (e) => problems.push(e.message));
+  tab.on('response', (r) => { if (r.status() >= 400) problems.push(`${r.status()} ${r.url()}`); });
+  try {
+    await tab.goto(srv.url + page);
+    await tab.waitForFunction(() => document.querySelector('#m')?.readout && document.querySelector('#bar')?.readout, null, { timeout: 30000 });
+    const seen = await tab.evaluate(() => ({ occupied: document.querySelector('#m').readout.occupied, pieces: document.querySelector('#bar').readout.components,
+      panel: getComputedStyle(document.querySelector('#m')).backgroundColor }));
+    return { seen, problems };
+  } finally {
+    await tab.close();
+    srv.close();
+  }
+}
+
+const CONSUMER_HTML = (script) => `<!doctype html><meta charset="utf-8"><title>My chapter</title>
+<script type="module" src="${script}"></script>
+<cspace-morph id="m" preset="micro"></cspace-morph>
+<four-bar-linkage id="bar"></four-bar-linkage>`;
+
+// Issue 32: an author's bundler finds the wasm and the stylesheet with no hand edits, by either route.
+test('bundled by Vite (the default entry: assets found through new URL(…, import.meta.url)) and by esbuild (the inline entry)', async ({ browser }) => {
+  const vite = installed('cspace-vite-');
+  const esb = installed('cspace-esbuild-');
+  try {
+    fs.writeFileSync(path.join(vite, 'main.js'), "import 'cspace-widgets';\n");
+    fs.writeFileSync(path.join(vite, 'index.html'), CONSUMER_HTML('/main.js'));
+    execFileSync(process.execPath, [path.resolve('node_modules/vite/bin/vite.js'), 'build', '--logLevel', 'error'], { cwd: vite, stdio: 'pipe' });
+    fs.writeFileSync(path.join(vite, 'dist/favicon.ico'), '');
+    const v = await readyIn(browser, path.join(vite, 'dist'));
+    fs.writeFileSync(path.join(esb, 'main.js'), "import 'cspace-widgets/inline';\n");
+    fs.mkdirSync(path.join(esb, 'out'));
+    execFileSync(path.resolve('node_modules/.bin/esbuild'), ['main.js', '--bundle', '--format=esm', '--log-level=error', '--outfile=out/app.js'], { cwd: esb, stdio: 'pipe' });
+    fs.writeFileSync(path.join(esb, 'out/index.html'), CONSUMER_HTML('app.js'));
+    fs.writeFileSync(path.join(esb, 'out/favicon.ico'), '');
+    const e = await readyIn(browser, path.join(esb, 'out'));
+    for (const [name, r] of [['Vite', v], ['esbuild', e]]) {
+      eq([r.seen.occupied, r.seen.pieces], [2015, 2], `${name}: the micro Morph and the four-bar`);
+      eq(r.seen.panel, 'rgb(255, 253, 249)', `${name}: the stylesheet and its palette applied`);
+      eq(r.problems, [], `${name}: nothing failed to load`);
+    }
+    console.log(`    Vite: ${fs.readdirSync(path.join(vite, 'dist/assets')).join(', ')}; esbuild: out/app.js ${fs.statSync(path.join(esb, 'out/app.js')).size} bytes`);
+  } finally {
+    fs.rmSync(vite, { recursive: true, force: true });
+    fs.rmSync(esb, { recursive: true, force: true });
+  }
+});
+
 test('custom-elements.json and the TypeScript declarations match the elements: attributes, events, readout keys', async ({ browser, url }) => {
   pack();
   const cem = JSON.parse(fs.readFileSync('target/package/custom-elements.json', 'utf8'));
