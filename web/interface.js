@@ -27,8 +27,8 @@ const WIDGET_MEMBERS = [
   member('reset', '() => void', 'Back to the state the attributes describe (the Reset button).'),
   member('settled', '() => Promise<R | null>', 'Resolves to the readout once deferred work is done (a certificate, a heading strip, the T³ counts).'),
   member('refreshTheme', '() => void', 'Re-reads the --cs-… colours (for pages that restyle them).'),
-  member('savePng', '() => void', 'Downloads every panel as one PNG.'),
-  member('saveSvg', '() => void', 'Downloads every panel as one SVG (vectors, for print).'),
+  member('savePng', '(options?: { legend?: boolean }) => void', 'Downloads every panel as one PNG, with the legend under them unless legend is false.'),
+  member('saveSvg', '(options?: { legend?: boolean }) => void', 'Downloads every panel as one SVG (vectors, for print), with the legend unless legend is false.'),
   member('worldToScreen', '(x: number, y: number) => [number, number] | null', 'A world point (metres) on the first canvas, in CSS pixels.'),
   member('chartToScreen', '(d1: number, d2: number) => [number, number] | null', 'A chart point (degrees) on the second canvas, in CSS pixels.'),
 ];

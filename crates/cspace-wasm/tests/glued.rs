@@ -156,3 +156,35 @@ fn the_canvas_paints_the_surface_unless_a_webgl_layer_draws_it() {
     assert_eq!(m.torus_indices().len(), 3 * m.numbers().torus.triangles);
     assert_eq!(m.torus_vertices().len(), 8 * 61 * 31);
 }
+
+/// Issue 33.13: in the dark set the surface stood at 1.1 : 1 against its panel. The closed torus now has an outline
+/// in the muted ink, at least 3 : 1 against the canvas in both sets: a closed loop round the outside and, seen from
+/// above, one round the hole; hidden parts of the silhouette are left out; an open (rolling) surface has none.
+#[test]
+fn the_closed_torus_has_a_visible_outline() {
+    use cspace_wasm::draw::glued::GluedView;
+    use cspace_wasm::draw::Palette;
+    for p in [Palette::light(), Palette::dark()] {
+        assert!(p.muted.contrast(p.bg) >= 3.0, "{:?} on {:?}", p.muted, p.bg);
+    }
+    let mut v = GluedView::new(2.0);
+    v.resize(320.0, 320.0);
+    let outline = v.outline();
+    assert!(outline.len() > 150, "{} outline segments", outline.len());
+    assert!(outline
+        .iter()
+        .flatten()
+        .all(|&(x, y)| (0.0..=320.0).contains(&x) && (0.0..=320.0).contains(&y)));
+    // Left to right across the middle row the outline is crossed at the outer rim on both sides.
+    let crossings = outline
+        .iter()
+        .filter(|[a, b]| (a.1 - 160.0) * (b.1 - 160.0) <= 0.0)
+        .count();
+    assert!(crossings >= 2, "{crossings} crossings of the middle row");
+    let mut rolling = GluedView::new(1.5);
+    rolling.resize(320.0, 320.0);
+    assert!(
+        rolling.outline().is_empty(),
+        "an open surface shows both sides: no outline"
+    );
+}

@@ -30,7 +30,15 @@ fn the_studio_draws_its_reference_point_over_the_handles() {
         .rfind("A4.00 4.00")
         .expect("vertex handles are circles of 4 px");
     let (x, y) = h.to_screen(0, 0.5, 1.3);
-    let cross = format!("M{:.2} {:.2}L{:.2} {:.2}", x - 8.0, y, x + 8.0, y);
+    // Path coordinates are written to a tenth of a pixel, without a trailing ".0".
+    let tenth = |v: f64| format!("{v:.1}").trim_end_matches(".0").to_string();
+    let cross = format!(
+        "M{} {}L{} {}",
+        tenth(x - 8.0),
+        tenth(y),
+        tenth(x + 8.0),
+        tenth(y)
+    );
     let at = svg
         .rfind(&cross)
         .unwrap_or_else(|| panic!("no × at the pose ({x:.2}, {y:.2})"));
@@ -77,6 +85,8 @@ fn the_stack_labels_its_headings_over_the_slices() {
     h.set_sizes(&[400.0; 6]);
     let svg = h.figure_svg(2);
     let stack = &svg[svg.rfind("<g transform=\"translate(").unwrap()..];
+    // The panel alone, without the legend under the figure.
+    let stack = &stack[..stack.find("<g class=\"cs-legend\"").unwrap_or(stack.len())];
     let last_path = stack.rfind("<path").expect("the slices are paths");
     for label in ["90°", "0°", "-90°"] {
         let at = stack

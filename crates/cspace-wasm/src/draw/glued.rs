@@ -46,6 +46,8 @@ pub struct GluedView {
     order: Vec<u32>,
     /// The chart's four edges on screen where they face the viewer (see [`GluedView::seams`]).
     seams: Vec<Vec<(f64, f64)>>,
+    /// The closed torus's outline on screen (see [`GluedView::outline_segments`]).
+    outline: Vec<[(f64, f64); 2]>,
     /// The nearest quad at each pick pixel (u32::MAX: none), pw × ph.
     pick: Vec<u32>,
     /// The pick pixel's side in CSS pixels: PICK_PX, or more on a canvas so large that the buffer would pass
@@ -80,6 +82,7 @@ impl GluedView {
             screen: Vec::new(),
             order: Vec::new(),
             seams: Vec::new(),
+            outline: Vec::new(),
             pick: Vec::new(),
             pick_px: PICK_PX,
             pw: 0,
@@ -211,6 +214,7 @@ impl GluedView {
         self.sort();
         self.fill_pick();
         self.seams = self.edge_runs();
+        self.outline = self.outline_segments();
     }
 
     /// The chart's edges (u = 0, u = 1, v = 0, v = 1) as visible runs on screen: where the square was cut open.
@@ -382,12 +386,20 @@ impl GluedView {
 
     /// The chart point in front at (x, y) on the flat mesh (within a fraction of a quad of the surface's).
     fn pick_flat(&self, x: f64, y: f64) -> Option<(f64, f64)> {
+        let (q, s, t) = self.front_quad(x, y)?;
+        let (a, b) = (q / self.mesh.m2, q % self.mesh.m2);
+        let (m1, m2) = (self.mesh.m1 as f64, self.mesh.m2 as f64);
+        Some(((a as f64 + s) / m1, (b as f64 + t) / m2))
+    }
+
+    /// The nearest quad covering (x, y), and where in it, from the pick buffer.
+    fn front_quad(&self, x: f64, y: f64) -> Option<(usize, f64, f64)> {
         if !(x >= 0.0 && y >= 0.0 && x < self.w && y < self.h) {
             return None;
         }
         let (i, j) = (self.cell(x, self.pw), self.cell(y, self.ph));
         // The pixel's own quad first, then its neighbours' (a point near a quad's edge may fall in the next one).
-        let mut best: Option<(f64, (f64, f64))> = None;
+        let mut best: Option<(f64, (usize, f64, f64))> = None;
         for dj in -1i64..=1 {
             for di in -1i64..=1 {
                 let (ii, jj) = (i as i64 + di, j as i64 + dj);
@@ -402,14 +414,89 @@ impl GluedView {
                 if let Some((s, t)) = in_quad(&c, x, y) {
                     let near = c.iter().map(|p| p.2).sum::<f64>();
                     if best.is_none_or(|b| near > b.0) {
-                        let (a, b) = (q as usize / self.mesh.m2, q as usize % self.mesh.m2);
-                        let (m1, m2) = (self.mesh.m1 as f64, self.mesh.m2 as f64);
-                        best = Some((near, ((a as f64 + s) / m1, (b as f64 + t) / m2)));
+                        best = Some((near, (q as usize, s, t)));
                     }
                 }
             }
         }
         best.map(|b| b.1)
+    }
+
+    /// The closed torus's outline on screen: the mesh edges between a quad that faces the viewer and one that does
+    /// not, where no nearer part of the surface covers them (issue 33: in the dark set the surface alone stood at
+    /// 1.1 : 1 against its panel). Empty while the surface is open (rolling).
+    fn outline_segments(&self) -> Vec<[(f64, f64); 2]> {
+        if self.roll != TORUS {
+            return Vec::new();
+        }
+        let (m1, m2) = (self.mesh.m1, self.mesh.m2);
+        let faces: Vec<bool> = (0..m1 * m2).map(|q| self.faces_viewer(q)).collect();
+        let mut out = Vec::new();
+        for a in 0..m1 {
+            for b in 0..m2 {
+                let q = a * m2 + b;
+                // The edge to the next quad round θ1, then round θ2 (vertex indices per Mesh::quad).
+                for (r, e) in [
+                    (
+                        ((a + 1) % m1) * m2 + b,
+                        [self.mesh.index(a + 1, b), self.mesh.index(a + 1, b + 1)],
+                    ),
+                    (
+                        a * m2 + (b + 1) % m2,
+                        [self.mesh.index(a, b + 1), self.mesh.index(a + 1, b + 1)],
+                    ),
+                ] {
+                    if faces[q] == faces[r] {
+                        continue;
+                    }
+                    let front = if faces[q] { q } else { r };
+                    let [p0, p1] = e.map(|i| (self.screen[i].0, self.screen[i].1));
+                    if self.edge_in_front(front, p0, p1) {
+                        out.push([p0, p1]);
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// Whether the point just inside quad `front` from the middle of its edge (p0, p1) is not covered by a far part
+    /// of the surface: the pick buffer shows that quad there, one a few quads from it, or nothing.
+    fn edge_in_front(&self, front: usize, p0: (f64, f64), p1: (f64, f64)) -> bool {
+        let c = self.corners(front);
+        let (cx, cy) = (
+            c.iter().map(|p| p.0).sum::<f64>() / 4.0,
+            c.iter().map(|p| p.1).sum::<f64>() / 4.0,
+        );
+        let (mx, my) = (0.5 * (p0.0 + p1.0), 0.5 * (p0.1 + p1.1));
+        let (x, y) = (mx + 0.25 * (cx - mx), my + 0.25 * (cy - my));
+        let m2 = self.mesh.m2 as i64;
+        let m1 = self.mesh.m1 as i64;
+        // No quad found there (an edge-on quad at the rim is thinner than the pick buffer sees): nothing covers it.
+        self.front_quad(x, y).is_none_or(|(q, _, _)| {
+            let (da, db) = (
+                (q as i64 / m2 - front as i64 / m2).rem_euclid(m1),
+                (q as i64 % m2 - front as i64 % m2).rem_euclid(m2),
+            );
+            // Near the rim the quads are edge-on and a few of them share a pick pixel.
+            (da <= 2 || da >= m1 - 2) && (db <= 4 || db >= m2 - 4)
+        })
+    }
+
+    /// The closed torus's outline segments on screen.
+    pub fn outline(&self) -> &[[(f64, f64); 2]] {
+        &self.outline
+    }
+
+    /// The outline, stroked thin in the muted ink: the torus's shape against any panel.
+    pub fn paint_outline(&self, pen: &mut Pen) {
+        pen.s.begin_path();
+        for [a, b] in &self.outline {
+            pen.s.move_to(a.0, a.1);
+            pen.s.line_to(b.0, b.1);
+        }
+        pen.s
+            .stroke(&super::surface::Stroke::new(pen.pal.muted, 1.2));
     }
 
     /// Newton steps on the true surface from the flat quad's answer (the mesh is flat between vertices, the

@@ -225,6 +225,7 @@ pub fn torus(m: &LinkageModel, v: &GluedView, pen: &mut Pen) {
     // The grid's grey, not the chart's free colour: in the dark set that is almost the background.
     let surface = pen.pal.grid.packed();
     v.paint_surface(pen, &[surface], 1, 1);
+    v.paint_outline(pen);
     if m.concealed {
         let (w, h) = v.size();
         return hidden(pen, w / 2.0, h / 2.0);

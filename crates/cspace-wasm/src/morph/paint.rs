@@ -263,6 +263,7 @@ pub fn torus(m: &MorphModel, v: &GluedView, pen: &mut Pen, cells: &mut Cells, su
         let px = raster_pixels(m, pen, cells);
         v.paint_surface(pen, px, g.n1, g.n2);
     }
+    v.paint_outline(pen);
     seams(v, pen);
     pen.role(Focus::Robot);
     if let Some(path) = m.path() {
