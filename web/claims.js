@@ -71,6 +71,21 @@ export function disagreements(readout, expect) {
 }
 
 /** Scrolls an element into view unless it is already wholly visible (smoothly, unless motion is reduced). */
+/** Scrolls so that the widget and the verdict about it are both on screen (issue 33.10: Exercise 3's verdict landed
+ * 380 px below the fold once the page brought the widget into view); when both do not fit, the verdict wins, with
+ * as much of the widget above it as fits. */
+export function bringIntoViewWith(el, verdict) {
+  const a = el.getBoundingClientRect();
+  const b = verdict.getBoundingClientRect();
+  const top = Math.min(a.top, b.top);
+  const bottom = Math.max(a.bottom, b.bottom);
+  if (top >= 0 && bottom <= window.innerHeight) return;
+  const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
+  const room = window.innerHeight;
+  const by = bottom - top <= room ? top - (room - (bottom - top)) / 2 : b.bottom - room + 16;
+  window.scrollBy({ top: by, behavior: reduced ? 'auto' : 'smooth' });
+}
+
 export function bringIntoView(el) {
   const b = el.getBoundingClientRect();
   if (b.top >= 0 && b.bottom <= window.innerHeight) return;

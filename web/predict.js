@@ -15,7 +15,7 @@
 // obstacle whose centre `state` sets: the check slides it there in view, and a reader who drags it there, to
 // within 2 cm, is checked on release).
 // Events: `check` with detail {guess, value, correct, shown}. Property: `result` (that detail, or null).
-import { bringIntoView, jsonAttr, readPath, setState, widgetFor } from './claims.js';
+import { bringIntoView, bringIntoViewWith, jsonAttr, readPath, setState, widgetFor } from './claims.js';
 import { count, fmt } from './format.js';
 import { animate } from './frames.js';
 import { installProperties } from './properties.js';
@@ -311,7 +311,7 @@ export class CspacePredict extends HTMLElement {
     this.hintBtn.hidden = true;
     this._result = result;
     this.unconceal();
-    bringIntoView(w);
+    bringIntoViewWith(w, this.verdict);
     this.dispatchEvent(new CustomEvent('check', { detail: result }));
   }
 }

@@ -302,3 +302,27 @@ test('the star merge plays as one scene, and hovering a row of the step list lig
   eq(problems, [], 'console problems');
   await page.close();
 });
+
+// Issue 33.10: after Check, the verdict is on screen with the widget it speaks of (Exercise 3's landed 380 px below
+// the fold when the page brought only the widget into view).
+test('after Check the verdict is on screen, with as much of its widget as fits', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html', { width: 1280, height: 900 });
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  for (const id of ['exercise-3', 'predict-column', 'predict-pieces']) {
+    const box = page.locator(`#${id}`);
+    await box.scrollIntoViewIfNeeded();
+    const choices = await box.evaluate((e) => e.choices);
+    if (choices) await box.locator('input[type="radio"]').first().check();
+    else await box.locator('.cs-predict-guess').fill('1');
+    await box.locator('.cs-predict-check').click();
+    await page.waitForFunction((i) => document.getElementById(i).result, id);
+    await page.waitForTimeout(100);
+    const seen = await page.evaluate((i) => {
+      const v = document.querySelector(`#${i} .cs-predict-verdict`).getBoundingClientRect();
+      return { top: Math.round(v.top), bottom: Math.round(v.bottom), h: innerHeight };
+    }, id);
+    assert(seen.top >= 0 && seen.bottom <= seen.h, `#${id}: the verdict at ${seen.top}…${seen.bottom} of a ${seen.h} px window`);
+  }
+  eq(problems, [], 'console problems');
+  await page.close();
+});
