@@ -5,6 +5,7 @@
 // handle) and `_wasm` (or `wasmUrl`), and receives `readout` and `error` from the element.
 import { loadWasm } from './wasm.js';
 import { defineElements } from './elements.js';
+import { WIDGET_TAGS } from './interface.js';
 
 /** The wasm bytes the kernel sent (a DataView, or an ArrayBuffer), as a Uint8Array. */
 function wasmBytes(v) {
@@ -12,13 +13,20 @@ function wasmBytes(v) {
   return new Uint8Array(v.buffer, v.byteOffset, v.byteLength);
 }
 
-/** Sets the element's attributes to the model's: present ones to their text, the others removed. */
+/** Sets the element's attributes to the model's: present ones to their text, the others removed. Only the element's
+ * own attribute names are applied, and only text (issue 35.6: a model could set `onclick`). */
 function applyAttributes(widget, attributes, names) {
   for (const name of names) {
     const text = attributes[name];
     if (text === undefined || text === null) widget.removeAttribute(name);
-    else if (widget.getAttribute(name) !== text) widget.setAttribute(name, text);
+    else if (typeof text === 'string' && widget.getAttribute(name) !== text) widget.setAttribute(name, text);
   }
+}
+
+/** The element a model names, if it is one of the widgets; any other tag (a `script`, an `iframe`) is refused. */
+function widgetTag(tag) {
+  if (WIDGET_TAGS.includes(tag)) return tag;
+  throw new Error(`_tag ${JSON.stringify(String(tag)).slice(0, 60)} is not a widget; use one of ${WIDGET_TAGS.join(', ')}`);
 }
 
 /** JupyterLab's theme is `data-jp-theme-light` on <body>; the widgets follow `data-cs-theme`. */
@@ -39,9 +47,9 @@ function render({ model, el }) {
   const bytes = model.get('_wasm');
   loadWasm(bytes?.byteLength ? { module: wasmBytes(bytes) } : { url: model.get('wasmUrl') });
   defineElements();
-  const widget = document.createElement(model.get('_tag'));
+  const widget = document.createElement(widgetTag(model.get('_tag')));
   const attributes = () => model.get('attributes') ?? {};
-  const names = () => [...new Set([...(widget.constructor.observedAttributes ?? []), ...Object.keys(attributes())])];
+  const names = () => widget.constructor.observedAttributes ?? [];
   const sync = () => applyAttributes(widget, attributes(), names());
   sync();
   model.on('change:attributes', sync);

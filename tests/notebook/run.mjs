@@ -265,6 +265,17 @@ const el = document.createElement('div');
 root.append(link, el);
 const cleanup = widget.render({ model, el });
 window.host = { state, root, cleanup, change(attributes) { state.attributes = attributes; for (const f of handlers['change:attributes'] ?? []) f(); } };
+// A hostile model (issue 35.6): another tag is refused; attribute names the element does not have are not applied.
+const hostile = (st) => ({ get: (k) => st[k], set() {}, on() {} });
+const refusals = [];
+for (const tag of ['script', 'iframe']) {
+  try { widget.render({ model: hostile({ _tag: tag, attributes: { src: 'x.js', srcdoc: '<b>x</b>' }, wasmUrl: './cspace_wasm_bg.wasm' }), el: document.createElement('div') }); refusals.push('rendered'); }
+  catch (e) { refusals.push(e.message); }
+}
+const other = document.createElement('div');
+document.body.append(other);
+widget.render({ model: hostile({ _tag: 'disc-doorway', attributes: { radius: '0.3', onclick: 'window.pwned = 1', style: 'display:none' }, wasmUrl: './cspace_wasm_bg.wasm' }), el: other });
+window.hostile = { refusals, element: other.querySelector('disc-doorway') };
 `);
   const srv = await serve(dir, { csp: true });
   const page = await browser.newPage();
@@ -289,6 +300,10 @@ window.host = { state, root, cleanup, change(attributes) { state.attributes = at
       return [cs.getPropertyValue('--cs-bg').trim(), cs.backgroundColor, getComputedStyle(w.querySelector('canvas')).backgroundColor];
     });
     eq(palette, ['#ffffff', 'rgb(255, 253, 249)', 'rgb(255, 255, 255)'], 'the palette inside the shadow root (--cs-bg, the panel, a canvas)');
+    const hostile = await page.evaluate(() => ({ refusals: window.hostile.refusals,
+      attributes: window.hostile.element.getAttributeNames().filter((n) => n !== 'class'), scripts: document.querySelectorAll('script:not([src="host.js"]), iframe').length }));
+    assert(hostile.refusals.every((m) => m.includes('is not a widget')), `other tags refused: ${hostile.refusals}`);
+    eq([hostile.attributes, hostile.scripts], [['radius'], 0], 'only the element\'s own attributes applied; no script or iframe made');
     const cleaned = await page.evaluate(() => { window.host.cleanup(); return window.host.root.querySelector('disc-doorway'); });
     eq(cleaned, null, 'the cleanup frees the widget without throwing');
     eq(problems, [], 'console errors under the strict CSP');

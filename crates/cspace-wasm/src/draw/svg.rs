@@ -50,8 +50,18 @@ fn colour(c: Rgba, alpha: f64) -> String {
     }
 }
 
+/// Text for an SVG document: XML's five specials escaped, and the characters XML 1.0 forbids (control characters
+/// other than tab, newline and return; U+FFFE, U+FFFF) replaced by U+FFFD, so an obstacle named with a control
+/// character still gives a valid file (issue 35.9).
 fn esc(t: &str) -> String {
-    t.replace('&', "&amp;")
+    t.chars()
+        .map(|c| match c {
+            '\t' | '\n' | '\r' => c,
+            c if (c as u32) < 0x20 || c == '\u{fffe}' || c == '\u{ffff}' => '\u{fffd}',
+            c => c,
+        })
+        .collect::<String>()
+        .replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")
@@ -327,5 +337,19 @@ impl std::fmt::Display for Tenth {
             0 => write!(f, "{sign}{}", t / 10),
             d => write!(f, "{sign}{}.{d}", t / 10),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Issue 35.9: an obstacle named with a control character gave an SVG no XML parser would read.
+    #[test]
+    fn text_is_valid_xml_1_0() {
+        assert_eq!(
+            esc("a\u{1}b\u{7}<c> & \"d\"\t\u{ffff}"),
+            "a\u{fffd}b\u{fffd}&lt;c&gt; &amp; &quot;d&quot;\t\u{fffd}"
+        );
     }
 }
