@@ -51,13 +51,22 @@ function locate(realRoot, file) {
 
 const TEXT = { 400: 'bad request', 403: 'forbidden', 404: 'not found', 405: 'method not allowed', 500: 'server error' };
 
+/** How long a connection may idle, send its headers, or take for its whole request (issue 35.7: idle and
+ * slow-header sockets stayed open for minutes, and enough of them starved real requests). */
+export const TIMEOUTS = { idleMs: 15_000, headersMs: 10_000, requestMs: 30_000, keepAliveMs: 5_000 };
+/** The most connections held at once; more are closed as they arrive. */
+export const MAX_CONNECTIONS = 512;
+
 /** An http.Server for `root` (not yet listening). */
-export function createStaticServer(root, { csp = true } = {}) {
+export function createStaticServer(root, { csp = true, timeouts = TIMEOUTS } = {}) {
   const base = path.resolve(root);
   const realRoot = fs.realpathSync(base);
   const fail = (res, status) => {
-    if (!res.headersSent) res.writeHead(status, { 'content-type': 'text/plain; charset=utf-8' });
-    res.end(TEXT[status] ?? 'error');
+    const body = TEXT[status] ?? 'error';
+    const headers = { 'content-type': 'text/plain; charset=utf-8', 'content-length': Buffer.byteLength(body), 'x-content-type-options': 'nosniff' };
+    if (status === 405) headers.allow = 'GET, HEAD';
+    if (!res.headersSent) res.writeHead(status, headers);
+    res.end(body);
   };
   const server = http.createServer((req, res) => {
     try {
@@ -66,10 +75,12 @@ export function createStaticServer(root, { csp = true } = {}) {
       if (named.status) return fail(res, named.status);
       const found = locate(realRoot, named.file);
       if (found.status) return fail(res, found.status);
-      const headers = { 'content-type': TYPES[path.extname(found.file)] || 'application/octet-stream', 'cache-control': 'no-cache' };
+      const headers = { 'content-type': TYPES[path.extname(found.file)] || 'application/octet-stream', 'cache-control': 'no-cache',
+        'x-content-type-options': 'nosniff' };
       if (csp) headers['content-security-policy'] = CSP;
       fs.readFile(found.file, (err, body) => {
         if (err) return fail(res, 404);
+        headers['content-length'] = body.length;
         res.writeHead(200, headers).end(req.method === 'HEAD' ? undefined : body);
       });
     } catch {
@@ -79,5 +90,10 @@ export function createStaticServer(root, { csp = true } = {}) {
   server.on('clientError', (_err, socket) => {
     if (socket.writable) socket.end('HTTP/1.1 400 Bad Request\r\nConnection: close\r\n\r\n');
   });
+  server.headersTimeout = timeouts.headersMs;
+  server.requestTimeout = timeouts.requestMs;
+  server.keepAliveTimeout = timeouts.keepAliveMs;
+  server.maxConnections = MAX_CONNECTIONS;
+  server.on('connection', (socket) => socket.setTimeout(timeouts.idleMs, () => socket.destroy()));
   return server;
 }

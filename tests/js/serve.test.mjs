@@ -85,3 +85,30 @@ test('a few thousand random request paths: none leaks, none stops the server', a
   assert.equal((await fetch(`${base}/`)).status, 200, 'still answers / after the fuzz');
   assert.ok(Object.keys(counts).every((s) => ['200', '400', '403', '404'].includes(s)), JSON.stringify(counts));
 });
+
+// Issue 35.7: headers a careful server sends, and sockets that idle or dribble their headers are closed.
+test('nosniff, Content-Length and Allow on 405', async () => {
+  const r = await fetch(`${base}/`);
+  assert.equal(r.headers.get('x-content-type-options'), 'nosniff');
+  assert.equal(r.headers.get('content-length'), String('<p>index</p>'.length));
+  const post = await fetch(`${base}/`, { method: 'POST' });
+  assert.equal(post.status, 405);
+  assert.equal(post.headers.get('allow'), 'GET, HEAD');
+});
+
+test('an idle socket and one that never finishes its headers are closed by the server', async () => {
+  // The same server with short limits, so the test takes a second.
+  const fast = createStaticServer(root, { timeouts: { idleMs: 300, headersMs: 300, requestMs: 600, keepAliveMs: 300 } });
+  await new Promise((r) => fast.listen(0, '127.0.0.1', r));
+  const port = fast.address().port;
+  const closedAfter = (send) => new Promise((resolve) => {
+    const t0 = Date.now();
+    const s = net.connect(port, '127.0.0.1', () => send(s));
+    s.on('error', () => {});
+    s.on('close', () => resolve(Date.now() - t0));
+  });
+  const idle = await closedAfter(() => {});
+  const slow = await closedAfter((s) => s.write('GET / HTTP/1.1\r\nHost: x\r\n'));
+  fast.close();
+  assert.ok(idle < 3000 && slow < 3000, `closed after ${idle} ms (idle) and ${slow} ms (slow headers)`);
+});
