@@ -12,6 +12,7 @@ pub fn metre_grid(pen: &mut Pen, step: f64, heavy_axes: bool) {
     let v = pen.view;
     let (x0, y1) = v.to_world(0.0, 0.0);
     let (x1, y0) = v.to_world(v.w, v.h);
+    let step = grid_step(step, (x1 - x0).max(y1 - y0));
     let st = Stroke::new(pen.pal.grid, 1.0).butt();
     // Vertical lines at x = g, then horizontal ones at y = g.
     for (lo, hi, vertical) in [(x0, x1, true), (y0, y1, false)] {
@@ -28,6 +29,19 @@ pub fn metre_grid(pen: &mut Pen, step: f64, heavy_axes: bool) {
         }
     }
 }
+
+/// The grid's step for a view `span` metres wide: `step`, or ten times it as often as needed to keep at most 100
+/// lines a side (issue 35.1: a scene with coordinates near 1e6 m drew millions of half-metre lines and froze the page).
+pub fn grid_step(step: f64, span: f64) -> f64 {
+    let mut s = step.max(1e-9);
+    while span.is_finite() && span / s > GRID_LINES_MAX {
+        s *= 10.0;
+    }
+    s
+}
+
+/// The most grid lines drawn along a side.
+pub const GRID_LINES_MAX: f64 = 100.0;
 
 /// The chart's frame, ticks every 90° with their degrees, the axis names between two ticks, and the glued edges:
 /// single arrows mark left ≡ right (θ1 wraps), double arrows bottom ≡ top (θ2 wraps). Every text goes through the
@@ -111,5 +125,18 @@ fn glue_arrows(pen: &mut Pen, ch: &Chart, c: super::palette::Rgba) {
     for off in [0.0, 7.0] {
         chevron(pen, midx + off, ch.top, 1.0, 0.0);
         chevron(pen, midx + off, ch.top + ch.size, 1.0, 0.0);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_grid_thins_out_for_a_huge_view() {
+        assert_eq!(grid_step(0.5, 4.0), 0.5);
+        assert_eq!(grid_step(0.5, 2e6), 50_000.0);
+        assert!(2e6 / grid_step(0.5, 2e6) <= GRID_LINES_MAX);
+        assert_eq!(grid_step(0.5, f64::INFINITY), 0.5);
     }
 }

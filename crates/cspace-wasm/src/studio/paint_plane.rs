@@ -11,10 +11,16 @@ use crate::draw::{fmt_num, key, Align, Focus, Font, Key, Mark, Pen, Stroke};
 /// The whole plane.
 pub fn plane(m: &StudioModel, pen: &mut Pen) {
     let big = pen.view.half > 3.0;
-    metre_grid(pen, if big { 1.0 } else { 0.5 }, true);
+    let step = if big { 1.0 } else { 0.5 };
+    metre_grid(pen, step, true);
+    // The step drawn: the grid thins out in a huge view (far coordinates).
+    let drawn = crate::draw::grid::grid_step(
+        step,
+        2.0 * pen.view.half * pen.view.w.max(pen.view.h) / pen.view.w.min(pen.view.h),
+    );
     let text = format!(
         "grid {} m · robot heading θ = {}°",
-        if big { "1" } else { "0.5" },
+        fmt_num(drawn, 1),
         fmt_num(m.theta_deg(), 1)
     );
     pen.caption(&text);
