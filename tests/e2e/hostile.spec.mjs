@@ -20,7 +20,9 @@ const scenes = ['{', 'null', '[]', '42', '{}', '{"arm":{"lengths":[1,1]}}', '{"a
   `{"arm":{"lengths":[1,1]},"obstacles":[{"name":"nc","polygon":${nonConvex}}]}`,
   `{"arm":{"lengths":[1,1]},"obstacles":[{"name":"big","polygon":${ngon(10000)}}]}`,
   '{"arm":{"lengths":[1,1]},"obstacles":[{"name":"r","rect":[1,0,0,1]}]}', '{"arm":{"lengths":[1,1]},"obstacles":[],"raster":{"n1":4,"n2":4}}',
-  '{"arm":{"lengths":[1,1]},"obstacles":[],"raster":{"n1":100000,"n2":360}}'];
+  '{"arm":{"lengths":[1,1]},"obstacles":[],"raster":{"n1":100000,"n2":360}}',
+  // Issue 35: each limit allows it, their product does not (64 polygons of 300 vertices on a 1,440² raster).
+  `{"arm":{"lengths":[1,1]},"obstacles":[${Array.from({ length: 64 }, (_, k) => `{"name":"o${k}","polygon":${ngon(300, 0.2 + 0.01 * k)}}`).join(',')}],"raster":{"n1":1440,"n2":1440}}`];
 
 /** Per element: a valid starting markup and, per attribute, the hostile values. */
 const table = {

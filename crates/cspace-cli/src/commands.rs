@@ -131,6 +131,33 @@ pub fn raster_readout(scene: &Scene, thicken: f64, engine: Engine) -> Value {
     v
 }
 
+/// The raster's estimated cost against the command's budget (`--max-cost N` sets another, `--max-cost none` none).
+fn within_budget(a: &Args, scene: &Scene, engine: Engine) -> Result<(), String> {
+    use cspace::cost;
+    if a.get("max-cost") == Some("none") {
+        return Ok(());
+    }
+    let (what, estimate, default) = match engine {
+        Engine::Fast => (
+            "column–edge tests",
+            cost::raster_cost(scene),
+            cost::COMMAND_RASTER_BUDGET,
+        ),
+        Engine::PerCell => (
+            "cell–edge tests",
+            cost::per_cell_cost(scene),
+            cost::COMMAND_PER_CELL_BUDGET,
+        ),
+    };
+    let budget = a
+        .get("max-cost")
+        .map(|s| number("max-cost", s, 1.0, 1e18))
+        .transpose()?
+        .unwrap_or(default);
+    cost::within(what, estimate, budget, scene)
+        .map_err(|e| format!("{e} (or pass --max-cost N, or --max-cost none)"))
+}
+
 pub fn raster(a: &Args) -> Result<Value, String> {
     let scene = scene_from(a)?;
     if scene.arm.links() != 2 {
@@ -149,6 +176,7 @@ pub fn raster(a: &Args) -> Result<Value, String> {
         .map(|s| number("thicken", s, 0.0, 1.0))
         .transpose()?
         .unwrap_or(0.0);
+    within_budget(a, &scene, engine)?;
     let mut v = raster_readout(&scene, thicken, engine);
     match a.get("edge-test") {
         None | Some("off") => {}

@@ -9,7 +9,7 @@ mod commands;
 const HELP: &str = "cspace: the numbers of Chapter 4's widgets, for any scene (JSON on stdout)
 
 usage:
-  cspace raster SCENE.json | --preset NAME [--engine fast|per-cell] [--thicken R] [--edge-test on]
+  cspace raster SCENE.json | --preset NAME [--engine fast|per-cell] [--thicken R] [--edge-test on] [--max-cost N|none]
   cspace raster3 [--preset NAME | SCENE.json] --l3 L [--n N] [--slices K]
   cspace star --robot '[[x,y],...]' --obstacle '[[x,y],...]' --theta-deg T | --preset star
   cspace gjk --robot ... --obstacle ... --pose X,Y,THETA_DEG
@@ -92,7 +92,7 @@ fn run(args: &[String]) -> Result<Value, String> {
         "--help" | "-h" | "help" => Err("help".into()),
         "raster" => commands::raster(&Args::parse(
             rest,
-            &["preset", "engine", "thicken", "edge-test", "certify", "refine"],
+            &["preset", "engine", "thicken", "edge-test", "certify", "refine", "max-cost"],
         )?),
         "raster3" => commands::raster3(&Args::parse(rest, &["preset", "l3", "n", "slices"])?),
         "star" => commands::star(&Args::parse(rest, &["robot", "obstacle", "theta-deg", "preset"])?),

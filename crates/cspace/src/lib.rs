@@ -26,6 +26,7 @@ extern crate alloc;
 
 pub mod certify;
 pub mod contact;
+pub mod cost;
 pub mod doorway;
 pub mod gjk;
 pub mod glued;

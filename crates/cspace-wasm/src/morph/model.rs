@@ -220,6 +220,13 @@ impl MorphModel {
                 scene.arm.links()
             ));
         }
+        // Each limit allows it; together they may still be more than a page can do in a few frames.
+        cspace::cost::within(
+            "column–edge tests",
+            cspace::cost::raster_cost(&scene),
+            cspace::cost::PAGE_RASTER_BUDGET,
+            &scene,
+        )?;
         let q = self.q;
         let compare = self.misses.is_some();
         let (on, depth) = (self.certify.on, self.certify.depth);
@@ -410,8 +417,16 @@ impl MorphModel {
             ));
         };
         if self.scene.n1 != n || self.scene.n2 != n {
-            self.scene.n1 = n;
-            self.scene.n2 = n;
+            let mut finer = self.scene.clone();
+            (finer.n1, finer.n2) = (n, n);
+            let cost = cspace::cost::raster_cost(&finer);
+            cspace::cost::within(
+                "column–edge tests",
+                cost,
+                cspace::cost::PAGE_RASTER_BUDGET,
+                &finer,
+            )?;
+            self.scene = finer;
             self.recompute_all();
         }
         Ok(())

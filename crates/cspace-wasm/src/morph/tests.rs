@@ -485,3 +485,33 @@ fn a_roadmap_waits_for_the_drag_end_and_a_search_does_not() {
     );
     m.release();
 }
+
+/// Issue 35: a scene every limit allows but whose raster would hold the page (64 polygons of 300 vertices at 1,440²)
+/// is refused before any work, naming the estimate and the page's budget; the Morph keeps its scene.
+#[test]
+fn a_scene_over_the_page_budget_is_refused_with_the_estimate() {
+    let mut m = MorphModel::from_preset("lab").unwrap();
+    let before = m.scene.to_json();
+    let poly: Vec<String> = (0..300)
+        .map(|k| {
+            let a = k as f64 * core::f64::consts::TAU / 300.0;
+            format!("[{},{}]", 0.2 * a.cos(), 0.2 * a.sin())
+        })
+        .collect();
+    let obstacles: Vec<String> = (0..64)
+        .map(|k| format!("{{\"name\":\"o{k}\",\"polygon\":[{}]}}", poly.join(",")))
+        .collect();
+    let json = format!(
+        "{{\"arm\":{{\"lengths\":[1,1]}},\"obstacles\":[{}],\"raster\":{{\"n1\":1440,\"n2\":1440}}}}",
+        obstacles.join(",")
+    );
+    let t0 = std::time::Instant::now();
+    let e = m.set_scene_json(&json).unwrap_err();
+    assert!(t0.elapsed().as_millis() < 2000, "refused before the work");
+    assert!(
+        e.contains("2.8 × 10⁷ column–edge tests")
+            && e.contains("the page's widgets allow 1.5 × 10⁷"),
+        "{e}"
+    );
+    assert_eq!(m.scene.to_json(), before);
+}

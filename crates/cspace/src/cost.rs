@@ -1,0 +1,119 @@
+//! What a computation will cost, estimated from its input before it runs, and the budgets the callers set (issue 35):
+//! a scene that each limit allows can still be too much together (256 obstacles of 600 vertices on a 1,440² raster
+//! took 1.2 s natively and about 2 s of a page's main thread). Over budget is a refusal that names the estimate and
+//! the limit, never a frozen page.
+//!
+//! The fast rasterizer's work grows with its columns times the obstacles' edges (measured natively: 1.21 s for
+//! 1,440 × 153,600 = 2.2 × 10⁸ column–edges, linear in both); the per-cell engine's with cells times edges (4.9 s
+//! for 180² × 6,400 = 2.1 × 10⁸).
+use alloc::format;
+use alloc::string::String;
+
+use crate::scene::Scene;
+
+/// Column–edge tests a page may spend on one raster (about 0.08 s natively, under 0.2 s in wasm).
+pub const PAGE_RASTER_BUDGET: f64 = 1.5e7;
+/// Column–edge tests the command spends without `--max-cost` (about 10 s natively).
+pub const COMMAND_RASTER_BUDGET: f64 = 2e9;
+/// Cell–edge tests the per-cell engine spends in the command without `--max-cost` (it is the slow oracle: 2.1 × 10⁸
+/// took 4.9 s, so this is about 10 s).
+pub const COMMAND_PER_CELL_BUDGET: f64 = 4e8;
+
+/// The obstacles' edges in a scene (one per vertex of each convex polygon).
+pub fn edges(scene: &Scene) -> usize {
+    scene.obstacles.iter().map(|o| o.polygon.len()).sum()
+}
+
+/// The fast rasterizer's estimate for a scene: its columns (θ1 cells) times its obstacles' edges.
+pub fn raster_cost(scene: &Scene) -> f64 {
+    scene.n1 as f64 * edges(scene) as f64
+}
+
+/// The per-cell engine's estimate: every cell times every edge.
+pub fn per_cell_cost(scene: &Scene) -> f64 {
+    scene.n1 as f64 * scene.n2 as f64 * edges(scene) as f64
+}
+
+/// Ok when `cost` is within `budget`; otherwise what it needs, what is allowed, and what to lower.
+///
+/// # Errors
+/// The refusal in words.
+pub fn within(what: &str, cost: f64, budget: f64, scene: &Scene) -> Result<(), String> {
+    if cost <= budget {
+        return Ok(());
+    }
+    Err(format!(
+        "this scene needs about {} {what} ({} × {} raster, {} obstacle edges); {} allow {}: lower the raster's resolution, the number of obstacles or their vertices",
+        sci(cost),
+        scene.n1,
+        scene.n2,
+        edges(scene),
+        if budget == PAGE_RASTER_BUDGET { "the page's widgets" } else { "the command's defaults" },
+        sci(budget)
+    ))
+}
+
+/// A large number as "3.1 × 10^8" (digits, then the power of ten in superscript).
+pub fn sci(x: f64) -> String {
+    if !(x.is_finite() && x > 0.0) {
+        return format!("{x}");
+    }
+    let e = crate::math::floor(libm::log10(x));
+    let m = x / libm::pow(10.0, e);
+    let sup: String = format!("{}", e as i64)
+        .chars()
+        .map(|c| match c {
+            '-' => '⁻',
+            d => ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹']
+                [d.to_digit(10).unwrap_or(0) as usize],
+        })
+        .collect();
+    format!("{:.1} × 10{sup}", m)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_presets_are_far_within_the_page_and_a_hostile_scene_is_refused_in_words() {
+        for name in crate::presets::SCENE_PRESETS {
+            let s = crate::presets::scene(name).unwrap();
+            assert!(
+                raster_cost(&s) * 100.0 < PAGE_RASTER_BUDGET,
+                "{name}: {}",
+                raster_cost(&s)
+            );
+        }
+        let mut s = crate::presets::scene("lab").unwrap();
+        let big = crate::polygon::ConvexPolygon::try_new(
+            (0..600)
+                .map(|k| {
+                    let a = k as f64 * core::f64::consts::TAU / 600.0;
+                    crate::math::v2(1.3 + 0.3 * crate::math::cos(a), 0.3 * crate::math::sin(a))
+                })
+                .collect(),
+        )
+        .unwrap();
+        s.obstacles = (0..256)
+            .map(|k| crate::scene::Obstacle {
+                name: alloc::format!("o{k}"),
+                polygon: big.clone(),
+            })
+            .collect();
+        (s.n1, s.n2) = (1440, 1440);
+        let e = within("column–edge tests", raster_cost(&s), PAGE_RASTER_BUDGET, &s).unwrap_err();
+        assert!(
+            e.contains("2.2 × 10⁸ column–edge tests") && e.contains("allow 1.5 × 10⁷"),
+            "{e}"
+        );
+        assert!(within(
+            "column–edge tests",
+            raster_cost(&s),
+            COMMAND_RASTER_BUDGET,
+            &s
+        )
+        .is_ok());
+        assert_eq!(sci(3.1e11), "3.1 × 10¹¹");
+    }
+}
