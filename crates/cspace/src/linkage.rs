@@ -10,6 +10,7 @@
 //! two assembly solutions while |K| ≤ |D|, none beyond. Where |K| = |D| the two meet: a limit (toggle) position,
 //! where the crank turns back. The C-space is the closed set g(θ2) = |D|² − K² ≥ 0 traced along both branches; each
 //! maximal θ2-interval of it is one closed curve, and with no limit at all the two branches are two curves round θ2.
+use alloc::vec;
 use alloc::vec::Vec;
 
 use crate::math::{acos_clamped, atan2, cos, floor, hypot, sin, sqrt, v2, wrap_pi, Vec2, PI, TAU};
