@@ -85,7 +85,9 @@ export class ChromeMethods {
   /** The keyboard help, once, after the controls (or at the end). */
   addKeysHelp() {
     if (this._keysHelp) return;
-    this._keysHelp = keysHelp(this._handle.keys(), this.canvasNames ?? []);
+    const keys = this.guard(() => this._handle.keys());
+    if (!keys) return;
+    this._keysHelp = keysHelp(keys, this.canvasNames ?? []);
     const controls = this.querySelector('.cs-controls:not(.cs-local)');
     if (controls) controls.after(this._keysHelp);
     else this.append(this._keysHelp);

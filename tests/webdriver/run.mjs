@@ -78,7 +78,13 @@ async function openChapter(s, url) {
   await s.runAsync(`
     for (const tag of ${JSON.stringify(WIDGET_TAGS)}) await customElements.whenDefined(tag);
     const ws = [...document.querySelectorAll(${JSON.stringify(WIDGET_SELECTOR)})];
-    await Promise.all(ws.map((w) => w.ready));
+    try {
+      await Promise.all(ws.map((w) => w.ready));
+    } catch (e) {
+      // Say what each widget says, and whether the wasm trapped (a start-up failure once showed only a stack).
+      const notes = ws.filter((w) => w._lastError || !w.readout).map((w) => (w.id || w.localName) + ': ' + (w._lastError || 'no readout'));
+      throw new Error(String(e && e.message) + ' | crash cards: ' + document.querySelectorAll('.cs-crash').length + ' | ' + notes.join('; '));
+    }
     window.__problems = [];
     addEventListener('error', (e) => __problems.push('error: ' + e.message));
     addEventListener('unhandledrejection', (e) => __problems.push('rejection: ' + e.reason));

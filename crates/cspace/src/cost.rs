@@ -34,6 +34,41 @@ pub fn per_cell_cost(scene: &Scene) -> f64 {
     scene.n1 as f64 * scene.n2 as f64 * edges(scene) as f64
 }
 
+/// The T³ rasterizer's estimate at n cells an axis: its θ1 columns times its θ3 slices times the obstacles' edges
+/// (each slice is a planar raster of the first two links and the third's tip).
+pub fn t3_cost(scene: &Scene, n: usize) -> f64 {
+    (n * n) as f64 * edges(scene) as f64
+}
+
+/// The T³ widget's memory at n cells an axis: one bit raster per obstacle, their union and a working copy (issue
+/// 35.3: a 9 KB scene at 1° took wasm memory to 1.8 GB).
+pub fn t3_bytes(scene: &Scene, n: usize) -> f64 {
+    (scene.obstacles.len() + 2) as f64 * (n * n * n) as f64 / 8.0
+}
+
+/// The T³ rasters' memory a page may hold, bytes.
+pub const PAGE_T3_BYTES: f64 = 256.0 * 1024.0 * 1024.0;
+
+/// Ok when the T³ rasters fit the page's memory budget; otherwise the estimate and the limit.
+///
+/// # Errors
+/// The refusal in words.
+pub fn t3_fits(scene: &Scene, n: usize) -> Result<(), String> {
+    let bytes = t3_bytes(scene, n);
+    if bytes <= PAGE_T3_BYTES {
+        return Ok(());
+    }
+    Err(format!(
+        "this scene needs about {:.0} MB of T³ rasters ({} obstacles, {n}³ cells each); the page allows {:.0} MB: use fewer obstacles or a coarser resolution",
+        bytes / 1e6,
+        scene.obstacles.len(),
+        PAGE_T3_BYTES / 1e6
+    ))
+}
+
+/// T³ column–slice–edge tests a page may spend (the Workbench's at 1°: 360² × 16 = 2.1 × 10⁶).
+pub const PAGE_T3_BUDGET: f64 = 5e7;
+
 /// Ok when `cost` is within `budget`; otherwise what it needs, what is allowed, and what to lower.
 ///
 /// # Errors
@@ -48,7 +83,7 @@ pub fn within(what: &str, cost: f64, budget: f64, scene: &Scene) -> Result<(), S
         scene.n1,
         scene.n2,
         edges(scene),
-        if budget == PAGE_RASTER_BUDGET { "the page's widgets" } else { "the command's defaults" },
+        if budget == PAGE_RASTER_BUDGET || budget == PAGE_T3_BUDGET { "the page's widgets" } else { "the command's defaults" },
         sci(budget)
     ))
 }

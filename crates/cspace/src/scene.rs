@@ -362,10 +362,15 @@ pub(crate) mod json {
         }
         let r = check_number("arm.link_radius", raw.link_radius)?;
         if !(0.0..=LINK_RADIUS_MAX).contains(&r) {
+            let what = if r < 0.0 {
+                "is negative"
+            } else {
+                "is thicker than the widgets draw"
+            };
             return Err(field(
                 "arm.link_radius",
                 alloc::format!(
-                    "{r} is not accepted; the link radius must be 0 to {LINK_RADIUS_MAX} m (left out, it is 0: links of zero thickness)"
+                    "{r} {what}; the link radius must be 0 to {LINK_RADIUS_MAX} m (left out, it is 0: links of zero thickness)"
                 ),
             ));
         }

@@ -133,7 +133,17 @@ fn bad_polygons() {
 fn negative_radius_or_length_and_bad_rasters() {
     has(
         &err(r#"{"arm": {"lengths": [1, 1], "link_radius": -0.1}, "obstacles": []}"#),
-        &["arm.link_radius", "negative", "≥ 0"],
+        &["arm.link_radius", "negative", "0 to 0.1 m"],
+    );
+    // Issue 32: a radius of 4 m was accepted (the Morph's slider then read "400.0 cm").
+    has(
+        &err(r#"{"arm": {"lengths": [1, 1], "link_radius": 4}, "obstacles": []}"#),
+        &[
+            "arm.link_radius",
+            "4 is thicker",
+            "0 to 0.1 m",
+            "left out, it is 0",
+        ],
     );
     has(
         &err(r#"{"arm": {"lengths": [1, -1]}, "obstacles": []}"#),

@@ -154,6 +154,14 @@ impl SlicesModel {
     /// The scene parser's message.
     pub fn set_scene_json(&mut self, json: &str) -> Result<(), String> {
         let scene = Scene::from_json(json).map_err(|e| e.to_string())?;
+        let cost = cspace::cost::t3_cost(&scene, self.n);
+        cspace::cost::within(
+            "column–slice–edge tests",
+            cost,
+            cspace::cost::PAGE_T3_BUDGET,
+            &scene,
+        )?;
+        cspace::cost::t3_fits(&scene, self.n)?;
         let mut m = SlicesModel::new(scene, self.l3)?;
         m.n = self.n;
         m.slices = self.slices;
@@ -208,6 +216,14 @@ impl SlicesModel {
             }
         };
         if n != self.n {
+            let cost = cspace::cost::t3_cost(&self.scene, n);
+            cspace::cost::within(
+                "column–slice–edge tests",
+                cost,
+                cspace::cost::PAGE_T3_BUDGET,
+                &self.scene,
+            )?;
+            cspace::cost::t3_fits(&self.scene, n)?;
             self.n = n;
             self.recompute_all();
             self.set_q(self.q);

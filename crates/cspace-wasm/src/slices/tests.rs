@@ -324,3 +324,31 @@ fn another_block_moved_mid_drag_is_in_the_next_step() {
     assert_eq!(m.raster(), &whole_raster(&m));
     assert_eq!(m.readout().occupied, command_numbers(&m).occupied);
 }
+
+/// Issue 35.3: T³ keeps a raster per obstacle; a scene whose rasters would not fit the page's memory budget at the
+/// resolution asked for is refused in words, and the widget keeps its scene.
+#[test]
+fn t3_memory_is_bounded_before_any_raster_is_made() {
+    let mut m = SlicesModel::from_preset("workbench3").unwrap();
+    m.set_resolution(3.0).unwrap();
+    let obstacles: Vec<String> = (0..60)
+        .map(|k| {
+            format!(
+                "{{\"name\":\"b{k}\",\"rect\":[{},1.0,{},1.1]}}",
+                -1.5 + 0.05 * k as f64,
+                -1.48 + 0.05 * k as f64
+            )
+        })
+        .collect();
+    let json = format!(
+        "{{\"arm\":{{\"lengths\":[1,1]}},\"obstacles\":[{}]}}",
+        obstacles.join(",")
+    );
+    m.set_scene_json(&json).expect("60 blocks at 3° fit");
+    let e = m.set_resolution(1.0).unwrap_err();
+    assert!(
+        e.contains("MB of T³ rasters") && e.contains("60 obstacles, 360³"),
+        "{e}"
+    );
+    assert_eq!(m.n(), 120, "the resolution is kept");
+}
