@@ -726,7 +726,18 @@ pub fn translate(a: &Args) -> Result<Value, String> {
         "cobstacles": v.cobstacles.iter().map(poly).collect::<Vec<_>>(),
     });
     if let Some(step) = a.get("sweep") {
-        let sw = sweep(&scene, number("sweep", step, 0.1, 90.0)?).map_err(|e| e.to_string())?;
+        let step = number("sweep", step, 0.1, 90.0)?;
+        if a.get("max-cost") != Some("none") {
+            let budget = a
+                .get("max-cost")
+                .map(|s| number("max-cost", s, 1.0, 1e18))
+                .transpose()?
+                .unwrap_or(cspace::cost::COMMAND_SWEEP_BUDGET);
+            let headings = cspace::translate::sweep_headings(step).len();
+            cspace::cost::sweep_within(&scene, headings, budget, "the command's defaults")
+                .map_err(|e| format!("{e} (or pass --max-cost N, or --max-cost none)"))?;
+        }
+        let sw = sweep(&scene, step).map_err(|e| e.to_string())?;
         out["headings_with_path"] = json!(sw.intervals);
         out["headings_with_path_count"] = json!(sw.with_path());
         out["headings_swept"] = json!(sw.headings.len());

@@ -17,7 +17,7 @@ usage:
   cspace doorway [--radius R] [--crate-at X,Y]
   cspace jacobian --lengths L1,L2 --q-deg A,B [--qdot A,B] [--force FX,FY] | --preset jacobian
   cspace linkage --lengths R1,R2,R3,R4 [--theta2-deg T] [--block X,Y]
-  cspace translate SCENE.json | --preset rod [--theta-deg T] [--sweep STEP_DEG]
+  cspace translate SCENE.json | --preset rod [--theta-deg T] [--sweep STEP_DEG] [--max-cost N|none]
   cspace figure --out FILE.svg [--preset NAME] [--widget morph|studio|doorway|lens] [--size PX]
   cspace presets
   cspace --help
@@ -102,7 +102,7 @@ fn run(args: &[String]) -> Result<Value, String> {
         "jacobian" => commands::jacobian(&Args::parse(rest, &["lengths", "q-deg", "qdot", "force", "preset"])?),
         "plan" => commands::plan(&Args::parse(rest, &["preset", "planner", "seed", "samples", "step"])?),
         "linkage" => commands::linkage(&Args::parse(rest, &["lengths", "theta2-deg", "block"])?),
-        "translate" => commands::translate(&Args::parse(rest, &["preset", "theta-deg", "sweep"])?),
+        "translate" => commands::translate(&Args::parse(rest, &["preset", "theta-deg", "sweep", "max-cost"])?),
         "figure" => commands::figure(&Args::parse(rest, &["preset", "widget", "out", "size"])?),
         "presets" => Ok(json!({ "presets": cspace::presets::ALL_PRESETS })),
         other => Err(format!("unknown command `{other}`; commands: raster, raster3, star, gjk, contacts, doorway, jacobian, linkage, plan, translate, figure, presets (see cspace --help)")),

@@ -69,6 +69,48 @@ pub fn t3_fits(scene: &Scene, n: usize) -> Result<(), String> {
 /// T³ column–slice–edge tests a page may spend (the Workbench's at 1°: 360² × 16 = 2.1 × 10⁶).
 pub const PAGE_T3_BUDGET: f64 = 5e7;
 
+/// The edges of a translation scene's C-obstacles: each obstacle's grown by the robot's (the star algorithm's
+/// sum of vertex counts), what the trapezoid decomposition of one heading works through.
+pub fn translation_edges(scene: &crate::translate::TranslationScene) -> usize {
+    let m = scene.robot.len();
+    scene.obstacles.iter().map(|o| o.polygon.len() + m).sum()
+}
+
+/// A sweep's estimate: headings × E³ for E C-obstacle edges (measured natively: 32 crossing bars, E = 256, took
+/// 4.3 s for 360 headings; 16 bars 0.45 s, 8 bars 0.05 s: the decomposition grows as about the cube of E).
+pub fn sweep_cost(scene: &crate::translate::TranslationScene, headings: usize) -> f64 {
+    let e = translation_edges(scene) as f64;
+    headings as f64 * e * e * e
+}
+
+/// The heading planner's budget for its strip of 360 headings (about 0.1 s natively, spread over the frames of a
+/// drag 45 headings at a time).
+pub const PAGE_SWEEP_BUDGET: f64 = 1.5e8;
+/// `cspace translate --sweep`'s budget without `--max-cost` (about 10 s natively).
+pub const COMMAND_SWEEP_BUDGET: f64 = 1.5e10;
+
+/// Ok when a sweep's estimate is within `budget`; otherwise the estimate, its terms and the limit.
+///
+/// # Errors
+/// The refusal in words.
+pub fn sweep_within(
+    scene: &crate::translate::TranslationScene,
+    headings: usize,
+    budget: f64,
+    who: &str,
+) -> Result<(), String> {
+    let cost = sweep_cost(scene, headings);
+    if cost <= budget {
+        return Ok(());
+    }
+    Err(format!(
+        "this scene needs about {} decomposition steps ({headings} headings × {}³ C-obstacle edges); {who} allow {}: use fewer obstacles or fewer vertices",
+        sci(cost),
+        translation_edges(scene),
+        sci(budget)
+    ))
+}
+
 /// Ok when `cost` is within `budget`; otherwise what it needs, what is allowed, and what to lower.
 ///
 /// # Errors

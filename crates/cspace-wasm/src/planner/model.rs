@@ -102,6 +102,13 @@ impl PlannerModel {
     pub fn set_scene_json(&mut self, json: &str) -> Result<(), String> {
         let theta = self.scene.theta;
         let scene = TranslationScene::from_json(json).map_err(|e| e.to_string())?;
+        // The strip decomposes the free space at 360 headings: bounded before any of it (issue 35.2).
+        cspace::cost::sweep_within(
+            &scene,
+            360,
+            cspace::cost::PAGE_SWEEP_BUDGET,
+            "the page's widgets",
+        )?;
         *self = PlannerModel::new(scene);
         self.set_theta_deg(deg(theta))
     }

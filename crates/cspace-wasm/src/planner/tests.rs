@@ -215,3 +215,32 @@ fn the_end_of_a_drag_and_a_key_redo_the_strip_at_once() {
     assert!(!m.strip_pending());
     assert_eq!(m.strip().intervals, before.intervals);
 }
+
+/// Issue 35.2: the planner's decomposition grows as about the cube of the C-obstacle edges (64 crossing bars: 56 s);
+/// a scene whose 360-heading strip would hold the page is refused before any of it, naming the estimate and the
+/// budget, and the planner keeps its scene.
+#[test]
+fn a_scene_whose_strip_would_hold_the_page_is_refused_first() {
+    let mut m = PlannerModel::new(cspace::presets::translation("rod").unwrap());
+    let before = m.scene.to_json();
+    let bars: Vec<String> = (0..32)
+        .map(|k| {
+            let a = core::f64::consts::PI * k as f64 / 32.0;
+            let (c, s) = (a.cos(), a.sin());
+            let pts: Vec<String> = [(-2.5, -0.02), (2.5, -0.02), (2.5, 0.02), (-2.5, 0.02)]
+                .iter()
+                .map(|&(x, y): &(f64, f64)| format!("[{},{}]", x * c - y * s, x * s + y * c))
+                .collect();
+            format!("{{\"name\":\"b{k}\",\"polygon\":[{}]}}", pts.join(","))
+        })
+        .collect();
+    let json = format!(
+        "{{\"robot\":[[-0.05,-0.05],[0.05,-0.05],[0.05,0.05],[-0.05,0.05]],\"obstacles\":[{}],\"bounds\":[-3,-3,3,3],\"start\":[2.9,2.9],\"goal\":[-2.9,-2.9]}}",
+        bars.join(",")
+    );
+    let t0 = std::time::Instant::now();
+    let e = m.set_scene_json(&json).unwrap_err();
+    assert!(t0.elapsed().as_millis() < 1000, "refused before the strip");
+    assert!(e.contains("360 headings × 256³ C-obstacle edges") && e.contains("allow 1.5 × 10⁸"), "{e}");
+    assert_eq!(m.scene.to_json(), before);
+}
