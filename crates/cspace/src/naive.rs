@@ -90,10 +90,21 @@ pub fn edges_cross(scene: &Scene, q: T2) -> bool {
 
 /// The cells of an occupied raster (the capsule test at cell centres) that the naive test calls free.
 pub fn misses(scene: &Scene, occupied: &BitGrid) -> BitGrid {
+    let mut out = BitGrid::new(occupied.n1(), occupied.n2());
+    misses_rows(scene, occupied, 0..occupied.n1(), &mut out);
+    out
+}
+
+/// [`misses`] for the θ1 rows in `rows` only, written into `out` (a widget spreads the pass over frames).
+pub fn misses_rows(
+    scene: &Scene,
+    occupied: &BitGrid,
+    rows: core::ops::Range<usize>,
+    out: &mut BitGrid,
+) {
     let (n1, n2) = (occupied.n1(), occupied.n2());
     let g = TorusGrid::new(n1, n2);
-    let mut out = BitGrid::new(n1, n2);
-    for i in 0..n1 {
+    for i in rows.start..rows.end.min(n1) {
         occupied.for_each_run(i, true, |j0, j1| {
             for j in j0..=j1 {
                 if !edges_cross(scene, g.point(i, j)) {
@@ -102,7 +113,6 @@ pub fn misses(scene: &Scene, occupied: &BitGrid) -> BitGrid {
             }
         });
     }
-    out
 }
 
 /// The obstacles lying wholly inside link k's outline at q (what the naive test cannot see).

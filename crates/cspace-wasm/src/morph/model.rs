@@ -48,6 +48,9 @@ impl ChartItem {
     }
 }
 
+/// θ1 rows of the naive edge test's comparison done per deferred step.
+pub const MISSES_ROWS: usize = 40;
+
 /// Cells per second the arm moves along the path when the path plays.
 pub const PATH_CELLS_PER_S: f64 = 60.0;
 
@@ -106,6 +109,8 @@ pub struct MorphModel {
     misses: Option<cspace::BitGrid>,
     /// The misses are for an older raster: a drag step left them for a later frame ([`MorphModel::refine_misses`]).
     misses_stale: bool,
+    /// The pass that brings the misses up to date, a few rows a frame: its grid and the rows done.
+    misses_work: Option<(cspace::BitGrid, usize)>,
     /// The Certify control: whole cells decided, refined on request (§3.2.2).
     pub certify: super::certify::Certify,
     /// With Certify on: where the sampled path first collides between its cell centres, with (link, obstacle).
@@ -152,6 +157,7 @@ impl MorphModel {
             written: (0.0, 0.0),
             misses: None,
             misses_stale: false,
+            misses_work: None,
             certify: Default::default(),
             sampled_hit: None,
             plan: Default::default(),
@@ -188,12 +194,24 @@ impl MorphModel {
         self.misses.is_some() && self.misses_stale
     }
 
-    /// Brings the naive test's misses up to date (one deferred step); true when they changed.
+    /// One deferred step of the naive test's misses: `MISSES_ROWS` rows (a whole pass was 130 ms of one task on a
+    /// phone); true when the pass is done and they changed.
     pub fn refine_misses(&mut self) -> bool {
         if !self.misses_pending() {
             return false;
         }
-        self.misses = Some(cspace::naive::misses(&self.scene, self.raster.combined()));
+        let bits = self.raster.combined();
+        let (mut grid, done) = self
+            .misses_work
+            .take()
+            .unwrap_or_else(|| (cspace::BitGrid::new(bits.n1(), bits.n2()), 0));
+        let end = (done + MISSES_ROWS).min(bits.n1());
+        cspace::naive::misses_rows(&self.scene, bits, done..end, &mut grid);
+        if end < bits.n1() {
+            self.misses_work = Some((grid, end));
+            return false;
+        }
+        self.misses = Some(grid);
         self.misses_stale = false;
         true
     }
@@ -265,6 +283,7 @@ impl MorphModel {
         if self.misses.is_some() {
             if matches!(self.grab, Grab::Obstacle(..)) {
                 self.misses_stale = true;
+                self.misses_work = None;
             } else {
                 self.misses = Some(cspace::naive::misses(&self.scene, bits));
                 self.misses_stale = false;
@@ -496,9 +515,10 @@ impl MorphModel {
         }
     }
 
+    /// The drag ended: what it deferred comes in the next frames (the misses, a pass spread over frames) or now
+    /// (a roadmap, a few milliseconds).
     pub fn release(&mut self) {
         self.grab = Grab::None;
-        self.refine_misses();
         if self.plan.pending {
             self.plan.refresh(self.raster.combined(), self.scene.query);
         }

@@ -434,16 +434,25 @@ fn the_edge_test_waits_for_a_quiet_frame() {
         m.readout().edge_test_pending,
         "a drag step leaves the comparison for later"
     );
-    assert!(m.refine_misses() && !m.readout().edge_test_pending);
+    // A pass of MISSES_ROWS rows a step: pending until the last, then equal to computing it at once.
+    let steps = (0..100).take_while(|_| !m.refine_misses()).count() + 1;
+    assert_eq!(
+        steps,
+        360_usize.div_ceil(super::model::MISSES_ROWS),
+        "steps of the deferred pass"
+    );
+    assert!(!m.readout().edge_test_pending);
     let deferred = m.readout().edge_test_misses;
     let fresh = cspace::naive::misses(&m.scene, m.raster().combined()).count();
     assert_eq!(deferred, Some(fresh));
     assert!(m.workspace_move(pin + v2(0.1, 0.0), 0.01));
     m.release();
     assert!(
-        !m.readout().edge_test_pending,
-        "the release brings it up to date"
+        m.readout().edge_test_pending,
+        "the release leaves the pass to the next frames"
     );
+    while !m.refine_misses() {}
+    assert!(!m.readout().edge_test_pending);
 }
 
 /// Issue 34: a PRM's run is dropped during a drag (no stale roadmap is shown) and run again at the release, equal to

@@ -241,6 +241,9 @@ fn a_scene_whose_strip_would_hold_the_page_is_refused_first() {
     let t0 = std::time::Instant::now();
     let e = m.set_scene_json(&json).unwrap_err();
     assert!(t0.elapsed().as_millis() < 1000, "refused before the strip");
-    assert!(e.contains("360 headings × 256³ C-obstacle edges") && e.contains("allow 1.5 × 10⁸"), "{e}");
+    assert!(
+        e.contains("360 headings × 256³ C-obstacle edges") && e.contains("allow 1.5 × 10⁸"),
+        "{e}"
+    );
     assert_eq!(m.scene.to_json(), before);
 }
