@@ -29,16 +29,19 @@ export class HeadingPlanner extends CspaceElement {
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
     this.readoutBox = h('div', { class: 'cs-readout' });
     this.errorBox = h('div', { class: 'cs-error', role: 'alert', hidden: true });
+    // The controls and the readout beside the plane on a wide page (it used to leave the right half empty), under it
+    // on a phone; the strip spans the width below both.
     this.append(
       h('div', { class: 'cs-figs' },
-        h('figure', { class: 'cs-fig' }, this.plane, h('figcaption', { text: 'The plane: obstacles in grey, their QO(θ) in amber, the robot at start and goal' })),
+        h('figure', { class: 'cs-fig cs-plane-fig' }, this.plane, h('figcaption', { text: 'The plane: obstacles in grey, their QO(θ) in amber, the robot at start and goal' })),
+        h('div', { class: 'cs-side' },
+          h('div', { class: 'cs-controls' },
+            h('label', { for: `${id}-theta`, text: 'Heading ' }), this.thetaInput, this.thetaOut,
+            h('span', { class: 'cs-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.picker),
+            this.play, this.savePngBtn),
+          this.readoutBox, this.errorBox),
         h('figure', { class: 'cs-fig cs-fig-wide' }, this.stripCanvas,
-          h('figcaption', { text: 'Headings from −180° to 180°: filled where a path exists' }))),
-      h('div', { class: 'cs-controls' },
-        h('label', { for: `${id}-theta`, text: 'Heading ' }), this.thetaInput, this.thetaOut,
-        h('span', { class: 'cs-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.picker),
-        this.play, this.savePngBtn),
-      this.readoutBox, this.errorBox);
+          h('figcaption', { text: 'Headings from −180° to 180°: filled where a path exists' }))));
   }
 
   createHandle(wasm) {

@@ -131,3 +131,20 @@ test('the caption sits on a plate of the background, not on the wall it overlaps
     await page.close();
   }
 });
+
+// Issue 33.16: on a wide page the plane's right used to stay empty; the controls and the readout sit there now, and
+// on a phone they come under the plane, before the strip.
+test('the controls and the readout beside the plane on a wide page, under it on a phone', async ({ browser, url }) => {
+  for (const [width, beside] of [[1280, true], [360, false]]) {
+    const { page, problems } = await openPage(browser, url + 'index.html', { width, height: 900 });
+    const r = await page.$eval('#planner', (e) => {
+      const box = (sel) => e.querySelector(sel).getBoundingClientRect();
+      const [plane, readout, strip] = [box('.cs-plane'), box('.cs-readout'), box('.cs-strip')];
+      return { planeRight: plane.right, planeBottom: plane.bottom, readoutLeft: readout.left, readoutTop: readout.top, stripTop: strip.top };
+    });
+    if (beside) assert(r.readoutLeft >= r.planeRight && r.readoutTop < r.planeBottom, `1280 px: the readout beside the plane ${JSON.stringify(r)}`);
+    else assert(r.readoutTop >= r.planeBottom && r.readoutTop < r.stripTop, `360 px: the readout under the plane, before the strip ${JSON.stringify(r)}`);
+    eq(problems, [], 'console problems');
+    await page.close();
+  }
+});
