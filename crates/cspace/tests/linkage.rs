@@ -6,6 +6,11 @@ use cspace::ConvexPolygon;
 
 const DEG: f64 = core::f64::consts::PI / 180.0;
 
+/// Four seeded lengths, each 0.2 to 2 m.
+fn lengths(rng: &mut SplitMix64) -> [f64; 4] {
+    [0; 4].map(|_| rng.range(0.2, 2.0))
+}
+
 fn bar(r: [f64; 4]) -> FourBar {
     FourBar::new(r).unwrap()
 }
@@ -109,12 +114,7 @@ fn every_branch_point_closes_the_loop() {
     let mut rng = SplitMix64::new(0x4BA7);
     let mut checked = 0;
     for _ in 0..300 {
-        let r = [
-            rng.range(0.2, 2.0),
-            rng.range(0.2, 2.0),
-            rng.range(0.2, 2.0),
-            rng.range(0.2, 2.0),
-        ];
+        let r = lengths(&mut rng);
         let Ok(f) = FourBar::new(r) else { continue };
         for k in 0..720 {
             let t2 = -core::f64::consts::PI + k as f64 * 0.5 * DEG;
@@ -138,12 +138,7 @@ fn two_circuits_exactly_when_grashof() {
     let mut rng = SplitMix64::new(0x6AA5);
     let (mut grashof, mut not) = (0, 0);
     for _ in 0..2000 {
-        let r = [
-            rng.range(0.2, 2.0),
-            rng.range(0.2, 2.0),
-            rng.range(0.2, 2.0),
-            rng.range(0.2, 2.0),
-        ];
+        let r = lengths(&mut rng);
         let Ok(f) = FourBar::new(r) else { continue };
         if f.excess().abs() <= 0.05 {
             continue;
@@ -203,12 +198,7 @@ fn walks_close_the_loop_are_continuous_and_locate_back() {
     let mut rng = SplitMix64::new(0x3A1C);
     let mut checked = 0;
     for _ in 0..200 {
-        let r = [
-            rng.range(0.2, 2.0),
-            rng.range(0.2, 2.0),
-            rng.range(0.2, 2.0),
-            rng.range(0.2, 2.0),
-        ];
+        let r = lengths(&mut rng);
         let Ok(f) = FourBar::new(r) else { continue };
         // Near the change point the curve turns sharply where the circuits almost touch.
         if f.excess().abs() <= 0.05 {
