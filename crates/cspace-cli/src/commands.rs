@@ -112,7 +112,12 @@ fn pt(p: cspace::Vec2) -> Value {
 /// The readout of a scene's raster: the numbers the C-Space Morph shows (`cspace::raster::readout`).
 pub fn raster_readout(scene: &Scene, thicken: f64, engine: Engine) -> Value {
     let mut r = Rasterizer::new(scene.n1, scene.n2);
-    let bits = r.rasterize(scene, thicken, engine);
+    let bits = r.rasterize_with(
+        scene,
+        thicken,
+        engine,
+        &mut progress_on_stderr("rasterizing", "obstacle"),
+    );
     let (mut qo, mut free) = (Components::new(), Components::new());
     qo.compute(bits, true, true, true);
     free.compute(bits, false, true, true);
@@ -129,6 +134,21 @@ pub fn raster_readout(scene: &Scene, thicken: f64, engine: Engine) -> Value {
         .collect();
     v["link1_bands"] = Value::Array(bands);
     v
+}
+
+/// A progress callback for long work (issue 35.3): silent for the first second, then a line on stderr at most once
+/// a second, "cspace: rasterizing: obstacle 12 of 256 (3.0 s)". Ctrl-C stops the command at any point (exit status
+/// 130, as for any process killed by SIGINT); nothing is written until the work is done.
+fn progress_on_stderr(what: &'static str, unit: &'static str) -> impl FnMut(usize, usize) {
+    let t0 = std::time::Instant::now();
+    let mut last = 0.0f64;
+    move |done, of| {
+        let t = t0.elapsed().as_secs_f64();
+        if t >= 1.0 && t - last >= 1.0 {
+            last = t;
+            eprintln!("cspace: {what}: {unit} {done} of {of} ({t:.1} s)");
+        }
+    }
 }
 
 /// The raster's estimated cost against the command's budget (`--max-cost N` sets another, `--max-cost none` none).

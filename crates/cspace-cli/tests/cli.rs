@@ -679,3 +679,34 @@ fn unbounded_inputs_are_refused_with_their_limit() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Issue 35: a scene over the command's budget is refused at once with the estimate and the way round it, and work
+/// under a second prints no progress (long work reports on stderr once a second).
+#[test]
+fn costly_scenes_are_refused_with_the_estimate_and_short_work_is_quiet() {
+    let (code, out, err) = run(&["raster", "--preset", "lab"]);
+    assert_eq!((code, err.as_str()), (0, ""), "the lab is quiet");
+    assert!(out.contains("occupied"));
+    let poly: Vec<String> = (0..100)
+        .map(|k| {
+            let a = k as f64 * std::f64::consts::TAU / 100.0;
+            format!("[{},{}]", 0.2 * a.cos(), 0.2 * a.sin())
+        })
+        .collect();
+    let obstacles: Vec<String> = (0..64)
+        .map(|k| format!("{{\"name\":\"o{k}\",\"polygon\":[{}]}}", poly.join(",")))
+        .collect();
+    let scene = format!(
+        "{{\"arm\":{{\"lengths\":[1,1]}},\"obstacles\":[{}],\"raster\":{{\"n1\":720,\"n2\":720}}}}",
+        obstacles.join(",")
+    );
+    let f = std::env::temp_dir().join(format!("cspace-cost-{}.json", std::process::id()));
+    std::fs::write(&f, scene).unwrap();
+    let (code, _, err) = run(&["raster", f.to_str().unwrap(), "--engine", "per-cell"]);
+    std::fs::remove_file(&f).ok();
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("3.3 × 10⁹ cell–edge tests") && err.contains("--max-cost"),
+        "{err}"
+    );
+}

@@ -426,9 +426,22 @@ impl Rasterizer {
     }
     /// Rasterize every obstacle of the scene.
     pub fn rasterize(&mut self, scene: &Scene, thicken: f64, engine: Engine) -> &BitGrid {
+        self.rasterize_with(scene, thicken, engine, &mut |_, _| {})
+    }
+    /// [`Rasterizer::rasterize`], calling `progress(done, of)` after each obstacle (the command reports a long
+    /// raster on stderr with it).
+    pub fn rasterize_with(
+        &mut self,
+        scene: &Scene,
+        thicken: f64,
+        engine: Engine,
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> &BitGrid {
         self.fit(scene);
-        for k in 0..scene.obstacles.len() {
+        let n = scene.obstacles.len();
+        for k in 0..n {
             self.raster_one(scene, thicken, engine, k);
+            progress(k + 1, n);
         }
         self.combine()
     }
