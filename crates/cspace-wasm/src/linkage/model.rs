@@ -60,8 +60,10 @@ pub struct Piece {
     pub circuit: Circuit,
     /// Sampled configurations round it, `CURVE_SAMPLES` per unit of p (the last equals the first).
     pub curve: Vec<Config>,
-    /// Its arcs in collision with the block, parameter intervals.
+    /// Its arcs in collision with the block, parameter intervals, and each sampled as the curve is (for drawing;
+    /// made here once, not on every paint).
     pub blocked: Vec<[f64; 2]>,
+    pub blocked_curves: Vec<Vec<Config>>,
 }
 
 /// The four-bar widget's state.
@@ -206,10 +208,12 @@ impl LinkageModel {
                     .map(|k| bar.walk_at(w, w.period() * k as f64 / n as f64))
                     .collect();
                 let blocked = bar.blocked_arcs(w, LINK_RADIUS, &obstacles);
+                let blocked_curves = blocked.iter().map(|a| sample(&bar, w, *a)).collect();
                 Piece {
                     circuit,
                     curve,
                     blocked,
+                    blocked_curves,
                 }
             })
             .collect();
@@ -443,8 +447,7 @@ impl LinkageModel {
             .filter(|&c| c != self.circuit)
             .map(|c| (c, nearest(&self.pieces[c]).1))
             .min_by(|a, b| a.1.total_cmp(&b.1));
-        if let Some((c, od)) = other.filter(|o| o.1 < d && o.1 <= rad(near)) {
-            let _ = od;
+        if let Some((c, _)) = other.filter(|o| o.1 < d && o.1 <= rad(near)) {
             self.notice = Some(format!(
                 "That is circuit {} of the C-space, the other assembly: no motion of this linkage reaches it. Take it apart and put it together the other way to get there.",
                 c + 1
@@ -557,6 +560,14 @@ impl Default for LinkageModel {
     fn default() -> Self {
         Self::new()
     }
+}
+
+/// The configurations of a walk over the parameter interval [p0, p1], `CURVE_SAMPLES` per unit of p.
+fn sample(bar: &FourBar, w: Walk, [p0, p1]: [f64; 2]) -> Vec<Config> {
+    let n = ((p1 - p0) * CURVE_SAMPLES as f64).ceil().max(1.0) as usize;
+    (0..=n)
+        .map(|k| bar.walk_at(w, p0 + (p1 - p0) * k as f64 / n as f64))
+        .collect()
 }
 
 /// The minimum of f on [a, b], by golden section.

@@ -119,7 +119,7 @@ pub fn chart(m: &LinkageModel, ch: &Chart, pen: &mut Pen) {
             pen.trace_px(&run, false);
             pen.s.stroke(&Stroke::new(colour, 3.0));
         }
-        for run in blocked_runs(m, piece, ch) {
+        for run in blocked_runs(piece, ch) {
             pen.trace_px(&run, false);
             pen.s.stroke(&Stroke::new(pen.pal.slate, 5.0).butt());
         }
@@ -194,26 +194,9 @@ fn chart_runs(ch: &Chart, curve: &[Config]) -> Vec<Vec<(f64, f64)>> {
     runs
 }
 
-/// The sampled configurations of a circuit's blocked arcs.
-fn blocked_curves(m: &LinkageModel, piece: &Piece) -> Vec<Vec<Config>> {
-    let w = piece.circuit.walk;
+fn blocked_runs(piece: &Piece, ch: &Chart) -> Vec<Vec<(f64, f64)>> {
     piece
-        .blocked
-        .iter()
-        .map(|a| {
-            let n = ((a[1] - a[0]) * 720.0).ceil().max(1.0) as usize;
-            (0..=n)
-                .map(|k| {
-                    m.bar()
-                        .walk_at(w, a[0] + (a[1] - a[0]) * k as f64 / n as f64)
-                })
-                .collect()
-        })
-        .collect()
-}
-
-fn blocked_runs(m: &LinkageModel, piece: &Piece, ch: &Chart) -> Vec<Vec<(f64, f64)>> {
-    blocked_curves(m, piece)
+        .blocked_curves
         .iter()
         .flat_map(|c| chart_runs(ch, c))
         .collect()
@@ -243,7 +226,7 @@ pub fn torus(m: &LinkageModel, v: &GluedView, pen: &mut Pen) {
             pen.trace_px(&run, false);
             pen.s.stroke(&Stroke::new(colour, 3.0));
         }
-        for arc in blocked_curves(m, piece) {
+        for arc in &piece.blocked_curves {
             let pts: Vec<(f64, f64)> = arc.iter().map(uv).collect();
             for run in v.visible_runs(&pts) {
                 pen.trace_px(&run, false);
