@@ -114,8 +114,14 @@ async function loadAt(browser, rate) {
   await cdp.send('Emulation.setCPUThrottlingRate', { rate });
   await page.addInitScript(() => {
     window.__longest = 0;
+    window.__long = [];
     try {
-      new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__longest = Math.max(window.__longest, e.duration); })
+      new PerformanceObserver((l) => {
+        for (const e of l.getEntries()) {
+          window.__longest = Math.max(window.__longest, e.duration);
+          window.__long.push([e.startTime, e.duration]);
+        }
+      })
         .observe({ type: 'longtask', buffered: true });
     } catch {
       // No long-task timing in this engine: the longest task reads 0.
@@ -126,7 +132,14 @@ async function loadAt(browser, rate) {
   const ready = await page.evaluate(() => performance.now());
   await page.waitForTimeout(300);
   const longest = await page.evaluate(() => window.__longest);
-  return { page, cdp, load: { ready_ms: +ready.toFixed(0), longest_task_ms: +longest.toFixed(0) } };
+  // The widgets' two start tasks, longest first (base.js measures each), and what each long task held.
+  const [starts, tasks] = await page.evaluate(() => {
+    const ms = performance.getEntriesByType('measure').filter((m) => /^cspace (start|paint) /.test(m.name));
+    const held = ([t, d]) => ms.filter((m) => m.startTime >= t && m.startTime < t + d).map((m) => m.name.slice(7)).join(', ') || 'no widget';
+    return [[...ms].sort((a, b) => b.duration - a.duration).slice(0, 4).map((m) => `${m.name.slice(7)} ${m.duration.toFixed(0)} ms`),
+      window.__long.map(([t, d]) => `${d.toFixed(0)} ms at ${t.toFixed(0)} ms: ${held([t, d])}`)];
+  });
+  return { page, cdp, load: { ready_ms: +ready.toFixed(0), longest_task_ms: +longest.toFixed(0), longest_starts: starts, long_tasks: tasks } };
 }
 
 const srv = await serve(dir);

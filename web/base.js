@@ -113,12 +113,19 @@ export class CspaceElement extends HTMLElement {
         if (!this._startedOnce) await takeTurn();
         if (signal.aborted) return;
         this._startedOnce = true;
+        const started = performance.now();
         this.wasm = wasm;
         this._mounting = true;
         this.guard(() => this.mount(wasm));
         this._mounting = false;
         this.addResetButton();
         if (!this._handle) throw new Error(this._lastError || 'the widget could not start');
+        performance.measure?.(`cspace start ${this.id || this.localName}`, { start: started });
+        // The first paint in a task of its own: computing a scene and laying out and painting its canvases made
+        // one task of 50–60 ms on a 360 px phone at CPU ×1.
+        await new Promise((r) => setTimeout(r, 0));
+        if (signal.aborted || !this._handle) return;
+        const painted = performance.now();
         forgetTheme(this);
         this.readTheme();
         this.addKeysHelp();
@@ -129,6 +136,8 @@ export class CspaceElement extends HTMLElement {
         this.noteCommitted();
         this.settleAnnouncements();
         this.layoutAndPaint();
+        // User Timing entries for the two tasks: the frame benchmark names the widget behind a long one.
+        performance.measure?.(`cspace paint ${this.id || this.localName}`, { start: painted });
         this._resolveReady(this);
         this.dispatchEvent(new CustomEvent('ready', { bubbles: true, composed: true }));
       })

@@ -88,8 +88,10 @@ export class CspaceMorph extends CspaceElement {
   }
 
   afterMount() {
-    this.gl ??= TorusGl.on(this.torusGlCanvas);
-    this.act((m) => m.act('torus-renderer', [this.gl ? 1 : 0]));
+    // The WebGL2 layer is made when the torus first shows (a context costs a 360 px phone about 20 ms of the
+    // start); a fresh handle after Reset takes the one made before.
+    this._glTried = false;
+    if (this.gl || this.hasAttribute('torus')) this.startGl();
     const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches;
     if (this.hasAttribute('autoplay') && !reduced) this.setPlaying(true);
   }
@@ -135,7 +137,16 @@ export class CspaceMorph extends CspaceElement {
    * many changes came before it), when the browser has one and the panel shows. */
   repaint() {
     super.repaint();
-    if (this.gl && this._readout?.torus.shown && !this._glFrame) this._glFrame = requestAnimationFrame(() => this.drawGl());
+    if (!this._readout?.torus.shown) return;
+    if (!this._glTried) this.startGl();
+    if (this.gl && !this._glFrame) this._glFrame = requestAnimationFrame(() => this.drawGl());
+  }
+
+  /** Makes the WebGL2 layer under the torus once, and tells the handle whether it paints the surface itself. */
+  startGl() {
+    this._glTried = true;
+    this.gl ??= TorusGl.on(this.torusGlCanvas);
+    if (this.gl) this.act((m) => m.act('torus-renderer', [1]));
   }
 
   drawGl() {

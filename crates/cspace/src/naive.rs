@@ -26,25 +26,54 @@ pub fn outline(a: Vec2, b: Vec2, r: f64) -> Vec<Vec2> {
     if r <= 0.0 {
         return alloc::vec![a, b];
     }
-    let d = b - a;
-    let heading = if d.norm() > 0.0 {
-        crate::math::atan2(d.y, d.x)
-    } else {
-        0.0
-    };
-    // Vertices on a circle of radius r / cos(half a chord's angle) lie outside the arc: the chords touch it.
-    let step = TAU / 2.0 / ARC_CHORDS as f64;
-    let out = r / cos(step / 2.0);
-    let mut pts = Vec::with_capacity(2 * ARC_CHORDS + 2);
-    for (centre, from) in [(b, heading - TAU / 4.0), (a, heading + TAU / 4.0)] {
-        pts.push(centre + v2(cos(from), sin(from)) * r);
+    Arcs::new(r).outline(a, b).to_vec()
+}
+
+/// Points of an outline: each round end is its two tangent points and [`ARC_CHORDS`] vertices between.
+const OUTLINE_POINTS: usize = 2 * ARC_CHORDS + 4;
+
+/// The round ends' vertices as offsets in the frame of a link heading along +x (cos and sin computed once per
+/// radius, not once per configuration: the naive test's pass over a raster was mostly trigonometry).
+struct Arcs {
+    /// The far end's points, from the right tangent point (−90° from the heading) to the left one (+90°); the near
+    /// end's are these turned by 180°.
+    far: [Vec2; ARC_CHORDS + 2],
+}
+
+impl Arcs {
+    fn new(r: f64) -> Arcs {
+        // Vertices on a circle of radius r / cos(half a chord's angle) lie outside the arc: the chords touch it.
+        let step = TAU / 2.0 / ARC_CHORDS as f64;
+        let out = r / cos(step / 2.0);
+        let from = -TAU / 4.0;
+        let mut far = [v2(0.0, 0.0); ARC_CHORDS + 2];
+        far[0] = v2(cos(from), sin(from)) * r;
         for k in 0..ARC_CHORDS {
             let t = from + step * (k as f64 + 0.5);
-            pts.push(centre + v2(cos(t), sin(t)) * out);
+            far[k + 1] = v2(cos(t), sin(t)) * out;
         }
-        pts.push(centre + v2(cos(from + TAU / 2.0), sin(from + TAU / 2.0)) * r);
+        far[ARC_CHORDS + 1] = v2(cos(from + TAU / 2.0), sin(from + TAU / 2.0)) * r;
+        Arcs { far }
     }
-    pts
+
+    /// The outline about [a, b] (a ≠ b; a point is taken as heading along +x), counterclockwise.
+    fn outline(&self, a: Vec2, b: Vec2) -> [Vec2; OUTLINE_POINTS] {
+        let d = b - a;
+        let len = d.norm();
+        let u = if len > 0.0 {
+            d * (1.0 / len)
+        } else {
+            v2(1.0, 0.0)
+        };
+        let turn = |o: Vec2| v2(u.x * o.x - u.y * o.y, u.y * o.x + u.x * o.y);
+        let mut pts = [v2(0.0, 0.0); OUTLINE_POINTS];
+        let half = ARC_CHORDS + 2;
+        for (k, &o) in self.far.iter().enumerate() {
+            pts[k] = b + turn(o);
+            pts[half + k] = a - turn(o);
+        }
+        pts
+    }
 }
 
 /// Whether two closed polylines (each closed back to its first point) have edges that meet.
@@ -74,16 +103,28 @@ fn bbox(p: &[Vec2]) -> (Vec2, Vec2) {
 
 /// The naive verdict at q: some link's outline crosses some obstacle's edge.
 pub fn edges_cross(scene: &Scene, q: T2) -> bool {
+    edges_cross_with(scene, &Arcs::new(scene.arm.radius()), q)
+}
+
+/// [`edges_cross`] with the round ends' offsets made once for the scene's radius.
+fn edges_cross_with(scene: &Scene, arcs: &Arcs, q: T2) -> bool {
     let arm = &scene.arm;
     let angles = q.angles();
+    let r = arm.radius();
     (0..arm.links()).any(|k| {
         let (a, b) = arm.link_segment(&angles, k);
-        let link = outline(a, b, arm.radius());
-        let (lo, hi) = bbox(&link);
+        let round;
+        let link: &[Vec2] = if r > 0.0 {
+            round = arcs.outline(a, b);
+            &round
+        } else {
+            &[a, b]
+        };
+        let (lo, hi) = bbox(link);
         scene.obstacles.iter().any(|o| {
             let (olo, ohi) = o.polygon.aabb();
             let apart = olo.x > hi.x || ohi.x < lo.x || olo.y > hi.y || ohi.y < lo.y;
-            !apart && edges_meet(&link, o.polygon.vertices())
+            !apart && edges_meet(link, o.polygon.vertices())
         })
     })
 }
@@ -104,10 +145,11 @@ pub fn misses_rows(
 ) {
     let (n1, n2) = (occupied.n1(), occupied.n2());
     let g = TorusGrid::new(n1, n2);
+    let arcs = Arcs::new(scene.arm.radius());
     for i in rows.start..rows.end.min(n1) {
         occupied.for_each_run(i, true, |j0, j1| {
             for j in j0..=j1 {
-                if !edges_cross(scene, g.point(i, j)) {
+                if !edges_cross_with(scene, &arcs, g.point(i, j)) {
                     out.set(i, j, true);
                 }
             }

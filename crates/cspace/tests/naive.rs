@@ -107,3 +107,37 @@ fn a_thinner_link_than_the_block_swallows_nothing() {
     s.arm = s.arm.with_radius(0.03).unwrap();
     assert_eq!(misses(&s, &raster(&s)).count(), 0);
 }
+
+/// The outline hugs its capsule from outside: each vertex lies between r and r / cos(half a chord's angle) from
+/// the segment, the tangent points at r exactly, and it never turns clockwise (convex; a tangent point lies on the straight side
+/// through it, so three vertices there are collinear).
+#[test]
+fn a_links_outline_is_a_convex_polygon_just_outside_its_capsule() {
+    use cspace::math::{orient, v2};
+    use cspace::naive::outline;
+    let mut rng = SplitMix64::new(0x0071_14e5);
+    let outer = 1.0 / (core::f64::consts::PI / ARC_CHORDS as f64 / 2.0).cos();
+    for _ in 0..200 {
+        let mut p = || v2(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0));
+        let (a, b, r) = (p(), p(), 0.05 + 0.1 * (a_unit(&mut rng)));
+        let pts = outline(a, b, r);
+        assert_eq!(pts.len(), 2 * ARC_CHORDS + 4);
+        for (i, &v) in pts.iter().enumerate() {
+            let d = point_segment_dist_sq(v, a, b).sqrt();
+            assert!(
+                d >= r - 1e-12 && d <= r * outer + 1e-12,
+                "vertex {i} at {d} from the segment, r = {r}"
+            );
+            let (u, w) = (pts[(i + 1) % pts.len()], pts[(i + 2) % pts.len()]);
+            assert!(orient(v, u, w) > -1e-12, "a right turn at vertex {}", i + 1);
+        }
+        for tangent in [0, ARC_CHORDS + 1, ARC_CHORDS + 2, 2 * ARC_CHORDS + 3] {
+            let d = point_segment_dist_sq(pts[tangent], a, b).sqrt();
+            assert!((d - r).abs() < 1e-12, "tangent point {tangent} at {d}");
+        }
+    }
+}
+
+fn a_unit(rng: &mut SplitMix64) -> f64 {
+    rng.range(0.0, 1.0)
+}
