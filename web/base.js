@@ -3,7 +3,8 @@
 // on removal (wasm freed, listeners removed). The concerns beside the lifecycle live in their own modules and are
 // installed on the class at the end of this file: drag.js (pointer, touch, keys), permalink.js, announce.js
 // (screen readers), chrome.js (error box, buttons, legend, saved figures), angles.js (θ sliders), frames.js (the
-// page's one animation loop), history.js (Undo, Redo); dom.js and terms.js hold what needs no element.
+// page's one animation loop), history.js (Undo, Redo), jobs.js (work too long for a frame, in a Worker); dom.js
+// and terms.js hold what needs no element.
 //
 // What a widget's element provides (the hooks this base calls):
 //   required  build()                  its DOM: canvases, controls, `readoutBox`, `errorBox`
@@ -32,6 +33,7 @@ import { DragMethods, KEYS } from './drag.js';
 import { PermalinkMethods } from './permalink.js';
 import { AnimationMethods } from './frames.js';
 import { HistoryMethods } from './history.js';
+import { JobMethods } from './jobs.js';
 import { ELEMENTS } from './interface.js';
 
 export { h, setText, update, syncChildren } from './dom.js';
@@ -198,6 +200,7 @@ export class CspaceElement extends HTMLElement {
     this._offCrash?.();
     this.stopLoop?.();
     this.stopAnimations();
+    this.stopJob();
     try {
       this._handle?.free();
     } catch (e) {
@@ -230,6 +233,7 @@ export class CspaceElement extends HTMLElement {
   /** Creates the handle in its default state, applies the attributes, and wires the element's events. */
   mount(wasm) {
     this._handle = this.createHandle(wasm);
+    this.offerWorkers();
     this.applyAttrs();
     this.wire();
     this.watchReader();
@@ -243,11 +247,13 @@ export class CspaceElement extends HTMLElement {
   reset() {
     if (!this._handle || !this.wasm) return;
     this.stopLoop?.();
+    this.stopJob();
     this.guard(() => {
       const fresh = this.createHandle(this.wasm);
       const old = this._handle;
       this._handle = fresh;
       old.free();
+      this.offerWorkers();
       this.clearError();
       this.applyAttrs();
       this.afterMount?.();
@@ -268,6 +274,7 @@ export class CspaceElement extends HTMLElement {
   publish(readout) {
     this._readout = deepFreeze(readout);
     if (this.refinePending?.(readout)) this.refineLater();
+    this.serveJob(readout);
     this.whenInView('legend', () => this.updateLegend());
     this.renderReadout(readout);
     this.whenInView('readout', () => this.flushSentences());
@@ -344,7 +351,7 @@ export class CspaceElement extends HTMLElement {
 }
 
 /** Copies each concern's methods and accessors onto the element class (a subclass's own still win). */
-for (const part of [DragMethods, PermalinkMethods, AnnounceMethods, ChromeMethods, AngleMethods, AnimationMethods, HistoryMethods]) {
+for (const part of [DragMethods, PermalinkMethods, AnnounceMethods, ChromeMethods, AngleMethods, AnimationMethods, HistoryMethods, JobMethods]) {
   const { constructor, ...members } = Object.getOwnPropertyDescriptors(part.prototype);
   Object.defineProperties(CspaceElement.prototype, members);
 }

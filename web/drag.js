@@ -203,10 +203,11 @@ export class DragMethods {
     });
   }
 
-  /** Resolves to the readout once the deferred work a readout left is done (at once when there is none): a claim
-   * about a certificate is checked against the finished one. */
+  /** Resolves to the readout once the deferred work a readout left is done (at once when there is none), a
+   * Worker's job included: a claim about a certificate is checked against the finished one. */
   async settled() {
-    while (this._handle && this.refinePending?.(this._readout)) await new Promise((r) => requestAnimationFrame(r));
+    const waiting = () => this.refinePending?.(this._readout) || this._readout?.computing;
+    while (this._handle && waiting()) await new Promise((r) => requestAnimationFrame(r));
     return this._readout;
   }
 

@@ -43,7 +43,7 @@ export class TorusSlices extends CspaceElement {
         resBox,
         h('span', { class: 'cs-group' }, h('label', { for: `${id}-pick`, text: 'Arrow keys move ' }), this.picker),
         this.savePngBtn),
-      h('p', { class: 'cs-note', text: '2° cells are live while you drag (180³ = 5.8 million cells); 1° (360³ = 46.7 million) is computed when you ask for it.' }),
+      h('p', { class: 'cs-note', text: '2° cells are live while you drag (180³ = 5.8 million cells); 1° (360³ = 46.7 million) is computed in the background when you ask for it.' }),
       this.readoutBox, this.errorBox);
   }
 
@@ -87,12 +87,14 @@ export class TorusSlices extends CspaceElement {
 
   renderReadout(r) {
     syncPicker(this.picker, r.obstacles.map((o) => o.name), r.pick);
-    if (document.activeElement !== this.l3Input) update(this.l3Input, { value: String(r.l3) });
+    // While a raster waits for a Worker the controls keep what the reader asked for; the numbers are the state before.
+    const asked = !!r.computing;
+    if (document.activeElement !== this.l3Input && !asked) update(this.l3Input, { value: String(r.l3) });
     setText(this.l3Out, `${fmt(r.l3, 2)} m`);
     update(this.t3Input, { step: String(r.resolutionDeg), max: String(180 - r.resolutionDeg), value: String(r.q[2]), 'aria-valuetext': `θ3 ${deg(r.q[2])}` });
     setText(this.t3Out, deg(r.q[2]));
     update(this.yawInput, { value: String(r.yawDeg) });
-    this.resInputs.forEach((b, i) => update(b, { checked: r.resolutionDeg === i + 1 }));
+    if (!asked) this.resInputs.forEach((b, i) => update(b, { checked: r.resolutionDeg === i + 1 }));
     update(this.ws.style, { cursor: r.dragging === 'obstacle' ? 'grabbing' : r.hoveredObstacle ? 'grab' : '' });
     update(this.stack.style, { cursor: r.dragging === 'stack' ? 'grabbing' : 'ew-resize' });
     // The slice canvas is as tall as its rows of charts (the handle says how many fit side by side).

@@ -3,6 +3,7 @@ import init, * as bindings from './pkg/cspace_wasm.js';
 
 let loading = null;
 let exports = null;
+let compiled = null;
 let crashed = false;
 const crashListeners = new Set();
 
@@ -10,8 +11,8 @@ const crashListeners = new Set();
  * page), else next to this module. */
 function wasmSource({ url, module } = {}) {
   if (module) return module;
-  const tagged = document.querySelector('script[data-wasm-url]')?.dataset.wasmUrl;
-  if (url ?? tagged) return new URL(url ?? tagged, document.baseURI);
+  const tagged = globalThis.document?.querySelector('script[data-wasm-url]')?.dataset.wasmUrl;
+  if (url ?? tagged) return new URL(url ?? tagged, globalThis.document?.baseURI ?? import.meta.url);
   return new URL('./pkg/cspace_wasm_bg.wasm', import.meta.url);
 }
 
@@ -19,11 +20,31 @@ function wasmSource({ url, module } = {}) {
  * that moves or renames files), or `module` (a WebAssembly.Module, or the bytes, for a bundler or a notebook that
  * inlines it). */
 export function loadWasm(options) {
-  loading ??= init({ module_or_path: wasmSource(options) }).then((e) => {
-    exports = e;
-    return bindings;
-  });
+  loading ??= compile(wasmSource(options))
+    .then((module) => {
+      compiled = module;
+      return init({ module_or_path: module });
+    })
+    .then((e) => {
+      exports = e;
+      return bindings;
+    });
   return loading;
+}
+
+/** The compiled module once loaded (null before): a Worker instantiates the same one (web/jobs.js). */
+export function wasmModule() {
+  return compiled;
+}
+
+/** A WebAssembly.Module from a URL (streamed when the server says application/wasm), bytes or a module. */
+async function compile(source) {
+  if (source instanceof WebAssembly.Module) return source;
+  if (!(source instanceof URL)) return WebAssembly.compile(source);
+  const response = await fetch(source);
+  if (!response.ok) throw new Error(`failed to fetch Wasm: ${response.status} ${response.statusText} fetching '${source}'`);
+  if (response.headers.get('content-type')?.startsWith('application/wasm')) return WebAssembly.compileStreaming(response);
+  return WebAssembly.compile(await response.arrayBuffer());
 }
 
 /** Bytes of the shared wasm linear memory (0 before loading): for memory checks. */

@@ -114,21 +114,56 @@ test('a click on a slice puts the arm there; the keys move it on T³; the stack 
   await page.close();
 });
 
-test('1° on demand: the whole 360³ torus, equal to the command; Reset goes back to the written figure', async ({ browser, url }) => {
+/** Clicks the 1° button and reads what the widget shows at once: its readout, the status line, and whether a
+ * Worker loaded. */
+const askFor1 = (page) => page.$eval('#t3', (e) => {
+  e.querySelector('input[type="radio"][value="1"]').click();
+  const status = e.querySelector('.cs-job');
+  return { r: e.readout, status: status && !status.hidden ? status.textContent : null,
+    checked: e.querySelector('input[type="radio"]:checked').value };
+});
+
+test('1° on demand, in a Worker: the figure keeps 2° and says so, then the whole 360³ torus equal to the command; Cancel keeps 2°; Reset goes back to the written figure', async ({ browser, url }) => {
   const { page, problems } = await openPage(browser, url + 'index.html');
-  const ms = await page.$eval('#t3', (e) => {
-    const t0 = performance.now();
-    e.querySelector('input[type="radio"][value="1"]').click();
-    return performance.now() - t0;
-  });
-  const r = await readout(page, '#t3');
-  eq([r.n, r.occupied], [360, 5997560], 'n = 360');
+  let now = await askFor1(page);
+  eq([now.r.n, now.r.computing, now.checked], [180, 'T³ at 1° per cell (46.7 million cells)', '1'], 'at once: 2° on screen, 1° asked for');
+  assert(now.status?.startsWith('Computing T³ at 1° per cell (46.7 million cells) in the background'), `status: ${now.status}`);
+  let r = await page.$eval('#t3', (e) => e.settled());
+  eq([r.n, r.occupied, r.computing], [360, 5997560, null], 'n = 360');
   eq(asNative(r), fromNative(native3(null, 0.5, 360)), 'the widget against the command at 1°');
-  console.log(`    1° recompute and repaint in the page: ${ms.toFixed(0)} ms`);
+  eq(await page.$eval('#t3', () => performance.getEntriesByType('resource').some((e) => /\/worker\.js$/.test(e.name))), true, 'a Worker loaded');
+  eq(await page.$eval('#t3 .cs-job', (b) => b.hidden), true, 'the status line goes');
+  // Back to 2° (light: done at once), then 1° again and Cancel: 2° stays, the buttons say so.
+  await page.$eval('#t3 input[type="radio"][value="2"]', (b) => b.click());
+  eq((await readout(page, '#t3')).n, 180, '2° at once');
+  now = await askFor1(page);
+  eq(now.r.computing !== null, true, '1° asked for again');
+  await page.$eval('#t3 .cs-job-cancel', (b) => b.click());
+  r = await readout(page, '#t3');
+  eq([r.n, r.computing, await page.$eval('#t3', (e) => e.querySelector('input[type="radio"]:checked').value)], [180, null, '2'], 'Cancel keeps 2°');
+  await page.waitForTimeout(300);
+  eq((await readout(page, '#t3')).n, 180, 'nothing arrives after Cancel');
+  await askFor1(page);
   await page.$eval('#t3 .cs-reset', (b) => b.click());
-  eq((await readout(page, '#t3')).n, 180, 'Reset: back to the 2° the page wrote');
+  r = await page.$eval('#t3', (e) => e.settled());
+  eq([r.n, r.computing], [180, null], 'Reset: back to the 2° the page wrote');
   eq(problems, [], 'console problems');
   await page.close();
+});
+
+test('1° where no Worker can start (worker.js missing, as in a bundle that did not copy it): the widget computes it itself, equal to the command', async ({ browser, url }) => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  await context.route(/\/worker\.js$/, (route) => route.fulfill({ status: 404, body: 'not here' }));
+  const { page, problems } = await openPage(context, url + 'index.html');
+  await askFor1(page);
+  const r = await page.$eval('#t3', (e) => e.settled());
+  eq([r.n, r.occupied, r.computing], [360, 5997560, null], 'n = 360 without a Worker');
+  // The next ask is done at once: the page knows no Worker starts.
+  await page.$eval('#t3 input[type="radio"][value="2"]', (b) => b.click());
+  const again = await askFor1(page);
+  eq([again.r.n, again.r.computing], [360, null], 'the widget computes at once from now on');
+  eq(problems.filter((p) => !/worker\.js|404|Not Found/i.test(p)), [], 'console problems');
+  await context.close();
 });
 
 test('phone: a swipe on the stack scrolls the page; a finger on a block drags it', async ({ browser, url }) => {

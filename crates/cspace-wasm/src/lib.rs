@@ -9,6 +9,7 @@ pub mod doorway;
 pub mod draw;
 pub mod editor;
 pub mod input;
+pub mod jobs;
 pub mod lens;
 pub mod linkage;
 pub mod morph;
@@ -30,6 +31,23 @@ pub fn start() {
 /// A `JsError` from any error's message.
 pub(crate) fn js_err(e: impl core::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
+}
+
+/// Runs a widget's job (`handle.job()`: its kind and input) where it is called, a Worker: the result as bytes for
+/// `handle.finishJob`. `progress(done, total)` is called as it goes.
+///
+/// # Errors
+/// An unknown kind or an input that is not that kind's.
+#[wasm_bindgen(js_name = runJob)]
+pub fn run_job(kind: &str, input: &str, progress: &js_sys::Function) -> Result<Vec<u8>, JsError> {
+    let mut report = |done: usize, total: usize| {
+        let _ = progress.call2(
+            &JsValue::NULL,
+            &(done as f64).into(),
+            &(total as f64).into(),
+        );
+    };
+    jobs::run(kind, input, &mut report).map_err(js_err)
 }
 
 /// The names of the scene presets, for the elements' validation messages.

@@ -103,6 +103,23 @@ pub trait Widget {
     fn legend(&self) -> Vec<crate::draw::Key>;
     /// The keyboard help: every key [`Widget::key`] uses, by canvas.
     fn keys(&self) -> Vec<KeyHelp>;
+    /// Whether work too long for a frame may wait for a Worker ([`crate::jobs`]): the element has one.
+    fn set_offload(&mut self, _on: bool) {}
+    /// The work waiting for a Worker, if any (the widget shows its state before it meanwhile).
+    fn job(&self) -> Option<crate::jobs::Job> {
+        None
+    }
+    /// The Worker's result for job `seq`: true when the widget took it (false: superseded since).
+    ///
+    /// # Errors
+    /// A result that is not the job's.
+    fn finish_job(&mut self, _seq: u32, _bytes: &[u8]) -> Result<bool, String> {
+        Ok(false)
+    }
+    /// The reader stopped the job; the state on screen stays. True when one was waiting.
+    fn cancel_job(&mut self) -> bool {
+        false
+    }
 }
 
 /// One line of a widget's keyboard help: which keys, on which canvas, do what (the element shows it, and a test
@@ -379,6 +396,29 @@ macro_rules! export_widget {
             /// What each colour drawn now means: `[{colour: "--cs-amber", mark: "fill", text}, …]`.
             pub fn legend(&self) -> Result<wasm_bindgen::JsValue, wasm_bindgen::JsError> {
                 $crate::widget::to_js(&$crate::widget::Widget::legend(self))
+            }
+            /// Work too long for a frame may wait for a Worker (the element has one): `job()` then says what.
+            #[wasm_bindgen(js_name = setOffload)]
+            pub fn set_offload(&mut self, on: bool) {
+                $crate::widget::Widget::set_offload(self, on)
+            }
+            /// The work waiting for a Worker: `{seq, kind, what, input}`, or null.
+            pub fn job(&self) -> Result<wasm_bindgen::JsValue, wasm_bindgen::JsError> {
+                $crate::widget::to_js(&$crate::widget::Widget::job(self))
+            }
+            /// The Worker's bytes for job `seq` (`runJob`'s): true when taken, false when superseded.
+            #[wasm_bindgen(js_name = finishJob)]
+            pub fn finish_job(
+                &mut self,
+                seq: u32,
+                bytes: &[u8],
+            ) -> Result<bool, wasm_bindgen::JsError> {
+                $crate::widget::Widget::finish_job(self, seq, bytes).map_err($crate::js_err)
+            }
+            /// The reader stopped the job: the state on screen stays.
+            #[wasm_bindgen(js_name = cancelJob)]
+            pub fn cancel_job(&mut self) -> bool {
+                $crate::widget::Widget::cancel_job(self)
             }
             /// The state a permalink carries (JSON: property name → value, each accepted by `set`).
             pub fn state(&self) -> String {

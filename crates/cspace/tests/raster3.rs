@@ -211,3 +211,61 @@ fn the_kept_rasterizer_equals_a_whole_raster_after_every_move() {
         "no raster for index 99"
     );
 }
+
+/// Issue 34.2: what a Worker computes comes back as bytes; read again they are the same rasters and counts, and a
+/// message cut short, lengthened or of another form is refused rather than read wrong.
+#[test]
+fn the_kept_rasterizer_survives_its_bytes_and_refuses_bad_ones() {
+    use cspace::raster3::{arm3, Rasterizer3};
+    let mut scene = presets::scene("workbench").unwrap();
+    scene.arm = arm3(&scene, 0.5).unwrap();
+    let n = 40;
+    let mut calls = Vec::new();
+    let mut t = Rasterizer3::default();
+    t.rasterize_with(&scene.arm, scene.polygons(), n, &mut |done, total| {
+        calls.push((done, total))
+    });
+    let k = scene.obstacles.len();
+    assert_eq!(
+        calls,
+        (1..=k).map(|d| (d, k)).collect::<Vec<_>>(),
+        "one call per obstacle"
+    );
+    let mut whole = Rasterizer3::default();
+    whole.rasterize(&scene.arm, scene.polygons(), n);
+    assert_eq!(t.raster(), whole.raster());
+    let bytes = t.to_bytes();
+    let back = Rasterizer3::from_bytes(&bytes).unwrap();
+    assert_eq!(back.raster(), t.raster());
+    assert_eq!(back.counts(), t.counts());
+    assert!(!back.components_pending());
+    assert!(t.counts().free_components > 0 && t.counts().occupied > 0);
+    // The same scene moved on from the read one: an update equals one from the original.
+    let (mut a, mut b) = (back, t);
+    assert!(scene.move_obstacle_within(
+        0,
+        scene.obstacles[0].polygon.centroid() + cspace::v2(0.1, 0.0),
+        2.0
+    ));
+    assert!(a.update(&scene.arm, 0, &scene.obstacles[0].polygon));
+    assert!(b.update(&scene.arm, 0, &scene.obstacles[0].polygon));
+    assert_eq!((a.raster(), a.counts()), (b.raster(), b.counts()));
+    for bad in [
+        &bytes[..bytes.len() - 8],
+        &bytes[4..],
+        &[bytes.as_slice(), &[0; 8]].concat()[..],
+        b"T3R1",
+    ] {
+        assert!(
+            Rasterizer3::from_bytes(bad).is_err(),
+            "{} bytes accepted",
+            bad.len()
+        );
+    }
+    let mut lying = bytes.clone();
+    lying[4 + 16] ^= 1; // the occupied count
+    assert!(
+        Rasterizer3::from_bytes(&lying).is_err(),
+        "a count that does not match its cells"
+    );
+}

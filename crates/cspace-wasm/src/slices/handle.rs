@@ -26,13 +26,7 @@ pub const STACKED: usize = 2;
 /// layout the reader chose.
 pub const PROPS: &[Prop<TorusSlices>] = &[
     prop("preset", Some(PRESET), |w, v| {
-        let keep = (w.model.n(), w.model.yaw_deg);
-        let mut m = SlicesModel::from_preset(v.unwrap_or_default())?;
-        m.set_resolution(360.0 / keep.0 as f64)?;
-        m.yaw_deg = keep.1;
-        m.columns = w.model.columns;
-        w.model = m;
-        Ok(())
+        w.model.open_preset(v.unwrap_or_default())
     }),
     prop("scene", None, |w, v| {
         v.map_or(Ok(()), |json| w.model.set_scene_json(json))
@@ -347,6 +341,22 @@ impl Widget for TorusSlices {
     }
     fn legend(&self) -> Vec<crate::draw::Key> {
         paint::legend(&self.model)
+    }
+    fn set_offload(&mut self, on: bool) {
+        self.model.offload = on;
+    }
+    fn job(&self) -> Option<crate::jobs::Job> {
+        self.model.job()
+    }
+    fn finish_job(&mut self, seq: u32, bytes: &[u8]) -> Result<bool, String> {
+        let taken = self.model.finish_job(seq, bytes)?;
+        if taken {
+            self.refit();
+        }
+        Ok(taken)
+    }
+    fn cancel_job(&mut self) -> bool {
+        self.model.cancel_job()
     }
     fn keys(&self) -> Vec<KeyHelp> {
         vec![

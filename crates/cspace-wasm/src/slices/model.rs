@@ -9,6 +9,7 @@ use cspace::raster3::{arm3, slice_index, Counts3, Raster3, Rasterizer3, Readout3
 use cspace::{presets, Scene, Vec2, T2};
 
 use crate::editor::BlockEditor;
+use crate::jobs::Job;
 
 /// The third link's longest length the widget takes, m.
 pub const L3_MAX: f64 = 0.8;
@@ -90,6 +91,35 @@ pub struct SlicesModel {
     /// element, which sizes the canvas by it).
     pub columns: usize,
     window: f64,
+    /// Whether a raster too long for a frame waits for a Worker (the element has one) rather than being made here.
+    pub offload: bool,
+    /// The state waiting for its raster from a Worker, while this one stays on screen.
+    waiting: Option<Waiting>,
+    /// The number of the last job asked for (each new one supersedes the one before).
+    job_seq: u32,
+}
+
+/// What a T³ raster too long for a frame is made for, elsewhere (a Worker; issue 34.2): the widget keeps showing
+/// the state before it until [`SlicesModel::finish_job`] brings the raster back.
+#[derive(Debug, Clone)]
+struct Waiting {
+    seq: u32,
+    scene: Scene,
+    l3: f64,
+    n: usize,
+    /// A new scene (a preset or a `scene`): the pick and the hover start again when it arrives. Otherwise the same
+    /// blocks at another resolution or third link, which follow the blocks the reader moves meanwhile.
+    new_scene: bool,
+}
+
+/// Column tests over which a T³ raster at 2° or 3° leaves the main thread too (the Workbench's at 2° are 5 × 10⁵).
+pub const OFFLOAD_COST: f64 = 2e6;
+
+/// Whether the whole T³ raster of `scene` at n cells an axis is work for a Worker: every 1° raster (46.7 million
+/// cells: the Workbench's took 31 ms of one task at CPU ×1 and 113 ms at ×4 on a 360 px page) and any over
+/// [`OFFLOAD_COST`].
+pub fn heavy(scene: &Scene, n: usize) -> bool {
+    n >= 360 || cspace::cost::t3_cost(scene, n) > OFFLOAD_COST
 }
 
 impl SlicesModel {
@@ -105,13 +135,13 @@ impl SlicesModel {
             scene,
             l3,
             n: 180,
-            slices: 3,
+            slices: START_SLICES,
             t3: Rasterizer3::default(),
             components: Components::new(),
             numbers: Readout3::of(&Raster3::new(1, 1, 1), l3, 0, &mut Components::new()),
             cut: Vec::new(),
             arm_slice: ArmSlice::default(),
-            q: [rad(90.0), rad(-60.0), 0.0],
+            q: START_Q.map(rad),
             hover: None,
             hovered_obstacle: None,
             pick: 0,
@@ -120,6 +150,9 @@ impl SlicesModel {
             yaw_deg: -30.0,
             columns: 3,
             window: 1.0,
+            offload: false,
+            waiting: None,
+            job_seq: 0,
         };
         m.window = m.scene.view_half_width();
         m.recompute_all();
@@ -133,18 +166,23 @@ impl SlicesModel {
     /// # Errors
     /// When the name is not one of [`PRESETS`].
     pub fn from_preset(name: &str) -> Result<Self, String> {
-        let scene = if name == PRESET {
-            presets::scene("workbench")
-        } else {
-            presets::scene(name)
-        };
-        let scene = scene.ok_or_else(|| {
-            format!(
-                "preset \"{name}\" is not accepted; use one of: {}",
-                PRESETS.join(", ")
-            )
-        })?;
-        Self::new(scene, 0.5)
+        Self::new(preset_scene(name)?, PRESET_L3)
+    }
+
+    /// Opens preset `name` (its third link [`PRESET_L3`]) at the resolution this widget has or waits for.
+    ///
+    /// # Errors
+    /// When the name is not one of [`PRESETS`], or its raster is over the page's budgets at this resolution.
+    pub fn open_preset(&mut self, name: &str) -> Result<(), String> {
+        let scene = preset_scene(name)?;
+        let n = self.target().2;
+        check_cost(&scene, n)?;
+        let arm = arm3(&scene, PRESET_L3).map_err(|e| e.to_string())?;
+        // As a fresh widget: the arm and the slices drawn start again.
+        self.q = START_Q.map(rad);
+        self.slices = START_SLICES;
+        self.adopt(Scene { arm, ..scene }, PRESET_L3, n, true);
+        Ok(())
     }
 
     /// Replace the scene (a Workbench scene; its first two links are kept and l3 added), keeping l3, the
@@ -154,22 +192,10 @@ impl SlicesModel {
     /// The scene parser's message.
     pub fn set_scene_json(&mut self, json: &str) -> Result<(), String> {
         let scene = Scene::from_json(json).map_err(|e| e.to_string())?;
-        let cost = cspace::cost::t3_cost(&scene, self.n);
-        cspace::cost::within(
-            "column–slice–edge tests",
-            cost,
-            cspace::cost::PAGE_T3_BUDGET,
-            &scene,
-        )?;
-        cspace::cost::t3_fits(&scene, self.n)?;
-        let mut m = SlicesModel::new(scene, self.l3)?;
-        m.n = self.n;
-        m.slices = self.slices;
-        m.yaw_deg = self.yaw_deg;
-        m.columns = self.columns;
-        m.recompute_all();
-        m.set_q(self.q);
-        *self = m;
+        let (_, l3, n) = self.target();
+        check_cost(&scene, n)?;
+        let arm = arm3(&scene, l3).map_err(|e| e.to_string())?;
+        self.adopt(Scene { arm, ..scene }, l3, n, true);
         Ok(())
     }
 
@@ -215,18 +241,11 @@ impl SlicesModel {
                 ))
             }
         };
-        if n != self.n {
-            let cost = cspace::cost::t3_cost(&self.scene, n);
-            cspace::cost::within(
-                "column–slice–edge tests",
-                cost,
-                cspace::cost::PAGE_T3_BUDGET,
-                &self.scene,
-            )?;
-            cspace::cost::t3_fits(&self.scene, n)?;
-            self.n = n;
-            self.recompute_all();
-            self.set_q(self.q);
+        let (scene, l3, to) = self.target();
+        if n != to {
+            check_cost(scene, n)?;
+            let scene = scene.clone();
+            self.adopt(scene, l3, n, false);
         }
         Ok(())
     }
@@ -237,11 +256,14 @@ impl SlicesModel {
     /// Outside that range or not finite.
     pub fn set_l3(&mut self, l3: f64) -> Result<(), String> {
         check_l3(l3)?;
-        if l3 != self.l3 {
-            self.scene.arm = arm3(&self.scene, l3).map_err(|e| e.to_string())?;
-            self.l3 = l3;
-            self.window = self.scene.view_half_width();
-            self.recompute_all();
+        let (scene, was, n) = self.target();
+        if l3 != was {
+            let arm = arm3(scene, l3).map_err(|e| e.to_string())?;
+            let scene = Scene {
+                arm,
+                ..scene.clone()
+            };
+            self.adopt(scene, l3, n, false);
         }
         Ok(())
     }
@@ -261,6 +283,96 @@ impl SlicesModel {
             self.cut_slices();
         }
         Ok(())
+    }
+
+    /// The state the widget is heading to (scene, l3, cells per axis): the one waiting for its raster, else its own.
+    fn target(&self) -> (&Scene, f64, usize) {
+        match &self.waiting {
+            Some(w) => (&w.scene, w.l3, w.n),
+            None => (&self.scene, self.l3, self.n),
+        }
+    }
+
+    /// Takes (scene, l3, n) as the widget's state: rasterized now, or, when the element has a Worker and the raster
+    /// is [`heavy`], left waiting for it (the state before stays on screen, and a job before it is superseded).
+    fn adopt(&mut self, scene: Scene, l3: f64, n: usize, new_scene: bool) {
+        if self.offload && heavy(&scene, n) {
+            self.job_seq += 1;
+            let seq = self.job_seq;
+            self.waiting = Some(Waiting {
+                seq,
+                scene,
+                l3,
+                n,
+                new_scene,
+            });
+            return;
+        }
+        self.waiting = None;
+        self.take_state(scene, l3, n, new_scene);
+        self.recompute_all();
+        self.set_q(self.q);
+    }
+
+    /// The scene, l3 and resolution become these; with a new scene, the pick and the hover start again.
+    fn take_state(&mut self, scene: Scene, l3: f64, n: usize, new_scene: bool) {
+        self.window = scene.view_half_width();
+        self.scene = scene;
+        self.l3 = l3;
+        self.n = n;
+        if new_scene {
+            self.pick = 0;
+            self.hover = None;
+            self.hovered_obstacle = None;
+            if matches!(self.grab, Grab::Obstacle(..)) {
+                self.grab = Grab::None;
+            }
+        }
+    }
+
+    /// The raster waiting for a Worker, as a job for it (None when nothing waits).
+    pub fn job(&self) -> Option<Job> {
+        let w = self.waiting.as_ref()?;
+        let cells = (w.n * w.n * w.n) as f64 / 1e6;
+        Some(Job {
+            seq: w.seq,
+            kind: JOB_KIND,
+            what: format!("T³ at {}° per cell ({cells:.1} million cells)", 360 / w.n),
+            input: job_input(&w.scene, w.n),
+        })
+    }
+
+    /// The Worker's raster for job `seq` (`cspace_wasm::jobs::run`'s bytes): the waiting state becomes the
+    /// widget's. False for a job superseded since (nothing changes).
+    ///
+    /// # Errors
+    /// Bytes that are not a T³ raster of the job's size (the state waits on).
+    pub fn finish_job(&mut self, seq: u32, bytes: &[u8]) -> Result<bool, String> {
+        if self.waiting.as_ref().map(|w| w.seq) != Some(seq) {
+            return Ok(false);
+        }
+        let t3 = Rasterizer3::from_bytes(bytes).map_err(String::from)?;
+        let Some(w) = self.waiting.take() else {
+            return Ok(false);
+        };
+        if t3.n() != w.n {
+            let n = w.n;
+            self.waiting = Some(w);
+            return Err(format!(
+                "a T³ raster of {}³ cells for a job of {n}³",
+                t3.n()
+            ));
+        }
+        self.take_state(w.scene, w.l3, w.n, w.new_scene);
+        self.t3 = t3;
+        self.cut_slices();
+        self.set_q(self.q);
+        Ok(true)
+    }
+
+    /// The reader stopped the job: the state on screen stays. False when nothing was waiting.
+    pub fn cancel_job(&mut self) -> bool {
+        self.waiting.take().is_some()
     }
 
     /// Rasterize every obstacle, unite and relabel.
@@ -453,6 +565,75 @@ fn find(cut: &[(usize, BitGrid)], k: usize) -> Option<&BitGrid> {
         .map(|i| &cut[i].1)
 }
 
+/// Where a fresh widget's arm is, degrees.
+const START_Q: [f64; 3] = [90.0, -60.0, 0.0];
+/// The θ3-slices a fresh widget draws side by side.
+const START_SLICES: usize = 3;
+
+/// The l3 of every preset (the exercise's third link), m.
+pub const PRESET_L3: f64 = 0.5;
+
+/// What [`crate::jobs::run`] calls a T³ raster.
+pub const JOB_KIND: &str = "t3";
+
+/// The scene of preset `name`, its arm still the preset's two links.
+fn preset_scene(name: &str) -> Result<Scene, String> {
+    let scene = if name == PRESET {
+        presets::scene("workbench")
+    } else {
+        presets::scene(name)
+    };
+    scene.ok_or_else(|| {
+        format!(
+            "preset \"{name}\" is not accepted; use one of: {}",
+            PRESETS.join(", ")
+        )
+    })
+}
+
+/// The page's two budgets for a T³ raster of `scene` at n: its column tests and its memory.
+fn check_cost(scene: &Scene, n: usize) -> Result<(), String> {
+    let cost = cspace::cost::t3_cost(scene, n);
+    cspace::cost::within(
+        "column–slice–edge tests",
+        cost,
+        cspace::cost::PAGE_T3_BUDGET,
+        scene,
+    )?;
+    cspace::cost::t3_fits(scene, n)
+}
+
+/// A T³ job's input: the scene (its three-link arm) and the cells per axis, as JSON.
+fn job_input(scene: &Scene, n: usize) -> String {
+    serde_json::json!({ "scene": scene.to_json(), "n": n }).to_string()
+}
+
+/// A T³ job run where it was sent (a Worker): the input of [`SlicesModel::job`], rasterized with a call after each
+/// obstacle, and the rasters as bytes for [`SlicesModel::finish_job`].
+///
+/// # Errors
+/// An input that is not a job's (its message names the field), or a raster over the page's budgets.
+pub fn run_job(input: &str, progress: &mut dyn FnMut(usize, usize)) -> Result<Vec<u8>, String> {
+    #[derive(serde::Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Input {
+        scene: String,
+        n: usize,
+    }
+    let i: Input = serde_json::from_str(input).map_err(|e| format!("a T³ job's input: {e}"))?;
+    if ![120, 180, 360].contains(&i.n) {
+        return Err(format!(
+            "a T³ job of {} cells an axis; 120, 180 or 360 are made",
+            i.n
+        ));
+    }
+    let scene = Scene::from_json(&i.scene).map_err(|e| e.to_string())?;
+    check_cost(&scene, i.n)?;
+    let mut t3 = Rasterizer3::default();
+    t3.rasterize_with(&scene.arm, scene.polygons(), i.n, progress);
+    Ok(t3.to_bytes())
+}
+
 fn check_l3(l3: f64) -> Result<(), String> {
     if l3.is_finite() && (0.0..=L3_MAX).contains(&l3) {
         Ok(())
@@ -475,5 +656,12 @@ impl BlockEditor for SlicesModel {
     }
     fn obstacle_moved(&mut self, k: usize) {
         self.recompute_obstacle(k);
+        // A raster waiting for the same blocks at another resolution or third link is asked for again with the block
+        // where the reader put it.
+        if let Some(w) = self.waiting.as_mut().filter(|w| !w.new_scene) {
+            w.scene.obstacles.clone_from(&self.scene.obstacles);
+            self.job_seq += 1;
+            w.seq = self.job_seq;
+        }
     }
 }

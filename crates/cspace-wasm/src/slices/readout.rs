@@ -21,6 +21,9 @@ pub struct SlicesReadout {
     /// Whether the two counts above are still being redone for a block being dragged (they hold the last ones
     /// counted; exact again on the next animation frame, or when the drag ends).
     pub components_pending: bool,
+    /// What the widget waits for from a Worker (a raster too long for a frame), in words: the numbers above are
+    /// the state before it until it comes. None when nothing waits.
+    pub computing: Option<String>,
     /// The K θ3-slices drawn side by side (slice s at θ3 index s·n/K).
     pub slices: Vec<SliceReadout>,
     /// The arm's configuration in degrees (cell centres).
@@ -102,6 +105,7 @@ impl SlicesModel {
             qo_components: r.qo_components,
             free_components: r.free_components,
             components_pending: self.components_pending(),
+            computing: self.job().map(|j| j.what),
             slices: r
                 .slices
                 .iter()

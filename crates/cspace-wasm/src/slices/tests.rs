@@ -352,3 +352,87 @@ fn t3_memory_is_bounded_before_any_raster_is_made() {
     );
     assert_eq!(m.n(), 120, "the resolution is kept");
 }
+
+/// A scene of `k` small blocks in a row above the arm's base (4 edges each).
+fn blocks(k: usize) -> String {
+    let obstacles: Vec<String> = (0..k)
+        .map(|i| {
+            let x = -1.2 + 0.14 * i as f64;
+            format!("{{\"name\":\"b{i}\",\"rect\":[{x},1.0,{},1.08]}}", x + 0.08)
+        })
+        .collect();
+    format!(
+        "{{\"arm\":{{\"lengths\":[1,1]}},\"obstacles\":[{}]}}",
+        obstacles.join(",")
+    )
+}
+
+/// The job a model waits for, run as a Worker runs it, and handed back.
+fn finish(m: &mut SlicesModel) -> bool {
+    let job = m.job().expect("a job waits");
+    let mut calls = 0;
+    let bytes = crate::jobs::run(job.kind, &job.input, &mut |_, _| calls += 1).unwrap();
+    assert!(calls > 0, "the job reports its progress");
+    m.finish_job(job.seq, &bytes).unwrap()
+}
+
+/// Issue 34.2: with a Worker, a raster too long for a frame waits for it. The widget keeps its state (and says what
+/// it waits for), a change meanwhile supersedes the job, a block moved meanwhile is in the next one, and what comes
+/// back equals the raster made here; Cancel keeps the state on screen.
+#[test]
+fn a_heavy_raster_waits_for_a_worker_and_arrives_equal_to_one_made_here() {
+    let json = blocks(17); // 68 edges: 2.2 × 10⁶ column tests at 2°
+    let mut here = exercise();
+    here.set_scene_json(&json).unwrap();
+    let mut m = exercise();
+    m.offload = true;
+    let before = m.readout();
+    m.set_scene_json(&json).unwrap();
+    assert_eq!(
+        m.readout().occupied,
+        before.occupied,
+        "the state on screen stays"
+    );
+    let what = m.readout().computing.expect("it says what it waits for");
+    assert!(what.contains("2° per cell"), "{what}");
+    let first = m.job().unwrap();
+    m.set_l3(0.45).unwrap();
+    let second = m.job().unwrap();
+    assert!(second.seq > first.seq && second.input != first.input);
+    let stale = crate::jobs::run(first.kind, &first.input, &mut |_, _| {}).unwrap();
+    assert!(
+        !m.finish_job(first.seq, &stale).unwrap(),
+        "a superseded job is dropped"
+    );
+    assert!(
+        m.finish_job(second.seq, b"T3R1").is_err() && m.job().is_some(),
+        "bad bytes: it waits on"
+    );
+    assert!(finish(&mut m) && m.job().is_none());
+    here.set_l3(0.45).unwrap();
+    let (a, b) = (m.readout(), here.readout());
+    assert_eq!(
+        (a.occupied, a.qo_components, a.free_components),
+        (b.occupied, b.qo_components, b.free_components)
+    );
+    assert_eq!((a.l3, a.obstacles.len(), a.computing), (0.45, 17, None));
+    // A block moved while the next raster waits is in it.
+    m.set_l3(0.4).unwrap();
+    let seq = m.job().unwrap().seq;
+    assert!(m.move_obstacle_to(0, v2(-1.0, 1.2)));
+    assert!(m.job().unwrap().seq > seq);
+    assert!(finish(&mut m));
+    here.set_l3(0.4).unwrap();
+    assert!(here.move_obstacle_to(0, v2(-1.0, 1.2)));
+    assert_eq!(m.readout().occupied, here.readout().occupied);
+    // Cancel: the state stays.
+    let shown = m.readout();
+    m.set_l3(0.3).unwrap();
+    assert!(m.cancel_job() && m.job().is_none());
+    assert_eq!(m.readout(), shown);
+    // Light work is done at once, Worker or not.
+    let mut light = exercise();
+    light.offload = true;
+    light.set_l3(0.3).unwrap();
+    assert!(light.job().is_none() && light.readout().l3 == 0.3);
+}

@@ -69,6 +69,26 @@ impl BitGrid {
     pub fn n2(&self) -> usize {
         self.n2
     }
+    /// Every word, row after row (a row is `n2.div_ceil(64)` words; the bits past a row's end are 0): the grid's
+    /// bytes for a Worker to send back (issue 34.2).
+    pub fn words(&self) -> &[u64] {
+        &self.bits
+    }
+    /// The grid of [`BitGrid::words`]; None when the count is not n1 rows of whole words or a padding bit is set.
+    pub fn from_words(n1: usize, n2: usize, words: Vec<u64>) -> Option<Self> {
+        let wpr = n2.div_ceil(64);
+        let tail = n2 % 64;
+        let padded = |i: usize| tail != 0 && words[i * wpr + wpr - 1] >> tail != 0;
+        if words.len() != n1.checked_mul(wpr)? || (wpr > 0 && (0..n1).any(padded)) {
+            return None;
+        }
+        Some(BitGrid {
+            n1,
+            n2,
+            wpr,
+            bits: words,
+        })
+    }
     /// The words of row i.
     pub fn row_words(&self, i: usize) -> &[u64] {
         &self.bits[i * self.wpr..(i + 1) * self.wpr]

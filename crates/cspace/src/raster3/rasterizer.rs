@@ -9,6 +9,9 @@ use crate::polygon::ConvexPolygon;
 use crate::raster::{BitGrid, Components};
 use crate::robot::Arm;
 
+/// The first bytes of [`Rasterizer3::to_bytes`].
+const BYTES_MAGIC: &[u8] = b"T3R2";
+
 /// While obstacle k is held: the union of every other obstacle's raster, the slices of it last asked for, and the
 /// (θ1, θ2) rows k's raster occupies (a block's rows are mostly empty).
 #[derive(Debug, Clone)]
@@ -81,6 +84,118 @@ impl Rasterizer3 {
             .filter_map(|p| rasterize3_obstacle(arm, arm.radius(), p, [n; 3]))
             .collect();
         self.unite(n);
+    }
+
+    /// [`Rasterizer3::rasterize`] with a call after each obstacle (`progress(done, total)`), for work done in a
+    /// Worker that reports how far it is.
+    pub fn rasterize_with<'a>(
+        &mut self,
+        arm: &Arm,
+        obstacles: impl Iterator<Item = &'a ConvexPolygon>,
+        n: usize,
+        progress: &mut dyn FnMut(usize, usize),
+    ) {
+        self.others = None;
+        let obstacles: Vec<_> = obstacles.collect();
+        let total = obstacles.len();
+        self.per_obstacle = Vec::with_capacity(total);
+        for (k, p) in obstacles.into_iter().enumerate() {
+            if let Some(g) = rasterize3_obstacle(arm, arm.radius(), p, [n; 3]) {
+                self.per_obstacle.push(g);
+            }
+            progress(k + 1, total);
+        }
+        self.unite(n);
+    }
+
+    /// The rasters and the counts as bytes (little-endian u64 words): "T3R2", n, the obstacle count, the three
+    /// counts, then each obstacle's raster as its count of occupied (θ1, θ2) rows and, for each, its index and words
+    /// (a block's raster is mostly empty rows: the Workbench's at 1° are 2 MB so, 18 MB whole). What a Worker sends
+    /// back; [`Rasterizer3::from_bytes`] reads it.
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let n = self.n();
+        let mut out = Vec::new();
+        out.extend_from_slice(BYTES_MAGIC);
+        let mut put = |out: &mut Vec<u8>, x: u64| out.extend_from_slice(&x.to_le_bytes());
+        let c = self.counts;
+        for x in [
+            n,
+            self.per_obstacle.len(),
+            c.occupied,
+            c.qo_components,
+            c.free_components,
+        ] {
+            put(&mut out, x as u64);
+        }
+        for g in &self.per_obstacle {
+            let rows: Vec<usize> = (0..g.bits.n1())
+                .filter(|&r| g.bits.row_words(r).iter().any(|&w| w != 0))
+                .collect();
+            put(&mut out, rows.len() as u64);
+            for r in rows {
+                put(&mut out, r as u64);
+                g.bits.row_words(r).iter().for_each(|&w| put(&mut out, w));
+            }
+        }
+        out
+    }
+
+    /// The rasterizer [`Rasterizer3::to_bytes`] wrote: the rasters and their union made again here (row by row,
+    /// only the occupied rows written), the component counts as counted there.
+    ///
+    /// # Errors
+    /// Bytes of another form or length (a truncated message, another version), or counts that do not match.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, &'static str> {
+        let body = bytes
+            .strip_prefix(BYTES_MAGIC)
+            .ok_or("not a T³ raster message")?;
+        if body.len() % 8 != 0 {
+            return Err("a T³ raster message of the wrong length");
+        }
+        let mut words = Words { body, at: 0 };
+        let (n, k) = (words.size()?, words.size()?);
+        let counts = Counts3 {
+            occupied: words.size()?,
+            qo_components: words.size()?,
+            free_components: words.size()?,
+        };
+        if n == 0 || n > 1024 || k > body.len() / 8 {
+            return Err("a T³ raster message of another size");
+        }
+        let (rows, wpr) = (n * n, n.div_ceil(64));
+        let mut union = Raster3::new(n, n, n);
+        let mut per_obstacle = Vec::with_capacity(k);
+        for _ in 0..k {
+            let mut g = Raster3::new(n, n, n);
+            for _ in 0..words.size()? {
+                let r = words.size()?;
+                if r >= rows {
+                    return Err("a T³ raster row past the grid");
+                }
+                for w in 0..wpr {
+                    let word = words.next()?;
+                    if w + 1 == wpr && n % 64 != 0 && word >> (n % 64) != 0 {
+                        return Err("a T³ raster with bits past its rows");
+                    }
+                    g.bits.set_word(r, w, word);
+                    union.bits.set_word(r, w, union.bits.row_words(r)[w] | word);
+                }
+            }
+            per_obstacle.push(g);
+        }
+        if 8 * words.at != body.len() {
+            return Err("a T³ raster message of the wrong length");
+        }
+        let r = Rasterizer3 {
+            per_obstacle,
+            counts,
+            raster: union,
+            ..Rasterizer3::default()
+        };
+        if r.raster.count() != counts.occupied {
+            return Err("a T³ raster message whose count does not match its cells");
+        }
+        Ok(r)
     }
 
     /// Obstacle k moved (not held): only it is rasterized again, then the union is made and counted. An index
@@ -209,6 +324,28 @@ impl Rasterizer3 {
         self.raster = all;
         self.counts.occupied = self.raster.count();
         self.count_components();
+    }
+}
+
+/// The little-endian u64 words of a message, read in turn.
+struct Words<'a> {
+    body: &'a [u8],
+    at: usize,
+}
+
+impl Words<'_> {
+    fn next(&mut self) -> Result<u64, &'static str> {
+        let c = self
+            .body
+            .get(8 * self.at..8 * self.at + 8)
+            .ok_or("a T³ raster message cut short")?;
+        self.at += 1;
+        Ok(u64::from_le_bytes([
+            c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7],
+        ]))
+    }
+    fn size(&mut self) -> Result<usize, &'static str> {
+        self.next().map(|w| w as usize)
     }
 }
 
