@@ -78,7 +78,9 @@ const SAMPLES = {
   'disc-doorway': (w) => [new w.Doorway(), (() => { const d = new w.Doorway(); d.set('radius', '0.35'); return d; })()],
   'jacobian-lens': (w) => [new w.Lens(), (() => { const l = new w.Lens(); l.set('theta2', '0'); l.set('transpose', 'true'); return l; })()],
   'torus-slices': (w) => [(() => { const t = new w.TorusSlices('workbench3'); t.set('resolution', '3'); return t; })(),
-    (() => { const t = new w.TorusSlices('workbench3'); t.set('resolution', '3'); t.resize(new Float64Array([300, 300, 660, 240, 300, 300]), 1); t.pointerMove(1, 100, 100); return t; })()],
+    (() => { const t = new w.TorusSlices('workbench3'); t.set('resolution', '3'); t.resize(new Float64Array([300, 300, 660, 240, 300, 300]), 1); t.pointerMove(1, 100, 100); return t; })(),
+    // Waiting for a Worker's 1° raster: `computing` says what.
+    (() => { const t = new w.TorusSlices('workbench3'); t.setOffload(true); t.set('resolution', '1'); return t; })()],
   'heading-planner': (w) => [new w.HeadingPlanner('rod'),
     (() => { const p = new w.HeadingPlanner('rod'); p.set('theta', '90'); p.resize(new Float64Array([400, 400, 600, 76]), 1); p.pointerMove(0, 100, 100); return p; })()],
   'four-bar-linkage': (w) => [new w.Linkage(),

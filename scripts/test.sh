@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # npm test: installs what is missing, then runs every test of every layer — what CI runs (.ci/run calls this).
-#   formatting and lints; native tests (debug, and the chapter contract again in release); the no_std build;
+#   formatting and lints; native tests (debug, and the chapter contract again in release); the hostile-cost sweep
+#   of the release command (tests/cost/sweep.mjs); the no_std build;
 #   the release site; wasm-bindgen tests under node and in headless Chromium and Firefox; JS unit tests; end-to-end
 #   tests in Chromium (Playwright; the mdBook example among them) and in Firefox ESR and WebKitGTK (W3C WebDriver);
 #   the Python package in its own virtual environment, and the example notebook in a real JupyterLab.
@@ -54,6 +55,7 @@ step "clippy (host)" cargo clippy --workspace --all-targets --features cspace-wa
 step "clippy (wasm32)" cargo clippy -p cspace-wasm -p cspace --target wasm32-unknown-unknown -q -- -D warnings
 step "native tests (debug)" cargo test --workspace --tests -q
 step "chapter contract (release)" cargo test --release -p cspace --test chapter_contract -q
+step "hostile-cost sweep (the release command)" bash -c "cargo build --release -p cspace-cli -q && node tests/cost/sweep.mjs target/release/cspace"
 step "no_std build (thumbv7em-none-eabihf)" cargo build -p cspace --no-default-features --target thumbv7em-none-eabihf -q
 step "release site" bash scripts/build.sh
 step "TypeScript consumer (tsc --strict)" node tests/types/check.mjs

@@ -116,7 +116,7 @@ impl Rasterizer3 {
         let n = self.n();
         let mut out = Vec::new();
         out.extend_from_slice(BYTES_MAGIC);
-        let mut put = |out: &mut Vec<u8>, x: u64| out.extend_from_slice(&x.to_le_bytes());
+        let put = |out: &mut Vec<u8>, x: u64| out.extend_from_slice(&x.to_le_bytes());
         let c = self.counts;
         for x in [
             n,
