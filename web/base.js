@@ -106,7 +106,8 @@ export class CspaceElement extends HTMLElement {
       // A canvas that changes size mid-drag ends the drag (the readout growing a line does not).
       const d = this._drag;
       if (d && (d.canvas.clientWidth !== d.w || d.canvas.clientHeight !== d.h)) this.endDrag();
-      this.layoutAndPaint();
+      // Not between a start's two tasks: the second lays out and paints (a paint before it was a wasted one).
+      if (this._shown) this.layoutAndPaint();
     });
     this._resize.observe(this);
     loadWasm()
@@ -128,6 +129,7 @@ export class CspaceElement extends HTMLElement {
         await new Promise((r) => setTimeout(r, 0));
         if (signal.aborted || !this._handle) return;
         const painted = performance.now();
+        this._shown = true;
         forgetTheme(this);
         this.readTheme();
         this.addKeysHelp();

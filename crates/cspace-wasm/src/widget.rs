@@ -27,6 +27,10 @@
 //! | `toScreen(k, x, y)` | where a point of canvas k's world (metres, or degrees on a chart) is, in CSS pixels |
 //! | `legend()` | what each colour drawn now means: `[{colour, mark, text}]`, colour a `--cs-…` property |
 //! | `keys()` | the keyboard help: `[{canvas, keys, does}]`, every key `key()` uses |
+//! | `setOffload(on)` | whether work too long for a frame may wait for a Worker ([`crate::jobs`]) |
+//! | `job()` | the work waiting for a Worker, `{seq, kind, what, input}`, or null |
+//! | `finishJob(seq, bytes)` | the Worker's bytes for job `seq`: true when taken, false when superseded |
+//! | `cancelJob()` | the reader stopped the job; the state on screen stays |
 //! | `free()` | frees the handle (wasm-bindgen) |
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
