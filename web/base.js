@@ -128,28 +128,34 @@ export class CspaceElement extends HTMLElement {
         // one task of 50–60 ms on a 360 px phone at CPU ×1.
         await new Promise((r) => setTimeout(r, 0));
         if (signal.aborted || !this._handle) return;
-        const painted = performance.now();
-        this._shown = true;
-        forgetTheme(this);
-        this.readTheme();
-        this.addKeysHelp();
-        const offTheme = onThemeChange(() => this.readTheme() && this.repaint());
-        signal.addEventListener('abort', offTheme);
-        this.noteWrittenState();
-        this.restoreFromLink();
-        this.noteCommitted();
-        this.settleAnnouncements();
-        this.layoutAndPaint();
-        // User Timing entries for the two tasks: the frame benchmark names the widget behind a long one.
-        performance.measure?.(`cspace paint ${this.id || this.localName}`, { start: painted });
-        this._resolveReady(this);
-        this.dispatchEvent(new CustomEvent('ready', { bubbles: true, composed: true }));
+        this.show(signal);
       })
       .catch((e) => {
         this.fail(e);
         this._rejectReady(e);
       });
     if (hasCrashed()) this.showCrash();
+  }
+
+  /** The second task of a start: the theme, the keyboard help and the link's state, the first layout and paint,
+   * then `ready`. */
+  show(signal) {
+    const painted = performance.now();
+    this._shown = true;
+    forgetTheme(this);
+    this.readTheme();
+    this.addKeysHelp();
+    const offTheme = onThemeChange(() => this.readTheme() && this.repaint());
+    signal.addEventListener('abort', offTheme);
+    this.noteWrittenState();
+    this.restoreFromLink();
+    this.noteCommitted();
+    this.settleAnnouncements();
+    this.layoutAndPaint();
+    // User Timing entries for the two tasks: the frame benchmark names the widget behind a long one.
+    performance.measure?.(`cspace paint ${this.id || this.localName}`, { start: painted });
+    this._resolveReady(this);
+    this.dispatchEvent(new CustomEvent('ready', { bubbles: true, composed: true }));
   }
 
   /** The attribute policy, one place for every widget: a changed attribute is set on the handle (a bad value
