@@ -239,6 +239,14 @@ fn the_kept_rasterizer_survives_its_bytes_and_refuses_bad_ones() {
     assert_eq!(back.raster(), t.raster());
     assert_eq!(back.counts(), t.counts());
     assert!(!back.components_pending());
+    let again = back.to_bytes();
+    assert!(
+        again == bytes,
+        "read back, it writes the same bytes: {} vs {}, first difference at {:?}",
+        again.len(),
+        bytes.len(),
+        again.iter().zip(&bytes).position(|(a, b)| a != b)
+    );
     assert!(t.counts().free_components > 0 && t.counts().occupied > 0);
     // The same scene moved on from the read one: an update equals one from the original.
     let (mut a, mut b) = (back, t);

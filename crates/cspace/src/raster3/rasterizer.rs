@@ -27,6 +27,10 @@ struct Others {
 #[derive(Debug, Clone)]
 pub struct Rasterizer3 {
     per_obstacle: Vec<Raster3>,
+    /// The per-obstacle rasters as they came from [`Rasterizer3::from_bytes`], occupied rows only, until a move
+    /// needs them whole ([`Rasterizer3::unpack`]): taking a Worker's raster then costs the main thread only the
+    /// union (issue 34.2).
+    packed: Vec<Packed>,
     others: Option<Others>,
     raster: Raster3,
     components: Components,
@@ -38,6 +42,7 @@ impl Default for Rasterizer3 {
     fn default() -> Self {
         Rasterizer3 {
             per_obstacle: Vec::new(),
+            packed: Vec::new(),
             others: None,
             raster: Raster3::new(1, 1, 1),
             components: Components::new(),
@@ -80,6 +85,7 @@ impl Rasterizer3 {
         n: usize,
     ) {
         self.others = None;
+        self.packed.clear();
         self.per_obstacle = obstacles
             .filter_map(|p| rasterize3_obstacle(arm, arm.radius(), p, [n; 3]))
             .collect();
@@ -96,6 +102,7 @@ impl Rasterizer3 {
         progress: &mut dyn FnMut(usize, usize),
     ) {
         self.others = None;
+        self.packed.clear();
         let obstacles: Vec<_> = obstacles.collect();
         let total = obstacles.len();
         self.per_obstacle = Vec::with_capacity(total);
@@ -120,21 +127,23 @@ impl Rasterizer3 {
         let c = self.counts;
         for x in [
             n,
-            self.per_obstacle.len(),
+            self.packed.len() + self.per_obstacle.len(),
             c.occupied,
             c.qo_components,
             c.free_components,
         ] {
             put(&mut out, x as u64);
         }
-        for g in &self.per_obstacle {
-            let rows: Vec<usize> = (0..g.bits.n1())
-                .filter(|&r| g.bits.row_words(r).iter().any(|&w| w != 0))
-                .collect();
-            put(&mut out, rows.len() as u64);
-            for r in rows {
-                put(&mut out, r as u64);
-                g.bits.row_words(r).iter().for_each(|&w| put(&mut out, w));
+        for p in self
+            .packed
+            .iter()
+            .cloned()
+            .chain(self.per_obstacle.iter().map(Packed::of))
+        {
+            put(&mut out, p.rows.len() as u64);
+            for (r, words) in p.rows.iter().zip(p.words.chunks(p.wpr.max(1))) {
+                put(&mut out, u64::from(*r));
+                words.iter().for_each(|&w| put(&mut out, w));
             }
         }
         out
@@ -164,30 +173,40 @@ impl Rasterizer3 {
         }
         let (rows, wpr) = (n * n, n.div_ceil(64));
         let mut union = Raster3::new(n, n, n);
-        let mut per_obstacle = Vec::with_capacity(k);
+        let mut packed = Vec::with_capacity(k);
         for _ in 0..k {
-            let mut g = Raster3::new(n, n, n);
-            for _ in 0..words.size()? {
+            let count = words.size()?;
+            if count > rows {
+                return Err("a T³ raster with more rows than its grid");
+            }
+            let mut p = Packed {
+                n,
+                wpr,
+                rows: Vec::with_capacity(count),
+                words: Vec::with_capacity(count * wpr),
+            };
+            for _ in 0..count {
                 let r = words.size()?;
                 if r >= rows {
                     return Err("a T³ raster row past the grid");
                 }
+                p.rows.push(r as u32);
                 for w in 0..wpr {
                     let word = words.next()?;
                     if w + 1 == wpr && n % 64 != 0 && word >> (n % 64) != 0 {
                         return Err("a T³ raster with bits past its rows");
                     }
-                    g.bits.set_word(r, w, word);
+                    p.words.push(word);
                     union.bits.set_word(r, w, union.bits.row_words(r)[w] | word);
                 }
             }
-            per_obstacle.push(g);
+            packed.push(p);
         }
         if 8 * words.at != body.len() {
             return Err("a T³ raster message of the wrong length");
         }
         let r = Rasterizer3 {
-            per_obstacle,
+            packed,
             counts,
             raster: union,
             ..Rasterizer3::default()
@@ -198,9 +217,20 @@ impl Rasterizer3 {
         Ok(r)
     }
 
+    /// The per-obstacle rasters a Worker sent, made whole for a move (once; nothing to do after).
+    fn unpack(&mut self) {
+        if !self.packed.is_empty() {
+            self.per_obstacle = core::mem::take(&mut self.packed)
+                .iter()
+                .map(Packed::dense)
+                .collect();
+        }
+    }
+
     /// Obstacle k moved (not held): only it is rasterized again, then the union is made and counted. An index
     /// without a raster changes nothing and returns false (the caller rasterizes the whole scene).
     pub fn update(&mut self, arm: &Arm, k: usize, obstacle: &ConvexPolygon) -> bool {
+        self.unpack();
         if k >= self.per_obstacle.len() {
             return false;
         }
@@ -224,6 +254,7 @@ impl Rasterizer3 {
         obstacle: &ConvexPolygon,
         ks: &[usize],
     ) -> Option<Vec<BitGrid>> {
+        self.unpack();
         if k >= self.per_obstacle.len() {
             return None;
         }
@@ -324,6 +355,46 @@ impl Rasterizer3 {
         self.raster = all;
         self.counts.occupied = self.raster.count();
         self.count_components();
+    }
+}
+
+/// One obstacle's T³ raster as its occupied (θ1, θ2) rows: their indices and, row after row, their words.
+#[derive(Debug, Clone)]
+struct Packed {
+    n: usize,
+    wpr: usize,
+    rows: Vec<u32>,
+    words: Vec<u64>,
+}
+
+impl Packed {
+    fn of(g: &Raster3) -> Packed {
+        let wpr = g.n3.div_ceil(64);
+        let rows: Vec<u32> = (0..g.bits.n1())
+            .filter(|&r| g.bits.row_words(r).iter().any(|&w| w != 0))
+            .map(|r| r as u32)
+            .collect();
+        let words = rows
+            .iter()
+            .flat_map(|&r| g.bits.row_words(r as usize).iter().copied())
+            .collect();
+        Packed {
+            n: g.n1,
+            wpr,
+            rows,
+            words,
+        }
+    }
+
+    fn dense(&self) -> Raster3 {
+        let mut g = Raster3::new(self.n, self.n, self.n);
+        for (&r, words) in self.rows.iter().zip(self.words.chunks(self.wpr.max(1))) {
+            words
+                .iter()
+                .enumerate()
+                .for_each(|(w, &x)| g.bits.set_word(r as usize, w, x));
+        }
+        g
     }
 }
 
