@@ -34,21 +34,13 @@ import { PermalinkMethods } from './permalink.js';
 import { AnimationMethods } from './frames.js';
 import { HistoryMethods } from './history.js';
 import { JobMethods } from './jobs.js';
+import { takeTurn } from './starts.js';
 import { ELEMENTS } from './interface.js';
 
 export { h, setText, update, syncChildren } from './dom.js';
 export { installTermHighlighting } from './terms.js';
 export { fmt, KEYS };
 
-
-/** Widgets start one per task, each after the one before: ten figures starting in one task made a 700 ms task while
- * the page loaded (the frame benchmark's page-load line), during which nothing scrolled or answered. */
-let mountQueue = Promise.resolve();
-function takeTurn() {
-  const turn = mountQueue.then(() => new Promise((r) => setTimeout(r, 0)));
-  mountQueue = turn;
-  return turn;
-}
 
 export class CspaceElement extends HTMLElement {
   /** The element's tag; its attributes and flags are the interface table's (web/interface.js). */
@@ -113,7 +105,7 @@ export class CspaceElement extends HTMLElement {
     loadWasm()
       .then(async (wasm) => {
         // A widget moved in the page (removed and connected again) starts at once: its `ready` has resolved already.
-        if (!this._startedOnce) await takeTurn();
+        if (!this._startedOnce) await takeTurn(this);
         if (signal.aborted) return;
         this._startedOnce = true;
         const started = performance.now();

@@ -1,10 +1,14 @@
 // What <cspace-link> and <cspace-predict> share: finding the widget a sentence is about, setting it to a state
 // (the permalink's format: property → value, each accepted by the widget's `set`), and reading its readout.
 
-/** The widget with this id, once it is ready; throws a sentence when there is none or it failed to start. */
-export async function widgetFor(id) {
+import { startSoon } from './starts.js';
+
+/** The widget with this id, once it is ready; throws a sentence when there is none or it failed to start. With
+ * `soon` (a reader's click waits for it), a widget that has not started yet starts next. */
+export async function widgetFor(id, { soon = false } = {}) {
   const w = id && document.getElementById(id);
   if (!w || typeof w.applyLinkState !== 'function') throw new Error(`there is no cspace widget with id "${id}" on this page`);
+  if (soon && !w.readout) startSoon(w);
   try {
     await w.ready;
   } catch {

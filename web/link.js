@@ -34,7 +34,7 @@ export class CspaceLink extends HTMLElement {
   async follow() {
     let w;
     try {
-      w = await widgetFor(this.getAttribute('for'));
+      w = await widgetFor(this.getAttribute('for'), { soon: true });
       const state = jsonAttr(this, 'state');
       const before = w.linkState();
       setState(w, state);

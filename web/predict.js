@@ -224,7 +224,7 @@ export class CspacePredict extends HTMLElement {
    * shared with the exercises after it that embed the same widget. */
   async widget() {
     const id = this.getAttribute('for');
-    const original = await widgetFor(id);
+    const original = await widgetFor(id, { soon: true });
     if (!this.hasAttribute('embed')) return original;
     if (!this._copy) {
       const shared = [...document.querySelectorAll('.cs-predict-copy')].find((c) => c.dataset.copyOf === id);

@@ -21,6 +21,27 @@ test('the page and the bundle work under the strict Content-Security-Policy', as
   }
 });
 
+/** The ids of the widgets in the order they started (base.js measures each start). */
+const startOrder = (page) => page.evaluate(() => performance.getEntriesByType('measure')
+  .filter((m) => m.name.startsWith('cspace start ')).sort((a, b) => a.startTime - b.startTime).map((m) => m.name.slice(13)));
+
+test('widgets start nearest the reader first: the top of the page, or the widget the address names', async ({ browser, url }) => {
+  let { page, problems } = await openPage(browser, url + 'index.html');
+  let order = await startOrder(page);
+  // From the top of the page the nearest are the first in it, so the widgets start in page order.
+  const inPage = await page.$$eval('.cspace-widget', (w) => w.filter((e) => e.id && !e.closest('cspace-predict')).map((e) => e.id));
+  eq(order, inPage, 'from the top: page order, every widget started');
+  await page.close();
+  ({ page, problems } = await openPage(browser, url + 'index.html#planner'));
+  order = await startOrder(page);
+  eq(order[0], 'planner', `the widget the address names starts first: ${order.join(', ')}`);
+  // Those on screen with it come next, before the top of the page.
+  const top = order.indexOf('morph-top');
+  assert(top > 1, `the top of the page waits for the planner's neighbours: ${order.join(', ')}`);
+  eq(problems, [], 'console problems');
+  await page.close();
+});
+
 test('the widgets request nothing beyond their own files', async ({ browser, url }) => {
   const page = await browser.newPage();
   const foreign = [];
