@@ -110,7 +110,9 @@ export class DragMethods {
           this.emitChange();
         }
       });
-      this.listen(canvas, 'focus', () => this.act((m) => m.setKeyboardFocus(k, true)));
+      this.listen(canvas, 'focus', () => (this._grabbing
+        ? this.guard(() => this._handle.setKeyboardFocus(k, true))
+        : this.act((m) => m.setKeyboardFocus(k, true))));
       this.listen(canvas, 'blur', () => this.afterPress(() => this.act((m) => m.setKeyboardFocus(k, false))));
     });
     this.wirePress();
@@ -166,7 +168,11 @@ export class DragMethods {
     const grabbed = this.guard(() => this._handle.pointerDown(k, x, y));
     if (grabbed && grabbed !== 'none') {
       e.preventDefault();
+      // The focus listener sets the handle's keyboard focus without a repaint of its own: the one below draws both
+      // (a press repainted every canvas twice).
+      this._grabbing = true;
       canvas.focus({ preventScroll: true });
+      this._grabbing = false;
       this._drag = { k, canvas, id: e.pointerId, w: canvas.clientWidth, h: canvas.clientHeight, stale: new Set() };
       this.onGrab?.(k, grabbed);
     }
