@@ -1,8 +1,9 @@
 // The frame benchmark (issue 34): what a reader feels during a drag, deferred work included. Chromium at 360 × 740
 // with touch and DPR 2, CPU ×1 and ×4 in the same process; real mouse input through the DevTools protocol, one move
-// per animation frame, along each widget's main handles. The page records its own frame deltas
-// (requestAnimationFrame) and Long Animation Frame entries, with their script attribution, for the whole drag and
-// 500 ms after it, so work deferred to later frames counts. Also the page load: the longest main-thread task and the
+// per animation frame, along each widget's main handles (and a click on T³'s 1°, whose raster runs in a Worker).
+// The page records its own frame deltas (requestAnimationFrame) and Long Animation Frame entries, with their script
+// attribution, for the whole drag, until its deferred work and jobs are done, and 500 ms after, so work deferred
+// to later frames counts. Also the page load: the longest main-thread task and the
 // time until every widget is ready. One JSON line per handle and per load, then a summary with the ×4/×1 ratios.
 // Not a test: machines are noisy; the ratio to the unthrottled run in this process is the comparable number.
 //   node scripts/bench-frames.mjs [dist] [moves] [only: a substring of the handles' names]
@@ -21,6 +22,10 @@ const HANDLES = [
   { id: 'lens', canvas: '.cs-ws', at: [0, Math.SQRT2], what: 'tip' },
   { id: 'studio', canvas: '.cs-studio-plane', at: [2, 2], what: 'vertex' },
   { id: 't3', canvas: '.cs-ws', at: [0.75, 1.25], what: 'T³ block' },
+  // Not a drag: a click on 1°, whose raster runs in a Worker; the frames until it is taken back, and 500 ms after.
+  { id: 't3', click: 'input[type="radio"][value="1"]', what: 'T³ 1° (click, Worker)' },
+  // The certified cells refine over frames after the drag (every frame until they are done counts).
+  { id: 'morph-needle', canvas: '.cs-ws', obstacle: 0, what: 'needle block (certified cells)' },
   { id: 'planner', canvas: '.cs-plane', obstacle: 1, what: 'wall' },
   // After its two predictions are answered, so that the chart and the torus draw the curves.
   { id: 'fourbar', canvas: '.cs-ws', at: [0.25, 0.5 * Math.sin(Math.PI / 3)], what: 'four-bar crank', reveal: ['predict-pieces', 'predict-pieces-2'] },
@@ -80,17 +85,23 @@ const nextFrame = (page) => page.evaluate(() => new Promise((r) => requestAnimat
 async function dragFrames(page, cdp, h) {
   for (const id of h.reveal ?? []) await page.$eval(`#${id} .cs-predict-show`, (b) => b.click());
   if (h.reveal) await page.$eval(`#${h.id}`, (e) => { e.state = { preset: 'crank-rocker' }; });
-  const [x, y] = await page.evaluate(handlePoint, h);
+  const [x, y] = h.click ? await page.$eval(`#${h.id} ${h.click}`, (b) => {
+    b.scrollIntoView({ block: 'center' });
+    const r = b.getBoundingClientRect();
+    return [r.left + r.width / 2, r.top + r.height / 2];
+  }) : await page.evaluate(handlePoint, h);
   await nextFrame(page);
   await page.evaluate(startRecording);
   const mouse = (type, mx, my, buttons = 1) => cdp.send('Input.dispatchMouseEvent', { type, x: mx, y: my, button: 'left', buttons, clickCount: 1 });
   await mouse('mousePressed', x, y);
-  for (let k = 1; k <= moves; k++) {
+  for (let k = 1; k <= (h.click ? 0 : moves); k++) {
     const a = (k / moves) * 2 * Math.PI;
     await mouse('mouseMoved', x + 25 * Math.sin(a), y + 18 * (1 - Math.cos(a)));
     await nextFrame(page);
   }
   await mouse('mouseReleased', x, y, 0);
+  // Deferred work and a Worker's job count until they are done, then 500 ms more.
+  await page.$eval(`#${h.id}`, (e) => e.settled?.());
   await page.waitForTimeout(500);
   const r = await page.evaluate(() => window.__frames.stop());
   await page.evaluate((id) => document.getElementById(id).reset?.(), h.id);

@@ -74,8 +74,14 @@ export class JobMethods {
         bytes = this.guard(() => this.wasm.runJob(job.kind, job.input, () => {}));
         if (!bytes) return;
       }
-      this.act((m) => m.finishJob(job.seq, bytes));
-      this.emitChange();
+      // Taking the bytes back (about 10 ms at CPU ×1 for 1°) and the repaint in frames of their own: together
+      // they made a frame of two vsyncs.
+      if (!this.guard(() => this._handle.finishJob(job.seq, bytes))) return;
+      requestAnimationFrame(() => {
+        if (!this._handle) return;
+        this.repaint();
+        this.emitChange();
+      });
     }, (e) => {
       if (this._job?.seq === job.seq) this._job = null;
       this.fail(e);
