@@ -424,10 +424,12 @@ fn heading_planner_labels_are_disjoint_and_inside() {
     );
 }
 
-/// Issue 18.7: with Jᵀ on, no label sits on an arrow: the columns of J, the force and the torque arcs.
+/// Issue 18.7: with Jᵀ on, no label sits on an arrow: the columns of J, the force and the torque arcs; and
+/// (issue 33.12) none on the dashed force ellipse either.
 #[test]
 fn lens_labels_keep_off_the_arrows() {
     use cspace_wasm::draw::text::segment_hits_box;
+    let mut crossings = Vec::new();
     for angle in ["0", "45", "90", "135", "180", "-45", "-90", "-135"] {
         for (t1, t2) in [("45", "90"), ("0", "30"), ("120", "-60"), ("-150", "150")] {
             let mut w = Lens::new();
@@ -444,25 +446,51 @@ fn lens_labels_keep_off_the_arrows() {
             let look = Look::new(2);
             w.paint(0, &mut rec, &look);
             let p = &look.palette;
-            // Arrows and torque arcs are drawn 2.5 px and wider; the dashed force ellipse is not an arrow.
-            let arrows = rec
-                .lines
-                .iter()
-                .filter(|(_, s)| s.width >= 2.5 && [p.col1, p.col2, p.force].contains(&s.color));
-            for (line, st) in arrows {
+            // Arrows and torque arcs are drawn 2.5 px and wider, the dashed force ellipse 1.5 px in the force's colour.
+            let marks = rec.lines.iter().filter(|(_, s)| {
+                (s.width >= 2.5 && [p.col1, p.col2, p.force].contains(&s.color))
+                    || s.color == p.force
+            });
+            for (line, st) in marks {
                 for t in &rec.texts {
                     let [x, y, bw, bh] = t.rect;
                     let inner = [x + 1.0, y + 1.0, bw - 2.0, bh - 2.0];
-                    let crossed = line.windows(2).any(|s| segment_hits_box(s[0], s[1], inner));
-                    assert!(
-                        !crossed,
-                        "θ = ({t1}, {t2}), force at {angle}°: {:?} lies on a {:?} stroke",
-                        t.text, st.color
-                    );
+                    if line.windows(2).any(|s| segment_hits_box(s[0], s[1], inner)) {
+                        crossings.push(format!(
+                            "θ = ({t1}, {t2}), force at {angle}°: {:?} lies on a {:?} stroke {} px wide",
+                            t.text, st.color, st.width
+                        ));
+                    }
                 }
             }
         }
     }
+    // No label on an arrow, no σ label on the force ellipse's edge; the others keep off it where a place within
+    // 60 px allows (was 65 crossings of it in these 32 poses; the force's own label sits at the arrow's head, which
+    // can lie on the edge).
+    let (on_arrows, on_edge): (Vec<_>, Vec<_>) =
+        crossings.iter().partition(|c| !c.ends_with("1.5 px wide"));
+    assert!(
+        on_arrows.is_empty(),
+        "labels on arrows:\n{}",
+        on_arrows
+            .iter()
+            .map(|s| s.as_str())
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
+    let sigma: Vec<_> = on_edge.iter().filter(|c| c.contains("\"σ")).collect();
+    assert!(sigma.is_empty(), "σ labels on the force ellipse: {sigma:?}");
+    assert!(
+        on_edge.len() <= 6,
+        "{} labels on the force ellipse's edge:\n{}",
+        on_edge.len(),
+        on_edge
+            .iter()
+            .map(|s| s.as_str())
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
 }
 
 #[test]

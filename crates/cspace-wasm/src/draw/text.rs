@@ -47,6 +47,10 @@ fn outside(a: [f64; 4], w: f64, h: f64) -> f64 {
 /// A stroke labels keep clear of: its end points and half-width, CSS pixels.
 pub type Segment = ((f64, f64), (f64, f64), f64);
 
+/// What a label's place costs, compared in order: (outside the canvas and boxes covered, strokes crossed, faint
+/// outlines crossed).
+type Cost = (f64, usize, usize);
+
 /// A baseline anchor: (x, y, alignment).
 pub type Anchor = (f64, f64, Align);
 
@@ -61,6 +65,8 @@ pub struct Labels {
     pub keep_clear: Vec<[f64; 4]>,
     /// Strokes labels must not cross (arrows, links): end points and half-width, CSS pixels.
     pub segments: Vec<Segment>,
+    /// Outlines labels should not cross when they can help it (an ellipse's dashed edge), after the strokes.
+    pub faint: Vec<Segment>,
 }
 
 /// A label to place: its text and style, and the anchor positions to try, best first.
@@ -89,25 +95,33 @@ impl Labels {
     pub fn keep_clear_segment(&mut self, a: (f64, f64), b: (f64, f64), half: f64) {
         self.segments.push((a, b, half));
     }
+    /// Keeps a faint outline's piece (an ellipse's edge) free of labels where a place clear of the strokes allows.
+    pub fn keep_faint_clear_segment(&mut self, a: (f64, f64), b: (f64, f64), half: f64) {
+        self.faint.push((a, b, half));
+    }
     /// Reserves a box (a pinned label drawn later) that every later label keeps clear of.
     pub fn reserve(&mut self, b: [f64; 4]) {
         self.placed.push(b);
     }
-    /// What placing a box costs: (hard, soft). Hard: pixels outside the canvas, then boxes it covers; soft: strokes
-    /// it crosses.
-    fn cost(&self, b: [f64; 4]) -> (f64, usize) {
+    /// What placing a box costs: (hard, strokes, faint). Hard: pixels outside the canvas, then boxes it covers;
+    /// then the strokes it crosses; then the faint outlines it crosses.
+    fn cost(&self, b: [f64; 4]) -> Cost {
         let boxes = self
             .placed
             .iter()
             .chain(&self.keep_clear)
             .filter(|o| overlaps(b, **o))
             .count();
-        let strokes = self
-            .segments
-            .iter()
-            .filter(|&&(p, q, half)| segment_hits_box(p, q, grow(b, half)))
-            .count();
-        (1e6 * outside(b, self.w, self.h) + boxes as f64, strokes)
+        let crossed = |set: &[Segment]| {
+            set.iter()
+                .filter(|&&(p, q, half)| segment_hits_box(p, q, grow(b, half)))
+                .count()
+        };
+        (
+            1e6 * outside(b, self.w, self.h) + boxes as f64,
+            crossed(&self.segments),
+            crossed(&self.faint),
+        )
     }
     /// How far to move box b to bring it inside the canvas with a 2 px margin (never a panic, whatever the sizes).
     fn pull_inside(&self, b: [f64; 4]) -> (f64, f64) {
@@ -127,30 +141,37 @@ impl Labels {
                     let b = text_box(x, y, width, l.font, align);
                     (labels.cost(b), (x, y, align), b)
                 })
-                .min_by(|a, b| a.0 .0.total_cmp(&b.0 .0).then(a.0 .1.cmp(&b.0 .1)))
+                .min_by(|a, b| {
+                    let (x, y) = (a.0, b.0);
+                    x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2))
+                })
         };
         let mut best = pick(self, &mut l.at.iter().copied()).map(|(c, a, b)| {
             let (dx, dy) = self.pull_inside(b);
             ((c, a, b), (a.0 + dx, a.1 + dy, a.2))
         });
         // Not clear: search rings about the best candidate brought inside the canvas, out to 90 px for a place clear
-        // of labels and marks, or to 40 px for one that also crosses no stroke.
-        if let Some(((cost, ..), inside)) = best.filter(|((c, ..), _)| *c != (0.0, 0)) {
-            let (rings, want) = if cost.0 > 0.0 {
-                (9, None)
+        // of labels and marks, or to 40 px for one that also crosses no stroke (first: and no faint outline).
+        if let Some(((cost, ..), inside)) = best.filter(|((c, ..), _)| *c != (0.0, 0, 0)) {
+            let clear: fn(&Cost) -> bool = |c| c.0 == 0.0;
+            let unstroked: fn(&Cost) -> bool = |c| c.0 == 0.0 && c.1 == 0;
+            let untouched: fn(&Cost) -> bool = |c| *c == (0.0, 0, 0);
+            let goals: &[(usize, fn(&Cost) -> bool)] = if cost.0 > 0.0 {
+                &[(9, clear)]
             } else {
-                (4, Some(0))
+                &[(6, untouched), (4, unstroked)]
             };
-            for r in 0..=rings {
-                let mut around: Box<dyn Iterator<Item = Anchor>> = if r == 0 {
-                    Box::new(core::iter::once(inside))
-                } else {
-                    Box::new(ring(inside, r))
-                };
-                let good = |c: &(f64, usize)| c.0 == 0.0 && want.is_none_or(|w| c.1 == w);
-                if let Some(found) = pick(self, &mut *around).filter(|(c, ..)| good(c)) {
-                    best = Some((found, found.1));
-                    break;
+            'search: for &(rings, good) in goals {
+                for r in 0..=rings {
+                    let mut around: Box<dyn Iterator<Item = Anchor>> = if r == 0 {
+                        Box::new(core::iter::once(inside))
+                    } else {
+                        Box::new(ring(inside, r))
+                    };
+                    if let Some(found) = pick(self, &mut *around).filter(|(c, ..)| good(c)) {
+                        best = Some((found, found.1));
+                        break 'search;
+                    }
                 }
             }
         }

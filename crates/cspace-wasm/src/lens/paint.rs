@@ -152,6 +152,12 @@ fn force_ellipse(m: &LensModel, pen: &mut Pen) {
     pen.s.fill(pen.pal.force.a(0.06), false);
     pen.s
         .stroke(&Stroke::new(pen.pal.force, 1.5).dashed(7.0, 5.0));
+    // Labels keep off its edge where they can (issue 33.12: it ran through "σ2 = 0.618").
+    let px: Vec<(f64, f64)> = pts.iter().map(|&p| pen.px(p)).collect();
+    for k in 0..px.len() {
+        pen.labels
+            .keep_faint_clear_segment(px[k], px[(k + 1) % px.len()], 1.5);
+    }
 }
 
 /// The velocity ellipse, the image of the unit circle of joint speeds under J, with its semi-axes σ1 (solid) and
@@ -179,9 +185,12 @@ fn velocity_ellipse_layer(m: &LensModel, pen: &mut Pen) {
             (true, true) => continue,
             _ => format!("{name} = {sg:.3}"),
         };
+        // Beyond either end of the axis, then a little to each side of those places (the force ellipse's edge often
+        // runs through the first two).
         let at: Vec<(f64, f64, Align)> = [(b, u), (a, -u)]
             .iter()
             .map(|&(e, d)| axis_anchor(pen, e, d))
+            .flat_map(|(x, y, al)| [(x, y, al), (x, y - 14.0, al), (x, y + 14.0, al)])
             .collect();
         pen.label(&text, Font::new(12.0), teal, &at);
     }
