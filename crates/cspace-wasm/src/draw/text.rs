@@ -51,6 +51,9 @@ pub type Segment = ((f64, f64), (f64, f64), f64);
 /// outlines crossed).
 type Cost = (f64, usize, usize);
 
+/// A search for a better place: how many 10 px rings out, and which cost is good enough.
+type Goal = (usize, fn(&Cost) -> bool);
+
 /// A baseline anchor: (x, y, alignment).
 pub type Anchor = (f64, f64, Align);
 
@@ -156,7 +159,7 @@ impl Labels {
             let clear: fn(&Cost) -> bool = |c| c.0 == 0.0;
             let unstroked: fn(&Cost) -> bool = |c| c.0 == 0.0 && c.1 == 0;
             let untouched: fn(&Cost) -> bool = |c| *c == (0.0, 0, 0);
-            let goals: &[(usize, fn(&Cost) -> bool)] = if cost.0 > 0.0 {
+            let goals: &[Goal] = if cost.0 > 0.0 {
                 &[(9, clear)]
             } else {
                 &[(6, untouched), (4, unstroked)]
