@@ -123,3 +123,20 @@ test('33.9: back chips do not pile up: one per widget, and it returns to the sta
   eq(problems, [], 'page errors');
   await page.close();
 });
+
+test('33.12: the highlighted contact row\'s bar does not cut its first letter, on a phone and at 1280 px', async ({ browser, url }) => {
+  for (const width of [1280, 360]) {
+    const { page, problems } = await openPage(browser, url + 'index.html', { width });
+    // At qb the robot is apart: one row separates, and it is highlighted.
+    await page.$eval('#studio-f7', (e) => e.setAttribute('at', 'qb'));
+    const gap = await page.$eval('#studio-f7 .cs-studio-contacts tr.cs-separating', (tr) => {
+      const cell = tr.firstElementChild;
+      const range = document.createRange();
+      range.selectNodeContents(cell);
+      return range.getBoundingClientRect().left - tr.getBoundingClientRect().left;
+    });
+    assert(gap >= 4 + 3, `${width} px: the row's text starts ${gap.toFixed(1)} px from its edge, the bar is 4 px wide`);
+    eq(problems, [], 'console problems');
+    await page.close();
+  }
+});

@@ -526,3 +526,110 @@ fn linkage_labels_are_disjoint_and_inside() {
         &sizes,
     );
 }
+
+/// Issue 33.12: in the Studio's star mode, at every step and every size, the robot's vertex names keep off the
+/// C-obstacle's edges ("r2" sat on one), and the obstacle's names sit inside it, across the corner from the
+/// C-obstacle's vertex numbers outside ("o2 2" read as one label).
+#[test]
+fn studio_vertex_names_keep_off_qo_and_apart_from_its_numbers() {
+    use cspace_wasm::draw::text::segment_hits_box;
+    for &side in &SQUARES {
+        for step in 0..=7 {
+            let mut w = Studio::new("star").unwrap();
+            let size = pairs(side, side, 2);
+            Widget::resize(&mut w, &size);
+            Widget::set(&mut w, "mode", Some("star")).unwrap();
+            Widget::act(&mut w, "step", &[step as f64]).unwrap();
+            let look = Look::new(2);
+            let mut rec = Recorder::default();
+            w.paint(0, &mut rec, &look);
+            let p = &look.palette;
+            let rgb = |c: Rgba| (c.0, c.1, c.2);
+            let qo: Vec<_> = rec
+                .lines
+                .iter()
+                .filter(|(_, s)| rgb(s.color) == rgb(p.amber))
+                .collect();
+            assert!(!qo.is_empty(), "step {step}: QO's edges are drawn");
+            for t in rec.texts.iter().filter(|t| t.text.starts_with('r')) {
+                let [x, y, bw, bh] = t.rect;
+                let inner = [x + 1.0, y + 1.0, bw - 2.0, bh - 2.0];
+                let on = qo
+                    .iter()
+                    .any(|(l, _)| l.windows(2).any(|s| segment_hits_box(s[0], s[1], inner)));
+                assert!(
+                    !on,
+                    "{side} px, step {step}: {:?} lies on an edge of QO",
+                    t.text
+                );
+            }
+            // The obstacle on screen, from the state a permalink carries (counterclockwise in the world, so
+            // clockwise on a screen whose y runs down).
+            let state: serde_json::Value = serde_json::from_str(&w.state()).unwrap();
+            let corners: Vec<(f64, f64)> = state["obstacle"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| Widget::to_screen(&w, 0, v[0].as_f64().unwrap(), v[1].as_f64().unwrap()))
+                .collect();
+            let inside = |(px, py): (f64, f64)| {
+                (0..corners.len()).all(|i| {
+                    let (a, b) = (corners[i], corners[(i + 1) % corners.len()]);
+                    (b.0 - a.0) * (py - a.1) - (b.1 - a.1) * (px - a.0) <= 0.0
+                })
+            };
+            let named: Vec<_> = rec
+                .texts
+                .iter()
+                .filter(|t| t.text.starts_with('o'))
+                .collect();
+            assert_eq!(
+                named.len(),
+                4,
+                "{side} px, step {step}: the obstacle's four names"
+            );
+            for t in named {
+                let [x, y, bw, bh] = t.rect;
+                assert!(
+                    inside((x + bw / 2.0, y + bh / 2.0)),
+                    "{side} px, step {step}: {:?} at {:?} is not inside the obstacle {corners:?}",
+                    t.text,
+                    t.rect
+                );
+            }
+        }
+    }
+}
+
+/// Issue 33.12: a block's name never sits under the arm's tip handle or a joint (on the phone "block" did): at
+/// every configuration on a 30° grid, on the phone's canvas, the names' boxes keep 7 px clear of each joint.
+#[test]
+fn morph_block_names_keep_off_the_arms_handles() {
+    let mut under = Vec::new();
+    for t1 in (-180..180).step_by(30) {
+        for t2 in (-180..180).step_by(30) {
+            let mut w = Morph::new("workbench").unwrap();
+            Widget::resize(&mut w, &[(300.0, 300.0), (300.0, 300.0), (300.0, 300.0)]);
+            Widget::set(&mut w, "q", Some(&format!("[{t1}, {t2}]"))).unwrap();
+            let mut rec = Recorder::default();
+            w.paint(0, &mut rec, &Look::new(3));
+            let m = w.model();
+            let names: Vec<_> = rec
+                .texts
+                .iter()
+                .filter(|t| m.scene.obstacles.iter().any(|o| o.name == t.text))
+                .collect();
+            for p in m.joints(m.q) {
+                let (x, y) = Widget::to_screen(&w, 0, p.x, p.y);
+                let spot = [x - 7.0, y - 7.0, 14.0, 14.0];
+                for t in names.iter().filter(|t| overlaps(t.rect, spot)) {
+                    under.push(format!(
+                        "q = ({t1}, {t2}): {:?} at {:?} covers the joint at ({x:.0}, {y:.0})",
+                        t.text, t.rect
+                    ));
+                }
+            }
+        }
+    }
+    assert!(under.is_empty(), "{}", under.join("\n"));
+}

@@ -6,7 +6,7 @@ use cspace::{v2, Scene, Vec2};
 use super::{key, Align, Focus, Font, Key, Mark, Pen, Stroke};
 
 /// The obstacles, the `hot` one darker (under the pointer or dragged), the `ringed` one outlined in amber (the one
-/// the arrow keys move while the canvas has the keyboard), each named above itself (or below, if that is taken).
+/// the arrow keys move while the canvas has the keyboard). Their names come after the arm ([`obstacle_names`]).
 pub fn obstacles(pen: &mut Pen, scene: &Scene, hot: Option<usize>, ringed: Option<usize>) {
     pen.role(Focus::Obstacle);
     for (k, o) in scene.obstacles.iter().enumerate() {
@@ -20,6 +20,12 @@ pub fn obstacles(pen: &mut Pen, scene: &Scene, hot: Option<usize>, ringed: Optio
             pen.stroke_poly(o.polygon.vertices(), true, Stroke::new(pen.pal.amber, 2.5));
         }
     }
+}
+
+/// Each obstacle named above itself (or below, if that is taken), once the arm is drawn: the names keep clear of
+/// its links, joints and tip, and read over them (a name placed first sat under the tip's handle).
+pub fn obstacle_names(pen: &mut Pen, scene: &Scene) {
+    pen.role(Focus::Obstacle);
     for o in &scene.obstacles {
         let (lo, hi) = o.polygon.aabb();
         let c = o.polygon.centroid();

@@ -207,6 +207,7 @@ fn obstacles_and_arm(m: &MorphModel, pen: &mut Pen) {
     let colliding: Vec<usize> = m.contacts(m.q).iter().map(|c| c.0).collect();
     let ghost = ghost.as_ref().map(|(j, hits)| (j.as_slice(), *hits));
     workbench::arm(pen, &m.joints(m.q), &colliding, width, ghost);
+    workbench::obstacle_names(pen, &m.scene);
 }
 
 /// The chart: the raster (one pixel per cell), its frame and glued edges, start and goal, q and the hover.

@@ -77,6 +77,7 @@ fn obstacles_and_arm(m: &SlicesModel, pen: &mut Pen) {
     let ghost = ghost.as_ref().map(|(j, hits)| (j.as_slice(), *hits));
     let colliding: Vec<usize> = m.contacts(m.q).iter().map(|c| c.0).collect();
     workbench::arm(pen, &m.joints(m.q), &colliding, width, ghost);
+    workbench::obstacle_names(pen, &m.scene);
 }
 
 /// The K slices side by side: each a torus chart of (θ1, θ2) at its θ3, titled, the one holding the arm's θ3

@@ -48,6 +48,9 @@ pub fn plane(m: &StudioModel, pen: &mut Pen) {
         Mode::Gjk => gjk(m, pen),
     }
     separating(m, pen);
+    // The captions read over the separating line, which runs across the whole plane (on a phone it struck its own
+    // caption).
+    pen.plate_pinned();
     handles(m, pen);
     reference_point(m, pen);
 }
@@ -194,9 +197,9 @@ fn bodies(m: &StudioModel, pen: &mut Pen) {
     pen.keep_clear_path(&closed(ob.vertices()), 1.0);
     pen.keep_clear_path(&closed(rb.vertices()), 1.0);
     pen.role(Focus::Obstacle);
-    vertex_names(pen, ob, 'o', pen.pal.slate);
+    vertex_names(pen, ob, 'o', pen.pal.slate, -1.0);
     pen.role(Focus::Robot);
-    vertex_names(pen, rb, 'r', robot);
+    vertex_names(pen, rb, 'r', robot, 1.0);
 }
 
 /// A polygon's vertices with the first repeated at the end.
@@ -204,11 +207,19 @@ fn closed(v: &[Vec2]) -> Vec<Vec2> {
     v.iter().chain(v.first()).copied().collect()
 }
 
-/// Names v1… of a polygon's vertices, haloed, just outside the vertex away from the centroid (or beside it).
-fn vertex_names(pen: &mut Pen, poly: &ConvexPolygon, letter: char, c: crate::draw::Rgba) {
+/// Names v1… of a polygon's vertices, haloed: just outside the vertex away from the centroid (`side` 1) or just
+/// inside towards it (−1: the obstacle's, so that a QO vertex's number at the same corner, outside, does not read
+/// as part of the name, "o2 2"), or beside it.
+fn vertex_names(
+    pen: &mut Pen,
+    poly: &ConvexPolygon,
+    letter: char,
+    c: crate::draw::Rgba,
+    side: f64,
+) {
     let centre = poly.centroid();
     for k in 0..poly.len() {
-        let d = poly.vertex(k) - centre;
+        let d = (poly.vertex(k) - centre) * side;
         let l = d.norm().max(1e-12);
         let (x, y) = pen.px(poly.vertex(k));
         let (ux, uy) = (d.x / l, -d.y / l);
@@ -238,6 +249,8 @@ fn star(m: &StudioModel, pen: &mut Pen) {
     if upto >= 3 {
         pen.fill_poly(&s.emitted[..upto], pen.pal.amber.a(0.30));
     }
+    // The vertex names keep off QO's edges too ("r2" sat on one).
+    pen.keep_clear_path(&closed(s.polygon.vertices()), 1.0);
     bodies(m, pen);
     pen.role(Focus::CObstacle);
     for st in &s.steps[..k] {
@@ -342,6 +355,7 @@ fn slice(m: &StudioModel, pen: &mut Pen) {
     pen.role(Focus::CObstacle);
     pen.fill_poly(poly.vertices(), pen.pal.amber.a(0.30));
     pen.stroke_poly(poly.vertices(), true, Stroke::new(pen.pal.amber, 2.0));
+    pen.keep_clear_path(&closed(poly.vertices()), 1.0);
     bodies(m, pen);
     pen.role(Focus::CObstacle);
     let top = (0..poly.len())
