@@ -24,7 +24,8 @@ export class CspaceMorph extends CspaceElement {
     this.glue = h('input', { type: 'range', min: 0, max: 2, step: 0.05, id: `${id}-glue`, class: 'cs-glue' });
     this.torusFig = h('figure', { class: 'cs-fig cs-torus-fig' },
       h('div', { class: 'cs-torus-stack' }, this.torusGlCanvas, this.torusCanvas),
-      h('figcaption', { text: 'The chart glued: θ1 around the ring’s axis, θ2 around the tube; dashed lines are the glued edges. The surface wears the raster’s cells (their centres), nothing more.' }),
+      // One line: the canvas names the axes and the glued edges itself, and the note below says what a cell is.
+      h('figcaption', { text: 'The chart glued into a torus' }),
       h('div', { class: 'cs-controls cs-local' },
         this.rollBtn, h('label', { for: `${id}-glue`, text: 'Glue ' }), this.glue));
     this.thick = h('input', { type: 'range', min: 0, max: 0.1, step: 0.005, id: `${id}-thick`, class: 'cs-thick' });

@@ -140,3 +140,12 @@ test('33.12: the highlighted contact row\'s bar does not cut its first letter, o
     await page.close();
   }
 });
+
+test('33.16: a three-panel Morph leaves no gap under its workspace and chart (the torus column is about as tall), at 1280 px', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html', { width: 1280 });
+  const [ws, torus] = await page.$eval('#morph-micro', (e) => [e.querySelector('.cs-ws').closest('figure'), e.querySelector('.cs-torus-fig')]
+    .map((f) => { const kids = [...f.children].map((c) => c.getBoundingClientRect()); return Math.max(...kids.map((r) => r.bottom)); }));
+  assert(Math.abs(torus - ws) < 40, `the workspace's figure ends at ${ws.toFixed(0)} px, the torus's at ${torus.toFixed(0)} px`);
+  eq(problems, [], 'console problems');
+  await page.close();
+});
