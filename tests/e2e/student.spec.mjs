@@ -149,3 +149,14 @@ test('33.16: a three-panel Morph leaves no gap under its workspace and chart (th
   eq(problems, [], 'console problems');
   await page.close();
 });
+
+test('33.16: what a widget hides is hidden: no control under a `hidden` element is drawn or takes a tab stop (the planner row showed with no planner)', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  const shown = await page.$$eval('.cspace-widget [hidden], .cs-predict [hidden]', (hs) => hs.filter((e) => e.getClientRects().length > 0)
+    .map((e) => `${e.closest('.cspace-widget, .cs-predict').id} ${e.tagName.toLowerCase()}.${e.className}`));
+  eq(shown, [], 'hidden elements drawn');
+  const row = await page.$eval('#morph-micro .cs-plan-row', (r) => [r.hidden, r.getClientRects().length]);
+  eq(row, [true, 0], 'with no planner the run controls are gone');
+  eq(problems, [], 'console problems');
+  await page.close();
+});
