@@ -119,24 +119,38 @@ pub fn within(what: &str, cost: f64, budget: f64, scene: &Scene) -> Result<(), S
     if cost <= budget {
         return Ok(());
     }
+    // Digits enough that the estimate and the limit read apart ("1.51 × 10⁷ … allow 1.50 × 10⁷", not 1.5 and 1.5).
+    let digits = (1..4)
+        .find(|&d| sci_to(cost, d) != sci_to(budget, d))
+        .unwrap_or(4);
     Err(format!(
         "this scene needs about {} {what} ({} × {} raster, {} obstacle edges); {} allow {}: lower the raster's resolution, the number of obstacles or their vertices",
-        sci(cost),
+        sci_to(cost, digits),
         scene.n1,
         scene.n2,
         edges(scene),
         if budget == PAGE_RASTER_BUDGET || budget == PAGE_T3_BUDGET { "the page's widgets" } else { "the command's defaults" },
-        sci(budget)
+        sci_to(budget, digits)
     ))
 }
 
 /// A large number as "3.1 × 10^8" (digits, then the power of ten in superscript).
 pub fn sci(x: f64) -> String {
+    sci_to(x, 1)
+}
+
+/// [`sci`] with `digits` decimals in the mantissa.
+fn sci_to(x: f64, digits: usize) -> String {
     if !(x.is_finite() && x > 0.0) {
         return format!("{x}");
     }
-    let e = crate::math::floor(libm::log10(x));
-    let m = x / libm::pow(10.0, e);
+    let mut e = crate::math::floor(libm::log10(x));
+    let mut m = x / libm::pow(10.0, e);
+    // 9.96 at one decimal is "10.0": carry into the power.
+    if format!("{m:.digits$}").starts_with("10") {
+        m /= 10.0;
+        e += 1.0;
+    }
     let sup: String = format!("{}", e as i64)
         .chars()
         .map(|c| match c {
@@ -145,7 +159,7 @@ pub fn sci(x: f64) -> String {
                 [d.to_digit(10).unwrap_or(0) as usize],
         })
         .collect();
-    format!("{:.1} × 10{sup}", m)
+    format!("{m:.digits$} × 10{sup}")
 }
 
 #[cfg(test)]
@@ -191,6 +205,16 @@ mod tests {
             &s
         )
         .is_ok());
+        assert_eq!(sci(3.1e11), "3.1 × 10¹¹");
+    }
+
+    /// Just over a limit, the estimate and the limit read apart (they both read "1.5 × 10⁷" before).
+    #[test]
+    fn an_estimate_just_over_its_limit_is_written_with_digits_enough_to_differ() {
+        let s = crate::presets::scene("lab").unwrap();
+        let e = within("tests", 1.51e7, PAGE_RASTER_BUDGET, &s).unwrap_err();
+        assert!(e.contains("about 1.51 × 10⁷ tests") && e.contains("allow 1.50 × 10⁷"), "{e}");
+        assert_eq!(sci(9.96e7), "1.0 × 10⁸");
         assert_eq!(sci(3.1e11), "3.1 × 10¹¹");
     }
 }
