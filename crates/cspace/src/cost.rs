@@ -213,7 +213,10 @@ mod tests {
     fn an_estimate_just_over_its_limit_is_written_with_digits_enough_to_differ() {
         let s = crate::presets::scene("lab").unwrap();
         let e = within("tests", 1.51e7, PAGE_RASTER_BUDGET, &s).unwrap_err();
-        assert!(e.contains("about 1.51 × 10⁷ tests") && e.contains("allow 1.50 × 10⁷"), "{e}");
+        assert!(
+            e.contains("about 1.51 × 10⁷ tests") && e.contains("allow 1.50 × 10⁷"),
+            "{e}"
+        );
         assert_eq!(sci(9.96e7), "1.0 × 10⁸");
         assert_eq!(sci(3.1e11), "3.1 × 10¹¹");
     }
