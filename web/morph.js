@@ -140,7 +140,22 @@ export class CspaceMorph extends CspaceElement {
     super.repaint();
     if (!this._readout?.torus.shown) return;
     if (!this._glTried) this.startGl();
+    // During a drag a torus scrolled out of view waits, as its canvas does (on a phone the block's drag drew it
+    // every frame off screen: a long frame at CPU ×4); it is drawn when it comes back or the drag ends.
+    if (this._drag && this._away?.has(2)) this._glStale = true;
+    else this.drawGlSoon();
+  }
+
+  /** The WebGL2 layer drawn at the next animation frame, once however many changes came before it. */
+  drawGlSoon() {
+    this._glStale = false;
     if (this.gl && !this._glFrame) this._glFrame = requestAnimationFrame(() => this.drawGl());
+  }
+
+  /** The torus came back into view during a drag: its WebGL2 layer too. */
+  updateArrived() {
+    super.updateArrived();
+    if (this._glStale && !this._away?.has(2)) this.drawGlSoon();
   }
 
   /** Makes the WebGL2 layer under the torus once, and tells the handle whether it paints the surface itself. */

@@ -170,3 +170,37 @@ test('the buried preset: the cells an edge-crossing test calls free are counted 
   eq(problems, [], 'console problems');
   await page.close();
 });
+
+test('during a drag, a torus scrolled out of view is not drawn by WebGL2 every frame; it is drawn when the drag ends (a long frame on a phone)', async ({ browser, url }) => {
+  const page = await browser.newPage({ viewport: { width: 360, height: 560 }, deviceScaleFactor: 2 });
+  await page.goto(url + 'index.html');
+  await page.waitForFunction(() => document.getElementById('morph-micro')?.readout);
+  const drawn = await page.$eval('#morph-micro', async (el) => {
+    if (!el.gl) return null;
+    const ws = el.querySelector('.cs-ws');
+    ws.scrollIntoView({ block: 'start' });
+    await new Promise((r) => setTimeout(r, 300));
+    let draws = 0;
+    const draw = el.gl.draw.bind(el.gl);
+    el.gl.draw = (...a) => { draws++; return draw(...a); };
+    const frame = () => new Promise((r) => requestAnimationFrame(() => r()));
+    const b = ws.getBoundingClientRect();
+    const [x, y] = el.worldToScreen(...el.readout.obstacles[0].centre);
+    ws.dispatchEvent(new PointerEvent('pointerdown', { clientX: b.left + x, clientY: b.top + y, bubbles: true, pointerId: 1 }));
+    for (let k = 1; k <= 10; k++) {
+      document.dispatchEvent(new PointerEvent('pointermove', { clientX: b.left + x - 2 * k, clientY: b.top + y, bubbles: true, pointerId: 1 }));
+      await frame();
+    }
+    const during = draws;
+    const away = el.querySelector('.cs-torus').getBoundingClientRect().top > innerHeight;
+    document.dispatchEvent(new PointerEvent('pointerup', { bubbles: true, pointerId: 1 }));
+    await frame();
+    await frame();
+    return { away, during, after: draws - during };
+  });
+  if (drawn === null) return console.log('    (no WebGL2 in this browser: nothing to check)');
+  eq(drawn.away, true, 'the torus is below the screen while the block is dragged');
+  eq(drawn.during, 0, 'no WebGL2 draw of the torus during the drag');
+  assert(drawn.after >= 1, `drawn once the drag ends: ${drawn.after}`);
+  await page.close();
+});
