@@ -98,8 +98,10 @@ export class CspaceElement extends HTMLElement {
       // A canvas that changes size mid-drag ends the drag (the readout growing a line does not).
       const d = this._drag;
       if (d && (d.canvas.clientWidth !== d.w || d.canvas.clientHeight !== d.h)) this.endDrag();
-      // Not between a start's two tasks: the second lays out and paints (a paint before it was a wasted one).
-      if (this._shown) this.layoutAndPaint();
+      // Not between a start's two tasks: the second lays out and paints (a paint before it was a wasted one). And
+      // only when a canvas's size changed: a line of text that comes or goes (T³'s status line) moves the canvases
+      // but leaves their pictures as they are (it repainted all three, a frame's worth on a phone).
+      if (this._shown && this.canvasSizesChanged()) this.layoutAndPaint();
     });
     this._resize.observe(this);
     loadWasm()
@@ -292,8 +294,19 @@ export class CspaceElement extends HTMLElement {
     return [];
   }
 
+  /** The canvases' CSS sizes and the device pixel ratio, as one text. */
+  canvasSizes() {
+    return `${this.canvases.map((c) => `${Math.round(c.clientWidth)}x${Math.round(c.clientHeight)}`).join()}@${devicePixelRatio}`;
+  }
+
+  /** Whether a canvas's CSS size or the device pixel ratio changed since the last layout. */
+  canvasSizesChanged() {
+    return this.canvasSizes() !== this._laidOut;
+  }
+
   /** Sizes every canvas for the device pixel ratio and tells the handle (CSS sizes, then the ratio). */
   layout() {
+    this._laidOut = this.canvasSizes();
     const fits = this.canvases.map((c) => fitCanvas(c));
     this._handle.resize(new Float64Array(fits.flatMap(([w, hgt]) => [w, hgt])), fits[0]?.[2] ?? 1);
   }

@@ -70,14 +70,23 @@ export class TorusSlices extends CspaceElement {
     this.listen(this.picker, 'change', () => this.act((m) => m.act('pick', [Number(this.picker.value)])));
     this.listen(this.l3Input, 'input', () => {
       this.clearError();
-      this.act((m) => m.set('l3', this.l3Input.value));
+      this.act((m) => this.setOrWait(m, 'l3', this.l3Input.value));
     });
     this.listen(this.t3Input, 'input', () => this.act((m) => m.act('theta3', [Number(this.t3Input.value)])));
     this.listen(this.yawInput, 'input', () => this.act((m) => m.set('yaw', this.yawInput.value)));
     for (const r of this.resInputs) {
-      this.listen(r, 'change', () => r.checked && this.act((m) => m.set('resolution', r.value)));
+      this.listen(r, 'change', () => r.checked && this.act((m) => this.setOrWait(m, 'resolution', r.value)));
     }
     this.listen(this.savePngBtn, 'click', () => this.savePng());
+  }
+
+  /** Sets a property; when its raster is left for a Worker no picture changes yet, so only the readout (and with
+   * it the status line) is written, not the three canvases (a frame's worth of painting on a phone). */
+  setOrWait(m, name, value) {
+    m.set(name, value);
+    if (!m.job()) return true;
+    this.publish(m.readout());
+    return false;
   }
 
   /** After a drag step the T³ component counts come on the next animation frame (base.js refineLater). */
