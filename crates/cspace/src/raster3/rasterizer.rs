@@ -171,36 +171,10 @@ impl Rasterizer3 {
         if n == 0 || n > 1024 || k > body.len() / 8 {
             return Err("a T³ raster message of another size");
         }
-        let (rows, wpr) = (n * n, n.div_ceil(64));
         let mut union = Raster3::new(n, n, n);
         let mut packed = Vec::with_capacity(k);
         for _ in 0..k {
-            let count = words.size()?;
-            if count > rows {
-                return Err("a T³ raster with more rows than its grid");
-            }
-            let mut p = Packed {
-                n,
-                wpr,
-                rows: Vec::with_capacity(count),
-                words: Vec::with_capacity(count * wpr),
-            };
-            for _ in 0..count {
-                let r = words.size()?;
-                if r >= rows {
-                    return Err("a T³ raster row past the grid");
-                }
-                p.rows.push(r as u32);
-                for w in 0..wpr {
-                    let word = words.next()?;
-                    if w + 1 == wpr && n % 64 != 0 && word >> (n % 64) != 0 {
-                        return Err("a T³ raster with bits past its rows");
-                    }
-                    p.words.push(word);
-                    union.bits.set_word(r, w, union.bits.row_words(r)[w] | word);
-                }
-            }
-            packed.push(p);
+            packed.push(Packed::read(&mut words, n, &mut union)?);
         }
         if 8 * words.at != body.len() {
             return Err("a T³ raster message of the wrong length");
@@ -384,6 +358,38 @@ impl Packed {
             rows,
             words,
         }
+    }
+
+    /// One obstacle's rows from a message (its row count, then each row's index and words), each also united into
+    /// `union`.
+    fn read(words: &mut Words, n: usize, union: &mut Raster3) -> Result<Packed, &'static str> {
+        let (rows, wpr) = (n * n, n.div_ceil(64));
+        let count = words.size()?;
+        if count > rows {
+            return Err("a T³ raster with more rows than its grid");
+        }
+        let mut p = Packed {
+            n,
+            wpr,
+            rows: Vec::with_capacity(count),
+            words: Vec::with_capacity(count * wpr),
+        };
+        for _ in 0..count {
+            let r = words.size()?;
+            if r >= rows {
+                return Err("a T³ raster row past the grid");
+            }
+            p.rows.push(r as u32);
+            for w in 0..wpr {
+                let word = words.next()?;
+                if w + 1 == wpr && !n.is_multiple_of(64) && word >> (n % 64) != 0 {
+                    return Err("a T³ raster with bits past its rows");
+                }
+                p.words.push(word);
+                union.bits.set_word(r, w, union.bits.row_words(r)[w] | word);
+            }
+        }
+        Ok(p)
     }
 
     fn dense(&self) -> Raster3 {
