@@ -65,6 +65,13 @@ function certified(m, setUp) {
   return m;
 }
 
+/** A scene whose Workbench raster waits for a Worker (over 2 × 10⁶ column–edge tests): eight 200-gons at 1,440². */
+function costlyScene() {
+  const gon = (cx, cy) => Array.from({ length: 200 }, (_, j) => [cx + 0.1 * Math.cos(j * Math.PI / 100), cy + 0.1 * Math.sin(j * Math.PI / 100)]);
+  const obstacles = Array.from({ length: 8 }, (_, k) => ({ name: `o${k}`, polygon: gon(0.9 * Math.cos(0.8 * k), 0.9 * Math.sin(0.8 * k)) }));
+  return JSON.stringify({ arm: { lengths: [1, 1], link_radius: 0.02 }, obstacles, raster: { n1: 1440, n2: 1440 } });
+}
+
 /** Each widget's handle in the states whose readouts show every key with a value (hover, a path, a contact …). */
 const SAMPLES = {
   'cspace-morph': (w) => [new w.Morph('lab'), (() => { const m = new w.Morph('lab'); m.resize(new Float64Array([300, 300, 300, 300]), 1); m.pointerMove(1, 150, 150); m.set('centres', '{"clamp": [-1.8, 1.8]}'); return m; })(),
@@ -73,7 +80,11 @@ const SAMPLES = {
     certified(new w.Morph('workbench'), (m) => { m.set('centres', '{"block": [0.75, 0.35]}'); m.act('refine-pocket', new Float64Array()); }),
     // The planner panel mid-run and at a path's end.
     (() => { const m = new w.Morph('lab'); m.set('centres', '{"clamp": [-1.3, 0.9]}'); m.set('planner', 'astar'); return m; })(),
-    (() => { const m = new w.Morph('lab'); m.set('planner', 'prm'); m.set('plan-step', '40'); return m; })()],
+    (() => { const m = new w.Morph('lab'); m.set('planner', 'prm'); m.set('plan-step', '40'); return m; })(),
+    // Waiting for a Worker's raster: `computing` says what.
+    (() => { const m = new w.Morph('lab'); m.setOffload(true); m.set('scene', costlyScene()); return m; })(),
+    // Certified cells over the page's budget: `certify.refused` says why.
+    (() => { const m = new w.Morph('lab'); m.set('scene', costlyScene()); m.set('certify', 'on'); m.act('refine', new Float64Array()); return m; })()],
   'minkowski-studio': (w) => [new w.Studio('star'), (() => { const s = new w.Studio('contacts_f7'); s.set('mode', 'gjk'); s.set('at', 'qb'); return s; })()],
   'disc-doorway': (w) => [new w.Doorway(), (() => { const d = new w.Doorway(); d.set('radius', '0.35'); return d; })()],
   'jacobian-lens': (w) => [new w.Lens(), (() => { const l = new w.Lens(); l.set('theta2', '0'); l.set('transpose', 'true'); return l; })()],

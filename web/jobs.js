@@ -54,6 +54,16 @@ export class JobMethods {
     this._handle.setOffload(workersStart && !!wasmModule());
   }
 
+  /** Sets a property; when its raster is left for a Worker no picture changes yet, so only the readout (and with
+   * it the status line) is written, not the canvases (a frame's worth of painting on a phone). For `act`: false
+   * when nothing is to be repainted. */
+  setOrWait(m, name, value) {
+    m.set(name, value);
+    if (!m.job()) return true;
+    this.publish(m.readout());
+    return false;
+  }
+
   /** After a readout: starts the job it asks for (unless one for it runs, or a drag holds the widget), or stops a
    * job no longer asked for. */
   serveJob(readout) {

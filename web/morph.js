@@ -189,10 +189,10 @@ export class CspaceMorph extends CspaceElement {
     this.listen(this.picker, 'change', () => this.act((m) => m.act('pick', [Number(this.picker.value)])));
     this.listen(this.thick, 'input', () => {
       this.clearError();
-      this.act((m) => m.set('thickness', this.thick.value));
+      this.act((m) => this.setOrWait(m, 'thickness', this.thick.value));
     });
     for (const r of [this.res1, this.res2]) {
-      this.listen(r, 'change', () => r.checked && this.act((m) => m.set('resolution', r.value)));
+      this.listen(r, 'change', () => r.checked && this.act((m) => this.setOrWait(m, 'resolution', r.value)));
     }
     this.listen(this.elbow, 'click', () => this.act((m) => m.act('toggle-elbow', [])));
     this.listen(this.cellsPick, 'change', () => {
@@ -302,10 +302,15 @@ export class CspaceMorph extends CspaceElement {
     this.playPath.disabled = !r.path;
     this.playPath.hidden = !r.start;
     this.ws.style.cursor = r.hoveredObstacle ? 'grab' : '';
-    this.thick.value = String(r.thickness);
-    setText(this.thickOut, `${fmt(r.thickness * 100, 1)} cm`);
-    this.res1.checked = r.resolutionDeg === 1;
-    this.res2.checked = r.resolutionDeg === 2;
+    // While a raster waits for a Worker the controls keep what the reader asked for; the numbers are the state before.
+    if (!r.computing) {
+      this.thick.value = String(r.thickness);
+      setText(this.thickOut, `${fmt(r.thickness * 100, 1)} cm`);
+      this.res1.checked = r.resolutionDeg === 1;
+      this.res2.checked = r.resolutionDeg === 2;
+    } else {
+      setText(this.thickOut, `${fmt(Number(this.thick.value) * 100, 1)} cm`);
+    }
     this.torusFig.hidden = !r.torus.shown;
     setText(this.rollBtn, r.torus.rolling ? 'Stop' : r.torus.roll === 2 ? 'Unroll to the square' : 'Roll into a torus');
     this.rollBtn.setAttribute('aria-pressed', String(r.torus.rolling));
@@ -388,6 +393,7 @@ export class CspaceMorph extends CspaceElement {
       lines.push([`The sampled path is not safe: between two free cell centres it passes through (${deg(x.q[0], 2)}, ${deg(x.q[1], 2)}), where link ${x.link} meets the ${x.obstacle} (the cross on the chart, the dashed arm in the workspace).`, 'cs-collision']);
     }
     if (!c.on) return lines;
+    if (c.refused) return [...lines, [`No certificate for this scene: ${c.refused}.`, 'cs-collision']];
     if (c.pending && !c.eps.length) return [...lines, ['Certifying the cells…', null, true]];
     if (c.pending) lines.push(['Certifying again after the change; until then the numbers below are for the scene before it.', null, true]);
     const eps = c.eps.map((e, k) => `ε${k + 1} = ${fmt(e, 4)} m`).join(', ');

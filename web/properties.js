@@ -71,7 +71,7 @@ export function installProperties(cls, tag, readers = {}) {
 
 /** A `scene` property for a widget with a Workbench scene: the scene as an object in the scene format; setting it
  * validates and replaces the scene without writing a (possibly long) attribute; a refused one shows in the error
- * box. */
+ * box and leaves the pictures as they were. */
 export function sceneProperty(cls) {
   Object.defineProperty(cls.prototype, 'scene', {
     configurable: true,
@@ -83,7 +83,8 @@ export function sceneProperty(cls) {
       if (!this._handle) return;
       this.clearError();
       if (obj == null) this.removeAttribute('scene');
-      else this.guard(() => this.setProperty('scene', obj));
+      // A refused scene changed nothing: the error box says why, and nothing is repainted.
+      else if (!this.guard(() => (this.setProperty('scene', obj), true))) return;
       this.layoutAndPaint();
     },
   });

@@ -80,15 +80,6 @@ export class TorusSlices extends CspaceElement {
     this.listen(this.savePngBtn, 'click', () => this.savePng());
   }
 
-  /** Sets a property; when its raster is left for a Worker no picture changes yet, so only the readout (and with
-   * it the status line) is written, not the three canvases (a frame's worth of painting on a phone). */
-  setOrWait(m, name, value) {
-    m.set(name, value);
-    if (!m.job()) return true;
-    this.publish(m.readout());
-    return false;
-  }
-
   /** After a drag step the T³ component counts come on the next animation frame (base.js refineLater). */
   refinePending(r) {
     return r?.componentsPending;

@@ -14,6 +14,7 @@ from nbclient import NotebookClient
 
 import cspace_widgets
 from cspace_widgets import WIDGETS, Doorway, FourBar, HeadingPlanner, Lens, Morph, Studio, TorusSlices, WidgetError
+import cspace_widgets._check as check
 from cspace_widgets._check import STATIC
 from cspace_widgets._elements import _EVERY_ATTRIBUTE
 
@@ -109,6 +110,53 @@ class Refusals(unittest.TestCase):
         with self.assertRaises(WidgetError) as caught:
             Doorway(radius=object())
         self.assertIn("not an attribute value", str(caught.exception))
+
+
+class WithoutARuntime(unittest.TestCase):
+    """Where no WebAssembly runtime can be had, nothing is checked in Python, and the widget says so once."""
+
+    def setUp(self):
+        check._runtime.cache_clear()
+        self.wasm = check.WASM
+        check.WASM = Path("/nonexistent/cspace_wasm_bg.wasm")
+
+    def tearDown(self):
+        check.WASM = self.wasm
+        check._runtime.cache_clear()
+
+    def test_the_reason_is_given_a_widget_warns_and_the_value_goes_to_the_browser(self):
+        self.assertIn("wasm is missing", check.checking())
+        with self.assertWarns(UserWarning) as warned:
+            w = Morph(preset="lab")
+        self.assertIn("still refuses a bad value in the browser", str(warned.warning))
+        w.resolution = 3
+        self.assertEqual(w.attributes, {"preset": "lab", "resolution": "3"})
+
+    def test_a_runtime_that_traps_answers_in_words_and_starts_afresh(self):
+        class Trapping:
+            def ask(self, question):
+                raise RuntimeError("wasm trap: unreachable")
+
+        cached = check._runtime
+        check._runtime = _Fixed(Trapping())
+        try:
+            self.assertIn("the check failed inside the widget", check.refusal("cspace-morph", [], "resolution", "1"))
+            self.assertTrue(check._runtime.cleared, "the next check makes a new runtime")
+        finally:
+            check._runtime = cached
+
+
+class _Fixed:
+    """A stand-in for the cached `_runtime`: gives `runtime` and records `cache_clear()`."""
+
+    def __init__(self, runtime):
+        self.runtime, self.cleared = runtime, False
+
+    def __call__(self):
+        return self.runtime
+
+    def cache_clear(self):
+        self.cleared = True
 
 
 class Notebook(unittest.TestCase):

@@ -1,7 +1,8 @@
 // The hostile-cost sweep (issue 35.4): the `cspace` command on inputs at and over its limits and at their products
 // (many obstacles × many vertices × the finest resolution, a fine heading sweep, T³ at 1°, the largest polygons,
 // an endless input). Each must finish or be refused within 10 s, with a bounded peak memory; a refusal must name
-// its limit. Prints one table row per input (input, outcome, time, peak memory) and "N passed, N failed".
+// its limit; an input run on purpose without a limit must say on stderr how far it is, and stop on SIGINT. Prints
+// one table row per input (input, outcome, time, peak memory) and "N passed, N failed".
 //   node tests/cost/sweep.mjs [path/to/cspace]   (the release build: the budgets are set for it)
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
@@ -39,6 +40,8 @@ const CASES = [
   ['raster: 64 × 100 vertices at 720², per-cell engine', ['raster', file('w64x100.json', workbench(64, 100, 720)), '--engine', 'per-cell'], 'refused', /per-cell|--max-cost/],
   ['raster: a three-link arm, 256 × 100 at 1,440²', ['raster', file('w3.json', workbench(256, 100, 1440, [0.7, 0.7, 0.6]))], 'either', /raster3|two links|links/],
   ['raster: /dev/zero', ['raster', '/dev/zero'], 'refused', /bytes|large|at most|JSON/i],
+  ['raster --certify: 26 × 400 vertices at 1,440², refined 4 levels', ['raster', file('c26x400.json', workbench(26, 400, 1440)), '--certify', 'on', '--refine', '4'], 'refused', /certified cells.*--max-cost/],
+  ['raster --certify: 26 × 40 vertices at 360², refined 4 levels', ['raster', file('c26x40.json', workbench(26, 40, 360)), '--certify', 'on', '--refine', '4'], 'either', /certified cells.*--max-cost/],
   ['raster3: the Workbench at 1°', ['raster3', '--preset', 'workbench', '--l3', '0.5', '--n', '360'], 'runs'],
   ['raster3: 60 blocks at 1°', ['raster3', file('t60.json', workbench(60, 4, 180)), '--l3', '0.5', '--n', '360'], 'either', /MB|at most|budget|cost/i],
   ['raster3: --n 8.9', ['raster3', '--preset', 'workbench', '--l3', '0.5', '--n', '8.9'], 'refused', /whole|integer|n/],
@@ -90,6 +93,58 @@ for (const [name, args, want, says] of CASES) {
   const said = outcome === 'refused' ? `: ${r.stderr.slice(0, 110)}` : '';
   const mb = r.mb > 0 ? `${r.mb.toFixed(0)} MB` : 'done before the first 5 ms sample';
   console.log(`| ${name} | ${outcome}${said} | ${r.s.toFixed(2)} s | ${mb} |`);
+  if (problems.length) {
+    failed++;
+    console.log(`  FAIL ${name}: ${problems.join('; ')}`);
+  } else passed++;
+}
+
+// Long on purpose (`--max-cost none`): a progress line on stderr within the first seconds, and Ctrl-C (SIGINT) stops
+// the command at once, with nothing written to stdout.
+const LONG = [
+  ['raster: 256 × 100 at 360², per-cell engine, --max-cost none', ['raster', file('w256x100.json', workbench(256, 100, 360)), '--engine', 'per-cell', '--max-cost', 'none']],
+  ['raster --certify: 26 × 100 at 720², refined 4 levels, --max-cost none', ['raster', file('c26x100.json', workbench(26, 100, 720)), '--certify', 'on', '--refine', '4', '--max-cost', 'none']],
+  ['translate: 64 crossing bars, a 1° sweep, --max-cost none', ['translate', file('b64.json', bars(64)), '--sweep', '1', '--max-cost', 'none']],
+];
+const PROGRESS_S = 3;
+
+/** Runs the command until its first progress line (or 5 s), then sends SIGINT: when the line came, how long the
+ * command took to stop, how it ended, and what it wrote. */
+function interrupt(args) {
+  return new Promise((resolve) => {
+    const t0 = performance.now();
+    const child = spawn(cli, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+    let [stdout, line, said, asked] = ['', '', null, null];
+    const stop = () => {
+      asked ??= performance.now();
+      child.kill('SIGINT');
+    };
+    child.stdout.on('data', (d) => (stdout += d));
+    child.stderr.on('data', (d) => {
+      const m = /cspace: [^\n]* of [^\n]*/.exec(String(d));
+      if (m && said === null) {
+        [line, said] = [m[0], (performance.now() - t0) / 1000];
+        stop();
+      }
+    });
+    const late = setTimeout(stop, 5000);
+    const kill = setTimeout(() => child.kill('SIGKILL'), 10000);
+    child.on('close', (code, signal) => {
+      clearTimeout(late);
+      clearTimeout(kill);
+      resolve({ said, line, stopS: asked ? (performance.now() - asked) / 1000 : null, code, signal, stdout });
+    });
+  });
+}
+
+for (const [name, args] of LONG) {
+  const r = await interrupt(args);
+  const problems = [];
+  if (r.said === null || r.said > PROGRESS_S) problems.push(`no progress line within ${PROGRESS_S} s`);
+  if (!(r.signal === 'SIGINT' || r.code === 130)) problems.push(`ended with ${r.signal ?? r.code}, not by SIGINT`);
+  if (r.stopS === null || r.stopS > 1) problems.push(`stopped ${r.stopS?.toFixed(2)} s after SIGINT (limit 1 s)`);
+  if (r.stdout) problems.push(`wrote ${r.stdout.length} bytes to stdout`);
+  console.log(`| ${name} | "${r.line}" after ${r.said?.toFixed(2)} s; SIGINT stopped it in ${r.stopS?.toFixed(2)} s | | |`);
   if (problems.length) {
     failed++;
     console.log(`  FAIL ${name}: ${problems.join('; ')}`);

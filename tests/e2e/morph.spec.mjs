@@ -378,3 +378,58 @@ test('Exercise 3: predict the band, then slide the square there (or drag it): th
   eq(problems, [], 'console problems');
   await page.close();
 });
+
+/** Eight 200-gons around the base on a 1,440² raster: over the 2 × 10⁶ column–edge tests a frame allows. */
+const costly = (radius) => ({ arm: { lengths: [1, 1], link_radius: radius }, raster: { n1: 1440, n2: 1440 },
+  obstacles: Array.from({ length: 8 }, (_, k) => ({ name: `o${k}`,
+    polygon: Array.from({ length: 200 }, (_, j) => [0.9 * Math.cos(0.8 * k) + 0.1 * Math.cos(j * Math.PI / 100), 0.9 * Math.sin(0.8 * k) + 0.1 * Math.sin(j * Math.PI / 100)]) })) });
+
+/** Sets `prop` (a property, or `.cs-thick` for the slider) and reads at once: the readout, the status line, the
+ * slider's value and its label. */
+const askMorph = (page, prop, value) => page.$eval('#morph-lab', (e, [prop, value]) => {
+  if (prop === 'thickness') {
+    const s = e.querySelector('.cs-thick');
+    s.value = value;
+    s.dispatchEvent(new Event('input', { bubbles: true }));
+  } else e[prop] = value;
+  const status = e.querySelector('.cs-job');
+  return { r: e.readout, status: status && !status.hidden ? status.textContent : null,
+    slider: e.querySelector('.cs-thick').value, label: e.querySelector('.cs-thick + output, output[for$="-thick"]')?.textContent ?? null };
+}, [prop, value]);
+
+test('a costly scene waits for a Worker: the figure keeps its scene and says so, then the raster equal to the command; Cancel keeps it; the slider waits too', async ({ browser, url }) => {
+  const { page, problems } = await openPage(browser, url + 'index.html');
+  await page.locator('#morph-lab').scrollIntoViewIfNeeded();
+  const lab = await readout(page, '#morph-lab');
+  let now = await askMorph(page, 'scene', costly(0.02));
+  eq([now.r.obstacles.length, now.r.n1, now.r.computing], [lab.obstacles.length, lab.n1, 'the C-obstacles on 1440 × 1440 cells (8 obstacles)'], 'at once: the lab stays, the new scene is asked for');
+  assert(now.status?.startsWith('Computing the C-obstacles on 1440 × 1440 cells (8 obstacles) in the background'), `status: ${now.status}`);
+  await page.locator('#morph-lab').screenshot({ path: `${shots}/morph-waiting.png` });
+  let r = await page.$eval('#morph-lab', (e) => e.settled());
+  eq([r.obstacles.length, r.n1, r.computing], [8, 1440, null], 'the new scene, from the Worker');
+  eq(r.occupied, nativeRaster(await page.$eval('#morph-lab', (e) => e.scene)).occupied, 'its raster against the command');
+  eq(await page.$eval('#morph-lab .cs-job', (b) => b.hidden), true, 'the status line goes');
+  // The slider on a costly scene: it keeps what the reader asked for while the numbers are the state before.
+  now = await askMorph(page, 'thickness', '0.05');
+  eq([now.r.thickness, now.r.computing !== null, now.slider, now.label], [0.02, true, '0.05', '5.0 cm'], 'the slider waits');
+  r = await page.$eval('#morph-lab', (e) => e.settled());
+  const native = nativeRaster(await page.$eval('#morph-lab', (e) => e.scene));
+  eq([r.thickness, r.occupied], [0.05, native.occupied], 'thickness 5 cm, against the command');
+  // Cancel: the 5 cm scene stays, and nothing arrives after.
+  now = await askMorph(page, 'scene', costly(0.08));
+  eq(now.r.computing !== null, true, 'another asked for');
+  await page.$eval('#morph-lab .cs-job-cancel', (b) => b.click());
+  await page.waitForTimeout(300);
+  r = await readout(page, '#morph-lab');
+  eq([r.thickness, r.occupied, r.computing], [0.05, native.occupied, null], 'Cancel keeps the 5 cm scene');
+  eq(await answersKey(page), true, 'the widget still answers a key');
+  eq(problems, [], 'console problems');
+  await page.close();
+});
+
+/** A key on the Morph's workspace canvas: true when the readout changed. */
+const answersKey = (page) => page.$eval('#morph-lab', (el) => {
+  const before = JSON.stringify(el.readout);
+  el.querySelector('canvas').dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowRight', bubbles: true }));
+  return JSON.stringify(el.readout) !== before;
+});

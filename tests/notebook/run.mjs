@@ -1,7 +1,8 @@
 // The notebook tier (issue 16.2): node tests/notebook/run.mjs VENV
 //   1. the Python side, in the package's virtual environment (python/tests: the attribute checks, the refusals'
 //      messages against the `cspace` command, the example notebook executed headless by nbclient);
-//   2. JupyterLab for real: a server on loopback started here (its own config, data and runtime folders, a random
+//   2. the pure wheel installed in a fresh venv, and its attribute check run in Pyodide (tests/notebook/wheel.mjs);
+//   3. JupyterLab for real: a server on loopback started here (its own config, data and runtime folders, a random
 //      token), the example notebook opened in Chromium and its cells run one by one; the widget paints, refuses the
 //      bad scene in Python, and the readout the notebook prints equals `cspace raster` of the scene it set.
 // Prints one line per test and a closing "N passed, N failed" (exit 1 on failure).
@@ -13,6 +14,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { launch, serve } from '../e2e/browser.mjs';
 import { assert, cspace, eq, nativeRaster, shots } from '../e2e/common.mjs';
+import { freshVenvTest, pyodideTest } from './wheel.mjs';
 
 const venv = process.argv[2] || path.join(os.homedir(), '.cache/cspace/venv');
 const cli = path.resolve(process.env.CSPACE_CLI || 'target/release/cspace');
@@ -328,6 +330,14 @@ async function run(name, fn) {
 }
 
 pythonSide();
+let wasmtimeAnswers = null;
+await run('the pure wheel (py3-none-any) in a fresh venv: pip install, a refusal with the command\'s message', () => {
+  wasmtimeAnswers = freshVenvTest(path.join(venv, 'bin/python'), cli);
+});
+await run('the wheel\'s attribute check in Pyodide (JupyterLite\'s runtime): the answers wasmtime gave', async () => {
+  assert(wasmtimeAnswers, 'the fresh venv gave no answers to compare with');
+  await pyodideTest(wasmtimeAnswers);
+});
 const browser = await launch();
 await run('JupyterLab: the example notebook in Chromium', () => labTest(browser));
 await run('the bundled front end under a JSON-model host (MyST\'s {anywidget}), strict CSP', () => jsonHostTest(browser));

@@ -215,7 +215,7 @@ pub fn raster(a: &Args) -> Result<Value, String> {
                 .map(|d| count("refine", d, 0, 64))
                 .transpose()?
                 .unwrap_or(0);
-            let c = certified(&scene, depth as u32)?;
+            let c = certified(&scene, depth as u32, certify_budget(a)?)?;
             for key in ["certify", "pockets", "sampled_path_collision"] {
                 v[key] = c[key].clone();
             }
@@ -228,11 +228,20 @@ pub fn raster(a: &Args) -> Result<Value, String> {
 /// `cspace raster --certify [--refine D]`: every cell certified free, certified occupied or mixed (§3.2.2), the
 /// components on both sides, and with a query what they prove: the Morph's own Certify control, worked to the end,
 /// so the numbers are the widget's (its readout's `certify`, `pockets` and `sampledPathCollision`, in snake_case).
-fn certified(scene: &cspace::Scene, depth: u32) -> Result<Value, String> {
+fn certified(scene: &cspace::Scene, depth: u32, budget: f64) -> Result<Value, String> {
     let mut m = cspace_wasm::morph::MorphModel::new(scene.clone());
     m.set_certify(true);
     m.certify.set_depth(depth as f64)?;
-    m.certify.finish(&m.scene);
+    m.certify.budget = Some(budget);
+    let mut report = progress_on_stderr("certifying the cells", "row");
+    while m.certify.pending() {
+        m.certify.step(&m.scene, 5_000_000);
+        let (done, of) = m.certify.progress(m.scene.n1);
+        report(done, of);
+    }
+    if let Some(why) = m.certify.refused() {
+        return Err(format!("{why} (or pass --max-cost N, or --max-cost none)"));
+    }
     let r = m.readout_with(Default::default());
     let v = serde_json::to_value((&r.certify, &r.pockets, &r.sampled_path_collision))
         .map_err(|e| e.to_string())?;
@@ -241,6 +250,15 @@ fn certified(scene: &cspace::Scene, depth: u32) -> Result<Value, String> {
         "pockets": snake_keys(&v[1]),
         "sampled_path_collision": snake_keys(&v[2]),
     }))
+}
+
+/// The certificate's budget: `--max-cost N`, none with `--max-cost none`, else the command's.
+fn certify_budget(a: &Args) -> Result<f64, String> {
+    match a.get("max-cost") {
+        Some("none") => Ok(f64::INFINITY),
+        Some(s) => number("max-cost", s, 1.0, 1e18),
+        None => Ok(cspace::cost::COMMAND_CERTIFY_BUDGET),
+    }
 }
 
 /// camelCase keys → snake_case, all the way down (the widgets' readouts are camelCase, the command's snake_case).
@@ -271,11 +289,7 @@ pub fn raster3(a: &Args) -> Result<Value, String> {
     } else {
         scene_from(a)?
     };
-    let l3 = a
-        .get("l3")
-        .map(|s| number("l3", s, 0.0, 1e3))
-        .transpose()?
-        .unwrap_or(0.5);
+    let l3 = third_link(a, &scene)?;
     let n = a
         .get("n")
         .map(|s| count("n", s, 8, 360))
@@ -291,6 +305,25 @@ pub fn raster3(a: &Args) -> Result<Value, String> {
     let mut v = serde_json::to_value(&r).map_err(|e| e.to_string())?;
     v["seconds"] = json!(t.elapsed().as_secs_f64());
     Ok(v)
+}
+
+/// The third link of `raster3`: `--l3`, else a three-link scene's own third length, else 0.5 m. A scene of more
+/// links, or a third length `--l3` contradicts, is refused rather than cut short without a word.
+fn third_link(a: &Args, scene: &Scene) -> Result<f64, String> {
+    let given = a.get("l3").map(|s| number("l3", s, 0.0, 1e3)).transpose()?;
+    let ls = scene.arm.lengths();
+    match (ls.len(), given) {
+        (2, l3) => Ok(l3.unwrap_or(0.5)),
+        (3, None) => Ok(ls[2]),
+        (3, Some(l3)) if l3 == ls[2] => Ok(l3),
+        (3, Some(l3)) => Err(format!(
+            "the scene's third link is {} m and --l3 says {l3} m; give one of them",
+            ls[2]
+        )),
+        (k, _) => Err(format!(
+            "the scene's arm has {k} links; raster3 draws T³, the configurations of three (two in the scene and --l3, or three in the scene)"
+        )),
+    }
 }
 
 fn two_polygons(
@@ -708,7 +741,7 @@ pub fn figure(a: &Args) -> Result<Value, String> {
 /// Exercise 6: a convex robot translating at a fixed heading (`cspace translate SCENE.json | --preset rod
 /// [--theta-deg T] [--sweep STEP_DEG]`).
 pub fn translate(a: &Args) -> Result<Value, String> {
-    use cspace::translate::{sweep, TranslationScene};
+    use cspace::translate::TranslationScene;
     let scene = match (a.get("preset"), a.positional.first()) {
         (Some(_), Some(_)) => {
             return Err("give either --preset rod or a SCENE.json file, not both".into())
@@ -757,11 +790,26 @@ pub fn translate(a: &Args) -> Result<Value, String> {
             cspace::cost::sweep_within(&scene, headings, budget, "the command's defaults")
                 .map_err(|e| format!("{e} (or pass --max-cost N, or --max-cost none)"))?;
         }
-        let sw = sweep(&scene, step).map_err(|e| e.to_string())?;
+        let sw = sweep_reporting(&scene, step);
         out["headings_with_path"] = json!(sw.intervals);
         out["headings_with_path_count"] = json!(sw.with_path());
         out["headings_swept"] = json!(sw.headings.len());
         out["boundary_headings"] = json!(sw.boundaries);
     }
     Ok(out)
+}
+
+/// §4.3.4's sweep (the step checked by the caller), a heading at a time so that long work says on stderr how
+/// far it is (issue 35.3).
+fn sweep_reporting(
+    scene: &cspace::translate::TranslationScene,
+    step_deg: f64,
+) -> cspace::translate::Sweep {
+    let mut pass = cspace::translate::SweepPass::over(step_deg, None);
+    let mut report = progress_on_stderr("sweeping the headings", "step");
+    while !pass.advance(scene, 1) {
+        let (done, of) = pass.progress();
+        report(done, of);
+    }
+    pass.finish()
 }

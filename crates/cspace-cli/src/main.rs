@@ -23,13 +23,24 @@ usage:
   cspace --help
 
 SCENE.json may be '-' for standard input. Polygons are convex, counterclockwise; angles in degrees.
-Errors go to stderr as one line, with exit status 2.";
+Errors go to stderr as one line, with exit status 2.
+
+limits (docs/scene-format.md):
+  a scene: JSON of at most 4 MB (a file over 16 MiB is not read); arm: 2 to 16 links (raster: 2; raster3: 3, or 2 and --l3);
+  at most 256 obstacles of at most 1,000 vertices; rasters 8 to 1,440 cells a side; raster3 --n 8 to 360;
+  translate --sweep 0.1 to 90 degrees; --robot and --obstacle at most 1,000 vertices.
+  raster refuses over 2e9 column-edge tests (per-cell: 4e8 cell-edge tests; --certify: 3e9), translate --sweep
+  over 1.5e10 decomposition steps, each about 10 s; --max-cost N sets another budget, --max-cost none none.
+  Long work reports on stderr once a second after the first; Ctrl-C stops it (exit status 130).";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match run(&args) {
         Ok(v) => {
-            println!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+            // A closed pipe (`cspace raster … | head`) ends the output quietly, not with a panic.
+            use std::io::Write;
+            let text = serde_json::to_string_pretty(&v).unwrap_or_default();
+            let _ = writeln!(std::io::stdout(), "{text}");
             ExitCode::SUCCESS
         }
         Err(e) if e == "help" => {

@@ -677,6 +677,24 @@ fn unbounded_inputs_are_refused_with_their_limit() {
             &args[..2]
         );
     }
+    // raster3, which `raster` sends a three-link arm to, draws that arm: its third link, not a default one.
+    let t3 = json(&["raster3", three.to_str().unwrap(), "--n", "36"]);
+    assert_eq!(t3["l3"], 0.5, "the scene's third link");
+    let four = dir.join("four.json");
+    std::fs::write(&four, scene(vec![1.0, 1.0, 0.5, 0.5])).unwrap();
+    for (args, want) in [
+        (
+            vec!["raster3", three.to_str().unwrap(), "--l3", "0.4"],
+            "third link is 0.5 m and --l3 says 0.4 m",
+        ),
+        (vec!["raster3", four.to_str().unwrap()], "has 4 links"),
+    ] {
+        let (code, out, err) = run(&args);
+        assert!(
+            code == 2 && out.is_empty() && err.contains(want),
+            "{args:?}: {err}"
+        );
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
 

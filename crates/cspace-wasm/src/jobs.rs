@@ -1,5 +1,5 @@
 //! Work too long for a frame (issue 34.2), done in a Worker on the same wasm. A widget that has such work (the T³
-//! raster at 1°) keeps showing its state and says what it waits for ([`crate::widget::Widget::job`]); the element
+//! raster at 1°, a costly Workbench raster) keeps showing its state and says what it waits for ([`crate::widget::Widget::job`]); the element
 //! posts the job's input to a Worker, which calls [`run`] and sends the bytes back to
 //! [`crate::widget::Widget::finish_job`]. Where no Worker can start (a page that forbids them, a notebook's inlined
 //! module), the element runs [`run`] itself and the work blocks a frame, as it did before.
@@ -16,7 +16,7 @@ pub struct Job {
 }
 
 /// Every kind of job [`run`] does.
-pub const KINDS: [&str; 1] = [crate::slices::model::JOB_KIND];
+pub const KINDS: [&str; 2] = [crate::slices::model::JOB_KIND, crate::morph::job::JOB_KIND];
 
 /// Runs a job of `kind` on `input`, calling `progress(done, total)` as it goes; the result as bytes.
 ///
@@ -29,6 +29,7 @@ pub fn run(
 ) -> Result<Vec<u8>, String> {
     match kind {
         crate::slices::model::JOB_KIND => crate::slices::model::run_job(input, progress),
+        crate::morph::job::JOB_KIND => crate::morph::job::run_job(input, progress),
         _ => Err(crate::widget::unknown("job", kind, &KINDS)),
     }
 }

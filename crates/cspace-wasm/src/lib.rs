@@ -5,6 +5,7 @@
 //! text. Geometry happens in the core, never here or in JS.
 #[cfg(feature = "bench")]
 pub mod bench;
+pub mod check;
 pub mod doorway;
 pub mod draw;
 pub mod editor;

@@ -51,9 +51,12 @@ pub fn segment_signed_distance(a: Vec2, b: Vec2, poly: &ConvexPolygon) -> f64 {
     -deepest(a, b, poly)
 }
 
-/// The greatest depth inside the polygon of a point of [a, b] (they meet): the maximum over t of the concave
-/// piecewise-linear min over edges of the distance to the edge's line, attained at an end or where two edge lines'
-/// distances are equal.
+/// The greatest depth inside the polygon of a point of [a, b] (they meet): the maximum over t ∈ [0, 1] of
+/// f(t) = minₑ (pₑ + sₑ·t), each term the distance of a + t(b − a) to edge e's line. f is concave, so its maximum is at
+/// an end or at the kink where the active edge line's slope turns from rising to falling: bisection on that slope
+/// brackets the kink, and the two active lines' crossing is where it is. Every candidate is f at a real point of the
+/// segment, so the result never exceeds the true depth (a certificate may only be cautious). O(n) per bisection step:
+/// the all-pairs search it replaces was O(n³), 62 s for a 90² raster of 26 obstacles of 400 vertices (issue 35).
 fn deepest(a: Vec2, b: Vec2, poly: &ConvexPolygon) -> f64 {
     let n = poly.len();
     // depth_e(t) = c_e − n_e·(a + t(b − a)) = p_e + s_e·t, with n_e the unit outward normal.
@@ -64,21 +67,37 @@ fn deepest(a: Vec2, b: Vec2, poly: &ConvexPolygon) -> f64 {
             (c - nv.dot(&a), -nv.dot(&(b - a)))
         })
         .collect();
-    let depth = |t: f64| {
+    // The line attaining the minimum at t, and the minimum.
+    let active = |t: f64| {
         lines
             .iter()
-            .map(|&(p, s)| p + s * t)
-            .fold(f64::INFINITY, f64::min)
-    };
-    let mut best = depth(0.0).max(depth(1.0));
-    for (i, &(p, s)) in lines.iter().enumerate() {
-        for &(q, u) in &lines[i + 1..] {
-            if s != u {
-                let t = (q - p) / (s - u);
-                if (0.0..=1.0).contains(&t) {
-                    best = best.max(depth(t));
+            .copied()
+            .fold((f64::INFINITY, (0.0, 0.0)), |best, (p, s)| {
+                let v = p + s * t;
+                if v < best.0 {
+                    (v, (p, s))
+                } else {
+                    best
                 }
-            }
+            })
+    };
+    let mut best = active(0.0).0.max(active(1.0).0);
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        let (v, (_, s)) = active(mid);
+        best = best.max(v);
+        if s > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let ((_, (p, s)), (_, (q, u))) = (active(lo), active(hi));
+    if s != u {
+        let t = (q - p) / (s - u);
+        if (0.0..=1.0).contains(&t) {
+            best = best.max(active(t).0);
         }
     }
     best
@@ -176,17 +195,28 @@ impl Certified {
 
     /// Certifies the cells of rows `rows` (θ1 indices; rows past the raster are ignored).
     pub fn certify_rows(&mut self, scene: &Scene, rows: core::ops::Range<usize>) {
-        let (n1, n2) = (scene.n1, scene.n2);
         let polys = bounded(scene);
-        for i in rows.start..rows.end.min(n1) {
-            let t1 = cell_angle(n1, i);
-            for j in 0..n2 {
-                let q = [t1, cell_angle(n2, j)];
-                match classify(&scene.arm, &polys, &q, &self.eps) {
-                    CellKind::Free => self.free.set(i, j, true),
-                    CellKind::Occupied => self.occupied.set(i, j, true),
-                    CellKind::Mixed => {}
-                }
+        for i in rows.start..rows.end.min(scene.n1) {
+            self.certify_cells(scene, &polys, i, 0..scene.n2);
+        }
+    }
+
+    /// Certifies cells `js` of row `i` among the scene's obstacles `polys` ([`bounded`]): a widget spreads the
+    /// work a few cells at a time when one row is more than a frame's worth.
+    pub fn certify_cells(
+        &mut self,
+        scene: &Scene,
+        polys: &[Bounded<'_>],
+        i: usize,
+        js: core::ops::Range<usize>,
+    ) {
+        let t1 = cell_angle(scene.n1, i);
+        for j in js.start..js.end.min(scene.n2) {
+            let q = [t1, cell_angle(scene.n2, j)];
+            match classify(&scene.arm, polys, &q, &self.eps) {
+                CellKind::Free => self.free.set(i, j, true),
+                CellKind::Occupied => self.occupied.set(i, j, true),
+                CellKind::Mixed => {}
             }
         }
     }
@@ -275,29 +305,46 @@ impl Refined {
         coarse: &Certified,
         rows: core::ops::Range<usize>,
     ) {
+        let polys = bounded(scene);
+        for i in rows.start..rows.end.min(scene.n1) {
+            self.refine_cells(scene, &polys, coarse, i, 0..scene.n2);
+        }
+    }
+
+    /// Refines coarse cells `js` of row `i` among the scene's obstacles `polys` ([`bounded`]).
+    pub fn refine_cells(
+        &mut self,
+        scene: &Scene,
+        polys: &[Bounded<'_>],
+        coarse: &Certified,
+        i: usize,
+        js: core::ops::Range<usize>,
+    ) {
         let (n1, n2) = (scene.n1, scene.n2);
         let s = 1usize << self.depth;
-        let polys = bounded(scene);
         let h = [PI / n1 as f64, PI / n2 as f64];
-        for i in rows.start..rows.end.min(n1) {
-            for j in 0..n2 {
-                let block = Block {
-                    i: i * s,
-                    j: j * s,
-                    side: s,
-                };
-                if coarse.free.get(i, j) {
-                    self.fill(block, true);
-                } else if coarse.occupied.get(i, j) {
-                    continue;
-                } else if self.depth == 0 {
-                    self.fill(block, false);
-                } else {
-                    let c = [cell_angle(n1, i), cell_angle(n2, j)];
-                    self.split(scene, &polys, c, h, block);
-                }
+        for j in js.start..js.end.min(n2) {
+            let block = Block {
+                i: i * s,
+                j: j * s,
+                side: s,
+            };
+            if coarse.free.get(i, j) {
+                self.fill(block, true);
+            } else if coarse.occupied.get(i, j) {
+                continue;
+            } else if self.depth == 0 {
+                self.fill(block, false);
+            } else {
+                let c = [cell_angle(n1, i), cell_angle(n2, j)];
+                self.split(scene, polys, c, h, block);
             }
         }
+    }
+
+    /// The most classifications refining one coarse cell `depth` levels can take: 4 + 16 + … + 4^depth.
+    pub fn cell_worst(depth: u32) -> usize {
+        ((1usize << (2 * depth + 2)) - 4) / 3
     }
 
     /// Fine cells per axis.

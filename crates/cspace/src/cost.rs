@@ -40,10 +40,12 @@ pub fn t3_cost(scene: &Scene, n: usize) -> f64 {
     (n * n) as f64 * edges(scene) as f64
 }
 
-/// The T³ widget's memory at n cells an axis: one bit raster per obstacle, their union and a working copy (issue
-/// 35.3: a 9 KB scene at 1° took wasm memory to 1.8 GB).
+/// The most the T³ widget's rasters take at n cells an axis: one bit raster per obstacle, their union, and while a
+/// block is held the union of the others and the held one's (issue 35.3: a 9 KB scene at 1° took wasm memory to
+/// 1.8 GB). An obstacle's raster is kept as its occupied rows, so this bound is met only by obstacles whose
+/// C-obstacles cross every (θ1, θ2) row; a block's takes a fraction.
 pub fn t3_bytes(scene: &Scene, n: usize) -> f64 {
-    (scene.obstacles.len() + 2) as f64 * (n * n * n) as f64 / 8.0
+    (scene.obstacles.len() + 3) as f64 * (n * n * n) as f64 / 8.0
 }
 
 /// The T³ rasters' memory a page may hold, bytes.
@@ -83,8 +85,8 @@ pub fn sweep_cost(scene: &crate::translate::TranslationScene, headings: usize) -
     headings as f64 * e * e * e
 }
 
-/// The heading planner's budget for its strip of 360 headings (about 0.1 s natively, spread over the frames of a
-/// drag 45 headings at a time).
+/// The heading planner's budget for its strip of 360 headings (9 crossing bars: about 0.2 s natively, spread over
+/// the frames after an edit, a bounded number of decompositions a frame).
 pub const PAGE_SWEEP_BUDGET: f64 = 1.5e8;
 /// `cspace translate --sweep`'s budget without `--max-cost` (about 10 s natively).
 pub const COMMAND_SWEEP_BUDGET: f64 = 1.5e10;
@@ -111,6 +113,29 @@ pub fn sweep_within(
     ))
 }
 
+/// Certified cells (§3.2.2): one classification places the arm, then tests its links against each obstacle's
+/// bounding circle and, near it, its edges; its work is counted as 64 + obstacles + edges cell–edge tests (the lab:
+/// 84). Measured natively, a test costs about 3 ns on scenes of many edges (26 obstacles of 400 vertices on 90²
+/// refined 4 levels: 2.4 × 10⁹ in 6.8 s), more on the presets, where placing the arm dominates.
+pub fn certify_unit(scene: &Scene) -> f64 {
+    (64 + scene.obstacles.len() + edges(scene)) as f64
+}
+
+/// The coarse pass of certified cells: every cell classified once. Refinement adds its classifications ×
+/// [`certify_unit`], counted as it goes: how many mixed cells split, and how often, is known only as it runs.
+pub fn certify_cost(scene: &Scene) -> f64 {
+    scene.n1 as f64 * scene.n2 as f64 * certify_unit(scene)
+}
+
+/// Cell–edge tests a page spends on one certificate, coarse pass and refinement, a step a frame (a few seconds of
+/// frames in wasm; the lab at 1° refined 4 levels takes 4 × 10⁷).
+pub const PAGE_CERTIFY_BUDGET: f64 = 8e8;
+/// `cspace raster --certify`'s budget without `--max-cost` (about 10 s natively).
+pub const COMMAND_CERTIFY_BUDGET: f64 = 3e9;
+/// Cell–edge tests the refinement of one coarse cell may take at worst (its 4 + 16 + … + 4^depth classifications):
+/// the smallest piece of work a frame can do, so it must fit one (about 0.1 s in wasm).
+pub const PAGE_CERTIFY_CELL_MAX: f64 = 2e7;
+
 /// Ok when `cost` is within `budget`; otherwise what it needs, what is allowed, and what to lower.
 ///
 /// # Errors
@@ -129,7 +154,7 @@ pub fn within(what: &str, cost: f64, budget: f64, scene: &Scene) -> Result<(), S
         scene.n1,
         scene.n2,
         edges(scene),
-        if budget == PAGE_RASTER_BUDGET || budget == PAGE_T3_BUDGET { "the page's widgets" } else { "the command's defaults" },
+        if budget == PAGE_RASTER_BUDGET || budget == PAGE_T3_BUDGET || budget == PAGE_CERTIFY_BUDGET { "the page's widgets" } else { "the command's defaults" },
         sci_to(budget, digits)
     ))
 }

@@ -300,3 +300,60 @@ fn the_needle_slips_between_cell_centres() {
         None
     );
 }
+
+/// The depth inside a polygon that a certified-occupied cell rests on (issue 35: it was an all-pairs search, O(n³)
+/// per segment): for segments through regular polygons of 3 to 400 vertices, the deepest point found is within
+/// 1e−9 m of the best of 20,001 samples along the segment, and never deeper than the deepest sample by more than the
+/// samples' spacing allows (the result is a true depth, never more).
+#[test]
+fn the_deepest_point_of_a_segment_inside_a_polygon() {
+    use cspace::certify::segment_signed_distance;
+    use cspace::{v2, ConvexPolygon, Vec2};
+    let depth = |poly: &ConvexPolygon, x: Vec2| {
+        let v = poly.vertices();
+        (0..v.len())
+            .map(|k| {
+                let (p, q) = (v[k], v[(k + 1) % v.len()]);
+                let e = q - p;
+                (e.x * (x.y - p.y) - e.y * (x.x - p.x)) / cspace::math::norm(e)
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let mut rng = cspace::rng::SplitMix64::new(35);
+    let mut met = 0;
+    for n in [3, 4, 7, 40, 400] {
+        let poly = ConvexPolygon::try_new(
+            (0..n)
+                .map(|k| {
+                    let t = k as f64 * 2.0 * PI / n as f64 + 0.1;
+                    v2(0.3 + 0.5 * t.cos(), -0.2 + 0.4 * t.sin())
+                })
+                .collect(),
+        )
+        .unwrap();
+        for _ in 0..40 {
+            let (a, b) = (
+                v2(rng.range(-0.6, 1.2), rng.range(-0.9, 0.5)),
+                v2(rng.range(-0.6, 1.2), rng.range(-0.9, 0.5)),
+            );
+            let got = -segment_signed_distance(a, b, &poly);
+            let sampled = (0..=20_000)
+                .map(|k| depth(&poly, a + (b - a) * (k as f64 / 20_000.0)))
+                .fold(f64::NEG_INFINITY, f64::max);
+            if sampled <= 0.0 {
+                continue;
+            }
+            met += 1;
+            let spacing = cspace::math::norm(b - a) / 20_000.0;
+            assert!(
+                got >= sampled - 1e-9,
+                "n = {n}: {got} below the sampled {sampled}"
+            );
+            assert!(
+                got <= sampled + spacing,
+                "n = {n}: {got} deeper than the samples allow ({sampled})"
+            );
+        }
+    }
+    assert!(met >= 100, "only {met} of 200 segments met their polygon");
+}

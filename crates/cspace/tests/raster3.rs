@@ -210,6 +210,41 @@ fn the_kept_rasterizer_equals_a_whole_raster_after_every_move() {
         !t.update(&scene.arm, 99, &scene.obstacles[1].polygon),
         "no raster for index 99"
     );
+    // Obstacle 2 held, then a key on obstacle 0 meanwhile: the held one's raster is kept as the hold left it.
+    let c = scene.obstacles[2].polygon.centroid() + cspace::v2(0.0, 0.15);
+    assert!(scene.move_obstacle_within(2, c, half));
+    t.update_held(&scene.arm, 2, &scene.obstacles[2].polygon, &ks)
+        .unwrap();
+    let c = scene.obstacles[0].polygon.centroid() + cspace::v2(0.05, 0.0);
+    assert!(scene.move_obstacle_within(0, c, half));
+    assert!(t.update(&scene.arm, 0, &scene.obstacles[0].polygon));
+    assert_eq!(t.raster(), &whole(&scene), "a key while another is held");
+    let mut fresh = Rasterizer3::default();
+    fresh.rasterize(&scene.arm, scene.polygons(), n);
+    assert!(
+        t.to_bytes() == fresh.to_bytes(),
+        "each obstacle's kept raster is the moved scene's"
+    );
+}
+
+/// Issue 35: the rasterizer keeps each obstacle's raster as its occupied rows, so what it holds for many blocks is
+/// a small part of a whole raster per block.
+#[test]
+fn the_kept_rasterizer_holds_each_obstacle_in_its_occupied_rows() {
+    use cspace::raster3::{arm3, Rasterizer3};
+    let mut scene = presets::scene("workbench").unwrap();
+    scene.arm = arm3(&scene, 0.5).unwrap();
+    let n = 90;
+    let mut t = Rasterizer3::default();
+    t.rasterize(&scene.arm, scene.polygons(), n);
+    let whole = n * n * n.div_ceil(64) * 8;
+    let k = scene.obstacles.len();
+    let kept = t.kept_bytes();
+    assert!(
+        kept < k * whole / 2,
+        "{k} obstacles keep {kept} bytes; whole rasters would be {}",
+        k * whole
+    );
 }
 
 /// Issue 34.2: what a Worker computes comes back as bytes; read again they are the same rasters and counts, and a

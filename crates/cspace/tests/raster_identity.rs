@@ -302,3 +302,26 @@ fn run_components_equal_flood_fill() {
         }
     }
 }
+
+/// Issue 35.3: a raster sent back from a Worker as bytes is the same raster, every obstacle's grid and their union,
+/// at a width that is not a multiple of 64; bytes cut short, padded, or with another header are refused.
+#[test]
+fn a_raster_survives_its_bytes_and_bad_bytes_are_refused() {
+    let mut rng = SplitMix64::new(35);
+    for _ in 0..6 {
+        let s = random_scene(&mut rng, false);
+        let mut r = cspace::raster::Rasterizer::new(s.n1, s.n2);
+        r.rasterize(&s, 0.0, cspace::raster::Engine::Fast);
+        let bytes = r.to_bytes();
+        let back = cspace::raster::Rasterizer::from_bytes(&bytes).unwrap();
+        assert_eq!(back.combined(), r.combined());
+        for k in 0..=s.obstacles.len() {
+            assert_eq!(back.obstacle_grid(k), r.obstacle_grid(k), "obstacle {k}");
+        }
+        let refused = |b: &[u8]| cspace::raster::Rasterizer::from_bytes(b).is_err();
+        assert!(refused(&bytes[..bytes.len() - 1]), "cut short");
+        assert!(refused(&[&bytes[..], &[0; 8]].concat()), "padded");
+        assert!(refused(&[b"T2R2", &bytes[4..]].concat()), "another header");
+        assert!(refused(&bytes[..10]), "no header");
+    }
+}

@@ -69,6 +69,28 @@ fn the_rod_sweep_is_the_pinned_one() {
     }
 }
 
+/// The sweep done a few headings at a time (the command's progress line, the page's frames) is the sweep, and its
+/// progress goes up by steps from none to all.
+#[test]
+fn the_sweep_in_small_steps_is_the_sweep_and_counts_its_progress() {
+    use cspace::translate::SweepPass;
+    let mut pass = SweepPass::over(1.0, None);
+    assert_eq!(pass.progress(), (0, 720));
+    let mut last = 0;
+    while !pass.advance(&rod(), 4) {
+        let (done, of) = pass.progress();
+        assert!(done > last && done < of, "{done} of {of} after {last}");
+        last = done;
+    }
+    assert_eq!(pass.progress(), (720, 720));
+    let whole = sweep(&rod(), 1.0).unwrap();
+    let stepped = pass.finish();
+    assert_eq!(
+        (stepped.headings, stepped.boundaries),
+        (whole.headings, whole.boundaries)
+    );
+}
+
 /// The exercise's cross-check: the robot placed at every reference point of a grid, tested against every obstacle
 /// exactly (separating axes), is in collision exactly where the point lies in some QO_i(θ).
 #[test]

@@ -8,8 +8,9 @@ VS Code, Colab, marimo).
     w.readout["freeComponents"]         # its numbers, synced back after every change
 
 Each widget is the page's custom element (the same wasm, the same readout); an attribute set from Python is
-checked first by the element's own handle (a native build of it ships in the package), so a refused value raises
-`WidgetError` with the message the widget's error box would show, and the widget keeps its state.
+checked first by the element's own handle (the widgets' wasm, run in wasmtime, or in Pyodide by the browser's
+WebAssembly), so a refused value raises `WidgetError` with the message the widget's error box would show, and the
+widget keeps its state. The package is pure Python: one py3-none-any wheel for every platform.
 """
 
 from ._elements import WIDGETS, WidgetError

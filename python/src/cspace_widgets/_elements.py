@@ -1,11 +1,12 @@
 """One anywidget class per element; the attributes are the element's (web/interface.js), in its order."""
 
 import json
+import warnings
 
 import anywidget
 import traitlets
 
-from ._check import STATIC, refusal
+from ._check import STATIC, checking, refusal
 
 
 class WidgetError(traitlets.TraitError, ValueError):
@@ -44,7 +45,8 @@ class _Element(anywidget.AnyWidget):
     _css = STATIC / "cspace-widgets.css"
     _wasm = traitlets.Bytes(b"").tag(sync=True)
     _tag = traitlets.Unicode("").tag(sync=True)
-    #: Attribute name → text, as the element holds them (each accepted by the element's handle first).
+    #: Attribute name → text, as the element holds them (each accepted by the element's handle first, run in the
+    #: widgets' wasm: see _check.py).
     attributes = traitlets.Dict().tag(sync=True)
     #: The widget's numbers (camelCase keys, as on the page), or None before the front end has drawn it.
     readout = traitlets.Dict(default_value=None, allow_none=True, read_only=True).tag(sync=True)
@@ -53,6 +55,10 @@ class _Element(anywidget.AnyWidget):
     _names = ()
 
     def __init__(self, **kwargs):
+        reason = checking()
+        if reason:
+            warnings.warn(f"cspace_widgets: {reason}. The widget still refuses a bad value in the browser, "
+                          "with its error box, and reports it in `error`.", stacklevel=2)
         super().__init__(_wasm=_wasm_bytes(), **kwargs)
 
     def _current(self, without):

@@ -10,8 +10,9 @@ use cspace::scene::Query;
 use cspace::{Scene, T2};
 use serde::Serialize;
 
-/// Classifications one `refine` step makes (about 5 ms in wasm on a 2-core machine).
-pub const STEP_BUDGET: usize = 24_000;
+/// Cell–edge tests one `refine` step makes ([`cspace::cost::certify_unit`] per classification: 24,000 of the lab's,
+/// about 5 ms in wasm on a 2-core machine).
+pub const STEP_BUDGET: usize = 2_000_000;
 
 /// A free component of the sampled raster this small, beside a larger one, is a pocket: the figure rings it and
 /// the Certify control offers to refine it.
@@ -49,7 +50,51 @@ pub enum Shown {
 struct Job {
     coarse: Certified,
     refined: Option<Refined>,
+    /// The next cell to do: its row and column.
     row: usize,
+    col: usize,
+    /// Cell–edge tests spent so far.
+    spent: f64,
+}
+
+impl Job {
+    /// Certifies, then refines, cells in order until `end` cell–edge tests are spent or the job is done; true when
+    /// the job has spent more than `limit` in all.
+    fn work(&mut self, scene: &Scene, depth: u32, end: f64, limit: f64) -> bool {
+        let polys = cspace::certify::bounded(scene);
+        let unit = cspace::cost::certify_unit(scene);
+        let (n1, n2) = (scene.n1, scene.n2);
+        while self.spent < end && self.row < n1 {
+            let (i, j) = (self.row, self.col);
+            match self.refined.as_mut() {
+                None => {
+                    // As many cells of this row as the budget left pays for (at least one).
+                    let k = (((end - self.spent) / unit).ceil() as usize).clamp(1, n2 - j);
+                    self.coarse.certify_cells(scene, &polys, i, j..j + k);
+                    self.spent += k as f64 * unit;
+                    self.col += k;
+                }
+                Some(r) => {
+                    let classified = r.classified;
+                    r.refine_cells(scene, &polys, &self.coarse, i, j..j + 1);
+                    self.spent += (r.classified - classified).max(1) as f64 * unit;
+                    self.col += 1;
+                }
+            }
+            if self.col == n2 {
+                (self.row, self.col) = (self.row + 1, 0);
+            }
+            if self.row == n1 && self.refined.is_none() {
+                // The refinement's cells are allocated once the coarse ones hold.
+                self.refined = Refined::empty(scene, depth).ok();
+                self.row = 0;
+            }
+            if self.spent > limit {
+                return true;
+            }
+        }
+        false
+    }
 }
 
 /// The control's state.
@@ -59,6 +104,10 @@ pub struct Certify {
     pub depth: u32,
     job: Option<Job>,
     proof: Option<Proof>,
+    /// Cell–edge tests a certificate may spend (None: the page's, [`cspace::cost::PAGE_CERTIFY_BUDGET`]).
+    pub budget: Option<f64>,
+    /// Why no certificate is made for the scene as it is: over the budget (issue 35), in words.
+    refused: Option<String>,
     /// The proof on screen is for an older scene (a new one is under way).
     stale: bool,
     search: PathSearch,
@@ -93,6 +142,7 @@ impl Certify {
     /// The scene's cells changed: what is on screen goes stale and the work starts again.
     pub fn invalidate(&mut self) {
         self.job = None;
+        self.refused = None;
         self.stale = self.proof.is_some();
         if !self.on {
             self.proof = None;
@@ -102,7 +152,20 @@ impl Certify {
 
     /// Work is left: the control is on and no proof holds for the scene as it is.
     pub fn pending(&self) -> bool {
-        self.on && (self.proof.is_none() || self.stale)
+        self.on && self.refused.is_none() && (self.proof.is_none() || self.stale)
+    }
+
+    /// Why the control makes no certificate for this scene (over its budget), when it does not.
+    pub fn refused(&self) -> Option<&str> {
+        self.refused.as_deref().filter(|_| self.on)
+    }
+
+    /// No certificate for this scene: `why`, and nothing stale left on screen.
+    fn refuse(&mut self, why: String) {
+        self.job = None;
+        self.proof = None;
+        self.stale = false;
+        self.refused = Some(why);
     }
 
     /// The last finished proof (stale or not), when the control is on.
@@ -120,35 +183,32 @@ impl Certify {
         if !self.pending() {
             return false;
         }
+        let limit = self.budget.unwrap_or(cspace::cost::PAGE_CERTIFY_BUDGET);
+        if self.job.is_none() {
+            if let Err(why) = self.affordable(scene, limit) {
+                self.refuse(why);
+                return false;
+            }
+        }
         let depth = self.depth;
         let job = self.job.get_or_insert_with(|| Job {
             coarse: Certified::empty(scene),
             refined: None,
             row: 0,
+            col: 0,
+            spent: 0.0,
         });
-        let n1 = scene.n1;
-        let mut spent = 0;
-        while spent < budget && job.row < n1 {
-            match job.refined.as_mut() {
-                None => {
-                    let rows = (budget / scene.n2.max(1)).clamp(1, n1);
-                    job.coarse.certify_rows(scene, job.row..job.row + rows);
-                    job.row = (job.row + rows).min(n1);
-                    spent = spent.saturating_add(rows.saturating_mul(scene.n2));
-                    if job.row == n1 {
-                        // The refinement's cells are allocated once the coarse ones hold.
-                        job.refined = Refined::empty(scene, depth).ok();
-                        job.row = 0;
-                    }
-                }
-                Some(r) => {
-                    let before = r.classified;
-                    r.refine_rows(scene, &job.coarse, job.row..job.row + 1);
-                    job.row += 1;
-                    spent = spent.saturating_add((r.classified - before).max(scene.n2));
-                }
-            }
+        let end = job.spent + budget as f64;
+        if job.work(scene, depth, end, limit) {
+            let (row, n1) = (job.row, scene.n1);
+            self.refuse(format!(
+                "certified cells refined {depth} levels were stopped after {row} of {n1} rows, at the {} cell–edge tests {}: lower the depth, the raster's resolution or the obstacles' vertices",
+                cspace::cost::sci(limit),
+                if limit == cspace::cost::PAGE_CERTIFY_BUDGET { "the page's widgets allow" } else { "allowed" }
+            ));
+            return false;
         }
+        let n1 = scene.n1;
         let finished = job.refined.is_some() && job.row >= n1;
         if finished {
             let Job {
@@ -159,6 +219,40 @@ impl Certify {
             self.stale = false;
         }
         finished
+    }
+
+    /// Whether a certificate of `scene` at this depth may start: its coarse pass within `limit`, and one coarse
+    /// cell's refinement within what a step can do.
+    fn affordable(&self, scene: &Scene, limit: f64) -> Result<(), String> {
+        use cspace::cost;
+        cost::within(
+            "cell–edge tests for certified cells",
+            cost::certify_cost(scene),
+            limit,
+            scene,
+        )?;
+        let cell = Refined::cell_worst(self.depth) as f64 * cost::certify_unit(scene);
+        if limit == cost::PAGE_CERTIFY_BUDGET && cell > cost::PAGE_CERTIFY_CELL_MAX {
+            return Err(format!(
+                "refining one cell {} levels can take {} classifications of {} obstacle edges each (about {} cell–edge tests), more than a frame's {}: lower the depth or the obstacles' vertices",
+                self.depth,
+                Refined::cell_worst(self.depth),
+                cost::edges(scene),
+                cost::sci(cell),
+                cost::sci(cost::PAGE_CERTIFY_CELL_MAX)
+            ));
+        }
+        Ok(())
+    }
+
+    /// How far the certificate under way is: (rows done, rows in all), a coarse pass and a refinement of `n1` rows
+    /// each (a caller's progress line).
+    pub fn progress(&self, n1: usize) -> (usize, usize) {
+        let done = self
+            .job
+            .as_ref()
+            .map_or(0, |j| j.row + if j.refined.is_some() { n1 } else { 0 });
+        (done, 2 * n1)
     }
 
     /// Runs the work to the end (tests, the figure command).
@@ -301,6 +395,7 @@ impl Proof {
             },
             certified_path_moves: self.path.as_ref().map(|p| p.moves()),
             path_cells_max: cspace::certify::PATH_CELLS_MAX,
+            refused: None,
         }
     }
 
@@ -412,6 +507,8 @@ pub struct CertifyReadout {
     /// `pathCellsMax` cells).
     pub certified_path_moves: Option<usize>,
     pub path_cells_max: usize,
+    /// Why no certificate is made for this scene (over the page's budget, in words); null when one is.
+    pub refused: Option<String>,
 }
 
 /// A small free component of the sampled raster beside a larger one (readout).

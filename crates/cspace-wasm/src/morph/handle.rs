@@ -75,7 +75,9 @@ const TURN_PER_PX: f64 = 0.5;
 /// to what the preset or scene wrote.
 pub const PROPS: &[Prop<Morph>] = &[
     prop("preset", Some("lab"), |w, v| {
+        let jobs = w.model.jobs.carried();
         w.model = MorphModel::from_preset(v.unwrap_or_default())?;
+        w.model.jobs = jobs;
         w.torus.shown = w.model.torus_by_default();
         Ok(())
     }),
@@ -534,6 +536,22 @@ impl Widget for Morph {
             return (px, py);
         }
         self.v.to_screen(k, x, y)
+    }
+    fn set_offload(&mut self, on: bool) {
+        self.model.jobs.offload = on;
+    }
+    fn job(&self) -> Option<crate::jobs::Job> {
+        self.model.job()
+    }
+    fn finish_job(&mut self, seq: u32, bytes: &[u8]) -> Result<bool, String> {
+        let taken = self.model.finish_job(seq, bytes)?;
+        if taken {
+            self.refit();
+        }
+        Ok(taken)
+    }
+    fn cancel_job(&mut self) -> bool {
+        self.model.cancel_job()
     }
     fn legend(&self) -> Vec<Key> {
         paint::legend(&self.model, self.torus.shown)

@@ -117,11 +117,18 @@ pub struct MorphModel {
     sampled_hit: Option<(T2, (usize, usize))>,
     /// The planner panel: a planner's recorded run on this raster between the query's ends.
     pub plan: super::plan::PlanPanel,
+    /// A raster too long for a frame, waiting for a Worker ([`super::job`]).
+    pub jobs: super::job::Jobs,
 }
 
 impl MorphModel {
     /// A model of a validated scene.
     pub fn new(scene: Scene) -> Self {
+        MorphModel::build(scene, None)
+    }
+
+    /// A model of a validated scene, with its raster when a Worker made it (else it is made here).
+    pub(super) fn build(scene: Scene, raster: Option<Rasterizer>) -> Self {
         let thickness = scene.arm.radius();
         let q = scene
             .query
@@ -161,12 +168,19 @@ impl MorphModel {
             certify: Default::default(),
             sampled_hit: None,
             plan: Default::default(),
+            jobs: Default::default(),
         };
         m.written = (360.0 / m.scene.n1.max(1) as f64, m.thickness);
         m.window = m.scene.view_half_width();
         let mut rng = SplitMix64::new(2026);
         m.play.phase = [rng.range(0.0, TAU), rng.range(0.0, TAU)];
-        m.recompute_all();
+        match raster {
+            Some(r) => {
+                m.raster = r;
+                m.relabel();
+            }
+            None => m.recompute_all(),
+        }
         m
     }
 
@@ -231,34 +245,44 @@ impl MorphModel {
     /// # Errors
     /// The scene parser's message.
     pub fn set_scene_json(&mut self, json: &str) -> Result<(), String> {
-        let scene = Scene::from_json(json).map_err(|e| e.to_string())?;
-        if scene.arm.links() != 2 {
-            return Err(format!(
-                "scene: arm.lengths has {} entries; the Morph's chart is the torus of two joint angles, so give two links (three links: <torus-slices>)",
-                scene.arm.links()
-            ));
-        }
-        // Each limit allows it; together they may still be more than a page can do in a few frames.
-        cspace::cost::within(
-            "column–edge tests",
-            cspace::cost::raster_cost(&scene),
-            cspace::cost::PAGE_RASTER_BUDGET,
-            &scene,
-        )?;
+        let scene = morph_scene(json)?;
+        self.adopt(scene, true);
+        Ok(())
+    }
+
+    /// A new scene (its raster made, or made here), keeping q, the Certify control, the planner and the naive
+    /// test's comparison.
+    pub(super) fn take_new_scene(&mut self, scene: Scene, raster: Option<Rasterizer>) {
         let q = self.q;
         let compare = self.misses.is_some();
         let (on, depth) = (self.certify.on, self.certify.depth);
         let planner = self.plan.name();
-        *self = MorphModel::new(scene);
+        let jobs = core::mem::take(&mut self.jobs);
+        *self = MorphModel::build(scene, raster);
+        self.jobs = jobs;
         self.certify.depth = depth;
         self.set_certify(on);
-        self.set_planner(planner)?;
+        // The name was accepted before, so it is again.
+        let kept = self.set_planner(planner);
+        debug_assert!(kept.is_ok());
         if compare {
             self.misses = Some(cspace::BitGrid::new(0, 0));
             self.relabel();
         }
         self.set_q(q);
-        Ok(())
+    }
+
+    /// The same scene at another resolution or link radius (its raster made, or made here).
+    pub(super) fn take_same_scene(&mut self, scene: Scene, raster: Option<Rasterizer>) {
+        self.thickness = scene.arm.radius();
+        self.scene = scene;
+        match raster {
+            Some(r) => {
+                self.raster = r;
+                self.relabel();
+            }
+            None => self.recompute_all(),
+        }
     }
 
     /// Rasterize every obstacle and relabel.
@@ -435,8 +459,9 @@ impl MorphModel {
                 "resolution {degrees} is not accepted; use 1 or 2 (degrees per cell)"
             ));
         };
-        if self.scene.n1 != n || self.scene.n2 != n {
-            let mut finer = self.scene.clone();
+        let latest = self.latest_scene();
+        if latest.n1 != n || latest.n2 != n {
+            let mut finer = latest.clone();
             (finer.n1, finer.n2) = (n, n);
             let cost = cspace::cost::raster_cost(&finer);
             cspace::cost::within(
@@ -445,8 +470,7 @@ impl MorphModel {
                 cspace::cost::PAGE_RASTER_BUDGET,
                 &finer,
             )?;
-            self.scene = finer;
-            self.recompute_all();
+            self.adopt_change(finer);
         }
         Ok(())
     }
@@ -461,10 +485,11 @@ impl MorphModel {
                 "thickness {r} is not accepted; give a link radius between 0 and {THICKNESS_MAX} m"
             ));
         }
-        if r != self.thickness {
-            self.thickness = r;
-            self.scene.arm = self.scene.arm.with_radius(r).map_err(|e| e.to_string())?;
-            self.recompute_all();
+        let latest = self.latest_scene();
+        if r != latest.arm.radius() {
+            let mut thicker = latest.clone();
+            thicker.arm = thicker.arm.with_radius(r).map_err(|e| e.to_string())?;
+            self.adopt_change(thicker);
         }
         Ok(())
     }
@@ -630,4 +655,26 @@ impl BlockEditor for MorphModel {
     fn obstacle_moved(&mut self, k: usize) {
         self.recompute_obstacle(k);
     }
+}
+
+/// A scene the Morph can show: parsed, of two links, and within the page's raster budget.
+///
+/// # Errors
+/// The parser's message, the number of links, or the budget with the estimate.
+pub(super) fn morph_scene(json: &str) -> Result<Scene, String> {
+    let scene = Scene::from_json(json).map_err(|e| e.to_string())?;
+    if scene.arm.links() != 2 {
+        return Err(format!(
+            "scene: arm.lengths has {} entries; the Morph's chart is the torus of two joint angles, so give two links (three links: <torus-slices>)",
+            scene.arm.links()
+        ));
+    }
+    // Each limit allows it; together they may still be more than a page can do in a few frames.
+    cspace::cost::within(
+        "column–edge tests",
+        cspace::cost::raster_cost(&scene),
+        cspace::cost::PAGE_RASTER_BUDGET,
+        &scene,
+    )?;
+    Ok(scene)
 }

@@ -69,6 +69,9 @@ pub struct MorphReadout {
     pub certified_path: Vec<[f64; 2]>,
     /// The planner panel at the step shown (`planner: "off"` when none runs).
     pub plan: super::plan::PlanReadout,
+    /// What the widget waits for from a Worker (a raster too long for a frame), in words: the numbers above are
+    /// the state before it until it comes. None when nothing waits.
+    pub computing: Option<String>,
 }
 
 /// A configuration where the arm collides, with the link (1-based) and the obstacle.
@@ -244,6 +247,7 @@ impl MorphModel {
                     .and_then(|e| e.component)
                     .map(|c| self.free_components().sizes()[c as usize]),
             ),
+            computing: self.job().map(|j| j.what),
         }
     }
 
@@ -285,6 +289,7 @@ impl MorphModel {
                 on: c.on,
                 pending: c.pending(),
                 depth: c.depth,
+                refused: c.refused().map(String::from),
                 ..CertifyReadout::default()
             },
         }

@@ -524,3 +524,152 @@ fn a_scene_over_the_page_budget_is_refused_with_the_estimate() {
     );
     assert_eq!(m.scene.to_json(), before);
 }
+
+/// A scene whose raster is over the Worker threshold (2 × 10⁶ column–edge tests): eight 200-gons at 1,440².
+fn costly_scene() -> String {
+    let obstacles: Vec<String> = (0..8)
+        .map(|k| {
+            let (cx, cy) = (0.9 * (k as f64 * 0.8).cos(), 0.9 * (k as f64 * 0.8).sin());
+            let poly: Vec<String> = (0..200)
+                .map(|j| {
+                    let a = j as f64 * core::f64::consts::TAU / 200.0;
+                    format!("[{},{}]", cx + 0.1 * a.cos(), cy + 0.1 * a.sin())
+                })
+                .collect();
+            format!("{{\"name\":\"o{k}\",\"polygon\":[{}]}}", poly.join(","))
+        })
+        .collect();
+    format!(
+        "{{\"arm\":{{\"lengths\":[1,1],\"link_radius\":0.02}},\"obstacles\":[{}],\"raster\":{{\"n1\":1440,\"n2\":1440}}}}",
+        obstacles.join(",")
+    )
+}
+
+/// What a Worker does with the model's job: its bytes.
+fn work(m: &MorphModel) -> (u32, Vec<u8>) {
+    let job = m.job().expect("a job waits");
+    assert_eq!(job.kind, super::job::JOB_KIND);
+    (
+        job.seq,
+        crate::jobs::run(job.kind, &job.input, &mut |_, _| {}).unwrap(),
+    )
+}
+
+/// Issue 35.3: with Workers, a costly scene waits (the readout says so, the scene on screen stays) and the Worker's
+/// raster gives the same readout as the raster made at once; without Workers it is made at once.
+#[test]
+fn a_costly_scene_waits_for_a_worker_and_comes_back_the_same() {
+    let json = costly_scene();
+    let mut direct = lab();
+    direct.set_scene_json(&json).unwrap();
+    assert!(direct.job().is_none() && direct.readout().computing.is_none());
+
+    let mut m = lab();
+    m.jobs.offload = true;
+    let before = m.scene.to_json();
+    m.set_scene_json(&json).unwrap();
+    assert_eq!(m.scene.to_json(), before, "the scene on screen stays");
+    let computing = m
+        .readout()
+        .computing
+        .expect("the readout says what it waits for");
+    assert!(
+        computing.contains("1440 × 1440 cells (8 obstacles)"),
+        "{computing}"
+    );
+    let (seq, bytes) = work(&m);
+    assert_eq!(
+        m.finish_job(seq + 1, &bytes),
+        Ok(false),
+        "a superseded job changes nothing"
+    );
+    assert!(
+        m.finish_job(seq, b"T2R1").is_err() && m.job().is_some(),
+        "bad bytes: the scene still waits"
+    );
+    assert_eq!(m.finish_job(seq, &bytes), Ok(true));
+    assert_eq!(m.readout(), direct.readout());
+}
+
+/// Issue 35.3: Cancel keeps the state on screen; a link radius asked for while a new scene waits makes one job of
+/// both, which lands as a new scene at that radius.
+#[test]
+fn cancel_keeps_the_scene_and_a_change_while_waiting_joins_the_job() {
+    let json = costly_scene();
+    let mut m = lab();
+    m.jobs.offload = true;
+    let before = m.readout();
+    m.set_scene_json(&json).unwrap();
+    assert!(m.cancel_job() && m.job().is_none());
+    assert_eq!(m.readout(), before);
+    assert!(!m.cancel_job(), "nothing waits");
+
+    m.set_scene_json(&json).unwrap();
+    let first = m.job().unwrap().seq;
+    m.set_thickness(0.03).unwrap();
+    let (seq, bytes) = work(&m);
+    assert!(seq > first);
+    assert_eq!(m.finish_job(first, &bytes), Ok(false));
+    assert_eq!(m.finish_job(seq, &bytes), Ok(true));
+    let mut direct = lab();
+    direct.set_scene_json(&json).unwrap();
+    direct.set_thickness(0.03).unwrap();
+    assert_eq!(m.readout(), direct.readout());
+    assert_eq!(m.thickness, 0.03);
+}
+
+/// Issue 35.3: an element offers Workers once, then applies its attributes; a preset among them (every page's
+/// Morph has one) keeps the offer, so a costly scene set after it still waits for a Worker.
+#[test]
+fn a_preset_keeps_the_offer_of_workers() {
+    use crate::widget::Widget;
+    let mut w = super::Morph::new("lab").unwrap();
+    Widget::set_offload(&mut w, true);
+    Widget::set(&mut w, "preset", Some("workbench")).unwrap();
+    Widget::set(&mut w, "scene", Some(&costly_scene())).unwrap();
+    assert!(
+        Widget::job(&w).is_some(),
+        "the costly scene waits for a Worker"
+    );
+}
+
+/// Issue 35: certified cells are bounded too. Over the page's budget the coarse pass is refused before any work,
+/// in words; a refinement that outgrows the budget stops there and says so; either way nothing stale stays and the
+/// control answers again once the scene is lighter.
+#[test]
+fn certified_cells_over_the_page_budget_are_refused_or_stopped_in_words() {
+    use super::certify::STEP_BUDGET;
+    let mut m = lab();
+    m.set_scene_json(&costly_scene()).unwrap();
+    m.set_certify(true);
+    assert!(!m.certify.step(&m.scene, STEP_BUDGET) && !m.certify.pending());
+    let c = m.readout().certify;
+    let why = c.refused.expect("refused");
+    assert!(
+        why.contains("cell–edge tests for certified cells") && why.contains("allow 8"),
+        "{why}"
+    );
+    assert_eq!((c.on, c.certified_free, c.pending), (true, 0, false));
+
+    // At 1° the coarse pass fits (2.2 × 10⁸) but four levels of refinement do not.
+    m.set_resolution(1.0).unwrap();
+    m.certify.set_depth(4.0).unwrap();
+    let mut steps = 0;
+    while m.certify.pending() {
+        m.certify.step(&m.scene, STEP_BUDGET);
+        steps += 1;
+        assert!(steps < 1000, "the work ends");
+    }
+    let why = m.readout().certify.refused.expect("stopped");
+    assert!(why.contains("refined 4 levels were stopped after"), "{why}");
+    assert!(
+        steps > 100,
+        "{steps} steps: the budget is spent a step at a time"
+    );
+
+    // One level fits: the certificate is made.
+    m.certify.set_depth(1.0).unwrap();
+    m.certify.finish(&m.scene);
+    let c = m.readout().certify;
+    assert!(c.refused.is_none() && c.certified_free > 0 && c.depth == 1);
+}

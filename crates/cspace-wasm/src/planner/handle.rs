@@ -249,10 +249,9 @@ impl Widget for HeadingPlanner {
         match name {
             "play" => Ok(self.model.set_playing(arg(name, args, 0)? != 0.0)),
             "step" => Ok(self.model.step(arg(name, args, 0)?)),
-            // An animation frame after a drag step: the next chunk of the strip; true when the strip is complete
-            // again (only then does its picture change).
-            "refine" => Ok(self.model.refine_strip(crate::planner::model::STRIP_CHUNK)
-                && !self.model.strip_pending()),
+            // An animation frame after an edit: the next step of the strip; true when the strip is complete again
+            // (only then does its picture change).
+            "refine" => Ok(self.model.refine_strip() && !self.model.strip_pending()),
             // A predict box on the page asks for the boundary headings: hide the strip's verdicts (1) or show them (0).
             "conceal-strip" => {
                 self.model.strip_concealed = arg(name, args, 0)? != 0.0;

@@ -2,7 +2,7 @@
 //! the decomposition, the start's component, a path) and the strip of every whole-degree heading with its verdict
 //! and the exact boundary headings, recomputed when an obstacle moves. Plain Rust over the core, tested natively.
 use cspace::math::{deg, norm, rad};
-use cspace::translate::{summarize, sweep, Decomposition, Sweep, TranslationScene, Verdict};
+use cspace::translate::{Decomposition, Sweep, SweepPass, TranslationScene, Verdict};
 use cspace::{presets, v2, Vec2};
 
 /// The preset of the exercise.
@@ -30,19 +30,19 @@ pub enum Grab {
     Strip,
 }
 
-/// How many headings of the strip a drag step (or an animation frame after it) brings up to date: the strip's 360
-/// verdicts cost about 13 ms in wasm, too much for every pointer move on a phone (issue 12), so during a drag they
-/// are redone 45 at a time, going round the strip, until all 360 hold for the scene as it now is.
+/// How many headings of the strip a drag step (or an animation frame after it) brings up to date at most: the
+/// strip's 360 verdicts cost about 13 ms in wasm for the exercise's scene, too much for every pointer move on a phone
+/// (issue 12), so during a drag they are redone 45 at a time, going round the strip, until all 360 hold for the scene
+/// as it now is.
 pub const STRIP_CHUNK: usize = 45;
 
-/// The strip being brought up to date during a drag: the verdicts so far, where the next one is, and how many
-/// must still be redone for the current scene (each move of the drag sets all 360 again).
-#[derive(Debug, Clone)]
-struct StripPass {
-    verdicts: Vec<(f64, bool)>,
-    cursor: usize,
-    remaining: usize,
-}
+/// What one step of the strip may cost, in the units of `cspace::cost::sweep_cost` (one decomposition of E
+/// C-obstacle edges counts E³): 16 headings of 9 crossing bars (the page's budget), about 12 ms in wasm at CPU ×1.
+pub const STEP_COST: f64 = 6e6;
+
+/// A strip that costs at most this much is swept in one step when nothing is held (a key, a new scene, the end of a
+/// drag): the exercise's rod costs 4.0 × 10⁷ (about 13 ms in wasm).
+pub const ONE_STEP_STRIP: f64 = 5e7;
 
 /// The planner's state.
 #[derive(Debug, Clone)]
@@ -51,8 +51,8 @@ pub struct PlannerModel {
     verdict: Verdict,
     decomposition: Decomposition,
     strip: Sweep,
-    /// During a drag: the strip's verdicts being redone (`strip` is the last complete sweep until they all are).
-    strip_pass: Option<StripPass>,
+    /// The strip's verdicts being redone after an edit (`strip` is the last complete sweep until they all are).
+    strip_pass: Option<SweepPass>,
     /// A predict box asks for the boundary headings: the strip is painted blank until it is answered.
     pub strip_concealed: bool,
     pub pick: Item,
@@ -67,11 +67,18 @@ pub struct PlannerModel {
 
 impl PlannerModel {
     pub fn new(scene: TranslationScene) -> PlannerModel {
+        PlannerModel::showing(scene, None)
+    }
+
+    /// The model of `scene`, its strip swept now when one step's cost allows it and otherwise over the frames after,
+    /// `before` (the strip of the scene it replaces, or none: no heading with a path) shown meanwhile.
+    fn showing(scene: TranslationScene, before: Option<Sweep>) -> PlannerModel {
+        let before = before.unwrap_or_else(|| SweepPass::over(1.0, None).finish());
         let mut m = PlannerModel {
             verdict: scene.verdict(scene.theta),
             decomposition: scene.decompose(scene.theta),
-            strip: sweep(&scene, 1.0).expect("1° is a valid step"),
-            strip_pass: None,
+            strip_pass: Some(SweepPass::over(1.0, Some(&before))),
+            strip: before,
             strip_concealed: false,
             scene,
             pick: Item::Obstacle(0),
@@ -81,7 +88,7 @@ impl PlannerModel {
             keyboard: None,
             play: None,
         };
-        m.recompute_heading();
+        m.refine_strip();
         m
     }
 
@@ -109,7 +116,8 @@ impl PlannerModel {
             cspace::cost::PAGE_SWEEP_BUDGET,
             "the page's widgets",
         )?;
-        *self = PlannerModel::new(scene);
+        let before = core::mem::replace(&mut self.strip, SweepPass::over(1.0, None).finish());
+        *self = PlannerModel::showing(scene, Some(before));
         self.set_theta_deg(deg(theta))
     }
 
@@ -153,41 +161,45 @@ impl PlannerModel {
         self.decomposition = self.scene.decompose(self.scene.theta);
     }
 
-    /// Everything again: the heading's verdict and the strip (an obstacle moved). During a drag the strip is
-    /// redone a chunk at a time ([`PlannerModel::refine_strip`]); otherwise at once.
+    /// Everything again: the heading's verdict and the strip (an obstacle moved). The strip is redone a step at a
+    /// time ([`PlannerModel::refine_strip`]), the first step now: all of it when the scene is cheap and nothing is
+    /// held (a key).
     fn recompute_all(&mut self) {
         self.recompute_heading();
-        if matches!(self.grab, Grab::Item(..) | Grab::Vertex(..)) {
-            let verdicts = &self.strip.headings;
-            let pass = self.strip_pass.get_or_insert_with(|| StripPass {
-                verdicts: verdicts.clone(),
-                cursor: 0,
-                remaining: 0,
-            });
-            pass.remaining = pass.verdicts.len();
-            self.refine_strip(STRIP_CHUNK);
+        match self.strip_pass.as_mut() {
+            Some(pass) => pass.restart(),
+            None => self.strip_pass = Some(SweepPass::over(1.0, Some(&self.strip))),
+        }
+        self.refine_strip();
+    }
+
+    /// Decompositions one step of the strip may do: all of them for a cheap strip with nothing held; otherwise
+    /// [`STEP_COST`] over one decomposition's cost, and during a drag at most [`STRIP_CHUNK`].
+    fn step_budget(&self) -> usize {
+        let held = !matches!(self.grab, Grab::None);
+        if !held && cspace::cost::sweep_cost(&self.scene, 360) <= ONE_STEP_STRIP {
+            return usize::MAX;
+        }
+        let one = cspace::cost::sweep_cost(&self.scene, 1).max(1.0);
+        let n = libm::floor(STEP_COST / one).clamp(1.0, 360.0) as usize;
+        if held {
+            n.min(STRIP_CHUNK)
         } else {
-            self.strip_pass = None;
-            self.strip = sweep(&self.scene, 1.0).expect("1° is a valid step");
+            n
         }
     }
 
-    /// Redoes up to `n` of the strip's verdicts still owed to the current scene; once none is owed, the strip is
-    /// the sweep of the scene as it is (bit for bit what [`sweep`] gives). True when it did something.
-    pub fn refine_strip(&mut self, n: usize) -> bool {
+    /// One step of the strip still owed to the current scene; once none is owed, the strip is the sweep of the
+    /// scene as it is (bit for bit what `cspace::translate::sweep` gives). True when it did something.
+    pub fn refine_strip(&mut self) -> bool {
+        let budget = self.step_budget();
         let Some(pass) = self.strip_pass.as_mut() else {
             return false;
         };
-        for _ in 0..n.min(pass.remaining) {
-            let t = pass.verdicts[pass.cursor].0;
-            pass.verdicts[pass.cursor].1 = self.scene.path_exists(rad(t));
-            pass.cursor = (pass.cursor + 1) % pass.verdicts.len();
-            pass.remaining -= 1;
-        }
-        if pass.remaining == 0 {
-            let verdicts = core::mem::take(&mut pass.verdicts);
-            self.strip = summarize(&self.scene, 1.0, verdicts);
-            self.strip_pass = None;
+        if pass.advance(&self.scene, budget) {
+            if let Some(done) = self.strip_pass.take() {
+                self.strip = done.finish();
+            }
         }
         true
     }
@@ -369,9 +381,9 @@ impl PlannerModel {
         path.last().copied()
     }
 
-    /// The end of a drag: the strip catches up at once.
+    /// The end of a drag: the strip catches up in one step when it is cheap, else over the frames after.
     pub fn release(&mut self) {
         self.grab = Grab::None;
-        self.refine_strip(usize::MAX);
+        self.refine_strip();
     }
 }

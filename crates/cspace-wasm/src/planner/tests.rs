@@ -169,15 +169,16 @@ fn a_drag_redoes_the_strip_a_chunk_at_a_time_and_ends_exact() {
     }
     // A pause: frames refine until the strip holds for the scene as it is now.
     let mut frames = 0;
-    while m.refine_strip(STRIP_CHUNK) {
+    while m.refine_strip() {
         frames += 1;
     }
+    let want = sweep(&m.scene, 1.0).unwrap();
+    // The first chunk came with the last move; then 7 frames of 45 verdicts, and the boundaries' bisections (30
+    // decompositions each) two a frame.
     assert_eq!(
         frames,
-        360 / STRIP_CHUNK - 1,
-        "the first chunk came with the last move"
+        360 / STRIP_CHUNK - 1 + want.boundaries.len().div_ceil(2)
     );
-    let want = sweep(&m.scene, 1.0).unwrap();
     assert_eq!(
         (
             &m.strip().headings,
@@ -246,4 +247,67 @@ fn a_scene_whose_strip_would_hold_the_page_is_refused_first() {
         "{e}"
     );
     assert_eq!(m.scene.to_json(), before);
+}
+
+/// `k` bars 4 m long crossing at the origin: the decomposition's costliest kind of scene (issue 35).
+fn crossing_bars(k: usize) -> String {
+    let bars: Vec<String> = (0..k)
+        .map(|i| {
+            let a = core::f64::consts::PI * i as f64 / k as f64;
+            let (s, c) = a.sin_cos();
+            let corner = |u: f64, v: f64| {
+                format!(
+                    "[{}, {}]",
+                    2.0 * u * c - 0.02 * v * s,
+                    2.0 * u * s + 0.02 * v * c
+                )
+            };
+            format!(
+                r#"{{"name": "bar {i}", "polygon": [{}, {}, {}, {}]}}"#,
+                corner(-1.0, -1.0),
+                corner(1.0, -1.0),
+                corner(1.0, 1.0),
+                corner(-1.0, 1.0)
+            )
+        })
+        .collect();
+    format!(
+        r#"{{"robot": [[-0.5, -0.1], [0.5, -0.1], [0.5, 0.1], [-0.5, 0.1]], "bounds": [-3, -3, 3, 3],
+            "start": [2.8, -2.8], "goal": [-2.8, 2.8], "obstacles": [{}]}}"#,
+        bars.join(", ")
+    )
+}
+
+/// A scene at the page's budget (9 crossing bars) is swept over the frames after it is set, 16 headings a step
+/// (STEP_COST), the previous strip shown meanwhile, and ends as the core's sweep; a key on it does the same.
+#[test]
+fn a_costly_scene_is_swept_over_frames_a_bounded_step_at_a_time() {
+    use super::model::STEP_COST;
+    let mut m = rod();
+    let before = m.strip().clone();
+    m.set_scene_json(&crossing_bars(9)).unwrap();
+    let per_step = (STEP_COST / cspace::cost::sweep_cost(&m.scene, 1)) as usize;
+    assert_eq!(per_step, 16, "72 C-obstacle edges: 72³ a decomposition");
+    assert!(m.strip_pending() && m.readout().strip_pending);
+    assert_eq!(
+        m.strip().headings,
+        before.headings,
+        "the rod's strip is shown meanwhile"
+    );
+    let mut frames = 1;
+    while m.refine_strip() {
+        frames += 1;
+    }
+    let want = sweep(&m.scene, 1.0).unwrap();
+    assert_eq!(m.strip(), &want);
+    assert_eq!(
+        frames,
+        360usize.div_ceil(per_step) + (want.boundaries.len() * 30).div_ceil(per_step)
+    );
+    let c = m.position(Item::Obstacle(0)).unwrap();
+    assert!(m.move_to(Item::Obstacle(0), c + v2(0.1, 0.0)));
+    assert!(
+        m.strip_pending(),
+        "a key on it leaves the strip to the frames after"
+    );
 }

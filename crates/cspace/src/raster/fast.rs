@@ -487,7 +487,58 @@ impl Rasterizer {
     pub fn obstacle_grid(&self, k: usize) -> Option<&BitGrid> {
         self.per_obstacle.get(k)
     }
+
+    /// The per-obstacle grids as bytes, for a Worker to send back (issue 35.3): "T2R1", n1, n2 and the obstacle
+    /// count as u32 little-endian, then each grid's words ([`BitGrid::words`]) little-endian.
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let (n1, n2) = (self.grid.n1, self.grid.n2);
+        let words: usize = self.per_obstacle.iter().map(|g| g.words().len()).sum();
+        let mut out = Vec::with_capacity(16 + 8 * words);
+        out.extend_from_slice(RASTER_MAGIC);
+        for x in [n1, n2, self.per_obstacle.len()] {
+            out.extend_from_slice(&(x as u32).to_le_bytes());
+        }
+        for g in &self.per_obstacle {
+            for w in g.words() {
+                out.extend_from_slice(&w.to_le_bytes());
+            }
+        }
+        out
+    }
+
+    /// The rasterizer of [`Rasterizer::to_bytes`], its grids united.
+    ///
+    /// # Errors
+    /// Bytes that are not such a raster (a wrong header, length or padding).
+    pub fn from_bytes(bytes: &[u8]) -> Result<Rasterizer, &'static str> {
+        const NOT: &str = "bytes that are not a Workbench raster";
+        let body = bytes.strip_prefix(RASTER_MAGIC).ok_or(NOT)?;
+        let header = |i: usize| -> Result<usize, &'static str> {
+            let b = body.get(4 * i..4 * i + 4).ok_or(NOT)?;
+            Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+        };
+        let (n1, n2, k) = (header(0)?, header(1)?, header(2)?);
+        let per = n1.checked_mul(n2.div_ceil(64)).ok_or(NOT)?;
+        let words = &body[12..];
+        if n1 == 0 || n2 == 0 || words.len() != per.checked_mul(8 * k).ok_or(NOT)? {
+            return Err(NOT);
+        }
+        let mut r = Rasterizer::new(n1, n2);
+        for g in words.chunks_exact(8 * per.max(1)).take(k) {
+            let w = g
+                .chunks_exact(8)
+                .map(|b| u64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]))
+                .collect();
+            r.per_obstacle
+                .push(BitGrid::from_words(n1, n2, w).ok_or(NOT)?);
+        }
+        r.combine();
+        Ok(r)
+    }
 }
+
+/// The first bytes of [`Rasterizer::to_bytes`].
+const RASTER_MAGIC: &[u8] = b"T2R1";
 
 /// The fast rasterizer over a whole scene.
 pub fn rasterize_fast(scene: &Scene, thicken: f64) -> BitGrid {

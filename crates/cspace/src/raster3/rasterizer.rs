@@ -2,6 +2,11 @@
 //! QO(A ∪ B) = QO(A) ∪ QO(B)), their union, and its components. A moved obstacle is rasterized again alone; a held
 //! one (dragged) in place, united row by row with the union of the others (made once per hold), and its component
 //! counts wait for [`Rasterizer3::refine_components`]: they are the priciest part of a drag step on a phone.
+//!
+//! Each obstacle's raster is kept as its occupied (θ1, θ2) rows only ([`Packed`]): a block's C-obstacle crosses a
+//! small part of the torus, so 40 blocks at 1° keep tens of MB, not the 245 MB of whole rasters, and memory
+//! (which wasm never gives back) stays near that after a move too (issue 35). Only the union, the union of the
+//! others and the held obstacle's raster are whole.
 use alloc::vec::Vec;
 
 use super::{rasterize3_obstacle, rasterize3_obstacle_into, Counts3, Raster3};
@@ -12,12 +17,13 @@ use crate::robot::Arm;
 /// The first bytes of [`Rasterizer3::to_bytes`].
 const BYTES_MAGIC: &[u8] = b"T3R2";
 
-/// While obstacle k is held: the union of every other obstacle's raster, the slices of it last asked for, and the
-/// (θ1, θ2) rows k's raster occupies (a block's rows are mostly empty).
+/// While obstacle k is held: the union of every other obstacle's raster, k's raster whole, the slices of the union
+/// last asked for, and the (θ1, θ2) rows k's raster occupies (a block's rows are mostly empty).
 #[derive(Debug, Clone)]
 struct Others {
     k: usize,
     raster: Raster3,
+    held: Raster3,
     cut: (Vec<usize>, Vec<BitGrid>),
     /// The rows k's raster occupies, once a step has rasterized it in place (before, it is a whole raster).
     rows: Option<Vec<usize>>,
@@ -26,11 +32,8 @@ struct Others {
 /// A scene's T³ C-obstacle, kept up to date obstacle by obstacle.
 #[derive(Debug, Clone)]
 pub struct Rasterizer3 {
-    per_obstacle: Vec<Raster3>,
-    /// The per-obstacle rasters as they came from [`Rasterizer3::from_bytes`], occupied rows only, until a move
-    /// needs them whole ([`Rasterizer3::unpack`]): taking a Worker's raster then costs the main thread only the
-    /// union (issue 34.2).
-    packed: Vec<Packed>,
+    /// Each obstacle's raster, occupied rows only (while one is held, its entry is stale: [`Others::held`]).
+    per_obstacle: Vec<Packed>,
     others: Option<Others>,
     raster: Raster3,
     components: Components,
@@ -42,7 +45,6 @@ impl Default for Rasterizer3 {
     fn default() -> Self {
         Rasterizer3 {
             per_obstacle: Vec::new(),
-            packed: Vec::new(),
             others: None,
             raster: Raster3::new(1, 1, 1),
             components: Components::new(),
@@ -72,6 +74,14 @@ impl Rasterizer3 {
         self.counts
     }
 
+    /// The bytes the per-obstacle rasters take (their occupied rows' words), beside the whole union.
+    pub fn kept_bytes(&self) -> usize {
+        self.per_obstacle
+            .iter()
+            .map(|p| 8 * (p.words.len() + p.rows.len()))
+            .sum()
+    }
+
     /// Whether the component counts are the last ones counted, not yet this raster's.
     pub fn components_pending(&self) -> bool {
         self.pending
@@ -84,12 +94,7 @@ impl Rasterizer3 {
         obstacles: impl Iterator<Item = &'a ConvexPolygon>,
         n: usize,
     ) {
-        self.others = None;
-        self.packed.clear();
-        self.per_obstacle = obstacles
-            .filter_map(|p| rasterize3_obstacle(arm, arm.radius(), p, [n; 3]))
-            .collect();
-        self.unite(n);
+        self.rasterize_with(arm, obstacles, n, &mut |_, _| {});
     }
 
     /// [`Rasterizer3::rasterize`] with a call after each obstacle (`progress(done, total)`), for work done in a
@@ -102,13 +107,12 @@ impl Rasterizer3 {
         progress: &mut dyn FnMut(usize, usize),
     ) {
         self.others = None;
-        self.packed.clear();
         let obstacles: Vec<_> = obstacles.collect();
         let total = obstacles.len();
         self.per_obstacle = Vec::with_capacity(total);
         for (k, p) in obstacles.into_iter().enumerate() {
             if let Some(g) = rasterize3_obstacle(arm, arm.radius(), p, [n; 3]) {
-                self.per_obstacle.push(g);
+                self.per_obstacle.push(Packed::of(&g));
             }
             progress(k + 1, total);
         }
@@ -127,19 +131,17 @@ impl Rasterizer3 {
         let c = self.counts;
         for x in [
             n,
-            self.packed.len() + self.per_obstacle.len(),
+            self.per_obstacle.len(),
             c.occupied,
             c.qo_components,
             c.free_components,
         ] {
             put(&mut out, x as u64);
         }
-        for p in self
-            .packed
-            .iter()
-            .cloned()
-            .chain(self.per_obstacle.iter().map(Packed::of))
-        {
+        let held = self.others.as_ref().filter(|o| o.rows.is_some());
+        for (k, stored) in self.per_obstacle.iter().enumerate() {
+            let fresh = held.filter(|o| o.k == k).map(|o| Packed::of(&o.held));
+            let p = fresh.as_ref().unwrap_or(stored);
             put(&mut out, p.rows.len() as u64);
             for (r, words) in p.rows.iter().zip(p.words.chunks(p.wpr.max(1))) {
                 put(&mut out, u64::from(*r));
@@ -180,7 +182,7 @@ impl Rasterizer3 {
             return Err("a T³ raster message of the wrong length");
         }
         let r = Rasterizer3 {
-            packed,
+            per_obstacle: packed,
             counts,
             raster: union,
             ..Rasterizer3::default()
@@ -191,28 +193,26 @@ impl Rasterizer3 {
         Ok(r)
     }
 
-    /// The per-obstacle rasters a Worker sent, made whole for a move (once; nothing to do after).
-    fn unpack(&mut self) {
-        if !self.packed.is_empty() {
-            self.per_obstacle = core::mem::take(&mut self.packed)
-                .iter()
-                .map(Packed::dense)
-                .collect();
+    /// A hold ends: the held obstacle's raster, if a step made it, is kept (packed) and the others' union let go.
+    fn let_go(&mut self) {
+        if let Some(o) = self.others.take() {
+            if o.rows.is_some() {
+                self.per_obstacle[o.k] = Packed::of(&o.held);
+            }
         }
     }
 
     /// Obstacle k moved (not held): only it is rasterized again, then the union is made and counted. An index
     /// without a raster changes nothing and returns false (the caller rasterizes the whole scene).
     pub fn update(&mut self, arm: &Arm, k: usize, obstacle: &ConvexPolygon) -> bool {
-        self.unpack();
         if k >= self.per_obstacle.len() {
             return false;
         }
         // Another obstacle than a held one moved (a key while one is held): the union of the others is stale.
-        self.others = None;
+        self.let_go();
         let n = self.n();
         if let Some(g) = rasterize3_obstacle(arm, arm.radius(), obstacle, [n; 3]) {
-            self.per_obstacle[k] = g;
+            self.per_obstacle[k] = Packed::of(&g);
         }
         self.unite(n);
         true
@@ -228,15 +228,15 @@ impl Rasterizer3 {
         obstacle: &ConvexPolygon,
         ks: &[usize],
     ) -> Option<Vec<BitGrid>> {
-        self.unpack();
         if k >= self.per_obstacle.len() {
             return None;
         }
         if self.others.as_ref().map(|o| o.k) != Some(k) {
+            self.let_go();
             self.others = Some(self.others_than(k));
         }
         let others = self.others.as_mut()?;
-        let held = &mut self.per_obstacle[k];
+        let held = &mut others.held;
         let before = others.rows.take();
         let mut rows = match &before {
             Some(rows) => rows.clone(),
@@ -279,7 +279,7 @@ impl Rasterizer3 {
     /// The hold ended: the union of the others is let go (the counts catch up on the next
     /// [`Rasterizer3::refine_components`]).
     pub fn release(&mut self) {
-        self.others = None;
+        self.let_go();
     }
 
     /// Counts the components a held step left for later; true when there were any to count.
@@ -297,21 +297,22 @@ impl Rasterizer3 {
         self.pending = false;
     }
 
-    /// The union of every obstacle's raster but k's.
+    /// The union of every obstacle's raster but k's, and an empty raster for k's (the first step writes it whole).
     fn others_than(&self, k: usize) -> Others {
         let n = self.n();
         let mut raster = Raster3::new(n, n, n);
-        for (_, g) in self
+        for (_, p) in self
             .per_obstacle
             .iter()
             .enumerate()
             .filter(|&(j, _)| j != k)
         {
-            raster.union_with(g);
+            p.union_into(&mut raster);
         }
         Others {
             k,
             raster,
+            held: Raster3::new(n, n, n),
             cut: (Vec::new(), Vec::new()),
             rows: None,
         }
@@ -325,7 +326,9 @@ impl Rasterizer3 {
         } else {
             all.bits.clear();
         }
-        self.per_obstacle.iter().for_each(|g| all.union_with(g));
+        self.per_obstacle
+            .iter()
+            .for_each(|p| p.union_into(&mut all));
         self.raster = all;
         self.counts.occupied = self.raster.count();
         self.count_components();
@@ -335,7 +338,6 @@ impl Rasterizer3 {
 /// One obstacle's T³ raster as its occupied (θ1, θ2) rows: their indices and, row after row, their words.
 #[derive(Debug, Clone)]
 struct Packed {
-    n: usize,
     wpr: usize,
     rows: Vec<u32>,
     words: Vec<u64>,
@@ -352,12 +354,7 @@ impl Packed {
             .iter()
             .flat_map(|&r| g.bits.row_words(r as usize).iter().copied())
             .collect();
-        Packed {
-            n: g.n1,
-            wpr,
-            rows,
-            words,
-        }
+        Packed { wpr, rows, words }
     }
 
     /// One obstacle's rows from a message (its row count, then each row's index and words), each also united into
@@ -369,7 +366,6 @@ impl Packed {
             return Err("a T³ raster with more rows than its grid");
         }
         let mut p = Packed {
-            n,
             wpr,
             rows: Vec::with_capacity(count),
             words: Vec::with_capacity(count * wpr),
@@ -392,15 +388,15 @@ impl Packed {
         Ok(p)
     }
 
-    fn dense(&self) -> Raster3 {
-        let mut g = Raster3::new(self.n, self.n, self.n);
+    /// Its cells added to `union` (a raster of the same n).
+    fn union_into(&self, union: &mut Raster3) {
         for (&r, words) in self.rows.iter().zip(self.words.chunks(self.wpr.max(1))) {
-            words
-                .iter()
-                .enumerate()
-                .for_each(|(w, &x)| g.bits.set_word(r as usize, w, x));
+            for (w, &x) in words.iter().enumerate() {
+                union
+                    .bits
+                    .set_word(r as usize, w, union.bits.row_words(r as usize)[w] | x);
+            }
         }
-        g
     }
 }
 

@@ -183,11 +183,9 @@ pub fn sweep(scene: &TranslationScene, step_deg: f64) -> Result<Sweep, SweepErro
     if !(0.1..=90.0).contains(&step_deg) {
         return Err(SweepError { step_deg });
     }
-    let headings = sweep_headings(step_deg)
-        .into_iter()
-        .map(|t| (t, scene.path_exists(rad(t))))
-        .collect();
-    Ok(summarize(scene, step_deg, headings))
+    let mut pass = SweepPass::over(step_deg, None);
+    pass.advance(scene, usize::MAX);
+    Ok(pass.finish())
 }
 
 /// The headings a sweep at `step_deg` visits: −180° + k·step, below 180°.
@@ -199,34 +197,111 @@ pub fn sweep_headings(step_deg: f64) -> Vec<f64> {
         .collect()
 }
 
-/// The sweep of `scene` from its verdict at every heading of [`sweep_headings`]: the runs with a path, and each
-/// change of verdict bisected to 1e−6° (a caller that computes the verdicts a few at a time ends here).
-pub fn summarize(scene: &TranslationScene, step_deg: f64, headings: Vec<(f64, bool)>) -> Sweep {
-    let mut intervals: Vec<[f64; 2]> = Vec::new();
-    for (k, &(t, ok)) in headings.iter().enumerate() {
-        match (ok, k > 0 && headings[k - 1].1) {
-            (true, true) => intervals.last_mut().expect("a run is open")[1] = t,
-            (true, false) => intervals.push([t, t]),
-            _ => {}
+/// Decompositions one change of verdict costs: bisecting a step of at most 90° down to 1e−7° (§4.3.4's sweep).
+pub const BISECTION_DECOMPOSITIONS: usize = 30;
+
+/// A [`sweep`] done a bounded number of decompositions at a time (a page spreads it over animation frames): first
+/// the verdict at every heading, going round from where the last pass stopped, then each change of verdict bisected.
+/// Once [`SweepPass::advance`] says it is done, [`SweepPass::finish`] gives bit for bit what [`sweep`] gives.
+#[derive(Debug, Clone)]
+pub struct SweepPass {
+    step_deg: f64,
+    headings: Vec<(f64, bool)>,
+    /// The heading whose verdict is redone next.
+    cursor: usize,
+    /// Verdicts still owed to the scene.
+    owed: usize,
+    /// The next heading whose change of verdict (to its successor) is looked for.
+    bracket: usize,
+    boundaries: Vec<f64>,
+}
+
+impl SweepPass {
+    /// A pass at `step_deg` (checked by the caller) that starts from `before` (an earlier sweep's verdicts at the
+    /// same step, shown meanwhile) or from no path anywhere; every verdict is owed.
+    pub fn over(step_deg: f64, before: Option<&Sweep>) -> SweepPass {
+        let headings = match before {
+            Some(s) if s.step_deg == step_deg => s.headings.clone(),
+            _ => sweep_headings(step_deg)
+                .into_iter()
+                .map(|t| (t, false))
+                .collect(),
+        };
+        SweepPass {
+            step_deg,
+            owed: headings.len(),
+            headings,
+            cursor: 0,
+            bracket: 0,
+            boundaries: Vec::new(),
         }
     }
-    let mut boundaries = Vec::new();
-    for k in 0..headings.len() {
-        let (a, b) = (headings[k], headings[(k + 1) % headings.len()]);
-        if a.1 != b.1 {
-            let hi = if k + 1 == headings.len() {
-                b.0 + 360.0
-            } else {
-                b.0
-            };
-            boundaries.push(crate::math::round(bisect(scene, a.0, a.1, hi) * 1e6) / 1e6);
-        }
+
+    /// The scene changed again: every verdict is owed again (going on round from the cursor) and the boundaries
+    /// are looked for afresh.
+    pub fn restart(&mut self) {
+        self.owed = self.headings.len();
+        self.bracket = 0;
+        self.boundaries.clear();
     }
-    Sweep {
-        step_deg,
-        headings,
-        intervals,
-        boundaries,
+
+    /// Does at most about `budget` decompositions (at least one step); true when the pass is done.
+    pub fn advance(&mut self, scene: &TranslationScene, budget: usize) -> bool {
+        let mut spent = 0;
+        while self.owed > 0 && spent < budget.max(1) {
+            let t = self.headings[self.cursor].0;
+            self.headings[self.cursor].1 = scene.path_exists(rad(t));
+            self.cursor = (self.cursor + 1) % self.headings.len();
+            self.owed -= 1;
+            spent += 1;
+        }
+        let n = self.headings.len();
+        while self.owed == 0 && self.bracket < n {
+            let k = self.bracket;
+            let (a, b) = (self.headings[k], self.headings[(k + 1) % n]);
+            if a.1 != b.1 {
+                if spent >= budget.max(1) {
+                    break;
+                }
+                let hi = if k + 1 == n { b.0 + 360.0 } else { b.0 };
+                let t = bisect(scene, a.0, a.1, hi);
+                self.boundaries.push(crate::math::round(t * 1e6) / 1e6);
+                spent += BISECTION_DECOMPOSITIONS;
+            }
+            self.bracket += 1;
+        }
+        self.done()
+    }
+
+    /// How far the pass is, as (steps done, steps in all): a verdict per heading, then a look for a change of
+    /// verdict after each (a caller's progress line).
+    pub fn progress(&self) -> (usize, usize) {
+        let n = self.headings.len();
+        (n - self.owed + self.bracket, 2 * n)
+    }
+
+    /// Every verdict and every boundary is for the scene as it is now.
+    pub fn done(&self) -> bool {
+        self.owed == 0 && self.bracket == self.headings.len()
+    }
+
+    /// The sweep (call once [`SweepPass::done`]): the runs of headings with a path and the boundaries.
+    pub fn finish(self) -> Sweep {
+        let headings = self.headings;
+        let mut intervals: Vec<[f64; 2]> = Vec::new();
+        for (k, &(t, ok)) in headings.iter().enumerate() {
+            match (ok, k > 0 && headings[k - 1].1) {
+                (true, true) => intervals.last_mut().expect("a run is open")[1] = t,
+                (true, false) => intervals.push([t, t]),
+                _ => {}
+            }
+        }
+        Sweep {
+            step_deg: self.step_deg,
+            headings,
+            intervals,
+            boundaries: self.boundaries,
+        }
     }
 }
 
