@@ -4,8 +4,9 @@
 # elements and the wasm glue, bundled into one module: anywidget inlines it, so it cannot import its siblings), the
 # stylesheet in one file, the release wasm (which the attribute check runs too, in wasmtime) and the interface
 # table. Builds target/python/cspace_widgets-VERSION-py3-none-any.whl from it, then a virtual environment
-# (CSPACE_VENV, default ~/.cache/cspace/venv) with the pinned python/requirements-test.txt, made again only when
-# that file changes, with the wheel installed into it. The wheels the package depends on are kept in
+# (CSPACE_VENV, default ~/.cache/cspace/venv) with the pinned python/requirements-test.txt (and the JupyterLite
+# site's wheels of python/requirements-lite.txt in ~/.cache/cspace/lite-wheels), made again only when one of
+# the two files changes, with the wheel installed into it. The wheels the package depends on are kept in
 # ~/.cache/cspace/wheels (CSPACE_WHEELS) too, so that a fresh environment installs it offline (tests/notebook).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,15 +23,19 @@ node -e "import('./web/interface.js').then(({ ELEMENTS }) => console.log(JSON.st
 
 venv="${CSPACE_VENV:-$HOME/.cache/cspace/venv}"
 wheels="${CSPACE_WHEELS:-$HOME/.cache/cspace/wheels}"
-if ! cmp -s python/requirements-test.txt "$venv/.requirements" 2>/dev/null; then
-  echo "[python] a virtual environment in $venv: JupyterLab, anywidget, wasmtime, nbclient (about a minute)" >&2
-  rm -rf "$venv" "$wheels"
+lite_wheels="${CSPACE_LITE_WHEELS:-$HOME/.cache/cspace/lite-wheels}"
+if ! cat python/requirements-test.txt python/requirements-lite.txt | cmp -s - "$venv/.requirements" 2>/dev/null; then
+  echo "[python] a virtual environment in $venv: JupyterLab, JupyterLite, anywidget, wasmtime, nbclient (about a minute)" >&2
+  rm -rf "$venv" "$wheels" "$lite_wheels"
   python3 -m venv "$venv" || { echo "[python] python3 -m venv failed: a Python 3.9+ with its venv module is needed (Debian: python3-venv)" >&2; exit 1; }
   "$venv/bin/pip" install -q --disable-pip-version-check -r python/requirements-test.txt
   # The package's own dependencies (anywidget, wasmtime and theirs), as wheels for an offline install.
   grep -E '^(anywidget|wasmtime)==' python/requirements-test.txt >"$venv/.runtime"
   "$venv/bin/pip" download -q --disable-pip-version-check -d "$wheels" -r "$venv/.runtime"
-  cp python/requirements-test.txt "$venv/.requirements"
+  # The JupyterLite site's packages (scripts/lite.sh): pure wheels for Pyodide's Python, whatever this one is.
+  "$venv/bin/pip" download -q --disable-pip-version-check --no-deps --only-binary=:all: --platform any \
+    --python-version 3.14 --implementation py -d "$lite_wheels" -r python/requirements-lite.txt
+  cat python/requirements-test.txt python/requirements-lite.txt >"$venv/.requirements"
 fi
 rm -rf target/python
 "$venv/bin/pip" wheel -q --disable-pip-version-check --no-deps --no-build-isolation -w target/python ./python >/dev/null

@@ -60,7 +60,7 @@ step "no_std build (thumbv7em-none-eabihf)" cargo build -p cspace --no-default-f
 step "release site" bash scripts/build.sh
 step "TypeScript consumer (tsc --strict)" node tests/types/check.mjs
 step "mdBook example (dist/book)" bash scripts/book.sh
-step "Python package and its environment" bash scripts/python.sh
+step "Python package, its environment and the JupyterLite site" bash scripts/lite.sh
 # The wasm test binaries are optimized without the product's fat LTO: each binary links in seconds instead of a
 # minute (the tier took 4 min; the product's LTO wasm is what the end-to-end tiers test).
 export CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16

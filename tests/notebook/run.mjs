@@ -4,7 +4,9 @@
 //   2. the pure wheel installed in a fresh venv, and its attribute check run in Pyodide (tests/notebook/wheel.mjs);
 //   3. JupyterLab for real: a server on loopback started here (its own config, data and runtime folders, a random
 //      token), the example notebook opened in Chromium and its cells run one by one; the widget paints, refuses the
-//      bad scene in Python, and the readout the notebook prints equals `cspace raster` of the scene it set.
+//      bad scene in Python, and the readout the notebook prints equals `cspace raster` of the scene it set;
+//   4. JupyterLite the same way: the static site scripts/lite.sh built, its kernel Pyodide in the browser, offline;
+//   5. the bundled front end under a JSON-model host (MyST's {anywidget}).
 // Prints one line per test and a closing "N passed, N failed" (exit 1 on failure).
 import { spawn, spawnSync } from 'node:child_process';
 import crypto from 'node:crypto';
@@ -87,7 +89,7 @@ async function named(what, wait) {
 /** Runs the notebook's cell k (a code cell) from JupyterLab's own keyboard, and waits until its run is over. A
  * Shift+Enter that JupyterLab took before its kernel connection was up leaves the prompt at "[ ]" (or asks which
  * kernel): pressed again. */
-async function runCell(page, k) {
+async function runCell(page, k, timeout = 60000) {
   const cell = page.locator('.jp-Notebook .jp-Cell').nth(k);
   await named(`cell ${k} is drawn`, page.waitForFunction((i) => document.querySelectorAll('.jp-Notebook .jp-Cell')[i]?.querySelector('.jp-InputPrompt'), k, { timeout: 30000 }));
   const prompt = () => page.evaluate((i) => document.querySelectorAll('.jp-Notebook .jp-Cell')[i]?.querySelector('.jp-InputPrompt')?.textContent.trim() ?? '', k);
@@ -103,7 +105,7 @@ async function runCell(page, k) {
   await named(`cell ${k} ran`, page.waitForFunction(([i, was]) => {
     const p = document.querySelectorAll('.jp-Notebook .jp-Cell')[i]?.querySelector('.jp-InputPrompt')?.textContent.trim() ?? was;
     return p !== was && /\[\d+\]/.test(p);
-  }, [k, before], { timeout: 60000 }));
+  }, [k, before], { timeout }));
 }
 
 /** Cell k's last output once it has text (the prompt's number can change a moment before the output is drawn). */
@@ -117,12 +119,16 @@ async function outputText(page, k) {
 
 const summary = (n) => ({ occupied: n.occupied, qoComponents: n.qo_components, freeComponents: n.free_components, sameComponent: n.same_component });
 
-/** The example notebook's code cells (their indices among all cells) and the scene its second code cell sets. */
-function exampleNotebook() {
-  const nb = JSON.parse(fs.readFileSync('examples/jupyter/lab.ipynb', 'utf8'));
+/** The example notebook's code cells (their indices among all cells; first the cell that installs the package,
+ * where the notebook has one, as JupyterLite's does) and the scene it sets. */
+function exampleNotebook(file) {
+  const nb = JSON.parse(fs.readFileSync(file, 'utf8'));
+  const text = (c) => [c.source].flat().join('');
   const code = nb.cells.flatMap((c, k) => (c.cell_type === 'code' ? [k] : []));
-  const scene = JSON.parse(/scene = (\{[\s\S]*?\n\})/.exec(nb.cells[code[1]].source)[1].replace(/,(\s*[\]}])/g, '$1'));
-  return { code, scene };
+  const install = code.filter((k) => text(nb.cells[k]).includes('%pip install'));
+  const rest = code.filter((k) => !install.includes(k));
+  const scene = JSON.parse(/scene = (\{[\s\S]*?\n\})/.exec(text(nb.cells[rest[1]]))[1].replace(/,(\s*[\]}])/g, '$1'));
+  return { install, code: rest, scene };
 }
 
 /** The error box's text for a scene set on a fresh element of the page, once it is ready. */
@@ -141,9 +147,10 @@ function errorBoxFor(page, scene) {
 
 /** The notebook run cell by cell: the widget drawn, the scene from Python, the refusal, the printed readout, and
  * the readout again after a reader's drag; each against the native command. */
-async function runNotebook(page) {
-  const { code, scene } = exampleNotebook();
+async function runNotebook(page, file) {
+  const { install, code, scene } = exampleNotebook(file);
   const want = nativeRaster(scene);
+  for (const k of install) await runCell(page, k, 180000);
   await runCell(page, code[0]);
   await named('the widget has a readout', page.waitForFunction(() => document.querySelector('.jp-OutputArea cspace-morph')?.readout, null, { timeout: 60000 }));
   const lab = await page.$eval('cspace-morph', (e) => e.readout);
@@ -194,7 +201,7 @@ async function labTest(browser) {
     await page.goto(`${lab.url}lab/tree/lab.ipynb?token=${lab.token}`);
     await named('the notebook opens', page.waitForSelector('.jp-Notebook .jp-Cell', { timeout: 60000 }));
     await named('the kernel is idle', page.waitForSelector('.jp-Notebook-ExecutionIndicator[data-status="idle"]', { timeout: 60000 }));
-    const { printed, again } = await runNotebook(page);
+    const { printed, again } = await runNotebook(page, 'examples/jupyter/lab.ipynb');
     const painted = await chartPixels(page);
     assert(painted.amber > 2000, `the chart painted the C-obstacle: ${JSON.stringify(painted)}`);
     await page.locator('cspace-morph').scrollIntoViewIfNeeded();
@@ -211,6 +218,42 @@ async function labTest(browser) {
   } finally {
     await page.close();
     lab.stop();
+  }
+}
+
+/** JupyterLite (issue 32.3): the site scripts/lite.sh built, served as plain files, its kernel Pyodide in a Worker,
+ * with no network. The notebook installs the wheel from the site's own pypi/ and runs as in JupyterLab: the widget
+ * paints, the bad scene is refused in Python (so the wheel's check ran, in the browser's WebAssembly: without a
+ * runtime it accepts everything and the cell prints nothing), and the readouts equal `cspace raster`. */
+async function liteTest(browser) {
+  const site = 'target/lite/site';
+  assert(fs.existsSync(path.join(site, 'files/lab.ipynb')), `${site} is not built (bash scripts/lite.sh)`);
+  const srv = await serve(site);
+  const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
+  const consoleLog = [];
+  page.on('console', (m) => consoleLog.push(`console.${m.type()}: ${m.text()}`));
+  page.on('pageerror', (e) => consoleLog.push(`pageerror: ${e.message}`));
+  const t0 = Date.now();
+  try {
+    await page.goto(`${srv.url}lab/index.html?path=lab.ipynb`);
+    await named('the notebook opens', page.waitForSelector('.jp-Notebook .jp-Cell', { timeout: 60000 }));
+    await named('Pyodide\'s kernel is idle', page.waitForSelector('.jp-Notebook-ExecutionIndicator[data-status="idle"]', { timeout: 180000 }));
+    const started = Date.now() - t0;
+    const { printed, again } = await runNotebook(page, path.join(site, 'files/lab.ipynb'));
+    const painted = await chartPixels(page);
+    assert(painted.amber > 2000, `the chart painted the C-obstacle: ${JSON.stringify(painted)}`);
+    await page.locator('cspace-morph').scrollIntoViewIfNeeded();
+    await page.screenshot({ path: `${shots}/notebook-jupyterlite.png` });
+    console.log(`    kernel idle after ${started} ms, notebook run by ${Date.now() - t0} ms; printed ${JSON.stringify(printed)}; after a drag ${JSON.stringify(again)}`);
+  } catch (e) {
+    fs.mkdirSync('target/e2e-failures', { recursive: true });
+    await page.screenshot({ path: 'target/e2e-failures/jupyterlite.png' }).catch(() => {});
+    fs.writeFileSync('target/e2e-failures/jupyterlite.log', consoleLog.join('\n'));
+    console.log('       kept target/e2e-failures/jupyterlite.png and .log');
+    throw e;
+  } finally {
+    await page.close();
+    srv.close();
   }
 }
 
@@ -340,6 +383,7 @@ await run('the wheel\'s attribute check in Pyodide (JupyterLite\'s runtime): the
 });
 const browser = await launch();
 await run('JupyterLab: the example notebook in Chromium', () => labTest(browser));
+await run('JupyterLite: the example notebook with the wheel, Pyodide in the browser, offline', () => liteTest(browser));
 await run('the bundled front end under a JSON-model host (MyST\'s {anywidget}), strict CSP', () => jsonHostTest(browser));
 await browser.close();
 console.log(`${passed} passed, ${failed} failed`);
