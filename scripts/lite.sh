@@ -26,6 +26,8 @@ find "$lite_wheels" -name '*.whl' ! -name 'micropip-*' ! -name 'packaging-*' -ex
 cp target/python/cspace_widgets-*-py3-none-any.whl "$src/pypi/"
 node scripts/lite-files.mjs "$pyodide/pyodide-lock.json" "$src"
 
-"$venv/bin/jupyter-lite" build --lite-dir "$src" --output-dir "$site" >target/lite/build.log 2>&1 \
+# In target/lite, because the build keeps its record of what is done (.jupyterlite.doit.db) in the folder it runs
+# in; an old record skips steps whose output is gone (the local Pyodide's pyodideUrl among them).
+( cd target/lite && "$venv/bin/jupyter-lite" build --lite-dir src --output-dir site >build.log 2>&1 ) \
   || { tail -30 target/lite/build.log >&2; echo "[lite] jupyter lite build failed (target/lite/build.log)" >&2; exit 1; }
 echo "$site"

@@ -24,7 +24,8 @@ node -e "import('./web/interface.js').then(({ ELEMENTS }) => console.log(JSON.st
 venv="${CSPACE_VENV:-$HOME/.cache/cspace/venv}"
 wheels="${CSPACE_WHEELS:-$HOME/.cache/cspace/wheels}"
 lite_wheels="${CSPACE_LITE_WHEELS:-$HOME/.cache/cspace/lite-wheels}"
-if ! cat python/requirements-test.txt python/requirements-lite.txt | cmp -s - "$venv/.requirements" 2>/dev/null; then
+if ! cat python/requirements-test.txt python/requirements-lite.txt | cmp -s - "$venv/.requirements" 2>/dev/null \
+   || [ ! -d "$wheels" ] || [ ! -d "$lite_wheels" ]; then
   echo "[python] a virtual environment in $venv: JupyterLab, JupyterLite, anywidget, wasmtime, nbclient (about a minute)" >&2
   rm -rf "$venv" "$wheels" "$lite_wheels"
   python3 -m venv "$venv" || { echo "[python] python3 -m venv failed: a Python 3.9+ with its venv module is needed (Debian: python3-venv)" >&2; exit 1; }

@@ -228,6 +228,11 @@ async function labTest(browser) {
 async function liteTest(browser) {
   const site = 'target/lite/site';
   assert(fs.existsSync(path.join(site, 'files/lab.ipynb')), `${site} is not built (bash scripts/lite.sh)`);
+  // Nothing from the network: Pyodide is the site's own copy, and piplite installs from the site's indexes only.
+  const kernel = JSON.parse(fs.readFileSync(path.join(site, 'jupyter-lite.json'), 'utf8'))['jupyter-config-data']
+    .litePluginSettings['@jupyterlite/pyodide-kernel-extension:kernel'];
+  eq([kernel.pyodideUrl, kernel.disablePyPIFallback, kernel.pipliteUrls.every((u) => u.startsWith('./'))],
+    ['./static/pyodide/pyodide.mjs', true, true], `the kernel's settings: ${JSON.stringify(kernel)}`);
   const srv = await serve(site);
   const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
   const consoleLog = [];
