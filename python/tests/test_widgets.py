@@ -132,6 +132,24 @@ class WithoutARuntime(unittest.TestCase):
         w.resolution = 3
         self.assertEqual(w.attributes, {"preset": "lab", "resolution": "3"})
 
+    def test_a_runtime_that_cannot_start_is_a_reason_not_an_error(self):
+        class Refusing:
+            def __init__(self, wasm):
+                raise RuntimeError("WebAssembly.Module(): compiling a module over 8 MB is disallowed on the main thread")
+
+        check.WASM = self.wasm
+        kinds = check._Wasmtime, check._Browser
+        check._Wasmtime = check._Browser = Refusing
+        try:
+            self.assertIn("could not load the widgets' wasm (RuntimeError: WebAssembly.Module()", check.checking())
+            self.assertIsNone(check.refusal("cspace-morph", [], "resolution", "3"), "the browser checks it instead")
+            with self.assertWarns(UserWarning):
+                w = Morph(preset="lab")
+            w.resolution = 3
+            self.assertEqual(w.attributes, {"preset": "lab", "resolution": "3"})
+        finally:
+            check._Wasmtime, check._Browser = kinds
+
     def test_a_runtime_that_traps_answers_in_words_and_starts_afresh(self):
         class Trapping:
             def ask(self, question):

@@ -102,6 +102,8 @@ def _runtime():
         return kind(WASM.read_bytes())
     except ImportError as e:
         return f"no WebAssembly runtime to check attributes in Python ({e}; pip install wasmtime)"
+    except Exception as e:  # e.g. Pyodide on a page's main thread, where the browser compiles no large module at once
+        return f"the WebAssembly runtime could not load the widgets' wasm ({type(e).__name__}: {e})"
 
 
 def checking():
