@@ -305,6 +305,26 @@ fn the_kept_rasterizer_survives_its_bytes_and_refuses_bad_ones() {
             bad.len()
         );
     }
+    // A header that asks for more than the finest T³ (1°, n = 360), or for more rows than the message holds, is
+    // refused before its union (1024³ bits: 128 MiB) or its rows are allocated.
+    let words = |w: &[u64]| {
+        [
+            &bytes[..4],
+            &w.iter().flat_map(|x| x.to_le_bytes()).collect::<Vec<u8>>()[..],
+        ]
+        .concat()
+    };
+    for bad in [
+        words(&[1024, 0, 0, 0, 0]),
+        words(&[361, 0, 0, 0, 0]),
+        words(&[360, 1, 0, 0, 0, 129_600]),
+    ] {
+        assert!(
+            Rasterizer3::from_bytes(&bad).is_err(),
+            "{:?} accepted",
+            &bad[4..]
+        );
+    }
     let mut lying = bytes.clone();
     lying[4 + 16] ^= 1; // the occupied count
     assert!(

@@ -324,4 +324,31 @@ fn a_raster_survives_its_bytes_and_bad_bytes_are_refused() {
         assert!(refused(&[b"T2R2", &bytes[4..]].concat()), "another header");
         assert!(refused(&bytes[..10]), "no header");
     }
+    // Headers that would make the rasterizer allocate without bound: a side over 1,440 (with no obstacles, an empty
+    // body matched any size), an obstacle count whose byte size overflows.
+    let header = |n1: u32, n2: u32, k: u32| {
+        [
+            &b"T2R1"[..],
+            &n1.to_le_bytes(),
+            &n2.to_le_bytes(),
+            &k.to_le_bytes(),
+        ]
+        .concat()
+    };
+    for (n1, n2, k) in [
+        (u32::MAX, u32::MAX, 0),
+        (1441, 8, 0),
+        (8, 100_000, 0),
+        (0, 8, 0),
+        (1440, 1440, u32::MAX),
+    ] {
+        assert!(
+            cspace::raster::Rasterizer::from_bytes(&header(n1, n2, k)).is_err(),
+            "{n1} × {n2}, {k} obstacles"
+        );
+    }
+    assert!(
+        cspace::raster::Rasterizer::from_bytes(&header(8, 8, 0)).is_ok(),
+        "an empty scene's raster is one"
+    );
 }

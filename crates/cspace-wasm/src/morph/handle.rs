@@ -96,7 +96,7 @@ pub const PROPS: &[Prop<Morph>] = &[
         w.set_q_text(v.unwrap_or_default())
     }),
     prop("centres", None, |w, v| {
-        v.map_or(Ok(()), |t| w.model.set_centres_text(t))
+        v.map_or(Ok(()), |t| w.model.set_centres(t))
     }),
     prop("torus", None, Morph::set_torus_text),
     prop("view", None, |w, v| {

@@ -16,12 +16,20 @@ pub const JOB_KIND: &str = "workbench";
 pub const OFFLOAD_COST: f64 = 2e6;
 
 /// A scene waiting for its raster: the job's number, the scene, and whether it is new (everything but q, Certify
-/// and the planner starts again) or the same one at another resolution or link radius.
+/// and the planner starts again) or the same one at another resolution or link radius. A new scene keeps the
+/// resolution and link radius it was written with, which removing those attributes restores, whatever they were
+/// set to while it waited.
 #[derive(Debug, Clone)]
 struct Waiting {
     seq: u32,
     scene: Scene,
     new_scene: bool,
+    written: (f64, f64),
+}
+
+/// The resolution (degrees per cell) and link radius a scene is written with.
+fn written_by(scene: &Scene) -> (f64, f64) {
+    (360.0 / scene.n1.max(1) as f64, scene.arm.radius())
 }
 
 /// Whether rasters may wait for a Worker, and the one that waits.
@@ -45,8 +53,25 @@ impl Jobs {
 }
 
 impl MorphModel {
-    /// Takes `scene` now, or leaves it waiting for a Worker when Workers can start and its raster is costly.
-    pub(super) fn adopt(&mut self, scene: Scene, new_scene: bool) {
+    /// A new scene: taken now, or left waiting for a Worker when Workers can start and its raster is costly.
+    pub(super) fn adopt(&mut self, scene: Scene) {
+        let written = written_by(&scene);
+        self.wait_or_take(scene, true, written);
+    }
+
+    /// A change of the latest scene (a resolution, a link radius): a new scene still waiting stays new, with the
+    /// values it was written with.
+    pub(super) fn adopt_change(&mut self, scene: Scene) {
+        match &self.jobs.waiting {
+            Some(w) if w.new_scene => {
+                let written = w.written;
+                self.wait_or_take(scene, true, written);
+            }
+            _ => self.wait_or_take(scene, false, self.written),
+        }
+    }
+
+    fn wait_or_take(&mut self, scene: Scene, new_scene: bool, written: (f64, f64)) {
         if self.jobs.offload && cspace::cost::raster_cost(&scene) > OFFLOAD_COST {
             self.jobs.seq += 1;
             let seq = self.jobs.seq;
@@ -54,17 +79,59 @@ impl MorphModel {
                 seq,
                 scene,
                 new_scene,
+                written,
             });
             return;
         }
         self.jobs.waiting = None;
-        self.take(scene, new_scene, None);
+        self.take(scene, new_scene, written, None);
     }
 
-    /// A change of the latest scene (a resolution, a link radius): a new scene still waiting stays new.
-    pub(super) fn adopt_change(&mut self, scene: Scene) {
-        let new_scene = self.jobs.waiting.as_ref().is_some_and(|w| w.new_scene);
-        self.adopt(scene, new_scene);
+    /// Obstacle k was moved on screen while a raster waits: the same scene at another resolution or link radius
+    /// takes the move too, and its job starts again (a new scene waiting replaces the one on screen when it comes,
+    /// so there the move is the screen's alone).
+    pub(super) fn moved_while_waiting(&mut self, k: usize) {
+        let (Some(w), Some(o)) = (self.jobs.waiting.as_mut(), self.scene.obstacles.get(k)) else {
+            return;
+        };
+        if w.new_scene {
+            return;
+        }
+        if let Some(to) = w.scene.obstacles.get_mut(k) {
+            *to = o.clone();
+        }
+        self.jobs.seq += 1;
+        w.seq = self.jobs.seq;
+    }
+
+    /// The query's ends moved on screen while the same scene waits at another resolution or link radius: it takes
+    /// them (its raster does not depend on them).
+    pub(super) fn query_while_waiting(&mut self) {
+        if let Some(w) = self.jobs.waiting.as_mut().filter(|w| !w.new_scene) {
+            w.scene.query = self.scene.query;
+        }
+    }
+
+    /// The `centres` property, on the scene the widget is going to show: a new scene waiting for its raster takes
+    /// the moves (its job starts again), else the scene on screen does (and a waiting change of it with them).
+    ///
+    /// # Errors
+    /// Not such an object, or a name the scene does not have (with the names it has); nothing moves then.
+    pub fn set_centres(&mut self, text: &str) -> Result<(), String> {
+        let Some(w) = self.jobs.waiting.as_mut().filter(|w| w.new_scene) else {
+            return crate::editor::BlockEditor::set_centres_text(self, text);
+        };
+        let moves = {
+            let names: Vec<&str> = w.scene.obstacles.iter().map(|o| o.name.as_str()).collect();
+            crate::input::centres(text, &names)?
+        };
+        let window = w.scene.view_half_width();
+        for (k, [x, y]) in moves {
+            w.scene.move_obstacle_within(k, cspace::v2(x, y), window);
+        }
+        self.jobs.seq += 1;
+        w.seq = self.jobs.seq;
+        Ok(())
     }
 
     /// The scene the widget is going to show: the one waiting for a Worker, else the one it shows.
@@ -72,9 +139,16 @@ impl MorphModel {
         self.jobs.waiting.as_ref().map_or(&self.scene, |w| &w.scene)
     }
 
-    fn take(&mut self, scene: Scene, new_scene: bool, raster: Option<Rasterizer>) {
+    fn take(
+        &mut self,
+        scene: Scene,
+        new_scene: bool,
+        written: (f64, f64),
+        raster: Option<Rasterizer>,
+    ) {
         if new_scene {
             self.take_new_scene(scene, raster);
+            self.written = written;
         } else {
             self.take_same_scene(scene, raster);
         }
@@ -122,7 +196,7 @@ impl MorphModel {
                 raster.grid().n2
             ));
         }
-        self.take(w.scene, w.new_scene, Some(raster));
+        self.take(w.scene, w.new_scene, w.written, Some(raster));
         Ok(true)
     }
 

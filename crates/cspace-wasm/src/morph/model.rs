@@ -246,7 +246,7 @@ impl MorphModel {
     /// The scene parser's message.
     pub fn set_scene_json(&mut self, json: &str) -> Result<(), String> {
         let scene = morph_scene(json)?;
-        self.adopt(scene, true);
+        self.adopt(scene);
         Ok(())
     }
 
@@ -389,6 +389,7 @@ impl MorphModel {
             return false;
         }
         *slot = snapped;
+        self.query_while_waiting();
         self.research();
         self.certify.requery(self.scene.query);
         true
@@ -654,6 +655,7 @@ impl BlockEditor for MorphModel {
     }
     fn obstacle_moved(&mut self, k: usize) {
         self.recompute_obstacle(k);
+        self.moved_while_waiting(k);
     }
 }
 

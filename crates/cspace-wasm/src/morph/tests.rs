@@ -618,6 +618,65 @@ fn cancel_keeps_the_scene_and_a_change_while_waiting_joins_the_job() {
     assert_eq!(m.thickness, 0.03);
 }
 
+/// Issue 35.3: what the reader does while a raster waits is not lost when it lands. A block nudged while the same
+/// scene waits at another link radius is in the job's scene too (its job starts again); the `centres` property
+/// while a new scene waits moves that scene's blocks (the names are the new scene's); and removing the thickness
+/// attribute afterwards restores the radius the scene was written with, as without a Worker.
+#[test]
+fn edits_while_a_raster_waits_land_with_it() {
+    let json = costly_scene();
+    let direct = |f: &dyn Fn(&mut MorphModel)| {
+        let mut d = lab();
+        f(&mut d);
+        d
+    };
+    let mut m = lab();
+    m.jobs.offload = true;
+    m.set_scene_json(&json).unwrap();
+    let (seq, bytes) = work(&m);
+    assert_eq!(m.finish_job(seq, &bytes), Ok(true));
+    m.set_thickness(0.03).unwrap();
+    let waiting = m.job().expect("the thicker raster waits").seq;
+    assert!(m.nudge_obstacle(0, 0.1, 0.0));
+    let (seq, bytes) = work(&m);
+    assert!(seq > waiting, "the nudge starts the job again");
+    assert_eq!(m.finish_job(seq, &bytes), Ok(true));
+    let d = direct(&|d| {
+        d.set_scene_json(&json).unwrap();
+        d.set_thickness(0.03).unwrap();
+        assert!(d.nudge_obstacle(0, 0.1, 0.0));
+    });
+    assert_eq!(m.scene.to_json(), d.scene.to_json(), "the nudge is kept");
+    assert_eq!(m.readout(), d.readout());
+
+    let mut m = lab();
+    m.jobs.offload = true;
+    m.set_scene_json(&json).unwrap();
+    m.set_centres(r#"{"o3": [0.2, -0.6]}"#)
+        .expect("the names are the waiting scene's");
+    m.set_thickness(0.05).unwrap();
+    let (seq, bytes) = work(&m);
+    assert_eq!(m.finish_job(seq, &bytes), Ok(true));
+    let c = m.scene.obstacles[3].polygon.centroid();
+    assert!((c - v2(0.2, -0.6)).norm() < 1e-9, "o3 at {c:?}");
+    m.set_thickness(m.written.1).unwrap();
+    let (seq, bytes) = work(&m);
+    assert_eq!(m.finish_job(seq, &bytes), Ok(true));
+    let d = direct(&|d| {
+        d.set_scene_json(&json).unwrap();
+        d.set_centres(r#"{"o3": [0.2, -0.6]}"#).unwrap();
+        d.set_thickness(0.05).unwrap();
+        d.set_thickness(d.written.1).unwrap();
+    });
+    assert_eq!(
+        (m.written, m.thickness),
+        ((0.25, 0.02), 0.02),
+        "the radius the scene was written with"
+    );
+    assert_eq!((d.written, d.thickness), (m.written, m.thickness));
+    assert_eq!(m.readout(), d.readout());
+}
+
 /// Issue 35.3: an element offers Workers once, then applies its attributes; a preset among them (every page's
 /// Morph has one) keeps the offer, so a costly scene set after it still waits for a Worker.
 #[test]

@@ -518,9 +518,15 @@ impl Rasterizer {
             Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
         };
         let (n1, n2, k) = (header(0)?, header(1)?, header(2)?);
-        let per = n1.checked_mul(n2.div_ceil(64)).ok_or(NOT)?;
+        // A scene's raster is at most RASTER_MAX on a side: nothing is allocated for a header outside that.
+        let sides = 1..=crate::scene::RASTER_MAX;
+        if !sides.contains(&n1) || !sides.contains(&n2) {
+            return Err(NOT);
+        }
+        let per = n1 * n2.div_ceil(64);
         let words = &body[12..];
-        if n1 == 0 || n2 == 0 || words.len() != per.checked_mul(8 * k).ok_or(NOT)? {
+        let size = k.checked_mul(8).and_then(|b| b.checked_mul(per));
+        if size != Some(words.len()) {
             return Err(NOT);
         }
         let mut r = Rasterizer::new(n1, n2);

@@ -170,7 +170,8 @@ impl Rasterizer3 {
             qo_components: words.size()?,
             free_components: words.size()?,
         };
-        if n == 0 || n > 1024 || k > body.len() / 8 {
+        // The finest T³ a widget or the command makes is 1° (n = 360): no union is allocated for more.
+        if n == 0 || n > 360 || k > body.len() / 8 {
             return Err("a T³ raster message of another size");
         }
         let mut union = Raster3::new(n, n, n);
@@ -364,6 +365,9 @@ impl Packed {
         let count = words.size()?;
         if count > rows {
             return Err("a T³ raster with more rows than its grid");
+        }
+        if count * (1 + wpr) > words.body.len() / 8 - words.at {
+            return Err("a T³ raster message cut short");
         }
         let mut p = Packed {
             wpr,
