@@ -86,16 +86,28 @@ export class JobMethods {
       }
       // Taking the bytes back (about 10 ms at CPU ×1 for 1°) and the repaint in frames of their own: together
       // they made a frame of two vsyncs.
-      if (!this.guard(() => this._handle.finishJob(job.seq, bytes))) return;
+      const took = this.guard(() => this._handle.finishJob(job.seq, bytes));
+      if (took === undefined) this.dropJob(job);
+      if (!took) return;
       requestAnimationFrame(() => {
         if (!this._handle) return;
         this.repaint();
         this.emitChange();
       });
     }, (e) => {
-      if (this._job?.seq === job.seq) this._job = null;
+      if (this._job?.seq !== job.seq) return;
+      this._job = null;
       this.fail(e);
+      this.dropJob(job);
     });
+  }
+
+  /** A job that failed (its Worker stopped, or its bytes were refused; the error box says so): the state on
+   * screen stays, as after Cancel, rather than the same job starting again after every readout. */
+  dropJob(job) {
+    if (this._handle?.job()?.seq !== job.seq) return;
+    this.stopJob();
+    this.act((m) => m.cancelJob());
   }
 
   /** Ends the running job, if any (superseded, Reset, destroy); the status line goes. */

@@ -427,6 +427,34 @@ test('a costly scene waits for a Worker: the figure keeps its scene and says so,
   await page.close();
 });
 
+test('a Worker that fails: the error box says why, the state on screen stays, and the job is not started again after every readout', async ({ browser, url }) => {
+  const { page } = await openPage(browser, url + 'index.html');
+  await page.locator('#morph-lab').scrollIntoViewIfNeeded();
+  const lab = await readout(page, '#morph-lab');
+  // A Worker that starts, then reports an error (as one whose wasm ran out of memory would).
+  await page.evaluate(() => {
+    window.workersMade = 0;
+    window.Worker = class {
+      constructor() {
+        window.workersMade++;
+        setTimeout(() => { this.onmessage?.({ data: { started: true } }); this.onmessage?.({ data: { error: 'the worker ran out of memory' } }); }, 20);
+      }
+      postMessage() {}
+      terminate() {}
+    };
+  });
+  await askMorph(page, 'scene', costly(0.02));
+  await page.waitForFunction(() => !document.querySelector('#morph-lab .cs-error').hidden);
+  const after = await page.$eval('#morph-lab', (e) => ({ error: e.querySelector('.cs-error span').textContent, r: e.readout,
+    status: e.querySelector('.cs-job')?.hidden ?? true }));
+  assert(after.error.includes('the worker ran out of memory'), `the error box: ${after.error}`);
+  eq([after.r.obstacles.length, after.r.computing, after.status], [lab.obstacles.length, null, true], 'the lab stays; nothing waits; no status line');
+  eq(await answersKey(page), true, 'the widget still answers a key');
+  await page.waitForTimeout(200);
+  eq(await page.evaluate(() => window.workersMade), 1, 'one Worker, not one per readout');
+  await page.close();
+});
+
 /** A key on the Morph's workspace canvas: true when the readout changed. */
 const answersKey = (page) => page.$eval('#morph-lab', (el) => {
   const before = JSON.stringify(el.readout);

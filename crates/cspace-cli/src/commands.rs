@@ -182,7 +182,7 @@ pub fn raster(a: &Args) -> Result<Value, String> {
     let scene = scene_from(a)?;
     if scene.arm.links() != 2 {
         return Err(format!(
-            "the scene's arm has {} links; raster draws the torus of two joint angles (for a third link use raster3 --l3 L on a two-link scene)",
+            "the scene's arm has {} links; raster draws the torus of two joint angles (for three links use raster3, which takes this scene as it is)",
             scene.arm.links()
         ));
     }

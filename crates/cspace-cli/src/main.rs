@@ -31,7 +31,7 @@ limits (docs/scene-format.md):
   translate --sweep 0.1 to 90 degrees; --robot and --obstacle at most 1,000 vertices.
   raster refuses over 2e9 column-edge tests (per-cell: 4e8 cell-edge tests; --certify: 3e9), translate --sweep
   over 1.5e10 decomposition steps, each about 10 s; --max-cost N sets another budget, --max-cost none none.
-  Long work reports on stderr once a second after the first; Ctrl-C stops it (exit status 130).";
+  Long work reports on stderr once a second after the first; Ctrl-C stops it (ended by SIGINT: status 130 in a shell).";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();

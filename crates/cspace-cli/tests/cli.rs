@@ -645,7 +645,7 @@ fn unbounded_inputs_are_refused_with_their_limit() {
     let many = dir.join("many.json");
     std::fs::write(&many, scene(vec![0.01; 1000])).unwrap();
     let three = dir.join("three.json");
-    std::fs::write(&three, scene(vec![1.0, 1.0, 0.5])).unwrap();
+    std::fs::write(&three, scene(vec![1.0, 1.0, 0.7])).unwrap();
     let ngon: Vec<[f64; 2]> = (0..3000)
         .map(|k| {
             let t = k as f64 * std::f64::consts::TAU / 3000.0;
@@ -679,13 +679,13 @@ fn unbounded_inputs_are_refused_with_their_limit() {
     }
     // raster3, which `raster` sends a three-link arm to, draws that arm: its third link, not a default one.
     let t3 = json(&["raster3", three.to_str().unwrap(), "--n", "36"]);
-    assert_eq!(t3["l3"], 0.5, "the scene's third link");
+    assert_eq!(t3["l3"], 0.7, "the scene's third link (the default is 0.5)");
     let four = dir.join("four.json");
     std::fs::write(&four, scene(vec![1.0, 1.0, 0.5, 0.5])).unwrap();
     for (args, want) in [
         (
             vec!["raster3", three.to_str().unwrap(), "--l3", "0.4"],
-            "third link is 0.5 m and --l3 says 0.4 m",
+            "third link is 0.7 m and --l3 says 0.4 m",
         ),
         (vec!["raster3", four.to_str().unwrap()], "has 4 links"),
     ] {

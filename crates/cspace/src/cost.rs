@@ -132,6 +132,17 @@ pub fn certify_cost(scene: &Scene) -> f64 {
 pub const PAGE_CERTIFY_BUDGET: f64 = 8e8;
 /// `cspace raster --certify`'s budget without `--max-cost` (about 10 s natively).
 pub const COMMAND_CERTIFY_BUDGET: f64 = 3e9;
+/// Bytes of the refinement's two bit grids of fine cells, `(n1 2^depth) × (n2 2^depth)` bits each, allocated when
+/// its coarse pass holds.
+pub fn refine_bytes(scene: &Scene, depth: u32) -> f64 {
+    let s = f64::from(1u32 << depth.min(16));
+    2.0 * (scene.n1 as f64 * s) * (scene.n2 as f64 * s) / 8.0
+}
+
+/// The memory a page's certificate may hold in fine cells (wasm memory is never given back): 1,440² refined 3
+/// levels (33 MB) fits, refined 4 (133 MB) does not.
+pub const PAGE_REFINE_BYTES: f64 = 64.0 * 1024.0 * 1024.0;
+
 /// Cell–edge tests the refinement of one coarse cell may take at worst (its 4 + 16 + … + 4^depth classifications):
 /// the smallest piece of work a frame can do, so it must fit one (about 0.1 s in wasm).
 pub const PAGE_CERTIFY_CELL_MAX: f64 = 2e7;

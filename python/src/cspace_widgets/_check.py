@@ -46,12 +46,12 @@ class _Wasmtime:
         return self._exports[name](self._store, *args)
 
     def ask(self, question):
+        # An error on the way drops this instance, its memory with it (refusal() starts afresh): nothing is freed
+        # on a trapped instance, whose own error would hide the trap's.
         p = self._call("cspace_check_alloc", len(question))
         self._memory.write(self._store, question, p)
-        try:
-            n = self._call("cspace_check", p, len(question))
-        finally:
-            self._call("cspace_check_free", p, len(question))
+        n = self._call("cspace_check", p, len(question))
+        self._call("cspace_check_free", p, len(question))
         if n == 0:
             return None
         at = self._call("cspace_check_message")
@@ -81,12 +81,10 @@ class _Browser:
     def ask(self, question):
         from pyodide.ffi import to_js
 
-        p = self._exports.cspace_check_alloc(len(question))
+        p = self._exports.cspace_check_alloc(len(question))  # on an error, as in _Wasmtime.ask
         self._view(p, len(question)).set(to_js(question))
-        try:
-            n = self._exports.cspace_check(p, len(question))
-        finally:
-            self._exports.cspace_check_free(p, len(question))
+        n = self._exports.cspace_check(p, len(question))
+        self._exports.cspace_check_free(p, len(question))
         if n == 0:
             return None
         return self._view(self._exports.cspace_check_message(), n).to_bytes().decode("utf-8", errors="replace")

@@ -59,7 +59,7 @@ struct Job {
 
 impl Job {
     /// Certifies, then refines, cells in order until `end` cell–edge tests are spent or the job is done; true when
-    /// the job has spent more than `limit` in all.
+    /// the job has spent more than `limit` in all with cells still to do (a job whose last cell crosses it is done).
     fn work(&mut self, scene: &Scene, depth: u32, end: f64, limit: f64) -> bool {
         let polys = cspace::certify::bounded(scene);
         let unit = cspace::cost::certify_unit(scene);
@@ -89,7 +89,8 @@ impl Job {
                 self.refined = Refined::empty(scene, depth).ok();
                 self.row = 0;
             }
-            if self.spent > limit {
+            let done = self.refined.is_some() && self.row >= n1;
+            if self.spent > limit && !done {
                 return true;
             }
         }
@@ -232,6 +233,17 @@ impl Certify {
             scene,
         )?;
         let cell = Refined::cell_worst(self.depth) as f64 * cost::certify_unit(scene);
+        let bytes = cost::refine_bytes(scene, self.depth);
+        if limit == cost::PAGE_CERTIFY_BUDGET && bytes > cost::PAGE_REFINE_BYTES {
+            return Err(format!(
+                "refining {} × {} cells {} levels needs {:.0} MB of fine cells; the page's widgets allow {:.0} MB: lower the depth or the raster's resolution",
+                scene.n1,
+                scene.n2,
+                self.depth,
+                bytes / 1e6,
+                cost::PAGE_REFINE_BYTES / 1e6
+            ));
+        }
         if limit == cost::PAGE_CERTIFY_BUDGET && cell > cost::PAGE_CERTIFY_CELL_MAX {
             return Err(format!(
                 "refining one cell {} levels can take {} classifications of {} obstacle edges each (about {} cell–edge tests), more than a frame's {}: lower the depth or the obstacles' vertices",
@@ -557,4 +569,41 @@ pub fn sampled_path_collision(
     let (_, q) = path_collision(scene, &path.cells, |i, j| grid.point(i, j), 32)?;
     let contact = scene.contacts_at(&q.angles()).first().copied()?;
     Some((q, contact))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Job;
+    use cspace::certify::Certified;
+
+    fn job(scene: &cspace::Scene) -> Job {
+        Job {
+            coarse: Certified::empty(scene),
+            refined: None,
+            row: 0,
+            col: 0,
+            spent: 0.0,
+        }
+    }
+
+    /// A certificate whose last cell crosses the limit is done, not stopped (it was refused "after 60 of 60 rows").
+    #[test]
+    fn the_last_cell_over_the_limit_finishes_the_job() {
+        let mut scene = cspace::presets::scene("lab").unwrap();
+        (scene.n1, scene.n2) = (60, 60);
+        let mut whole = job(&scene);
+        assert!(!whole.work(&scene, 1, f64::INFINITY, f64::INFINITY));
+        let spent = whole.spent;
+        let mut near = job(&scene);
+        assert!(
+            !near.work(&scene, 1, f64::INFINITY, spent - 0.5),
+            "stopped at its last cell"
+        );
+        assert!(near.refined.is_some() && near.row == scene.n1);
+        let mut short = job(&scene);
+        assert!(
+            short.work(&scene, 1, f64::INFINITY, spent / 2.0),
+            "half the cost is a stop"
+        );
+    }
 }

@@ -731,4 +731,24 @@ fn certified_cells_over_the_page_budget_are_refused_or_stopped_in_words() {
     m.certify.finish(&m.scene);
     let c = m.readout().certify;
     assert!(c.refused.is_none() && c.certified_free > 0 && c.depth == 1);
+
+    // Memory: the lab on 1,440² is cheap to certify (1.7 × 10⁸), but four levels would hold 133 MB of fine cells.
+    let mut fine = cspace::presets::scene("lab").unwrap();
+    (fine.n1, fine.n2) = (1440, 1440);
+    m.set_scene_json(&fine.to_json()).unwrap();
+    m.certify.set_depth(4.0).unwrap();
+    m.certify.step(&m.scene, STEP_BUDGET);
+    let why = m.readout().certify.refused.expect("refused");
+    assert!(
+        why.contains("refining 1440 × 1440 cells 4 levels needs 133 MB of fine cells")
+            && why.contains("allow 67 MB"),
+        "{why}"
+    );
+    m.certify.set_depth(3.0).unwrap();
+    m.certify.step(&m.scene, STEP_BUDGET);
+    let c = m.readout().certify;
+    assert!(
+        c.refused.is_none() && c.pending,
+        "three levels (33 MB) start: {c:?}"
+    );
 }

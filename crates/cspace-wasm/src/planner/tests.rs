@@ -249,8 +249,10 @@ fn a_scene_whose_strip_would_hold_the_page_is_refused_first() {
     assert_eq!(m.scene.to_json(), before);
 }
 
-/// `k` bars 4 m long crossing at the origin: the decomposition's costliest kind of scene (issue 35).
-fn crossing_bars(k: usize) -> String {
+/// `k` bars `2 half` m long crossing at the origin: the decomposition's costliest kind of scene (issue 35). Longer
+/// than 4.8 m (in the 6 m box), they leave gaps by the walls that the rod passes at some headings only: 9 bars of
+/// 5 m give 40 boundaries.
+fn crossing_bars(k: usize, half: f64) -> String {
     let bars: Vec<String> = (0..k)
         .map(|i| {
             let a = core::f64::consts::PI * i as f64 / k as f64;
@@ -258,8 +260,8 @@ fn crossing_bars(k: usize) -> String {
             let corner = |u: f64, v: f64| {
                 format!(
                     "[{}, {}]",
-                    2.0 * u * c - 0.02 * v * s,
-                    2.0 * u * s + 0.02 * v * c
+                    half * u * c - 0.02 * v * s,
+                    half * u * s + 0.02 * v * c
                 )
             };
             format!(
@@ -279,13 +281,15 @@ fn crossing_bars(k: usize) -> String {
 }
 
 /// A scene at the page's budget (9 crossing bars) is swept over the frames after it is set, 16 headings a step
-/// (STEP_COST), the previous strip shown meanwhile, and ends as the core's sweep; a key on it does the same.
+/// (STEP_COST), then a boundary a step (a bisection, 30 decompositions, is not split; the step of the last verdicts
+/// starts one with what it has left), the previous strip shown meanwhile, and ends as the core's sweep; a key on
+/// it does the same.
 #[test]
 fn a_costly_scene_is_swept_over_frames_a_bounded_step_at_a_time() {
     use super::model::STEP_COST;
     let mut m = rod();
     let before = m.strip().clone();
-    m.set_scene_json(&crossing_bars(9)).unwrap();
+    m.set_scene_json(&crossing_bars(9, 2.5)).unwrap();
     let per_step = (STEP_COST / cspace::cost::sweep_cost(&m.scene, 1)) as usize;
     assert_eq!(per_step, 16, "72 C-obstacle edges: 72³ a decomposition");
     assert!(m.strip_pending() && m.readout().strip_pending);
@@ -300,9 +304,14 @@ fn a_costly_scene_is_swept_over_frames_a_bounded_step_at_a_time() {
     }
     let want = sweep(&m.scene, 1.0).unwrap();
     assert_eq!(m.strip(), &want);
+    let b = want.boundaries.len();
+    assert_eq!(b, 40, "the gaps by the walls open and close");
+    let verdicts = 360usize.div_ceil(per_step);
+    let shared = usize::from(360 % per_step != 0);
     assert_eq!(
         frames,
-        360usize.div_ceil(per_step) + (want.boundaries.len() * 30).div_ceil(per_step)
+        verdicts + b - shared,
+        "{verdicts} steps of verdicts, then a boundary a step"
     );
     let c = m.position(Item::Obstacle(0)).unwrap();
     assert!(m.move_to(Item::Obstacle(0), c + v2(0.1, 0.0)));
