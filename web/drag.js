@@ -64,58 +64,75 @@ export class DragMethods {
   wireCanvases() {
     this.watchParts();
     this.canvases.forEach((canvas, k) => {
-      const at = (e) => pointerAt(e, canvas);
-      this.listen(canvas, 'pointerdown', (e) => {
-        const touch = e.pointerType === 'touch';
-        if (this._drag || (touch && this._touches?.size)) {
-          this.endDrag();
-          this._tap = null;
-          this._touches?.add(e.pointerId);
-          return;
-        }
-        const [x, y] = at(e);
-        if (touch) {
-          (this._touches ??= new Set()).add(e.pointerId);
-          if (!this.guard(() => this._handle.hit(k, x, y))) {
-            this._tap = { k, x, y, id: e.pointerId };
-            return;
-          }
-        }
-        this.grab(k, canvas, x, y, e);
-      });
-      // A touch that starts on a handle must not scroll: cancel its touchstart (the pointerdown came first).
-      this.listen(canvas, 'touchstart', (e) => this._drag && e.cancelable && e.preventDefault(), { passive: false });
-      this.listen(canvas, 'touchmove', (e) => this._drag && e.cancelable && e.preventDefault(), { passive: false });
-      this.listen(canvas, 'pointermove', (e) => {
-        if (this._drag || e.pointerType === 'touch') return;
-        const [x, y] = at(e);
-        this.quietly(() => this.act((m) => m.pointerMove(k, x, y)));
-      });
-      this.listen(canvas, 'pointerup', (e) => {
-        const tap = this._tap;
-        if (!tap || tap.id !== e.pointerId) return;
-        this._tap = null;
-        const [x, y] = at(e);
-        if (Math.hypot(x - tap.x, y - tap.y) > 10) return;
-        this.guard(() => this._handle.pointerDown(k, x, y));
-        this.act((m) => m.release());
-      });
-      this.listen(canvas, 'pointerleave', (e) => e.pointerType !== 'touch' && !this._drag && this.quietly(() => this.act((m) => m.pointerLeave(k))));
-      this.listen(canvas, 'keydown', (e) => {
-        if (!KEYS.has(e.key) || e.ctrlKey || e.metaKey || e.altKey) return;
-        let used = false;
-        this.edit((m) => (used = m.key(k, e.key, e.shiftKey)));
-        if (used) {
-          e.preventDefault();
-          this.emitChange();
-        }
-      });
-      this.listen(canvas, 'focus', () => (this._grabbing
-        ? this.guard(() => this._handle.setKeyboardFocus(k, true))
-        : this.act((m) => m.setKeyboardFocus(k, true))));
-      this.listen(canvas, 'blur', () => this.afterPress(() => this.act((m) => m.setKeyboardFocus(k, false))));
+      this.wirePointer(canvas, k);
+      this.wireKeys(canvas, k);
     });
     this.wirePress();
+    this.wireDocumentDrag();
+  }
+
+  /** Canvas k's pointer: a press grabs (a finger only what `hit` says is draggable, else a tap may follow), a
+   * mouse's move hovers, a tap acts as a click, leaving ends the hover. */
+  wirePointer(canvas, k) {
+    const at = (e) => pointerAt(e, canvas);
+    this.listen(canvas, 'pointerdown', (e) => {
+      const touch = e.pointerType === 'touch';
+      if (this._drag || (touch && this._touches?.size)) {
+        this.endDrag();
+        this._tap = null;
+        this._touches?.add(e.pointerId);
+        return;
+      }
+      const [x, y] = at(e);
+      if (touch) {
+        (this._touches ??= new Set()).add(e.pointerId);
+        if (!this.guard(() => this._handle.hit(k, x, y))) {
+          this._tap = { k, x, y, id: e.pointerId };
+          return;
+        }
+      }
+      this.grab(k, canvas, x, y, e);
+    });
+    // A touch that starts on a handle must not scroll: cancel its touchstart (the pointerdown came first).
+    this.listen(canvas, 'touchstart', (e) => this._drag && e.cancelable && e.preventDefault(), { passive: false });
+    this.listen(canvas, 'touchmove', (e) => this._drag && e.cancelable && e.preventDefault(), { passive: false });
+    this.listen(canvas, 'pointermove', (e) => {
+      if (this._drag || e.pointerType === 'touch') return;
+      const [x, y] = at(e);
+      this.quietly(() => this.act((m) => m.pointerMove(k, x, y)));
+    });
+    this.listen(canvas, 'pointerup', (e) => {
+      const tap = this._tap;
+      if (!tap || tap.id !== e.pointerId) return;
+      this._tap = null;
+      const [x, y] = at(e);
+      if (Math.hypot(x - tap.x, y - tap.y) > 10) return;
+      this.guard(() => this._handle.pointerDown(k, x, y));
+      this.act((m) => m.release());
+    });
+    this.listen(canvas, 'pointerleave', (e) => e.pointerType !== 'touch' && !this._drag && this.quietly(() => this.act((m) => m.pointerLeave(k))));
+  }
+
+  /** Canvas k's keys (what it holds moves) and its keyboard focus. */
+  wireKeys(canvas, k) {
+    this.listen(canvas, 'keydown', (e) => {
+      if (!KEYS.has(e.key) || e.ctrlKey || e.metaKey || e.altKey) return;
+      let used = false;
+      this.edit((m) => (used = m.key(k, e.key, e.shiftKey)));
+      if (used) {
+        e.preventDefault();
+        this.emitChange();
+      }
+    });
+    this.listen(canvas, 'focus', () => (this._grabbing
+      ? this.guard(() => this._handle.setKeyboardFocus(k, true))
+      : this.act((m) => m.setKeyboardFocus(k, true))));
+    this.listen(canvas, 'blur', () => this.afterPress(() => this.act((m) => m.setKeyboardFocus(k, false))));
+  }
+
+  /** A drag follows its pointer over the whole document and ends on its release, a cancel, a second finger or a
+   * lost focus. */
+  wireDocumentDrag() {
     this.listen(document, 'pointermove', (e) => {
       if (!this._drag || e.pointerId !== this._drag.id) return;
       // The canvas's box is read on every move: content above it can change height during a drag (no scroll event

@@ -15,19 +15,7 @@ export class CspaceMorph extends CspaceElement {
       'data-how': 'Workspace: the arm Reach and the obstacles. Drag an obstacle, or focus here and move the selected obstacle with the arrow keys; drag the arm tip to move it by inverse kinematics.' });
     this.chart = h('canvas', { class: 'cs-canvas cs-chart', tabindex: 0,
       'data-how': 'Torus chart of the joint angles, theta 1 across and theta 2 up, both from −180° to 180°; the C-obstacle in amber. Click to set the arm, or drag the start or goal marker; focus here and use the arrow keys to move the configuration, and n to move the start or the goal instead.' });
-    this.torusCanvas = h('canvas', { class: 'cs-canvas cs-torus', tabindex: 0,
-      'data-how': 'The same raster glued into a torus: theta 1 goes around the axis of the ring, theta 2 around the tube. Drag to turn it, or focus here and use the arrow keys; hover or tap a point to see the arm there.' });
-    // The WebGL2 picture of the surface, handed here as an ImageBitmap by the page's one WebGL2 context (web/torus-gl.js).
-    this.torusGlCanvas = h('canvas', { class: 'cs-torus-gl', 'aria-hidden': 'true', role: 'presentation' });
-    this.rollBtn = h('button', { type: 'button', class: 'cs-roll', text: 'Unroll',
-      title: 'Roll the square chart into a cylinder (gluing θ2’s edges) and then into the torus (gluing θ1’s), or back.' });
-    this.glue = h('input', { type: 'range', min: 0, max: 2, step: 0.05, id: `${id}-glue`, class: 'cs-glue' });
-    this.torusFig = h('figure', { class: 'cs-fig cs-torus-fig' },
-      h('div', { class: 'cs-torus-stack' }, this.torusGlCanvas, this.torusCanvas),
-      // One line: the canvas names the axes and the glued edges itself, and the note below says what a cell is.
-      h('figcaption', { text: 'The chart glued into a torus' }),
-      h('div', { class: 'cs-controls cs-local' },
-        this.rollBtn, h('label', { for: `${id}-glue`, text: 'Glue ' }), this.glue));
+    this.buildTorusFigure(id);
     this.thick = h('input', { type: 'range', min: 0, max: 0.1, step: 0.005, id: `${id}-thick`, class: 'cs-thick' });
     this.thickOut = h('output', { for: `${id}-thick` });
     this.res1 = h('input', { type: 'radio', name: `${id}-res`, value: 1, id: `${id}-r1` });
@@ -42,16 +30,7 @@ export class CspaceMorph extends CspaceElement {
     this.cellsPick = h('select', { id: `${id}-cells`, class: 'cs-cells',
       title: 'Sampled: one test at each cell centre. Certified: every cell decided whole (free, mixed or occupied). Refined: mixed cells split into four, again and again.' },
       ...CspaceMorph.cellViews.map(([value, text]) => h('option', { value, text })));
-    // The planner panel (issue 30): a planner's recorded run, stepped, played and scrubbed.
-    this.plannerPick = h('select', { id: `${id}-planner`, class: 'cs-planner' },
-      ...CspaceMorph.planners.map(([value, text]) => h('option', { value, text })));
-    this.planSteps = [-100, -10, -1, 1, 10, 100].map((d) => h('button', { type: 'button', class: 'cs-plan-step', 'data-d': d,
-      text: d > 0 ? `+${d}` : `−${-d}`, 'aria-label': `${d > 0 ? 'forward' : 'back'} ${Math.abs(d)} step${Math.abs(d) > 1 ? 's' : ''}` }));
-    this.planEnd = h('button', { type: 'button', class: 'cs-plan-end', text: 'To the end' });
-    this.planPlay = h('button', { type: 'button', class: 'cs-plan-play', 'aria-pressed': 'false', text: 'Play run' });
-    this.planScrub = h('input', { type: 'range', min: 0, max: 0, step: 1, id: `${id}-scrub`, class: 'cs-plan-scrub', 'aria-label': 'Step of the run' });
-    this.planRow = h('div', { class: 'cs-controls cs-plan-row', hidden: true },
-      ...this.planSteps, this.planEnd, this.planPlay, this.planScrub);
+    this.buildPlannerRow(id);
     this.pocketBtn = h('button', { type: 'button', class: 'cs-refine-pocket', text: 'Refine the pocket', hidden: true,
       title: 'Certify the cells and refine mixed ones three levels (0.125° cells on a 1° raster): is the pocket really apart?' });
     this.savePngBtn = h('button', { type: 'button', class: 'cs-save', text: 'Save PNG' });
@@ -74,6 +53,36 @@ export class CspaceMorph extends CspaceElement {
       this.planRow,
       h('p', { class: 'cs-note', text: 'A raster tests cell centres only: a free cell is a sample, not a proof. Cells ▸ certified decides whole cells instead.' }),
       this.readoutBox, this.errorBox);
+  }
+
+  /** The third panel: the chart glued into a torus, its WebGL2 picture under the canvas, and the roll controls. */
+  buildTorusFigure(id) {
+    this.torusCanvas = h('canvas', { class: 'cs-canvas cs-torus', tabindex: 0,
+      'data-how': 'The same raster glued into a torus: theta 1 goes around the axis of the ring, theta 2 around the tube. Drag to turn it, or focus here and use the arrow keys; hover or tap a point to see the arm there.' });
+    // The WebGL2 picture of the surface, handed here as an ImageBitmap by the page's one WebGL2 context (web/torus-gl.js).
+    this.torusGlCanvas = h('canvas', { class: 'cs-torus-gl', 'aria-hidden': 'true', role: 'presentation' });
+    this.rollBtn = h('button', { type: 'button', class: 'cs-roll', text: 'Unroll',
+      title: 'Roll the square chart into a cylinder (gluing θ2’s edges) and then into the torus (gluing θ1’s), or back.' });
+    this.glue = h('input', { type: 'range', min: 0, max: 2, step: 0.05, id: `${id}-glue`, class: 'cs-glue' });
+    this.torusFig = h('figure', { class: 'cs-fig cs-torus-fig' },
+      h('div', { class: 'cs-torus-stack' }, this.torusGlCanvas, this.torusCanvas),
+      // One line: the canvas names the axes and the glued edges itself, and the note below says what a cell is.
+      h('figcaption', { text: 'The chart glued into a torus' }),
+      h('div', { class: 'cs-controls cs-local' },
+        this.rollBtn, h('label', { for: `${id}-glue`, text: 'Glue ' }), this.glue));
+  }
+
+  /** The planner panel (issue 30): the planner's choice, and its recorded run stepped, played and scrubbed. */
+  buildPlannerRow(id) {
+    this.plannerPick = h('select', { id: `${id}-planner`, class: 'cs-planner' },
+      ...CspaceMorph.planners.map(([value, text]) => h('option', { value, text })));
+    this.planSteps = [-100, -10, -1, 1, 10, 100].map((d) => h('button', { type: 'button', class: 'cs-plan-step', 'data-d': d,
+      text: d > 0 ? `+${d}` : `−${-d}`, 'aria-label': `${d > 0 ? 'forward' : 'back'} ${Math.abs(d)} step${Math.abs(d) > 1 ? 's' : ''}` }));
+    this.planEnd = h('button', { type: 'button', class: 'cs-plan-end', text: 'To the end' });
+    this.planPlay = h('button', { type: 'button', class: 'cs-plan-play', 'aria-pressed': 'false', text: 'Play run' });
+    this.planScrub = h('input', { type: 'range', min: 0, max: 0, step: 1, id: `${id}-scrub`, class: 'cs-plan-scrub', 'aria-label': 'Step of the run' });
+    this.planRow = h('div', { class: 'cs-controls cs-plan-row', hidden: true },
+      ...this.planSteps, this.planEnd, this.planPlay, this.planScrub);
   }
 
   /** What a bad `preset` or `scene` attribute leaves on screen. */

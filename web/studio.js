@@ -222,15 +222,28 @@ export class MinkowskiStudio extends CspaceElement {
   }
 
   renderReadout(r) {
+    if (r.mode === 'star') queueMicrotask(() => this.animateStep(r.step));
+    this.syncControls(r);
+    this.syncMerged(r);
+    this.syncContacts(r);
+    // Rewrite the live region only when its words change, so hovering does not make a screen reader repeat itself.
+    const lines = MinkowskiStudio.sentences(r);
+    const said = lines.join('\n');
+    if (said !== this._said) {
+      this._said = said;
+      this.writeSentences(() => lines.map((t) => h('p', { text: t })));
+    }
+  }
+
+  /** The mode's buttons, captions and steppers, and the controls each mode shows. */
+  syncControls(r) {
     const mode = r.mode;
-    if (mode === 'star') queueMicrotask(() => this.animateStep(r.step));
     for (const b of this.modeButtons) update(b, { 'aria-pressed': b.dataset.mode === mode });
     update(this, { 'data-mode': mode });
     const [cp, ca] = CAPTIONS[mode];
     setText(this.planeCap, cp);
     setText(this.auxCap, ca);
     setText(this.note, NOTES[mode]);
-    // Steppers.
     const [v, lo, hi] = r.stepper;
     update(this.stepRange, { min: String(lo), max: String(hi), value: String(v) });
     setText(this.stepLabel, `${STEP_WORD[mode]} `);
@@ -252,7 +265,10 @@ export class MinkowskiStudio extends CspaceElement {
     update(this.plane.style, { cursor: r.hover === 'vertex' ? 'grab' : r.hover === 'robot' ? 'move' : '' });
     update(this.aux.style, { cursor: mode === 'stack' ? 'grab' : '' });
     syncPicker(this.picker, r.picks, r.pick);
-    // The merged list.
+  }
+
+  /** The star algorithm's merged list of edges, the current step marked. */
+  syncMerged(r) {
     syncChildren(this.merged, r.merged.map((e, k) => {
       const s = r.scan[k];
       const li = h('li', { class: k < r.step ? 'cs-done' : '', 'data-step': k + 1 },
@@ -260,7 +276,10 @@ export class MinkowskiStudio extends CspaceElement {
       if (k + 1 === r.step) li.setAttribute('aria-current', 'step');
       return li;
     }));
-    // The contacts table.
+  }
+
+  /** The contacts table, the separating contact's row marked. */
+  syncContacts(r) {
     setText(this.tableCap, `Applicable contacts with the robot at (${num(r.pose[0])}, ${num(r.pose[1])}), θ = ${degs(r.theta)}: ${r.collision ? 'every half-plane holds, so the bodies overlap' : 'a row with f > 0 puts the bodies on opposite sides of its line: they are apart'}`);
     syncChildren(this.tbody, r.contacts.map((c) => {
       const sep = c.label === r.separating;
@@ -270,40 +289,39 @@ export class MinkowskiStudio extends CspaceElement {
         h('td', { text: signed(c.value) }),
         h('td', { text: c.holds ? 'yes' : sep ? 'no: apart, the separating line (drawn)' : 'no: apart along this line' }));
     }));
-    // The readout in words.
-    const lines = [];
-    if (mode === 'star') {
-      if (r.current) {
-        const c = r.current;
-        const closes = c.point === 0 ? ', back where the scan began: QO(θ) is closed' : '';
-        lines.push(`Step ${r.step} of ${r.steps}: ${c.entry} at ${degs(c.angleDeg)}. Type ${c.kind} (${c.label}): ${c.slid}, reaching point ${c.point} ${pt(c.to)}${closes}.`);
-      } else {
-        lines.push(`Step 0 of ${r.steps}: the scan starts at point 0, the vertex pair extreme in +x, ${pt(r.emitted[0])}.`);
-      }
-    } else if (mode === 'stack') {
-      lines.push(`${r.slices} exact slices, 15° apart. The heading ${degs(r.theta)} ${r.onSlice ? `is slice ${r.sliceIndex + 1} of ${r.slices}` : 'lies between two slices: its exact slice is drawn in place, but the stack itself never tested it'}.`);
-    } else {
-      const g = r.gjk;
-      const xn = Math.hypot(g.nearest[0], g.nearest[1]);
-      if (g.last) {
-        lines.push(g.intersecting
-          ? `GJK, ${plural(g.iterations, 'iteration')}: the origin lies inside Z, so the bodies overlap (distance 0, common point ${pt(g.witnessA)}).`
-          : `GJK, ${plural(g.iterations, 'iteration')}: distance ${num(g.distance, 3)} m, from ${pt(g.witnessA, 3)} on the robot to ${pt(g.witnessB, 3)} on the obstacle. The line through x perpendicular to x is the certificate.`);
-      } else {
-        lines.push(`GJK iteration ${g.shown} of ${g.iterations}: simplex of ${plural(g.simplex.length, 'point')}, nearest point x = ${pt(g.nearest, 3)} at ${num(xn, 3)} m, support point z = ${pt(g.support, 3)}.`);
-      }
-    }
-    lines.push(`QO(${degs(r.theta)}) has ${r.vertexCount} vertices and area ${num(r.area, 3)} m²; the brute-force hull of all o_j − r_i ${r.bruteForceAgrees ? 'agrees: the same polygon' : 'does not agree'}.`);
+  }
+
+  /** The readout in words: the mode's step, QO(θ) against the brute-force hull, and the contacts' verdict. */
+  static sentences(r) {
     const sep = r.separating
       ? `${r.separating} has f = ${signed(r.contacts.find((c) => c.label === r.separating).value)} > 0, so its line separates the bodies: no collision, and that line proves it`
       : 'every f ≤ 0, every half-plane holds: the bodies overlap';
-    lines.push(`Robot at (${num(r.pose[0])}, ${num(r.pose[1])}), θ = ${degs(r.theta)}: ${r.contacts.length} applicable contacts; ${sep}.`);
-    // Rewrite the live region only when its words change, so hovering does not make a screen reader repeat itself.
-    const said = lines.join('\n');
-    if (said !== this._said) {
-      this._said = said;
-      this.writeSentences(() => lines.map((t) => h('p', { text: t })));
+    return [
+      MinkowskiStudio.modeSentence(r),
+      `QO(${degs(r.theta)}) has ${r.vertexCount} vertices and area ${num(r.area, 3)} m²; the brute-force hull of all o_j − r_i ${r.bruteForceAgrees ? 'agrees: the same polygon' : 'does not agree'}.`,
+      `Robot at (${num(r.pose[0])}, ${num(r.pose[1])}), θ = ${degs(r.theta)}: ${r.contacts.length} applicable contacts; ${sep}.`,
+    ];
+  }
+
+  /** Where the mode is: the star's step, the stack's slice, or GJK's iteration. */
+  static modeSentence(r) {
+    if (r.mode === 'star') {
+      const c = r.current;
+      if (!c) return `Step 0 of ${r.steps}: the scan starts at point 0, the vertex pair extreme in +x, ${pt(r.emitted[0])}.`;
+      const closes = c.point === 0 ? ', back where the scan began: QO(θ) is closed' : '';
+      return `Step ${r.step} of ${r.steps}: ${c.entry} at ${degs(c.angleDeg)}. Type ${c.kind} (${c.label}): ${c.slid}, reaching point ${c.point} ${pt(c.to)}${closes}.`;
     }
+    if (r.mode === 'stack') {
+      return `${r.slices} exact slices, 15° apart. The heading ${degs(r.theta)} ${r.onSlice ? `is slice ${r.sliceIndex + 1} of ${r.slices}` : 'lies between two slices: its exact slice is drawn in place, but the stack itself never tested it'}.`;
+    }
+    const g = r.gjk;
+    if (g.last) {
+      return g.intersecting
+        ? `GJK, ${plural(g.iterations, 'iteration')}: the origin lies inside Z, so the bodies overlap (distance 0, common point ${pt(g.witnessA)}).`
+        : `GJK, ${plural(g.iterations, 'iteration')}: distance ${num(g.distance, 3)} m, from ${pt(g.witnessA, 3)} on the robot to ${pt(g.witnessB, 3)} on the obstacle. The line through x perpendicular to x is the certificate.`;
+    }
+    const xn = Math.hypot(g.nearest[0], g.nearest[1]);
+    return `GJK iteration ${g.shown} of ${g.iterations}: simplex of ${plural(g.simplex.length, 'point')}, nearest point x = ${pt(g.nearest, 3)} at ${num(xn, 3)} m, support point z = ${pt(g.support, 3)}.`;
   }
 }
 installProperties(MinkowskiStudio, 'minkowski-studio', { robot: (r) => r.robot, obstacle: (r) => r.obstacle, theta: (r) => r.theta, mode: (r) => r.mode, preset: (r) => r.preset, at: (r) => r.at ?? null });
